@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.22)
+project(robosandbox VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ROBOSANDBOX_BUILD_TESTS "Build the Catch2 tests" ${PROJECT_IS_TOP_LEVEL})
+option(ROBOSANDBOX_BUILD_BENCH "Build the benchmarks in tools/bench (needs Google Benchmark and KDL)" OFF)
+option(ROBOSANDBOX_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# warnings for the project's own targets
+function(robosandbox_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -pedantic)
+  if(ROBOSANDBOX_WARNINGS_AS_ERRORS)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+add_subdirectory(robot)
+add_subdirectory(sim)
+add_subdirectory(scenes)
+add_subdirectory(tools)
+
+if(ROBOSANDBOX_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

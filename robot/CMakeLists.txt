@@ -1,0 +1,19 @@
+# robot: the model and the math. Eigen only in its interface; urdfdom and TinyXML stay private.
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+
+add_library(robosandbox_robot STATIC
+  pose.cpp
+  geometry.cpp
+  model.cpp
+  articulation_builder.cpp
+  kinematics.cpp
+  toy_arm.cpp
+  urdf_writer.cpp
+  xml_guard.cpp
+  urdf_loader.cpp
+)
+add_library(robosandbox::robot ALIAS robosandbox_robot)
+target_include_directories(robosandbox_robot PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(robosandbox_robot PUBLIC Eigen3::Eigen PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML)
+robosandbox_warnings(robosandbox_robot)

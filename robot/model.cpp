@@ -1,0 +1,194 @@
+// Model::create: the one place a robot definition is validated.
+#include "robot/model.h"
+
+#include <cmath>
+#include <unordered_map>
+
+namespace robot {
+namespace {
+
+bool finite(const Pose& X) { return X.R.allFinite() && X.p.allFinite(); }
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+void checkShape(const std::string& where, const Shape& s) {
+  if (!finite(s.X_LG)) throw ModelError(where + ": origin has a non-finite number");
+  const Geometry& g = s.geometry;
+  switch (g.type) {
+    case GeometryType::Box:
+      if (!g.box_size.allFinite() || (g.box_size.array() <= 0).any())
+        throw ModelError(where + ": box size must be three positive numbers");
+      break;
+    case GeometryType::Sphere:
+      if (!std::isfinite(g.radius) || g.radius <= 0) throw ModelError(where + ": sphere radius must be positive");
+      break;
+    case GeometryType::Cylinder:
+    case GeometryType::Capsule:
+      if (!std::isfinite(g.radius) || g.radius <= 0 || !std::isfinite(g.length) || g.length < 0 ||
+          (g.type == GeometryType::Cylinder && g.length == 0))
+        throw ModelError(where + ": radius and length must be positive");
+      break;
+    case GeometryType::Mesh:
+      if (g.mesh_filename.empty()) throw ModelError(where + ": mesh has no filename");
+      if (!g.mesh_scale.allFinite()) throw ModelError(where + ": mesh scale has a non-finite number");
+      break;
+  }
+  if (s.rgba && (!s.rgba->allFinite() || (s.rgba->array() < 0).any() || (s.rgba->array() > 1).any()))
+    throw ModelError(where + ": colour must be four numbers in [0, 1]");
+}
+
+void checkLink(const LinkDef& l) {
+  const std::string where = "link " + quoted(l.name);
+  if (l.inertial) {
+    const Inertial& in = *l.inertial;
+    if (!std::isfinite(in.mass) || !finite(in.X_LI) || !in.I_I.allFinite())
+      throw ModelError(where + ": inertial has a non-finite number");
+    if (in.mass < 0) throw ModelError(where + ": negative mass " + std::to_string(in.mass));
+    if ((in.I_I - in.I_I.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + in.I_I.cwiseAbs().maxCoeff()))
+      throw ModelError(where + ": inertia tensor is not symmetric");
+  }
+  for (size_t i = 0; i < l.visuals.size(); ++i) checkShape(where + " visual " + std::to_string(i), l.visuals[i]);
+  for (size_t i = 0; i < l.collisions.size(); ++i)
+    checkShape(where + " collision " + std::to_string(i), l.collisions[i]);
+}
+
+void checkJoint(JointDef& j) {
+  const std::string where = "joint " + quoted(j.name);
+  if (!finite(j.X_PJ)) throw ModelError(where + ": origin has a non-finite number");
+  if (!j.axis.allFinite() || !std::isfinite(j.lower) || !std::isfinite(j.upper) || !std::isfinite(j.effort) ||
+      !std::isfinite(j.velocity) || !std::isfinite(j.damping))
+    throw ModelError(where + ": a non-finite number in its axis, limits or dynamics");
+  if (j.type == JointType::Fixed) return;
+  const double n = j.axis.norm();
+  if (n < 1e-12) throw ModelError(where + ": axis is zero");
+  j.axis /= n;
+  if (j.type == JointType::Continuous) {
+    j.lower = j.upper = 0.0;
+  } else if (j.lower > j.upper) {
+    throw ModelError(where + ": lower limit " + formatNumber(j.lower) + " is above upper limit " +
+                     formatNumber(j.upper));
+  }
+  if (j.effort < 0 || j.velocity < 0 || j.damping < 0)
+    throw ModelError(where + ": effort, velocity and damping must not be negative");
+}
+
+}  // namespace
+
+const char* jointTypeName(JointType type) {
+  switch (type) {
+    case JointType::Revolute: return "revolute";
+    case JointType::Continuous: return "continuous";
+    case JointType::Prismatic: return "prismatic";
+    case JointType::Fixed: return "fixed";
+  }
+  return "?";
+}
+
+Model Model::create(ModelDef def) {
+  Model m;
+  if (def.name.empty()) throw ModelError("robot has an empty name");
+  if (def.links.empty()) throw ModelError("robot " + quoted(def.name) + " has no links");
+  m.name_ = def.name;
+
+  // links: names unique and non-empty, numbers valid
+  std::unordered_map<std::string, int> link_index;
+  for (LinkDef& l : def.links) {
+    if (l.name.empty()) throw ModelError("a link has an empty name");
+    checkLink(l);
+    if (!link_index.emplace(l.name, static_cast<int>(m.links_.size())).second)
+      throw ModelError("link " + quoted(l.name) + " is declared twice");
+    Link link;
+    static_cast<LinkDef&>(link) = std::move(l);
+    m.links_.push_back(std::move(link));
+  }
+
+  // joints: names unique, links exist, one parent per link
+  std::unordered_map<std::string, int> joint_index;
+  for (JointDef& jd : def.joints) {
+    if (jd.name.empty()) throw ModelError("a joint has an empty name");
+    const std::string where = "joint " + quoted(jd.name);
+    checkJoint(jd);
+    const int ji = static_cast<int>(m.joints_.size());
+    if (!joint_index.emplace(jd.name, ji).second) throw ModelError(where + " is declared twice");
+    const auto parent = link_index.find(jd.parent);
+    const auto child = link_index.find(jd.child);
+    if (parent == link_index.end()) throw ModelError(where + ": parent link " + quoted(jd.parent) + " does not exist");
+    if (child == link_index.end()) throw ModelError(where + ": child link " + quoted(jd.child) + " does not exist");
+    if (parent->second == child->second) throw ModelError(where + ": link " + quoted(jd.child) + " is its own parent");
+    Link& c = m.links_[child->second];
+    if (c.parent_joint >= 0)
+      throw ModelError("link " + quoted(c.name) + " has two parents: joints " +
+                       quoted(def.joints[c.parent_joint].name) + " and " + quoted(jd.name));
+    c.parent_joint = ji;
+    m.links_[parent->second].child_joints.push_back(ji);
+    Joint j;
+    static_cast<JointDef&>(j) = jd;
+    j.parent_link = parent->second;
+    j.child_link = child->second;
+    if (j.movable()) {
+      j.q_index = static_cast<int>(m.movable_.size());
+      m.movable_.push_back(ji);
+    }
+    m.joints_.push_back(std::move(j));
+  }
+
+  // exactly one root, and every link reachable from it (else there is a cycle)
+  for (int i = 0; i < static_cast<int>(m.links_.size()); ++i) {
+    if (m.links_[i].parent_joint >= 0) continue;
+    if (m.root_ >= 0)
+      throw ModelError("links " + quoted(m.links_[m.root_].name) + " and " + quoted(m.links_[i].name) +
+                       " both have no parent; a robot has one root link");
+    m.root_ = i;
+  }
+  if (m.root_ < 0) throw ModelError("every link has a parent: the joints form a cycle");
+  std::vector<int> stack{m.root_};
+  std::vector<bool> seen(m.links_.size(), false);
+  seen[m.root_] = true;
+  while (!stack.empty()) {
+    const int li = stack.back();
+    stack.pop_back();
+    const auto& children = m.links_[li].child_joints;
+    for (auto it = children.rbegin(); it != children.rend(); ++it) {
+      m.traversal_.push_back(*it);
+      const int c = m.joints_[*it].child_link;
+      seen[c] = true;
+      stack.push_back(c);
+    }
+  }
+  for (size_t i = 0; i < seen.size(); ++i)
+    if (!seen[i]) throw ModelError("link " + quoted(m.links_[i].name) + " is part of a kinematic cycle");
+  return m;
+}
+
+int Model::findLink(const std::string& name) const {
+  for (size_t i = 0; i < links_.size(); ++i)
+    if (links_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int Model::findJoint(const std::string& name) const {
+  for (size_t i = 0; i < joints_.size(); ++i)
+    if (joints_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+double Model::totalMass() const {
+  double m = 0;
+  for (const Link& l : links_)
+    if (l.inertial) m += l.inertial->mass;
+  return m;
+}
+
+void Model::checkConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  if (q.size() != dof())
+    throw ModelError("expected " + std::to_string(dof()) + " joint values, got " + std::to_string(q.size()));
+  for (int i = 0; i < dof(); ++i) {
+    const Joint& j = joints_[movable_[i]];
+    if (!std::isfinite(q[i])) throw ModelError("joint " + quoted(j.name) + ": value is not a finite number");
+    if (j.limited() && (q[i] < j.lower || q[i] > j.upper))
+      throw ModelError("joint " + quoted(j.name) + ": value " + formatNumber(q[i]) + " is outside its limits [" +
+                       formatNumber(j.lower) + ", " + formatNumber(j.upper) + "]");
+  }
+}
+
+}  // namespace robot

@@ -1,0 +1,160 @@
+// The robot model: an immutable tree of links joined by joints, built once from a plain definition.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "robot/pose.h"
+
+namespace robot {
+
+/// Thrown for an invalid model definition or robot file; the message names the element at fault.
+class ModelError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The primitive kinds of geometry a link can carry.
+enum class GeometryType { Box, Cylinder, Sphere, Capsule, Mesh };
+
+/// One piece of geometry in its own frame G. Cylinders and capsules are along G's z axis, centred at G.
+struct Geometry {
+  GeometryType type = GeometryType::Box;
+  Eigen::Vector3d box_size = Eigen::Vector3d::Ones();  ///< Box: full edge lengths along x, y, z, metres
+  double radius = 0.0;                                 ///< Cylinder, Sphere, Capsule: radius, metres
+  double length = 0.0;  ///< Cylinder, Capsule: length of the cylindrical part along z, metres
+  std::string mesh_filename;                             ///< Mesh: the file name as written in the URDF
+  Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();  ///< Mesh: scale per axis
+
+  /// A box with full edge lengths (x, y, z), metres.
+  static Geometry box(const Eigen::Vector3d& size);
+  /// A cylinder along z of the given radius and length, metres.
+  static Geometry cylinder(double radius, double length);
+  /// A sphere of the given radius, metres.
+  static Geometry sphere(double radius);
+  /// A capsule along z: a cylinder of `length` capped by two hemispheres of `radius`, metres.
+  static Geometry capsule(double radius, double length);
+  /// The enclosed volume, m^3 (0 for meshes).
+  double volume() const;
+  /// The inertia tensor about the centroid, in frame G, of a uniform solid of this shape and `mass` kg.
+  Eigen::Matrix3d solidInertia(double mass) const;
+};
+
+/// A visual or collision element of a link: a geometry at X_LG in the link frame L.
+struct Shape {
+  std::string name;               ///< optional name (URDF visual/collision name attribute)
+  Pose X_LG;                      ///< geometry frame in the link frame
+  Geometry geometry;
+  std::optional<Eigen::Vector4d> rgba;  ///< colour, each channel in [0, 1] (visuals only)
+  std::string material;                 ///< material name, if any
+};
+
+/// Mass properties of a link.
+struct Inertial {
+  double mass = 0.0;                                ///< kg
+  Pose X_LI;                                        ///< inertial frame I in the link frame; its origin is the COM
+  Eigen::Matrix3d I_I = Eigen::Matrix3d::Zero();    ///< inertia about the COM, expressed in I, kg m^2
+};
+
+/// A link definition. Its frame L is the frame of its parent joint (the URDF convention).
+struct LinkDef {
+  std::string name;
+  std::optional<Inertial> inertial;  ///< absent: a massless frame
+  std::vector<Shape> visuals;
+  std::vector<Shape> collisions;
+};
+
+/// The kinds of joints.
+enum class JointType { Revolute, Continuous, Prismatic, Fixed };
+
+/// The URDF spelling of a joint type ("revolute", ...).
+const char* jointTypeName(JointType type);
+
+/// A joint definition: the child link's frame C sits at X_PJ(q) in the parent link's frame P.
+/// At q = 0 the child frame equals the joint frame J; revolute joints rotate C about `axis` by q radians,
+/// prismatic joints translate C along `axis` by q metres; `axis` is expressed in J.
+struct JointDef {
+  std::string name;
+  JointType type = JointType::Fixed;
+  std::string parent;                                 ///< parent link name
+  std::string child;                                  ///< child link name
+  Pose X_PJ;                                          ///< joint frame in the parent link frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();    ///< unit axis in the joint frame
+  double lower = 0.0;     ///< lower limit, rad or m (revolute, prismatic)
+  double upper = 0.0;     ///< upper limit, rad or m (revolute, prismatic)
+  double effort = 0.0;    ///< largest joint force or torque, N or N m (0: unlimited)
+  double velocity = 0.0;  ///< largest joint speed, rad/s or m/s (0: unlimited)
+  double damping = 0.0;   ///< viscous damping, N s/m or N m s/rad
+};
+
+/// A whole robot definition, links and joints in the order they were declared.
+struct ModelDef {
+  std::string name;
+  std::vector<LinkDef> links;
+  std::vector<JointDef> joints;
+};
+
+/// A link of a built model, with its place in the tree.
+struct Link : LinkDef {
+  int parent_joint = -1;          ///< index of the joint whose child this is; -1 for the root
+  std::vector<int> child_joints;  ///< joints whose parent this is, in declaration order
+};
+
+/// A joint of a built model, with resolved link indices.
+struct Joint : JointDef {
+  int parent_link = -1;  ///< index into Model::links()
+  int child_link = -1;   ///< index into Model::links()
+  int q_index = -1;      ///< index into the configuration vector q; -1 for fixed joints
+  /// True for joints that have a degree of freedom (revolute, continuous, prismatic).
+  bool movable() const { return type != JointType::Fixed; }
+  /// True for joints with a position limit (revolute, prismatic).
+  bool limited() const { return type == JointType::Revolute || type == JointType::Prismatic; }
+};
+
+/// An immutable robot: a tree of links rooted at one link, joints in declaration order.
+/// The configuration vector q holds one value per movable joint, in declaration order.
+class Model {
+ public:
+  /// Validates a definition and builds the model.
+  /// @throws ModelError naming the link or joint at fault: empty or duplicate names, a joint whose parent or
+  /// child link is missing, a link with two parents, a cycle, no or several roots, a zero axis, lower > upper,
+  /// a non-finite number, a negative mass, an invalid geometry.
+  static Model create(ModelDef def);
+
+  /// The robot's name.
+  const std::string& name() const { return name_; }
+  /// All links, in declaration order; the root is links()[rootLink()].
+  const std::vector<Link>& links() const { return links_; }
+  /// All joints, in declaration order.
+  const std::vector<Joint>& joints() const { return joints_; }
+  /// The index of the root link.
+  int rootLink() const { return root_; }
+  /// Joint indices ordered so that every joint comes after the joint of its parent link.
+  const std::vector<int>& traversal() const { return traversal_; }
+  /// The movable joints' indices, in q order.
+  const std::vector<int>& movableJoints() const { return movable_; }
+  /// The number of degrees of freedom (the size of q).
+  int dof() const { return static_cast<int>(movable_.size()); }
+  /// The index of the link with this name, or -1.
+  int findLink(const std::string& name) const;
+  /// The index of the joint with this name, or -1.
+  int findJoint(const std::string& name) const;
+  /// The sum of all link masses, kg.
+  double totalMass() const;
+  /// Checks that q has dof() finite values within the joint limits.
+  /// @throws ModelError "expected N joint values, got M" or naming the joint whose value is out of range.
+  void checkConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+
+ private:
+  std::string name_;
+  std::vector<Link> links_;
+  std::vector<Joint> joints_;
+  std::vector<int> traversal_;
+  std::vector<int> movable_;
+  int root_ = -1;
+};
+
+}  // namespace robot

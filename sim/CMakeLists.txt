@@ -1,0 +1,10 @@
+# sim: a robot::Model as a Bullet (float64) multibody. Rendering, when it comes, is its own target.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+
+add_library(robosandbox_sim STATIC
+  body_plan.cpp
+  world.cpp
+)
+add_library(robosandbox::sim ALIAS robosandbox_sim)
+target_link_libraries(robosandbox_sim PUBLIC robosandbox::robot PkgConfig::BULLET)
+robosandbox_warnings(robosandbox_sim)

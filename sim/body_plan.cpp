@@ -1,0 +1,88 @@
+#include "sim/body_plan.h"
+
+#include <Eigen/Eigenvalues>
+
+namespace sim {
+namespace {
+
+// the inertia of `body`'s welded links, about its centre of mass, in frame B; and that centre
+void combineMass(const robot::Model& model, const MultibodyPlan& plan, int body, double& mass,
+                 Eigen::Vector3d& com_B, Eigen::Matrix3d& I_B) {
+  mass = 0.0;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (size_t li = 0; li < plan.links.size(); ++li) {
+    const auto& in = model.links()[li].inertial;
+    if (plan.links[li].body != body || !in) continue;
+    mass += in->mass;
+    moment += in->mass * (plan.links[li].X_BL * in->X_LI.p);
+  }
+  com_B = mass > 0 ? Eigen::Vector3d(moment / mass) : Eigen::Vector3d::Zero();
+  I_B.setZero();
+  for (size_t li = 0; li < plan.links.size(); ++li) {
+    const auto& in = model.links()[li].inertial;
+    if (plan.links[li].body != body || !in) continue;
+    // rotate the link's tensor into B, then move it from the link's COM to the body's COM
+    const robot::Pose X_BI = plan.links[li].X_BL * in->X_LI;
+    const Eigen::Vector3d d = X_BI.p - com_B;
+    I_B += X_BI.R * in->I_I * X_BI.R.transpose() +
+           in->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  }
+  I_B = 0.5 * (I_B + I_B.transpose());
+}
+
+}  // namespace
+
+MultibodyPlan planMultibody(const robot::Model& model) {
+  MultibodyPlan plan;
+  plan.links.resize(model.links().size());
+  plan.body_of_q.assign(model.dof(), -1);
+
+  // bodies: the base, then one per movable joint, parents first; fixed joints weld links to their parent's body
+  BodyPlan base;
+  base.lead_link = model.rootLink();
+  plan.bodies.push_back(base);
+  plan.links[model.rootLink()] = LinkPlacement{0, robot::Pose::identity(), {}};
+  for (int ji : model.traversal()) {
+    const robot::Joint& j = model.joints()[ji];
+    const LinkPlacement& parent = plan.links[j.parent_link];
+    if (!j.movable()) {
+      plan.links[j.child_link] = LinkPlacement{parent.body, parent.X_BL * j.X_PJ, {}};
+      continue;
+    }
+    BodyPlan b;
+    b.joint = ji;
+    b.parent_body = parent.body;
+    b.lead_link = j.child_link;
+    b.X_PJ = parent.X_BL * j.X_PJ;
+    plan.body_of_q[j.q_index] = static_cast<int>(plan.bodies.size());
+    plan.links[j.child_link] = LinkPlacement{static_cast<int>(plan.bodies.size()), robot::Pose::identity(), {}};
+    plan.bodies.push_back(b);
+  }
+
+  // mass properties at the centre of mass, along principal axes
+  for (int bi = 0; bi < static_cast<int>(plan.bodies.size()); ++bi) {
+    BodyPlan& b = plan.bodies[bi];
+    Eigen::Vector3d com;
+    Eigen::Matrix3d I;
+    combineMass(model, plan, bi, b.mass, com, I);
+    if (b.joint >= 0 && !(b.mass > 0.0))
+      throw robot::ModelError("link '" + model.links()[b.lead_link].name +
+                              "' and the links fixed to it have no mass; a moving link needs mass to be simulated");
+    Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d moments = I.diagonal();
+    const bool diagonal = (I - Eigen::Matrix3d(I.diagonal().asDiagonal())).isZero(0.0);
+    if (!diagonal) {
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
+      axes = eig.eigenvectors();
+      moments = eig.eigenvalues();
+      if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
+    }
+    const double floor = std::max(1e-12, 1e-9 * moments.cwiseAbs().maxCoeff());
+    b.principal_inertia = moments.cwiseMax(floor);
+    b.X_BC = robot::Pose{axes, com};
+  }
+  for (LinkPlacement& l : plan.links) l.X_CL = plan.bodies[l.body].X_BC.inverse() * l.X_BL;
+  return plan;
+}
+
+}  // namespace sim

@@ -1,0 +1,260 @@
+#include "sim/world.h"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <cmath>
+
+#include "sim/bullet_convert.h"
+
+namespace sim {
+
+// every Bullet object of the world, owned here and freed in reverse order of creation
+struct World::Bullet {
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  std::unique_ptr<btMultiBody> body;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // per body, index like plan bodies
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
+  std::vector<btMultiBodyJointMotor*> motors;  // per q index
+  btAlignedObjectArray<btQuaternion> scratch_rot;
+  btAlignedObjectArray<btVector3> scratch_pos;
+
+  ~Bullet() {
+    for (auto& c : constraints) world.removeMultiBodyConstraint(c.get());
+    for (auto& c : colliders) world.removeCollisionObject(c.get());
+    if (body) world.removeMultiBody(body.get());
+  }
+};
+
+namespace {
+
+void checkConfig(const WorldConfig& c) {
+  if (!(c.timestep > 0.0) || !std::isfinite(c.timestep))
+    throw SimError("timestep must be a positive number of seconds, got " + robot::formatNumber(c.timestep));
+  if (!c.gravity.allFinite()) throw SimError("gravity must be three finite numbers");
+  if (c.solver_iterations < 1)
+    throw SimError("solver iterations must be at least 1, got " + std::to_string(c.solver_iterations));
+  if (!(c.motor_kp > 0.0 && c.motor_kp <= 1.0)) throw SimError("motor kp must be in (0, 1]");
+  if (!(c.motor_kd >= 0.0) || !std::isfinite(c.motor_kd)) throw SimError("motor kd must be >= 0");
+  if (!(c.default_effort > 0.0) || !std::isfinite(c.default_effort)) throw SimError("default effort must be > 0");
+  if (!c.X_WR.R.allFinite() || !c.X_WR.p.allFinite()) throw SimError("base pose must be finite");
+}
+
+// a Bullet shape for one piece of geometry; null for geometry the simulator does not collide
+std::unique_ptr<btCollisionShape> makeShape(const robot::Geometry& g) {
+  switch (g.type) {
+    case robot::GeometryType::Box: return std::make_unique<btBoxShape>(toBt(Eigen::Vector3d(0.5 * g.box_size)));
+    case robot::GeometryType::Sphere: return std::make_unique<btSphereShape>(g.radius);
+    case robot::GeometryType::Cylinder:
+      return std::make_unique<btCylinderShapeZ>(btVector3(g.radius, g.radius, 0.5 * g.length));
+    case robot::GeometryType::Capsule: return std::make_unique<btCapsuleShapeZ>(g.radius, g.length);
+    case robot::GeometryType::Mesh: return nullptr;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+World::World(const robot::Model& model, const WorldConfig& config)
+    : model_(model), config_(config), bt_(std::make_unique<Bullet>()) {
+  checkConfig(config_);
+  plan_ = planMultibody(model_);
+  const int n_links = static_cast<int>(plan_.bodies.size()) - 1;
+  btMultiBodyDynamicsWorld& world = bt_->world;
+  world.setGravity(toBt(config_.gravity));
+  world.getSolverInfo().m_numIterations = config_.solver_iterations;
+
+  // the multibody: a fixed base and one Bullet link per moving body, set up in Bullet's centre-of-mass frames
+  const BodyPlan& base = plan_.bodies[0];
+  bt_->body = std::make_unique<btMultiBody>(n_links, base.mass, toBt(base.principal_inertia), true, false);
+  btMultiBody& mb = *bt_->body;
+  mb.setBaseWorldTransform(toBt(config_.X_WR * base.X_BC));
+  for (int i = 0; i < n_links; ++i) {
+    const BodyPlan& b = plan_.bodies[i + 1];
+    const BodyPlan& parent = plan_.bodies[b.parent_body];
+    const robot::Joint& j = model_.joints()[b.joint];
+    const robot::Pose X_PcJ = parent.X_BC.inverse() * b.X_PJ;  // joint frame in the parent's COM frame
+    const robot::Pose X_CcJ = b.X_BC.inverse();                // joint frame (= child frame at q = 0) in COM frame
+    const btQuaternion rot_parent_to_this = toBtQuaternion(X_CcJ.R * X_PcJ.R.transpose());
+    const btVector3 axis = toBt(Eigen::Vector3d(X_CcJ.R * j.axis));
+    const btVector3 pivot_in_parent = toBt(X_PcJ.p);
+    const btVector3 pivot_to_com = toBt(Eigen::Vector3d(-X_CcJ.p));
+    if (j.type == robot::JointType::Prismatic)
+      mb.setupPrismatic(i, b.mass, toBt(b.principal_inertia), b.parent_body - 1, rot_parent_to_this, axis,
+                        pivot_in_parent, pivot_to_com, true);
+    else
+      mb.setupRevolute(i, b.mass, toBt(b.principal_inertia), b.parent_body - 1, rot_parent_to_this, axis,
+                       pivot_in_parent, pivot_to_com, true);
+  }
+  mb.finalizeMultiDof();
+  mb.setLinearDamping(0.0);
+  mb.setAngularDamping(0.0);
+  mb.setHasSelfCollision(false);
+  mb.setCanSleep(false);
+  world.addMultiBody(&mb);
+
+  // colliders: one compound per body; a body without collision geometry gets a tiny collider that touches
+  // nothing, because Bullet only solves a joint motor whose links are in a simulation island
+  bt_->scratch_rot.resize(n_links + 1);
+  bt_->scratch_pos.resize(n_links + 1);
+  mb.forwardKinematics(bt_->scratch_rot, bt_->scratch_pos);
+  for (int bi = 0; bi <= n_links; ++bi) {
+    auto compound = std::make_unique<btCompoundShape>();
+    for (size_t li = 0; li < plan_.links.size(); ++li) {
+      if (plan_.links[li].body != bi) continue;
+      for (const robot::Shape& s : model_.links()[li].collisions) {
+        auto shape = makeShape(s.geometry);
+        if (!shape) {
+          warnings_.push_back("link '" + model_.links()[li].name + "': mesh collision geometry is left out of the simulation");
+          continue;
+        }
+        compound->addChildShape(toBt(plan_.links[li].X_CL * s.X_LG), shape.get());
+        bt_->shapes.push_back(std::move(shape));
+      }
+    }
+    const bool placeholder = compound->getNumChildShapes() == 0;
+    if (placeholder) {
+      auto dot = std::make_unique<btSphereShape>(1e-3);
+      compound->addChildShape(btTransform::getIdentity(), dot.get());
+      bt_->shapes.push_back(std::move(dot));
+    }
+    auto col = std::make_unique<btMultiBodyLinkCollider>(&mb, bi - 1);
+    col->setCollisionShape(compound.get());
+    bt_->shapes.push_back(std::move(compound));
+    const btTransform X = bi == 0 ? mb.getBaseWorldTransform() : mb.getLink(bi - 1).m_cachedWorldTransform;
+    col->setWorldTransform(X);
+    col->setInterpolationWorldTransform(X);
+    const int group = bi == 0 ? int(btBroadphaseProxy::StaticFilter) : int(btBroadphaseProxy::DefaultFilter);
+    const int mask = placeholder ? 0 : (bi == 0 ? int(btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter)
+                                                : int(btBroadphaseProxy::AllFilter));
+    world.addCollisionObject(col.get(), group, mask);
+    if (bi == 0)
+      mb.setBaseCollider(col.get());
+    else
+      mb.getLink(bi - 1).m_collider = col.get();
+    bt_->colliders.push_back(std::move(col));
+  }
+
+  // joint limits and motors, one each per movable joint
+  bt_->motors.assign(model_.dof(), nullptr);
+  for (int qi = 0; qi < model_.dof(); ++qi) {
+    const int link = plan_.body_of_q[qi] - 1;
+    const robot::Joint& j = model_.joints()[model_.movableJoints()[qi]];
+    if (j.limited()) {
+      auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(&mb, link, j.lower, j.upper);
+      world.addMultiBodyConstraint(limit.get());
+      bt_->constraints.push_back(std::move(limit));
+    }
+    if (!config_.joint_motors) continue;
+    const double effort = j.effort > 0 ? j.effort : config_.default_effort;
+    auto motor = std::make_unique<btMultiBodyJointMotor>(&mb, link, 0.0, effort * config_.timestep);
+    motor->setPositionTarget(0.0, config_.motor_kp);
+    motor->setVelocityTarget(0.0, config_.motor_kd);
+    if (getenv("CLAMP") && j.velocity > 0) motor->setRhsClamp(j.velocity);
+    world.addMultiBodyConstraint(motor.get());
+    bt_->motors[qi] = motor.get();
+    bt_->constraints.push_back(std::move(motor));
+  }
+
+  X_WC_.resize(plan_.bodies.size());
+  X_WL_.resize(plan_.links.size());
+  readLinkPoses();
+}
+
+World::~World() = default;
+
+btMultiBody* World::multibody() { return bt_->body.get(); }
+btMultiBodyDynamicsWorld* World::dynamicsWorld() { return &bt_->world; }
+
+void World::setMotorTargets(const Eigen::Ref<const Eigen::VectorXd>& q) {
+  model_.checkConfiguration(q);
+  for (int qi = 0; qi < model_.dof(); ++qi)
+    if (bt_->motors[qi]) bt_->motors[qi]->setPositionTarget(q[qi], config_.motor_kp);
+}
+
+void World::setConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) {
+  setMotorTargets(q);
+  btMultiBody& mb = *bt_->body;
+  for (int qi = 0; qi < model_.dof(); ++qi) {
+    const int link = plan_.body_of_q[qi] - 1;
+    mb.setJointPos(link, q[qi]);
+    mb.setJointVel(link, 0.0);
+  }
+  // the links' cached world transforms, then the colliders, so that readback and the next step agree
+  mb.forwardKinematics(bt_->scratch_rot, bt_->scratch_pos);
+  for (int i = 0; i < mb.getNumLinks(); ++i) {
+    btMultiBodyLinkCollider* col = bt_->colliders[i + 1].get();
+    col->setWorldTransform(mb.getLink(i).m_cachedWorldTransform);
+    col->setInterpolationWorldTransform(mb.getLink(i).m_cachedWorldTransform);
+  }
+}
+
+StepStatus World::step() {
+  bt_->world.stepSimulation(config_.timestep, 0, config_.timestep);
+  time_ += config_.timestep;
+  const btMultiBody& mb = *bt_->body;
+  for (int i = 0; i < mb.getNumLinks(); ++i)
+    if (!std::isfinite(mb.getJointPos(i)) || !std::isfinite(mb.getJointVel(i))) return StepStatus::NonFinite;
+  return StepStatus::Ok;
+}
+
+DriveResult World::driveTo(const Eigen::Ref<const Eigen::VectorXd>& q, double max_time, double tolerance) {
+  setMotorTargets(q);
+  DriveResult r;
+  const int max_steps = static_cast<int>(std::ceil(max_time / config_.timestep - 1e-9));
+  const btMultiBody& mb = *bt_->body;
+  for (r.steps = 0; r.steps < max_steps;) {
+    if (step() != StepStatus::Ok) break;
+    ++r.steps;
+    double err = 0, speed = 0;
+    for (int qi = 0; qi < model_.dof(); ++qi) {
+      const int link = plan_.body_of_q[qi] - 1;
+      err = std::max(err, std::abs(mb.getJointPos(link) - q[qi]));
+      speed = std::max(speed, std::abs(mb.getJointVel(link)));
+    }
+    r.max_error = err;
+    if (err <= tolerance && speed <= tolerance) {
+      r.settled = true;
+      break;
+    }
+  }
+  r.settle_time = r.steps * config_.timestep;
+  return r;
+}
+
+const std::vector<robot::Pose>& World::readLinkPoses() {
+  // Bullet keeps each body's state at its centre of mass: X_WL = X_WC * X_CL
+  for (size_t bi = 0; bi < X_WC_.size(); ++bi) {
+    const btTransform& T = bt_->colliders[bi]->getWorldTransform();
+    X_WC_[bi] = fromBt(T);
+  }
+  for (size_t li = 0; li < X_WL_.size(); ++li) {
+    const LinkPlacement& l = plan_.links[li];
+    X_WL_[li] = X_WC_[l.body] * l.X_CL;
+  }
+  return X_WL_;
+}
+
+Eigen::VectorXd World::jointPositions() const {
+  Eigen::VectorXd q(model_.dof());
+  for (int qi = 0; qi < model_.dof(); ++qi) q[qi] = bt_->body->getJointPos(plan_.body_of_q[qi] - 1);
+  return q;
+}
+
+Eigen::VectorXd World::jointVelocities() const {
+  Eigen::VectorXd v(model_.dof());
+  for (int qi = 0; qi < model_.dof(); ++qi) v[qi] = bt_->body->getJointVel(plan_.body_of_q[qi] - 1);
+  return v;
+}
+
+}  // namespace sim

@@ -1,0 +1,32 @@
+# One Catch2 executable per source folder; every TEST_CASE becomes its own CTest test.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(robosandbox_catch_main STATIC catch_main.cpp)
+target_link_libraries(robosandbox_catch_main PUBLIC Catch2::Catch2)
+
+# robosandbox_add_test(NAME FOLDER LIBS...): all tests/FOLDER/*.cpp linked against LIBS
+function(robosandbox_add_test name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE robosandbox_catch_main ${ARGN})
+  target_compile_definitions(${name} PRIVATE
+    ROBOSANDBOX_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+    ROBOSANDBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ROBOSANDBOX_CLI="$<TARGET_FILE:robosandbox>")
+  robosandbox_warnings(${name})
+  catch_discover_tests(${name} TEST_PREFIX "${folder}: ")
+endfunction()
+
+robosandbox_add_test(robot_tests robot robosandbox::robot)
+if(TARGET robosandbox::sim)
+  robosandbox_add_test(sim_tests sim robosandbox::sim)
+endif()
+if(TARGET robosandbox)
+  robosandbox_add_test(tools_tests tools robosandbox::robot)
+  add_dependencies(tools_tests robosandbox)
+endif()
+
+# robot/ must not include Bullet, OpenGL or sim/ headers
+add_test(NAME "layering: robot includes nothing from Bullet, OpenGL or sim"
+  COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/robot -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)

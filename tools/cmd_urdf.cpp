@@ -1,0 +1,35 @@
+// robosandbox urdf toy_arm [-o FILE]
+#include <iostream>
+#include <memory>
+
+#include "robot/toy_arm.h"
+#include "robot/urdf_writer.h"
+#include "scenes/atomic_file.h"
+#include "tools/cli_values.h"
+#include "tools/commands.h"
+
+namespace tools {
+
+CommandAction addUrdfCommand(CLI::App& app) {
+  struct Options {
+    std::string robot;
+    std::string out;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("urdf", "Write the generated URDF of a built-in robot");
+  cmd->add_option("robot", o->robot, "Built-in robot: toy_arm")->required();
+  cmd->add_option("-o,--output", o->out, "Write to FILE instead of standard output");
+  return [o] {
+    if (o->robot != "toy_arm") throw UsageError("urdf: unknown built-in robot '" + o->robot + "' (known: toy_arm)");
+    const std::string text = robot::writeUrdf(robot::toyArmModel());
+    if (o->out.empty()) {
+      std::cout << text;
+    } else {
+      scenes::writeFileAtomically(o->out, text);
+      std::cout << "wrote " << o->out << "\n";
+    }
+    return 0;
+  };
+}
+
+}  // namespace tools

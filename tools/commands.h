@@ -1,0 +1,23 @@
+// The robosandbox subcommands. Each adds itself to the app and, when chosen, runs and returns its exit code.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace tools {
+
+/// What a chosen subcommand runs; returns the process exit code.
+using CommandAction = std::function<int()>;
+
+/// `robosandbox urdf ROBOT [-o FILE]`: writes a built-in robot's generated URDF.
+CommandAction addUrdfCommand(CLI::App& app);
+/// `robosandbox check FILE.urdf`: loads a URDF with every check and prints a summary.
+CommandAction addCheckCommand(CLI::App& app);
+/// `robosandbox fk [--robot R] --qpos Q [--json]`: analytic poses of every link.
+CommandAction addFkCommand(CLI::App& app);
+/// `robosandbox sim [--robot R] --qpos Q [--steps N] [--json]`: poses read back from Bullet after driving to Q.
+CommandAction addSimCommand(CLI::App& app);
+/// `robosandbox run`: the built-in default job (the homework's Fig. 2, simulated and checked).
+CommandAction addRunCommand(CLI::App& app);
+
+}  // namespace tools

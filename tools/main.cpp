@@ -1,0 +1,52 @@
+// robosandbox: the command-line front end. Parses arguments, runs one subcommand, maps errors to exit codes:
+// 0 success, 1 a failed comparison, 2 bad input (arguments, robot files, configurations) or an I/O error.
+#include <iostream>
+
+#include "robot/model.h"
+#include "scenes/atomic_file.h"
+#include "sim/world.h"
+#include "tools/cli_values.h"
+#include "tools/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"robosandbox: describe, simulate and check robots headlessly", "robosandbox"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "robosandbox 0.1.0");
+  std::vector<std::pair<std::string, tools::CommandAction>> actions = {
+      {"urdf", tools::addUrdfCommand(app)}, {"check", tools::addCheckCommand(app)},
+      {"fk", tools::addFkCommand(app)},     {"sim", tools::addSimCommand(app)},
+      {"run", tools::addRunCommand(app)},
+  };
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "robosandbox: error: " << e.what() << " (see robosandbox --help)\n";
+    return 2;
+  }
+  try {
+    for (auto& [name, action] : actions)
+      if (app.got_subcommand(name)) return action();
+  } catch (const tools::UsageError& e) {
+    std::cerr << "robosandbox: error: " << e.what() << "\n";
+    return 2;
+  } catch (const robot::ModelError& e) {
+    std::cerr << "robosandbox: error: " << e.what() << "\n";
+    return 2;
+  } catch (const sim::SimError& e) {
+    std::cerr << "robosandbox: error: " << e.what() << "\n";
+    return 2;
+  } catch (const scenes::OutputError& e) {
+    std::cerr << "robosandbox: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "robosandbox: error: " << e.what() << "\n";
+    return 3;
+  }
+  return 2;
+}

@@ -1,0 +1,32 @@
+#include "tools/pose_output.h"
+
+namespace tools {
+
+std::vector<std::string> movableJointNames(const robot::Model& model) {
+  std::vector<std::string> names;
+  for (int ji : model.movableJoints()) names.push_back(model.joints()[ji].name);
+  return names;
+}
+
+nlohmann::json posesJson(const robot::Model& model, const Eigen::VectorXd& q, const std::vector<robot::Pose>& X_WL) {
+  nlohmann::json links = nlohmann::json::array();
+  for (size_t i = 0; i < X_WL.size(); ++i) {
+    const Eigen::Quaterniond r = X_WL[i].quaternion();
+    links.push_back({{"name", model.links()[i].name},
+                     {"position", {X_WL[i].p.x(), X_WL[i].p.y(), X_WL[i].p.z()}},
+                     {"quaternion", {r.w(), r.x(), r.y(), r.z()}}});
+  }
+  return {{"robot", model.name()},
+          {"joints", movableJointNames(model)},
+          {"qpos", std::vector<double>(q.data(), q.data() + q.size())},
+          {"links", links}};
+}
+
+std::string posesText(const robot::Model& model, const std::vector<robot::Pose>& X_WL) {
+  std::string s;
+  for (size_t i = 0; i < X_WL.size(); ++i)
+    s += "Link " + model.links()[i].name + "'s pose is: " + robot::formatPose(X_WL[i]) + ".\n";
+  return s;
+}
+
+}  // namespace tools
