@@ -8,6 +8,7 @@ add_library(robosandbox_robot STATIC
   model.cpp
   articulation_builder.cpp
   kinematics.cpp
+  joint_inertia.cpp
   toy_arm.cpp
   urdf_writer.cpp
   xml_guard.cpp

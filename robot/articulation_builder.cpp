@@ -35,14 +35,12 @@ ArticulationBuilder& ArticulationBuilder::addShape(const Geometry& geometry, con
 ArticulationBuilder& ArticulationBuilder::setSolidMass(double mass) {
   LinkDef& l = current();
   double volume = 0.0;
-  Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
-  for (const Shape& s : l.collisions) {
-    volume += s.geometry.volume();
-    first_moment += s.geometry.volume() * s.X_LG.p;
-  }
+  for (const Shape& s : l.collisions) volume += s.geometry.volume();
   if (!(volume > 0.0)) throw ModelError("link '" + l.name + "': setSolidMass needs collision shapes with volume");
-  // common centre of mass, then each shape's inertia moved there (parallel-axis theorem)
-  const Eigen::Vector3d c = first_moment / volume;
+  // common centre of mass as a volume-weighted mean (exact for a single shape), then each shape's inertia
+  // moved there (parallel-axis theorem)
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const Shape& s : l.collisions) c += (s.geometry.volume() / volume) * s.X_LG.p;
   Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
   for (const Shape& s : l.collisions) {
     const double m = mass * s.geometry.volume() / volume;

@@ -29,7 +29,14 @@ constexpr double kPadDrop = 0.35;
 Eigen::Vector4d rgb(double r, double g, double b) { return {r, g, b, 1.0}; }
 
 // a capsule lying along the link's y axis
-Pose alongY(const Eigen::Vector3d& p) { return Pose::fromRpy({M_PI / 2, 0, 0}, p); }
+// A capsule's frame turned so that its z axis lies along the link's y axis: exactly Rx(pi/2), written out
+// so that no rounding noise reaches the generated URDF.
+Pose alongY(const Eigen::Vector3d& p) {
+  Pose X;
+  X.R << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  X.p = p;
+  return X;
+}
 
 }  // namespace
 

@@ -9,7 +9,9 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <cmath>
+#include <limits>
 
+#include "robot/joint_inertia.h"
 #include "sim/bullet_convert.h"
 
 namespace sim {
@@ -37,6 +39,12 @@ struct World::Bullet {
 };
 
 namespace {
+
+// the share of a motor's effort its speed limit keeps in reserve for braking (the rest covers gravity and the
+// pull of the other joints)
+constexpr double kBrakeShare = 0.5;
+// the smallest speed clamp given to a motor, rad/s or m/s, so that the clamp stays positive
+constexpr double kMinRhsClamp = 1e-12;
 
 void checkConfig(const WorldConfig& c) {
   if (!(c.timestep > 0.0) || !std::isfinite(c.timestep))
@@ -160,12 +168,14 @@ World::World(const robot::Model& model, const WorldConfig& config)
     auto motor = std::make_unique<btMultiBodyJointMotor>(&mb, link, 0.0, effort * config_.timestep);
     motor->setPositionTarget(0.0, config_.motor_kp);
     motor->setVelocityTarget(0.0, config_.motor_kd);
-    if (getenv("CLAMP") && j.velocity > 0) motor->setRhsClamp(j.velocity);
     world.addMultiBodyConstraint(motor.get());
     bt_->motors[qi] = motor.get();
     bt_->constraints.push_back(std::move(motor));
   }
 
+  targets_ = Eigen::VectorXd::Zero(model_.dof());
+  brake_accel_ = Eigen::VectorXd::Zero(model_.dof());
+  planBraking(targets_);
   X_WC_.resize(plan_.bodies.size());
   X_WL_.resize(plan_.links.size());
   readLinkPoses();
@@ -178,12 +188,30 @@ btMultiBodyDynamicsWorld* World::dynamicsWorld() { return &bt_->world; }
 
 void World::setMotorTargets(const Eigen::Ref<const Eigen::VectorXd>& q) {
   model_.checkConfiguration(q);
+  targets_ = q;
   for (int qi = 0; qi < model_.dof(); ++qi)
     if (bt_->motors[qi]) bt_->motors[qi]->setPositionTarget(q[qi], config_.motor_kp);
+  planBraking(q);
+}
+
+void World::planBraking(const Eigen::VectorXd& q) {
+  // the largest inertia each joint moves on the straight path from here to q, sampled at five points
+  const Eigen::VectorXd q0 = jointPositions();
+  Eigen::VectorXd M = Eigen::VectorXd::Zero(model_.dof());
+  for (int k = 0; k <= 4; ++k) M = M.cwiseMax(robot::jointInertias(model_, q0 + (q - q0) * (k / 4.0)));
+  for (int qi = 0; qi < model_.dof(); ++qi) {
+    const robot::Joint& j = model_.joints()[model_.movableJoints()[qi]];
+    const double effort = j.effort > 0 ? j.effort : config_.default_effort;
+    brake_accel_[qi] = M[qi] > 0 ? kBrakeShare * effort / M[qi] : std::numeric_limits<double>::infinity();
+  }
 }
 
 void World::setConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) {
-  setMotorTargets(q);
+  model_.checkConfiguration(q);
+  // the motors hold q; they are already there, so no braking plan is needed (and nothing is allocated)
+  targets_ = q;
+  for (int qi = 0; qi < model_.dof(); ++qi)
+    if (bt_->motors[qi]) bt_->motors[qi]->setPositionTarget(q[qi], config_.motor_kp);
   btMultiBody& mb = *bt_->body;
   for (int qi = 0; qi < model_.dof(); ++qi) {
     const int link = plan_.body_of_q[qi] - 1;
@@ -200,6 +228,18 @@ void World::setConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) {
 }
 
 StepStatus World::step() {
+  if (config_.joint_motors && config_.motor_speed_limits) {
+    // a saturated motor that asks for the full step to the target overshoots: ask for no more speed than
+    // sqrt(2 a |e|), from which deceleration a stops the joint at the target, nor more than the URDF limit
+    const btMultiBody& mb = *bt_->body;
+    for (int qi = 0; qi < model_.dof(); ++qi) {
+      const double e = targets_[qi] - mb.getJointPos(plan_.body_of_q[qi] - 1);
+      const double v_limit = model_.joints()[model_.movableJoints()[qi]].velocity;
+      double v = std::sqrt(2.0 * brake_accel_[qi] * std::abs(e));
+      if (v_limit > 0) v = std::min(v, v_limit);
+      bt_->motors[qi]->setRhsClamp(std::max(v, kMinRhsClamp));
+    }
+  }
   bt_->world.stepSimulation(config_.timestep, 0, config_.timestep);
   time_ += config_.timestep;
   const btMultiBody& mb = *bt_->body;

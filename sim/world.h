@@ -23,6 +23,9 @@ struct WorldConfig {
   double motor_kd = 1.0;             ///< velocity gain of the joint motors (dimensionless, >= 0)
   double default_effort = 1000.0;    ///< N or N m for joints whose URDF effort is 0 (unlimited)
   bool joint_motors = true;          ///< false: no motors, the joints move passively
+  /// true: each motor asks for no more speed than its joint's URDF velocity limit, nor more than it can brake
+  /// from, with half its effort, before the target (so saturated motors arrive without overshoot)
+  bool motor_speed_limits = true;
   robot::Pose X_WR;                  ///< the fixed base's root link in the world
 };
 
@@ -62,9 +65,11 @@ class World {
   const std::vector<std::string>& warnings() const { return warnings_; }
 
   /// Sets the joints to q with zero velocity, kinematically (SAPIEN's set_qpos), and points the motors at q.
+  /// Allocates nothing.
   /// @throws robot::ModelError if q has the wrong size, a non-finite value or a value outside a limit.
   void setConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q);
   /// Points the joint motors at q (the joints then move there as the world steps). Checked like setConfiguration.
+  /// Allocates (it sizes up the inertia each motor moves on the way to q).
   void setMotorTargets(const Eigen::Ref<const Eigen::VectorXd>& q);
   /// Advances the world by one timestep. Never throws.
   StepStatus step();
@@ -87,6 +92,8 @@ class World {
 
  private:
   struct Bullet;
+  // sets brake_accel_ for a drive from the current joint positions to q
+  void planBraking(const Eigen::VectorXd& q);
   const robot::Model& model_;
   WorldConfig config_;
   MultibodyPlan plan_;
@@ -94,6 +101,8 @@ class World {
   std::vector<robot::Pose> X_WC_;  // per body: centre-of-mass frame in the world
   std::vector<robot::Pose> X_WL_;  // per link
   std::vector<std::string> warnings_;
+  Eigen::VectorXd targets_;      // motor position targets, q order
+  Eigen::VectorXd brake_accel_;  // per joint: deceleration the motor can count on, rad/s^2 or m/s^2
   double time_ = 0.0;
 };
 

@@ -23,7 +23,7 @@ if(TARGET robosandbox::sim)
   robosandbox_add_test(sim_tests sim robosandbox::sim)
 endif()
 if(TARGET robosandbox)
-  robosandbox_add_test(tools_tests tools robosandbox::robot)
+  robosandbox_add_test(tools_tests tools nlohmann_json::nlohmann_json)
   add_dependencies(tools_tests robosandbox)
 endif()
 

@@ -1,6 +1,5 @@
 # tools: thin command-line front ends.
 find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(robosandbox
   main.cpp

@@ -1,0 +1,2 @@
+// placeholder
+#include "robot/urdf_loader.h"

@@ -1,0 +1,2 @@
+// placeholder
+#include "robot/xml_guard.h"

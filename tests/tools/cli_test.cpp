@@ -1,0 +1,196 @@
+// The robosandbox executable's contracts: subcommands, output formats and exit codes (0 ok, 1 a failed
+// comparison, 2 bad input).
+#include <sys/stat.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli_runner.h"
+
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
+using tools_test::runCli;
+using tools_test::TempDir;
+
+namespace {
+
+const std::string kAsset = ROBOSANDBOX_ASSETS_DIR "/toy_arm.urdf";
+
+// A bad-input failure: exit code 2, nothing on stdout, exactly one line on stderr containing `what`.
+void requireUsageError(const tools_test::CliResult& r, const std::string& what) {
+  INFO("stderr: " << r.err);
+  CHECK(r.exit_code == 2);
+  CHECK(r.out.empty());
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK_THAT(r.err, Contains(what));
+}
+
+const nlohmann::json* findLink(const nlohmann::json& j, const std::string& name) {
+  for (const auto& l : j.at("links"))
+    if (l.at("name") == name) return &l;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST_CASE("urdf toy_arm prints the committed asset byte for byte and -o writes the same bytes",
+          "[tools][cli]") {
+  const auto r = runCli({"urdf", "toy_arm"});
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out == tools_test::readFile(kAsset));
+  TempDir dir;
+  const auto w = runCli({"urdf", "toy_arm", "-o", dir.path() + "/arm.urdf"});
+  REQUIRE(w.exit_code == 0);
+  CHECK(tools_test::readFile(dir.path() + "/arm.urdf") == r.out);
+}
+
+TEST_CASE("urdf rejects a robot name it does not know", "[tools][cli]") {
+  requireUsageError(runCli({"urdf", "octopus"}), "octopus");
+}
+
+TEST_CASE("check summarises a valid URDF: links, joints, degrees of freedom in file order, total mass",
+          "[tools][cli]") {
+  const auto r = runCli({"check", kAsset});
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Contains("degrees of freedom: 3"));
+  CHECK_THAT(r.out, Contains("q1: joint1 (revolute"));
+  CHECK_THAT(r.out, Contains("q2: joint2 (revolute"));
+  CHECK_THAT(r.out, Contains("q3: joint3 (prismatic, [-1, 1])"));
+  CHECK_THAT(r.out, Contains("total mass: 25.9 kg"));
+}
+
+TEST_CASE("check exits 2 with one line naming a missing file", "[tools][cli]") {
+  requireUsageError(runCli({"check", "/nonexistent/robot.urdf"}), "/nonexistent/robot.urdf");
+}
+
+TEST_CASE("check exits 2 naming the joint of a URDF with a zero axis", "[tools][cli]") {
+  TempDir dir;
+  const std::string path = dir.write("bad.urdf", R"(<robot name="r">
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="hinge" type="revolute">
+    <parent link="a"/><child link="b"/>
+    <axis xyz="0 0 0"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+</robot>
+)");
+  const auto r = runCli({"check", path});
+  requireUsageError(r, "hinge");
+  CHECK_THAT(r.err, Contains("bad.urdf"));
+}
+
+TEST_CASE("check exits 2 on a FIFO instead of blocking on it", "[tools][cli]") {
+  TempDir dir;
+  const std::string fifo = dir.path() + "/robot.urdf";
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  requireUsageError(runCli({"check", fifo}), fifo);
+}
+
+TEST_CASE("fk prints the homework's check values for q = [0, pi/4, 0.7]", "[tools][cli]") {
+  const auto r = runCli({"fk", "--qpos", "0,pi/4,0.7"});
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Contains("Link link3's pose is: Pose([1.41421, 3.01421, 1.4], [0.92388, 0, 0, -0.382683])."));
+  CHECK_THAT(r.out,
+             Contains("Link right_pad's pose is: Pose([1.80312, 3.40312, -0.2], [0.92388, 0, 0, -0.382683])."));
+}
+
+TEST_CASE("fk --json gives robot, joints, qpos and every link's position and w-first quaternion",
+          "[tools][cli]") {
+  const auto r = runCli({"fk", "--robot", kAsset, "--qpos", "0.1pi,0.2pi,-0.3", "--json"});
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  CHECK(j.at("robot") == "toy_arm");
+  CHECK(j.at("joints") == nlohmann::json({"joint1", "joint2", "joint3"}));
+  REQUIRE(j.at("qpos").size() == 3);
+  CHECK(j.at("qpos")[0].get<double>() == 0.1 * M_PI);  // full double precision survives the round trip
+  CHECK(j.at("links")[0].at("name") == "base");
+  const nlohmann::json* ee = findLink(j, "end_effector");
+  REQUIRE(ee);
+  // T([0.1pi, 0.2pi, -0.3]) of the end effector: p = (2.112, 2.697, 1.15), R = Rz(-0.3 pi)
+  const auto p = ee->at("position").get<std::vector<double>>();
+  const auto w = ee->at("quaternion").get<std::vector<double>>();
+  CHECK(p[0] == Approx(1.6 * std::sin(0.1 * M_PI) + 2.0 * std::sin(0.3 * M_PI)).margin(1e-12));
+  CHECK(p[1] == Approx(1.6 * std::cos(0.1 * M_PI) + 2.0 * std::cos(0.3 * M_PI)).margin(1e-12));
+  CHECK(p[2] == Approx(1.15).margin(1e-12));
+  CHECK(w[0] == Approx(std::cos(0.15 * M_PI)).margin(1e-12));
+  CHECK(w[3] == Approx(-std::sin(0.15 * M_PI)).margin(1e-12));
+  CHECK(std::abs(w[1]) < 1e-12);
+  CHECK(std::abs(w[2]) < 1e-12);
+}
+
+TEST_CASE("fk exits 2 for a wrong number of joint values", "[tools][cli]") {
+  requireUsageError(runCli({"fk", "--qpos", "0,0"}), "expected 3 joint values, got 2");
+}
+
+TEST_CASE("fk exits 2 for a joint value outside its limits, naming the joint", "[tools][cli]") {
+  requireUsageError(runCli({"fk", "--qpos", "0,0,1.5"}), "joint3");
+}
+
+TEST_CASE("fk exits 2 for NaN and for a value that is not a number", "[tools][cli]") {
+  requireUsageError(runCli({"fk", "--qpos", "0,nan,0"}), "--qpos");
+  requireUsageError(runCli({"fk", "--qpos", "0,abc,0"}), "abc");
+}
+
+TEST_CASE("sim drives the joints and reports a deviation from the analytic poses within tolerance",
+          "[tools][cli][sim]") {
+  const auto r = runCli({"sim", "--qpos", "0,pi/4,0.7", "--json"});
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  CHECK(j.at("passed") == true);
+  CHECK(j.at("max_position_deviation_m").get<double>() <= 1e-6);
+  CHECK(j.at("max_rotation_deviation_rad").get<double>() <= 1e-6);
+  const nlohmann::json* l3 = findLink(j, "link3");
+  REQUIRE(l3);
+  CHECK(l3->at("position")[0].get<double>() == Approx(std::sqrt(2.0)).margin(1e-6));
+}
+
+TEST_CASE("sim exits 1 when the arm has not reached the configuration in the steps given", "[tools][cli][sim]") {
+  const auto r = runCli({"sim", "--qpos", "pi,pi/2,0.9", "--steps", "2"});
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.out, Contains("FAIL"));
+}
+
+TEST_CASE("run with no arguments prints Fig. 2, writes the pose logs under out/ and passes", "[tools][cli][sim]") {
+  TempDir dir;
+  const auto r = runCli({"run"}, dir.path());
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, StartsWith("Test with qpos: [0, 0, 0].\nLink base's pose is: Pose([0, 0, 0], [1, 0, 0, 0]).\n"));
+  CHECK_THAT(r.out, Contains("Test with qpos: [0, 0, 0.7].\n"));
+  CHECK_THAT(r.out, Contains("Link end_effector's pose is: Pose([0, 3.6, 0.15], [1, 0, 0, 0]).\n"));
+  CHECK_THAT(r.out, Contains("Link left_pad's pose is: Pose([0, 3.05, -0.2], [1, 0, 0, 0]).\n"));
+  CHECK_THAT(r.out, !Contains("_frame"));  // the URDF's helper frames stay out of the figure
+  CHECK_THAT(r.out, Contains("PASS"));
+  const std::string csv = tools_test::readFile(dir.path() + "/out/fig2_poses.csv");
+  CHECK_THAT(csv, StartsWith("case,q1,q2,q3,link,x,y,z,qw,qx,qy,qz,"));
+  const std::string jsonl = tools_test::readFile(dir.path() + "/out/fig2_poses.jsonl");
+  std::istringstream lines(jsonl);
+  int n = 0;
+  for (std::string line; std::getline(lines, line); ++n) CHECK_NOTHROW(nlohmann::json::parse(line));
+  CHECK(n >= 5 * 7);
+}
+
+TEST_CASE("run exits 2 naming the path when the pose logs cannot be written, leaving no file", "[tools][cli]") {
+  TempDir dir;
+  dir.write("blocker", "a file where a folder should be");
+  const auto r = runCli({"run", "--out", dir.path() + "/blocker/logs"});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("blocker"));
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK_FALSE(std::filesystem::exists(dir.path() + "/blocker/logs"));
+}
+
+TEST_CASE("an unknown subcommand or option exits 2 with one line, and --help exits 0", "[tools][cli]") {
+  const auto bad = runCli({"fly"});
+  CHECK(bad.exit_code == 2);
+  CHECK(std::count(bad.err.begin(), bad.err.end(), '\n') == 1);
+  CHECK(runCli({"fk", "--qpos", "0,0,0", "--bogus"}).exit_code == 2);
+  for (const char* sub : {"urdf", "check", "fk", "sim", "run"}) {
+    const auto h = runCli({sub, "--help"});
+    CHECK(h.exit_code == 0);
+    CHECK_THAT(h.out, Contains("Usage"));
+  }
+}

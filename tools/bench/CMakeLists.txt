@@ -1,0 +1,15 @@
+# tools/bench: Google Benchmark measurements of the real code paths, with KDL as a reference (benchmark-only
+# dependency). Build with -DROBOSANDBOX_BUILD_BENCH=ON; run build/tools/bench/robosandbox_bench.
+find_package(benchmark REQUIRED)
+pkg_check_modules(KDL REQUIRED IMPORTED_TARGET orocos-kdl kdl_parser)
+
+add_executable(robosandbox_bench
+  bench_main.cpp
+  alloc_counter.cpp
+  kinematics_bench.cpp
+  kdl_bench.cpp
+  world_bench.cpp
+)
+target_link_libraries(robosandbox_bench PRIVATE robosandbox::robot robosandbox::sim benchmark::benchmark
+  PkgConfig::KDL)
+robosandbox_warnings(robosandbox_bench)

@@ -1,0 +1,103 @@
+// Runs every benchmark, then prints the medians' ratios against the project's performance targets.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <random>
+#include <string>
+
+#include "alloc_counter.h"
+#include "bench_common.h"
+#include "robot/toy_arm.h"
+#include "robot/urdf_loader.h"
+#include "robot/urdf_writer.h"
+
+namespace bench {
+
+const std::string& toyArmUrdf() {
+  static const std::string text = robot::writeUrdf(robot::toyArmModel());
+  return text;
+}
+
+const robot::Model& toyArm() {
+  static const robot::Model model = robot::loadUrdfString(toyArmUrdf(), "toy_arm.urdf");
+  return model;
+}
+
+const std::vector<Eigen::Vector3d>& toyArmConfigurations() {
+  static const std::vector<Eigen::Vector3d> qs = [] {
+    std::mt19937 rng(2026);
+    std::uniform_real_distribution<double> q1(0, 2 * M_PI), q2(-M_PI / 2, M_PI / 2), q3(-1, 1);
+    std::vector<Eigen::Vector3d> out(1024);
+    for (auto& q : out) q = Eigen::Vector3d(q1(rng), q2(rng), q3(rng));
+    return out;
+  }();
+  return qs;
+}
+
+void reportAllocations(benchmark::State& state, std::uint64_t allocations_before) {
+  const double per_iter =
+      static_cast<double>(allocationCount() - allocations_before) / static_cast<double>(state.iterations());
+  state.counters["allocs/iter"] = per_iter;
+}
+
+}  // namespace bench
+
+namespace {
+
+// Keeps the median of every benchmark's repetitions, by benchmark name.
+class MedianReporter : public benchmark::ConsoleReporter {
+ public:
+  std::map<std::string, double> median_ns;
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs)
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
+        median_ns[r.run_name.function_name] = r.GetAdjustedRealTime();  // the time unit is ns throughout
+    ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+// One target line: `what` measured `value`, against a limit; returns whether it is met.
+bool target(const char* what, double value, double limit, const char* unit) {
+  const bool ok = value <= limit;
+  std::printf("  %-64s %8.3f%s (target <= %g%s) %s\n", what, value, unit, limit, unit, ok ? "met" : "MISSED");
+  return ok;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // medians of repeated runs unless the caller asks otherwise
+  std::vector<char*> args(argv, argv + argc);
+  std::string reps = "--benchmark_repetitions=9", agg = "--benchmark_report_aggregates_only=true";
+  bool has_reps = false;
+  for (int i = 1; i < argc; ++i) has_reps |= std::string(argv[i]).rfind("--benchmark_repetitions", 0) == 0;
+  if (!has_reps) {
+    args.push_back(reps.data());
+    args.push_back(agg.data());
+  }
+  int n = static_cast<int>(args.size());
+  benchmark::Initialize(&n, args.data());
+  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 2;
+  MedianReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+
+  const auto& m = reporter.median_ns;
+  auto has = [&](const char* a) { return m.count(a) > 0; };
+  std::printf("\nTargets (medians of this run):\n");
+  bool all = true;
+  if (has("BM_ClosedFormEndEffector"))
+    all &= target("closed-form T(q) of the end effector", m.at("BM_ClosedFormEndEffector"), 25, " ns");
+  if (has("BM_GenericForwardKinematics") && has("BM_KdlChainAllSegments"))
+    all &= target("generic FK of every link / KDL JntToCart of all segments",
+                  m.at("BM_GenericForwardKinematics") / m.at("BM_KdlChainAllSegments"), 0.3, "x");
+  if (has("BM_WorldSetConfigurationAndRead") && has("BM_BulletSetJointPosAndForwardKinematics"))
+    all &= target("World kinematic set + readback / Bullet setJointPos + forwardKinematics",
+                  m.at("BM_WorldSetConfigurationAndRead") / m.at("BM_BulletSetJointPosAndForwardKinematics"), 1.1,
+                  "x");
+  if (has("BM_WorldMotorStepAndRead") && has("BM_BulletBareStep"))
+    all &= target("World motor step + readback / bare Bullet step",
+                  m.at("BM_WorldMotorStepAndRead") / m.at("BM_BulletBareStep"), 1.05, "x");
+  return all ? 0 : 1;
+}

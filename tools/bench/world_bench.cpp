@@ -1,0 +1,81 @@
+// The simulation: a kinematic set with readback, and one motor-driven step with readback, each against the
+// bare Bullet calls it is built on, on the same multibody.
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+
+#include "alloc_counter.h"
+#include "bench_common.h"
+#include "sim/world.h"
+
+namespace {
+
+void BM_WorldSetConfigurationAndRead(benchmark::State& state) {
+  sim::World world(bench::toyArm());
+  const auto& qs = bench::toyArmConfigurations();
+  size_t i = 0;
+  const auto before = bench::allocationCount();
+  for (auto _ : state) {
+    world.setConfiguration(qs[i++ & 1023]);
+    const std::vector<robot::Pose>& X_WL = world.readLinkPoses();
+    benchmark::DoNotOptimize(X_WL.data());
+    benchmark::ClobberMemory();
+  }
+  bench::reportAllocations(state, before);
+}
+BENCHMARK(BM_WorldSetConfigurationAndRead);
+
+void BM_BulletSetJointPosAndForwardKinematics(benchmark::State& state) {
+  sim::World world(bench::toyArm());
+  btMultiBody& mb = *world.multibody();
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_m;
+  const auto& qs = bench::toyArmConfigurations();
+  size_t i = 0;
+  mb.forwardKinematics(scratch_q, scratch_m);  // sizes the scratch arrays
+  const auto before = bench::allocationCount();
+  for (auto _ : state) {
+    const Eigen::Vector3d& q = qs[i++ & 1023];
+    for (int l = 0; l < mb.getNumLinks(); ++l) {
+      mb.setJointPos(l, q[l]);
+      mb.setJointVel(l, 0.0);
+    }
+    mb.forwardKinematics(scratch_q, scratch_m);
+    benchmark::DoNotOptimize(&mb.getLink(mb.getNumLinks() - 1).m_cachedWorldTransform);
+    benchmark::ClobberMemory();
+  }
+  bench::reportAllocations(state, before);
+}
+BENCHMARK(BM_BulletSetJointPosAndForwardKinematics);
+
+// both worlds hold the arm at the same configuration with their motors
+const Eigen::Vector3d kHold(0.7, -0.4, 0.3);
+
+void BM_WorldMotorStepAndRead(benchmark::State& state) {
+  sim::World world(bench::toyArm());
+  world.setConfiguration(kHold);
+  const auto before = bench::allocationCount();
+  for (auto _ : state) {
+    world.step();
+    const std::vector<robot::Pose>& X_WL = world.readLinkPoses();
+    benchmark::DoNotOptimize(X_WL.data());
+    benchmark::ClobberMemory();
+  }
+  bench::reportAllocations(state, before);
+}
+BENCHMARK(BM_WorldMotorStepAndRead);
+
+void BM_BulletBareStep(benchmark::State& state) {
+  sim::World world(bench::toyArm());
+  world.setConfiguration(kHold);
+  btMultiBodyDynamicsWorld& dw = *world.dynamicsWorld();
+  const double dt = world.config().timestep;
+  const auto before = bench::allocationCount();
+  for (auto _ : state) {
+    dw.stepSimulation(dt, 0, dt);
+    benchmark::ClobberMemory();
+  }
+  bench::reportAllocations(state, before);
+}
+BENCHMARK(BM_BulletBareStep);
+
+}  // namespace
