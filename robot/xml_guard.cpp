@@ -1,2 +1,300 @@
-// placeholder
+// readRobotFile and checkXmlNesting: bounded reading and a linear pre-scan that keeps TinyXML's recursive parser
+// away from input it would overflow its stack on or read past the end of.
 #include "robot/xml_guard.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+
+#include "robot/model.h"
+
+namespace robot {
+namespace {
+
+std::string fileKind(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+// closes a file descriptor on every path out
+struct Fd {
+  int fd;
+  ~Fd() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+bool isSpace(unsigned char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
+// TinyXML's name characters: ASCII letters or '_' to start, then also digits, '-', '.', ':'; any byte >= 0x80
+bool isNameStart(unsigned char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || c >= 0x80; }
+bool isNameChar(unsigned char c) {
+  return isNameStart(c) || (c >= '0' && c <= '9') || c == '-' || c == '.' || c == ':';
+}
+
+// The scanner: every byte is consumed through step(), which counts lines the way TinyXML does ("\r\n", "\n\r"
+// and a lone '\r' are one line break) and validates NUL bytes and UTF-8 sequences exactly once.
+class XmlScanner {
+ public:
+  XmlScanner(const std::string& text, const std::string& source, int max_depth)
+      : t_(text), source_(source), max_depth_(max_depth) {}
+
+  void run() {
+    if (t_.compare(0, 3, "\xEF\xBB\xBF") == 0) i_ = 3;  // a UTF-8 byte order mark, skipped by TinyXML too
+    while (!eof()) {
+      if (cur() == '<') {
+        markup();
+      } else {
+        text();
+      }
+    }
+  }
+
+ private:
+  [[noreturn]] void fail(int line, const std::string& what) const {
+    throw ModelError(source_ + ":" + std::to_string(line) + ": XML error: " + what);
+  }
+
+  bool eof() const { return i_ >= t_.size(); }
+  unsigned char cur() const { return static_cast<unsigned char>(t_[i_]); }
+  bool startsWith(const char* s) const { return t_.compare(i_, std::strlen(s), s) == 0; }
+
+  void step() {
+    const unsigned char c = cur();
+    if (c == 0) fail(line_, "NUL byte in the text");
+    if (c == '\n' || c == '\r') {
+      ++line_;
+      ++i_;
+      if (!eof() && (cur() == '\n' || cur() == '\r') && cur() != c) ++i_;
+      return;
+    }
+    if (c < 0x80) {
+      ++i_;
+      return;
+    }
+    // UTF-8: the lead byte gives the length; continuation bytes are 0x80..0xBF; no overlong forms, no
+    // surrogates, nothing above U+10FFFF
+    size_t n = 0;
+    unsigned char lo = 0x80, hi = 0xBF;
+    if (c >= 0xC2 && c <= 0xDF) {
+      n = 2;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      n = 3;
+      if (c == 0xE0) lo = 0xA0;
+      if (c == 0xED) hi = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      n = 4;
+      if (c == 0xF0) lo = 0x90;
+      if (c == 0xF4) hi = 0x8F;
+    } else {
+      fail(line_, "malformed UTF-8 sequence");
+    }
+    if (i_ + n > t_.size()) fail(line_, "truncated UTF-8 sequence at the end of the text");
+    for (size_t k = 1; k < n; ++k) {
+      const unsigned char b = static_cast<unsigned char>(t_[i_ + k]);
+      if (b < (k == 1 ? lo : 0x80) || b > (k == 1 ? hi : 0xBF)) fail(line_, "malformed UTF-8 sequence");
+    }
+    i_ += n;
+  }
+
+  void skipSpace() {
+    while (!eof() && isSpace(cur())) step();
+  }
+  void skip(size_t n) {
+    for (size_t k = 0; k < n && !eof(); ++k) step();
+  }
+  // consumes up to and including `end`; fails with `what` at `line` if the text ends first
+  void skipPast(const char* end, int line, const char* what) {
+    while (!eof() && !startsWith(end)) step();
+    if (eof()) fail(line, what);
+    skip(std::strlen(end));
+  }
+  std::string name() {
+    const size_t start = i_;
+    while (!eof() && isNameChar(cur())) step();
+    return t_.substr(start, i_ - start);
+  }
+
+  // "&#" must start a well-formed character reference: "&#ddd;" or "&#xhhh;" naming a code point TinyXML can
+  // encode (1..U+10FFFF, no surrogates)
+  void reference() {
+    const int line = line_;
+    step();  // '&'
+    if (eof() || cur() != '#') return;  // named entities TinyXML does not know stay literal text
+    step();
+    const bool hex = !eof() && cur() == 'x';
+    if (hex) step();
+    unsigned long value = 0;
+    int digits = 0;
+    while (!eof()) {
+      const unsigned char c = cur();
+      int d = -1;
+      if (c >= '0' && c <= '9') d = c - '0';
+      else if (hex && c >= 'a' && c <= 'f') d = c - 'a' + 10;
+      else if (hex && c >= 'A' && c <= 'F') d = c - 'A' + 10;
+      if (d < 0) break;
+      value = value * (hex ? 16 : 10) + static_cast<unsigned long>(d);
+      if (value > 0x10FFFF) fail(line, "malformed character reference");
+      ++digits;
+      step();
+    }
+    if (digits == 0 || eof() || cur() != ';' || value == 0 || (value >= 0xD800 && value <= 0xDFFF))
+      fail(line, "malformed character reference");
+    step();
+  }
+
+  void text() {
+    // outside the root element TinyXML stops at the first non-space text and silently ignores the rest
+    if (depth_ == 0) {
+      skipSpace();
+      if (!eof() && cur() != '<') fail(line_, "text outside the root element");
+      return;
+    }
+    while (!eof() && cur() != '<') {
+      if (cur() == '&') {
+        reference();
+      } else {
+        step();
+      }
+    }
+  }
+
+  void markup() {
+    const int line = line_;
+    if (startsWith("<!--")) {
+      skip(4);
+      skipPast("-->", line, "unterminated comment");
+    } else if (startsWith("<![CDATA[")) {
+      skip(9);
+      skipPast("]]>", line, "unterminated CDATA section");
+    } else if (startsWith("<!") || startsWith("<?")) {
+      // TinyXML ends declarations, processing instructions and <!DOCTYPE ...> at the first '>', so a DOCTYPE
+      // internal subset holding markup would let it parse that markup as elements the scan never saw
+      const bool doctype = startsWith("<!DOCTYPE");
+      skip(2);
+      bool in_subset = false;
+      while (!eof() && cur() != '>') {
+        if (doctype && cur() == '[') in_subset = true;
+        if (doctype && cur() == ']') in_subset = false;
+        step();
+      }
+      if (eof()) fail(line, "unterminated declaration");
+      if (in_subset) fail(line, "<!DOCTYPE> internal subsets with markup declarations are not supported");
+      step();
+    } else if (startsWith("</")) {
+      skip(2);
+      const std::string tag = name();
+      skipSpace();
+      if (tag.empty() || eof() || cur() != '>') fail(line, "malformed end tag </" + tag);
+      step();
+      if (depth_ == 0) fail(line, "end tag </" + tag + "> without a start tag");
+      --depth_;
+    } else {
+      startTag(line);
+    }
+  }
+
+  void startTag(int line) {
+    step();  // '<'
+    if (eof() || !isNameStart(cur())) fail(line, "malformed tag");
+    const std::string tag = name();
+    if (depth_ + 1 > max_depth_)
+      throw ModelError(source_ + ":" + std::to_string(line) + ": XML elements nested deeper than " +
+                       std::to_string(max_depth_) + " levels");
+    int attributes = 0;
+    for (;;) {
+      const bool spaced = !eof() && isSpace(cur());
+      skipSpace();
+      if (eof()) fail(line, "unterminated tag <" + tag);
+      if (cur() == '>') {
+        step();
+        ++depth_;
+        return;
+      }
+      if (cur() == '/') {
+        step();
+        if (eof() || cur() != '>') fail(line, "malformed tag <" + tag);
+        step();
+        return;
+      }
+      // an attribute: name = "value" or name = 'value', separated from what precedes it by white space
+      if (!spaced || !isNameStart(cur())) fail(line_, "malformed tag <" + tag);
+      if (++attributes > 1000) fail(line, "element <" + tag + "> has more than 1000 attributes");
+      name();
+      skipSpace();
+      if (eof() || cur() != '=') fail(line_, "malformed attribute in tag <" + tag);
+      step();
+      skipSpace();
+      if (eof() || (cur() != '"' && cur() != '\'')) fail(line_, "attribute value in tag <" + tag + "> is not quoted");
+      const unsigned char quote = cur();
+      const int value_line = line_;
+      step();
+      while (!eof() && cur() != quote) {
+        if (cur() == '&') {
+          reference();
+        } else {
+          step();
+        }
+      }
+      if (eof()) fail(value_line, "unterminated attribute value in tag <" + tag);
+      step();
+    }
+  }
+
+  const std::string& t_;
+  const std::string& source_;
+  const int max_depth_;
+  size_t i_ = 0;
+  int line_ = 1;
+  int depth_ = 0;
+};
+
+}  // namespace
+
+std::string readRobotFile(const std::string& path, std::size_t max_bytes) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT) throw ModelError(path + ": no such file");
+    throw ModelError(path + ": cannot access: " + std::strerror(errno));
+  }
+  if (!S_ISREG(st.st_mode)) throw ModelError(path + ": is " + fileKind(st.st_mode) + ", not a robot file");
+  const std::string limit = "the limit of " + std::to_string(max_bytes) + " bytes";
+  if (static_cast<std::uintmax_t>(st.st_size) > max_bytes)
+    throw ModelError(path + ": file is " + std::to_string(st.st_size) + " bytes, larger than " + limit);
+
+  // O_NONBLOCK: should the path have been swapped for a FIFO since stat(), open() must not wait for a writer
+  Fd f{::open(path.c_str(), O_RDONLY | O_NOCTTY | O_NONBLOCK | O_CLOEXEC)};
+  if (f.fd < 0) throw ModelError(path + ": cannot open: " + std::strerror(errno));
+  struct stat fst {};
+  if (::fstat(f.fd, &fst) != 0 || !S_ISREG(fst.st_mode) || fst.st_dev != st.st_dev || fst.st_ino != st.st_ino)
+    throw ModelError(path + ": the file changed while it was opened");
+
+  std::string data;
+  data.reserve(static_cast<size_t>(fst.st_size));
+  char buf[65536];
+  for (;;) {
+    const ssize_t n = ::read(f.fd, buf, sizeof buf);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw ModelError(path + ": cannot read: " + std::strerror(errno));
+    }
+    if (n == 0) break;
+    if (data.size() + static_cast<size_t>(n) > max_bytes)
+      throw ModelError(path + ": file grew past " + limit + " while it was read");
+    data.append(buf, static_cast<size_t>(n));
+  }
+  return data;
+}
+
+void checkXmlNesting(const std::string& text, const std::string& source, int max_depth) {
+  XmlScanner(text, source, max_depth).run();
+}
+
+}  // namespace robot
