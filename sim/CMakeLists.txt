@@ -4,6 +4,7 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 add_library(robosandbox_sim STATIC
   body_plan.cpp
   world.cpp
+  rigid_bodies.cpp
 )
 add_library(robosandbox::sim ALIAS robosandbox_sim)
 target_link_libraries(robosandbox_sim PUBLIC robosandbox::robot PkgConfig::BULLET)

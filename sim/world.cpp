@@ -1,43 +1,15 @@
 #include "sim/world.h"
 
-#include <BulletDynamics/Featherstone/btMultiBody.h>
-#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
-#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
-#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
-#include <btBulletDynamicsCommon.h>
 
 #include <cmath>
 #include <limits>
 
 #include "robot/joint_inertia.h"
 #include "sim/bullet_convert.h"
+#include "sim/world_bullet.h"
 
 namespace sim {
-
-// every Bullet object of the world, owned here and freed in reverse order of creation
-struct World::Bullet {
-  btDefaultCollisionConfiguration collision_config;
-  btCollisionDispatcher dispatcher{&collision_config};
-  btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
-  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
-  std::unique_ptr<btMultiBody> body;
-  std::vector<std::unique_ptr<btCollisionShape>> shapes;
-  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // per body, index like plan bodies
-  std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
-  std::vector<btMultiBodyJointMotor*> motors;  // per q index
-  btAlignedObjectArray<btQuaternion> scratch_rot;
-  btAlignedObjectArray<btVector3> scratch_pos;
-
-  ~Bullet() {
-    for (auto& c : constraints) world.removeMultiBodyConstraint(c.get());
-    for (auto& c : colliders) world.removeCollisionObject(c.get());
-    if (body) world.removeMultiBody(body.get());
-  }
-};
-
 namespace {
 
 // the share of a motor's effort its speed limit keeps in reserve for braking (the rest covers gravity and the
@@ -56,6 +28,9 @@ void checkConfig(const WorldConfig& c) {
   if (!(c.motor_kd >= 0.0) || !std::isfinite(c.motor_kd)) throw SimError("motor kd must be >= 0");
   if (!(c.default_effort > 0.0) || !std::isfinite(c.default_effort)) throw SimError("default effort must be > 0");
   if (!c.X_WR.R.allFinite() || !c.X_WR.p.allFinite()) throw SimError("base pose must be finite");
+  if (!std::isfinite(c.ground.height)) throw SimError("ground height must be a finite number");
+  if (!(c.ground.friction >= 0.0) || !std::isfinite(c.ground.friction))
+    throw SimError("ground friction must be >= 0, got " + robot::formatNumber(c.ground.friction));
 }
 
 // a Bullet shape for one piece of geometry; null for geometry the simulator does not collide
@@ -142,9 +117,9 @@ World::World(const robot::Model& model, const WorldConfig& config)
     const btTransform X = bi == 0 ? mb.getBaseWorldTransform() : mb.getLink(bi - 1).m_cachedWorldTransform;
     col->setWorldTransform(X);
     col->setInterpolationWorldTransform(X);
-    const int group = bi == 0 ? int(btBroadphaseProxy::StaticFilter) : int(btBroadphaseProxy::DefaultFilter);
-    const int mask = placeholder ? 0 : (bi == 0 ? int(btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter)
-                                                : int(btBroadphaseProxy::AllFilter));
+    // the robot touches free bodies only: not itself, not the ground, not static geometry
+    const int group = bi == 0 ? kStaticGroup : kRobotGroup;
+    const int mask = placeholder ? 0 : kFreeGroup;
     world.addCollisionObject(col.get(), group, mask);
     if (bi == 0)
       mb.setBaseCollider(col.get());
@@ -179,6 +154,7 @@ World::World(const robot::Model& model, const WorldConfig& config)
   X_WC_.resize(plan_.bodies.size());
   X_WL_.resize(plan_.links.size());
   readLinkPoses();
+  addGround();
 }
 
 World::~World() = default;

@@ -14,6 +14,26 @@ class btMultiBodyDynamicsWorld;
 
 namespace sim {
 
+/// A ground plane: the horizontal plane z = height, which free bodies rest on (the robot passes through it).
+struct GroundDef {
+  bool enabled = false;  ///< false: no ground
+  double height = 0.0;   ///< m, world z of the plane
+  double friction = 0.8; ///< Coulomb friction coefficient, >= 0
+};
+
+/// A free rigid body: a primitive shape of uniform density with an initial pose and velocity.
+struct RigidBodyDef {
+  std::string name;                                                 ///< unique among the world's bodies
+  robot::Geometry geometry = robot::Geometry::box(Eigen::Vector3d(0.2, 0.2, 0.2));  ///< box, sphere, cylinder, capsule
+  double mass = 1.0;                                                ///< kg, > 0
+  robot::Pose X_WB;                                                 ///< initial pose of the shape's centre frame
+  Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();  ///< initial velocity of its centre, m/s, world frame
+  Eigen::Vector3d w_WB = Eigen::Vector3d::Zero();  ///< initial angular velocity, rad/s, world frame
+  double friction = 0.5;                           ///< Coulomb friction coefficient, >= 0
+  double restitution = 0.0;                        ///< coefficient of restitution, [0, 1]
+  Eigen::Vector4d rgba = Eigen::Vector4d(0.8, 0.8, 0.8, 1.0);  ///< colour for rendering, each in [0, 1]
+};
+
 /// Settings of a world, with defaults; checked once when the world is created.
 struct WorldConfig {
   double timestep = 1.0 / 240.0;                            ///< s, > 0
@@ -27,6 +47,7 @@ struct WorldConfig {
   /// from, with half its effort, before the target (so saturated motors arrive without overshoot)
   bool motor_speed_limits = true;
   robot::Pose X_WR;                  ///< the fixed base's root link in the world
+  GroundDef ground;                  ///< the ground plane (none by default)
 };
 
 /// Thrown for an invalid world configuration or a model the simulator cannot take.
@@ -77,6 +98,15 @@ class World {
   /// (rad or m) of q and slower than `tolerance` per second, or until `max_time` seconds have been simulated.
   DriveResult driveTo(const Eigen::Ref<const Eigen::VectorXd>& q, double max_time = 2.0, double tolerance = 1e-9);
 
+  /// Adds a free rigid body and returns its index (0, 1, ... in the order added).
+  /// @throws SimError naming the body for a non-positive mass or size, a mesh, a non-finite number or a
+  /// duplicate name.
+  int addRigidBody(const RigidBodyDef& def);
+  /// The free bodies' definitions, in the order added.
+  const std::vector<RigidBodyDef>& rigidBodies() const { return body_defs_; }
+  /// Reads every free body's pose back, X_WB indexed like rigidBodies(). Allocates nothing.
+  const std::vector<robot::Pose>& readBodyPoses();
+
   /// Reads every link frame back from Bullet, X_WL indexed like Model::links(). Allocates nothing.
   const std::vector<robot::Pose>& readLinkPoses();
   /// The current joint positions, rad or m, in q order.
@@ -94,6 +124,8 @@ class World {
   struct Bullet;
   // sets brake_accel_ for a drive from the current joint positions to q
   void planBraking(const Eigen::VectorXd& q);
+  // adds the ground plane of the config, if any
+  void addGround();
   const robot::Model& model_;
   WorldConfig config_;
   MultibodyPlan plan_;
@@ -101,6 +133,8 @@ class World {
   std::vector<robot::Pose> X_WC_;  // per body: centre-of-mass frame in the world
   std::vector<robot::Pose> X_WL_;  // per link
   std::vector<std::string> warnings_;
+  std::vector<RigidBodyDef> body_defs_;
+  std::vector<robot::Pose> X_WB_;  // per free body
   Eigen::VectorXd targets_;      // motor position targets, q order
   Eigen::VectorXd brake_accel_;  // per joint: deceleration the motor can count on, rad/s^2 or m/s^2
   double time_ = 0.0;

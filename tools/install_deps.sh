@@ -5,7 +5,7 @@ packages=(
   build-essential cmake pkg-config
   libbullet-dev libeigen3-dev liburdfdom-dev liburdfdom-tools libtinyxml-dev libconsole-bridge-dev
   libosmesa6-dev libpng-dev
-  catch2 libcli11-dev nlohmann-json3-dev
+  catch2 libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev
 )
 missing=()

@@ -1,0 +1,96 @@
+// A scene as plain data: the robot, the world, free bodies, cases, cameras and what to write. Read from YAML by
+// the scene loader (scenes/README.md documents the schema), checked once against the robot, then run.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "robot/model.h"
+#include "sim/world.h"
+
+namespace scenes {
+
+/// Where a value came from in its scene file, for error messages; line and column are 1-based, 0 if unknown.
+struct SourceMark {
+  int line = 0;
+  int column = 0;
+};
+
+/// How a case moves the robot.
+enum class CaseMode {
+  Set,         ///< the configuration set kinematically (SAPIEN's set_qpos), then stepped with the motors holding
+  Drive,       ///< the motors drive the joints from the start configuration to `q` under gravity
+  Trajectory,  ///< the motors track timed waypoints, interpolated linearly or by cubic Hermite splines
+  Passive,     ///< no motors: the robot moves under gravity from `q` with velocity `qvel`
+};
+
+/// The spelling of a case mode in scene files ("set", "drive", "trajectory", "passive").
+const char* caseModeName(CaseMode mode);
+
+/// How trajectory waypoints are joined.
+enum class Interpolation { Linear, Cubic };
+
+/// One waypoint of a trajectory: joint values q (rad or m, the model's q order) at time `time` (s).
+struct Waypoint {
+  double time = 0.0;
+  Eigen::VectorXd q;
+  SourceMark mark;
+};
+
+/// One experiment of a scene, run in a fresh world.
+struct CaseDef {
+  std::string name;
+  CaseMode mode = CaseMode::Drive;
+  Eigen::VectorXd q;                  ///< Set and Drive: the target; Passive: the initial configuration
+  Eigen::VectorXd qvel;               ///< Passive: initial joint velocities (empty: zero)
+  Eigen::VectorXd start;              ///< Drive and Trajectory: where the robot starts (empty: q = 0)
+  std::vector<Waypoint> waypoints;    ///< Trajectory, times strictly increasing
+  Interpolation interpolation = Interpolation::Cubic;
+  int steps = 480;                    ///< steps simulated (duration / timestep if the file gives a duration)
+  int log_every = 0;                  ///< log every N steps (0: only the final state)
+  double tolerance = 1e-6;            ///< m and rad: the largest sim-vs-analytic deviation that passes
+  bool check = true;                  ///< compare the final state with the analytic model (Passive: off)
+  std::vector<double> snapshot_times; ///< s, images taken at these times
+  int snapshot_every = 0;             ///< images every N steps (0: none)
+  bool snapshot_at_end = false;       ///< an image of the final state
+  SourceMark mark;                    ///< the case's entry in the file
+  SourceMark q_mark;                  ///< where q (or the waypoints) was written
+};
+
+/// A camera of a scene (pinhole, looking from `position` at `look_at`).
+struct SceneCamera {
+  std::string name = "camera";
+  Eigen::Vector3d position = Eigen::Vector3d(6.5, -6.5, 5.0);  ///< m, world frame
+  Eigen::Vector3d look_at = Eigen::Vector3d(0.0, 1.2, 1.0);    ///< m, world frame
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  double fov_deg = 45.0;  ///< vertical field of view, degrees
+  int width = 640;        ///< pixels
+  int height = 480;       ///< pixels
+};
+
+/// What a scene writes.
+struct OutputDef {
+  std::vector<std::string> links;  ///< links logged (empty: every link of the model)
+  bool joint_states = true;        ///< joint positions and velocities in their own file
+  bool analytic = true;            ///< the analytic pose and the deviation beside each simulated one
+  bool images = true;              ///< snapshots, when a renderer is available and the cases ask for them
+  bool print_poses = false;        ///< print each case's final poses as Fig. 2 does
+};
+
+/// A whole scene.
+struct SceneDef {
+  std::string name;                 ///< defaults to the file's stem
+  std::string source;               ///< the file it came from (or "<built-in>")
+  std::string robot = "toy_arm";    ///< a built-in robot name or a URDF path, resolved against the scene's folder
+  robot::Pose X_WR;                 ///< the fixed base in the world
+  sim::WorldConfig world;           ///< gravity, timestep, solver iterations, ground plane
+  std::vector<sim::RigidBodyDef> bodies;
+  std::vector<CaseDef> cases;
+  std::vector<SceneCamera> cameras;
+  OutputDef output;
+  SourceMark robot_mark;
+};
+
+}  // namespace scenes

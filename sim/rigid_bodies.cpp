@@ -1,0 +1,81 @@
+// The free rigid bodies and the ground plane of a World.
+#include <cmath>
+
+#include "sim/bullet_convert.h"
+#include "sim/world_bullet.h"
+
+namespace sim {
+namespace {
+
+std::unique_ptr<btCollisionShape> makeBodyShape(const RigidBodyDef& d) {
+  const robot::Geometry& g = d.geometry;
+  switch (g.type) {
+    case robot::GeometryType::Box: return std::make_unique<btBoxShape>(toBt(Eigen::Vector3d(0.5 * g.box_size)));
+    case robot::GeometryType::Sphere: return std::make_unique<btSphereShape>(g.radius);
+    case robot::GeometryType::Cylinder:
+      return std::make_unique<btCylinderShapeZ>(btVector3(g.radius, g.radius, 0.5 * g.length));
+    case robot::GeometryType::Capsule: return std::make_unique<btCapsuleShapeZ>(g.radius, g.length);
+    case robot::GeometryType::Mesh: break;
+  }
+  return nullptr;
+}
+
+void checkBody(const RigidBodyDef& d, const std::vector<RigidBodyDef>& existing) {
+  const std::string where = "body '" + d.name + "'";
+  if (d.name.empty()) throw SimError("a free body needs a name");
+  for (const RigidBodyDef& e : existing)
+    if (e.name == d.name) throw SimError(where + ": the name is used twice");
+  if (!(d.mass > 0.0) || !std::isfinite(d.mass))
+    throw SimError(where + ": mass must be positive, got " + robot::formatNumber(d.mass));
+  if (d.geometry.type == robot::GeometryType::Mesh) throw SimError(where + ": meshes cannot be free bodies");
+  const robot::Geometry& g = d.geometry;
+  const bool sized = g.type == robot::GeometryType::Box ? (g.box_size.array() > 0).all() && g.box_size.allFinite()
+                                                        : g.radius > 0 && std::isfinite(g.radius) &&
+                                                              (g.type == robot::GeometryType::Sphere ||
+                                                               (g.length > 0 && std::isfinite(g.length)));
+  if (!sized) throw SimError(where + ": sizes must be positive numbers");
+  if (!d.X_WB.R.allFinite() || !d.X_WB.p.allFinite() || !d.v_WB.allFinite() || !d.w_WB.allFinite())
+    throw SimError(where + ": pose and velocity must be finite");
+  if (!(d.friction >= 0.0) || !std::isfinite(d.friction)) throw SimError(where + ": friction must be >= 0");
+  if (!(d.restitution >= 0.0 && d.restitution <= 1.0)) throw SimError(where + ": restitution must be in [0, 1]");
+}
+
+}  // namespace
+
+void World::addGround() {
+  if (!config_.ground.enabled) return;
+  bt_->ground_shape = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), config_.ground.height);
+  bt_->ground = std::make_unique<btCollisionObject>();
+  bt_->ground->setCollisionShape(bt_->ground_shape.get());
+  bt_->ground->setFriction(config_.ground.friction);
+  bt_->world.addCollisionObject(bt_->ground.get(), kStaticGroup, kFreeGroup);
+}
+
+int World::addRigidBody(const RigidBodyDef& def) {
+  checkBody(def, body_defs_);
+  std::unique_ptr<btCollisionShape> shape = makeBodyShape(def);
+  // Bullet's rigid bodies sit at their centre of mass with principal axes: for these shapes, the shape frame;
+  // the exact solid inertia (Bullet's own approximates capsules and cylinders by boxes)
+  const btVector3 inertia = toBt(Eigen::Vector3d(def.geometry.solidInertia(def.mass).diagonal()));
+  btRigidBody::btRigidBodyConstructionInfo info(def.mass, nullptr, shape.get(), inertia);
+  info.m_startWorldTransform = toBt(def.X_WB);
+  info.m_friction = def.friction;
+  info.m_restitution = def.restitution;
+  auto body = std::make_unique<btRigidBody>(info);
+  body->setLinearVelocity(toBt(def.v_WB));
+  body->setAngularVelocity(toBt(def.w_WB));
+  body->setActivationState(DISABLE_DEACTIVATION);
+  bt_->world.addRigidBody(body.get(), kFreeGroup, btBroadphaseProxy::AllFilter);
+  bt_->body_shapes.push_back(std::move(shape));
+  bt_->rigid_bodies.push_back(std::move(body));
+  body_defs_.push_back(def);
+  X_WB_.resize(body_defs_.size());
+  return static_cast<int>(body_defs_.size()) - 1;
+}
+
+const std::vector<robot::Pose>& World::readBodyPoses() {
+  for (size_t i = 0; i < X_WB_.size(); ++i) X_WB_[i] = fromBt(bt_->rigid_bodies[i]->getWorldTransform());
+  return X_WB_;
+}
+
+}  // namespace sim

@@ -1,0 +1,54 @@
+// The Bullet objects behind a sim::World; private to sim/ (its .cpp files include it, its users do not).
+#pragma once
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <memory>
+#include <vector>
+
+#include "sim/world.h"
+
+namespace sim {
+
+/// Collision groups: free bodies collide with everything; the robot's links and the static geometry (its base,
+/// the ground) collide with free bodies only.
+constexpr int kFreeGroup = btBroadphaseProxy::DefaultFilter;
+constexpr int kStaticGroup = btBroadphaseProxy::StaticFilter;
+constexpr int kRobotGroup = 1 << 6;
+
+// every Bullet object of the world, owned here and freed in reverse order of creation
+struct World::Bullet {
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  std::unique_ptr<btMultiBody> body;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // per body, index like plan bodies
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
+  std::vector<btMultiBodyJointMotor*> motors;  // per q index
+  btAlignedObjectArray<btQuaternion> scratch_rot;
+  btAlignedObjectArray<btVector3> scratch_pos;
+
+  // the ground plane, if any, and the free rigid bodies with their shapes, in creation order
+  std::unique_ptr<btCollisionShape> ground_shape;
+  std::unique_ptr<btCollisionObject> ground;
+  std::vector<std::unique_ptr<btCollisionShape>> body_shapes;
+  std::vector<std::unique_ptr<btRigidBody>> rigid_bodies;
+
+  ~Bullet() {
+    for (auto& b : rigid_bodies) world.removeRigidBody(b.get());
+    if (ground) world.removeCollisionObject(ground.get());
+    for (auto& c : constraints) world.removeMultiBodyConstraint(c.get());
+    for (auto& c : colliders) world.removeCollisionObject(c.get());
+    if (body) world.removeMultiBody(body.get());
+  }
+};
+
+}  // namespace sim
