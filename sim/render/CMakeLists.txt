@@ -1,0 +1,28 @@
+# sim/render: off-screen rendering of a robot::Model at given link poses through OSMesa (llvmpipe), with its
+# own GL 3.3 core renderer. Knows nothing of Bullet. OSMesa comes through pkg-config alone: it exports the gl*
+# functions itself, and linking libGL/libOpenGL before it would turn every GL call into a silent no-op.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+
+add_library(robosandbox_render STATIC
+  camera.cpp
+  camera_json.cpp
+  framing.cpp
+  primitive_mesh.cpp
+  mesh_file.cpp
+  gl_context.cpp
+  gl_program.cpp
+  shaders.cpp
+  renderer.cpp
+  png_codec.cpp
+  label_preview.cpp
+  caption_font.cpp
+  contact_sheet.cpp
+  figure.cpp
+)
+add_library(robosandbox::render ALIAS robosandbox_render)
+target_link_libraries(robosandbox_render PUBLIC robosandbox::robot
+  PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG PkgConfig::ASSIMP)
+target_compile_definitions(robosandbox_render PRIVATE GL_GLEXT_PROTOTYPES)
+robosandbox_warnings(robosandbox_render)
