@@ -12,6 +12,9 @@ option(ROBOSANDBOX_BUILD_TESTS "Build the Catch2 tests" ${PROJECT_IS_TOP_LEVEL})
 option(ROBOSANDBOX_BUILD_BENCH "Build the benchmarks in tools/bench (needs Google Benchmark and KDL)" OFF)
 option(ROBOSANDBOX_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
+# math functions never report through errno here, which lets the compiler pair sin and cos into one sincos call
+add_compile_options(-fno-math-errno)
+
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)

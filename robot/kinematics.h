@@ -21,11 +21,16 @@ class KinematicsData {
 
  private:
   friend void forwardKinematics(const Model&, const Eigen::Ref<const Eigen::VectorXd>&, KinematicsData&);
+  // how a step moves the child: the general forms, and the cheaper ones for joint frames that are not rotated
+  // in their parent (R_PJ = I), the common case, with revolute axes along a frame axis (as Pinocchio's RX/RY/RZ)
+  enum class Kind { Fixed, FixedTranslation, Revolute, RevoluteAboutFrameAxis, Prismatic, PrismaticUnrotated };
   // one entry per joint in traversal order; for revolute joints the child rotation in the parent frame is
   // R_PJ R(q) = A + sin(q) B + (1 - cos(q)) C with A = R_PJ, B = R_PJ [axis], C = R_PJ [axis]^2
   struct Step {
-    JointType type;
+    Kind kind;
     int parent, child, q_index;
+    int axis_index;             // RevoluteAboutFrameAxis: 0, 1 or 2 (x, y, z)
+    double axis_sign;           // RevoluteAboutFrameAxis: +1 or -1
     Eigen::Matrix3d A, B, C;
     Eigen::Vector3d p_PJ;       // joint origin in the parent frame, metres
     Eigen::Vector3d axis_P;     // prismatic: the axis in the parent frame

@@ -1,5 +1,6 @@
 #include "scenes/toy_arm_job.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -9,11 +10,12 @@
 namespace scenes {
 namespace {
 
-// shortest text that reads back as the same double
+// the shortest text that reads back as the same double
 std::string num(double v) {
+  if (v == 0.0) return "0";
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
+  return std::string(buf, end);
 }
 
 }  // namespace

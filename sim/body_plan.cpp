@@ -81,7 +81,10 @@ MultibodyPlan planMultibody(const robot::Model& model) {
     b.principal_inertia = moments.cwiseMax(floor);
     b.X_BC = robot::Pose{axes, com};
   }
-  for (LinkPlacement& l : plan.links) l.X_CL = plan.bodies[l.body].X_BC.inverse() * l.X_BL;
+  for (LinkPlacement& l : plan.links) {
+    l.X_CL = plan.bodies[l.body].X_BC.inverse() * l.X_BL;
+    l.unrotated = l.X_CL.R.isIdentity(0.0);
+  }
   return plan;
 }
 

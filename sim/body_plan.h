@@ -26,6 +26,7 @@ struct LinkPlacement {
   int body = -1;       ///< index into MultibodyPlan::bodies
   robot::Pose X_BL;    ///< the link frame in the body frame B
   robot::Pose X_CL;    ///< the link frame in the body's centre-of-mass frame C: X_WL = X_WC * X_CL
+  bool unrotated = false;  ///< X_CL.R is exactly the identity (readback then skips the rotation product)
 };
 
 /// The multibody layout of a model: bodies parent-first (Bullet's link i is bodies[i + 1]), and one placement

@@ -256,7 +256,14 @@ const std::vector<robot::Pose>& World::readLinkPoses() {
   }
   for (size_t li = 0; li < X_WL_.size(); ++li) {
     const LinkPlacement& l = plan_.links[li];
-    X_WL_[li] = X_WC_[l.body] * l.X_CL;
+    const robot::Pose& X_WC = X_WC_[l.body];
+    robot::Pose& X_WL = X_WL_[li];
+    X_WL.p.noalias() = X_WC.R * l.X_CL.p;
+    X_WL.p += X_WC.p;
+    if (l.unrotated)
+      X_WL.R = X_WC.R;
+    else
+      X_WL.R.noalias() = X_WC.R * l.X_CL.R;
   }
   return X_WL_;
 }

@@ -74,3 +74,55 @@ TEST_CASE("model rejects a zero axis, reversed limits and a link with two parent
   d.joints.push_back(j2);
   REQUIRE_THROWS_WITH(robot::Model::create(d), Catch::Contains("link 'b' has two parents"));
 }
+
+TEST_CASE("forward kinematics agrees with composed joint transforms for axes along x, y, z and oblique ones",
+          "[robot][kinematics]") {
+  // a chain whose joints cover every fast path and the general ones: unrotated and rotated joint frames,
+  // revolute axes along +x, -y, +z and an oblique axis, a continuous joint, prismatic joints, fixed joints
+  const std::vector<std::pair<robot::JointType, Eigen::Vector3d>> joints = {
+      {robot::JointType::Revolute, Eigen::Vector3d::UnitX()},
+      {robot::JointType::Revolute, -Eigen::Vector3d::UnitY()},
+      {robot::JointType::Fixed, Eigen::Vector3d::UnitX()},
+      {robot::JointType::Continuous, Eigen::Vector3d::UnitZ()},
+      {robot::JointType::Revolute, Eigen::Vector3d(1, 2, -2).normalized()},
+      {robot::JointType::Prismatic, Eigen::Vector3d::UnitZ()},
+      {robot::JointType::Prismatic, Eigen::Vector3d(0, 3, 4) / 5.0},
+      {robot::JointType::Fixed, Eigen::Vector3d::UnitX()},
+  };
+  for (const bool rotated : {false, true}) {
+    robot::ModelDef d;
+    d.name = "chain";
+    d.links.push_back(robot::LinkDef{"l0", {}, {}, {}});
+    for (size_t i = 0; i < joints.size(); ++i) {
+      d.links.push_back(robot::LinkDef{"l" + std::to_string(i + 1), {}, {}, {}});
+      robot::JointDef j;
+      j.name = "j" + std::to_string(i);
+      j.type = joints[i].first;
+      j.parent = "l" + std::to_string(i);
+      j.child = "l" + std::to_string(i + 1);
+      j.axis = joints[i].second;
+      j.lower = -3;
+      j.upper = 3;
+      const Eigen::Vector3d rpy = rotated ? Eigen::Vector3d(0.3 * i, -0.2, 0.1 * i) : Eigen::Vector3d::Zero();
+      j.X_PJ = robot::Pose::fromRpy(rpy, Eigen::Vector3d(0.1 * i, 0.2, -0.3));
+      d.joints.push_back(j);
+    }
+    const robot::Model m = robot::Model::create(d);
+    Eigen::VectorXd q(m.dof());
+    for (int i = 0; i < m.dof(); ++i) q[i] = 0.37 * (i + 1) - 1.1;
+    const auto X = robot::computeLinkPoses(m, q);
+    robot::Pose X_W;  // composed by hand: X_PJ, then the joint's own motion
+    for (size_t i = 0; i < joints.size(); ++i) {
+      const robot::Joint& j = m.joints()[i];
+      robot::Pose motion;
+      if (j.type == robot::JointType::Prismatic) motion.p = q[j.q_index] * j.axis;
+      if (j.type == robot::JointType::Revolute || j.type == robot::JointType::Continuous)
+        motion.R = robot::rotationAboutAxis(j.axis, q[j.q_index]);
+      X_W = X_W * j.X_PJ * motion;
+      INFO("rotated joint frames: " << rotated << ", link " << i + 1);
+      CHECK(robot::translationDistance(X[i + 1], X_W) < 1e-14);
+      CHECK(robot::rotationDistance(X[i + 1], X_W) < 1e-7);  // acos near 1 loses half the digits
+      CHECK((X[i + 1].R - X_W.R).cwiseAbs().maxCoeff() < 1e-14);
+    }
+  }
+}
