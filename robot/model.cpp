@@ -2,6 +2,7 @@
 #include "robot/model.h"
 
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
 namespace robot {
@@ -131,6 +132,14 @@ Model Model::create(ModelDef def) {
     }
     m.joints_.push_back(std::move(j));
   }
+  // every joint's range in q order; unlimited joints take all finite values
+  m.q_lower_.resize(m.dof());
+  m.q_upper_.resize(m.dof());
+  for (int qi = 0; qi < m.dof(); ++qi) {
+    const Joint& j = m.joints_[m.movable_[qi]];
+    m.q_lower_[qi] = j.limited() ? j.lower : -std::numeric_limits<double>::max();
+    m.q_upper_[qi] = j.limited() ? j.upper : std::numeric_limits<double>::max();
+  }
 
   // exactly one root, and every link reachable from it (else there is a cycle)
   for (int i = 0; i < static_cast<int>(m.links_.size()); ++i) {
@@ -182,6 +191,8 @@ double Model::totalMass() const {
 void Model::checkConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) const {
   if (q.size() != dof())
     throw ModelError("expected " + std::to_string(dof()) + " joint values, got " + std::to_string(q.size()));
+  // the common case in one vectorised pass (a NaN fails both comparisons); the loop below finds the culprit
+  if (((q.array() >= q_lower_.array()) && (q.array() <= q_upper_.array())).all()) return;
   for (int i = 0; i < dof(); ++i) {
     const Joint& j = joints_[movable_[i]];
     if (!std::isfinite(q[i])) throw ModelError("joint " + quoted(j.name) + ": value is not a finite number");

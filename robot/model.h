@@ -154,6 +154,7 @@ class Model {
   std::vector<Joint> joints_;
   std::vector<int> traversal_;
   std::vector<int> movable_;
+  Eigen::VectorXd q_lower_, q_upper_;  // per q index: the limits, or the largest finite range if unlimited
   int root_ = -1;
 };
 

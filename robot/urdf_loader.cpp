@@ -30,6 +30,58 @@ struct Errors {
   }
 };
 
+// urdfdom 3.0 hands some messages that quote the file (e.g. "Unable to parse component [...]") to console_bridge
+// as printf formats, so a '%' in an attribute value is read as a conversion: "%s" crashes, "%n" writes memory.
+// urdfdom is therefore only ever given text in which every '%' is replaced by a placeholder character the
+// document does not contain; strings read back from urdfdom get their '%' back.
+struct Percent {
+  std::string placeholder;  // empty: the document has no '%', nothing is replaced
+
+  static std::string replaced(std::string s, const std::string& from, const std::string& to) {
+    if (from.empty()) return s;
+    for (size_t i = s.find(from); i != std::string::npos; i = s.find(from, i + to.size()))
+      s.replace(i, from.size(), to);
+    return s;
+  }
+  std::string hide(const std::string& s) const { return placeholder.empty() ? s : replaced(s, "%", placeholder); }
+  std::string restore(const std::string& s) const { return placeholder.empty() ? s : replaced(s, placeholder, "%"); }
+
+  // calls f on every attribute value and text of the tree at `root`, iteratively
+  template <class F>
+  static void forEachString(TiXmlNode* root, F f) {
+    std::vector<TiXmlNode*> stack{root};
+    while (!stack.empty()) {
+      TiXmlNode* n = stack.back();
+      stack.pop_back();
+      for (TiXmlNode* c = n->FirstChild(); c; c = c->NextSibling()) stack.push_back(c);
+      if (TiXmlElement* e = n->ToElement())
+        for (TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next()) f(*a);
+      if (TiXmlText* t = n->ToText()) f(*t);
+    }
+  }
+
+  // a placeholder for the document (when it needs one): a private-use character it does not contain
+  explicit Percent(TiXmlDocument& doc) {
+    bool any = false;
+    forEachString(&doc, [&](auto& node) { any = any || node.ValueStr().find('%') != std::string::npos; });
+    if (!any) return;
+    std::string all;
+    forEachString(&doc, [&](auto& node) { all += node.ValueStr() + '\n'; });
+    for (unsigned cp = 0xE000; placeholder.empty() || all.find(placeholder) != std::string::npos; ++cp)
+      placeholder = {static_cast<char>(0xE0 | (cp >> 12)), static_cast<char>(0x80 | ((cp >> 6) & 0x3F)),
+                     static_cast<char>(0x80 | (cp & 0x3F))};
+  }
+
+  // the text urdfdom is given for a tree: printed, '%' hidden
+  std::string text(const TiXmlDocument& doc) const {
+    TiXmlDocument copy(doc);
+    if (!placeholder.empty()) forEachString(&copy, [&](auto& node) { node.SetValue(hide(node.ValueStr())); });
+    TiXmlPrinter printer;
+    copy.Accept(&printer);
+    return printer.Str();
+  }
+};
+
 // ---- the TinyXML scan ---------------------------------------------------------------------------------------
 
 struct ScannedShape {
@@ -80,9 +132,9 @@ std::optional<std::vector<double>> numbers(const std::string& text) {
 // Refuses "nan" and "inf" in any numeric attribute of the subtree at `root` (urdfdom 3.0 happens to reject them
 // with a vague message; a later version may not reject them at all).
 void checkFinite(const TiXmlElement* root, const std::string& label, const Errors& err) {
-  static const std::set<std::string> numeric = {"origin", "axis", "limit", "dynamics", "safety_controller",
-                                                "calibration", "mimic", "mass", "inertia", "box", "cylinder",
-                                                "sphere", "mesh", "color"};
+  static const std::set<std::string> numeric = {"origin",      "axis",   "limit", "dynamics", "safety_controller",
+                                                "calibration", "mimic",  "mass",  "inertia",  "box",
+                                                "cylinder",    "sphere", "mesh",  "color"};
   static const std::set<std::string> text_attributes = {"name", "link", "joint", "filename", "type"};
   std::vector<const TiXmlElement*> stack{root};
   while (!stack.empty()) {
@@ -139,7 +191,8 @@ class Scanner {
   Scan scan(const TiXmlDocument& doc) {
     const TiXmlElement* robot = doc.RootElement();
     if (!robot) err_.fail(0, "no <robot> element");
-    if (robot->ValueStr() != "robot") err_.fail(robot->Row(), "the root element is <" + robot->ValueStr() + ">, not <robot>");
+    if (robot->ValueStr() != "robot")
+      err_.fail(robot->Row(), "the root element is <" + robot->ValueStr() + ">, not <robot>");
     if (const TiXmlElement* second = robot->NextSiblingElement())
       err_.fail(second->Row(), "a second root element <" + second->ValueStr() + "> after <robot>");
     scan_.robot_line = robot->Row();
@@ -153,8 +206,7 @@ class Scanner {
       if (!name) continue;  // urdfdom reports it
       const std::string label = "material " + quoted(name);
       checkFinite(m, label, err_);
-      if (!top_colors_.emplace(name, colorOf(m, label, err_)).second)
-        err_.fail(m->Row(), label + " is declared twice");
+      if (!top_colors_.emplace(name, colorOf(m, label, err_)).second) err_.fail(m->Row(), label + " is declared twice");
     }
     for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
       if (e->ValueStr() == "link") scanLink(e);
@@ -311,12 +363,15 @@ class Scanner {
 
 // ---- urdfdom, with its console output captured ------------------------------------------------------------
 
+// Collects urdfdom's error messages while a sink is set. It is never destroyed: after restorePreviousOutputHandler()
+// console_bridge keeps a pointer to it in its single "previous handler" slot, so a caller's own later
+// restorePreviousOutputHandler() installs this (then silent) handler rather than a dangling pointer.
 class CapturedLog : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors.push_back(text);
+    if (sink && level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) sink->push_back(text);
   }
-  std::vector<std::string> errors;
+  std::vector<std::string>* sink = nullptr;  // set and cleared under runUrdfdom's mutex
 };
 
 struct UrdfdomResult {
@@ -325,26 +380,32 @@ struct UrdfdomResult {
   bool failed() const { return !model || !errors.empty(); }
 };
 
+// urdf::parseURDF with console_bridge's output diverted into the result instead of stdout/stderr.
 UrdfdomResult runUrdfdom(const std::string& xml) {
   static std::mutex mutex;  // console_bridge's handler is process-wide
+  static CapturedLog* const capture = new CapturedLog;
   const std::lock_guard<std::mutex> lock(mutex);
-  CapturedLog log;
-  struct Restore {
-    console_bridge::LogLevel level = console_bridge::getLogLevel();
-    ~Restore() {
-      console_bridge::restorePreviousOutputHandler();
-      console_bridge::setLogLevel(level);
-    }
-  } restore;
-  console_bridge::useOutputHandler(&log);
-  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_WARN);
   UrdfdomResult r;
+  struct Divert {
+    CapturedLog& log;
+    const console_bridge::LogLevel level = console_bridge::getLogLevel();
+    Divert(CapturedLog& l, std::vector<std::string>& sink) : log(l) {
+      log.sink = &sink;
+      console_bridge::useOutputHandler(&log);
+      console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_ERROR);  // errors even if the level is NONE
+    }
+    ~Divert() {
+      console_bridge::setLogLevel(level);
+      console_bridge::restorePreviousOutputHandler();
+      log.sink = nullptr;
+    }
+  };
+  const Divert divert(*capture, r.errors);
   try {
     r.model = urdf::parseURDF(xml);
   } catch (const std::exception& e) {
-    log.errors.push_back(e.what());
+    r.errors.push_back(e.what());
   }
-  r.errors = std::move(log.errors);
   return r;
 }
 
@@ -363,12 +424,13 @@ std::string explain(const std::vector<std::string>& errors) {
 
 // Parses a small robot holding copies of `elements` (after `links` empty links) alone; returns urdfdom's
 // explanation if it fails.
-std::optional<std::string> failsAlone(const Scan& scan, const std::vector<std::string>& links,
-                                      const std::vector<const TiXmlElement*>& elements) {
+std::optional<std::string> failsAlone(const std::vector<const TiXmlElement*>& materials,
+                                      const std::vector<std::string>& links,
+                                      const std::vector<const TiXmlElement*>& elements, const Percent& percent) {
   TiXmlDocument doc;
   TiXmlElement robot("robot");
   robot.SetAttribute("name", "diagnosis");
-  for (const TiXmlElement* m : scan.materials) robot.InsertEndChild(*m);
+  for (const TiXmlElement* m : materials) robot.InsertEndChild(*m);
   for (const std::string& name : links) {
     TiXmlElement link("link");
     link.SetAttribute("name", name);
@@ -376,20 +438,18 @@ std::optional<std::string> failsAlone(const Scan& scan, const std::vector<std::s
   }
   for (const TiXmlElement* e : elements) robot.InsertEndChild(*e);
   doc.InsertEndChild(robot);
-  TiXmlPrinter printer;
-  doc.Accept(&printer);
-  const UrdfdomResult r = runUrdfdom(printer.Str());
+  const UrdfdomResult r = runUrdfdom(percent.text(doc));
   if (!r.failed()) return std::nullopt;
-  return explain(r.errors);
+  return percent.restore(explain(r.errors));
 }
 
 // urdfdom refused the robot or complained: find the first element that fails on its own and name it.
-[[noreturn]] void diagnose(const Scan& scan, const UrdfdomResult& whole, const Errors& err) {
+[[noreturn]] void diagnose(const Scan& scan, const UrdfdomResult& whole, const Percent& percent, const Errors& err) {
   for (const TiXmlElement* m : scan.materials) {
-    if (auto why = failsAlone(Scan{}, {"diagnosis_link"}, {m})) {
+    if (auto why = failsAlone({}, {"diagnosis_link"}, {m}, percent)) {
       const char* name = m->Attribute("name");
-      err.fail(m->Row(), (name ? "material " + quoted(name) : std::string("a material")) + " failed to parse (" +
-                             *why + ")");
+      err.fail(m->Row(),
+               (name ? "material " + quoted(name) : std::string("a material")) + " failed to parse (" + *why + ")");
     }
   }
   for (const ScannedLink& l : scan.links) {
@@ -398,17 +458,19 @@ std::optional<std::string> failsAlone(const Scan& scan, const std::vector<std::s
       TiXmlElement link("link");
       link.SetAttribute("name", l.name);
       link.InsertEndChild(*e);
-      if (auto why = failsAlone(scan, {}, {&link})) err.fail(e->Row(), where + what + " failed to parse (" + *why + ")");
+      if (auto why = failsAlone(scan.materials, {}, {&link}, percent))
+        err.fail(e->Row(), where + what + " failed to parse (" + *why + ")");
     };
     if (l.inertial) part(l.inertial, "inertial");
     for (size_t i = 0; i < l.visuals.size(); ++i) part(l.visuals[i].xml, "visual " + std::to_string(i));
     for (size_t i = 0; i < l.collisions.size(); ++i) part(l.collisions[i].xml, "collision " + std::to_string(i));
-    if (auto why = failsAlone(scan, {}, {l.xml})) err.fail(l.xml->Row(), where + "failed to parse (" + *why + ")");
+    if (auto why = failsAlone(scan.materials, {}, {l.xml}, percent))
+      err.fail(l.xml->Row(), where + "failed to parse (" + *why + ")");
   }
   for (const ScannedJoint& j : scan.joints)
-    if (auto why = failsAlone(scan, {j.parent, j.child}, {j.xml}))
+    if (auto why = failsAlone(scan.materials, {j.parent, j.child}, {j.xml}, percent))
       err.fail(j.xml->Row(), "joint " + quoted(j.name) + ": failed to parse (" + *why + ")");
-  err.fail(scan.robot_line, "urdfdom refused the robot (" + explain(whole.errors) + ")");
+  err.fail(scan.robot_line, "urdfdom refused the robot (" + percent.restore(explain(whole.errors)) + ")");
 }
 
 // ---- conversion to a ModelDef ------------------------------------------------------------------------------
@@ -430,7 +492,8 @@ Pose poseOf(const urdf::Pose& X) {
                               Eigen::Vector3d(X.position.x, X.position.y, X.position.z));
 }
 
-Geometry geometryOf(const urdf::GeometrySharedPtr& g, int line, const std::string& label, const Errors& err) {
+Geometry geometryOf(const urdf::GeometrySharedPtr& g, int line, const std::string& label, const Percent& percent,
+                    const Errors& err) {
   if (!g) err.fail(line, label + ": geometry did not parse");
   switch (g->type) {
     case urdf::Geometry::SPHERE: return Geometry::sphere(static_cast<const urdf::Sphere&>(*g).radius);
@@ -446,7 +509,7 @@ Geometry geometryOf(const urdf::GeometrySharedPtr& g, int line, const std::strin
       const auto& m = static_cast<const urdf::Mesh&>(*g);
       Geometry out;
       out.type = GeometryType::Mesh;
-      out.mesh_filename = m.filename;
+      out.mesh_filename = percent.restore(m.filename);
       out.mesh_scale = {m.scale.x, m.scale.y, m.scale.z};
       return out;
     }
@@ -492,31 +555,33 @@ void fuseCapsules(std::vector<Shape>& shapes, std::vector<int>& lines) {
 
 template <class Element>
 std::vector<Shape> shapesOf(const std::vector<std::shared_ptr<Element>>& parsed,
-                            const std::vector<ScannedShape>& scanned, const Errors& err) {
+                            const std::vector<ScannedShape>& scanned, const Percent& percent, const Errors& err) {
   std::vector<Shape> shapes;
   for (size_t i = 0; i < scanned.size(); ++i) {
     const int line = scanned[i].xml->Row();
     if (i >= parsed.size() || !parsed[i]) err.fail(line, scanned[i].label + " failed to parse");
     const Element& e = *parsed[i];
     Shape s;
-    s.name = e.name;
+    s.name = percent.restore(e.name);
     s.X_LG = poseOf(e.origin);
-    s.geometry = geometryOf(e.geometry, line, scanned[i].label, err);
+    s.geometry = geometryOf(e.geometry, line, scanned[i].label, percent, err);
     if constexpr (std::is_same_v<Element, urdf::Visual>) {
       if (!e.material_name.empty() && !e.material)
-        err.fail(line, scanned[i].label + ": material " + quoted(e.material_name) + " is not defined");
-      s.material = e.material_name;
+        err.fail(line, scanned[i].label + ": material " + quoted(percent.restore(e.material_name)) + " is not defined");
+      s.material = percent.restore(e.material_name);
       s.rgba = scanned[i].rgba;
     }
     shapes.push_back(std::move(s));
   }
-  if (parsed.size() > scanned.size()) err.fail(scanned.empty() ? 0 : scanned.back().xml->Row(), "urdfdom found more shapes than the file has");
+  if (parsed.size() > scanned.size())
+    err.fail(scanned.empty() ? 0 : scanned.back().xml->Row(), "urdfdom found more shapes than the file has");
   return shapes;
 }
 
-LinkDef linkOf(const ScannedLink& sl, const urdf::ModelInterface& m, LinkLines& lines, const Errors& err) {
+LinkDef linkOf(const ScannedLink& sl, const urdf::ModelInterface& m, LinkLines& lines, const Percent& percent,
+               const Errors& err) {
   const std::string where = "link " + quoted(sl.name);
-  const urdf::LinkConstSharedPtr l = m.getLink(sl.name);
+  const urdf::LinkConstSharedPtr l = m.getLink(percent.hide(sl.name));
   if (!l) err.fail(sl.xml->Row(), where + " failed to parse");
   LinkDef def;
   def.name = sl.name;
@@ -533,8 +598,8 @@ LinkDef linkOf(const ScannedLink& sl, const urdf::ModelInterface& m, LinkLines& 
   } else if (l->inertial) {
     err.fail(lines.link, where + ": urdfdom found an inertial the file does not have");
   }
-  def.visuals = shapesOf(l->visual_array, sl.visuals, err);
-  def.collisions = shapesOf(l->collision_array, sl.collisions, err);
+  def.visuals = shapesOf(l->visual_array, sl.visuals, percent, err);
+  def.collisions = shapesOf(l->collision_array, sl.collisions, percent, err);
   for (const ScannedShape& s : sl.visuals) lines.visuals.push_back(s.xml->Row());
   for (const ScannedShape& s : sl.collisions) lines.collisions.push_back(s.xml->Row());
   fuseCapsules(def.visuals, lines.visuals);
@@ -542,10 +607,10 @@ LinkDef linkOf(const ScannedLink& sl, const urdf::ModelInterface& m, LinkLines& 
   return def;
 }
 
-JointDef jointOf(const ScannedJoint& sj, const urdf::ModelInterface& m, const Errors& err) {
+JointDef jointOf(const ScannedJoint& sj, const urdf::ModelInterface& m, const Percent& percent, const Errors& err) {
   const int line = sj.xml->Row();
   const std::string where = "joint " + quoted(sj.name);
-  const urdf::JointConstSharedPtr j = m.getJoint(sj.name);
+  const urdf::JointConstSharedPtr j = m.getJoint(percent.hide(sj.name));
   if (!j) err.fail(line, where + " failed to parse");
   JointDef def;
   def.name = sj.name;
@@ -556,8 +621,8 @@ JointDef jointOf(const ScannedJoint& sj, const urdf::ModelInterface& m, const Er
     case urdf::Joint::FIXED: def.type = JointType::Fixed; break;
     default: err.fail(line, where + ": type is not supported");
   }
-  def.parent = j->parent_link_name;
-  def.child = j->child_link_name;
+  def.parent = sj.parent;
+  def.child = sj.child;
   def.X_PJ = poseOf(j->parent_to_joint_origin_transform);
   def.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
   // urdfdom leaves a fixed joint's axis at zero; a fixed joint keeps the default axis
@@ -615,17 +680,18 @@ Model loadUrdfString(const std::string& xml, const std::string& source, const Ur
   doc.Parse(xml.c_str());  // as urdfdom parses it
   if (doc.Error()) err.fail(doc.ErrorRow(), std::string("XML error: ") + doc.ErrorDesc());
   const Scan scan = Scanner(err).scan(doc);
+  const Percent percent(doc);
 
-  const UrdfdomResult parsed = runUrdfdom(xml);
-  if (parsed.failed()) diagnose(scan, parsed, err);
+  const UrdfdomResult parsed = runUrdfdom(percent.placeholder.empty() ? xml : percent.text(doc));
+  if (parsed.failed()) diagnose(scan, parsed, percent, err);
   const urdf::ModelInterface& m = *parsed.model;
 
   ModelDef def;
   Lines lines;
-  def.name = m.getName();
-  for (const ScannedLink& l : scan.links) def.links.push_back(linkOf(l, m, lines.links[l.name], err));
+  def.name = doc.RootElement()->Attribute("name");
+  for (const ScannedLink& l : scan.links) def.links.push_back(linkOf(l, m, lines.links[l.name], percent, err));
   for (const ScannedJoint& j : scan.joints) {
-    def.joints.push_back(jointOf(j, m, err));
+    def.joints.push_back(jointOf(j, m, percent, err));
     lines.joints[j.name] = j.xml->Row();
   }
   if (m.links_.size() != def.links.size() || m.joints_.size() != def.joints.size())

@@ -126,7 +126,7 @@ class XmlScanner {
   // encode (1..U+10FFFF, no surrogates)
   void reference() {
     const int line = line_;
-    step();  // '&'
+    step();                             // '&'
     if (eof() || cur() != '#') return;  // named entities TinyXML does not know stay literal text
     step();
     const bool hex = !eof() && cur() == 'x';
@@ -136,9 +136,12 @@ class XmlScanner {
     while (!eof()) {
       const unsigned char c = cur();
       int d = -1;
-      if (c >= '0' && c <= '9') d = c - '0';
-      else if (hex && c >= 'a' && c <= 'f') d = c - 'a' + 10;
-      else if (hex && c >= 'A' && c <= 'F') d = c - 'A' + 10;
+      if (c >= '0' && c <= '9')
+        d = c - '0';
+      else if (hex && c >= 'a' && c <= 'f')
+        d = c - 'a' + 10;
+      else if (hex && c >= 'A' && c <= 'F')
+        d = c - 'A' + 10;
       if (d < 0) break;
       value = value * (hex ? 16 : 10) + static_cast<unsigned long>(d);
       if (value > 0x10FFFF) fail(line, "malformed character reference");

@@ -194,13 +194,8 @@ void World::setConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) {
     mb.setJointPos(link, q[qi]);
     mb.setJointVel(link, 0.0);
   }
-  // the links' cached world transforms, then the colliders, so that readback and the next step agree
-  mb.forwardKinematics(bt_->scratch_rot, bt_->scratch_pos);
-  for (int i = 0; i < mb.getNumLinks(); ++i) {
-    btMultiBodyLinkCollider* col = bt_->colliders[i + 1].get();
-    col->setWorldTransform(mb.getLink(i).m_cachedWorldTransform);
-    col->setInterpolationWorldTransform(mb.getLink(i).m_cachedWorldTransform);
-  }
+  // the colliders' world transforms, which readback and the next step's collision detection use
+  mb.updateCollisionObjectWorldTransforms(bt_->scratch_rot, bt_->scratch_pos);
 }
 
 StepStatus World::step() {
@@ -249,11 +244,8 @@ DriveResult World::driveTo(const Eigen::Ref<const Eigen::VectorXd>& q, double ma
 }
 
 const std::vector<robot::Pose>& World::readLinkPoses() {
-  // Bullet keeps each body's state at its centre of mass: X_WL = X_WC * X_CL
-  for (size_t bi = 0; bi < X_WC_.size(); ++bi) {
-    const btTransform& T = bt_->colliders[bi]->getWorldTransform();
-    X_WC_[bi] = fromBt(T);
-  }
+  // Bullet keeps each body's state at its centre of mass, in its collider: X_WL = X_WC * X_CL
+  for (size_t bi = 0; bi < X_WC_.size(); ++bi) X_WC_[bi] = fromBt(bt_->colliders[bi]->getWorldTransform());
   for (size_t li = 0; li < X_WL_.size(); ++li) {
     const LinkPlacement& l = plan_.links[li];
     const robot::Pose& X_WC = X_WC_[l.body];

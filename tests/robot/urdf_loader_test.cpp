@@ -1,5 +1,5 @@
 // The URDF loader: what it reads exactly, and every malformed input it refuses, with the element and line.
-#include <sys/stat.h>
+#include <console_bridge/console.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
-#include <sstream>
 
 #include "robot/kinematics.h"
 #include "robot/toy_arm.h"
@@ -162,16 +161,18 @@ TEST_CASE("urdf loader follows the fixed-axis rpy convention R = Rz(yaw) Ry(pitc
   const robot::Model m = load(urdf({"<link name=\"a\"/>", "<link name=\"b\"/>",
                                     "<joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/>",
                                     "<origin rpy=\"0.3 0.2 0.1\"/></joint>"}));
-  Eigen::Matrix3d R = (Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ()) *
-                       Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()) *
-                       Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()))
-                          .toRotationMatrix();
+  Eigen::Matrix3d R =
+      (Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   REQUIRE((m.joints()[0].X_PJ.R - R).cwiseAbs().maxCoeff() < 1e-15);
 }
 
 TEST_CASE("urdf loader keeps the file order of joints, not urdfdom's name order", "[robot][urdf]") {
   const robot::Model m = load(urdf({
-      "<link name=\"root\"/>", "<link name=\"m\"/>", "<link name=\"b\"/>",
+      "<link name=\"root\"/>",
+      "<link name=\"m\"/>",
+      "<link name=\"b\"/>",
       "<joint name=\"z_first\" type=\"continuous\"><parent link=\"root\"/><child link=\"m\"/></joint>",
       "<joint name=\"a_second\" type=\"continuous\"><parent link=\"m\"/><child link=\"b\"/></joint>",
   }));
@@ -200,7 +201,8 @@ TEST_CASE("urdf loader reads the toy arm's URDF back as the same model, capsules
       REQUIRE(a.inertial->I_I == b.inertial->I_I);
       requireNear(a.inertial->X_LI, b.inertial->X_LI, 1e-15);
     }
-    for (const auto& [sa, sb] : {std::make_pair(&a.visuals, &b.visuals), std::make_pair(&a.collisions, &b.collisions)}) {
+    for (const auto& [sa, sb] :
+         {std::make_pair(&a.visuals, &b.visuals), std::make_pair(&a.collisions, &b.collisions)}) {
       REQUIRE(sa->size() == sb->size());
       for (size_t k = 0; k < sa->size(); ++k) {
         const robot::Shape& x = (*sa)[k];
@@ -210,6 +212,8 @@ TEST_CASE("urdf loader reads the toy arm's URDF back as the same model, capsules
         REQUIRE(x.geometry.length == y.geometry.length);
         REQUIRE(x.geometry.box_size == y.geometry.box_size);
         REQUIRE(x.rgba == y.rgba);
+        REQUIRE(x.name == y.name);
+        REQUIRE(x.material == y.material);
         requireNear(x.X_LG, y.X_LG, 1e-15);
       }
     }
@@ -245,14 +249,18 @@ TEST_CASE("urdf loader keeps a cylinder and two spheres separate unless they enc
     return load(xml).links()[0].collisions.size();
   };
   REQUIRE(shapes("<collision><origin xyz=\"0 0 0.5\"/><geometry><sphere radius=\"0.1\"/></geometry></collision>",
-                 "<collision><origin xyz=\"0 0 -0.5\"/><geometry><sphere radius=\"0.1\"/></geometry></collision>") == 1);
+                 "<collision><origin xyz=\"0 0 -0.5\"/><geometry><sphere radius=\"0.1\"/></geometry></collision>") ==
+          1);
   // a different radius, a sphere off the axis, a sphere that is named differently
   REQUIRE(shapes("<collision><origin xyz=\"0 0 0.5\"/><geometry><sphere radius=\"0.2\"/></geometry></collision>",
-                 "<collision><origin xyz=\"0 0 -0.5\"/><geometry><sphere radius=\"0.1\"/></geometry></collision>") == 3);
+                 "<collision><origin xyz=\"0 0 -0.5\"/><geometry><sphere radius=\"0.1\"/></geometry></collision>") ==
+          3);
   REQUIRE(shapes("<collision><origin xyz=\"0 0.1 0.5\"/><geometry><sphere radius=\"0.1\"/></geometry></collision>",
-                 "<collision><origin xyz=\"0 0 -0.5\"/><geometry><sphere radius=\"0.1\"/></geometry></collision>") == 3);
-  REQUIRE(shapes("<collision name=\"x\"><origin xyz=\"0 0 0.5\"/><geometry><sphere radius=\"0.1\"/></geometry></collision>",
-                 "<collision><origin xyz=\"0 0 -0.5\"/><geometry><sphere radius=\"0.1\"/></geometry></collision>") == 3);
+                 "<collision><origin xyz=\"0 0 -0.5\"/><geometry><sphere radius=\"0.1\"/></geometry></collision>") ==
+          3);
+  REQUIRE(
+      shapes("<collision name=\"x\"><origin xyz=\"0 0 0.5\"/><geometry><sphere radius=\"0.1\"/></geometry></collision>",
+             "<collision><origin xyz=\"0 0 -0.5\"/><geometry><sphere radius=\"0.1\"/></geometry></collision>") == 3);
 }
 
 TEST_CASE("urdf loader loads the committed toy arm asset", "[robot][urdf]") {
@@ -294,12 +302,57 @@ TEST_CASE("urdf loader prints nothing, even when urdfdom complains", "[robot][ur
   REQUIRE(fs::file_size(out) == 0);
 }
 
+TEST_CASE("urdf loader restores the caller's console_bridge output handler", "[robot][urdf]") {
+  struct Counting : console_bridge::OutputHandler {
+    int messages = 0;
+    void log(const std::string&, console_bridge::LogLevel, const char*, int) override { ++messages; }
+  } counting;
+  console_bridge::OutputHandler* const before = console_bridge::getOutputHandler();
+  console_bridge::useOutputHandler(&counting);
+  REQUIRE_THROWS(load(urdf({"<link name=\"a\"><inertial><mass value=\"x\"/></inertial></link>"})));
+  REQUIRE(counting.messages == 0);  // urdfdom's complaints went to the loader, not to the caller's handler
+  REQUIRE(console_bridge::getOutputHandler() == &counting);
+  CONSOLE_BRIDGE_logError("after loading");
+  console_bridge::useOutputHandler(before);
+  REQUIRE(counting.messages == 1);
+}
+
+TEST_CASE("urdf loader keeps '%' in names and never lets urdfdom read it as a printf format", "[robot][urdf]") {
+  // urdfdom passes messages quoting the file to console_bridge as printf formats: "%s" or "%n" there would crash
+  const robot::Model m = load(urdf({
+      "<link name=\"a%n\"><visual name=\"v%s\"><geometry><mesh filename=\"package://r/a%20b.stl\"/></geometry>",
+      "<material name=\"m%d\"><color rgba=\"1 0 0 1\"/></material></visual></link>",
+      "<link name=\"b&#37;s\"/>",
+      "<joint name=\"j%s\" type=\"fixed\"><parent link=\"a%n\"/><child link=\"b%s\"/></joint>",
+  }));
+  REQUIRE(m.links()[0].name == "a%n");
+  REQUIRE(m.links()[0].visuals[0].name == "v%s");
+  REQUIRE(m.links()[0].visuals[0].geometry.mesh_filename == "package://r/a%20b.stl");
+  REQUIRE(m.links()[0].visuals[0].material == "m%d");
+  REQUIRE(m.links()[1].name == "b%s");
+  REQUIRE(m.joints()[0].name == "j%s");
+  REQUIRE_THROWS_WITH(
+      load(urdf({"<link name=\"a\">",
+                 "<visual><geometry><box size=\"%s%s%s%s%s%s%s%s%s%s%n\"/></geometry></visual></link>"})),
+      Contains("robot.urdf:3: link 'a': visual 0 failed to parse (Unable to parse component "
+               "[%s%s%s%s%s%s%s%s%s%s%n]"));
+}
+
 // ---- what it refuses ----
 
+TEST_CASE("urdf loader rejects duplicate link and joint names", "[robot][urdf]") {
+  REQUIRE_THROWS_WITH(load(urdf({"<link name=\"a\"/>", "<link name=\"a\"/>"})),
+                      "robot.urdf:3: link 'a' is declared twice (first at line 2)");
+  REQUIRE_THROWS_WITH(load(urdf({"<link name=\"a\"/>", "<link name=\"b\"/>", "<link name=\"c\"/>",
+                                 "<joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>",
+                                 "<joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"c\"/></joint>"})),
+                      "robot.urdf:6: joint 'j' is declared twice (first at line 5)");
+}
+
 TEST_CASE("urdf loader rejects a link whose shape did not parse", "[robot][urdf]") {
-  REQUIRE_THROWS_WITH(load(urdf({"<link name=\"arm\">", "<visual><geometry><box size=\"a b c\"/></geometry></visual>",
-                                 "</link>"})),
-                      Contains("robot.urdf:3: link 'arm': visual 0 failed to parse (Unable to parse component [a]"));
+  REQUIRE_THROWS_WITH(
+      load(urdf({"<link name=\"arm\">", "<visual><geometry><box size=\"a b c\"/></geometry></visual>", "</link>"})),
+      Contains("robot.urdf:3: link 'arm': visual 0 failed to parse (Unable to parse component [a]"));
   REQUIRE_THROWS_WITH(load(urdf({"<link name=\"arm\">", "<collision><geometry><capsule radius=\"1\" length=\"1\"/>",
                                  "</geometry></collision></link>"})),
                       "robot.urdf:3: link 'arm': collision 0 failed to parse (Unknown geometry type 'capsule')");
@@ -308,9 +361,9 @@ TEST_CASE("urdf loader rejects a link whose shape did not parse", "[robot][urdf]
 }
 
 TEST_CASE("urdf loader rejects an inertial that did not parse", "[robot][urdf]") {
-  REQUIRE_THROWS_WITH(load(urdf({"<link name=\"arm\">", "<inertial>", "<mass value=\"abc\"/>", kInertia,
-                                 "</inertial></link>"})),
-                      "robot.urdf:3: link 'arm': inertial failed to parse (Inertial: mass [abc] is not a float)");
+  REQUIRE_THROWS_WITH(
+      load(urdf({"<link name=\"arm\">", "<inertial>", "<mass value=\"abc\"/>", kInertia, "</inertial></link>"})),
+      "robot.urdf:3: link 'arm': inertial failed to parse (Inertial: mass [abc] is not a float)");
   REQUIRE_THROWS_WITH(load(urdf({"<link name=\"arm\">", "<inertial><mass value=\"1\"/></inertial></link>"})),
                       Contains("robot.urdf:3: link 'arm': inertial failed to parse (Inertial element must have"));
 }
@@ -318,9 +371,10 @@ TEST_CASE("urdf loader rejects an inertial that did not parse", "[robot][urdf]")
 TEST_CASE("urdf loader rejects a shape without geometry or with two", "[robot][urdf]") {
   REQUIRE_THROWS_WITH(load(urdf({"<link name=\"a\">", "<visual/></link>"})),
                       "robot.urdf:3: link 'a' visual 0 has no <geometry>");
-  REQUIRE_THROWS_WITH(load(urdf({"<link name=\"a\"><collision>",
-                                 "<geometry><box size=\"1 1 1\"/><sphere radius=\"1\"/></geometry></collision></link>"})),
-                      "robot.urdf:3: link 'a' collision 0: <geometry> must hold exactly one shape, it holds 2");
+  REQUIRE_THROWS_WITH(
+      load(urdf({"<link name=\"a\"><collision>",
+                 "<geometry><box size=\"1 1 1\"/><sphere radius=\"1\"/></geometry></collision></link>"})),
+      "robot.urdf:3: link 'a' collision 0: <geometry> must hold exactly one shape, it holds 2");
 }
 
 TEST_CASE("urdf loader rejects a second inertial, which urdfdom ignores", "[robot][urdf]") {
@@ -330,11 +384,11 @@ TEST_CASE("urdf loader rejects a second inertial, which urdfdom ignores", "[robo
 }
 
 TEST_CASE("urdf loader rejects a zero axis", "[robot][urdf]") {
-  REQUIRE_THROWS_WITH(load(urdf({"<link name=\"a\"/>", "<link name=\"b\"/>",
-                                 "<joint name=\"j2\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>",
-                                 "<axis xyz=\"0 0 0\"/><limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/>",
-                                 "</joint>"})),
-                      "robot.urdf:4: joint 'j2': axis is zero");
+  REQUIRE_THROWS_WITH(
+      load(urdf({"<link name=\"a\"/>", "<link name=\"b\"/>",
+                 "<joint name=\"j2\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>",
+                 "<axis xyz=\"0 0 0\"/><limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/>", "</joint>"})),
+      "robot.urdf:4: joint 'j2': axis is zero");
 }
 
 TEST_CASE("urdf loader rejects a lower limit above the upper limit", "[robot][urdf]") {
@@ -352,15 +406,15 @@ TEST_CASE("urdf loader rejects NaN and infinity in an origin", "[robot][urdf]") 
   REQUIRE_THROWS_WITH(load(urdf({"<link name=\"a\"><visual>", "<origin rpy=\"0 0 -inf\"/>",
                                  "<geometry><box size=\"1 1 1\"/></geometry></visual></link>"})),
                       "robot.urdf:3: link 'a' visual 0: origin rpy '0 0 -inf' has a non-finite number");
-  REQUIRE_THROWS_WITH(load(urdf({"<link name=\"a\"><inertial>", "<mass value=\"NaN\"/>", kInertia,
-                                 "</inertial></link>"})),
-                      "robot.urdf:3: link 'a' inertial: mass value 'NaN' has a non-finite number");
+  REQUIRE_THROWS_WITH(
+      load(urdf({"<link name=\"a\"><inertial>", "<mass value=\"NaN\"/>", kInertia, "</inertial></link>"})),
+      "robot.urdf:3: link 'a' inertial: mass value 'NaN' has a non-finite number");
 }
 
 TEST_CASE("urdf loader rejects a negative mass and a non-positive size", "[robot][urdf]") {
-  REQUIRE_THROWS_WITH(load(urdf({"<link name=\"a\">", "<inertial><mass value=\"-1\"/>", kInertia,
-                                 "</inertial></link>"})),
-                      Contains("robot.urdf:3: link 'a': negative mass"));
+  REQUIRE_THROWS_WITH(
+      load(urdf({"<link name=\"a\">", "<inertial><mass value=\"-1\"/>", kInertia, "</inertial></link>"})),
+      Contains("robot.urdf:3: link 'a': negative mass"));
   REQUIRE_THROWS_WITH(load(urdf({"<link name=\"a\">", "<visual><geometry><box size=\"1 1 1\"/></geometry></visual>",
                                  "<visual><geometry><box size=\"1 0 1\"/></geometry></visual></link>"})),
                       "robot.urdf:4: link 'a' visual 1: box size must be three positive numbers");
@@ -421,10 +475,11 @@ TEST_CASE("urdf loader rejects an unsupported joint type", "[robot][urdf]") {
 }
 
 TEST_CASE("urdf loader rejects a joint that urdfdom fails to parse, with urdfdom's reason", "[robot][urdf]") {
-  REQUIRE_THROWS_WITH(load(urdf({"<link name=\"a\"/>", "<link name=\"b\"/>",
-                                 "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/></joint>"})),
-                      "robot.urdf:4: joint 'j': failed to parse (Joint [j] is of type REVOLUTE but it does not "
-                      "specify limits)");
+  REQUIRE_THROWS_WITH(
+      load(urdf({"<link name=\"a\"/>", "<link name=\"b\"/>",
+                 "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/></joint>"})),
+      "robot.urdf:4: joint 'j': failed to parse (Joint [j] is of type REVOLUTE but it does not "
+      "specify limits)");
 }
 
 TEST_CASE("urdf loader rejects a material that is not defined", "[robot][urdf]") {
@@ -444,27 +499,4 @@ TEST_CASE("urdf loader refuses a million nested elements instead of crashing", "
   std::string deep = "<robot name=\"r\">";
   for (int i = 0; i < 1000000; ++i) deep += "<a>";
   REQUIRE_THROWS_WITH(load(deep), "robot.urdf:1: XML elements nested deeper than 100 levels");
-}
-
-TEST_CASE("urdf loader refuses a missing file, a directory and a FIFO", "[robot][urdf]") {
-  TempDir dir;
-  const std::string missing = (dir.path / "missing.urdf").string();
-  REQUIRE_THROWS_WITH(robot::loadUrdfFile(missing), missing + ": no such file");
-  REQUIRE_THROWS_WITH(robot::loadUrdfFile(dir.path.string()), dir.path.string() + ": is a directory, not a robot file");
-  const std::string fifo = (dir.path / "pipe.urdf").string();
-  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
-  REQUIRE_THROWS_WITH(robot::loadUrdfFile(fifo), fifo + ": is a FIFO, not a robot file");  // must not block
-}
-
-TEST_CASE("urdf loader refuses a file larger than the size limit", "[robot][urdf]") {
-  TempDir dir;
-  const std::string path = dir.write("big.urdf", urdf({"<link name=\"a\"/>"}));
-  const auto size = std::to_string(fs::file_size(path));
-  robot::UrdfLoadOptions options;
-  options.max_bytes = 10;
-  REQUIRE_THROWS_WITH(robot::loadUrdfFile(path, options),
-                      path + ": file is " + size + " bytes, larger than the limit of 10 bytes");
-  REQUIRE_THROWS_WITH(robot::loadUrdfString(urdf({"<link name=\"a\"/>"}), "s", options),
-                      "s: text is " + size + " bytes, larger than the limit of 10 bytes");
-  REQUIRE(robot::loadUrdfFile(path).links().size() == 1);
 }

@@ -1,11 +1,18 @@
 // The pre-parse guards: bounded file reading and the linear XML scan that keeps TinyXML away from bad input.
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "robot/model.h"
+#include "robot/urdf_loader.h"
 #include "robot/xml_guard.h"
 
 using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -17,6 +24,23 @@ std::string nested(int depth, const char* open = "<a>", const char* close = "</a
   for (int i = 0; i < depth; ++i) s += close;
   return s;
 }
+
+const std::string kOneLink = "<robot name=\"r\">\n<link name=\"a\"/>\n</robot>\n";
+
+// a temporary directory, removed with everything in it
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::string tmpl = (fs::temp_directory_path() / "xml_guard_test.XXXXXX").string();
+    REQUIRE(::mkdtemp(tmpl.data()) != nullptr);
+    path = tmpl;
+  }
+  ~TempDir() { fs::remove_all(path); }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(path / name, std::ios::binary) << text;
+    return (path / name).string();
+  }
+};
 
 }  // namespace
 
@@ -105,4 +129,27 @@ TEST_CASE("xml guard refuses a DOCTYPE internal subset that TinyXML would cut sh
 
 TEST_CASE("robot file reader refuses a device without opening it for reading", "[robot][xml]") {
   REQUIRE_THROWS_WITH(robot::readRobotFile("/dev/null", 100), "/dev/null: is a character device, not a robot file");
+}
+
+TEST_CASE("robot file reader refuses a missing file, a directory and a FIFO, without blocking", "[robot][xml]") {
+  TempDir dir;
+  const std::string missing = (dir.path / "missing.urdf").string();
+  REQUIRE_THROWS_WITH(robot::loadUrdfFile(missing), missing + ": no such file");
+  REQUIRE_THROWS_WITH(robot::loadUrdfFile(dir.path.string()), dir.path.string() + ": is a directory, not a robot file");
+  const std::string fifo = (dir.path / "pipe.urdf").string();
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  REQUIRE_THROWS_WITH(robot::loadUrdfFile(fifo), fifo + ": is a FIFO, not a robot file");  // must not block
+}
+
+TEST_CASE("robot file reader refuses a file larger than the size limit", "[robot][xml]") {
+  TempDir dir;
+  const std::string path = dir.write("big.urdf", kOneLink);
+  const auto size = std::to_string(fs::file_size(path));
+  robot::UrdfLoadOptions options;
+  options.max_bytes = 10;
+  REQUIRE_THROWS_WITH(robot::loadUrdfFile(path, options),
+                      path + ": file is " + size + " bytes, larger than the limit of 10 bytes");
+  REQUIRE_THROWS_WITH(robot::loadUrdfString(kOneLink, "s", options),
+                      "s: text is " + size + " bytes, larger than the limit of 10 bytes");
+  REQUIRE(robot::loadUrdfFile(path).links().size() == 1);
 }

@@ -24,6 +24,33 @@ void BM_WorldSetConfigurationAndRead(benchmark::State& state) {
 }
 BENCHMARK(BM_WorldSetConfigurationAndRead);
 
+// the two halves of the above, for a breakdown
+void BM_WorldSetConfiguration(benchmark::State& state) {
+  sim::World world(bench::toyArm());
+  const auto& qs = bench::toyArmConfigurations();
+  size_t i = 0;
+  const auto before = bench::allocationCount();
+  for (auto _ : state) {
+    world.setConfiguration(qs[i++ & 1023]);
+    benchmark::ClobberMemory();
+  }
+  bench::reportAllocations(state, before);
+}
+BENCHMARK(BM_WorldSetConfiguration);
+
+void BM_WorldReadLinkPoses(benchmark::State& state) {
+  sim::World world(bench::toyArm());
+  world.setConfiguration(bench::toyArmConfigurations()[0]);
+  const auto before = bench::allocationCount();
+  for (auto _ : state) {
+    const std::vector<robot::Pose>& X_WL = world.readLinkPoses();
+    benchmark::DoNotOptimize(X_WL.data());
+    benchmark::ClobberMemory();
+  }
+  bench::reportAllocations(state, before);
+}
+BENCHMARK(BM_WorldReadLinkPoses);
+
 void BM_BulletSetJointPosAndForwardKinematics(benchmark::State& state) {
   sim::World world(bench::toyArm());
   btMultiBody& mb = *world.multibody();
@@ -67,6 +94,7 @@ BENCHMARK(BM_WorldMotorStepAndRead);
 void BM_BulletBareStep(benchmark::State& state) {
   sim::World world(bench::toyArm());
   world.setConfiguration(kHold);
+  world.step();  // the motors' speed clamps as the World's own step leaves them, so both solve the same rows
   btMultiBodyDynamicsWorld& dw = *world.dynamicsWorld();
   const double dt = world.config().timestep;
   const auto before = bench::allocationCount();
