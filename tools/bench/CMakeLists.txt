@@ -1,7 +1,7 @@
 # tools/bench: Google Benchmark measurements of the real code paths, with KDL as a reference (benchmark-only
 # dependency). Build with -DROBOSANDBOX_BUILD_BENCH=ON; run build/tools/bench/robosandbox_bench.
 find_package(benchmark REQUIRED)
-pkg_check_modules(KDL REQUIRED IMPORTED_TARGET orocos-kdl kdl_parser)
+include(${CMAKE_CURRENT_SOURCE_DIR}/find_kdl.cmake)  # PkgConfig::KDL
 
 add_executable(robosandbox_bench
   bench_main.cpp
