@@ -52,7 +52,9 @@ class MedianReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs)
       if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
-        median_ns[r.run_name.function_name] = r.GetAdjustedRealTime();  // the time unit is ns throughout
+        // CPU time: every benchmark is single-threaded, and CPU time is what another process on a shared
+        // machine disturbs least (the time unit is ns throughout)
+        median_ns[r.run_name.function_name] = r.GetAdjustedCPUTime();
     ConsoleReporter::ReportRuns(runs);
   }
 };
@@ -69,12 +71,15 @@ bool target(const char* what, double value, double limit, const char* unit) {
 int main(int argc, char** argv) {
   // medians of repeated runs unless the caller asks otherwise
   std::vector<char*> args(argv, argv + argc);
-  std::string reps = "--benchmark_repetitions=9", agg = "--benchmark_report_aggregates_only=true";
+  // and interleaved in random order, so that a disturbance hits a benchmark and its baseline alike
+  std::string reps = "--benchmark_repetitions=9", agg = "--benchmark_report_aggregates_only=true",
+              mix = "--benchmark_enable_random_interleaving=true";
   bool has_reps = false;
   for (int i = 1; i < argc; ++i) has_reps |= std::string(argv[i]).rfind("--benchmark_repetitions", 0) == 0;
   if (!has_reps) {
     args.push_back(reps.data());
     args.push_back(agg.data());
+    args.push_back(mix.data());
   }
   int n = static_cast<int>(args.size());
   benchmark::Initialize(&n, args.data());
@@ -85,7 +90,7 @@ int main(int argc, char** argv) {
 
   const auto& m = reporter.median_ns;
   auto has = [&](const char* a) { return m.count(a) > 0; };
-  std::printf("\nTargets (medians of this run):\n");
+  std::printf("\nTargets (medians of CPU time in this run):\n");
   bool all = true;
   if (has("BM_ClosedFormEndEffector"))
     all &= target("closed-form T(q) of the end effector", m.at("BM_ClosedFormEndEffector"), 25, " ns");
