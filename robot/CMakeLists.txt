@@ -13,6 +13,7 @@ add_library(robosandbox_robot STATIC
   urdf_writer.cpp
   xml_guard.cpp
   urdf_loader.cpp
+  urdf_scan.cpp
 )
 add_library(robosandbox::robot ALIAS robosandbox_robot)
 target_include_directories(robosandbox_robot PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,7 +1,9 @@
 #include "robot/urdf_writer.h"
 
 #include <charconv>
+#include <set>
 #include <sstream>
+#include <vector>
 
 namespace robot {
 namespace {
@@ -55,31 +57,58 @@ void writeGeometry(std::ostringstream& out, const Geometry& g) {
   out << "</geometry>\n";
 }
 
-void writeElement(std::ostringstream& out, const char* tag, const Shape& s, const Pose& X_LG, const Geometry& g) {
+// `material`: the name the visual's colour is defined under, or empty for no <material> element.
+void writeElement(std::ostringstream& out, const char* tag, const Shape& s, const std::string& material,
+                  const Pose& X_LG, const Geometry& g) {
   out << "    <" << tag;
   if (!s.name.empty()) out << " name=\"" << escaped(s.name) << "\"";
   out << ">\n      " << origin(X_LG) << "\n";
   writeGeometry(out, g);
-  if (s.rgba) {
+  if (!material.empty()) {
     const Eigen::Vector4d& c = *s.rgba;
-    out << "      <material name=\"" << escaped(s.material.empty() ? "color" : s.material) << "\"><color rgba=\""
-        << formatShortest(c[0]) << " " << formatShortest(c[1]) << " " << formatShortest(c[2]) << " "
-        << formatShortest(c[3]) << "\"/></material>\n";
-  } else if (!s.material.empty() && std::string(tag) == "visual") {
-    out << "      <material name=\"" << escaped(s.material) << "\"/>\n";
+    out << "      <material name=\"" << escaped(material) << "\"><color rgba=\"" << formatShortest(c[0]) << " "
+        << formatShortest(c[1]) << " " << formatShortest(c[2]) << " " << formatShortest(c[3]) << "\"/></material>\n";
   }
   out << "    </" << tag << ">\n";
 }
 
-// a capsule becomes a cylinder plus spheres centred on the ends of its axis
-void writeShape(std::ostringstream& out, const char* tag, const Shape& s) {
-  writeElement(out, tag, s, s.X_LG, s.geometry);
+// a capsule becomes a cylinder plus spheres centred on the ends of its axis, all three with the same material
+void writeShape(std::ostringstream& out, const char* tag, const Shape& s, const std::string& material = {}) {
+  writeElement(out, tag, s, material, s.X_LG, s.geometry);
   if (s.geometry.type != GeometryType::Capsule) return;
   const Geometry cap = Geometry::sphere(s.geometry.radius);
   for (double end : {0.5, -0.5}) {
     const Pose X_LS = s.X_LG * Pose::translation({0, 0, end * s.geometry.length});
-    writeElement(out, tag, s, X_LS, cap);
+    writeElement(out, tag, s, material, X_LS, cap);
   }
+}
+
+// The material name written for each visual of each link. urdfdom and the tools built on it resolve materials by
+// name across the whole file, so an unnamed coloured visual gets a name of its own, "<link>_visual<i>" (made unique
+// against every name in use). A visual without a colour gets none: a material must define a colour or a texture,
+// and a bare reference to one defined nowhere is refused.
+std::vector<std::vector<std::string>> materialNames(const Model& model) {
+  std::set<std::string> taken;
+  for (const Link& l : model.links())
+    for (const Shape& s : l.visuals)
+      if (s.rgba && !s.material.empty()) taken.insert(s.material);
+  std::vector<std::vector<std::string>> names;
+  for (const Link& l : model.links()) {
+    std::vector<std::string>& link_names = names.emplace_back();
+    for (size_t i = 0; i < l.visuals.size(); ++i) {
+      const Shape& s = l.visuals[i];
+      if (!s.rgba || !s.material.empty()) {
+        link_names.push_back(s.rgba ? s.material : std::string());
+        continue;
+      }
+      const std::string base = l.name + "_visual" + std::to_string(i);
+      std::string name = base;
+      for (int k = 2; taken.count(name); ++k) name = base + "_" + std::to_string(k);
+      taken.insert(name);
+      link_names.push_back(name);
+    }
+  }
+  return names;
 }
 
 }  // namespace
@@ -98,7 +127,9 @@ std::string writeUrdf(const Model& model) {
       << "<!-- capsules are written as a cylinder plus two spheres; links named <joint>_frame are massless frames on\n"
       << "     a joint's axis, joined by a fixed <joint>_offset joint to the link whose frame is off the axis -->\n"
       << "<robot name=\"" << escaped(model.name()) << "\">\n";
-  for (const Link& l : model.links()) {
+  const std::vector<std::vector<std::string>> materials = materialNames(model);
+  for (size_t li = 0; li < model.links().size(); ++li) {
+    const Link& l = model.links()[li];
     out << "  <link name=\"" << escaped(l.name) << "\">\n";
     if (l.inertial) {
       const Inertial& in = *l.inertial;
@@ -110,7 +141,7 @@ std::string writeUrdf(const Model& model) {
           << formatShortest(I(1, 2)) << "\" izz=\"" << formatShortest(I(2, 2)) << "\"/>\n"
           << "    </inertial>\n";
     }
-    for (const Shape& s : l.visuals) writeShape(out, "visual", s);
+    for (size_t i = 0; i < l.visuals.size(); ++i) writeShape(out, "visual", l.visuals[i], materials[li][i]);
     for (const Shape& s : l.collisions) writeShape(out, "collision", s);
     out << "  </link>\n";
   }

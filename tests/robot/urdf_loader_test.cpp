@@ -488,6 +488,13 @@ TEST_CASE("urdf loader rejects a material that is not defined", "[robot][urdf]")
                       "robot.urdf:3: link 'a' visual 0: material 'nope' is not defined");
 }
 
+TEST_CASE("urdf loader names the top-level material urdfdom refuses", "[robot][urdf]") {
+  REQUIRE_THROWS_WITH(load(urdf({"<material name=\"m\"/>", "<link name=\"a\"/>"})),
+                      Contains("robot.urdf:2: material 'm' failed to parse ("));
+  REQUIRE_THROWS_WITH(load(urdf({"<material/>", "<link name=\"a\"/>"})),
+                      Contains("robot.urdf:2: a material failed to parse ("));
+}
+
 TEST_CASE("urdf loader rejects malformed XML with TinyXML's reason and line", "[robot][urdf]") {
   REQUIRE_THROWS_WITH(load("<robot name=\"r\">\n<link name=\"a\">\n</robot>\n"),
                       Contains("robot.urdf:3: XML error: Error reading end tag"));

@@ -1,0 +1,430 @@
+// The TinyXML reading of a URDF text: the scan that checks it element by element before urdfdom runs, and the
+// texts urdfdom is given, with every '%' hidden.
+#include "robot/urdf_scan.h"
+
+#include <tinyxml.h>
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "robot/model.h"
+
+namespace robot {
+namespace {
+
+// Replaces every '%' by a placeholder character the document does not contain, and back (see UrdfScan::hide).
+struct Percent {
+  std::string placeholder;  // empty: the document has no '%', nothing is replaced
+
+  static std::string replaced(std::string s, const std::string& from, const std::string& to) {
+    if (from.empty()) return s;
+    for (size_t i = s.find(from); i != std::string::npos; i = s.find(from, i + to.size()))
+      s.replace(i, from.size(), to);
+    return s;
+  }
+  std::string hide(const std::string& s) const { return placeholder.empty() ? s : replaced(s, "%", placeholder); }
+  std::string restore(const std::string& s) const { return placeholder.empty() ? s : replaced(s, placeholder, "%"); }
+
+  // calls f on every attribute value and text of the tree at `root`, iteratively
+  template <class F>
+  static void forEachString(TiXmlNode* root, F f) {
+    std::vector<TiXmlNode*> stack{root};
+    while (!stack.empty()) {
+      TiXmlNode* n = stack.back();
+      stack.pop_back();
+      for (TiXmlNode* c = n->FirstChild(); c; c = c->NextSibling()) stack.push_back(c);
+      if (TiXmlElement* e = n->ToElement())
+        for (TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next()) f(*a);
+      if (TiXmlText* t = n->ToText()) f(*t);
+    }
+  }
+
+  Percent() = default;
+
+  // a placeholder for the document (when it needs one): a private-use character it does not contain
+  explicit Percent(TiXmlDocument& doc) {
+    bool any = false;
+    forEachString(&doc, [&](auto& node) { any = any || node.ValueStr().find('%') != std::string::npos; });
+    if (!any) return;
+    std::string all;
+    forEachString(&doc, [&](auto& node) { all += node.ValueStr() + '\n'; });
+    for (unsigned cp = 0xE000; placeholder.empty() || all.find(placeholder) != std::string::npos; ++cp)
+      placeholder = {static_cast<char>(0xE0 | (cp >> 12)), static_cast<char>(0x80 | ((cp >> 6) & 0x3F)),
+                     static_cast<char>(0x80 | (cp & 0x3F))};
+  }
+
+  // the text urdfdom is given for a tree: printed, '%' hidden
+  std::string text(const TiXmlDocument& doc) const {
+    TiXmlDocument copy(doc);
+    if (!placeholder.empty()) forEachString(&copy, [&](auto& node) { node.SetValue(hide(node.ValueStr())); });
+    TiXmlPrinter printer;
+    copy.Accept(&printer);
+    return printer.Str();
+  }
+};
+
+// The numbers of a whitespace-separated attribute value, or nothing if it is not such a list.
+std::optional<std::vector<double>> numbers(const std::string& text) {
+  std::vector<double> v;
+  const char* p = text.data();
+  const char* const end = p + text.size();
+  for (;;) {
+    while (p != end && std::isspace(static_cast<unsigned char>(*p))) ++p;
+    if (p == end) return v;
+    if (*p == '+') ++p;
+    double x = 0;
+    const auto res = std::from_chars(p, end, x);
+    if (res.ec != std::errc() || (res.ptr != end && !std::isspace(static_cast<unsigned char>(*res.ptr))))
+      return std::nullopt;
+    v.push_back(x);
+    p = res.ptr;
+  }
+}
+
+// Refuses "nan" and "inf" in any numeric attribute of the subtree at `root` (urdfdom 3.0 happens to reject them
+// with a vague message; a later version may not reject them at all).
+void checkFinite(const TiXmlElement* root, const std::string& label, const UrdfErrors& err) {
+  static const std::set<std::string> numeric = {"origin",      "axis",   "limit", "dynamics", "safety_controller",
+                                                "calibration", "mimic",  "mass",  "inertia",  "box",
+                                                "cylinder",    "sphere", "mesh",  "color"};
+  static const std::set<std::string> text_attributes = {"name", "link", "joint", "filename", "type"};
+  std::vector<const TiXmlElement*> stack{root};
+  while (!stack.empty()) {
+    const TiXmlElement* e = stack.back();
+    stack.pop_back();
+    for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) stack.push_back(c);
+    if (!numeric.count(e->ValueStr())) continue;
+    for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+      if (text_attributes.count(a->Name())) continue;
+      const auto v = numbers(a->ValueStr());
+      if (!v) continue;  // not numbers at all: urdfdom explains that
+      for (double x : *v)
+        if (!std::isfinite(x))
+          err.fail(e->Row(), label + ": " + e->ValueStr() + " " + a->Name() + " " + quoted(a->ValueStr()) +
+                                 " has a non-finite number");
+    }
+  }
+}
+
+// The name attribute of a link or joint, which must be present and not empty.
+std::string requireName(const TiXmlElement* e, const char* what, const UrdfErrors& err) {
+  const char* name = e->Attribute("name");
+  if (!name) err.fail(e->Row(), std::string("a ") + what + " has no name attribute");
+  if (!*name) err.fail(e->Row(), std::string("a ") + what + " has an empty name");
+  return name;
+}
+
+// Refuses a second `tag` child, which urdfdom would silently ignore.
+void atMostOne(const TiXmlElement* e, const char* tag, const std::string& label, const UrdfErrors& err) {
+  const TiXmlElement* first = e->FirstChildElement(tag);
+  if (first && first->NextSiblingElement(tag))
+    err.fail(first->NextSiblingElement(tag)->Row(), label + " has more than one <" + tag + ">");
+}
+
+// The rgba of a <material> element's <color>, if it has one.
+std::optional<Eigen::Vector4d> colorOf(const TiXmlElement* material, const std::string& label,
+                                       const UrdfErrors& err) {
+  const TiXmlElement* color = material->FirstChildElement("color");
+  if (!color || !color->Attribute("rgba")) return std::nullopt;
+  const auto v = numbers(color->Attribute("rgba"));
+  if (!v || v->size() != 4)
+    err.fail(color->Row(), label + ": color rgba " + quoted(color->Attribute("rgba")) + " is not four numbers");
+  return Eigen::Vector4d((*v)[0], (*v)[1], (*v)[2], (*v)[3]);
+}
+
+// Whether a <material> element defines a material (a colour or a texture file) rather than naming one.
+bool definesMaterial(const TiXmlElement* material) {
+  const TiXmlElement* texture = material->FirstChildElement("texture");
+  return material->FirstChildElement("color") || (texture && texture->Attribute("filename"));
+}
+
+// The elements behind a ScannedLink, copied into the robots urdfdom is given to parse one part alone.
+struct LinkXml {
+  const TiXmlElement* xml;
+  const TiXmlElement* inertial;
+  std::vector<const TiXmlElement*> visuals, collisions;
+};
+
+// What the scan found; the *_xml vectors run parallel to the scanned ones.
+struct Scanned {
+  std::string robot_name;
+  int robot_line = 0;
+  std::vector<ScannedMaterial> materials;
+  std::vector<const TiXmlElement*> material_xml;
+  std::vector<ScannedLink> links;
+  std::vector<LinkXml> link_xml;
+  std::vector<ScannedJoint> joints;
+  std::vector<const TiXmlElement*> joint_xml;
+};
+
+// Checks the tree top-down, then the links and joints in file order, then that they form one tree.
+class Scanner {
+ public:
+  explicit Scanner(const UrdfErrors& err) : err_(err) {}
+
+  Scanned scan(const TiXmlDocument& doc) {
+    const TiXmlElement* robot = doc.RootElement();
+    if (!robot) err_.fail(0, "no <robot> element");
+    if (robot->ValueStr() != "robot")
+      err_.fail(robot->Row(), "the root element is <" + robot->ValueStr() + ">, not <robot>");
+    if (const TiXmlElement* second = robot->NextSiblingElement())
+      err_.fail(second->Row(), "a second root element <" + second->ValueStr() + "> after <robot>");
+    scan_.robot_line = robot->Row();
+    if (!robot->Attribute("name")) err_.fail(robot->Row(), "the robot has no name attribute");
+    if (!*robot->Attribute("name")) err_.fail(robot->Row(), "the robot has an empty name");
+    scan_.robot_name = robot->Attribute("name");
+
+    // urdfdom reads every top-level material before any link, wherever it stands in the file
+    for (const TiXmlElement* m = robot->FirstChildElement("material"); m; m = m->NextSiblingElement("material")) {
+      const char* name = m->Attribute("name");
+      scan_.materials.push_back({m->Row(), name ? std::optional<std::string>(name) : std::nullopt});
+      scan_.material_xml.push_back(m);
+      if (!name) continue;  // urdfdom reports it
+      const std::string label = "material " + quoted(name);
+      checkFinite(m, label, err_);
+      if (!top_colors_.emplace(name, colorOf(m, label, err_)).second) err_.fail(m->Row(), label + " is declared twice");
+    }
+    for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+      if (e->ValueStr() == "link") scanLink(e);
+      if (e->ValueStr() == "joint") scanJoint(e);
+    }
+    if (scan_.links.empty()) err_.fail(robot->Row(), "robot " + quoted(robot->Attribute("name")) + " has no links");
+    checkTree();
+    return std::move(scan_);
+  }
+
+ private:
+  void scanLink(const TiXmlElement* e) {
+    ScannedLink link{requireName(e, "link", err_), e->Row(), std::nullopt, {}, {}};
+    LinkXml xml{e, nullptr, {}, {}};
+    const std::string where = "link " + quoted(link.name);
+    const auto dup = link_index_.find(link.name);
+    if (dup != link_index_.end())
+      err_.fail(e->Row(), where + " is declared twice (first at line " +
+                              std::to_string(scan_.links[dup->second].line) + ")");
+    atMostOne(e, "inertial", where, err_);
+    xml.inertial = e->FirstChildElement("inertial");
+    if (xml.inertial) {
+      link.inertial_line = xml.inertial->Row();
+      atMostOne(xml.inertial, "origin", where + " inertial", err_);
+      checkFinite(xml.inertial, where + " inertial", err_);
+    }
+    for (const char* tag : {"visual", "collision"}) {
+      const bool visual = std::string(tag) == "visual";
+      auto& shapes = visual ? link.visuals : link.collisions;
+      auto& elements = visual ? xml.visuals : xml.collisions;
+      for (const TiXmlElement* s = e->FirstChildElement(tag); s; s = s->NextSiblingElement(tag)) {
+        shapes.push_back(scanShape(s, where + " " + tag + " " + std::to_string(shapes.size())));
+        elements.push_back(s);
+      }
+    }
+    link_index_.emplace(link.name, scan_.links.size());
+    scan_.links.push_back(std::move(link));
+    scan_.link_xml.push_back(std::move(xml));
+  }
+
+  ScannedShape scanShape(const TiXmlElement* e, const std::string& label) {
+    ScannedShape s{e->Row(), label, std::nullopt};
+    atMostOne(e, "origin", label, err_);
+    atMostOne(e, "geometry", label, err_);
+    const TiXmlElement* g = e->FirstChildElement("geometry");
+    if (!g) err_.fail(e->Row(), label + " has no <geometry>");
+    int shapes = 0;
+    for (const TiXmlElement* c = g->FirstChildElement(); c; c = c->NextSiblingElement()) ++shapes;
+    if (shapes != 1)
+      err_.fail(g->Row(), label + ": <geometry> must hold exactly one shape, it holds " + std::to_string(shapes));
+    checkFinite(e, label, err_);
+    const TiXmlElement* m = e->FirstChildElement("material");
+    if (e->ValueStr() != "visual" || !m || !m->Attribute("name")) return s;
+    atMostOne(e, "material", label, err_);
+    // the visual's own colour first, then a top-level material of that name, then an earlier in-place one
+    const std::string name = m->Attribute("name");
+    const auto own = colorOf(m, label, err_);
+    const auto top = top_colors_.find(name);
+    const auto earlier = inline_colors_.find(name);
+    if (own) {
+      s.rgba = own;
+    } else if (top != top_colors_.end()) {
+      s.rgba = top->second;
+    } else if (earlier != inline_colors_.end()) {
+      s.rgba = earlier->second;
+    } else if (!definesMaterial(m)) {
+      err_.fail(m->Row(), label + ": material " + quoted(name) + " is not defined");
+    }
+    if (definesMaterial(m) && top == top_colors_.end()) inline_colors_.emplace(name, own);
+    return s;
+  }
+
+  void scanJoint(const TiXmlElement* e) {
+    ScannedJoint j{requireName(e, "joint", err_), e->Row(), {}, {}};
+    const std::string where = "joint " + quoted(j.name);
+    const auto dup = joint_index_.find(j.name);
+    if (dup != joint_index_.end())
+      err_.fail(e->Row(), where + " is declared twice (first at line " +
+                              std::to_string(scan_.joints[dup->second].line) + ")");
+    const char* type = e->Attribute("type");
+    if (!type) err_.fail(e->Row(), where + " has no type attribute");
+    const std::string t = type;
+    if (t == "floating" || t == "planar") err_.fail(e->Row(), where + ": type " + quoted(t) + " is not supported");
+    if (t != "revolute" && t != "continuous" && t != "prismatic" && t != "fixed")
+      err_.fail(e->Row(), where + ": unknown type " + quoted(t));
+    for (const char* tag : {"parent", "child", "origin", "axis", "limit", "dynamics"}) atMostOne(e, tag, where, err_);
+    for (const char* tag : {"parent", "child"}) {
+      const TiXmlElement* x = e->FirstChildElement(tag);
+      const char* link = x ? x->Attribute("link") : nullptr;
+      if (!link || !*link) err_.fail(x ? x->Row() : e->Row(), where + " has no <" + tag + " link=\"...\">");
+      (std::string(tag) == "parent" ? j.parent : j.child) = link;
+    }
+    checkFinite(e, where, err_);
+    joint_index_.emplace(j.name, scan_.joints.size());
+    scan_.joints.push_back(std::move(j));
+    scan_.joint_xml.push_back(e);
+  }
+
+  // every link named, one parent each, one root, no cycle
+  void checkTree() {
+    const size_t n = scan_.links.size();
+    std::vector<int> parent_joint(n, -1);
+    std::vector<std::vector<size_t>> children(n);
+    for (size_t ji = 0; ji < scan_.joints.size(); ++ji) {
+      const ScannedJoint& j = scan_.joints[ji];
+      const int line = j.line;
+      const std::string where = "joint " + quoted(j.name);
+      const auto p = link_index_.find(j.parent);
+      const auto c = link_index_.find(j.child);
+      if (p == link_index_.end()) err_.fail(line, where + ": parent link " + quoted(j.parent) + " does not exist");
+      if (c == link_index_.end()) err_.fail(line, where + ": child link " + quoted(j.child) + " does not exist");
+      if (p->second == c->second) err_.fail(line, where + ": link " + quoted(j.child) + " is its own parent");
+      if (parent_joint[c->second] >= 0)
+        err_.fail(line, "link " + quoted(j.child) + " has two parents: joints " +
+                            quoted(scan_.joints[parent_joint[c->second]].name) + " and " + quoted(j.name));
+      parent_joint[c->second] = static_cast<int>(ji);
+      children[p->second].push_back(c->second);
+    }
+    int root = -1;
+    for (size_t i = 0; i < n; ++i) {
+      if (parent_joint[i] >= 0) continue;
+      if (root >= 0)
+        err_.fail(scan_.links[i].line, "links " + quoted(scan_.links[root].name) + " and " +
+                                           quoted(scan_.links[i].name) +
+                                           " both have no parent; a robot has one root link");
+      root = static_cast<int>(i);
+    }
+    std::vector<bool> seen(n, false);
+    std::vector<size_t> stack;
+    if (root >= 0) stack.push_back(static_cast<size_t>(root));
+    while (!stack.empty()) {
+      const size_t i = stack.back();
+      stack.pop_back();
+      seen[i] = true;
+      for (size_t c : children[i]) stack.push_back(c);
+    }
+    for (size_t i = 0; i < n; ++i) {
+      if (seen[i]) continue;
+      // walk up from an unreachable link until a link repeats: that link is on a cycle
+      std::vector<bool> visited(n, false);
+      size_t k = i;
+      while (!visited[k]) {
+        visited[k] = true;
+        k = link_index_.at(scan_.joints[parent_joint[k]].parent);
+      }
+      std::string through;
+      size_t m = k;
+      do {
+        const ScannedJoint& j = scan_.joints[parent_joint[m]];
+        through = quoted(j.name) + (through.empty() ? "" : ", ") + through;
+        m = link_index_.at(j.parent);
+      } while (m != k);
+      err_.fail(scan_.links[k].line,
+                "link " + quoted(scan_.links[k].name) + " is part of a kinematic cycle through joints " + through);
+    }
+  }
+
+  const UrdfErrors& err_;
+  Scanned scan_;
+  std::map<std::string, size_t> link_index_, joint_index_;
+  std::map<std::string, std::optional<Eigen::Vector4d>> top_colors_, inline_colors_;
+};
+
+}  // namespace
+
+void UrdfErrors::fail(int line, std::string message) const {
+  for (char& c : message)
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+  throw ModelError(source + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + message);
+}
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+struct UrdfScan::Impl {
+  TiXmlDocument doc;
+  Percent percent;
+  Scanned scanned;
+};
+
+UrdfScan::UrdfScan(const std::string& xml, const UrdfErrors& err) : impl_(std::make_unique<Impl>()) {
+  TiXmlDocument& doc = impl_->doc;
+  doc.Parse(xml.c_str());  // as urdfdom parses it
+  if (doc.Error()) err.fail(doc.ErrorRow(), std::string("XML error: ") + doc.ErrorDesc());
+  impl_->scanned = Scanner(err).scan(doc);
+  impl_->percent = Percent(doc);
+}
+
+UrdfScan::~UrdfScan() = default;
+
+const std::string& UrdfScan::robotName() const { return impl_->scanned.robot_name; }
+int UrdfScan::robotLine() const { return impl_->scanned.robot_line; }
+const std::vector<ScannedMaterial>& UrdfScan::materials() const { return impl_->scanned.materials; }
+const std::vector<ScannedLink>& UrdfScan::links() const { return impl_->scanned.links; }
+const std::vector<ScannedJoint>& UrdfScan::joints() const { return impl_->scanned.joints; }
+
+std::string UrdfScan::hide(const std::string& s) const { return impl_->percent.hide(s); }
+std::string UrdfScan::restore(const std::string& s) const { return impl_->percent.restore(s); }
+
+std::string UrdfScan::urdfdomText(const std::string& xml) const {
+  return impl_->percent.placeholder.empty() ? xml : impl_->percent.text(impl_->doc);
+}
+
+std::string UrdfScan::urdfdomText(UrdfPart part, std::size_t index, std::size_t shape) const {
+  const Scanned& s = impl_->scanned;
+  TiXmlElement robot("robot");
+  robot.SetAttribute("name", "diagnosis");
+  if (part != UrdfPart::Material)
+    for (const TiXmlElement* m : s.material_xml) robot.InsertEndChild(*m);
+  const auto emptyLink = [&](const std::string& name) {
+    TiXmlElement link("link");
+    link.SetAttribute("name", name);
+    robot.InsertEndChild(link);
+  };
+  const auto inLink = [&](const TiXmlElement* e) {
+    if (!e) throw std::out_of_range("link " + quoted(s.links.at(index).name) + " has no inertial");
+    TiXmlElement link("link");
+    link.SetAttribute("name", s.links.at(index).name);
+    link.InsertEndChild(*e);
+    robot.InsertEndChild(link);
+  };
+  switch (part) {
+    case UrdfPart::Material:
+      emptyLink("diagnosis_link");
+      robot.InsertEndChild(*s.material_xml.at(index));
+      break;
+    case UrdfPart::Inertial: inLink(s.link_xml.at(index).inertial); break;
+    case UrdfPart::Visual: inLink(s.link_xml.at(index).visuals.at(shape)); break;
+    case UrdfPart::Collision: inLink(s.link_xml.at(index).collisions.at(shape)); break;
+    case UrdfPart::Link: robot.InsertEndChild(*s.link_xml.at(index).xml); break;
+    case UrdfPart::Joint:
+      emptyLink(s.joints.at(index).parent);
+      emptyLink(s.joints.at(index).child);
+      robot.InsertEndChild(*s.joint_xml.at(index));
+      break;
+  }
+  TiXmlDocument doc;
+  doc.InsertEndChild(robot);
+  return impl_->percent.text(doc);
+}
+
+}  // namespace robot
