@@ -65,12 +65,6 @@ JobResult runToyArmJob(const robot::Model& model, const std::vector<JobCase>& ca
   return result;
 }
 
-std::string formatQpos(const Eigen::VectorXd& q) {
-  std::string s = "[";
-  for (int i = 0; i < q.size(); ++i) s += (i ? ", " : "") + robot::formatNumber(q[i]);
-  return s + "]";
-}
-
 std::string formatFigureBlock(const CaseResult& c) {
   std::string s = "Test with qpos: " + formatQpos(c.q) + ".\n";
   for (const LinkCheck& l : c.links) s += "Link " + l.link + "'s pose is: " + robot::formatPose(l.simulated) + ".\n";

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "robot/model.h"
+#include "scenes/qpos_format.h"
 #include "sim/world.h"
 
 namespace scenes {
@@ -52,8 +53,6 @@ JobResult runToyArmJob(const robot::Model& model, const std::vector<JobCase>& ca
 
 /// The Fig. 2 print of one case: "Test with qpos: [..]." and one "Link NAME's pose is: Pose(..)." line per link.
 std::string formatFigureBlock(const CaseResult& c);
-/// A joint vector as "[a, b, c]" with six significant digits.
-std::string formatQpos(const Eigen::VectorXd& q);
 
 /// The pose log as CSV with a header: case, q1, q2, q3, link, x, y, z, qw, qx, qy, qz (simulated), the analytic
 /// pose in the same columns prefixed "fk_", position_error_m, rotation_error_rad. Full double precision.

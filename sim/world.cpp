@@ -2,6 +2,8 @@
 
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 
+#include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 
@@ -165,9 +167,40 @@ btMultiBodyDynamicsWorld* World::dynamicsWorld() { return &bt_->world; }
 void World::setMotorTargets(const Eigen::Ref<const Eigen::VectorXd>& q) {
   model_.checkConfiguration(q);
   targets_ = q;
-  for (int qi = 0; qi < model_.dof(); ++qi)
-    if (bt_->motors[qi]) bt_->motors[qi]->setPositionTarget(q[qi], config_.motor_kp);
+  for (int qi = 0; qi < model_.dof(); ++qi) {
+    if (!bt_->motors[qi]) continue;
+    bt_->motors[qi]->setPositionTarget(q[qi], config_.motor_kp);
+    bt_->motors[qi]->setVelocityTarget(0.0, config_.motor_kd);
+  }
   planBraking(q);
+}
+
+void World::trackMotorTargets(const Eigen::Ref<const Eigen::VectorXd>& q,
+                              const Eigen::Ref<const Eigen::VectorXd>& qdot) {
+  assert(q.size() == model_.dof() && qdot.size() == model_.dof());
+  for (int qi = 0; qi < model_.dof(); ++qi) {
+    const robot::Joint& j = model_.joints()[model_.movableJoints()[qi]];
+    targets_[qi] = j.limited() ? std::clamp(q[qi], j.lower, j.upper) : q[qi];
+    if (!bt_->motors[qi]) continue;
+    bt_->motors[qi]->setPositionTarget(targets_[qi], config_.motor_kp);
+    bt_->motors[qi]->setVelocityTarget(qdot[qi], config_.motor_kd);
+  }
+}
+
+void World::setJointVelocities(const Eigen::Ref<const Eigen::VectorXd>& qdot) {
+  if (qdot.size() != model_.dof())
+    throw robot::ModelError("expected " + std::to_string(model_.dof()) + " joint velocities, got " +
+                            std::to_string(qdot.size()));
+  if (!qdot.allFinite()) throw robot::ModelError("joint velocities must be finite numbers");
+  for (int qi = 0; qi < model_.dof(); ++qi) bt_->body->setJointVel(plan_.body_of_q[qi] - 1, qdot[qi]);
+}
+
+void World::readJointState(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const {
+  assert(q.size() == model_.dof() && qdot.size() == model_.dof());
+  for (int qi = 0; qi < model_.dof(); ++qi) {
+    q[qi] = bt_->body->getJointPos(plan_.body_of_q[qi] - 1);
+    qdot[qi] = bt_->body->getJointVel(plan_.body_of_q[qi] - 1);
+  }
 }
 
 void World::planBraking(const Eigen::VectorXd& q) {
@@ -186,8 +219,11 @@ void World::setConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) {
   model_.checkConfiguration(q);
   // the motors hold q; they are already there, so no braking plan is needed (and nothing is allocated)
   targets_ = q;
-  for (int qi = 0; qi < model_.dof(); ++qi)
-    if (bt_->motors[qi]) bt_->motors[qi]->setPositionTarget(q[qi], config_.motor_kp);
+  for (int qi = 0; qi < model_.dof(); ++qi) {
+    if (!bt_->motors[qi]) continue;
+    bt_->motors[qi]->setPositionTarget(q[qi], config_.motor_kp);
+    bt_->motors[qi]->setVelocityTarget(0.0, config_.motor_kd);
+  }
   btMultiBody& mb = *bt_->body;
   for (int qi = 0; qi < model_.dof(); ++qi) {
     const int link = plan_.body_of_q[qi] - 1;

@@ -92,6 +92,15 @@ class World {
   /// Points the joint motors at q (the joints then move there as the world steps). Checked like setConfiguration.
   /// Allocates (it sizes up the inertia each motor moves on the way to q).
   void setMotorTargets(const Eigen::Ref<const Eigen::VectorXd>& q);
+  /// Points the motors at q with feed-forward joint velocity qdot (rad/s or m/s) along a trajectory, without
+  /// re-planning their braking (see setMotorTargets, which a trajectory should be started with). Values outside
+  /// a joint's limits are clamped to them. Allocates nothing and never throws; q and qdot must have dof() values.
+  void trackMotorTargets(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot);
+  /// Sets the joint velocities (rad/s or m/s, q order), keeping the positions.
+  /// @throws robot::ModelError "expected N joint velocities, got M" or for a non-finite value.
+  void setJointVelocities(const Eigen::Ref<const Eigen::VectorXd>& qdot);
+  /// Writes the joint positions and velocities into q and qdot, which must have dof() entries. Allocates nothing.
+  void readJointState(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const;
   /// Advances the world by one timestep. Never throws.
   StepStatus step();
   /// Drives the joints to q with the motors, under gravity, stepping until every joint is within `tolerance`

@@ -1,61 +1,130 @@
-// robosandbox run: the built-in default job, the homework's Fig. 2 simulated in Bullet and checked.
+// robosandbox run [SCENE...] [--out DIR] [-j N] [--resume] [--shard K/N] [--tolerance T]
+// Without scenes: the built-in default job, the homework's Fig. 2 simulated and checked.
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
-#include "scenes/atomic_file.h"
-#include "scenes/toy_arm_job.h"
+#include "scenes/batch_runner.h"
+#include "scenes/builtin_scene.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 
 namespace tools {
+namespace {
+
+std::atomic<bool> g_stop{false};
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void onStopSignal(int sig) {
+  g_signal = sig;
+  g_stop.store(true);
+}
+
+// "K/N" with 1 <= K <= N
+std::pair<int, int> parseShard(const std::string& text) {
+  int k = 0, n = 0;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &k, &n, &tail) != 2 || n < 1 || k < 1 || k > n)
+    throw UsageError("--shard: expected K/N with 1 <= K <= N, got '" + text + "'");
+  return {k, n};
+}
+
+std::string verdict(const scenes::BatchReport& r, double tolerance_override) {
+  char line[320];
+  if (r.interrupted) return "STOPPED: the run was interrupted; finished scenes are complete, the rest wrote nothing\n";
+  if (r.scenes.size() == 1) {
+    const scenes::SceneReport& s = r.scenes.front();
+    if (s.status == scenes::SceneStatus::Error) return "";  // its one-line reason is on stderr
+    const bool ok = s.status == scenes::SceneStatus::Passed || s.status == scenes::SceneStatus::Skipped;
+    const std::string tol = tolerance_override >= 0 ? robot::formatNumber(tolerance_override) + " m and rad"
+                                                    : "each case's tolerance";
+    std::snprintf(line, sizeof line,
+                  "%s: %d link poses of %d configurations %s the analytic model within %s (largest deviation "
+                  "%.3g m, %.3g rad)\n",
+                  ok ? "PASS" : "FAIL", s.links_checked, s.cases, ok ? "agree with" : "do NOT agree with", tol.c_str(),
+                  s.position_error, s.rotation_error);
+    return line;
+  }
+  int passed = 0, failed = 0, errors = 0, skipped = 0;
+  for (const scenes::SceneReport& s : r.scenes) {
+    passed += s.status == scenes::SceneStatus::Passed;
+    failed += s.status == scenes::SceneStatus::Failed || s.status == scenes::SceneStatus::Interrupted;
+    errors += s.status == scenes::SceneStatus::Error;
+    skipped += s.status == scenes::SceneStatus::Skipped;
+  }
+  std::snprintf(line, sizeof line, "%s: %d of %zu scenes passed, %d failed, %d could not run, %d already complete\n",
+                failed + errors == 0 ? "PASS" : "FAIL", passed, r.scenes.size(), failed, errors, skipped);
+  return line;
+}
+
+}  // namespace
 
 CommandAction addRunCommand(CLI::App& app) {
   struct Options {
+    std::vector<std::string> scenes;
     std::string out = "out";
-    double tolerance = 1e-6;
+    int jobs = 0;
+    bool resume = false;
+    std::string shard;
+    double tolerance = -1;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
-      "run", "Run the built-in job: the toy arm's test configurations simulated and checked (Fig. 2)");
-  cmd->add_option("--out", o->out, "Folder for the pose logs")->capture_default_str();
-  cmd->add_option("--tolerance", o->tolerance, "Largest deviation that passes, m and rad")
-      ->capture_default_str()
+      "run", "Run scene files (without any: the built-in job, the toy arm's Fig. 2 simulated and checked)");
+  cmd->add_option("scenes", o->scenes, "Scene files (YAML, see scenes/README.md)");
+  cmd->add_option("--out", o->out, "Folder for the outputs, one subfolder per scene")->capture_default_str();
+  cmd->add_option("-j,--jobs", o->jobs, "Scenes run at once (default: one per core)")->check(CLI::Range(1, 1024));
+  cmd->add_flag("--resume", o->resume, "Skip scenes whose outputs are complete and were made from the same inputs");
+  cmd->add_option("--shard", o->shard, "Run only shard K of N (K/N) of the scenes, a stable split");
+  cmd->add_option("--tolerance", o->tolerance, "Largest deviation that passes, m and rad (default: each case's)")
       ->check(CLI::PositiveNumber);
   return [o] {
-    // the toy arm as its generated URDF, read back through the loader
-    const robot::Model model = loadRobot("toy_arm");
-    const scenes::JobResult r = scenes::runToyArmJob(model, scenes::toyArmJobCases(), o->tolerance);
-    for (const scenes::CaseResult& c : r.cases) std::cout << scenes::formatFigureBlock(c);
-
-    std::cout << "\nChecked against the analytic model (generic FK and closed-form T(q)):\n";
-    size_t links = 0;
-    for (const scenes::CaseResult& c : r.cases) {
-      double dp = 0, dr = 0;
-      for (const scenes::LinkCheck& l : c.links) {
-        dp = std::max(dp, l.position_error);
-        dr = std::max(dr, l.rotation_error);
-      }
-      links += c.links.size();
-      char line[200];
-      std::snprintf(line, sizeof line, "  qpos %s: %s in %.4g s, largest deviation %.3g m, %.3g rad\n",
-                    scenes::formatQpos(c.q).c_str(), c.drive.settled ? "settled" : "NOT settled",
-                    c.drive.settle_time, dp, dr);
-      std::cout << line;
+    std::vector<scenes::SceneSource> sources;
+    if (o->scenes.empty())
+      sources.push_back({"<built-in>", scenes::builtinFig2Scene()});
+    for (const std::string& path : o->scenes) sources.push_back({path, ""});
+    if (!o->shard.empty()) {
+      const auto [k, n] = parseShard(o->shard);
+      sources = scenes::selectShard(sources, k, n);
     }
-    const std::string csv = o->out + "/fig2_poses.csv", jsonl = o->out + "/fig2_poses.jsonl";
-    scenes::writeFileAtomically(csv, scenes::poseLogCsv(r));
-    scenes::writeFileAtomically(jsonl, scenes::poseLogJsonl(r));
-    std::cout << "wrote " << csv << ", " << jsonl << "\n";
 
-    char verdict[240];
-    std::snprintf(verdict, sizeof verdict,
-                  "%s: %zu link poses of %zu configurations %s the analytic model within %g m and rad "
-                  "(largest deviation %.3g m, %.3g rad)\n",
-                  r.passed() ? "PASS" : "FAIL", links, r.cases.size(), r.passed() ? "agree with" : "do NOT agree with",
-                  r.tolerance, r.max_position_error, r.max_rotation_error);
-    std::cout << verdict;
-    return r.passed() ? 0 : 1;
+    std::signal(SIGINT, onStopSignal);
+    std::signal(SIGTERM, onStopSignal);
+    scenes::BatchOptions options;
+    options.out_dir = o->out;
+    options.jobs = o->jobs;
+    options.resume = o->resume;
+    options.tolerance = o->tolerance;
+    options.stop = &g_stop;
+    options.progress = sources.size() > 1 ? &std::cerr : nullptr;
+    options.progress_bar = isatty(STDERR_FILENO) == 1;
+    const scenes::BatchReport r = scenes::runBatch(sources, options);
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+
+    for (const scenes::SceneReport& s : r.scenes) std::cout << s.figure;
+    if (r.scenes.size() == 1 && !r.scenes.front().case_lines.empty()) {
+      std::cout << "\nChecked against the analytic model:\n";
+      for (const std::string& line : r.scenes.front().case_lines) std::cout << line << "\n";
+    }
+    std::vector<std::string> files;
+    for (const scenes::SceneReport& s : r.scenes) files.insert(files.end(), s.files.begin(), s.files.end());
+    if (!files.empty()) {
+      std::cout << "wrote";
+      for (size_t i = 0; i < files.size(); ++i) std::cout << (i ? ", " : " ") << files[i];
+      std::cout << "\n";
+    }
+    if (r.scenes.size() > 1) std::cout << "\n" << scenes::formatSummaryTable(r);
+    // a scene that could not run is bad input: its reason goes to stderr as one line
+    for (const scenes::SceneReport& s : r.scenes)
+      if (s.status == scenes::SceneStatus::Error) std::cerr << "robosandbox: error: " << s.error << "\n";
+    std::cout << verdict(r, o->tolerance);
+    if (r.interrupted) return 128 + static_cast<int>(g_signal);
+    return r.exitCode();
   };
 }
 

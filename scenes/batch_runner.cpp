@@ -1,0 +1,323 @@
+#include "scenes/batch_runner.h"
+
+#include <sys/stat.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <ostream>
+#include <sstream>
+#include <thread>
+
+#include "robot/xml_guard.h"
+#include "scenes/atomic_file.h"
+#include "scenes/robot_source.h"
+#include "scenes/scene_loader.h"
+
+namespace scenes {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr std::size_t kMaxSceneBytes = 16u << 20;
+
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// FNV-1a, 64 bit: a stable fingerprint of a scene's inputs and a stable shard key
+std::uint64_t fnv1a(const std::string& text, std::uint64_t h = 0xcbf29ce484222325ull) {
+  for (const unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+std::string hex(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+std::string oneLine(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
+// the bytes of a file the scene loader has already accepted (a regular file of bounded size)
+std::string readAccepted(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// a scene loaded and checked, ready to run
+struct Prepared {
+  SceneDef scene;
+  std::unique_ptr<robot::Model> model;
+  std::string inputs;  // fingerprint of the scene text, the robot and the overrides
+};
+
+bool fileExists(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+// the outputs of a finished scene are all there, and its summary names the same inputs
+bool complete(const std::string& folder, const SceneDef& scene, const std::string& inputs) {
+  const std::string summary = folder + "/summary.json";
+  if (!fileExists(summary) || !fileExists(folder + "/poses.csv") || !fileExists(folder + "/poses.jsonl")) return false;
+  if (scene.output.joint_states && !fileExists(folder + "/joints.csv")) return false;
+  try {
+    return robot::readRobotFile(summary, kMaxSceneBytes).find("\"inputs\": \"" + inputs + "\"") != std::string::npos;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::string caseLine(const CaseOutcome& c, double tolerance) {
+  char buf[256];
+  const std::string what = std::string(caseModeName(c.mode)) + " " + formatQpos(c.target);
+  if (c.diverged) {
+    std::snprintf(buf, sizeof buf, "  case %s (%s): DIVERGED after %ld steps", c.name.c_str(), what.c_str(), c.steps);
+  } else if (!c.checked) {
+    std::snprintf(buf, sizeof buf, "  case %s (%s): %ld steps, not compared", c.name.c_str(), what.c_str(), c.steps);
+  } else {
+    std::string settle;
+    if (c.mode == CaseMode::Drive) settle = c.settle_time >= 0 ? "settled in " + robot::formatNumber(c.settle_time) + " s, "
+                                                               : "NOT settled, ";
+    std::snprintf(buf, sizeof buf, "  case %s (%s): %slargest deviation %.3g m, %.3g rad%s", c.name.c_str(),
+                  what.c_str(), settle.c_str(), c.position_error, c.rotation_error,
+                  c.passed(tolerance) ? "" : " (over the tolerance)");
+  }
+  return buf;
+}
+
+class Batch {
+ public:
+  Batch(const std::vector<SceneSource>& sources, const BatchOptions& options)
+      : sources_(sources), options_(options), prepared_(sources.size()) {
+    report_.scenes.resize(sources.size());
+  }
+
+  BatchReport run() {
+    const Clock::time_point t0 = Clock::now();
+    prepareAll();
+    int jobs = options_.jobs > 0 ? options_.jobs : static_cast<int>(std::thread::hardware_concurrency());
+    jobs = std::max(1, std::min<int>(jobs, static_cast<int>(sources_.size())));
+    std::vector<std::thread> workers;
+    for (int w = 0; w < jobs; ++w)
+      workers.emplace_back([this] {
+        for (size_t i = next_.fetch_add(1); i < sources_.size(); i = next_.fetch_add(1)) runOne(i);
+      });
+    std::thread reporter;
+    if (options_.progress && options_.progress_bar) reporter = std::thread([this, t0] { showProgress(t0); });
+    for (std::thread& w : workers) w.join();
+    finished_ = true;
+    if (reporter.joinable()) reporter.join();
+    report_.wall_time = secondsSince(t0);
+    report_.interrupted = stopped();
+    return std::move(report_);
+  }
+
+ private:
+  bool stopped() const { return options_.stop && options_.stop->load(); }
+
+  // loading is quick and sequential, so duplicate names are found in the order given
+  void prepareAll() {
+    std::map<std::string, std::string> names;  // scene name -> the file that has it
+    for (size_t i = 0; i < sources_.size(); ++i) {
+      SceneReport& r = report_.scenes[i];
+      r.source = sources_[i].path;
+      try {
+        const SceneSource& src = sources_[i];
+        auto p = std::make_unique<Prepared>();
+        p->scene = src.text.empty() ? loadSceneFile(src.path) : loadSceneString(src.text, src.path, ".");
+        const std::string text = src.text.empty() ? readAccepted(src.path) : src.text;
+        if (p->scene.name.empty()) p->scene.name = fs::path(src.path).stem().string();
+        if (options_.tolerance >= 0)
+          for (CaseDef& c : p->scene.cases) c.tolerance = options_.tolerance;
+        r.name = p->scene.name;
+        const auto [it, fresh] = names.emplace(r.name, src.path);
+        if (!fresh) throw SceneError(src.path + ": scene name '" + r.name + "' is also the name of " + it->second);
+        p->model = std::make_unique<robot::Model>(loadSceneRobot(p->scene.robot));
+        checkSceneAgainstModel(p->scene, *p->model);
+        char tol[32];
+        std::snprintf(tol, sizeof tol, "%.17g", options_.tolerance);
+        p->inputs = hex(fnv1a(tol, fnv1a(robotUrdfText(p->scene.robot), fnv1a(text))));
+        prepared_[i] = std::move(p);
+      } catch (const std::exception& e) {
+        r.status = SceneStatus::Error;
+        r.error = oneLine(e.what());
+        announce(r);
+      }
+    }
+  }
+
+  void runOne(size_t i) {
+    SceneReport& r = report_.scenes[i];
+    Prepared* p = prepared_[i].get();
+    if (!p) return;  // it did not load; the report says why
+    if (stopped()) {
+      r.status = SceneStatus::Interrupted;
+      return;
+    }
+    const Clock::time_point t0 = Clock::now();
+    const std::string folder = options_.out_dir + "/" + p->scene.name;
+    try {
+      r.cases = static_cast<int>(p->scene.cases.size());
+      if (options_.resume && complete(folder, p->scene, p->inputs)) {
+        r.status = SceneStatus::Skipped;
+        announce(r);
+        return;
+      }
+      PoseLog log;
+      RunControl control;
+      control.stop = options_.stop;
+      control.steps_done = &steps_done_;
+      if (options_.snapshots) control.snapshot = options_.snapshots(p->scene, *p->model, folder);
+      const SceneOutcome o = runScene(p->scene, *p->model, log, control);
+      r.steps = o.steps;
+      if (o.interrupted) {
+        r.status = SceneStatus::Interrupted;
+        return;
+      }
+      summarise(*p, o, r);
+      // the summary goes last: a folder with a summary is complete
+      writeOutput(folder + "/poses.csv", log.posesCsv(), r);
+      writeOutput(folder + "/poses.jsonl", log.posesJsonl(), r);
+      if (p->scene.output.joint_states) writeOutput(folder + "/joints.csv", log.jointsCsv(), r);
+      writeOutput(folder + "/summary.json", summaryJson(p->scene, o, p->inputs), r);
+      r.status = o.passed ? SceneStatus::Passed : SceneStatus::Failed;
+    } catch (const std::exception& e) {
+      r.status = SceneStatus::Error;
+      r.error = oneLine(e.what());
+    }
+    r.wall_time = secondsSince(t0);
+    prepared_[i].reset();  // the model and logs go now, so memory stays flat however many scenes there are
+    announce(r);
+  }
+
+  void summarise(const Prepared& p, const SceneOutcome& o, SceneReport& r) {
+    r.position_error = o.position_error;
+    r.rotation_error = o.rotation_error;
+    const int links = p.scene.output.links.empty() ? static_cast<int>(p.model->links().size())
+                                                   : static_cast<int>(p.scene.output.links.size());
+    for (size_t k = 0; k < o.cases.size(); ++k) {
+      if (o.cases[k].checked) r.links_checked += links;
+      r.case_lines.push_back(caseLine(o.cases[k], p.scene.cases[k].tolerance));
+    }
+    if (p.scene.output.print_poses) r.figure = formatFigureBlocks(p.scene, *p.model, o);
+  }
+
+  void writeOutput(const std::string& path, const std::string& text, SceneReport& r) {
+    writeFileAtomically(path, text);
+    r.files.push_back(path);
+  }
+
+  void announce(const SceneReport& r) {
+    const int done = ++done_;
+    if (!options_.progress || options_.progress_bar) return;
+    std::lock_guard<std::mutex> lock(print_mutex_);
+    char line[512];
+    if (r.status == SceneStatus::Error)
+      std::snprintf(line, sizeof line, "[%d/%zu] %s: ERROR: %s\n", done, sources_.size(), r.source.c_str(),
+                    r.error.c_str());
+    else
+      std::snprintf(line, sizeof line, "[%d/%zu] %s: %s (%d cases, %ld steps, %.2f s)\n", done, sources_.size(),
+                    r.name.c_str(), sceneStatusName(r.status), r.cases, r.steps, r.wall_time);
+    *options_.progress << line << std::flush;
+  }
+
+  void showProgress(Clock::time_point t0) {
+    long last_steps = 0;
+    Clock::time_point last = t0;
+    while (!finished_) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      const long steps = steps_done_.load();
+      const double dt = secondsSince(last), elapsed = secondsSince(t0);
+      const double rate = dt > 0 ? (steps - last_steps) / dt : 0;
+      last_steps = steps;
+      last = Clock::now();
+      const int done = done_.load();
+      const double eta = done > 0 ? elapsed / done * (static_cast<double>(sources_.size()) - done) : 0;
+      char line[160];
+      std::snprintf(line, sizeof line, "\r[%d/%zu scenes] %.0f steps/s, %.0f s left   ", done, sources_.size(), rate,
+                    eta);
+      std::lock_guard<std::mutex> lock(print_mutex_);
+      *options_.progress << line << std::flush;
+    }
+    *options_.progress << "\n" << std::flush;
+  }
+
+  const std::vector<SceneSource>& sources_;
+  const BatchOptions& options_;
+  std::vector<std::unique_ptr<Prepared>> prepared_;
+  BatchReport report_;
+  std::atomic<size_t> next_{0};
+  std::atomic<int> done_{0};
+  std::atomic<long> steps_done_{0};
+  std::atomic<bool> finished_{false};
+  std::mutex print_mutex_;
+};
+
+}  // namespace
+
+const char* sceneStatusName(SceneStatus status) {
+  switch (status) {
+    case SceneStatus::Passed: return "PASS";
+    case SceneStatus::Failed: return "FAIL";
+    case SceneStatus::Error: return "ERROR";
+    case SceneStatus::Skipped: return "SKIPPED";
+    case SceneStatus::Interrupted: return "STOPPED";
+  }
+  return "?";
+}
+
+int BatchReport::exitCode() const {
+  if (interrupted) return 130;
+  int code = 0;
+  for (const SceneReport& s : scenes) {
+    if (s.status == SceneStatus::Error) return 2;
+    if (s.status == SceneStatus::Failed || s.status == SceneStatus::Interrupted) code = 1;
+  }
+  return code;
+}
+
+BatchReport runBatch(const std::vector<SceneSource>& scenes, const BatchOptions& options) {
+  return Batch(scenes, options).run();
+}
+
+std::vector<SceneSource> selectShard(const std::vector<SceneSource>& scenes, int k, int n) {
+  std::vector<SceneSource> out;
+  for (const SceneSource& s : scenes)
+    if (fnv1a(fs::path(s.path).filename().string()) % static_cast<std::uint64_t>(n) ==
+        static_cast<std::uint64_t>(k - 1))
+      out.push_back(s);
+  return out;
+}
+
+std::string formatSummaryTable(const BatchReport& report) {
+  std::size_t width = 5;
+  for (const SceneReport& s : report.scenes) width = std::max(width, (s.name.empty() ? s.source : s.name).size());
+  std::string t;
+  char line[512];
+  std::snprintf(line, sizeof line, "%-*s %6s %9s %12s %12s %8s  %s\n", static_cast<int>(width), "scene", "cases",
+                "steps", "dev (m)", "dev (rad)", "wall (s)", "status");
+  t += line;
+  for (const SceneReport& s : report.scenes) {
+    std::snprintf(line, sizeof line, "%-*s %6d %9ld %12.3g %12.3g %8.2f  %s\n", static_cast<int>(width),
+                  (s.name.empty() ? s.source : s.name).c_str(), s.cases, s.steps, s.position_error,
+                  s.rotation_error, s.wall_time, sceneStatusName(s.status));
+    t += line;
+    if (s.status == SceneStatus::Error) t += "  " + s.error + "\n";
+  }
+  return t;
+}
+
+}  // namespace scenes

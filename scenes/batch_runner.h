@@ -1,0 +1,77 @@
+// Batches of scenes: run in parallel worker threads, each scene's outputs in its own folder, complete or absent.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "scenes/scene_runner.h"
+
+namespace scenes {
+
+/// One scene to run: a file, or scene text given in memory (the built-in scene).
+struct SceneSource {
+  std::string path;  ///< the scene file; for text, the name errors use ("<built-in>")
+  std::string text;  ///< if not empty, the scene itself (then `path` only names it)
+};
+
+/// How a batch runs.
+struct BatchOptions {
+  std::string out_dir = "out";  ///< each scene writes to out_dir/<scene name>/
+  int jobs = 0;                 ///< worker threads; 0: one per core
+  bool resume = false;          ///< skip scenes whose outputs are complete and were made from the same inputs
+  double tolerance = -1;        ///< if >= 0, replaces every case's tolerance (m and rad)
+  const std::atomic<bool>* stop = nullptr;  ///< when set to true, workers stop within a step and write nothing more
+  std::ostream* progress = nullptr;         ///< progress reports (stderr), or none
+  bool progress_bar = false;                ///< a live progress line (a terminal) instead of a line per scene
+  /// If set, makes the snapshot handler of a scene, given the scene, its model and its output folder.
+  std::function<SnapshotFn(const SceneDef&, const robot::Model&, const std::string&)> snapshots;
+};
+
+/// How one scene of a batch ended.
+enum class SceneStatus { Passed, Failed, Error, Skipped, Interrupted };
+
+/// The spelling of a status in the summary ("PASS", "FAIL", "ERROR", "SKIPPED", "STOPPED").
+const char* sceneStatusName(SceneStatus status);
+
+/// One scene's report.
+struct SceneReport {
+  std::string source;            ///< the scene file (or "<built-in>")
+  std::string name;              ///< the scene's name (its folder under out_dir); empty if it did not load
+  SceneStatus status = SceneStatus::Error;
+  std::string error;             ///< for Error: the one-line reason, naming file, line and column
+  int cases = 0;
+  long steps = 0;
+  int links_checked = 0;         ///< link poses compared with the analytic model
+  double position_error = 0;     ///< m
+  double rotation_error = 0;     ///< rad
+  double wall_time = 0;          ///< s
+  std::string figure;            ///< the Fig. 2 print, for scenes whose output asks for it
+  std::vector<std::string> files;  ///< the files written
+  std::vector<std::string> case_lines;  ///< one line per case: target, settling, deviation
+};
+
+/// A whole batch's report, scenes in the order given.
+struct BatchReport {
+  std::vector<SceneReport> scenes;
+  bool interrupted = false;
+  double wall_time = 0;  ///< s
+  /// 0 if every scene passed (or was skipped as complete), 2 if a scene could not be run, 1 if one failed,
+  /// 130 if the batch was stopped.
+  int exitCode() const;
+};
+
+/// Runs the scenes. Bad or failing scenes fail alone; the others complete. Outputs per scene: poses.csv,
+/// poses.jsonl, joints.csv (if asked for) and summary.json, written last, each to a temporary name and renamed.
+BatchReport runBatch(const std::vector<SceneSource>& scenes, const BatchOptions& options);
+
+/// The scenes of shard k of n (1 <= k <= n): a stable choice by a hash of each file's name, so that n machines
+/// given the same list share it without overlap, whatever the list's order.
+std::vector<SceneSource> selectShard(const std::vector<SceneSource>& scenes, int k, int n);
+
+/// The summary table: scene, cases, steps, largest sim-vs-analytic deviation, wall time, status.
+std::string formatSummaryTable(const BatchReport& report);
+
+}  // namespace scenes

@@ -1,0 +1,13 @@
+#include "scenes/qpos_format.h"
+
+#include "robot/pose.h"
+
+namespace scenes {
+
+std::string formatQpos(const Eigen::VectorXd& q) {
+  std::string s = "[";
+  for (int i = 0; i < q.size(); ++i) s += (i ? ", " : "") + robot::formatNumber(q[i]);
+  return s + "]";
+}
+
+}  // namespace scenes

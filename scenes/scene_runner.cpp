@@ -1,0 +1,284 @@
+#include "scenes/scene_runner.h"
+
+#include <cmath>
+#include <limits>
+
+#include "robot/kinematics.h"
+#include "robot/toy_arm.h"
+#include "scenes/trajectory.h"
+#include "sim/world.h"
+
+namespace scenes {
+namespace {
+
+// the links a scene logs and prints, as model indices
+std::vector<int> loggedLinks(const SceneDef& scene, const robot::Model& model) {
+  std::vector<int> out;
+  if (scene.output.links.empty()) {
+    for (int i = 0; i < static_cast<int>(model.links().size()); ++i) out.push_back(i);
+  } else {
+    for (const std::string& name : scene.output.links) out.push_back(model.findLink(name));
+  }
+  return out;
+}
+
+// for the toy arm: model index of each link of its closed-form T(q) family, or empty if the model lacks one
+std::vector<int> closedFormLinks(const robot::Model& model) {
+  if (model.name() != "toy_arm" || model.dof() != 3) return {};
+  std::vector<int> out;
+  for (const char* name : robot::kToyArmFigureLinks) {
+    const int i = model.findLink(name);
+    if (i < 0) return {};
+    out.push_back(i);
+  }
+  return out;
+}
+
+// the joint values the motors are meant to reach, per mode
+Eigen::VectorXd targetOf(const CaseDef& c, int dof) {
+  switch (c.mode) {
+    case CaseMode::Set:
+    case CaseMode::Drive: return c.q;
+    case CaseMode::Trajectory: return c.waypoints.back().q;
+    case CaseMode::Passive: break;
+  }
+  return c.q.size() == dof ? c.q : Eigen::VectorXd::Zero(dof);
+}
+
+bool snapshotDue(const CaseDef& c, long step, double dt) {
+  if (c.snapshot_every > 0 && step % c.snapshot_every == 0) return true;
+  for (double t : c.snapshot_times)
+    if (std::lround(t / dt) == step) return true;
+  return false;
+}
+
+// everything one case needs while it steps, sized once so that the step loop allocates nothing
+struct CaseState {
+  explicit CaseState(const robot::Model& m) : fk(m), q(m.dof()), qdot(m.dof()), q_ref(m.dof()), qdot_ref(m.dof()) {}
+  robot::KinematicsData fk;
+  Eigen::VectorXd q, qdot, q_ref, qdot_ref;
+};
+
+class CaseRun {
+ public:
+  CaseRun(const SceneDef& scene, const robot::Model& model, const CaseDef& c, PoseLog& log,
+          const RunControl& control, const std::vector<int>& links, const std::vector<int>& cf_links)
+      : scene_(scene), model_(model), c_(c), log_(log), control_(control), links_(links), cf_links_(cf_links),
+        state_(model) {}
+
+  CaseOutcome run() {
+    CaseOutcome out;
+    out.name = c_.name;
+    out.mode = c_.mode;
+    out.target = targetOf(c_, model_.dof());
+    out.checked = c_.check && c_.mode != CaseMode::Passive;
+
+    sim::WorldConfig config = scene_.world;
+    config.X_WR = scene_.X_WR;
+    if (c_.mode == CaseMode::Passive) config.joint_motors = false;
+    sim::World world(model_, config);
+    for (const sim::RigidBodyDef& b : scene_.bodies) world.addRigidBody(b);
+    state_.fk.X_WR = scene_.X_WR;
+    start(world);
+
+    const double dt = config.timestep;
+    for (long step = 0;; ++step) {
+      if (c_.mode == CaseMode::Trajectory) {
+        sampleTrajectory(c_.waypoints, c_.interpolation, step * dt, state_.q_ref, state_.qdot_ref);
+        world.trackMotorTargets(state_.q_ref, state_.qdot_ref);
+      }
+      const bool last = step == c_.steps;
+      if (last || (c_.log_every > 0 && step % c_.log_every == 0)) logState(world, step, step * dt, out);
+      if (control_.snapshot && (snapshotDue(c_, step, dt) || (last && c_.snapshot_at_end)))
+        control_.snapshot(c_, step, world.readLinkPoses(), world.readBodyPoses());
+      if (c_.mode == CaseMode::Drive && out.settle_time < 0 && settled(world, out.target))
+        out.settle_time = step * dt;
+      if (last) break;
+      if (control_.stop && control_.stop->load(std::memory_order_relaxed)) return out;
+      if (world.step() != sim::StepStatus::Ok) {
+        out.diverged = true;
+        out.steps = step + 1;
+        return out;
+      }
+      out.steps = step + 1;
+      if (control_.steps_done) control_.steps_done->fetch_add(1, std::memory_order_relaxed);
+    }
+    out.final_X_WL = world.readLinkPoses();
+    if (out.checked) checkFinal(out);
+    return out;
+  }
+
+ private:
+  void start(sim::World& world) {
+    const int n = model_.dof();
+    switch (c_.mode) {
+      case CaseMode::Set: world.setConfiguration(c_.q); break;
+      case CaseMode::Drive:
+        world.setConfiguration(c_.start.size() == n ? c_.start : Eigen::VectorXd::Zero(n));
+        world.setMotorTargets(c_.q);
+        break;
+      case CaseMode::Trajectory:
+        world.setConfiguration(c_.start.size() == n ? c_.start : c_.waypoints.front().q);
+        world.setMotorTargets(c_.waypoints.back().q);  // plans the motors' braking for the whole move
+        break;
+      case CaseMode::Passive:
+        world.setConfiguration(c_.q);
+        if (c_.qvel.size() == n) world.setJointVelocities(c_.qvel);
+        break;
+    }
+  }
+
+  bool settled(const sim::World& world, const Eigen::VectorXd& target) {
+    world.readJointState(state_.q, state_.qdot);
+    return (state_.q - target).cwiseAbs().maxCoeff() <= 1e-9 && state_.qdot.cwiseAbs().maxCoeff() <= 1e-9;
+  }
+
+  void logState(sim::World& world, long step, double time, CaseOutcome& out) {
+    const std::vector<robot::Pose>& X_sim = world.readLinkPoses();
+    world.readJointState(state_.q, state_.qdot);
+    // the analytic model at the joint values the simulation has: how consistent Bullet's frames are with FK
+    robot::forwardKinematics(model_, state_.q, state_.fk);
+    for (int li : links_) {
+      const robot::Pose& X_fk = state_.fk.X_WL[li];
+      const double dp = robot::translationDistance(X_sim[li], X_fk), dr = robot::rotationDistance(X_sim[li], X_fk);
+      out.consistency_error = std::max({out.consistency_error, dp, dr});
+      log_.addPose({&scene_.name, &c_.name, step, time, &model_.links()[li].name, &X_sim[li],
+                    scene_.output.analytic ? &X_fk : nullptr, dp, dr});
+    }
+    const std::vector<robot::Pose>& X_WB = world.readBodyPoses();
+    for (size_t bi = 0; bi < X_WB.size(); ++bi) {
+      body_names_.resize(X_WB.size());
+      if (body_names_[bi].empty()) body_names_[bi] = "body/" + world.rigidBodies()[bi].name;
+      log_.addPose({&scene_.name, &c_.name, step, time, &body_names_[bi], &X_WB[bi], nullptr, 0, 0});
+    }
+    if (!scene_.output.joint_states) return;
+    for (int qi = 0; qi < model_.dof(); ++qi) {
+      const double target = c_.mode == CaseMode::Passive ? std::numeric_limits<double>::quiet_NaN()
+                            : c_.mode == CaseMode::Trajectory ? state_.q_ref[qi]
+                                                              : targetOf(c_, model_.dof())[qi];
+      log_.addJoint(scene_.name, c_.name, step, time, model_.joints()[model_.movableJoints()[qi]].name,
+                    state_.q[qi], state_.qdot[qi], target);
+    }
+  }
+
+  // the final poses against the analytic model at the target, and for the toy arm its closed form too
+  void checkFinal(CaseOutcome& out) {
+    robot::forwardKinematics(model_, out.target, state_.fk);
+    for (int li : links_) {
+      out.position_error = std::max(out.position_error, robot::translationDistance(out.final_X_WL[li], state_.fk.X_WL[li]));
+      out.rotation_error = std::max(out.rotation_error, robot::rotationDistance(out.final_X_WL[li], state_.fk.X_WL[li]));
+    }
+    if (cf_links_.empty() || !scene_.X_WR.R.isIdentity(0.0) || !scene_.X_WR.p.isZero(0.0)) return;
+    const std::array<robot::Pose, 7> X_cf = robot::toyArmClosedFormPoses(out.target);
+    for (size_t k = 0; k < cf_links_.size(); ++k) {
+      const robot::Pose& X = out.final_X_WL[cf_links_[k]];
+      out.position_error = std::max(out.position_error, robot::translationDistance(X, X_cf[k]));
+      out.rotation_error = std::max(out.rotation_error, robot::rotationDistance(X, X_cf[k]));
+    }
+  }
+
+  const SceneDef& scene_;
+  const robot::Model& model_;
+  const CaseDef& c_;
+  PoseLog& log_;
+  const RunControl& control_;
+  const std::vector<int>& links_;
+  const std::vector<int>& cf_links_;
+  CaseState state_;
+  std::vector<std::string> body_names_;
+};
+
+}  // namespace
+
+SceneOutcome runScene(const SceneDef& scene, const robot::Model& model, PoseLog& log, const RunControl& control) {
+  SceneOutcome outcome;
+  const std::vector<int> links = loggedLinks(scene, model);
+  const std::vector<int> cf_links = closedFormLinks(model);
+  bool all_passed = true;
+  for (const CaseDef& c : scene.cases) {
+    CaseOutcome co = CaseRun(scene, model, c, log, control, links, cf_links).run();
+    outcome.steps += co.steps;
+    if (co.checked) {
+      outcome.position_error = std::max(outcome.position_error, co.position_error);
+      outcome.rotation_error = std::max(outcome.rotation_error, co.rotation_error);
+    }
+    all_passed = all_passed && co.passed(c.tolerance);
+    const bool interrupted = co.final_X_WL.empty() && !co.diverged;
+    outcome.cases.push_back(std::move(co));
+    if (interrupted) {
+      outcome.interrupted = true;
+      break;
+    }
+  }
+  outcome.passed = all_passed && !outcome.interrupted;
+  return outcome;
+}
+
+std::string formatFigureBlocks(const SceneDef& scene, const robot::Model& model, const SceneOutcome& outcome) {
+  const std::vector<int> links = loggedLinks(scene, model);
+  std::string s;
+  for (const CaseOutcome& c : outcome.cases) {
+    if (c.final_X_WL.empty()) continue;
+    s += "Test with qpos: " + formatQpos(c.target) + ".\n";
+    for (int li : links)
+      s += "Link " + model.links()[li].name + "'s pose is: " + robot::formatPose(c.final_X_WL[li]) + ".\n";
+  }
+  return s;
+}
+
+std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, const std::string& inputs) {
+  std::string j = "{\n  \"scene\": ";
+  appendJsonString(j, scene.name);
+  j += ",\n  \"robot\": ";
+  appendJsonString(j, scene.robot);
+  j += ",\n  \"inputs\": ";
+  appendJsonString(j, inputs);
+  j += ",\n  \"cases\": [";
+  for (size_t i = 0; i < outcome.cases.size(); ++i) {
+    const CaseOutcome& c = outcome.cases[i];
+    const double tol = scene.cases[i].tolerance;
+    j += i ? ",\n    {\"name\": " : "\n    {\"name\": ";
+    appendJsonString(j, c.name);
+    j += ", \"mode\": ";
+    appendJsonString(j, caseModeName(c.mode));
+    j += ", \"target\": [";
+    for (Eigen::Index k = 0; k < c.target.size(); ++k) {
+      if (k) j += ", ";
+      appendNumber(j, c.target[k]);
+    }
+    j += "], \"steps\": ";
+    appendNumber(j, static_cast<double>(c.steps));
+    j += ", \"checked\": ";
+    j += c.checked ? "true" : "false";
+    j += ", \"settle_time_s\": ";
+    if (c.settle_time >= 0)
+      appendNumber(j, c.settle_time);
+    else
+      j += "null";
+    j += ", \"position_error_m\": ";
+    appendNumber(j, c.position_error);
+    j += ", \"rotation_error_rad\": ";
+    appendNumber(j, c.rotation_error);
+    j += ", \"consistency_error\": ";
+    appendNumber(j, c.consistency_error);
+    j += ", \"tolerance\": ";
+    appendNumber(j, tol);
+    j += ", \"diverged\": ";
+    j += c.diverged ? "true" : "false";
+    j += ", \"passed\": ";
+    j += c.passed(tol) ? "true" : "false";
+    j += "}";
+  }
+  j += "\n  ],\n  \"steps\": ";
+  appendNumber(j, static_cast<double>(outcome.steps));
+  j += ",\n  \"position_error_m\": ";
+  appendNumber(j, outcome.position_error);
+  j += ",\n  \"rotation_error_rad\": ";
+  appendNumber(j, outcome.rotation_error);
+  j += ",\n  \"passed\": ";
+  j += outcome.passed ? "true" : "false";
+  j += "\n}\n";
+  return j;
+}
+
+}  // namespace scenes

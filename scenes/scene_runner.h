@@ -1,0 +1,70 @@
+// Runs one scene: every case in a fresh Bullet world, logged and checked against the analytic model.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "robot/model.h"
+#include "scenes/pose_log.h"
+#include "scenes/qpos_format.h"
+#include "scenes/scene_def.h"
+
+namespace scenes {
+
+/// The outcome of one case.
+struct CaseOutcome {
+  std::string name;
+  CaseMode mode = CaseMode::Drive;
+  Eigen::VectorXd target;        ///< the configuration checked against: set/drive q, a trajectory's last waypoint
+  long steps = 0;                ///< steps simulated
+  bool checked = false;          ///< compared with the analytic model at the end
+  bool diverged = false;         ///< the simulation produced a non-finite state and stopped
+  double settle_time = -1;       ///< s until every joint was within 1e-9 of target and at rest; -1 if never
+  double position_error = 0;     ///< m: largest final distance between a simulated and an analytic link frame
+  double rotation_error = 0;     ///< rad: likewise for orientations
+  double consistency_error = 0;  ///< m or rad: largest Bullet-vs-FK(simulated q) difference over logged steps
+  std::vector<robot::Pose> final_X_WL;  ///< every link's final pose, Model::links() order
+  /// True if the case ran to the end without diverging and, if checked, within its tolerance.
+  bool passed(double tolerance) const {
+    return !diverged && (!checked || (position_error <= tolerance && rotation_error <= tolerance));
+  }
+};
+
+/// The outcome of a whole scene.
+struct SceneOutcome {
+  std::vector<CaseOutcome> cases;
+  long steps = 0;                ///< steps simulated over all cases
+  double position_error = 0;     ///< m, largest over checked cases
+  double rotation_error = 0;     ///< rad, likewise
+  bool interrupted = false;      ///< a stop was requested before the scene finished
+  bool passed = false;           ///< every case passed and the scene was not interrupted
+};
+
+/// Called when a case asks for a snapshot: the case, the step, every link's X_WL and every free body's X_WB.
+using SnapshotFn = std::function<void(const CaseDef& c, long step, const std::vector<robot::Pose>& X_WL,
+                                      const std::vector<robot::Pose>& X_WB)>;
+
+/// What a scene run is given besides the scene: where to stop and count, and what to do with snapshots.
+struct RunControl {
+  const std::atomic<bool>* stop = nullptr;  ///< checked every step: when true, the run returns interrupted
+  std::atomic<long>* steps_done = nullptr;  ///< if set, increased as steps are taken (for progress reports)
+  SnapshotFn snapshot;                      ///< if set, called for every snapshot the cases ask for
+};
+
+/// Runs every case of `scene` on `model` (already checked with checkSceneAgainstModel), appending the logs the
+/// scene's output section asks for to `log`. The toy arm is also checked against its closed-form T(q).
+/// @throws sim::SimError or robot::ModelError for a world the scene cannot build (bad bodies, bad world values).
+SceneOutcome runScene(const SceneDef& scene, const robot::Model& model, PoseLog& log, const RunControl& control = {});
+
+/// The homework's Fig. 2 print of a scene: per case, "Test with qpos: [..]." then one
+/// "Link NAME's pose is: Pose(..)." line per logged link (output.links, or every link).
+std::string formatFigureBlocks(const SceneDef& scene, const robot::Model& model, const SceneOutcome& outcome);
+
+/// The scene's summary as JSON: scene, robot, a fingerprint of its inputs (`inputs`, for resuming), cases with
+/// their mode, target, steps, checks and errors, and the verdict. Holds no timings, so the same scene gives the
+/// same bytes on every run.
+std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, const std::string& inputs);
+
+}  // namespace scenes
