@@ -6,6 +6,13 @@ configure_file(builtin_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene.cp
 
 add_library(robosandbox_scenes STATIC
   atomic_file.cpp
+  scene_def.cpp
+  value_expression.cpp
+  yaml_fields.cpp
+  scene_loader.cpp
+  scene_bodies.cpp
+  scene_cases.cpp
+  scene_check.cpp
   toy_arm_job.cpp
   qpos_format.cpp
   pose_log.cpp
@@ -17,6 +24,8 @@ add_library(robosandbox_scenes STATIC
 )
 add_library(robosandbox::scenes ALIAS robosandbox_scenes)
 find_package(Threads REQUIRED)
+find_package(yaml-cpp REQUIRED)
+target_link_libraries(robosandbox_scenes PRIVATE yaml-cpp)
 target_link_libraries(robosandbox_scenes PRIVATE Threads::Threads)
 target_link_libraries(robosandbox_scenes PUBLIC robosandbox::robot robosandbox::sim)
 robosandbox_warnings(robosandbox_scenes)

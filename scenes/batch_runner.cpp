@@ -208,6 +208,9 @@ class Batch {
     r.rotation_error = o.rotation_error;
     const int links = p.scene.output.links.empty() ? static_cast<int>(p.model->links().size())
                                                    : static_cast<int>(p.scene.output.links.size());
+    r.tolerance = p.scene.cases.empty() ? -1 : p.scene.cases.front().tolerance;
+    for (const CaseDef& c : p.scene.cases)
+      if (c.tolerance != r.tolerance) r.tolerance = -1;
     for (size_t k = 0; k < o.cases.size(); ++k) {
       if (o.cases[k].checked) r.links_checked += links;
       r.case_lines.push_back(caseLine(o.cases[k], p.scene.cases[k].tolerance));

@@ -48,6 +48,7 @@ struct SceneReport {
   double position_error = 0;     ///< m
   double rotation_error = 0;     ///< rad
   double wall_time = 0;          ///< s
+  double tolerance = -1;         ///< m and rad, the cases' tolerance if they share one, else -1
   std::string figure;            ///< the Fig. 2 print, for scenes whose output asks for it
   std::vector<std::string> files;  ///< the files written
   std::vector<std::string> case_lines;  ///< one line per case: target, settling, deviation

@@ -32,11 +32,15 @@ const char* caseModeName(CaseMode mode);
 /// How trajectory waypoints are joined.
 enum class Interpolation { Linear, Cubic };
 
+/// The spelling of an interpolation in scene files ("linear", "cubic").
+const char* interpolationName(Interpolation interpolation);
+
 /// One waypoint of a trajectory: joint values q (rad or m, the model's q order) at time `time` (s).
 struct Waypoint {
   double time = 0.0;
   Eigen::VectorXd q;
   SourceMark mark;
+  std::vector<SourceMark> q_value_marks;  ///< where each value of q was written (empty if unknown)
 };
 
 /// One experiment of a scene, run in a fresh world.
@@ -57,6 +61,11 @@ struct CaseDef {
   bool snapshot_at_end = false;       ///< an image of the final state
   SourceMark mark;                    ///< the case's entry in the file
   SourceMark q_mark;                  ///< where q (or the waypoints) was written
+  std::vector<SourceMark> q_value_marks;      ///< Set, Drive, Passive: where each value of q was written
+  SourceMark start_mark;                      ///< where `start` was written
+  std::vector<SourceMark> start_value_marks;  ///< where each value of `start` was written
+  SourceMark qvel_mark;                       ///< where `qvel` was written
+  std::vector<SourceMark> qvel_value_marks;   ///< where each value of `qvel` was written
 };
 
 /// A camera of a scene (pinhole, looking from `position` at `look_at`).
@@ -77,6 +86,7 @@ struct OutputDef {
   bool analytic = true;            ///< the analytic pose and the deviation beside each simulated one
   bool images = true;              ///< snapshots, when a renderer is available and the cases ask for them
   bool print_poses = false;        ///< print each case's final poses as Fig. 2 does
+  std::vector<SourceMark> link_marks;  ///< where each name of `links` was written
 };
 
 /// A whole scene.

@@ -22,10 +22,21 @@ robosandbox_add_test(robot_tests robot robosandbox::robot)
 if(TARGET robosandbox::sim)
   robosandbox_add_test(sim_tests sim robosandbox::sim)
 endif()
+robosandbox_add_test(scenes_tests scenes robosandbox::scenes)
 if(TARGET robosandbox)
   robosandbox_add_test(tools_tests tools nlohmann_json::nlohmann_json)
   add_dependencies(tools_tests robosandbox)
 endif()
+
+if(TARGET robosandbox::render AND TARGET robosandbox)
+  robosandbox_add_test(render_tests render robosandbox::render robosandbox::scenes nlohmann_json::nlohmann_json)
+  target_sources(render_tests PRIVATE tools/cli_runner.cpp ${PROJECT_SOURCE_DIR}/tools/fig1.cpp)
+  add_dependencies(render_tests robosandbox)
+endif()
+
+# tests/kdl: forward kinematics and Jacobians against orocos-KDL, a test-only dependency
+include(${PROJECT_SOURCE_DIR}/tools/bench/find_kdl.cmake)  # PkgConfig::KDL
+robosandbox_add_test(kdl_tests kdl robosandbox::robot PkgConfig::KDL)
 
 # robot/ must not include Bullet, OpenGL or sim/ headers
 add_test(NAME "layering: robot includes nothing from Bullet, OpenGL or sim"

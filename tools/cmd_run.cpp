@@ -40,8 +40,8 @@ std::string verdict(const scenes::BatchReport& r, double tolerance_override) {
     const scenes::SceneReport& s = r.scenes.front();
     if (s.status == scenes::SceneStatus::Error) return "";  // its one-line reason is on stderr
     const bool ok = s.status == scenes::SceneStatus::Passed || s.status == scenes::SceneStatus::Skipped;
-    const std::string tol = tolerance_override >= 0 ? robot::formatNumber(tolerance_override) + " m and rad"
-                                                    : "each case's tolerance";
+    const double t = tolerance_override >= 0 ? tolerance_override : s.tolerance;
+    const std::string tol = t >= 0 ? robot::formatNumber(t) + " m and rad" : "each case's tolerance";
     std::snprintf(line, sizeof line,
                   "%s: %d link poses of %d configurations %s the analytic model within %s (largest deviation "
                   "%.3g m, %.3g rad)\n",

@@ -164,9 +164,10 @@ TEST_CASE("run with no arguments prints Fig. 2, writes the pose logs under out/ 
   CHECK_THAT(r.out, Contains("Link left_pad's pose is: Pose([0, 3.05, -0.2], [1, 0, 0, 0]).\n"));
   CHECK_THAT(r.out, !Contains("_frame"));  // the URDF's helper frames stay out of the figure
   CHECK_THAT(r.out, Contains("PASS"));
-  const std::string csv = tools_test::readFile(dir.path() + "/out/fig2_poses.csv");
-  CHECK_THAT(csv, StartsWith("case,q1,q2,q3,link,x,y,z,qw,qx,qy,qz,"));
-  const std::string jsonl = tools_test::readFile(dir.path() + "/out/fig2_poses.jsonl");
+  const std::string csv = tools_test::readFile(dir.path() + "/out/toy_arm_fig2/poses.csv");
+  CHECK_THAT(csv, StartsWith("scene,case,step,time,link,x,y,z,qw,qx,qy,qz,fk_x,"));
+  CHECK_THAT(tools_test::readFile(dir.path() + "/out/toy_arm_fig2/summary.json"), Contains("\"passed\": true"));
+  const std::string jsonl = tools_test::readFile(dir.path() + "/out/toy_arm_fig2/poses.jsonl");
   std::istringstream lines(jsonl);
   int n = 0;
   for (std::string line; std::getline(lines, line); ++n) CHECK_NOTHROW(nlohmann::json::parse(line));

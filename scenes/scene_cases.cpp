@@ -1,0 +1,165 @@
+// Reading the cases of a scene: the mode and its configurations, the duration, logging, snapshots and checks.
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "scenes/scene_sections.h"
+
+namespace scenes::sections {
+namespace {
+
+using yaml_fields::Field;
+using yaml_fields::Mapping;
+using yaml_fields::formatShortest;
+
+const std::vector<std::string> kCaseKeys = {"name",     "set",       "drive",     "trajectory", "passive",
+                                            "start",    "steps",     "duration",  "log_every",  "snapshots",
+                                            "check",    "tolerance"};
+const std::vector<std::string> kModes = {"set", "drive", "trajectory", "passive"};
+
+bool before(SourceMark a, SourceMark b) { return a.line != b.line ? a.line < b.line : a.column < b.column; }
+
+// the mode key written in the case; fails for none, or at the second of two in file order
+std::string readModeKey(const Mapping& m, const std::string& name) {
+  std::vector<std::string> found;
+  for (const std::string& mode : kModes)
+    if (m.has(mode)) found.push_back(mode);
+  if (found.empty())
+    m.self().failPlain("case '" + name + "' has no mode: give one of set, drive, trajectory or passive");
+  if (found.size() > 1) {
+    std::sort(found.begin(), found.end(),
+              [&](const std::string& a, const std::string& b) { return before(m.keyMark(a), m.keyMark(b)); });
+    m.self().reader->fail(m.keyMark(found[1]),
+                          "case '" + name + "' has two modes, '" + found[0] + "' and '" + found[1] + "': give one");
+  }
+  return found[0];
+}
+
+void readTrajectory(const Field& f, CaseDef& c) {
+  const Mapping m(f, "a trajectory", {"interpolation", "waypoints"});
+  if (const auto interpolation = m.get("interpolation"))
+    c.interpolation = yaml_fields::readChoice(*interpolation, {"linear", "cubic"}) == 0 ? Interpolation::Linear
+                                                                                       : Interpolation::Cubic;
+  const Field waypoints = m.require("waypoints");
+  c.q_mark = waypoints.mark;
+  for (const Field& item : yaml_fields::readSequence(waypoints)) {
+    const Mapping w(item, "a waypoint", {"time", "q"});
+    Waypoint wp;
+    const Field time = w.require("time");
+    wp.time = yaml_fields::readNonNegative(time);
+    if (!c.waypoints.empty() && !(wp.time > c.waypoints.back().time))
+      time.fail("waypoint times must increase strictly: " + formatShortest(wp.time) + " s comes after " +
+                formatShortest(c.waypoints.back().time) + " s");
+    wp.q = yaml_fields::readNumbers(w.require("q"), &wp.q_value_marks);
+    wp.mark = item.mark;
+    c.waypoints.push_back(std::move(wp));
+  }
+  if (c.waypoints.empty()) waypoints.fail("expected at least one waypoint");
+}
+
+void readPassive(const Field& f, CaseDef& c) {
+  const Mapping m(f, "passive", {"q", "qvel"});
+  const Field q = m.require("q");
+  c.q = yaml_fields::readNumbers(q, &c.q_value_marks);
+  c.q_mark = q.mark;
+  if (const auto qvel = m.get("qvel")) {
+    c.qvel = yaml_fields::readNumbers(*qvel, &c.qvel_value_marks);
+    c.qvel_mark = qvel->mark;
+  }
+}
+
+// steps from `steps` or `duration` (s); by default a trajectory lasts until its last waypoint, others 2 s
+void readLength(const Mapping& m, CaseDef& c, double timestep) {
+  const std::optional<Field> steps = m.get("steps");
+  const std::optional<Field> duration = m.get("duration");
+  if (steps && duration) duration->fail("give steps or duration, not both");
+  if (steps) {
+    c.steps = static_cast<int>(yaml_fields::readInteger(*steps, 1, kMaxSteps));
+    return;
+  }
+  double seconds = 2.0;
+  if (c.mode == CaseMode::Trajectory && c.waypoints.back().time > 0.0) seconds = c.waypoints.back().time;
+  if (duration) seconds = yaml_fields::readPositive(*duration);
+  const double n = std::round(seconds / timestep);
+  const SourceMark at = duration ? duration->mark : c.q_mark;
+  if (n < 1.0)
+    m.self().reader->fail(at, "duration: " + formatShortest(seconds) + " s is shorter than one timestep (" +
+                                  formatShortest(timestep) + " s)");
+  if (n > static_cast<double>(kMaxSteps))
+    m.self().reader->fail(at, "duration: " + formatShortest(seconds) + " s is more than " +
+                                  std::to_string(kMaxSteps) + " steps");
+  c.steps = static_cast<int>(n);
+}
+
+void readSnapshots(const Field& f, CaseDef& c, double timestep) {
+  const Mapping m(f, "snapshots", {"times", "every", "at_end"});
+  if (const auto times = m.get("times")) {
+    std::vector<SourceMark> marks;
+    const Eigen::VectorXd t = yaml_fields::readNumbers(*times, &marks);
+    const double end = c.steps * timestep;
+    for (Eigen::Index i = 0; i < t.size(); ++i) {
+      const SourceMark at = marks[static_cast<std::size_t>(i)];
+      if (t[i] < 0.0 || t[i] > end + 0.5 * timestep)
+        times->reader->fail(at, "times: snapshot time " + formatShortest(t[i]) + " s is outside the case (0 to " +
+                                    robot::formatNumber(end) + " s)");
+      if (i > 0 && !(t[i] > t[i - 1]))
+        times->reader->fail(at, "times: snapshot times must increase strictly: " + formatShortest(t[i]) +
+                                    " s comes after " + formatShortest(t[i - 1]) + " s");
+      c.snapshot_times.push_back(t[i]);
+    }
+  }
+  if (const auto every = m.get("every")) c.snapshot_every = static_cast<int>(yaml_fields::readInteger(*every, 0, kMaxSteps));
+  if (const auto at_end = m.get("at_end")) c.snapshot_at_end = yaml_fields::readBool(*at_end);
+}
+
+// `first_lines`: the line of each case name read so far
+CaseDef readCase(const Field& item, const SceneDef& scene, std::map<std::string, int>& first_lines) {
+  const Mapping m(item, "a case", kCaseKeys);
+  CaseDef c;
+  c.mark = item.mark;
+  const Field name = m.require("name");
+  c.name = yaml_fields::readName(name);
+  const auto [first, fresh] = first_lines.emplace(c.name, name.mark.line);
+  if (!fresh)
+    name.failPlain("duplicate case name '" + c.name + "' (first at line " + std::to_string(first->second) + ")");
+
+  const std::string mode = readModeKey(m, c.name);
+  const Field body = m.require(mode);
+  if (mode == "set" || mode == "drive") {
+    c.mode = mode == "set" ? CaseMode::Set : CaseMode::Drive;
+    c.q = yaml_fields::readNumbers(body, &c.q_value_marks);
+    c.q_mark = body.mark;
+  } else if (mode == "trajectory") {
+    c.mode = CaseMode::Trajectory;
+    readTrajectory(body, c);
+  } else {
+    c.mode = CaseMode::Passive;
+    readPassive(body, c);
+  }
+  if (const auto start = m.get("start")) {
+    if (c.mode != CaseMode::Drive && c.mode != CaseMode::Trajectory)
+      start->fail("applies to drive and trajectory cases only (a " + mode + " case starts at its own q)");
+    c.start = yaml_fields::readNumbers(*start, &c.start_value_marks);
+    c.start_mark = start->mark;
+  }
+
+  const double timestep = scene.world.timestep;
+  readLength(m, c, timestep);
+  if (const auto f = m.get("log_every")) c.log_every = static_cast<int>(yaml_fields::readInteger(*f, 0, kMaxSteps));
+  if (const auto f = m.get("snapshots")) readSnapshots(*f, c, timestep);
+  c.check = c.mode != CaseMode::Passive;
+  if (const auto f = m.get("check")) c.check = yaml_fields::readBool(*f);
+  if (const auto f = m.get("tolerance")) c.tolerance = yaml_fields::readPositive(*f);
+  return c;
+}
+
+}  // namespace
+
+void readCases(const Mapping& top, SceneDef& scene) {
+  const Field cases = top.require("cases");
+  std::map<std::string, int> first_lines;
+  for (const Field& item : yaml_fields::readSequence(cases)) scene.cases.push_back(readCase(item, scene, first_lines));
+  if (scene.cases.empty()) cases.fail("expected at least one case");
+}
+
+}  // namespace scenes::sections

@@ -1,0 +1,248 @@
+// Reading a scene file: the file checked before it is read, the YAML checked for size before it becomes a
+// tree, then the top-level sections (robot, world, output here; bodies, cameras and cases in their own files).
+#include "scenes/scene_loader.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "scenes/scene_sections.h"
+
+namespace scenes {
+namespace {
+
+namespace fs = std::filesystem;
+using yaml_fields::Field;
+using yaml_fields::Mapping;
+
+SourceMark toMark(const YAML::Mark& m) {
+  if (m.line < 0 || m.column < 0) return {};
+  return SourceMark{m.line + 1, m.column + 1};
+}
+
+// counts the nodes of the text without building them, so an oversized scene is refused before yaml-cpp spends
+// hundreds of bytes per node on it; also refuses a second document
+class NodeCounter : public YAML::EventHandler {
+ public:
+  struct TooLarge {
+    SourceMark at;
+    std::string message;
+  };
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1) throw TooLarge{toMark(mark), "a scene file holds one YAML document; a second one starts here"};
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { add(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { add(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override { add(mark); }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    add(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    add(mark);
+  }
+  void OnMapEnd() override {}
+  int documents() const { return documents_; }
+
+ private:
+  void add(const YAML::Mark& mark) {
+    if (++nodes_ > kMaxSceneNodes)
+      throw TooLarge{toMark(mark), "the scene holds more than " + std::to_string(kMaxSceneNodes) + " YAML nodes"};
+  }
+  long nodes_ = 0;
+  int documents_ = 0;
+};
+
+// the document of the text, after the node count; YAML errors become SceneErrors at yaml-cpp's mark
+YAML::Node parseDocument(const std::string& yaml, const std::string& source) {
+  try {
+    std::istringstream in(yaml);
+    YAML::Parser parser(in);
+    NodeCounter counter;
+    while (parser.HandleNextDocument(counter)) {
+    }
+    if (counter.documents() == 0) return YAML::Node();
+    return YAML::Load(yaml);
+  } catch (const NodeCounter::TooLarge& e) {
+    throw SceneError(source, e.at, e.message);
+  } catch (const YAML::DeepRecursion& e) {
+    throw SceneError(source, toMark(e.mark), "YAML nested too deeply (more than " + std::to_string(e.depth()) + " levels)");
+  } catch (const YAML::Exception& e) {
+    throw SceneError(source, toMark(e.mark), "malformed YAML: " + e.msg);
+  }
+}
+
+// the default scene name: the source's stem, with characters a name may not hold replaced by '_'
+std::string defaultName(const std::string& source) {
+  std::string stem = fs::path(source).stem().string();
+  for (char& ch : stem)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.')) ch = '_';
+  const std::size_t first = stem.find_first_not_of("._");
+  const std::size_t last = stem.find_last_not_of('_');
+  stem = first == std::string::npos ? "" : stem.substr(first, last - first + 1);
+  if (stem.size() > 128) stem.resize(128);
+  return stem.empty() ? "scene" : stem;
+}
+
+void readRobot(const Mapping& top, const std::string& base_dir, SceneDef& scene) {
+  const Mapping m(top.require("robot"), "robot", {"urdf", "base"});
+  const Field urdf = m.require("urdf");
+  const std::string spec = yaml_fields::readText(urdf);
+  scene.robot_mark = urdf.mark;
+  const std::vector<std::string>& builtins = builtinRobotNames();
+  if (std::find(builtins.begin(), builtins.end(), spec) != builtins.end()) {
+    scene.robot = spec;
+  } else {
+    if (spec.empty()) urdf.fail("expected a built-in robot (" + yaml_fields::joinNames(builtins) + ") or a URDF path");
+    fs::path path(spec);
+    if (path.is_relative() && !base_dir.empty()) path = fs::path(base_dir) / path;
+    path = path.lexically_normal();
+    std::error_code ec;
+    const fs::file_status status = fs::status(path, ec);
+    if (!fs::exists(status)) {
+      const std::string hint = yaml_fields::didYouMean(spec, builtins);
+      urdf.fail("robot file " + yaml_fields::quoted(spec) + " not found (looked for " + path.string() + ")" +
+                (hint.empty() ? "; built-in robots: " + yaml_fields::joinNames(builtins) : hint));
+    }
+    if (fs::is_directory(status)) urdf.fail("robot file " + yaml_fields::quoted(spec) + " is a directory");
+    if (!fs::is_regular_file(status)) urdf.fail("robot file " + yaml_fields::quoted(spec) + " is not a regular file");
+    scene.robot = path.string();
+  }
+  if (const auto base = m.get("base")) scene.X_WR = sections::readPlacement(Mapping(*base, "base", {"position", "rpy", "quaternion"}));
+}
+
+void readWorld(const Mapping& top, SceneDef& scene) {
+  const std::optional<Field> world = top.get("world");
+  if (!world || world->isNull()) return;
+  const Mapping m(*world, "world", {"gravity", "timestep", "solver_iterations", "ground"});
+  sim::WorldConfig& w = scene.world;
+  if (const auto f = m.get("gravity")) w.gravity = yaml_fields::readVector3(*f);
+  if (const auto f = m.get("timestep")) w.timestep = yaml_fields::readPositive(*f);
+  if (const auto f = m.get("solver_iterations")) w.solver_iterations = static_cast<int>(yaml_fields::readInteger(*f, 1, 100000));
+  if (const auto f = m.get("ground")) {
+    if (f->isNull() || (f->node.IsScalar() && f->node.Scalar() == "none")) {
+      w.ground.enabled = false;
+    } else if (f->node.IsMap()) {
+      const Mapping g(*f, "ground", {"height", "friction"});
+      w.ground.enabled = true;
+      if (const auto h = g.get("height")) w.ground.height = yaml_fields::readNumber(*h);
+      if (const auto fr = g.get("friction")) w.ground.friction = yaml_fields::readNonNegative(*fr);
+    } else {
+      f->fail("expected a mapping {height, friction} or none, got " + yaml_fields::describe(f->node));
+    }
+  }
+}
+
+void readOutput(const Mapping& top, SceneDef& scene) {
+  const std::optional<Field> output = top.get("output");
+  if (!output || output->isNull()) return;
+  const Mapping m(*output, "output", {"links", "joint_states", "analytic", "images", "print_poses"});
+  OutputDef& o = scene.output;
+  if (const auto f = m.get("links")) {
+    std::set<std::string> seen;
+    for (const Field& item : yaml_fields::readSequence(*f)) {
+      const std::string name = yaml_fields::readText(item);
+      if (!seen.insert(name).second) item.fail("link " + yaml_fields::quoted(name) + " is listed twice");
+      o.links.push_back(name);
+      o.link_marks.push_back(item.mark);
+    }
+  }
+  if (const auto f = m.get("joint_states")) o.joint_states = yaml_fields::readBool(*f);
+  if (const auto f = m.get("analytic")) o.analytic = yaml_fields::readBool(*f);
+  if (const auto f = m.get("images")) o.images = yaml_fields::readBool(*f);
+  if (const auto f = m.get("print_poses")) o.print_poses = yaml_fields::readBool(*f);
+}
+
+bool wantsSnapshots(const CaseDef& c) { return !c.snapshot_times.empty() || c.snapshot_every > 0 || c.snapshot_at_end; }
+
+}  // namespace
+
+SceneError::SceneError(const std::string& source, SourceMark at, const std::string& message)
+    : std::runtime_error(at.line > 0 ? source + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": " + message
+                                     : source + ": " + message) {}
+
+const std::vector<std::string>& builtinRobotNames() {
+  static const std::vector<std::string> names = {"toy_arm"};
+  return names;
+}
+
+SceneDef loadSceneFile(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw SceneError(path, {}, errno == ENOENT ? "no such file" : std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw SceneError(path, {}, "is a directory, not a scene file");
+  if (!S_ISREG(st.st_mode)) throw SceneError(path, {}, "is not a regular file (a FIFO, device or socket is not read)");
+  const std::string too_large = "is larger than the " + std::to_string(kMaxSceneFileBytes >> 20) + " MiB a scene file may hold";
+  if (static_cast<std::size_t>(st.st_size) > kMaxSceneFileBytes) throw SceneError(path, {}, too_large);
+  // O_NONBLOCK: should the path have become a FIFO since the stat, opening it still returns at once
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw SceneError(path, {}, std::string("cannot open: ") + std::strerror(errno));
+  std::string text;
+  struct stat opened {};
+  if (::fstat(fd, &opened) != 0 || !S_ISREG(opened.st_mode)) {
+    ::close(fd);
+    throw SceneError(path, {}, "is not a regular file (a FIFO, device or socket is not read)");
+  }
+  char buffer[65536];
+  while (true) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int err = errno;
+      ::close(fd);
+      throw SceneError(path, {}, std::string("cannot read: ") + std::strerror(err));
+    }
+    if (n == 0) break;
+    text.append(buffer, static_cast<std::size_t>(n));
+    if (text.size() > kMaxSceneFileBytes) {
+      ::close(fd);
+      throw SceneError(path, {}, too_large);
+    }
+  }
+  ::close(fd);
+  const std::string dir = fs::path(path).parent_path().string();
+  return loadSceneString(text, path, dir.empty() ? "." : dir);
+}
+
+SceneDef loadSceneString(const std::string& yaml, const std::string& source, const std::string& base_dir) {
+  if (yaml.size() > kMaxSceneFileBytes)
+    throw SceneError(source, {}, "is larger than the " + std::to_string(kMaxSceneFileBytes >> 20) + " MiB a scene may hold");
+  const YAML::Node doc = parseDocument(yaml, source);
+  yaml_fields::Reader reader(source);
+  if (!doc.IsDefined() || doc.IsNull())
+    reader.fail(SourceMark{1, 1}, "the scene is empty: expected a mapping with at least robot and cases");
+  try {
+    const Field root{&reader, doc, yaml_fields::markOf(doc, SourceMark{1, 1}), ""};
+    const Mapping top(root, "the scene", {"name", "robot", "world", "bodies", "cases", "cameras", "output"});
+    SceneDef scene;
+    scene.source = source;
+    scene.name = defaultName(source);
+    if (const auto f = top.get("name")) scene.name = yaml_fields::readName(*f);
+    readRobot(top, base_dir, scene);
+    readWorld(top, scene);
+    scene.world.X_WR = scene.X_WR;
+    sections::readBodies(top, scene);
+    sections::readCases(top, scene);
+    sections::readCameras(top, scene);
+    readOutput(top, scene);
+    bool snapshots = false;
+    for (const CaseDef& c : scene.cases) snapshots = snapshots || wantsSnapshots(c);
+    if (snapshots && scene.cameras.empty()) scene.cameras.push_back(SceneCamera{});
+    return scene;
+  } catch (const YAML::Exception& e) {
+    throw SceneError(source, toMark(e.mark), "malformed YAML: " + e.msg);
+  }
+}
+
+}  // namespace scenes

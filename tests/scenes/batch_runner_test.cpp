@@ -1,0 +1,171 @@
+// The batch runner: outputs complete or absent, deterministic for any number of workers, failures isolated,
+// resumable, shardable and stoppable.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "scenes/batch_runner.h"
+#include "scenes/builtin_scene.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TempDir {
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "robosandbox_scenes_XXXXXX").string();
+    path = mkdtemp(pattern.data());
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(path + "/" + name) << text;
+    return path + "/" + name;
+  }
+  std::string path;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// a short toy-arm scene: a drive and a kinematic set, logged every 10 steps
+std::string smallScene(const std::string& name, double q2) {
+  return "name: " + name + "\nrobot:\n  urdf: toy_arm\ncases:\n  - name: reach\n    drive: [0.5, " +
+         std::to_string(q2) + ", 0.2]\n    steps: 120\n    log_every: 10\n  - name: hold\n    set: [1, 0, 0]\n    steps: 5\n";
+}
+
+}  // namespace
+
+TEST_CASE("the built-in scene drives the toy arm to Fig. 2 and writes complete logs", "[scenes][batch]") {
+  TempDir out;
+  scenes::BatchOptions options;
+  options.out_dir = out.path;
+  const scenes::BatchReport r = scenes::runBatch({{"<built-in>", scenes::builtinFig2Scene()}}, options);
+  REQUIRE(r.scenes.size() == 1);
+  const scenes::SceneReport& s = r.scenes[0];
+  INFO(s.error);
+  REQUIRE(s.status == scenes::SceneStatus::Passed);
+  CHECK(r.exitCode() == 0);
+  CHECK(s.cases == 5);
+  CHECK(s.links_checked == 35);
+  CHECK(s.position_error <= 1e-6);
+  CHECK(s.rotation_error <= 1e-6);
+  CHECK_THAT(s.figure, Catch::Matchers::StartsWith("Test with qpos: [0, 0, 0].\nLink base's pose is: "
+                                                   "Pose([0, 0, 0], [1, 0, 0, 0]).\n"));
+  CHECK_THAT(s.figure, Catch::Matchers::Contains(
+                           "Link right_pad's pose is: Pose([1.80312, 3.40312, -0.2], [0.92388, 0, 0, -0.382683]).\n"));
+  const std::string folder = out.path + "/" + s.name;
+  CHECK_THAT(slurp(folder + "/poses.csv"), Catch::Matchers::StartsWith("scene,case,step,time,link,x,y,z,qw,qx,qy,qz,"));
+  CHECK_THAT(slurp(folder + "/summary.json"), Catch::Matchers::Contains("\"passed\": true"));
+}
+
+TEST_CASE("a batch writes byte-identical logs with one worker and with two", "[scenes][batch]") {
+  TempDir in, out1, out2;
+  std::vector<scenes::SceneSource> sources;
+  for (int i = 0; i < 4; ++i)
+    sources.push_back({in.write("s" + std::to_string(i) + ".yaml", smallScene("s" + std::to_string(i), 0.1 * i)), ""});
+  scenes::BatchOptions options;
+  options.out_dir = out1.path;
+  options.jobs = 1;
+  REQUIRE(scenes::runBatch(sources, options).exitCode() == 0);
+  options.out_dir = out2.path;
+  options.jobs = 2;
+  REQUIRE(scenes::runBatch(sources, options).exitCode() == 0);
+  int compared = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(out1.path)) {
+    if (!entry.is_regular_file()) continue;
+    const std::string rel = fs::relative(entry.path(), out1.path).string();
+    INFO(rel);
+    CHECK(slurp(entry.path().string()) == slurp(out2.path + "/" + rel));
+    ++compared;
+  }
+  CHECK(compared == 4 * 4);  // poses.csv, poses.jsonl, joints.csv, summary.json per scene
+}
+
+TEST_CASE("a scene that cannot be run fails alone and the others complete", "[scenes][batch]") {
+  TempDir in, out;
+  const std::string good = in.write("good.yaml", smallScene("good", 0.2));
+  const std::string bad = in.write("bad.yaml", "robot:\n  urdf: toy_arm\ncases:\n  - name: x\n    drive: [0, 0]\n");
+  scenes::BatchOptions options;
+  options.out_dir = out.path;
+  const scenes::BatchReport r = scenes::runBatch({{bad, ""}, {good, ""}}, options);
+  REQUIRE(r.scenes.size() == 2);
+  CHECK(r.scenes[0].status == scenes::SceneStatus::Error);
+  CHECK_THAT(r.scenes[0].error, Catch::Matchers::Contains("bad.yaml:5:"));
+  CHECK_THAT(r.scenes[0].error, Catch::Matchers::Contains("expected 3 joint values, got 2"));
+  CHECK(r.scenes[1].status == scenes::SceneStatus::Passed);
+  CHECK(fs::exists(out.path + "/good/summary.json"));
+  CHECK_FALSE(fs::exists(out.path + "/bad"));
+  CHECK(r.exitCode() == 2);
+}
+
+TEST_CASE("resume skips scenes whose outputs are complete and reruns the ones that changed", "[scenes][batch]") {
+  TempDir in, out;
+  const std::string a = in.write("a.yaml", smallScene("a", 0.1));
+  const std::string b = in.write("b.yaml", smallScene("b", 0.2));
+  scenes::BatchOptions options;
+  options.out_dir = out.path;
+  REQUIRE(scenes::runBatch({{a, ""}, {b, ""}}, options).exitCode() == 0);
+  in.write("b.yaml", smallScene("b", 0.3));  // b's inputs change, a's do not
+  fs::remove(out.path + "/a/poses.jsonl");    // and a third scene's outputs are incomplete
+  const std::string c = in.write("c.yaml", smallScene("c", 0.4));
+  REQUIRE(scenes::runBatch({{c, ""}}, options).exitCode() == 0);
+  fs::remove(out.path + "/c/summary.json");
+  options.resume = true;
+  const scenes::BatchReport r = scenes::runBatch({{a, ""}, {b, ""}, {c, ""}}, options);
+  CHECK(r.scenes[0].status == scenes::SceneStatus::Passed);  // a lost a file: run again
+  CHECK(r.scenes[1].status == scenes::SceneStatus::Passed);  // b changed: run again
+  CHECK(r.scenes[2].status == scenes::SceneStatus::Passed);  // c has no summary: run again
+  const scenes::BatchReport again = scenes::runBatch({{a, ""}, {b, ""}, {c, ""}}, options);
+  for (const auto& s : again.scenes) CHECK(s.status == scenes::SceneStatus::Skipped);
+  CHECK(again.exitCode() == 0);
+}
+
+TEST_CASE("shards split a batch into disjoint parts that cover it, whatever the order", "[scenes][batch]") {
+  std::vector<scenes::SceneSource> all;
+  for (int i = 0; i < 40; ++i) all.push_back({"scenes/s" + std::to_string(i) + ".yaml", ""});
+  std::vector<scenes::SceneSource> reversed(all.rbegin(), all.rend());
+  std::set<std::string> seen;
+  size_t total = 0;
+  for (int k = 1; k <= 3; ++k) {
+    const auto part = scenes::selectShard(all, k, 3);
+    const auto part_reversed = scenes::selectShard(reversed, k, 3);
+    CHECK(part.size() == part_reversed.size());
+    CHECK_FALSE(part.empty());
+    for (const auto& s : part) seen.insert(s.path);
+    total += part.size();
+  }
+  CHECK(total == all.size());
+  CHECK(seen.size() == all.size());
+}
+
+TEST_CASE("a stop request ends the batch and leaves no partial output", "[scenes][batch]") {
+  TempDir in, out;
+  const std::string longer =
+      in.write("long.yaml", "robot:\n  urdf: toy_arm\ncases:\n  - name: hold\n    set: [0, 0, 0]\n    steps: 100000000\n");
+  std::atomic<bool> stop{false};
+  scenes::BatchOptions options;
+  options.out_dir = out.path;
+  options.stop = &stop;
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    stop = true;
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  const scenes::BatchReport r = scenes::runBatch({{longer, ""}}, options);
+  stopper.join();
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30));
+  CHECK(r.interrupted);
+  CHECK(r.exitCode() == 130);
+  CHECK(r.scenes[0].status == scenes::SceneStatus::Interrupted);
+  CHECK(fs::is_empty(out.path));
+}
