@@ -14,6 +14,14 @@ add_library(robosandbox_robot STATIC
   xml_guard.cpp
   urdf_loader.cpp
   urdf_scan.cpp
+  rotation.cpp
+  kinematic_chain.cpp
+  jacobian.cpp
+  trig_polynomial.cpp
+  symbolic_fk.cpp
+  point_reacher.cpp
+  workspace.cpp
+  workspace_closed_form.cpp
 )
 add_library(robosandbox::robot ALIAS robosandbox_robot)
 target_include_directories(robosandbox_robot PUBLIC ${PROJECT_SOURCE_DIR})

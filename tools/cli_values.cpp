@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "robot/kinematic_chain.h"
 #include "robot/toy_arm.h"
 #include "robot/urdf_loader.h"
 #include "robot/urdf_writer.h"
@@ -13,7 +14,7 @@ namespace {
 
 // expr := term (('+' | '-') term)*
 // term := factor (('*' | '/')? factor)*   (juxtaposition multiplies: "0.1pi")
-// factor := ('+' | '-') factor | number | "pi" | "sqrt" number | '(' expr ')'
+// factor := ('+' | '-') factor | number | "pi" | "sqrt" (number | '(' expr ')') | '(' expr ')'
 class ValueParser {
  public:
   ValueParser(const std::string& s, const std::string& what) : s_(s), what_(what) {}
@@ -97,7 +98,7 @@ class ValueParser {
     }
     if (s_.compare(i_, 4, "sqrt") == 0) {
       i_ += 4;
-      const double v = number();
+      const double v = peek('(') ? factor() : number();
       if (v < 0) fail("square root of a negative number");
       return std::sqrt(v);
     }
@@ -145,6 +146,44 @@ Eigen::VectorXd parseValueList(const std::string& text, const std::string& what)
     start = comma + 1;
   }
   return Eigen::Map<Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+Eigen::Vector3d parseVector3(const std::string& text, const std::string& what) {
+  const Eigen::VectorXd v = parseValueList(text, what);
+  if (v.size() != 3) throw UsageError(what + ": expected 3 values (x, y, z), got " + std::to_string(v.size()));
+  return v;
+}
+
+int parseLink(const robot::Model& model, const std::string& name, const std::string& what) {
+  if (name.empty()) return robot::defaultTipLink(model);
+  try {
+    return robot::requireLink(model, name);
+  } catch (const robot::ModelError& e) {
+    throw UsageError(what + ": " + e.what());
+  }
+}
+
+std::vector<std::string> checkJointValues(const robot::Model& model, const Eigen::VectorXd& q) {
+  std::vector<std::string> notes;
+  try {
+    model.checkConfiguration(q);
+  } catch (const robot::ModelError& e) {
+    if (q.size() != model.dof() || !q.allFinite()) throw;
+    // every value is finite: only limits were broken; name each joint out of its range
+    for (int i = 0; i < model.dof(); ++i) {
+      Eigen::VectorXd one = q;
+      for (int k = 0; k < model.dof(); ++k) {
+        const robot::Joint& j = model.joints()[model.movableJoints()[k]];
+        if (k != i) one[k] = j.limited() ? j.lower : 0.0;
+      }
+      try {
+        model.checkConfiguration(one);
+      } catch (const robot::ModelError& bad) {
+        notes.push_back(bad.what());
+      }
+    }
+  }
+  return notes;
 }
 
 robot::Model loadRobot(const std::string& spec) {

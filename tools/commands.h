@@ -19,5 +19,15 @@ CommandAction addFkCommand(CLI::App& app);
 CommandAction addSimCommand(CLI::App& app);
 /// `robosandbox run`: the built-in default job (the homework's Fig. 2, simulated and checked).
 CommandAction addRunCommand(CLI::App& app);
+/// `robosandbox render [--robot R] --qpos Q [--out F] [--depth F] [--segmentation F] [...]`: off-screen PNGs.
+CommandAction addRenderCommand(CLI::App& app);
+/// `robosandbox so3 (--quat Q | --exp W | --compose A B | --mid P Q) [--json]`: rotation arithmetic.
+CommandAction addSo3Command(CLI::App& app);
+/// `robosandbox jacobian --link NAME --qpos Q [--frame space|body] [--json]`: a link's twist Jacobian.
+CommandAction addJacobianCommand(CLI::App& app);
+/// `robosandbox velocity --link NAME [--point X,Y,Z] --qpos Q --qvel V [--json]`: a point's velocity.
+CommandAction addVelocityCommand(CLI::App& app);
+/// `robosandbox workspace [--robot R] [--link NAME] [--samples N] [--out DIR] [--json]`: the reachable workspace.
+CommandAction addWorkspaceCommand(CLI::App& app);
 
 }  // namespace tools

@@ -4,6 +4,7 @@
 
 #include "robot/model.h"
 #include "scenes/atomic_file.h"
+#include "sim/render/render_error.h"
 #include "sim/world.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
@@ -16,6 +17,11 @@ int main(int argc, char** argv) {
       {"urdf", tools::addUrdfCommand(app)}, {"check", tools::addCheckCommand(app)},
       {"fk", tools::addFkCommand(app)},     {"sim", tools::addSimCommand(app)},
       {"run", tools::addRunCommand(app)},
+      {"render", tools::addRenderCommand(app)},
+      {"so3", tools::addSo3Command(app)},
+      {"jacobian", tools::addJacobianCommand(app)},
+      {"velocity", tools::addVelocityCommand(app)},
+      {"workspace", tools::addWorkspaceCommand(app)},
   };
   try {
     app.parse(argc, argv);
@@ -42,6 +48,9 @@ int main(int argc, char** argv) {
     std::cerr << "robosandbox: error: " << e.what() << "\n";
     return 2;
   } catch (const scenes::OutputError& e) {
+    std::cerr << "robosandbox: error: " << e.what() << "\n";
+    return 2;
+  } catch (const sim::render::RenderError& e) {
     std::cerr << "robosandbox: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -9,7 +9,14 @@ add_executable(robosandbox_bench
   kinematics_bench.cpp
   kdl_bench.cpp
   world_bench.cpp
+  batch_bench.cpp
+  render_bench.cpp
+  jacobian_bench.cpp
 )
-target_link_libraries(robosandbox_bench PRIVATE robosandbox::robot robosandbox::sim benchmark::benchmark
+target_link_libraries(robosandbox_bench PRIVATE robosandbox::robot robosandbox::sim robosandbox::scenes benchmark::benchmark
   PkgConfig::KDL)
+target_link_libraries(robosandbox_bench PRIVATE robosandbox::render)
+target_compile_definitions(robosandbox_bench PRIVATE ROBOSANDBOX_CLI="$<TARGET_FILE:robosandbox>")
+add_dependencies(robosandbox_bench robosandbox)
+target_compile_definitions(robosandbox_bench PRIVATE ROBOSANDBOX_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 robosandbox_warnings(robosandbox_bench)

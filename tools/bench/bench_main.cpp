@@ -52,9 +52,10 @@ class MedianReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs)
       if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
-        // CPU time: every benchmark is single-threaded, and CPU time is what another process on a shared
-        // machine disturbs least (the time unit is ns throughout)
-        median_ns[r.run_name.function_name] = r.GetAdjustedCPUTime();
+        // CPU time for the single-threaded benchmarks, what another process on a shared machine disturbs
+        // least; real time for those that ask for it (the multi-threaded batch). Each in its benchmark's unit.
+        median_ns[r.run_name.str()] =
+            r.run_name.time_type.empty() ? r.GetAdjustedCPUTime() : r.GetAdjustedRealTime();
     ConsoleReporter::ReportRuns(runs);
   }
 };
@@ -97,6 +98,17 @@ int main(int argc, char** argv) {
   if (has("BM_GenericForwardKinematics") && has("BM_KdlChainAllSegments"))
     all &= target("generic FK of every link / KDL JntToCart of all segments",
                   m.at("BM_GenericForwardKinematics") / m.at("BM_KdlChainAllSegments"), 0.3, "x");
+  if (has("BM_SevenDofForwardKinematics") && has("BM_KdlSevenDofAllSegments"))
+    all &= target("7-DoF arm: generic FK of every link / KDL JntToCart of all segments",
+                  m.at("BM_SevenDofForwardKinematics") / m.at("BM_KdlSevenDofAllSegments"), 0.3, "x");
+  for (const char* robot : {"ToyArm", "SevenDof"}) {
+    const std::string kdl = std::string("BM_Kdl") + robot + "Jacobian";
+    for (const char* frame : {"Space", "Body"}) {
+      const std::string ours = std::string("BM_") + robot + frame + "Jacobian";
+      const std::string what = std::string(robot) + " tip " + frame + " Jacobian with its FK / KDL JntToJac";
+      if (has(ours.c_str()) && has(kdl.c_str())) all &= target(what.c_str(), m.at(ours) / m.at(kdl), 0.2, "x");
+    }
+  }
   if (has("BM_WorldSetConfigurationAndRead") && has("BM_BulletSetJointPosAndForwardKinematics"))
     all &= target("World kinematic set + readback / Bullet setJointPos + forwardKinematics",
                   m.at("BM_WorldSetConfigurationAndRead") / m.at("BM_BulletSetJointPosAndForwardKinematics"), 1.1,
@@ -104,5 +116,25 @@ int main(int argc, char** argv) {
   if (has("BM_WorldMotorStepAndRead") && has("BM_BulletBareStep"))
     all &= target("World motor step + readback / bare Bullet step",
                   m.at("BM_WorldMotorStepAndRead") / m.at("BM_BulletBareStep"), 1.05, "x");
+  if (has("BM_RenderShadowsMsaa640x480Png"))
+    all &= target("render 640x480 with shadows and 4x MSAA, PNG encoded", m.at("BM_RenderShadowsMsaa640x480Png") / 1e6,
+                  12, " ms");
+  if (has("BM_RenderPlain640x480Png"))
+    all &= target("render 640x480 without shadows or MSAA, PNG encoded", m.at("BM_RenderPlain640x480Png") / 1e6, 4,
+                  " ms");
+  if (has("BM_RenderCommandProcess"))
+    all &= target("robosandbox render as a process, start to PNG on disk", m.at("BM_RenderCommandProcess") / 1e6, 250,
+                  " ms");
+  if (has("BM_SceneRunnerPerStep") && has("BM_BulletBareStep"))
+    all &= target("scene runner cost per step (logs at 10 Hz) / bare Bullet step",
+                  m.at("BM_SceneRunnerPerStep") / (8 * 480) * 1e6 / m.at("BM_BulletBareStep"), 1.1, "x");
+  if (has("BM_Batch200Cases/1/iterations:3/real_time") && has("BM_Batch200Cases/2/iterations:3/real_time")) {
+    const double speedup =
+        m.at("BM_Batch200Cases/1/iterations:3/real_time") / m.at("BM_Batch200Cases/2/iterations:3/real_time");
+    const bool ok = speedup >= 1.8;
+    std::printf("  %-64s %8.3fx (target >= 1.8x on an idle 2-core machine) %s\n", "batch of 200 cases: -j 1 time / -j 2 time",
+                speedup, ok ? "met" : "MISSED");
+    all &= ok;
+  }
   return all ? 0 : 1;
 }

@@ -1,0 +1,102 @@
+#include "robot/jacobian.h"
+
+#include <string>
+
+#include "robot/kinematic_chain.h"
+
+namespace robot {
+namespace {
+
+void checkLink(const Model& model, int link) {
+  if (link < 0 || link >= static_cast<int>(model.links().size()))
+    throw ModelError("link index " + std::to_string(link) + " out of range");
+}
+
+void checkColumns(const Model& model, Eigen::Index cols, const char* what) {
+  if (cols != model.dof())
+    throw ModelError(std::string(what) + " has " + std::to_string(cols) + " columns, expected " +
+                     std::to_string(model.dof()));
+}
+
+}  // namespace
+
+JacobianData::JacobianData(const Model& model) : kinematics(model) {
+  begin_.reserve(model.links().size() + 1);
+  for (int l = 0; l < static_cast<int>(model.links().size()); ++l) {
+    begin_.push_back(static_cast<int>(chain_.size()));
+    for (int ji : movableChainToLink(model, l)) {
+      const Joint& j = model.joints()[ji];
+      chain_.push_back(ChainJoint{j.child_link, j.q_index, j.type == JointType::Prismatic, j.axis.normalized()});
+    }
+  }
+  begin_.push_back(static_cast<int>(chain_.size()));
+}
+
+void updateKinematics(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q, JacobianData& data) {
+  forwardKinematics(model, q, data.kinematics);
+}
+
+void linkJacobian(const Model& model, const JacobianData& data, int link, TwistFrame frame, Eigen::Ref<Matrix6Xd> J) {
+  checkLink(model, link);
+  checkColumns(model, J.cols(), "the Jacobian");
+  J.setZero();
+  const std::vector<Pose>& X_WL = data.kinematics.X_WL;
+  const Pose& X_WT = X_WL[link];  // the link whose Jacobian this is, T for target
+  for (const JacobianData::ChainJoint* c = data.chainBegin(link); c != data.chainEnd(link); ++c) {
+    const Pose& X_WC = X_WL[c->child_link];
+    const Eigen::Vector3d a_W = X_WC.R * c->axis_C;  // the axis is fixed in the child frame
+    auto v = J.col(c->q_index).head<3>();
+    auto w = J.col(c->q_index).tail<3>();
+    if (frame == TwistFrame::Space) {
+      if (c->prismatic) {
+        v = a_W;
+      } else {
+        v = X_WC.p.cross(a_W);  // -w x p for the point at W's origin, with p_WC on the axis
+        w = a_W;
+      }
+    } else if (c->prismatic) {
+      v.noalias() = X_WT.R.transpose() * a_W;
+    } else {
+      const Eigen::Vector3d v_W = a_W.cross(X_WT.p - X_WC.p);  // velocity of T's origin per unit q-dot
+      v.noalias() = X_WT.R.transpose() * v_W;
+      w.noalias() = X_WT.R.transpose() * a_W;
+    }
+  }
+}
+
+void pointJacobian(const Model& model, const JacobianData& data, int link, const Eigen::Vector3d& p_LP,
+                   Eigen::Ref<Matrix3Xd> Jv_WP) {
+  checkLink(model, link);
+  checkColumns(model, Jv_WP.cols(), "the point Jacobian");
+  Jv_WP.setZero();
+  const std::vector<Pose>& X_WL = data.kinematics.X_WL;
+  const Eigen::Vector3d p_WP = X_WL[link] * p_LP;
+  for (const JacobianData::ChainJoint* c = data.chainBegin(link); c != data.chainEnd(link); ++c) {
+    const Pose& X_WC = X_WL[c->child_link];
+    const Eigen::Vector3d a_W = X_WC.R * c->axis_C;
+    if (c->prismatic)
+      Jv_WP.col(c->q_index) = a_W;
+    else
+      Jv_WP.col(c->q_index) = a_W.cross(p_WP - X_WC.p);
+  }
+}
+
+Eigen::Vector3d pointVelocity(const Model& model, const JacobianData& data, int link, const Eigen::Vector3d& p_LP,
+                              const Eigen::Ref<const Eigen::VectorXd>& qdot) {
+  checkLink(model, link);
+  if (qdot.size() != model.dof())
+    throw ModelError("expected " + std::to_string(model.dof()) + " joint velocities, got " +
+                     std::to_string(qdot.size()));
+  const std::vector<Pose>& X_WL = data.kinematics.X_WL;
+  const Eigen::Vector3d p_WP = X_WL[link] * p_LP;
+  Eigen::Vector3d v_WP = Eigen::Vector3d::Zero();
+  for (const JacobianData::ChainJoint* c = data.chainBegin(link); c != data.chainEnd(link); ++c) {
+    const Pose& X_WC = X_WL[c->child_link];
+    const Eigen::Vector3d a_W = X_WC.R * c->axis_C;
+    const double qd = qdot[c->q_index];
+    v_WP += c->prismatic ? Eigen::Vector3d(qd * a_W) : Eigen::Vector3d(qd * a_W.cross(p_WP - X_WC.p));
+  }
+  return v_WP;
+}
+
+}  // namespace robot

@@ -1,0 +1,119 @@
+// Forward kinematics, Jacobians, point velocities and the position solver allocate nothing per call. This file
+// replaces malloc and its family in robot_tests with counting versions that forward to glibc's own
+// (__libc_malloc and friends): operator new and Eigen's dynamic matrices both allocate through malloc, so
+// every heap allocation is counted.
+#include <malloc.h>
+
+#include <atomic>
+#include <catch2/catch.hpp>
+#include <cerrno>
+#include <cstdlib>
+
+#include "robot/jacobian.h"
+#include "robot/point_reacher.h"
+#include "robot/toy_arm.h"
+#include "robot/urdf_loader.h"
+
+extern "C" {
+void* __libc_malloc(size_t size);
+void* __libc_calloc(size_t n, size_t size);
+void* __libc_realloc(void* p, size_t size);
+void* __libc_memalign(size_t alignment, size_t size);
+void __libc_free(void* p);
+}
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+extern "C" {
+void* malloc(size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
+}
+void* calloc(size_t n, size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, size);
+}
+void* memalign(size_t alignment, size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_memalign(alignment, size);
+}
+void* aligned_alloc(size_t alignment, size_t size) { return memalign(alignment, size); }
+int posix_memalign(void** out, size_t alignment, size_t size) {
+  void* p = memalign(alignment, size);
+  if (p == nullptr) return ENOMEM;
+  *out = p;
+  return 0;
+}
+void free(void* p) { __libc_free(p); }
+}
+
+namespace {
+
+// the allocations `f` makes
+template <class F>
+long allocationsOf(F&& f) {
+  const long before = g_allocations.load();
+  f();
+  return g_allocations.load() - before;
+}
+
+}  // namespace
+
+// keeps the compiler from removing an allocation whose result is not used
+void escape(const void* p) { asm volatile("" : : "g"(p) : "memory"); }
+
+TEST_CASE("the allocation counter sees operator new and Eigen's dynamic vectors", "[robot][allocation]") {
+  CHECK(allocationsOf([] {
+          int* p = new int(3);
+          escape(p);
+          delete p;
+        }) == 1);
+  CHECK(allocationsOf([] {
+          Eigen::VectorXd v = Eigen::VectorXd::Zero(7);
+          escape(v.data());
+        }) == 1);
+}
+
+TEST_CASE("forward kinematics, jacobians and point velocities allocate nothing per call", "[robot][allocation]") {
+  for (const robot::Model& model :
+       {robot::toyArmModel(), robot::loadUrdfFile(ROBOSANDBOX_ASSETS_DIR "/seven_dof_arm.urdf"),
+        robot::loadUrdfFile(ROBOSANDBOX_ASSETS_DIR "/toy_car.urdf")}) {
+    INFO(model.name());
+    robot::JacobianData data(model);
+    robot::Matrix6Xd J(6, model.dof());
+    robot::Matrix3Xd Jv(3, model.dof());
+    const Eigen::VectorXd q = Eigen::VectorXd::Constant(model.dof(), 0.3), qdot = Eigen::VectorXd::Ones(model.dof());
+    const int tip = static_cast<int>(model.links().size()) - 1;
+    const Eigen::Vector3d p_LP(0.1, 0.2, 0.3);
+    Eigen::Vector3d v;
+    const long n = allocationsOf([&] {
+      for (int k = 0; k < 10; ++k) {
+        robot::updateKinematics(model, q, data);
+        robot::linkJacobian(model, data, tip, robot::TwistFrame::Space, J);
+        robot::linkJacobian(model, data, tip, robot::TwistFrame::Body, J);
+        robot::pointJacobian(model, data, tip, p_LP, Jv);
+        v = robot::pointVelocity(model, data, tip, p_LP, qdot);
+      }
+    });
+    CHECK(n == 0);
+    CHECK(v.allFinite());
+  }
+}
+
+TEST_CASE("the position solver allocates nothing per solve", "[robot][allocation]") {
+  const robot::Model model = robot::toyArmModel();
+  robot::PointReacher reacher(model, model.findLink("end_effector"), Eigen::Vector3d::Zero(),
+                              robot::jointLimitRanges(model));
+  const Eigen::Vector3d target = reacher.pointAt(Eigen::Vector3d(1.3, 0.9, 0.4));
+  Eigen::VectorXd q = Eigen::Vector3d(1.0, 0.5, 0.2);
+  double miss = 0;
+  const long n = allocationsOf([&] { miss = reacher.solve(target, q); });
+  CHECK(n == 0);
+  CHECK(miss < 1e-9);
+}

@@ -1,0 +1,130 @@
+// Off-screen rendering of the toy arm at 640x480: frames with and without shadows and multisampling, with and
+// without the PNG, the label and depth pass, and the `robosandbox render` process from start to PNG on disk.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+
+#include "bench_common.h"
+#include "robot/kinematics.h"
+#include "sim/render/framing.h"
+#include "sim/render/png_codec.h"
+#include "sim/render/renderer.h"
+
+extern char** environ;
+
+namespace {
+
+namespace render = sim::render;
+
+// One renderer per look, built on first use, with the camera that frames the toy arm's workspace.
+struct Setup {
+  std::unique_ptr<render::Renderer> renderer;
+  render::Camera camera;
+  robot::KinematicsData data{bench::toyArm()};
+};
+
+Setup& setup(bool shadows, int samples) {
+  static std::unique_ptr<Setup> cache[2][2];
+  auto& s = cache[shadows ? 1 : 0][samples > 1 ? 1 : 0];
+  if (!s) {
+    s = std::make_unique<Setup>();
+    render::RenderOptions o;
+    o.shadows = shadows;
+    o.samples = samples;
+    s->renderer = std::make_unique<render::Renderer>(bench::toyArm(), o);
+    render::FramingDef f;
+    f.width = 640;
+    f.height = 480;
+    s->camera = render::Camera::create(render::frameBox(render::workspaceBounds(bench::toyArm(), *s->renderer), f));
+  }
+  return *s;
+}
+
+// Renders a new configuration per iteration; with `png` also encodes the RGB image (level 1, SUB filter).
+void renderFrames(benchmark::State& state, bool shadows, int samples, bool png, render::RenderOutputs outputs = {}) {
+  Setup& s = setup(shadows, samples);
+  const auto& qs = bench::toyArmConfigurations();
+  render::Frame frame;
+  size_t i = 0, bytes = 0;
+  robot::forwardKinematics(bench::toyArm(), qs[0], s.data);
+  s.renderer->render(s.data.X_WL, s.camera, outputs, frame);  // compiles what this look needs
+  for (auto _ : state) {
+    robot::forwardKinematics(bench::toyArm(), qs[i++ & 1023], s.data);
+    s.renderer->render(s.data.X_WL, s.camera, outputs, frame);
+    if (png) {
+      const std::string encoded = render::encodePng(frame.colour);
+      bytes += encoded.size();
+      benchmark::DoNotOptimize(encoded.data());
+    }
+    benchmark::ClobberMemory();
+  }
+  state.counters["triangles"] = static_cast<double>(s.renderer->triangleCount());
+  if (png) state.counters["png_bytes"] = static_cast<double>(bytes) / static_cast<double>(state.iterations());
+}
+
+void BM_RenderShadowsMsaa640x480Png(benchmark::State& state) { renderFrames(state, true, 4, true); }
+BENCHMARK(BM_RenderShadowsMsaa640x480Png)->UseRealTime();
+
+void BM_RenderPlain640x480Png(benchmark::State& state) { renderFrames(state, false, 1, true); }
+BENCHMARK(BM_RenderPlain640x480Png)->UseRealTime();
+
+void BM_RenderShadowsMsaa640x480(benchmark::State& state) { renderFrames(state, true, 4, false); }
+BENCHMARK(BM_RenderShadowsMsaa640x480)->UseRealTime();
+
+void BM_RenderPlain640x480(benchmark::State& state) { renderFrames(state, false, 1, false); }
+BENCHMARK(BM_RenderPlain640x480)->UseRealTime();
+
+void BM_RenderDepthAndLabels640x480(benchmark::State& state) {
+  renderFrames(state, false, 1, false, render::RenderOutputs{false, true, true});
+}
+BENCHMARK(BM_RenderDepthAndLabels640x480)->UseRealTime();
+
+void BM_PngEncodeRgb640x480(benchmark::State& state) {
+  Setup& s = setup(true, 4);
+  robot::forwardKinematics(bench::toyArm(), bench::toyArmConfigurations()[0], s.data);
+  const render::Frame frame = s.renderer->render(s.data.X_WL, s.camera);
+  for (auto _ : state) {
+    const std::string encoded = render::encodePng(frame.colour);
+    benchmark::DoNotOptimize(encoded.data());
+  }
+}
+BENCHMARK(BM_PngEncodeRgb640x480)->UseRealTime();
+
+// The whole `robosandbox render` process at its defaults (640x480, shadows, 4x MSAA): start, load the toy arm,
+// render, encode, write the PNG and the camera JSON, exit.
+void BM_RenderCommandProcess(benchmark::State& state) {
+  const std::string dir = (std::filesystem::temp_directory_path() / "robosandbox_render_bench").string();
+  const std::string out = dir + "/arm.png";
+  std::vector<std::string> args = {ROBOSANDBOX_CLI, "render", "--qpos", "0.7,-0.4,0.3", "--out", out};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  for (auto _ : state) {
+    pid_t pid = 0;
+    if (posix_spawn(&pid, ROBOSANDBOX_CLI, &actions, nullptr, argv.data(), environ) != 0) {
+      state.SkipWithError("cannot start " ROBOSANDBOX_CLI);
+      break;
+    }
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0) {
+    }
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      state.SkipWithError("robosandbox render failed");
+      break;
+    }
+  }
+  posix_spawn_file_actions_destroy(&actions);
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
+}
+BENCHMARK(BM_RenderCommandProcess)->UseRealTime()->Unit(benchmark::kNanosecond);
+
+}  // namespace

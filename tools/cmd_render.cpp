@@ -1,0 +1,176 @@
+// robosandbox render [--robot toy_arm|FILE.urdf] --qpos A,B,C [--out FILE.png] [--depth FILE.png]
+//   [--segmentation FILE.png] [--width W --height H] [--camera-position X,Y,Z --look-at X,Y,Z --fov DEG]
+//   [--no-shadows] [--samples 1|4]
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "robot/kinematics.h"
+#include "scenes/atomic_file.h"
+#include "sim/render/camera_json.h"
+#include "sim/render/framing.h"
+#include "sim/render/label_preview.h"
+#include "sim/render/png_codec.h"
+#include "sim/render/renderer.h"
+#include "tools/cli_values.h"
+#include "tools/commands.h"
+
+namespace tools {
+namespace {
+
+namespace fs = std::filesystem;
+namespace render = sim::render;
+
+std::optional<Eigen::Vector3d> parsePoint(const std::string& text, const char* flag) {
+  if (text.empty()) return std::nullopt;
+  const Eigen::VectorXd v = parseValueList(text, flag);
+  if (v.size() != 3)
+    throw UsageError(std::string(flag) + ": expected 3 values X,Y,Z in metres, got " + std::to_string(v.size()));
+  return Eigen::Vector3d(v);
+}
+
+// "dir/name.png" -> "dir/name" + suffix
+std::string besides(const std::string& path, const std::string& suffix) {
+  fs::path p(path);
+  return (p.parent_path() / (p.stem().string() + suffix)).string();
+}
+
+// Refuses before anything is rendered an output that can certainly not be written: a folder, or a path below
+// a file or in a folder that cannot be written.
+void checkOutputPath(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw scenes::OutputError(path + ": is a directory");
+  fs::path parent = fs::absolute(path, ec).parent_path();
+  while (!parent.empty() && !fs::exists(parent, ec) && parent != parent.parent_path()) parent = parent.parent_path();
+  if (!fs::is_directory(parent, ec))
+    throw scenes::OutputError(path + ": cannot create folder: " + parent.string() + " is not a directory");
+  if (::access(parent.c_str(), W_OK | X_OK) != 0)
+    throw scenes::OutputError(path + ": cannot write in " + parent.string());
+}
+
+}  // namespace
+
+CommandAction addRenderCommand(CLI::App& app) {
+  struct Options {
+    std::string robot = "toy_arm";
+    std::string qpos;
+    std::string out = "out/render.png";
+    std::string depth, segmentation;
+    int width = 640, height = 480;
+    std::string camera_position, look_at;
+    double fov = 40.0;
+    bool no_shadows = false;
+    int samples = 4;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Render a robot off-screen (OSMesa): RGB, depth and segmentation PNGs plus the camera as JSON");
+  cmd->add_option("--robot", o->robot, "toy_arm or a URDF file (meshes resolved against its folder)")
+      ->capture_default_str();
+  cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)")
+      ->required();
+  cmd->add_option("--out", o->out, "RGB PNG to write; the camera JSON goes beside it as .json")
+      ->capture_default_str();
+  cmd->add_option("--depth", o->depth, "16-bit depth PNG to write, millimetres along the optical axis, 0 = none");
+  cmd->add_option("--segmentation", o->segmentation,
+                  "16-bit label PNG to write (link index + 1, 0 = background), with a coloured _preview.png");
+  cmd->add_option("--width", o->width, "Image width, pixels")->capture_default_str();
+  cmd->add_option("--height", o->height, "Image height, pixels")->capture_default_str();
+  cmd->add_option("--camera-position", o->camera_position, "Camera position X,Y,Z in metres (default: framed)");
+  cmd->add_option("--look-at", o->look_at, "Point looked at X,Y,Z in metres (default: the robot's centre)");
+  cmd->add_option("--fov", o->fov, "Vertical field of view, degrees")->capture_default_str();
+  cmd->add_flag("--no-shadows", o->no_shadows, "Draw without the shadow map");
+  cmd->add_option("--samples", o->samples, "Multisampling of the RGB image: 1 or 4")->capture_default_str();
+  return [o] {
+    // every argument checked before anything is loaded, rendered or written
+    for (auto [value, flag] : {std::pair{o->width, "--width"}, std::pair{o->height, "--height"}})
+      if (value < 1 || value > render::kMaxImageSide)
+        throw UsageError(std::string(flag) + ": expected 1 to " + std::to_string(render::kMaxImageSide) +
+                         " pixels, got " + std::to_string(value));
+    if (!(o->fov > 0.0 && o->fov < 180.0))
+      throw UsageError("--fov: expected a vertical field of view in (0, 180) degrees, got " + std::to_string(o->fov));
+    if (o->samples != 1 && o->samples != 4)
+      throw UsageError("--samples: expected 1 or 4, got " + std::to_string(o->samples));
+    const std::optional<Eigen::Vector3d> position = parsePoint(o->camera_position, "--camera-position");
+    const std::optional<Eigen::Vector3d> look_at = parsePoint(o->look_at, "--look-at");
+    if (position && look_at && (*position - *look_at).norm() < 1e-9)
+      throw UsageError("--look-at: expected a point other than --camera-position, got " + o->look_at);
+    if (o->out.empty()) throw UsageError("--out: expected a file name");
+    const std::string json_path = besides(o->out, ".json");
+    const std::string preview_path = o->segmentation.empty() ? "" : besides(o->segmentation, "_preview.png");
+    std::vector<std::string> paths = {o->out, json_path};
+    for (const std::string& p : {o->depth, o->segmentation, preview_path})
+      if (!p.empty()) paths.push_back(p);
+    for (size_t i = 0; i < paths.size(); ++i)
+      for (size_t j = 0; j < i; ++j)
+        if (fs::absolute(paths[i]).lexically_normal() == fs::absolute(paths[j]).lexically_normal())
+          throw UsageError("output files: expected distinct paths, got " + paths[i] + " twice");
+    for (const std::string& p : paths) checkOutputPath(p);
+
+    const robot::Model model = loadRobot(o->robot);
+    const Eigen::VectorXd q = parseValueList(o->qpos, "--qpos");
+    model.checkConfiguration(q);
+    const std::vector<robot::Pose> X_WL = robot::computeLinkPoses(model, q);
+
+    render::RenderOptions options;
+    options.shadows = !o->no_shadows;
+    options.samples = o->samples;
+    if (o->robot != "toy_arm") options.robot_folder = fs::absolute(o->robot).parent_path().string();
+    render::Renderer renderer(model, options);
+
+    render::CameraDef def;
+    def.width = o->width;
+    def.height = o->height;
+    def.fov_y_deg = o->fov;
+    if (!position || !look_at) {
+      render::FramingDef framing;
+      framing.width = o->width;
+      framing.height = o->height;
+      framing.fov_y_deg = o->fov;
+      render::Aabb box = renderer.bounds(X_WL);
+      if (box.empty()) box.extend(Eigen::Vector3d::Zero());
+      def = render::frameBox(box, framing);
+      if (look_at) def.position = *look_at + (def.position - def.look_at), def.look_at = *look_at;
+      if (position) def.position = *position;
+    } else {
+      def.position = *position;
+      def.look_at = *look_at;
+    }
+    const render::Camera camera = render::Camera::create(def);
+
+    render::RenderOutputs outputs;
+    outputs.depth = !o->depth.empty();
+    outputs.labels = !o->segmentation.empty();
+    render::Frame frame;
+    renderer.render(X_WL, camera, outputs, frame);
+
+    // everything encoded first, then written; a failed write takes back the files written before it
+    std::vector<std::pair<std::string, std::string>> files = {{o->out, render::encodePng(frame.colour)}};
+    if (outputs.depth) files.emplace_back(o->depth, render::encodePng(frame.depth));
+    if (outputs.labels) {
+      files.emplace_back(o->segmentation, render::encodePng(frame.labels));
+      files.emplace_back(preview_path, render::encodePng(render::colourLabels(frame.labels)));
+    }
+    files.emplace_back(json_path, render::cameraJson(camera, model));
+    std::vector<std::string> written;
+    try {
+      for (const auto& [path, bytes] : files) {
+        scenes::writeFileAtomically(path, bytes);
+        written.push_back(path);
+      }
+    } catch (const scenes::OutputError&) {
+      std::error_code ec;
+      for (const std::string& p : written) fs::remove(p, ec);
+      throw;
+    }
+    for (const std::string& p : written)
+      std::cout << (p == json_path ? "camera " : "wrote ") << p << "\n";
+    return 0;
+  };
+}
+
+}  // namespace tools

@@ -1,0 +1,30 @@
+#include "tools/fig1.h"
+
+#include "scenes/atomic_file.h"
+#include "scenes/qpos_format.h"
+#include "sim/render/figure.h"
+
+namespace tools {
+
+std::vector<std::string> writeFig1(const robot::Model& model, const std::vector<Eigen::VectorXd>& qs,
+                                   const std::string& out_dir) {
+  std::vector<std::string> captions;
+  for (const Eigen::VectorXd& q : qs) captions.push_back("qpos " + scenes::formatQpos(q));
+  sim::render::FigureDef def;
+  def.sheet.title = "Fig. 1: " + model.name() + " at its test configurations";
+  const sim::render::FigureImages fig = sim::render::renderFigure(model, qs, captions, def);
+  const std::string dir = out_dir.empty() ? "." : out_dir;
+  std::vector<std::string> written;
+  for (size_t i = 0; i < fig.configuration_pngs.size(); ++i) {
+    const std::string path = dir + "/fig1_" + std::to_string(i + 1) + ".png";
+    scenes::writeFileAtomically(path, fig.configuration_pngs[i]);
+    written.push_back(path);
+  }
+  scenes::writeFileAtomically(dir + "/fig1.png", fig.sheet_png);
+  written.push_back(dir + "/fig1.png");
+  scenes::writeFileAtomically(dir + "/fig1.json", fig.camera_json);
+  written.push_back(dir + "/fig1.json");
+  return written;
+}
+
+}  // namespace tools

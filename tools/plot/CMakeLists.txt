@@ -1,0 +1,9 @@
+# tools/plot: PNG charts drawn with cairo (axes, ticks, labels, scatter, lines) for the workspace plots.
+# Only the command-line tools link it; robot/ knows nothing of it.
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+add_library(robosandbox_plot STATIC chart.cpp)
+add_library(robosandbox::plot ALIAS robosandbox_plot)
+target_include_directories(robosandbox_plot PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(robosandbox_plot PUBLIC Eigen3::Eigen PRIVATE PkgConfig::CAIRO)
+robosandbox_warnings(robosandbox_plot)
