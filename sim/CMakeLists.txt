@@ -9,3 +9,5 @@ add_library(robosandbox_sim STATIC
 add_library(robosandbox::sim ALIAS robosandbox_sim)
 target_link_libraries(robosandbox_sim PUBLIC robosandbox::robot PkgConfig::BULLET)
 robosandbox_warnings(robosandbox_sim)
+
+add_subdirectory(render)

@@ -4,6 +4,8 @@
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
+find_package(Threads REQUIRED)
 
 add_library(robosandbox_render STATIC
   camera.cpp
@@ -14,8 +16,11 @@ add_library(robosandbox_render STATIC
   gl_context.cpp
   gl_program.cpp
   shaders.cpp
+  gpu_mesh.cpp
+  render_targets.cpp
   renderer.cpp
   png_codec.cpp
+  parallel_deflate.cpp
   label_preview.cpp
   caption_font.cpp
   contact_sheet.cpp
@@ -23,6 +28,6 @@ add_library(robosandbox_render STATIC
 )
 add_library(robosandbox::render ALIAS robosandbox_render)
 target_link_libraries(robosandbox_render PUBLIC robosandbox::robot
-  PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG PkgConfig::ASSIMP)
+  PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG PkgConfig::ASSIMP PkgConfig::ZLIB Threads::Threads)
 target_compile_definitions(robosandbox_render PRIVATE GL_GLEXT_PROTOTYPES)
 robosandbox_warnings(robosandbox_render)

@@ -1,0 +1,138 @@
+#include "sim/render/mesh_file.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <assimp/Importer.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "sim/render/render_error.h"
+
+namespace sim::render {
+namespace fs = std::filesystem;
+namespace {
+
+bool startsWith(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
+
+// True when `p` is `folder` or lies below it; both already canonical.
+bool isInside(const fs::path& p, const fs::path& folder) {
+  auto f = folder.begin(), q = p.begin();
+  for (; f != folder.end(); ++f, ++q)
+    if (q == p.end() || *q != *f) return false;
+  return true;
+}
+
+fs::path canonicalOrAbsolute(const fs::path& p) {
+  std::error_code ec;
+  fs::path c = fs::weakly_canonical(p, ec);
+  return ec ? fs::absolute(p).lexically_normal() : c;
+}
+
+std::string lowerExtension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext.empty() ? ext : ext.substr(1);
+}
+
+}  // namespace
+
+std::string resolveMeshPath(const std::string& filename, const std::string& robot_folder) {
+  const std::string what = "mesh \"" + filename + "\"";
+  if (robot_folder.empty()) throw RenderError(what + ": no robot folder given to resolve it against");
+  const fs::path root = canonicalOrAbsolute(robot_folder);
+  fs::path folder = root;  // the folder the mesh must stay inside
+  std::vector<fs::path> candidates;
+  if (startsWith(filename, "package://")) {
+    const std::string rest = filename.substr(10);
+    const size_t slash = rest.find('/');
+    if (slash == std::string::npos || slash == 0 || slash + 1 == rest.size())
+      throw RenderError(what + ": expected package://PACKAGE/PATH");
+    const std::string package = rest.substr(0, slash), inner = rest.substr(slash + 1);
+    for (fs::path a = root; !a.empty(); a = a.parent_path()) {
+      if (a.filename() == package) {
+        folder = a;
+        break;
+      }
+      if (a == a.parent_path()) break;
+    }
+    if (folder != root) {
+      candidates.push_back(folder / inner);
+    } else {
+      candidates.push_back(root / package / inner);
+      candidates.push_back(root / inner);
+    }
+  } else {
+    const std::string path = startsWith(filename, "file://") ? filename.substr(7) : filename;
+    if (path.empty()) throw RenderError(what + ": expected a file name");
+    candidates.push_back(fs::path(path).is_absolute() ? fs::path(path) : root / path);
+  }
+  for (const fs::path& c : candidates) {
+    const fs::path resolved = canonicalOrAbsolute(c);
+    if (!isInside(resolved, folder))
+      throw RenderError(what + ": resolves to " + resolved.string() + ", outside the robot's folder " +
+                        folder.string());
+    std::error_code ec;
+    if (fs::is_regular_file(resolved, ec)) return resolved.string();
+  }
+  throw RenderError(what + ": no such file " + canonicalOrAbsolute(candidates.front()).string());
+}
+
+TriangleMesh loadMeshFile(const std::string& path, const Eigen::Vector3d& scale) {
+  const std::string ext = lowerExtension(path);
+  if (ext != "stl" && ext != "obj" && ext != "dae")
+    throw RenderError("mesh " + path + ": expected an .stl, .obj or .dae file, got \"" + ext + "\"");
+  if (!scale.allFinite() || (scale.array() == 0.0).any())
+    throw RenderError("mesh " + path + ": expected a finite non-zero scale");
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (ec) throw RenderError("mesh " + path + ": cannot read: " + ec.message());
+  if (size > kMaxMeshFileBytes)
+    throw RenderError("mesh " + path + ": expected at most " + std::to_string(kMaxMeshFileBytes) + " bytes, got " +
+                      std::to_string(size));
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in && !in.eof()) throw RenderError("mesh " + path + ": cannot read");
+  if (bytes.empty()) throw RenderError("mesh " + path + ": not a mesh (empty file)");
+
+  // from memory, so that the importer opens no other file (no .mtl, no textures)
+  Assimp::Importer importer;
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenNormals |
+                         aiProcess_PreTransformVertices | aiProcess_SortByPType;
+  const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags, ext.c_str());
+  if (!scene) throw RenderError("mesh " + path + ": not a readable mesh: " + importer.GetErrorString());
+
+  TriangleMesh m;
+  m.closed = false;
+  const Eigen::Vector3d inv = scale.cwiseInverse();
+  const bool mirrored = scale.prod() < 0.0;
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+    const aiMesh* mesh = scene->mMeshes[i];
+    if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || !mesh->HasNormals()) continue;
+    const auto base = static_cast<std::uint32_t>(m.positions.size());
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const aiVector3D& p = mesh->mVertices[v];
+      const aiVector3D& n = mesh->mNormals[v];
+      m.positions.push_back(Eigen::Vector3d(p.x, p.y, p.z).cwiseProduct(scale).cast<float>());
+      Eigen::Vector3d nn = Eigen::Vector3d(n.x, n.y, n.z).cwiseProduct(inv);
+      m.normals.push_back((nn.norm() > 0 ? nn.normalized() : Eigen::Vector3d::UnitZ()).cast<float>());
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      m.indices.push_back(base + face.mIndices[0]);
+      m.indices.push_back(base + face.mIndices[mirrored ? 2 : 1]);
+      m.indices.push_back(base + face.mIndices[mirrored ? 1 : 2]);
+    }
+  }
+  if (m.indices.empty()) throw RenderError("mesh " + path + ": not a mesh (no triangles)");
+  for (const Eigen::Vector3f& p : m.positions)
+    if (!p.allFinite()) throw RenderError("mesh " + path + ": not a mesh (non-finite vertex)");
+  return m;
+}
+
+}  // namespace sim::render

@@ -1,0 +1,146 @@
+#include "sim/render/render_targets.h"
+
+#include <string>
+
+#include "sim/render/gl_context.h"
+#include "sim/render/render_error.h"
+
+namespace sim::render {
+namespace {
+
+GLuint renderbuffer(GLenum format, int samples, int w, int h) {
+  GLuint rb = 0;
+  glGenRenderbuffers(1, &rb);
+  glBindRenderbuffer(GL_RENDERBUFFER, rb);
+  if (samples > 1)
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, w, h);
+  else
+    glRenderbufferStorage(GL_RENDERBUFFER, format, w, h);
+  return rb;
+}
+
+void checkComplete(const char* what) {
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw RenderError(std::string("OpenGL: the ") + what + " framebuffer is incomplete");
+}
+
+void checkSize(int w, int h) {
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+  if (w > max_size || h > max_size)
+    throw RenderError("camera size: expected at most " + std::to_string(max_size) + " pixels a side, got " +
+                      std::to_string(w) + "x" + std::to_string(h));
+}
+
+void deleteFbo(GLuint& f) {
+  if (f) glDeleteFramebuffers(1, &f);
+  f = 0;
+}
+
+void deleteRb(GLuint& r) {
+  if (r) glDeleteRenderbuffers(1, &r);
+  r = 0;
+}
+
+}  // namespace
+
+void RenderTargets::ensureColour(int w, int h, int samples) {
+  if (w == colour_w_ && h == colour_h_ && samples == colour_samples_) return;
+  releaseColour();
+  checkSize(w, h);
+  colour_rb_ = renderbuffer(GL_RGBA8, samples, w, h);
+  depth_rb_ = renderbuffer(GL_DEPTH_COMPONENT24, samples, w, h);
+  glGenFramebuffers(1, &colour_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, colour_fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_rb_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
+  checkComplete("colour");
+  if (samples > 1) {
+    resolve_rb_ = renderbuffer(GL_RGBA8, 1, w, h);
+    glGenFramebuffers(1, &resolve_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_rb_);
+    checkComplete("resolve");
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  checkGlError("creating the colour framebuffer");
+  colour_w_ = w;
+  colour_h_ = h;
+  colour_samples_ = samples;
+}
+
+void RenderTargets::ensureLabels(int w, int h) {
+  if (w == label_w_ && h == label_h_) return;
+  releaseLabels();
+  checkSize(w, h);
+  label_ids_ = renderbuffer(GL_R16UI, 1, w, h);
+  label_z_ = renderbuffer(GL_R32F, 1, w, h);
+  label_depth_ = renderbuffer(GL_DEPTH_COMPONENT24, 1, w, h);
+  glGenFramebuffers(1, &label_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, label_fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, label_ids_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, label_z_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, label_depth_);
+  const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glDrawBuffers(2, both);
+  checkComplete("label");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  checkGlError("creating the label framebuffer");
+  label_w_ = w;
+  label_h_ = h;
+}
+
+void RenderTargets::ensureShadowMap(int size) {
+  if (size == shadow_size_) return;
+  releaseShadowMap();
+  glGenTextures(1, &shadow_map);
+  glBindTexture(GL_TEXTURE_2D, shadow_map);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT16, size, size, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  glGenFramebuffers(1, &shadow_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_map, 0);
+  glDrawBuffer(GL_NONE);
+  glReadBuffer(GL_NONE);
+  checkComplete("shadow map");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  checkGlError("creating the shadow map");
+  shadow_size_ = size;
+}
+
+void RenderTargets::releaseColour() {
+  deleteFbo(colour_fbo);
+  deleteFbo(resolve_fbo);
+  deleteRb(colour_rb_);
+  deleteRb(depth_rb_);
+  deleteRb(resolve_rb_);
+  colour_w_ = colour_h_ = colour_samples_ = 0;
+}
+
+void RenderTargets::releaseLabels() {
+  deleteFbo(label_fbo);
+  deleteRb(label_ids_);
+  deleteRb(label_z_);
+  deleteRb(label_depth_);
+  label_w_ = label_h_ = 0;
+}
+
+void RenderTargets::releaseShadowMap() {
+  deleteFbo(shadow_fbo);
+  if (shadow_map) glDeleteTextures(1, &shadow_map);
+  shadow_map = 0;
+  shadow_size_ = 0;
+}
+
+void RenderTargets::release() {
+  releaseColour();
+  releaseLabels();
+  releaseShadowMap();
+}
+
+}  // namespace sim::render

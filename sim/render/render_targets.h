@@ -1,0 +1,36 @@
+// The renderer's framebuffers: the (multisampled) colour target and its resolve, the label and depth target,
+// and the shadow map. Each is created on first use and recreated when its size changes. Internal.
+#pragma once
+
+#include <GL/gl.h>
+
+namespace sim::render {
+
+/// Framebuffer objects and their storage, owned by the renderer's GL context.
+class RenderTargets {
+ public:
+  /// Makes the colour target width x height with `samples` (1 or 4) and, when multisampled, its resolve target.
+  /// @throws RenderError when the size exceeds GL_MAX_RENDERBUFFER_SIZE or a framebuffer is incomplete.
+  void ensureColour(int width, int height, int samples);
+  /// Makes the label target: attachment 0 R16UI labels, attachment 1 R32F camera depth, a depth buffer.
+  void ensureLabels(int width, int height);
+  /// Makes the size x size 16-bit shadow map with depth comparison and bilinear filtering.
+  void ensureShadowMap(int size);
+  /// Deletes everything.
+  void release();
+
+  GLuint colour_fbo = 0;   ///< draw the shaded image here
+  GLuint resolve_fbo = 0;  ///< the single-sampled copy to read back (0 when not multisampled)
+  GLuint label_fbo = 0;    ///< draw labels and depth here
+  GLuint shadow_fbo = 0;   ///< draw the light's depth here
+  GLuint shadow_map = 0;   ///< the shadow map texture
+
+ private:
+  int colour_w_ = 0, colour_h_ = 0, colour_samples_ = 0, label_w_ = 0, label_h_ = 0, shadow_size_ = 0;
+  GLuint colour_rb_ = 0, depth_rb_ = 0, resolve_rb_ = 0, label_ids_ = 0, label_z_ = 0, label_depth_ = 0;
+  void releaseColour();
+  void releaseLabels();
+  void releaseShadowMap();
+};
+
+}  // namespace sim::render

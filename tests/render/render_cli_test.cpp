@@ -1,0 +1,136 @@
+// robosandbox render: what it writes, that the same render gives the same bytes, and its errors (exit 2, one
+// line naming the problem, nothing written).
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "../tools/cli_runner.h"
+#include "sim/render/png_codec.h"
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+using tools_test::readFile;
+using tools_test::runCli;
+using tools_test::TempDir;
+
+namespace {
+
+// The names of the files in a folder, sorted.
+std::vector<std::string> filesIn(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) names.push_back(e.path().lexically_relative(dir));
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// Runs the CLI with LP_NUM_THREADS set to `threads` ("" leaves it unset).
+tools_test::CliResult runWithThreads(const std::vector<std::string>& args, const char* threads) {
+  const char* old = std::getenv("LP_NUM_THREADS");
+  const std::string saved = old ? old : "";
+  if (*threads)
+    setenv("LP_NUM_THREADS", threads, 1);
+  else
+    unsetenv("LP_NUM_THREADS");
+  tools_test::CliResult r = runCli(args);
+  if (old)
+    setenv("LP_NUM_THREADS", saved.c_str(), 1);
+  else
+    unsetenv("LP_NUM_THREADS");
+  return r;
+}
+
+void requireRefused(const tools_test::CliResult& r, const std::string& what, const TempDir& dir,
+                    const std::vector<std::string>& before = {}) {
+  INFO("stderr: " << r.err);
+  CHECK(r.exit_code == 2);
+  CHECK(r.out.empty());
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK_THAT(r.err, Contains(what));
+  CHECK(filesIn(dir.path()) == before);
+}
+
+}  // namespace
+
+TEST_CASE("render writes RGB, depth, labels, a label preview and the camera JSON, and prints their paths",
+          "[render][cli]") {
+  TempDir dir;
+  const std::string out = dir.path() + "/shots/arm.png", depth = dir.path() + "/arm_depth.png",
+                    seg = dir.path() + "/arm_labels.png";
+  const auto r = runCli({"render", "--qpos", "pi/4,-pi/6,0.3", "--out", out, "--depth", depth, "--segmentation", seg,
+                         "--width", "320", "--height", "240", "--samples", "1", "--no-shadows"});
+  INFO("stderr: " << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.err.empty());
+  const std::string json = dir.path() + "/shots/arm.json", preview = dir.path() + "/arm_labels_preview.png";
+  CHECK(r.out == "wrote " + out + "\nwrote " + depth + "\nwrote " + seg + "\nwrote " + preview + "\ncamera " + json +
+                     "\n");
+  const auto rgb = sim::render::decodePng(readFile(out));
+  CHECK((rgb.width == 320 && rgb.height == 240 && rgb.channels == 3 && rgb.bit_depth == 8));
+  for (const std::string& p : {depth, seg}) {
+    const auto g = sim::render::decodePng(readFile(p));
+    CHECK((g.width == 320 && g.height == 240 && g.channels == 1 && g.bit_depth == 16));
+  }
+  CHECK(sim::render::decodePng(readFile(preview)).channels == 3);
+  const nlohmann::json j = nlohmann::json::parse(readFile(json));
+  CHECK(j["width"] == 320);
+  CHECK(j["labels"]["1"] == "base");
+}
+
+TEST_CASE("the same render twice gives identical bytes, and so does one with another LP_NUM_THREADS",
+          "[render][cli]") {
+  TempDir dir;
+  std::vector<std::string> args = {"render", "--qpos", "1.2,0.5,-0.4", "--width", "400", "--height", "300"};
+  std::vector<std::vector<std::string>> bytes;
+  for (const char* threads : {"", "", "1", "2", "0"}) {
+    const std::string stem = dir.path() + "/run" + std::to_string(bytes.size());
+    std::vector<std::string> a = args;
+    a.insert(a.end(), {"--out", stem + ".png", "--depth", stem + "_d.png", "--segmentation", stem + "_s.png"});
+    const auto r = runWithThreads(a, threads);
+    INFO("LP_NUM_THREADS=" << threads << " stderr: " << r.err);
+    REQUIRE(r.exit_code == 0);
+    bytes.push_back({readFile(stem + ".png"), readFile(stem + "_d.png"), readFile(stem + "_s.png")});
+  }
+  for (size_t i = 1; i < bytes.size(); ++i) {
+    INFO("run " << i);
+    CHECK(bytes[i][0] == bytes[0][0]);
+    CHECK(bytes[i][1] == bytes[0][1]);
+    CHECK(bytes[i][2] == bytes[0][2]);
+  }
+}
+
+TEST_CASE("render refuses an unwritable output path with exit 2 and writes nothing", "[render][cli]") {
+  TempDir dir;
+  const std::string blocker = dir.write("blocker", "a file, not a folder");
+  requireRefused(runCli({"render", "--qpos", "0,0,0", "--out", blocker + "/x.png"}), blocker, dir, {"blocker"});
+  requireRefused(runCli({"render", "--qpos", "0,0,0", "--out", dir.path() + "/ok.png", "--depth", blocker + "/d.png"}),
+                 blocker, dir, {"blocker"});
+  requireRefused(runCli({"render", "--qpos", "0,0,0", "--out", dir.path()}), "is a directory", dir, {"blocker"});
+}
+
+TEST_CASE("render refuses a zero or absurd resolution, a bad field of view or sample count with exit 2",
+          "[render][cli]") {
+  TempDir dir;
+  const std::string out = dir.path() + "/x.png";
+  requireRefused(runCli({"render", "--qpos", "0,0,0", "--out", out, "--width", "0"}),
+                 "--width: expected 1 to 8192 pixels, got 0", dir);
+  requireRefused(runCli({"render", "--qpos", "0,0,0", "--out", out, "--height", "100000"}),
+                 "--height: expected 1 to 8192 pixels, got 100000", dir);
+  requireRefused(runCli({"render", "--qpos", "0,0,0", "--out", out, "--fov", "0"}), "--fov", dir);
+  requireRefused(runCli({"render", "--qpos", "0,0,0", "--out", out, "--samples", "2"}),
+                 "--samples: expected 1 or 4, got 2", dir);
+}
+
+TEST_CASE("render refuses a camera whose look-at equals its position, or bad joint values, with exit 2",
+          "[render][cli]") {
+  TempDir dir;
+  const std::string out = dir.path() + "/x.png";
+  requireRefused(
+      runCli({"render", "--qpos", "0,0,0", "--out", out, "--camera-position", "1,2,3", "--look-at", "1,2,3"}),
+      "--look-at: expected a point other than --camera-position", dir);
+  requireRefused(runCli({"render", "--qpos", "0,0,0", "--out", out, "--camera-position", "1,2"}),
+                 "--camera-position: expected 3 values", dir);
+  requireRefused(runCli({"render", "--qpos", "0,0", "--out", out}), "expected 3 joint values, got 2", dir);
+  requireRefused(runCli({"render", "--qpos", "0,0,0", "--out", out, "--camera-position", "0,0,8", "--look-at", "0,0,0"}),
+                 "camera up", dir);
+}
