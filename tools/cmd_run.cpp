@@ -113,7 +113,9 @@ CommandAction addRunCommand(CLI::App& app) {
     }
     std::vector<std::string> files;
     for (const scenes::SceneReport& s : r.scenes) files.insert(files.end(), s.files.begin(), s.files.end());
-    if (!files.empty()) {
+    if (r.scenes.size() > 1) {
+      if (!files.empty()) std::cout << "outputs in " << o->out << "/<scene>/\n";
+    } else if (!files.empty()) {
       std::cout << "wrote";
       for (size_t i = 0; i < files.size(); ++i) std::cout << (i ? ", " : " ") << files[i];
       std::cout << "\n";
