@@ -10,6 +10,8 @@
 
 #include "scenes/batch_runner.h"
 #include "scenes/builtin_scene.h"
+#include "scenes/scene_loader.h"
+#include "tools/fig1.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 
@@ -113,6 +115,14 @@ CommandAction addRunCommand(CLI::App& app) {
     }
     std::vector<std::string> files;
     for (const scenes::SceneReport& s : r.scenes) files.insert(files.end(), s.files.begin(), s.files.end());
+    // the built-in job also draws the homework's Fig. 1: the arm at each configuration, from one camera
+    if (o->scenes.empty() && !r.interrupted && r.scenes.front().status != scenes::SceneStatus::Error) {
+      const scenes::SceneDef fig2 = scenes::loadSceneString(scenes::builtinFig2Scene(), "<built-in>", ".");
+      std::vector<Eigen::VectorXd> qs;
+      for (const scenes::CaseDef& c : fig2.cases) qs.push_back(c.q);
+      const std::vector<std::string> images = writeFig1(loadRobot(fig2.robot), qs, o->out);
+      files.insert(files.end(), images.begin(), images.end());
+    }
     if (r.scenes.size() > 1) {
       if (!files.empty()) std::cout << "outputs in " << o->out << "/<scene>/\n";
     } else if (!files.empty()) {
