@@ -13,6 +13,7 @@ add_executable(robosandbox
   cmd_run.cpp
   cmd_render.cpp
   fig1.cpp
+  scene_snapshots.cpp
   number_text.cpp
   cmd_so3.cpp
   cmd_jacobian.cpp

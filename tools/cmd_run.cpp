@@ -12,6 +12,7 @@
 #include "scenes/builtin_scene.h"
 #include "scenes/scene_loader.h"
 #include "tools/fig1.h"
+#include "tools/scene_snapshots.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 
@@ -102,6 +103,7 @@ CommandAction addRunCommand(CLI::App& app) {
     options.resume = o->resume;
     options.tolerance = o->tolerance;
     options.stop = &g_stop;
+    options.snapshots = makeSnapshotWriter;
     options.progress = sources.size() > 1 ? &std::cerr : nullptr;
     options.progress_bar = isatty(STDERR_FILENO) == 1;
     const scenes::BatchReport r = scenes::runBatch(sources, options);

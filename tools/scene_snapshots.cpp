@@ -1,0 +1,45 @@
+#include "tools/scene_snapshots.h"
+
+#include <filesystem>
+#include <memory>
+
+#include "scenes/atomic_file.h"
+#include "scenes/robot_source.h"
+#include "sim/render/png_codec.h"
+#include "sim/render/renderer.h"
+
+namespace tools {
+
+scenes::SnapshotFn makeSnapshotWriter(const scenes::SceneDef& scene, const robot::Model& model,
+                                      const std::string& folder) {
+  if (!scene.output.images) return {};
+  std::vector<scenes::SceneCamera> cameras = scene.cameras;
+  if (cameras.empty()) cameras.push_back(scenes::SceneCamera{});
+  // the cameras are checked now, so that a bad one fails the scene before it runs
+  auto checked = std::make_shared<std::vector<std::pair<std::string, sim::render::Camera>>>();
+  for (const scenes::SceneCamera& c : cameras) {
+    sim::render::CameraDef def;
+    def.position = c.position;
+    def.look_at = c.look_at;
+    def.up = c.up;
+    def.fov_y_deg = c.fov_deg;
+    def.width = c.width;
+    def.height = c.height;
+    checked->emplace_back(c.name, sim::render::Camera::create(def));
+  }
+  auto renderer = std::make_shared<std::unique_ptr<sim::render::Renderer>>();
+  const robot::Model* m = &model;
+  sim::render::RenderOptions options;
+  if (!scenes::isBuiltinRobot(scene.robot)) options.robot_folder = std::filesystem::path(scene.robot).parent_path().string();
+  return [checked, renderer, m, folder, options](const scenes::CaseDef& c, long step, const std::vector<robot::Pose>& X_WL,
+                                         const std::vector<robot::Pose>&) {
+    if (!*renderer) *renderer = std::make_unique<sim::render::Renderer>(*m, options);
+    for (const auto& [name, camera] : *checked) {
+      const sim::render::Frame frame = (*renderer)->render(X_WL, camera);
+      scenes::writeFileAtomically(folder + "/" + c.name + "_" + std::to_string(step) + "_" + name + ".png",
+                                  sim::render::encodePng(frame.colour));
+    }
+  };
+}
+
+}  // namespace tools
