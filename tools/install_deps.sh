@@ -7,7 +7,7 @@ packages=(
   libosmesa6-dev libpng-dev zlib1g-dev libassimp-dev
   catch2 libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev
-  libcairo2-dev
+  libcairo2-dev fonts-dejavu-core
 )
 missing=()
 for p in "${packages[@]}"; do
