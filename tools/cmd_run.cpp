@@ -118,7 +118,8 @@ CommandAction addRunCommand(CLI::App& app) {
     std::vector<std::string> files;
     for (const scenes::SceneReport& s : r.scenes) files.insert(files.end(), s.files.begin(), s.files.end());
     // the built-in job also draws the homework's Fig. 1: the arm at each configuration, from one camera
-    if (o->scenes.empty() && !r.interrupted && r.scenes.front().status != scenes::SceneStatus::Error) {
+    if (o->scenes.empty() && r.scenes.size() == 1 && !r.interrupted &&
+        r.scenes.front().status != scenes::SceneStatus::Error) {
       const scenes::SceneDef fig2 = scenes::loadSceneString(scenes::builtinFig2Scene(), "<built-in>", ".");
       std::vector<Eigen::VectorXd> qs;
       for (const scenes::CaseDef& c : fig2.cases) qs.push_back(c.q);

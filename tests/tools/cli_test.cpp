@@ -195,3 +195,14 @@ TEST_CASE("an unknown subcommand or option exits 2 with one line, and --help exi
     CHECK_THAT(h.out, Contains("Usage"));
   }
 }
+
+TEST_CASE("run --shard selects a stable part of the scenes and refuses a shard outside 1..N", "[tools][cli]") {
+  TempDir dir;
+  const auto one = runCli({"run", "--shard", "1/2"}, dir.path());
+  const auto two = runCli({"run", "--shard", "2/2"}, dir.path());
+  CHECK(one.exit_code == 0);
+  CHECK(two.exit_code == 0);
+  // the built-in scene lands in exactly one of the two shards
+  CHECK((one.out.find("Test with qpos:") == std::string::npos) != (two.out.find("Test with qpos:") == std::string::npos));
+  requireUsageError(runCli({"run", "--shard", "3/2"}), "--shard");
+}
