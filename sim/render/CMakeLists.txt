@@ -18,6 +18,7 @@ add_library(robosandbox_render STATIC
   shaders.cpp
   gpu_mesh.cpp
   render_targets.cpp
+  light_frame.cpp
   renderer.cpp
   png_codec.cpp
   parallel_deflate.cpp

@@ -11,6 +11,7 @@
 #include "sim/render/gl_context.h"
 #include "sim/render/gl_program.h"
 #include "sim/render/gpu_mesh.h"
+#include "sim/render/light_frame.h"
 #include "sim/render/mesh_file.h"
 #include "sim/render/render_error.h"
 #include "sim/render/render_targets.h"
@@ -45,14 +46,6 @@ struct DrawShape {
   Eigen::Vector3d local_min, local_max;  // bounds in G, metres
 };
 
-// the orthographic light camera of a frame's shadow map
-struct LightFrame {
-  Eigen::Matrix4d texture_from_world = Eigen::Matrix4d::Identity();  // [0, 1]^3 shadow map coordinates
-  Eigen::Matrix4d clip_from_world = Eigen::Matrix4d::Identity();     // for drawing the map
-  Eigen::Vector3d eye, x, y, l;                                      // light eye and axes, l towards the light
-  double r = 0.0;                                                    // half side of the covered square, metres
-};
-
 void validate(const RenderOptions& o) {
   if (o.samples != 1 && o.samples != 4)
     throw RenderError("render samples: expected 1 or 4, got " + std::to_string(o.samples));
@@ -63,45 +56,6 @@ void validate(const RenderOptions& o) {
     throw RenderError("render ground_half_size: expected a positive length in metres");
   if (!o.to_light.allFinite() || !(o.to_light.z() > 1e-6 * o.to_light.norm()))
     throw RenderError("render to_light: expected a finite direction with z > 0");
-}
-
-// An orthographic light camera around the sphere (centre c, radius r), deep enough to reach the ground below it.
-LightFrame lightFrame(const Eigen::Vector3d& to_light, const Eigen::Vector3d& c, double r) {
-  LightFrame f;
-  f.l = to_light.normalized();
-  f.r = r;
-  f.eye = c + f.l * (r + 1.0);
-  const Eigen::Vector3d helper = std::abs(f.l.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
-  f.x = helper.cross(f.l).normalized();
-  f.y = f.l.cross(f.x);
-  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
-  view.block<1, 3>(0, 0) = f.x.transpose();
-  view.block<1, 3>(1, 0) = f.y.transpose();
-  view.block<1, 3>(2, 0) = f.l.transpose();
-  view.block<3, 1>(0, 3) = -view.block<3, 3>(0, 0) * f.eye;
-  const double near = 0.01, far = (f.eye.z() + r) / std::max(f.l.z(), 0.2) + 2.0 * r + 1.0;
-  Eigen::Matrix4d ortho = Eigen::Matrix4d::Identity();
-  ortho(0, 0) = 1.0 / r;
-  ortho(1, 1) = 1.0 / r;
-  ortho(2, 2) = -2.0 / (far - near);
-  ortho(2, 3) = -(far + near) / (far - near);
-  f.clip_from_world = ortho * view;
-  Eigen::Matrix4d to_texture = Eigen::Matrix4d::Identity() * 0.5;
-  to_texture(3, 3) = 1.0;
-  to_texture.block<3, 1>(0, 3).setConstant(0.5);
-  f.texture_from_world = to_texture * f.clip_from_world;
-  return f;
-}
-
-// The xy box on the ground z = 0 that the shadow map's square covers, seen along the light.
-Aabb shadowFootprint(const LightFrame& f) {
-  Aabb b;
-  for (double a : {-f.r, f.r})
-    for (double c : {-f.r, f.r}) {
-      const Eigen::Vector3d p = f.eye + a * f.x + c * f.y;
-      b.extend(Eigen::Vector3d(p - (p.z() / f.l.z()) * f.l));
-    }
-  return b;
 }
 
 }  // namespace

@@ -28,11 +28,13 @@ struct Setup {
   robot::KinematicsData data{bench::toyArm()};
 };
 
+// Kept for the whole process and never destroyed: a GL context torn down among the static destructors, after
+// Mesa's own, crashes.
 Setup& setup(bool shadows, int samples) {
-  static std::unique_ptr<Setup> cache[2][2];
-  auto& s = cache[shadows ? 1 : 0][samples > 1 ? 1 : 0];
+  static Setup* cache[2][2] = {};
+  Setup*& s = cache[shadows ? 1 : 0][samples > 1 ? 1 : 0];
   if (!s) {
-    s = std::make_unique<Setup>();
+    s = new Setup;
     render::RenderOptions o;
     o.shadows = shadows;
     o.samples = samples;
