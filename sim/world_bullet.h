@@ -23,7 +23,15 @@ constexpr int kRobotGroup = 1 << 6;
 
 // every Bullet object of the world, owned here and freed in reverse order of creation
 struct World::Bullet {
-  btDefaultCollisionConfiguration collision_config;
+  // small preallocated pools (Bullet's default is 4096 manifolds and algorithms, several megabytes zeroed per
+  // world); they grow on demand, and one robot with a few bodies needs few
+  static btDefaultCollisionConstructionInfo poolSizes() {
+    btDefaultCollisionConstructionInfo info;
+    info.m_defaultMaxPersistentManifoldPoolSize = 64;
+    info.m_defaultMaxCollisionAlgorithmPoolSize = 64;
+    return info;
+  }
+  btDefaultCollisionConfiguration collision_config{poolSizes()};
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
