@@ -11,7 +11,8 @@ using yaml_fields::Field;
 using yaml_fields::Mapping;
 
 robot::Pose readPlacement(const Mapping& m) {
-  const Eigen::Vector3d p = m.has("position") ? yaml_fields::readVector3(m.require("position")) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d p =
+      m.has("position") ? yaml_fields::readVector3(m.require("position")) : Eigen::Vector3d::Zero();
   const std::optional<Field> rpy = m.get("rpy");
   const std::optional<Field> quaternion = m.get("quaternion");
   if (rpy && quaternion) quaternion->fail("give rpy or quaternion, not both");
@@ -19,7 +20,8 @@ robot::Pose readPlacement(const Mapping& m) {
     const Eigen::VectorXd wxyz = yaml_fields::readFixedNumbers(*quaternion, 4);
     const double norm = wxyz.norm();
     if (std::abs(norm - 1.0) > 1e-3)
-      quaternion->fail("expected a unit quaternion [w, x, y, z], got one of length " + yaml_fields::formatShortest(norm));
+      quaternion->fail("expected a unit quaternion [w, x, y, z], got one of length " +
+                       yaml_fields::formatShortest(norm));
     return robot::Pose::fromQuaternion(Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized(), p);
   }
   if (rpy) return robot::Pose::fromRpy(yaml_fields::readVector3(*rpy), p);
@@ -28,9 +30,9 @@ robot::Pose readPlacement(const Mapping& m) {
 
 namespace {
 
-const std::vector<std::string> kBodyKeys = {"name",     "shape",    "size",     "radius",   "length",
-                                            "mass",     "position", "rpy",      "quaternion", "velocity",
-                                            "angular_velocity", "friction", "restitution", "color"};
+const std::vector<std::string> kBodyKeys = {
+    "name", "shape",      "size",     "radius",           "length",   "mass",        "position",
+    "rpy",  "quaternion", "velocity", "angular_velocity", "friction", "restitution", "color"};
 const std::vector<std::string> kShapes = {"box", "sphere", "cylinder", "capsule"};
 
 // the shape and its size keys; keys that belong to other shapes are refused
@@ -38,9 +40,9 @@ robot::Geometry readGeometry(const Mapping& m) {
   const Field shape_field = m.require("shape");
   const int shape = yaml_fields::readChoice(shape_field, kShapes);
   const std::string& name = kShapes[static_cast<std::size_t>(shape)];
-  const std::vector<std::string> wanted =
-      shape == 0 ? std::vector<std::string>{"size"}
-                 : shape == 1 ? std::vector<std::string>{"radius"} : std::vector<std::string>{"radius", "length"};
+  const std::vector<std::string> wanted = shape == 0   ? std::vector<std::string>{"size"}
+                                          : shape == 1 ? std::vector<std::string>{"radius"}
+                                                       : std::vector<std::string>{"radius", "length"};
   for (const char* key : {"size", "radius", "length"}) {
     const std::optional<Field> f = m.get(key);
     if (f && std::find(wanted.begin(), wanted.end(), key) == wanted.end())
@@ -108,7 +110,8 @@ void readCameras(const Mapping& top, SceneDef& scene) {
       camera.name = yaml_fields::readName(*f);
     }
     for (const SceneCamera& other : scene.cameras)  // a few cameras: the quadratic search is cheap
-      if (other.name == camera.name) m.get("name").value_or(item).failPlain("duplicate camera name '" + camera.name + "'");
+      if (other.name == camera.name)
+        m.get("name").value_or(item).failPlain("duplicate camera name '" + camera.name + "'");
     if (const auto f = m.get("position")) camera.position = yaml_fields::readVector3(*f);
     if (const auto f = m.get("look_at")) camera.look_at = yaml_fields::readVector3(*f);
     if (const auto f = m.get("up")) camera.up = yaml_fields::readVector3(*f);

@@ -9,12 +9,11 @@ namespace scenes::sections {
 namespace {
 
 using yaml_fields::Field;
-using yaml_fields::Mapping;
 using yaml_fields::formatShortest;
+using yaml_fields::Mapping;
 
-const std::vector<std::string> kCaseKeys = {"name",     "set",       "drive",     "trajectory", "passive",
-                                            "start",    "steps",     "duration",  "log_every",  "snapshots",
-                                            "check",    "tolerance"};
+const std::vector<std::string> kCaseKeys = {"name",  "set",      "drive",     "trajectory", "passive", "start",
+                                            "steps", "duration", "log_every", "snapshots",  "check",   "tolerance"};
 const std::vector<std::string> kModes = {"set", "drive", "trajectory", "passive"};
 
 bool before(SourceMark a, SourceMark b) { return a.line != b.line ? a.line < b.line : a.column < b.column; }
@@ -39,7 +38,7 @@ void readTrajectory(const Field& f, CaseDef& c) {
   const Mapping m(f, "a trajectory", {"interpolation", "waypoints"});
   if (const auto interpolation = m.get("interpolation"))
     c.interpolation = yaml_fields::readChoice(*interpolation, {"linear", "cubic"}) == 0 ? Interpolation::Linear
-                                                                                       : Interpolation::Cubic;
+                                                                                        : Interpolation::Cubic;
   const Field waypoints = m.require("waypoints");
   c.q_mark = waypoints.mark;
   for (const Field& item : yaml_fields::readSequence(waypoints)) {
@@ -86,8 +85,8 @@ void readLength(const Mapping& m, CaseDef& c, double timestep) {
     m.self().reader->fail(at, "duration: " + formatShortest(seconds) + " s is shorter than one timestep (" +
                                   formatShortest(timestep) + " s)");
   if (n > static_cast<double>(kMaxSteps))
-    m.self().reader->fail(at, "duration: " + formatShortest(seconds) + " s is more than " +
-                                  std::to_string(kMaxSteps) + " steps");
+    m.self().reader->fail(
+        at, "duration: " + formatShortest(seconds) + " s is more than " + std::to_string(kMaxSteps) + " steps");
   c.steps = static_cast<int>(n);
 }
 
@@ -108,7 +107,8 @@ void readSnapshots(const Field& f, CaseDef& c, double timestep) {
       c.snapshot_times.push_back(t[i]);
     }
   }
-  if (const auto every = m.get("every")) c.snapshot_every = static_cast<int>(yaml_fields::readInteger(*every, 0, kMaxSteps));
+  if (const auto every = m.get("every"))
+    c.snapshot_every = static_cast<int>(yaml_fields::readInteger(*every, 0, kMaxSteps));
   if (const auto at_end = m.get("at_end")) c.snapshot_at_end = yaml_fields::readBool(*at_end);
 }
 

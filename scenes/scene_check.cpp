@@ -13,7 +13,9 @@ struct Checker {
   const SceneDef& scene;
   const robot::Model& model;
 
-  [[noreturn]] void fail(SourceMark at, const std::string& message) const { throw SceneError(scene.source, at, message); }
+  [[noreturn]] void fail(SourceMark at, const std::string& message) const {
+    throw SceneError(scene.source, at, message);
+  }
 
   std::string jointNames() const {
     std::vector<std::string> names;
@@ -25,10 +27,11 @@ struct Checker {
   void jointValues(const Eigen::VectorXd& q, SourceMark whole, const std::vector<SourceMark>& each,
                    const std::string& what, bool limits) const {
     if (q.size() != model.dof())
-      fail(whole, what + ": expected " + std::to_string(model.dof()) + " joint values, got " + std::to_string(q.size()) +
-                      " (" + model.name() + "'s joints in q order: " + jointNames() + ")");
+      fail(whole, what + ": expected " + std::to_string(model.dof()) + " joint values, got " +
+                      std::to_string(q.size()) + " (" + model.name() + "'s joints in q order: " + jointNames() + ")");
     for (int i = 0; i < model.dof(); ++i) {
-      const robot::Joint& joint = model.joints()[static_cast<std::size_t>(model.movableJoints()[static_cast<std::size_t>(i)])];
+      const robot::Joint& joint =
+          model.joints()[static_cast<std::size_t>(model.movableJoints()[static_cast<std::size_t>(i)])];
       const SourceMark at = static_cast<std::size_t>(i) < each.size() ? each[static_cast<std::size_t>(i)] : whole;
       const double v = q[i];
       if (!std::isfinite(v))

@@ -40,7 +40,8 @@ class NodeCounter : public YAML::EventHandler {
     std::string message;
   };
   void OnDocumentStart(const YAML::Mark& mark) override {
-    if (++documents_ > 1) throw TooLarge{toMark(mark), "a scene file holds one YAML document; a second one starts here"};
+    if (++documents_ > 1)
+      throw TooLarge{toMark(mark), "a scene file holds one YAML document; a second one starts here"};
   }
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { add(mark); }
@@ -78,7 +79,8 @@ YAML::Node parseDocument(const std::string& yaml, const std::string& source) {
   } catch (const NodeCounter::TooLarge& e) {
     throw SceneError(source, e.at, e.message);
   } catch (const YAML::DeepRecursion& e) {
-    throw SceneError(source, toMark(e.mark), "YAML nested too deeply (more than " + std::to_string(e.depth()) + " levels)");
+    throw SceneError(source, toMark(e.mark),
+                     "YAML nested too deeply (more than " + std::to_string(e.depth()) + " levels)");
   } catch (const YAML::Exception& e) {
     throw SceneError(source, toMark(e.mark), "malformed YAML: " + e.msg);
   }
@@ -106,6 +108,8 @@ void readRobot(const Mapping& top, const std::string& base_dir, SceneDef& scene)
     scene.robot = spec;
   } else {
     if (spec.empty()) urdf.fail("expected a built-in robot (" + yaml_fields::joinNames(builtins) + ") or a URDF path");
+    if (spec.size() > 4096 || spec.find('\0') != std::string::npos)
+      urdf.fail("a URDF path must be at most 4096 characters long and hold no NUL character");
     fs::path path(spec);
     if (path.is_relative() && !base_dir.empty()) path = fs::path(base_dir) / path;
     path = path.lexically_normal();
@@ -120,7 +124,8 @@ void readRobot(const Mapping& top, const std::string& base_dir, SceneDef& scene)
     if (!fs::is_regular_file(status)) urdf.fail("robot file " + yaml_fields::quoted(spec) + " is not a regular file");
     scene.robot = path.string();
   }
-  if (const auto base = m.get("base")) scene.X_WR = sections::readPlacement(Mapping(*base, "base", {"position", "rpy", "quaternion"}));
+  if (const auto base = m.get("base"))
+    scene.X_WR = sections::readPlacement(Mapping(*base, "base", {"position", "rpy", "quaternion"}));
 }
 
 void readWorld(const Mapping& top, SceneDef& scene) {
@@ -130,7 +135,8 @@ void readWorld(const Mapping& top, SceneDef& scene) {
   sim::WorldConfig& w = scene.world;
   if (const auto f = m.get("gravity")) w.gravity = yaml_fields::readVector3(*f);
   if (const auto f = m.get("timestep")) w.timestep = yaml_fields::readPositive(*f);
-  if (const auto f = m.get("solver_iterations")) w.solver_iterations = static_cast<int>(yaml_fields::readInteger(*f, 1, 100000));
+  if (const auto f = m.get("solver_iterations"))
+    w.solver_iterations = static_cast<int>(yaml_fields::readInteger(*f, 1, 100000));
   if (const auto f = m.get("ground")) {
     if (f->isNull() || (f->node.IsScalar() && f->node.Scalar() == "none")) {
       w.ground.enabled = false;
@@ -170,8 +176,9 @@ bool wantsSnapshots(const CaseDef& c) { return !c.snapshot_times.empty() || c.sn
 }  // namespace
 
 SceneError::SceneError(const std::string& source, SourceMark at, const std::string& message)
-    : std::runtime_error(at.line > 0 ? source + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": " + message
-                                     : source + ": " + message) {}
+    : std::runtime_error(at.line > 0
+                             ? source + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": " + message
+                             : source + ": " + message) {}
 
 const std::vector<std::string>& builtinRobotNames() {
   static const std::vector<std::string> names = {"toy_arm"};
@@ -180,10 +187,12 @@ const std::vector<std::string>& builtinRobotNames() {
 
 SceneDef loadSceneFile(const std::string& path) {
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) throw SceneError(path, {}, errno == ENOENT ? "no such file" : std::strerror(errno));
+  if (::stat(path.c_str(), &st) != 0)
+    throw SceneError(path, {}, errno == ENOENT ? "no such file" : std::strerror(errno));
   if (S_ISDIR(st.st_mode)) throw SceneError(path, {}, "is a directory, not a scene file");
   if (!S_ISREG(st.st_mode)) throw SceneError(path, {}, "is not a regular file (a FIFO, device or socket is not read)");
-  const std::string too_large = "is larger than the " + std::to_string(kMaxSceneFileBytes >> 20) + " MiB a scene file may hold";
+  const std::string too_large =
+      "is larger than the " + std::to_string(kMaxSceneFileBytes >> 20) + " MiB a scene file may hold";
   if (static_cast<std::size_t>(st.st_size) > kMaxSceneFileBytes) throw SceneError(path, {}, too_large);
   // O_NONBLOCK: should the path have become a FIFO since the stat, opening it still returns at once
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
@@ -217,7 +226,8 @@ SceneDef loadSceneFile(const std::string& path) {
 
 SceneDef loadSceneString(const std::string& yaml, const std::string& source, const std::string& base_dir) {
   if (yaml.size() > kMaxSceneFileBytes)
-    throw SceneError(source, {}, "is larger than the " + std::to_string(kMaxSceneFileBytes >> 20) + " MiB a scene may hold");
+    throw SceneError(source, {},
+                     "is larger than the " + std::to_string(kMaxSceneFileBytes >> 20) + " MiB a scene may hold");
   const YAML::Node doc = parseDocument(yaml, source);
   yaml_fields::Reader reader(source);
   if (!doc.IsDefined() || doc.IsNull())

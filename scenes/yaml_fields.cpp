@@ -26,7 +26,8 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
     for (std::size_t j = 1; j <= m; ++j) {
       const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
       d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
   }
   return d[n][m];
@@ -124,8 +125,9 @@ Mapping::Mapping(const Field& field, const std::string& what, const std::vector<
     const std::string key = it->first.Scalar();
     if (std::find(known.begin(), known.end(), key) == known.end()) {
       const std::string hint = didYouMean(key, known);
-      field.reader->fail(key_mark, "unknown key " + quoted(key) +
-                                       (hint.empty() ? " in " + what + " (known keys: " + joinNames(known) + ")" : hint));
+      field.reader->fail(key_mark,
+                         "unknown key " + quoted(key) +
+                             (hint.empty() ? " in " + what + " (known keys: " + joinNames(known) + ")" : hint));
     }
     if (find(key) != nullptr) field.reader->fail(key_mark, "duplicate key '" + key + "' in " + what);
     // yaml-cpp marks an empty value at the next token; its key is where the user looks

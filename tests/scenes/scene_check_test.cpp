@@ -60,9 +60,10 @@ std::string readText(const std::string& path) {
 }  // namespace
 
 TEST_CASE("scene check names the line and column of a wrong number of joint values", "[scenes][loader]") {
-  CHECK(checkError(withRobot("cases:\n  - {name: a, drive: [0, 0]}\n")) ==
-        "scene.yaml:4:22: case 'a': drive: expected 3 joint values, got 2 (toy_arm's joints in q order: joint1, joint2, "
-        "joint3)");
+  CHECK(
+      checkError(withRobot("cases:\n  - {name: a, drive: [0, 0]}\n")) ==
+      "scene.yaml:4:22: case 'a': drive: expected 3 joint values, got 2 (toy_arm's joints in q order: joint1, joint2, "
+      "joint3)");
   CHECK(checkError(withRobot("cases:\n  - {name: a, drive: [0, 0, 0], start: [0, 0, 0, 0]}\n")) ==
         "scene.yaml:4:40: case 'a': start: expected 3 joint values, got 4 (toy_arm's joints in q order: joint1, "
         "joint2, joint3)");
@@ -133,7 +134,8 @@ TEST_CASE("the example scenes in scenes/ load and pass the check against their r
     if (entry.path().extension() != ".yaml") continue;
     INFO(entry.path().string());
     const scenes::SceneDef scene = scenes::loadSceneFile(entry.path().string());
-    if (scene.robot != "toy_arm") CHECK_NOTHROW(scenes::checkSceneAgainstModel(scene, robot::loadUrdfFile(scene.robot)));
+    if (scene.robot != "toy_arm")
+      CHECK_NOTHROW(scenes::checkSceneAgainstModel(scene, robot::loadUrdfFile(scene.robot)));
   }
 }
 
@@ -150,7 +152,8 @@ TEST_CASE("the Fig. 2 scene holds the built-in job's configurations exactly", "[
     CHECK(scene.cases[i].tolerance == 1e-6);
     CHECK(scene.cases[i].check);
   }
-  CHECK(scene.output.links == std::vector<std::string>(robot::kToyArmFigureLinks.begin(), robot::kToyArmFigureLinks.end()));
+  CHECK(scene.output.links ==
+        std::vector<std::string>(robot::kToyArmFigureLinks.begin(), robot::kToyArmFigureLinks.end()));
   CHECK(scene.output.print_poses);
   CHECK_FALSE(scene.world.ground.enabled);
   CHECK(scene.world.timestep == 1.0 / 240.0);
@@ -178,9 +181,12 @@ TEST_CASE("scene loader resolves a relative URDF path against the scene's folder
                                (dir.path() / "scenes" / "toy_amr").string() + ") (did you mean 'toy_arm'?)");
   const std::string folder = dir.write("scenes/folder.yaml", head + "../robots" + cases);
   CHECK(fileError(folder) == folder + ":2:9: urdf: robot file '../robots' is a directory");
+  const std::string nul = dir.write("scenes/nul.yaml", head + "\"../robots/arm.urdf\\0.txt\"" + cases);
+  CHECK(fileError(nul) == nul + ":2:9: urdf: a URDF path must be at most 4096 characters long and hold no NUL character");
 }
 
-TEST_CASE("scene loader refuses a missing, oversized or non-regular scene file without reading it", "[scenes][loader]") {
+TEST_CASE("scene loader refuses a missing, oversized or non-regular scene file without reading it",
+          "[scenes][loader]") {
   ScratchDir dir("files");
   const std::string missing = (dir.path() / "nope.yaml").string();
   CHECK(fileError(missing) == missing + ": no such file");
@@ -189,7 +195,8 @@ TEST_CASE("scene loader refuses a missing, oversized or non-regular scene file w
   const std::string big = dir.write("big.yaml", "");
   std::filesystem::resize_file(big, scenes::kMaxSceneFileBytes + 1);
   CHECK(fileError(big) == big + ": is larger than the 16 MiB a scene file may hold");
-  CHECK(loadError(std::string(scenes::kMaxSceneFileBytes + 1, ' ')) == "scene.yaml: is larger than the 16 MiB a scene may hold");
+  CHECK(loadError(std::string(scenes::kMaxSceneFileBytes + 1, ' ')) ==
+        "scene.yaml: is larger than the 16 MiB a scene may hold");
 
   // a FIFO with no writer would block a plain open forever; the loader must refuse it at once
   const std::string fifo = (dir.path() / "pipe.yaml").string();
@@ -229,7 +236,8 @@ TEST_CASE("scene loader refuses a scene with too many nodes or expanding through
   bomb += "]}\n";
   for (int i = 1; i < 2000; ++i) bomb += "  - {name: c" + std::to_string(i) + ", set: *q}\n";
   const std::string error = loadError(bomb);
-  CHECK_THAT(error, Catch::Matches(R"(scene\.yaml:\d+:\d+: the scene expands to more than 1000000 values \(through aliases\))"));
+  CHECK_THAT(error, Catch::Matches(
+                        R"(scene\.yaml:\d+:\d+: the scene expands to more than 1000000 values \(through aliases\))"));
 }
 
 TEST_CASE("scene loader reports every mutation of a valid scene as a SceneError with a position, never crashing",
@@ -246,10 +254,18 @@ TEST_CASE("scene loader reports every mutation of a valid scene as a SceneError 
     for (int e = 0; e < edits; ++e) {
       const std::size_t at = rng() % text.size();
       switch (rng() % 4) {
-        case 0: text.erase(at, 1 + rng() % 8); break;
-        case 1: text.insert(at, 1, alphabet[rng() % alphabet.size()]); break;
-        case 2: text[at] = alphabet[rng() % alphabet.size()]; break;
-        default: text.resize(at); break;
+        case 0:
+          text.erase(at, 1 + rng() % 8);
+          break;
+        case 1:
+          text.insert(at, 1, alphabet[rng() % alphabet.size()]);
+          break;
+        case 2:
+          text[at] = alphabet[rng() % alphabet.size()];
+          break;
+        default:
+          text.resize(at);
+          break;
       }
       if (text.empty()) text = "x";
     }
@@ -270,4 +286,18 @@ TEST_CASE("scene loader reports every mutation of a valid scene as a SceneError 
   }
   CHECK(refused > 500);
   CHECK(loaded > 0);
+}
+
+TEST_CASE("the full example of scenes/README.md loads and passes the check against the toy arm", "[scenes][loader]") {
+  const std::string readme = readText(ROBOSANDBOX_SOURCE_DIR "/scenes/README.md");
+  const std::size_t begin = readme.find("```yaml\n");
+  REQUIRE(begin != std::string::npos);
+  const std::size_t end = readme.find("```", begin + 8);
+  REQUIRE(end != std::string::npos);
+  const scenes::SceneDef scene = scenes::loadSceneString(readme.substr(begin + 8, end - begin - 8), "README.md", ".");
+  CHECK(scene.name == "toy_arm_demo");
+  CHECK(scene.bodies.size() == 3);
+  CHECK(scene.cases.size() == 4);
+  CHECK(scene.cameras.size() == 1);
+  CHECK_NOTHROW(scenes::checkSceneAgainstModel(scene, toyArmUrdf()));
 }

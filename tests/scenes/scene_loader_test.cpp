@@ -242,7 +242,8 @@ TEST_CASE("scene loader lists the known keys when an unknown key is close to non
 }
 
 TEST_CASE("scene loader reports malformed YAML at its line and column", "[scenes][loader]") {
-  CHECK(loadError("robot:\n  urdf: [toy_arm\ncases: []\n") == "scene.yaml:3:6: malformed YAML: end of sequence flow not found");
+  CHECK(loadError("robot:\n  urdf: [toy_arm\ncases: []\n") ==
+        "scene.yaml:3:6: malformed YAML: end of sequence flow not found");
   CHECK(loadError("robot: {urdf: toy_arm}\ncases:\n  - {name: a, set: [0, 0, 0]\n") ==
         "scene.yaml:4:1: malformed YAML: end of map flow not found");
   CHECK(loadError("robot: {urdf: toy_arm}\ncases: *nothing\n") ==
@@ -288,15 +289,19 @@ TEST_CASE("scene loader refuses NaN and infinite numbers", "[scenes][loader]") {
 }
 
 TEST_CASE("scene loader refuses a non-positive timestep, mass or size and a negative friction", "[scenes][loader]") {
-  CHECK(loadError(withRobot("world:\n  timestep: 0\n") + kOneCase) == "scene.yaml:4:13: timestep: must be positive, got 0");
+  CHECK(loadError(withRobot("world:\n  timestep: 0\n") + kOneCase) ==
+        "scene.yaml:4:13: timestep: must be positive, got 0");
   CHECK(loadError(withRobot("world:\n  timestep: -0.01\n") + kOneCase) ==
         "scene.yaml:4:13: timestep: must be positive, got -0.01");
   const std::string body = withRobot("bodies:\n  - {name: b, shape: ");
-  CHECK(loadError(body + "sphere, radius: 0.1, mass: 0}\n" + kOneCase) == "scene.yaml:4:49: mass: must be positive, got 0");
-  CHECK(loadError(body + "sphere, radius: -0.1}\n" + kOneCase) == "scene.yaml:4:38: radius: must be positive, got -0.1");
+  CHECK(loadError(body + "sphere, radius: 0.1, mass: 0}\n" + kOneCase) ==
+        "scene.yaml:4:49: mass: must be positive, got 0");
+  CHECK(loadError(body + "sphere, radius: -0.1}\n" + kOneCase) ==
+        "scene.yaml:4:38: radius: must be positive, got -0.1");
   CHECK(loadError(body + "capsule, radius: 0.1, length: 0}\n" + kOneCase) ==
         "scene.yaml:4:52: length: must be positive, got 0");
-  CHECK(loadError(body + "box, size: [0.2, 0, 0.2]}\n" + kOneCase) == "scene.yaml:4:33: size: every edge must be positive");
+  CHECK(loadError(body + "box, size: [0.2, 0, 0.2]}\n" + kOneCase) ==
+        "scene.yaml:4:33: size: every edge must be positive");
   CHECK(loadError(body + "box, size: [1, 1, 1], friction: -0.5}\n" + kOneCase) ==
         "scene.yaml:4:54: friction: must not be negative, got -0.5");
   CHECK(loadError(body + "box, size: [1, 1, 1], restitution: 1.5}\n" + kOneCase) ==
@@ -310,8 +315,10 @@ TEST_CASE("scene loader refuses a non-positive timestep, mass or size and a nega
 TEST_CASE("scene loader refuses a scene missing a required key", "[scenes][loader]") {
   CHECK(loadError(withRobot("")) == "scene.yaml:1:1: missing required key 'cases' in the scene");
   CHECK(loadError(kOneCase) == "scene.yaml:1:1: missing required key 'robot' in the scene");
-  CHECK(loadError("robot:\n  base: {}\n" + std::string(kOneCase)) == "scene.yaml:2:3: missing required key 'urdf' in robot");
-  CHECK(loadError(withRobot("cases:\n  - drive: [0, 0, 0]\n")) == "scene.yaml:4:5: missing required key 'name' in a case");
+  CHECK(loadError("robot:\n  base: {}\n" + std::string(kOneCase)) ==
+        "scene.yaml:2:3: missing required key 'urdf' in robot");
+  CHECK(loadError(withRobot("cases:\n  - drive: [0, 0, 0]\n")) ==
+        "scene.yaml:4:5: missing required key 'name' in a case");
   CHECK(loadError(withRobot("bodies:\n  - {name: b, radius: 1}\n") + kOneCase) ==
         "scene.yaml:4:5: missing required key 'shape' in a body");
   CHECK(loadError(withRobot("bodies:\n  - {name: b, shape: box}\n") + kOneCase) ==
@@ -326,8 +333,9 @@ TEST_CASE("scene loader refuses a scene missing a required key", "[scenes][loade
 TEST_CASE("scene loader refuses duplicate case, body and camera names and duplicate keys", "[scenes][loader]") {
   CHECK(loadError(withRobot("cases:\n  - {name: a, set: [0, 0, 0]}\n  - {name: a, set: [0, 0, 0]}\n")) ==
         "scene.yaml:5:12: duplicate case name 'a' (first at line 4)");
-  CHECK(loadError(withRobot("bodies:\n  - {name: b, shape: sphere, radius: 1}\n  - {name: b, shape: sphere, radius: 1}\n") +
-                  kOneCase) == "scene.yaml:5:12: duplicate body name 'b'");
+  CHECK(loadError(
+            withRobot("bodies:\n  - {name: b, shape: sphere, radius: 1}\n  - {name: b, shape: sphere, radius: 1}\n") +
+            kOneCase) == "scene.yaml:5:12: duplicate body name 'b'");
   CHECK(loadError(withRobot(kOneCase) + "cameras:\n  - {name: c}\n  - {name: c}\n") ==
         "scene.yaml:7:12: duplicate camera name 'c'");
   CHECK(loadError(withRobot(kOneCase) + "cameras:\n  - {}\n  - {name: camera}\n") ==
@@ -354,7 +362,8 @@ TEST_CASE("scene loader refuses waypoint times that do not increase strictly", "
         "scene.yaml:9:18: time: waypoint times must increase strictly: 1 s comes after 1 s");
   CHECK(loadError(head + "        - {time: 2, q: [0, 0, 0]}\n        - {time: 0.5, q: [0, 0, 0]}\n") ==
         "scene.yaml:8:18: time: waypoint times must increase strictly: 0.5 s comes after 2 s");
-  CHECK(loadError(head + "        - {time: -1, q: [0, 0, 0]}\n") == "scene.yaml:7:18: time: must not be negative, got -1");
+  CHECK(loadError(head + "        - {time: -1, q: [0, 0, 0]}\n") ==
+        "scene.yaml:7:18: time: must not be negative, got -1");
   CHECK(loadError(head + "        []\n") == "scene.yaml:7:9: waypoints: expected at least one waypoint");
 }
 
@@ -363,10 +372,12 @@ TEST_CASE("scene loader refuses unknown shapes and interpolations and suggests t
   CHECK(loadError(body + "cube, size: [1, 1, 1]}\n" + kOneCase) ==
         "scene.yaml:4:22: unknown shape 'cube'; expected one of box, sphere, cylinder, capsule");
   CHECK(loadError(body + "spere, radius: 1}\n" + kOneCase) ==
-        "scene.yaml:4:22: unknown shape 'spere' (did you mean 'sphere'?); expected one of box, sphere, cylinder, capsule");
+        "scene.yaml:4:22: unknown shape 'spere' (did you mean 'sphere'?); expected one of box, sphere, cylinder, "
+        "capsule");
   CHECK(loadError(body + "box, size: [1, 1, 1], radius: 1}\n" + kOneCase) ==
         "scene.yaml:4:52: radius: a box has no radius (it takes size)");
-  CHECK(loadError(withRobot("cases:\n  - {name: t, trajectory: {interpolation: cubc, waypoints: [{time: 0, q: [0]}]}}\n")) ==
+  CHECK(loadError(
+            withRobot("cases:\n  - {name: t, trajectory: {interpolation: cubc, waypoints: [{time: 0, q: [0]}]}}\n")) ==
         "scene.yaml:4:43: unknown interpolation 'cubc' (did you mean 'cubic'?); expected one of linear, cubic");
   CHECK(loadError(withRobot("world: {ground: yes}\n") + kOneCase) ==
         "scene.yaml:3:17: ground: expected a mapping {height, friction} or none, got 'yes'");
@@ -378,7 +389,8 @@ TEST_CASE("scene loader turns a duration into steps at the scene's timestep and 
   CHECK(scenes::loadSceneString(world + "duration: 1.0}\n", "s.yaml", ".").cases[0].steps == 100);
   CHECK(scenes::loadSceneString(world + "duration: 0.0125}\n", "s.yaml", ".").cases[0].steps == 1);
   CHECK(scenes::loadSceneString(world + "steps: 7}\n", "s.yaml", ".").cases[0].steps == 7);
-  CHECK(loadError(world + "steps: 10, duration: 1}\n") == "scene.yaml:5:52: duration: give steps or duration, not both");
+  CHECK(loadError(world + "steps: 10, duration: 1}\n") ==
+        "scene.yaml:5:52: duration: give steps or duration, not both");
   CHECK(loadError(world + "duration: 0.001}\n") ==
         "scene.yaml:5:41: duration: 0.001 s is shorter than one timestep (0.01 s)");
   CHECK(loadError(world + "duration: 1e12}\n") == "scene.yaml:5:41: duration: 1e+12 s is more than 1000000000 steps");
@@ -389,7 +401,8 @@ TEST_CASE("scene loader turns a duration into steps at the scene's timestep and 
 
 TEST_CASE("scene loader evaluates pi expressions in joint values and angles exactly", "[scenes][loader]") {
   const scenes::SceneDef s = scenes::loadSceneString(
-      withRobot("cases:\n  - {name: a, drive: [0.1pi, \"pi/4\", 1/sqrt2], start: ['2*pi/3', -pi/6, 0]}\n"), "s.yaml", ".");
+      withRobot("cases:\n  - {name: a, drive: [0.1pi, \"pi/4\", 1/sqrt2], start: ['2*pi/3', -pi/6, 0]}\n"), "s.yaml",
+      ".");
   CHECK(s.cases[0].q == Eigen::Vector3d(0.1 * M_PI, M_PI / 4, 1 / std::sqrt(2.0)));
   CHECK(s.cases[0].start == Eigen::Vector3d(2 * M_PI / 3, -M_PI / 6, 0));
 }
@@ -427,7 +440,8 @@ TEST_CASE("scene loader refuses an empty scene, a scene that is not a mapping an
 TEST_CASE("scene loader refuses snapshot times outside the case and adds a default camera when snapshots need one",
           "[scenes][loader]") {
   const std::string head = withRobot("cases:\n  - {name: a, set: [0, 0, 0], duration: 2, snapshots: ");
-  CHECK(loadError(head + "{times: [1, 3]}}\n") == "scene.yaml:4:67: times: snapshot time 3 s is outside the case (0 to 2 s)");
+  CHECK(loadError(head + "{times: [1, 3]}}\n") ==
+        "scene.yaml:4:67: times: snapshot time 3 s is outside the case (0 to 2 s)");
   CHECK(loadError(head + "{times: [1, 0.5]}}\n") ==
         "scene.yaml:4:67: times: snapshot times must increase strictly: 0.5 s comes after 1 s");
   const scenes::SceneDef s = scenes::loadSceneString(head + "{at_end: true}}\n", "s.yaml", ".");

@@ -1,8 +1,6 @@
 // Helpers shared by the scene loader tests: scene text with a robot header, errors as text, scratch folders.
 #pragma once
 
-
-
 #include <unistd.h>
 
 #include <filesystem>
