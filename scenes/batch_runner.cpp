@@ -145,7 +145,11 @@ class Batch {
         r.name = p->scene.name;
         const auto [it, fresh] = names.emplace(r.name, src.path);
         if (!fresh) throw SceneError(src.path + ": scene name '" + r.name + "' is also the name of " + it->second);
-        p->model = std::make_unique<robot::Model>(loadSceneRobot(p->scene.robot));
+        try {
+          p->model = std::make_unique<robot::Model>(loadSceneRobot(p->scene.robot));
+        } catch (const robot::ModelError& e) {  // the robot's own error, placed at the scene's `urdf:` key
+          throw SceneError(p->scene.source, p->scene.robot_mark, e.what());
+        }
         checkSceneAgainstModel(p->scene, *p->model);
         char tol[32];
         std::snprintf(tol, sizeof tol, "%.17g", options_.tolerance);
