@@ -1,5 +1,6 @@
 #include "robot/jacobian.h"
 
+#include <cmath>
 #include <string>
 
 #include "robot/kinematic_chain.h"
@@ -26,7 +27,13 @@ JacobianData::JacobianData(const Model& model) : kinematics(model) {
     begin_.push_back(static_cast<int>(chain_.size()));
     for (int ji : movableChainToLink(model, l)) {
       const Joint& j = model.joints()[ji];
-      chain_.push_back(ChainJoint{j.child_link, j.q_index, j.type == JointType::Prismatic, j.axis.normalized()});
+      ChainJoint c{j.child_link, j.q_index, j.type == JointType::Prismatic, j.axis.normalized(), -1, 1.0};
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(c.axis_C[k]) == 1.0) {
+          c.axis_index = k;
+          c.axis_sign = c.axis_C[k];
+        }
+      chain_.push_back(c);
     }
   }
   begin_.push_back(static_cast<int>(chain_.size()));
@@ -44,7 +51,7 @@ void linkJacobian(const Model& model, const JacobianData& data, int link, TwistF
   const Pose& X_WT = X_WL[link];  // the link whose Jacobian this is, T for target
   for (const JacobianData::ChainJoint* c = data.chainBegin(link); c != data.chainEnd(link); ++c) {
     const Pose& X_WC = X_WL[c->child_link];
-    const Eigen::Vector3d a_W = X_WC.R * c->axis_C;  // the axis is fixed in the child frame
+    const Eigen::Vector3d a_W = c->axisInWorld(X_WC.R);  // the axis is fixed in the child frame
     auto v = J.col(c->q_index).head<3>();
     auto w = J.col(c->q_index).tail<3>();
     if (frame == TwistFrame::Space) {
@@ -73,7 +80,7 @@ void pointJacobian(const Model& model, const JacobianData& data, int link, const
   const Eigen::Vector3d p_WP = X_WL[link] * p_LP;
   for (const JacobianData::ChainJoint* c = data.chainBegin(link); c != data.chainEnd(link); ++c) {
     const Pose& X_WC = X_WL[c->child_link];
-    const Eigen::Vector3d a_W = X_WC.R * c->axis_C;
+    const Eigen::Vector3d a_W = c->axisInWorld(X_WC.R);
     if (c->prismatic)
       Jv_WP.col(c->q_index) = a_W;
     else
@@ -92,7 +99,7 @@ Eigen::Vector3d pointVelocity(const Model& model, const JacobianData& data, int 
   Eigen::Vector3d v_WP = Eigen::Vector3d::Zero();
   for (const JacobianData::ChainJoint* c = data.chainBegin(link); c != data.chainEnd(link); ++c) {
     const Pose& X_WC = X_WL[c->child_link];
-    const Eigen::Vector3d a_W = X_WC.R * c->axis_C;
+    const Eigen::Vector3d a_W = c->axisInWorld(X_WC.R);
     const double qd = qdot[c->q_index];
     v_WP += c->prismatic ? Eigen::Vector3d(qd * a_W) : Eigen::Vector3d(qd * a_W.cross(p_WP - X_WC.p));
   }

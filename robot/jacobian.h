@@ -50,6 +50,12 @@ class JacobianData {
     int q_index;             ///< the column of the joint in q and in the Jacobians
     bool prismatic;          ///< true for prismatic joints, false for revolute and continuous ones
     Eigen::Vector3d axis_C;  ///< the unit joint axis in C (the same as in the joint frame)
+    int axis_index;          ///< 0, 1 or 2 if axis_C is +-x, +-y or +-z of C, else -1
+    double axis_sign;        ///< the sign of that axis (+1 or -1) when axis_index >= 0
+    /// The axis in W given the child frame's rotation R_WC: a column of R_WC when the axis is a frame axis.
+    Eigen::Vector3d axisInWorld(const Eigen::Matrix3d& R_WC) const {
+      return axis_index >= 0 ? Eigen::Vector3d(axis_sign * R_WC.col(axis_index)) : Eigen::Vector3d(R_WC * axis_C);
+    }
   };
   /// The movable joints between the root and `link`, root first, as [begin, end) pointers into a flat table.
   const ChainJoint* chainBegin(int link) const { return chain_.data() + begin_[link]; }

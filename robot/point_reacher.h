@@ -30,8 +30,7 @@ class PointReacher {
 
   /// Starting from q (within the ranges; updated in place), iterates at most `max_iterations` steps or until the
   /// point is within `tolerance` metres of p_W_target. Returns the remaining distance, metres.
-  double solve(const Eigen::Vector3d& p_W_target, Eigen::VectorXd& q, double tolerance = 1e-9,
-               int max_iterations = 60);
+  double solve(const Eigen::Vector3d& p_W_target, Eigen::VectorXd& q, double tolerance = 1e-9, int max_iterations = 60);
   /// The point's world position p_WP at q (one forward-kinematics pass).
   Eigen::Vector3d pointAt(const Eigen::Ref<const Eigen::VectorXd>& q);
 

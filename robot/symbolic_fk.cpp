@@ -95,8 +95,7 @@ SymbolicPose symbolicForwardKinematics(const Model& model, int link) {
         X.joints.push_back(ji);
         break;
       }
-      case JointType::Fixed:
-        break;
+      case JointType::Fixed: break;
     }
     for (auto& row : R)
       for (Poly& e : row) e.simplify();

@@ -13,7 +13,7 @@ namespace robot {
 
 /// The pose of a link as expressions: X_WL(q) = [R(q) p(q); 0 0 0 1], with the root at the world origin.
 struct SymbolicPose {
-  int link = -1;                                ///< the link's index in the model
+  int link = -1;                                   ///< the link's index in the model
   std::array<std::array<TrigPolynomial, 3>, 3> R;  ///< R_WL(q), dimensionless
   std::array<TrigPolynomial, 3> p;                 ///< p_WL(q), metres
   std::vector<int> joints;  ///< the movable joints of the chain, root first; q_{i+1} is q[joints' q_index]

@@ -67,8 +67,10 @@ std::string angleText(const std::vector<int>& angle, bool latex) {
   for (size_t i = 0; i < angle.size(); ++i) {
     const int c = angle[i];
     if (c == 0) continue;
-    if (!s.empty()) s += c < 0 ? " - " : " + ";
-    else if (c < 0) s += "-";
+    if (!s.empty())
+      s += c < 0 ? " - " : " + ";
+    else if (c < 0)
+      s += "-";
     if (std::abs(c) != 1) s += std::to_string(std::abs(c));
     s += latex ? "q_{" + std::to_string(i + 1) + "}" : "q" + std::to_string(i + 1);
   }
@@ -178,7 +180,8 @@ TrigPolynomial TrigPolynomial::scaled(double c) const {
 
 void TrigPolynomial::simplify() {
   for (int pass = 0; pass < 100000; ++pass) {
-    for (auto it = terms_.begin(); it != terms_.end();) it = std::abs(it->second) < kDropBelow ? terms_.erase(it) : ++it;
+    for (auto it = terms_.begin(); it != terms_.end();)
+      it = std::abs(it->second) < kDropBelow ? terms_.erase(it) : ++it;
     if (!rewriteOnce()) return;
   }
 }

@@ -43,9 +43,7 @@ class SampleGrid {
   }
 
  private:
-  Eigen::Vector3i index(const Eigen::Vector3d& x) const {
-    return ((x - origin_) / cell_).array().floor().cast<int>();
-  }
+  Eigen::Vector3i index(const Eigen::Vector3d& x) const { return ((x - origin_) / cell_).array().floor().cast<int>(); }
   static std::int64_t key(const Eigen::Vector3i& c) {
     const auto part = [](int v) { return static_cast<std::int64_t>(v + (1 << 20)) & ((1 << 21) - 1); };
     return (part(c.x()) << 42) | (part(c.y()) << 21) | part(c.z());
@@ -112,7 +110,7 @@ WorkspaceSamples sampleWorkspace(const Model& model, const WorkspaceDef& def) {
   }
 
   // hit-or-miss volume in the grown box
-  const Eigen::Vector3d margin = Eigen::Vector3d::Constant(0.02 * (out.box_max - out.box_min).norm());
+  const Eigen::Vector3d margin = Eigen::Vector3d::Constant(0.01 * (out.box_max - out.box_min).norm());
   const Eigen::Vector3d lo = out.box_min - margin, extent = out.box_max - out.box_min + 2 * margin;
   out.probe_box_volume = extent.prod();
   if (def.volume_probes == 0 || !(out.probe_box_volume > 0)) return out;

@@ -19,14 +19,14 @@ namespace robot {
 
 /// The closed form of a SCARA-type workspace (see the file comment). Lengths in metres, angles in radians.
 struct AnnularWorkspace {
-  WorkspaceAxis axis;   ///< joint 1's line, direction u
-  int joints[3] = {-1, -1, -1};  ///< the chain's revolute, revolute and prismatic joint (model indices)
-  double l1 = 0;        ///< the distance between the two revolute axes
-  double l2 = 0;        ///< the point's distance from the second revolute axis
-  double phase = 0;     ///< the angle from arm 1 to arm 2 about u at q2 = 0
-  double s2 = 1;        ///< +1 if joint 2 turns about u, -1 if about -u
-  double h0 = 0;        ///< the height at q3 = 0
-  double s3 = 1;        ///< +1 if joint 3 slides along u, -1 along -u
+  WorkspaceAxis axis;                     ///< joint 1's line, direction u
+  int joints[3] = {-1, -1, -1};           ///< the chain's revolute, revolute and prismatic joint (model indices)
+  double l1 = 0;                          ///< the distance between the two revolute axes
+  double l2 = 0;                          ///< the point's distance from the second revolute axis
+  double phase = 0;                       ///< the angle from arm 1 to arm 2 about u at q2 = 0
+  double s2 = 1;                          ///< +1 if joint 2 turns about u, -1 if about -u
+  double h0 = 0;                          ///< the height at q3 = 0
+  double s3 = 1;                          ///< +1 if joint 3 slides along u, -1 along -u
   double radius_min = 0, radius_max = 0;  ///< the range of r over q2's interval
   double height_min = 0, height_max = 0;  ///< the range of h over q3's interval
   /// pi (r_max^2 - r_min^2) (h_max - h_min), m^3.

@@ -50,11 +50,10 @@ int runSymbolic(const robot::Model& model, const std::string& link_name, const s
     }
     for (int ji : X.joints) {
       const robot::Joint& j = model.joints()[ji];
-      variables.push_back({{"name", "q" + std::to_string(j.q_index + 1)},
-                           {"joint", j.name},
-                           {"type", robot::jointTypeName(j.type)}});
+      variables.push_back(
+          {{"name", "q" + std::to_string(j.q_index + 1)}, {"joint", j.name}, {"type", robot::jointTypeName(j.type)}});
     }
-    nlohmann::json out = {{"robot", model.name()}, {"link", name},     {"variables", variables},
+    nlohmann::json out = {{"robot", model.name()}, {"link", name},       {"variables", variables},
                           {"matrix", matrix},      {"latex", X.latex()}, {"decimals", X.decimals}};
     if (q.size() > 0) {
       out["qpos"] = jsonVector(q);
@@ -75,8 +74,8 @@ int runSymbolic(const robot::Model& model, const std::string& link_name, const s
   if (q.size() > 0) {
     std::cout << (latex ? "% " : "") << "at qpos " << scenes::formatQpos(q) << ":\n";
     std::cout << formatMatrix(at_q.matrix(), latex ? "% " : "  ");
-    std::cout << (latex ? "% " : "") << "largest difference from forward kinematics: "
-              << robot::formatNumber(deviation) << "\n";
+    std::cout << (latex ? "% " : "") << "largest difference from forward kinematics: " << robot::formatNumber(deviation)
+              << "\n";
   }
   return 0;
 }

@@ -76,14 +76,10 @@ CommandAction addJacobianCommand(CLI::App& app) {
     const std::vector<std::string> joints = movableJointNames(model);
     const std::string& name = model.links()[link].name;
     if (o->json) {
-      std::cout << nlohmann::json{{"robot", model.name()},
-                                  {"link", name},
-                                  {"frame", o->frame},
-                                  {"joints", joints},
-                                  {"qpos", jsonVector(q)},
-                                  {"rows", std::vector<std::string>(kRows, kRows + 6)},
-                                  {"jacobian", jsonMatrix(J)},
-                                  {"outside_limits", notes}}
+      std::cout << nlohmann::json{{"robot", model.name()},     {"link", name},
+                                  {"frame", o->frame},         {"joints", joints},
+                                  {"qpos", jsonVector(q)},     {"rows", std::vector<std::string>(kRows, kRows + 6)},
+                                  {"jacobian", jsonMatrix(J)}, {"outside_limits", notes}}
                        .dump(2)
                 << "\n";
       return 0;

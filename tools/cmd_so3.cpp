@@ -26,8 +26,7 @@ struct QuaternionInput {
 
 QuaternionInput parseQuaternion(const std::string& text, const std::string& what) {
   const Eigen::VectorXd v = parseValueList(text, what);
-  if (v.size() != 4)
-    throw UsageError(what + ": expected 4 values (w, x, y, z), got " + std::to_string(v.size()));
+  if (v.size() != 4) throw UsageError(what + ": expected 4 values (w, x, y, z), got " + std::to_string(v.size()));
   const Eigen::Quaterniond q(v[0], v[1], v[2], v[3]);
   if (!(q.norm() > 0.0)) throw UsageError(what + ": the zero quaternion is no rotation");
   return {q, robot::normalizedQuaternion(q)};
@@ -50,8 +49,7 @@ json describeRotation(const Eigen::Quaterniond& r, std::string& text) {
   text += "exponential coordinates of -r: " + formatVector(w_minus) + "  (angle " + formatAngle(w_minus.norm()) +
           ", about the opposite axis)\n";
   text += "  they differ by 2 pi along the axis: w(r) - w(-r) = " + formatVector(w - w_minus) +
-          "; both give M(r) (|exp - M| = " +
-          robot::formatNumber((robot::expSO3(w_minus) - M).norm()) + ")\n";
+          "; both give M(r) (|exp - M| = " + robot::formatNumber((robot::expSO3(w_minus) - M).norm()) + ")\n";
   text += "canonical exponential coordinates (angle in [0, pi]): " + formatVector(w_canonical) + "\n";
   return {{"matrix", jsonMatrix(M)},
           {"axis", jsonVector(aa.axis)},
@@ -83,12 +81,8 @@ json runExp(const std::string& arg, std::string& text) {
   text += "quaternion (w, x, y, z): " + formatVector(wxyz(r)) + "\n";
   text += "axis: " + formatVector(aa.axis) + "\n";
   text += "angle: " + formatAngle(aa.angle) + "\n";
-  return {{"exp_coords", jsonVector(w)},
-          {"skew", jsonMatrix(K)},
-          {"matrix", jsonMatrix(R)},
-          {"quaternion", jsonVector(wxyz(r))},
-          {"axis", jsonVector(aa.axis)},
-          {"angle_rad", aa.angle},
+  return {{"exp_coords", jsonVector(w)},         {"skew", jsonMatrix(K)},       {"matrix", jsonMatrix(R)},
+          {"quaternion", jsonVector(wxyz(r))},   {"axis", jsonVector(aa.axis)}, {"angle_rad", aa.angle},
           {"angle_deg", aa.angle * 180.0 / M_PI}};
 }
 
@@ -105,8 +99,8 @@ json runCompose(const std::vector<std::string>& args, std::string& text) {
   text += "exp([wa] + [wb]):\n" + formatMatrix(sum);
   text += "exp([wa]) exp([wb]):\n" + formatMatrix(product);
   text += "exp([wa] + [wb]) - exp([wa]) exp([wb]):\n" + formatMatrix(sum - product);
-  text += "difference (Frobenius norm): " + robot::formatNumber(difference) + " -> " +
-          (equal ? "equal" : "not equal") + "\n";
+  text += "difference (Frobenius norm): " + robot::formatNumber(difference) + " -> " + (equal ? "equal" : "not equal") +
+          "\n";
   text += "[wa][wb] - [wb][wa]:\n" + formatMatrix(commutator);
   text += std::string("[wa][wb] = [wb][wa]: ") + (commute ? "yes" : "no") + " (norm of the difference " +
           robot::formatNumber(commutator.norm()) + ")\n";
@@ -134,19 +128,16 @@ json runMid(const std::vector<std::string>& args, std::string& text) {
   text += "p = " + formatVector(wxyz(p.unit)) + ", q = " + formatVector(wxyz(q.unit)) + "  (unit, w, x, y, z)\n";
   text += "(p + q) / 2 = " + formatVector(half) + "\n";
   text += "|(p + q) / 2| = " + robot::formatNumber(half.norm()) + "\n";
-  text += "normalised midpoint r = " + formatVector(wxyz(r)) + "  (= slerp(p, q, 1/2) = " +
-          formatVector(wxyz(s)) + ")\n";
-  json j = {{"p", jsonVector(wxyz(p.unit))},      {"q", jsonVector(wxyz(q.unit))},
-            {"half_sum", jsonVector(half)},        {"half_sum_norm", half.norm()},
-            {"midpoint", jsonVector(wxyz(r))},     {"slerp_half", jsonVector(wxyz(s))}};
+  text +=
+      "normalised midpoint r = " + formatVector(wxyz(r)) + "  (= slerp(p, q, 1/2) = " + formatVector(wxyz(s)) + ")\n";
+  json j = {{"p", jsonVector(wxyz(p.unit))}, {"q", jsonVector(wxyz(q.unit))},   {"half_sum", jsonVector(half)},
+            {"half_sum_norm", half.norm()},  {"midpoint", jsonVector(wxyz(r))}, {"slerp_half", jsonVector(wxyz(s))}};
   j.update(describeRotation(r, text));
-  text += "distances of p and q: geodesic angle " + formatAngle(geodesic) + "; |p - q| = " +
-          robot::formatNumber(l2) + ", |p - (-q)| = " + robot::formatNumber(l2_negated) +
+  text += "distances of p and q: geodesic angle " + formatAngle(geodesic) + "; |p - q| = " + robot::formatNumber(l2) +
+          ", |p - (-q)| = " + robot::formatNumber(l2_negated) +
           " (-q is the same rotation as q); min(|p - q|, |p + q|) = " + robot::formatNumber(antipodal) + "\n";
-  j["distances"] = {{"geodesic_angle_rad", geodesic},
-                    {"l2", l2},
-                    {"l2_to_negated_q", l2_negated},
-                    {"antipodal_min_l2", antipodal}};
+  j["distances"] = {
+      {"geodesic_angle_rad", geodesic}, {"l2", l2}, {"l2_to_negated_q", l2_negated}, {"antipodal_min_l2", antipodal}};
   return j;
 }
 
@@ -167,8 +158,8 @@ CommandAction addSo3Command(CLI::App& app) {
   auto* compose = cmd->add_option("--compose", o->compose,
                                   "Two exponential-coordinate vectors A B: exp([a] + [b]) beside exp([a]) exp([b])")
                       ->expected(2);
-  auto* mid = cmd->add_option("--mid", o->mid, "Two quaternions P Q: the normalised midpoint, its axis and angle")
-                  ->expected(2);
+  auto* mid =
+      cmd->add_option("--mid", o->mid, "Two quaternions P Q: the normalised midpoint, its axis and angle")->expected(2);
   quat->excludes(exp)->excludes(compose)->excludes(mid);
   exp->excludes(compose)->excludes(mid);
   compose->excludes(mid);

@@ -22,7 +22,8 @@ CommandAction addVelocityCommand(CLI::App& app) {
     bool json = false;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("velocity", "The velocity of a point fixed on a link, in the world and link frames");
+  CLI::App* cmd =
+      app.add_subcommand("velocity", "The velocity of a point fixed on a link, in the world and link frames");
   cmd->add_option("--robot", o->robot, "toy_arm or a URDF file")->capture_default_str();
   cmd->add_option("--link", o->link, "The link the point is fixed on")->required();
   cmd->add_option("--point", o->point, "The point's coordinates in the link frame, metres")->capture_default_str();

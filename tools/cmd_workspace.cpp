@@ -55,8 +55,7 @@ std::string rangesText(const robot::Model& model, const robot::JointRanges& r) {
 std::string radiusFormula(const robot::Model& model, const robot::AnnularWorkspace& w) {
   const std::string q = "q" + std::to_string(model.joints()[w.joints[1]].q_index + 1);
   // cos is even: with no phase the sign of q does not matter
-  const std::string angle =
-      std::abs(w.phase) < 1e-12 ? q : formatNumber(w.phase) + (w.s2 > 0 ? " + " : " - ") + q;
+  const std::string angle = std::abs(w.phase) < 1e-12 ? q : formatNumber(w.phase) + (w.s2 > 0 ? " + " : " - ") + q;
   return "r = sqrt(" + formatNumber(w.l1 * w.l1 + w.l2 * w.l2) + " + " + formatNumber(2 * w.l1 * w.l2) + " cos(" +
          angle + "))  (l1 = " + formatNumber(w.l1) + " m between the revolute axes, l2 = " + formatNumber(w.l2) +
          " m from the second axis to the point)";
@@ -97,8 +96,9 @@ CommandAction addWorkspaceCommand(CLI::App& app) {
     bool json = false;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("workspace", "The reachable workspace of a point on a link: sampled, measured, "
-                                                  "its volume estimated and plotted");
+  CLI::App* cmd = app.add_subcommand("workspace",
+                                     "The reachable workspace of a point on a link: sampled, measured, "
+                                     "its volume estimated and plotted");
   cmd->add_option("--robot", o->robot, "toy_arm or a URDF file")->capture_default_str();
   cmd->add_option("--link", o->link, "The link (default end_effector, else the deepest link)");
   cmd->add_option("--point", o->point, "The point in the link frame, metres")->capture_default_str();
@@ -126,7 +126,9 @@ CommandAction addWorkspaceCommand(CLI::App& app) {
     const robot::WorkspaceSamples s = robot::sampleWorkspace(model, def);
     const std::optional<robot::AnnularWorkspace> closed = robot::annularWorkspace(model, def);
     const std::string& name = model.links()[def.link].name;
-    const std::string first = s.axis.joint >= 0 ? model.joints()[s.axis.joint].name : "no joint";
+    // the line radius and height are measured about: the first joint's axis, or W's z axis without joints
+    const std::string first = s.axis.joint >= 0 ? model.joints()[s.axis.joint].name : "";
+    const std::string about = first.empty() ? "the world's z axis" : first + "'s axis";
 
     std::vector<std::string> plots, notes;
     if (!o->out.empty()) {
@@ -155,47 +157,52 @@ CommandAction addWorkspaceCommand(CLI::App& app) {
         ranges.push_back({{"joint", model.joints()[model.movableJoints()[i]].name},
                           {"lower", def.ranges.lower[i]},
                           {"upper", def.ranges.upper[i]}});
-      nlohmann::json j = {
-          {"robot", model.name()},
-          {"link", name},
-          {"point", jsonVector(def.p_LP)},
-          {"samples", def.samples},
-          {"seed", def.seed},
-          {"ranges", ranges},
-          {"bounding_box", {{"min", jsonVector(s.box_min)}, {"max", jsonVector(s.box_max)}}},
-          {"axis", {{"joint", first}, {"point", jsonVector(s.axis.point)}, {"direction", jsonVector(s.axis.direction)}}},
-          {"radius", {{"min", s.radius_min}, {"max", s.radius_max}}},
-          {"height", {{"min", s.height_min}, {"max", s.height_max}}},
-          {"volume",
-           {{"estimate", s.volume}, {"std", s.volume_std}, {"probes", s.probes}, {"hits", s.hits},
-            {"probe_box_volume", s.probe_box_volume}}},
-          {"closed_form", closed ? closedFormJson(*closed) : nlohmann::json(nullptr)},
-          {"plots", plots},
-          {"notes", notes}};
+      nlohmann::json j = {{"robot", model.name()},
+                          {"link", name},
+                          {"point", jsonVector(def.p_LP)},
+                          {"samples", def.samples},
+                          {"seed", def.seed},
+                          {"ranges", ranges},
+                          {"bounding_box", {{"min", jsonVector(s.box_min)}, {"max", jsonVector(s.box_max)}}},
+                          {"axis",
+                           {{"joint", first.empty() ? nlohmann::json(nullptr) : nlohmann::json(first)},
+                            {"point", jsonVector(s.axis.point)},
+                            {"direction", jsonVector(s.axis.direction)}}},
+                          {"radius", {{"min", s.radius_min}, {"max", s.radius_max}}},
+                          {"height", {{"min", s.height_min}, {"max", s.height_max}}},
+                          {"volume",
+                           {{"estimate", s.volume},
+                            {"std", s.volume_std},
+                            {"probes", s.probes},
+                            {"hits", s.hits},
+                            {"probe_box_volume", s.probe_box_volume}}},
+                          {"closed_form", closed ? closedFormJson(*closed) : nlohmann::json(nullptr)},
+                          {"plots", plots},
+                          {"notes", notes}};
       std::cout << j.dump(2) << "\n";
       return 0;
     }
     std::cout << "Reachable workspace of the point " << formatVector(def.p_LP) << " of link " << name << " of "
-              << model.name() << ", " << def.samples << " configurations sampled uniformly in\n  Q = "
-              << rangesText(model, def.ranges) << "\n"
-              << "  bounding box: x [" << formatNumber(s.box_min.x()) << ", " << formatNumber(s.box_max.x())
-              << "], y [" << formatNumber(s.box_min.y()) << ", " << formatNumber(s.box_max.y()) << "], z ["
+              << model.name() << ", " << def.samples
+              << " configurations sampled uniformly in\n  Q = " << rangesText(model, def.ranges) << "\n"
+              << "  bounding box: x [" << formatNumber(s.box_min.x()) << ", " << formatNumber(s.box_max.x()) << "], y ["
+              << formatNumber(s.box_min.y()) << ", " << formatNumber(s.box_max.y()) << "], z ["
               << formatNumber(s.box_min.z()) << ", " << formatNumber(s.box_max.z()) << "] m\n"
-              << "  radius r about " << first << "'s axis (through " << formatVector(s.axis.point) << " along "
+              << "  radius r about " << about << " (through " << formatVector(s.axis.point) << " along "
               << formatVector(s.axis.direction) << "): [" << formatNumber(s.radius_min) << ", "
               << formatNumber(s.radius_max) << "] m\n"
               << "  height h along that axis: [" << formatNumber(s.height_min) << ", " << formatNumber(s.height_max)
               << "] m\n"
-              << "  volume: " << formatNumber(s.volume) << " +- " << formatNumber(s.volume_std) << " m^3 ("
-              << s.hits << " of " << s.probes << " random points of a " << formatNumber(s.probe_box_volume)
+              << "  volume: " << formatNumber(s.volume) << " +- " << formatNumber(s.volume_std) << " m^3 (" << s.hits
+              << " of " << s.probes << " random points of a " << formatNumber(s.probe_box_volume)
               << " m^3 box reachable; +- one standard deviation)\n";
     if (closed) {
       const robot::AnnularWorkspace& w = *closed;
       const double sigmas = s.volume_std > 0 ? (s.volume - w.volume()) / s.volume_std : 0.0;
       std::cout << "Closed form (" << first << " turns a full circle; the two revolute axes and the prismatic one "
                 << "are parallel):\n"
-                << "  W = { p : " << formatNumber(w.radius_min) << " <= r(p) <= " << formatNumber(w.radius_max)
-                << ", " << formatNumber(w.height_min) << " <= h(p) <= " << formatNumber(w.height_max) << " } (m)\n"
+                << "  W = { p : " << formatNumber(w.radius_min) << " <= r(p) <= " << formatNumber(w.radius_max) << ", "
+                << formatNumber(w.height_min) << " <= h(p) <= " << formatNumber(w.height_max) << " } (m)\n"
                 << "  with " << radiusFormula(model, w) << "\n"
                 << "  and " << heightFormula(model, w) << ": a thick-walled tube about the axis, an annulus "
                 << "swept along it\n"

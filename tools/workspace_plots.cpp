@@ -27,7 +27,8 @@ std::vector<Eigen::Vector2d> thinned(const std::vector<Eigen::Vector3d>& points,
 
 std::vector<Eigen::Vector2d> circle(const Eigen::Vector2d& centre, double r) {
   std::vector<Eigen::Vector2d> c;
-  for (int i = 0; i < 360; ++i) c.push_back(centre + r * Eigen::Vector2d(std::cos(i * M_PI / 180), std::sin(i * M_PI / 180)));
+  for (int i = 0; i < 360; ++i)
+    c.push_back(centre + r * Eigen::Vector2d(std::cos(i * M_PI / 180), std::sin(i * M_PI / 180)));
   return c;
 }
 
@@ -63,8 +64,8 @@ std::string writeTopView(const std::string& dir, const std::string& title, const
     const Eigen::Vector2d c = closed->axis.point.head<2>();
     chart.polyline(circle(c, closed->radius_min), kBoundary, 2.0, true);
     chart.polyline(circle(c, closed->radius_max), kBoundary, 2.0, true);
-    legend.push_back({"closed form: r = " + robot::formatNumber(closed->radius_min) + " and r = " +
-                          robot::formatNumber(closed->radius_max) + " m",
+    legend.push_back({"closed form: r = " + robot::formatNumber(closed->radius_min) +
+                          " and r = " + robot::formatNumber(closed->radius_max) + " m",
                       kBoundary});
   }
   chart.legend(legend);
@@ -95,10 +96,9 @@ std::string writeSideView(const std::string& dir, const std::string& title, cons
   def.equal_aspect = true;
   plot::Chart chart(def);
   const robot::WorkspaceAxis axis = s.axis;
-  chart.scatter(thinned(s.points, [&axis](const Eigen::Vector3d& p) {
-                  return Eigen::Vector2d(axis.radius(p), axis.height(p));
-                }),
-                kSamples, 1.3);
+  chart.scatter(
+      thinned(s.points, [&axis](const Eigen::Vector3d& p) { return Eigen::Vector2d(axis.radius(p), axis.height(p)); }),
+      kSamples, 1.3);
   std::vector<std::pair<std::string, plot::Rgba>> legend = {{samplesLabel(s), kSamples}};
   if (closed) {
     chart.polyline({{closed->radius_min, closed->height_min},
@@ -107,9 +107,8 @@ std::string writeSideView(const std::string& dir, const std::string& title, cons
                     {closed->radius_min, closed->height_max}},
                    kBoundary, 2.0, true);
     legend.push_back({"closed form: [" + robot::formatNumber(closed->radius_min) + ", " +
-                          robot::formatNumber(closed->radius_max) + "] x [" +
-                          robot::formatNumber(closed->height_min) + ", " + robot::formatNumber(closed->height_max) +
-                          "] m",
+                          robot::formatNumber(closed->radius_max) + "] x [" + robot::formatNumber(closed->height_min) +
+                          ", " + robot::formatNumber(closed->height_max) + "] m",
                       kBoundary});
   }
   chart.legend(legend);
@@ -148,13 +147,15 @@ std::string writePerspectiveView(const std::string& dir, const std::string& titl
     if (d == 0 || uvz.z() / render::kDepthUnitM < d + 20.0) visible.emplace_back(uvz.x(), uvz.y());
   }
   const std::string path = dir + "/workspace_3d.png";
-  plot::overlayPointsPng(frame.colour.width, frame.colour.height, frame.colour.pixels, visible,
-                         {0.95, 0.45, 0.05, 0.22}, 1.2, title + " at qpos " + [&q] {
-                           std::string t = "[";
-                           for (int i = 0; i < q.size(); ++i) t += (i ? ", " : "") + robot::formatNumber(q[i]);
-                           return t + "]";
-                         }(),
-                         path);
+  plot::overlayPointsPng(
+      frame.colour.width, frame.colour.height, frame.colour.pixels, visible, {0.95, 0.45, 0.05, 0.22}, 1.2,
+      title + " at qpos " +
+          [&q] {
+            std::string t = "[";
+            for (int i = 0; i < q.size(); ++i) t += (i ? ", " : "") + robot::formatNumber(q[i]);
+            return t + "]";
+          }(),
+      path);
   return path;
 }
 

@@ -91,8 +91,8 @@ Worst compareWithKdl(const std::string& file) {
 
 void check(const std::string& name) {
   const Worst w = compareWithKdl(ROBOSANDBOX_ASSETS_DIR "/" + name + ".urdf");
-  INFO(name << ": largest differences: position " << w.position << " m, rotation " << w.rotation
-            << ", space Jacobian " << w.space << ", body Jacobian " << w.body);
+  INFO(name << ": largest differences: position " << w.position << " m, rotation " << w.rotation << ", space Jacobian "
+            << w.space << ", body Jacobian " << w.body);
   CHECK(w.position <= kTolerance);
   CHECK(w.rotation <= kTolerance);
   CHECK(w.space <= kTolerance);

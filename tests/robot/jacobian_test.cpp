@@ -1,10 +1,11 @@
 // Twist and point Jacobians against central differences of forward kinematics, and the homework's point velocity.
+#include "robot/jacobian.h"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 
 #include "model_samples.h"
-#include "robot/jacobian.h"
 #include "robot/kinematic_chain.h"
 #include "robot/rotation.h"
 #include "robot/toy_arm.h"
@@ -18,8 +19,8 @@ struct Differenced {
 };
 std::vector<Differenced> differencedJacobians(const robot::Model& model, const Eigen::VectorXd& q) {
   const std::vector<robot::Pose> X = robot::computeLinkPoses(model, q);
-  std::vector<Differenced> out(X.size(), Differenced{robot::Matrix6Xd::Zero(6, model.dof()),
-                                                      robot::Matrix6Xd::Zero(6, model.dof())});
+  std::vector<Differenced> out(
+      X.size(), Differenced{robot::Matrix6Xd::Zero(6, model.dof()), robot::Matrix6Xd::Zero(6, model.dof())});
   for (int i = 0; i < model.dof(); ++i) {
     const auto d = test_models::poseDerivatives(model, q, i);
     for (size_t l = 0; l < X.size(); ++l) {

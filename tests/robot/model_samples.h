@@ -23,16 +23,15 @@ inline robot::Model randomTree(unsigned seed, int links = 9) {
   d.name = "random_tree_" + std::to_string(seed);
   for (int i = 0; i < links; ++i) d.links.push_back(robot::LinkDef{"l" + std::to_string(i), {}, {}, {}});
   const robot::JointType types[] = {robot::JointType::Revolute, robot::JointType::Continuous,
-                                    robot::JointType::Prismatic, robot::JointType::Revolute,
-                                    robot::JointType::Fixed};
+                                    robot::JointType::Prismatic, robot::JointType::Revolute, robot::JointType::Fixed};
   for (int i = 1; i < links; ++i) {
     robot::JointDef j;
     j.name = "j" + std::to_string(i);
     j.type = types[rng() % 5];
     j.parent = "l" + std::to_string(rng() % i);  // any earlier link: a tree with branches
     j.child = "l" + std::to_string(i);
-    j.X_PJ = robot::Pose::fromRpy({M_PI * u(rng), M_PI * u(rng), M_PI * u(rng)},
-                                  {0.5 * u(rng), 0.5 * u(rng), 0.5 * u(rng)});
+    j.X_PJ =
+        robot::Pose::fromRpy({M_PI * u(rng), M_PI * u(rng), M_PI * u(rng)}, {0.5 * u(rng), 0.5 * u(rng), 0.5 * u(rng)});
     j.axis = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
     j.lower = j.type == robot::JointType::Prismatic ? -0.7 : -3.0;
     j.upper = j.type == robot::JointType::Prismatic ? 0.7 : 3.0;

@@ -1,10 +1,10 @@
 // Rotations: the exponential map and its inverse, quaternions and the double cover, distances, and the
 // homework's Problem 2 numbers.
+#include "robot/rotation.h"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
-
-#include "robot/rotation.h"
 
 namespace {
 
@@ -125,8 +125,8 @@ TEST_CASE("the L2 distance of quaternions tells q from -q, the antipodal-aware o
     REQUIRE(robot::antipodalDistance(a, b) == Approx(robot::antipodalDistance(a, mb)).margin(1e-15));
     REQUIRE(robot::antipodalDistance(a, b) == Approx(2 * std::sin(robot::geodesicAngle(a, b) / 4)).margin(1e-14));
     REQUIRE(robot::geodesicAngle(a, b) ==
-            Approx(std::acos(std::clamp(((robot::matrixOf(a).transpose() * robot::matrixOf(b)).trace() - 1) / 2,
-                                        -1.0, 1.0)))
+            Approx(std::acos(
+                       std::clamp(((robot::matrixOf(a).transpose() * robot::matrixOf(b)).trace() - 1) / 2, -1.0, 1.0)))
                 .margin(1e-7));
   }
   const Eigen::Quaterniond q(kS, kS, 0, 0), mq(-kS, -kS, 0, 0);

@@ -1,11 +1,12 @@
 // Forward kinematics as expressions: the toy arm's T(q) as a student writes it, and every link of every robot
 // evaluated against the numeric forward kinematics.
+#include "robot/symbolic_fk.h"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 
 #include "model_samples.h"
-#include "robot/symbolic_fk.h"
 #include "robot/toy_arm.h"
 #include "robot/urdf_loader.h"
 
@@ -105,7 +106,8 @@ TEST_CASE("the simplifier merges angle sums and differences and sin^2 + cos^2, k
   TrigPolynomial reversed = c1 * s2 + (s1 * c2).scaled(-1);  // sin(q2 - q1) = -sin(q1 - q2)
   reversed.simplify();
   CHECK(reversed.text() == "-sin(q1 - q2)");
-  TrigPolynomial one = (s1 * s1 * TrigPolynomial::valueOf(2, n)).scaled(3) + (c1 * c1 * TrigPolynomial::valueOf(2, n)).scaled(3);
+  TrigPolynomial one =
+      (s1 * s1 * TrigPolynomial::valueOf(2, n)).scaled(3) + (c1 * c1 * TrigPolynomial::valueOf(2, n)).scaled(3);
   one.simplify();
   CHECK(one.text() == "3 q3");
   TrigPolynomial cos2 = TrigPolynomial::constant(2) + (s1 * s1).scaled(-2);

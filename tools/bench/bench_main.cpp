@@ -5,6 +5,7 @@
 #include <map>
 #include <random>
 #include <string>
+#include <tuple>
 
 #include "alloc_counter.h"
 #include "bench_common.h"
@@ -116,15 +117,14 @@ int main(int argc, char** argv) {
   if (has("BM_WorldMotorStepAndRead") && has("BM_BulletBareStep"))
     all &= target("World motor step + readback / bare Bullet step",
                   m.at("BM_WorldMotorStepAndRead") / m.at("BM_BulletBareStep"), 1.05, "x");
-  if (has("BM_RenderShadowsMsaa640x480Png"))
-    all &= target("render 640x480 with shadows and 4x MSAA, PNG encoded", m.at("BM_RenderShadowsMsaa640x480Png") / 1e6,
-                  12, " ms");
-  if (has("BM_RenderPlain640x480Png"))
-    all &= target("render 640x480 without shadows or MSAA, PNG encoded", m.at("BM_RenderPlain640x480Png") / 1e6, 4,
-                  " ms");
-  if (has("BM_RenderCommandProcess"))
-    all &= target("robosandbox render as a process, start to PNG on disk", m.at("BM_RenderCommandProcess") / 1e6, 250,
-                  " ms");
+  // rendering runs on llvmpipe's threads: real time, in milliseconds
+  for (auto [name, what, limit] : {std::tuple{"BM_RenderShadowsMsaa640x480Png/real_time",
+                                              "render 640x480 with shadows and 4x MSAA, PNG encoded", 12.0},
+                                   std::tuple{"BM_RenderPlain640x480Png/real_time",
+                                              "render 640x480 without shadows or MSAA, PNG encoded", 4.0},
+                                   std::tuple{"BM_RenderCommandProcess/real_time",
+                                              "robosandbox render as a process, start to PNG on disk", 250.0}})
+    if (has(name)) all &= target(what, m.at(name) / 1e6, limit, " ms");
   if (has("BM_SceneRunnerPerStep") && has("BM_BulletBareStep"))
     all &= target("scene runner cost per step (logs at 10 Hz) / bare Bullet step",
                   m.at("BM_SceneRunnerPerStep") / (8 * 480) * 1e6 / m.at("BM_BulletBareStep"), 1.1, "x");

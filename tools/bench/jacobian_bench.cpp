@@ -1,12 +1,12 @@
 // Forward kinematics of every link and tip Jacobians (space and body, each with the forward kinematics it needs)
 // of the toy arm and the 7-DoF arm, against KDL on the same URDF files: ChainFkSolverPos_recursive over all
 // segments, and ChainJntToJacSolver at the tip.
+#include <fstream>
+#include <iterator>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/tree.hpp>
 #include <kdl_parser/kdl_parser.hpp>
-#include <fstream>
-#include <iterator>
 #include <random>
 #include <stdexcept>
 
@@ -30,8 +30,7 @@ BenchRobot makeRobot(const std::string& urdf, const std::string& tip) {
   robot::Model model = robot::loadUrdfString(urdf, tip + ".urdf");
   KDL::Tree tree;
   KDL::Chain chain;
-  if (!kdl_parser::treeFromString(urdf, tree) ||
-      !tree.getChain(model.links()[model.rootLink()].name, tip, chain))
+  if (!kdl_parser::treeFromString(urdf, tree) || !tree.getChain(model.links()[model.rootLink()].name, tip, chain))
     throw std::runtime_error("KDL could not read the chain to " + tip);
   std::mt19937 rng(2026);
   std::vector<Eigen::VectorXd> qs(1024, Eigen::VectorXd(model.dof()));
