@@ -29,7 +29,8 @@ class ValueParser {
 
  private:
   [[noreturn]] void fail(const std::string& why) const {
-    throw UsageError(what_ + ": cannot read '" + s_ + "' as a number: " + why);
+    const std::string shown = s_.size() <= 60 ? s_ : s_.substr(0, 57) + "...";
+    throw UsageError(what_ + ": cannot read '" + shown + "' as a number: " + why);
   }
   void skip() {
     while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
@@ -78,6 +79,13 @@ class ValueParser {
     }
   }
   double factor() {
+    // signs and parentheses recurse: bound the depth so that no input can exhaust the stack
+    struct DepthGuard {
+      int& depth;
+      explicit DepthGuard(int& d) : depth(++d) {}
+      ~DepthGuard() { --depth; }
+    } guard(depth_);
+    if (depth_ > kMaxDepth) fail("nested more than " + std::to_string(kMaxDepth) + " levels deep");
     skip();
     if (i_ >= s_.size()) fail("a number is missing");
     if (s_[i_] == '-' || s_[i_] == '+') {
@@ -129,6 +137,8 @@ class ValueParser {
   const std::string& s_;
   const std::string& what_;
   size_t i_ = 0;
+  int depth_ = 0;
+  static constexpr int kMaxDepth = 64;
 };
 
 }  // namespace

@@ -206,3 +206,8 @@ TEST_CASE("run --shard selects a stable part of the scenes and refuses a shard o
   CHECK((one.out.find("Test with qpos:") == std::string::npos) != (two.out.find("Test with qpos:") == std::string::npos));
   requireUsageError(runCli({"run", "--shard", "3/2"}), "--shard");
 }
+
+TEST_CASE("a joint value nested a hundred thousand levels deep is refused, not a crash", "[tools][cli]") {
+  requireUsageError(runCli({"fk", "--qpos", std::string(100000, '-') + "0,0,0"}), "nested more than 64 levels");
+  requireUsageError(runCli({"fk", "--qpos", std::string(100000, '(') + "0,0,0"}), "nested more than 64 levels");
+}
