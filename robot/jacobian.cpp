@@ -21,7 +21,7 @@ void checkColumns(const Model& model, Eigen::Index cols, const char* what) {
 
 }  // namespace
 
-JacobianData::JacobianData(const Model& model) : kinematics(model) {
+JacobianData::JacobianData(const Model& model) : kinematics(model), dof_(model.dof()) {
   begin_.reserve(model.links().size() + 1);
   for (int l = 0; l < static_cast<int>(model.links().size()); ++l) {
     begin_.push_back(static_cast<int>(chain_.size()));
@@ -46,7 +46,7 @@ void updateKinematics(const Model& model, const Eigen::Ref<const Eigen::VectorXd
 void linkJacobian(const Model& model, const JacobianData& data, int link, TwistFrame frame, Eigen::Ref<Matrix6Xd> J) {
   checkLink(model, link);
   checkColumns(model, J.cols(), "the Jacobian");
-  J.setZero();
+  if (!data.movedByEveryJoint(link)) J.setZero();  // else every column is written below
   const std::vector<Pose>& X_WL = data.kinematics.X_WL;
   const Pose& X_WT = X_WL[link];  // the link whose Jacobian this is, T for target
   for (const JacobianData::ChainJoint* c = data.chainBegin(link); c != data.chainEnd(link); ++c) {
@@ -57,12 +57,14 @@ void linkJacobian(const Model& model, const JacobianData& data, int link, TwistF
     if (frame == TwistFrame::Space) {
       if (c->prismatic) {
         v = a_W;
+        w.setZero();
       } else {
         v = X_WC.p.cross(a_W);  // -w x p for the point at W's origin, with p_WC on the axis
         w = a_W;
       }
     } else if (c->prismatic) {
       v.noalias() = X_WT.R.transpose() * a_W;
+      w.setZero();
     } else {
       const Eigen::Vector3d v_W = a_W.cross(X_WT.p - X_WC.p);  // velocity of T's origin per unit q-dot
       v.noalias() = X_WT.R.transpose() * v_W;

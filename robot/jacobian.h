@@ -61,10 +61,13 @@ class JacobianData {
   const ChainJoint* chainBegin(int link) const { return chain_.data() + begin_[link]; }
   /// See chainBegin.
   const ChainJoint* chainEnd(int link) const { return chain_.data() + begin_[link + 1]; }
+  /// True if every degree of freedom moves `link` (its Jacobians then have no zero column to clear).
+  bool movedByEveryJoint(int link) const { return begin_[link + 1] - begin_[link] == dof_; }
 
  private:
   std::vector<ChainJoint> chain_;
   std::vector<int> begin_;  // per link, plus one past the end
+  int dof_ = 0;
 };
 
 /// Runs forwardKinematics(model, q, data.kinematics). Allocates nothing. @throws ModelError for a wrong size.
