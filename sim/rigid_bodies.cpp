@@ -7,19 +7,6 @@
 namespace sim {
 namespace {
 
-std::unique_ptr<btCollisionShape> makeBodyShape(const RigidBodyDef& d) {
-  const robot::Geometry& g = d.geometry;
-  switch (g.type) {
-    case robot::GeometryType::Box: return std::make_unique<btBoxShape>(toBt(Eigen::Vector3d(0.5 * g.box_size)));
-    case robot::GeometryType::Sphere: return std::make_unique<btSphereShape>(g.radius);
-    case robot::GeometryType::Cylinder:
-      return std::make_unique<btCylinderShapeZ>(btVector3(g.radius, g.radius, 0.5 * g.length));
-    case robot::GeometryType::Capsule: return std::make_unique<btCapsuleShapeZ>(g.radius, g.length);
-    case robot::GeometryType::Mesh: break;
-  }
-  return nullptr;
-}
-
 void checkBody(const RigidBodyDef& d, const std::vector<RigidBodyDef>& existing) {
   const std::string where = "body '" + d.name + "'";
   if (d.name.empty()) throw SimError("a free body needs a name");
@@ -53,7 +40,7 @@ void World::addGround() {
 
 int World::addRigidBody(const RigidBodyDef& def) {
   checkBody(def, body_defs_);
-  std::unique_ptr<btCollisionShape> shape = makeBodyShape(def);
+  std::unique_ptr<btCollisionShape> shape = makeCollisionShape(def.geometry);
   // Bullet's rigid bodies sit at their centre of mass with principal axes: for these shapes, the shape frame;
   // the exact solid inertia (Bullet's own approximates capsules and cylinders by boxes)
   const btVector3 inertia = toBt(Eigen::Vector3d(def.geometry.solidInertia(def.mass).diagonal()));

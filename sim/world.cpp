@@ -35,8 +35,9 @@ void checkConfig(const WorldConfig& c) {
     throw SimError("ground friction must be >= 0, got " + robot::formatNumber(c.ground.friction));
 }
 
-// a Bullet shape for one piece of geometry; null for geometry the simulator does not collide
-std::unique_ptr<btCollisionShape> makeShape(const robot::Geometry& g) {
+}  // namespace
+
+std::unique_ptr<btCollisionShape> makeCollisionShape(const robot::Geometry& g) {
   switch (g.type) {
     case robot::GeometryType::Box: return std::make_unique<btBoxShape>(toBt(Eigen::Vector3d(0.5 * g.box_size)));
     case robot::GeometryType::Sphere: return std::make_unique<btSphereShape>(g.radius);
@@ -47,8 +48,6 @@ std::unique_ptr<btCollisionShape> makeShape(const robot::Geometry& g) {
   }
   return nullptr;
 }
-
-}  // namespace
 
 World::World(const robot::Model& model, const WorldConfig& config)
     : model_(model), config_(config), bt_(std::make_unique<Bullet>()) {
@@ -98,7 +97,7 @@ World::World(const robot::Model& model, const WorldConfig& config)
     for (size_t li = 0; li < plan_.links.size(); ++li) {
       if (plan_.links[li].body != bi) continue;
       for (const robot::Shape& s : model_.links()[li].collisions) {
-        auto shape = makeShape(s.geometry);
+        auto shape = makeCollisionShape(s.geometry);
         if (!shape) {
           warnings_.push_back("link '" + model_.links()[li].name + "': mesh collision geometry is left out of the simulation");
           continue;

@@ -21,6 +21,10 @@ constexpr int kFreeGroup = btBroadphaseProxy::DefaultFilter;
 constexpr int kStaticGroup = btBroadphaseProxy::StaticFilter;
 constexpr int kRobotGroup = 1 << 6;
 
+/// The Bullet shape of one piece of geometry, centred in its frame (cylinders and capsules along z); null for
+/// meshes, which the simulator does not collide.
+std::unique_ptr<btCollisionShape> makeCollisionShape(const robot::Geometry& g);
+
 // every Bullet object of the world, owned here and freed in reverse order of creation
 struct World::Bullet {
   // small preallocated pools (Bullet's default is 4096 manifolds and algorithms, several megabytes zeroed per

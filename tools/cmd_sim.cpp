@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "robot/kinematics.h"
-#include "scenes/toy_arm_job.h"
+#include "scenes/qpos_format.h"
 #include "sim/world.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
