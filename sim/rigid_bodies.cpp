@@ -35,7 +35,9 @@ void World::addGround() {
   bt_->ground = std::make_unique<btCollisionObject>();
   bt_->ground->setCollisionShape(bt_->ground_shape.get());
   bt_->ground->setFriction(config_.ground.friction);
-  bt_->world.addCollisionObject(bt_->ground.get(), kStaticGroup, kFreeGroup);
+  // a floating-base robot stands on the ground; a fixed one passes through it
+  const int mask = config_.fixed_base ? kFreeGroup : kFreeGroup | kRobotGroup;
+  bt_->world.addCollisionObject(bt_->ground.get(), kStaticGroup, mask);
 }
 
 int World::addRigidBody(const RigidBodyDef& def) {

@@ -31,9 +31,14 @@ void checkConfig(const WorldConfig& c) {
   if (!(c.default_effort > 0.0) || !std::isfinite(c.default_effort)) throw SimError("default effort must be > 0");
   if (!c.X_WR.R.allFinite() || !c.X_WR.p.allFinite()) throw SimError("base pose must be finite");
   if (!std::isfinite(c.ground.height)) throw SimError("ground height must be a finite number");
+  if (!(c.link_friction >= 0.0) || !std::isfinite(c.link_friction))
+    throw SimError("link friction must be >= 0, got " + robot::formatNumber(c.link_friction));
   if (!(c.ground.friction >= 0.0) || !std::isfinite(c.ground.friction))
     throw SimError("ground friction must be >= 0, got " + robot::formatNumber(c.ground.friction));
 }
+
+// the largest force or torque of a joint's motor, N or N m
+double effortOf(const robot::Joint& j, const WorldConfig& c) { return j.effort > 0 ? j.effort : c.default_effort; }
 
 }  // namespace
 
@@ -58,9 +63,13 @@ World::World(const robot::Model& model, const WorldConfig& config)
   world.setGravity(toBt(config_.gravity));
   world.getSolverInfo().m_numIterations = config_.solver_iterations;
 
-  // the multibody: a fixed base and one Bullet link per moving body, set up in Bullet's centre-of-mass frames
+  // the multibody: the base and one Bullet link per moving body, set up in Bullet's centre-of-mass frames
   const BodyPlan& base = plan_.bodies[0];
-  bt_->body = std::make_unique<btMultiBody>(n_links, base.mass, toBt(base.principal_inertia), true, false);
+  const bool floating = !config_.fixed_base;
+  if (floating && !(base.mass > 0.0))
+    throw SimError("a floating base needs mass: root link '" + model_.links()[base.lead_link].name +
+                   "' and the links fixed to it have none");
+  bt_->body = std::make_unique<btMultiBody>(n_links, base.mass, toBt(base.principal_inertia), !floating, false);
   btMultiBody& mb = *bt_->body;
   mb.setBaseWorldTransform(toBt(config_.X_WR * base.X_BC));
   for (int i = 0; i < n_links; ++i) {
@@ -118,9 +127,10 @@ World::World(const robot::Model& model, const WorldConfig& config)
     const btTransform X = bi == 0 ? mb.getBaseWorldTransform() : mb.getLink(bi - 1).m_cachedWorldTransform;
     col->setWorldTransform(X);
     col->setInterpolationWorldTransform(X);
-    // the robot touches free bodies only: not itself, not the ground, not static geometry
-    const int group = bi == 0 ? kStaticGroup : kRobotGroup;
-    const int mask = placeholder ? 0 : kFreeGroup;
+    // the robot touches free bodies, not itself; a floating-base robot also the ground
+    const int group = bi == 0 && !floating ? kStaticGroup : kRobotGroup;
+    const int mask = placeholder ? 0 : floating ? kFreeGroup | kStaticGroup : kFreeGroup;
+    col->setFriction(config_.link_friction);
     world.addCollisionObject(col.get(), group, mask);
     if (bi == 0)
       mb.setBaseCollider(col.get());
@@ -140,7 +150,7 @@ World::World(const robot::Model& model, const WorldConfig& config)
       bt_->constraints.push_back(std::move(limit));
     }
     if (!config_.joint_motors) continue;
-    const double effort = j.effort > 0 ? j.effort : config_.default_effort;
+    const double effort = effortOf(j, config_);
     auto motor = std::make_unique<btMultiBodyJointMotor>(&mb, link, 0.0, effort * config_.timestep);
     motor->setPositionTarget(0.0, config_.motor_kp);
     motor->setVelocityTarget(0.0, config_.motor_kd);
@@ -150,6 +160,7 @@ World::World(const robot::Model& model, const WorldConfig& config)
   }
 
   targets_ = Eigen::VectorXd::Zero(model_.dof());
+  motor_mode_.assign(model_.dof(), MotorMode::Position);
   brake_accel_ = Eigen::VectorXd::Zero(model_.dof());
   planBraking(targets_);
   X_WC_.resize(plan_.bodies.size());
@@ -166,12 +177,49 @@ btMultiBodyDynamicsWorld* World::dynamicsWorld() { return &bt_->world; }
 void World::setMotorTargets(const Eigen::Ref<const Eigen::VectorXd>& q) {
   model_.checkConfiguration(q);
   targets_ = q;
+  holdPositions();
+  planBraking(q);
+}
+
+void World::holdPositions() {
   for (int qi = 0; qi < model_.dof(); ++qi) {
     if (!bt_->motors[qi]) continue;
-    bt_->motors[qi]->setPositionTarget(q[qi], config_.motor_kp);
+    if (motor_mode_[qi] != MotorMode::Position) {
+      const robot::Joint& j = model_.joints()[model_.movableJoints()[qi]];
+      bt_->motors[qi]->setMaxAppliedImpulse(effortOf(j, config_) * config_.timestep);
+      motor_mode_[qi] = MotorMode::Position;
+    }
+    bt_->motors[qi]->setPositionTarget(targets_[qi], config_.motor_kp);
     bt_->motors[qi]->setVelocityTarget(0.0, config_.motor_kd);
   }
-  planBraking(q);
+}
+
+const robot::Joint& World::checkedJoint(int qi) const {
+  if (qi < 0 || qi >= model_.dof())
+    throw robot::ModelError("joint index: expected 0 to " + std::to_string(model_.dof() - 1) + ", got " +
+                            std::to_string(qi));
+  return model_.joints()[model_.movableJoints()[qi]];
+}
+
+void World::releaseMotor(int qi) {
+  checkedJoint(qi);
+  motor_mode_[qi] = MotorMode::Free;
+  if (bt_->motors[qi]) bt_->motors[qi]->setMaxAppliedImpulse(0.0);
+}
+
+void World::setMotorVelocity(int qi, double velocity) {
+  const robot::Joint& j = checkedJoint(qi);
+  if (!std::isfinite(velocity))
+    throw robot::ModelError("joint '" + j.name + "': the motor velocity must be a finite number");
+  if (!bt_->motors[qi]) throw SimError("joint '" + j.name + "': the world has no joint motors");
+  if (j.velocity > 0) velocity = std::clamp(velocity, -j.velocity, j.velocity);
+  if (motor_mode_[qi] == MotorMode::Free)
+    bt_->motors[qi]->setMaxAppliedImpulse(effortOf(j, config_) * config_.timestep);
+  motor_mode_[qi] = MotorMode::Velocity;
+  // no position gain: the motor's only aim is the velocity, its impulse bounded by the effort
+  bt_->motors[qi]->setPositionTarget(0.0, 0.0);
+  bt_->motors[qi]->setVelocityTarget(velocity, 1.0);
+  bt_->motors[qi]->setRhsClamp(SIMD_INFINITY);
 }
 
 void World::trackMotorTargets(const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -179,6 +227,7 @@ void World::trackMotorTargets(const Eigen::Ref<const Eigen::VectorXd>& q,
   assert(q.size() == model_.dof() && qdot.size() == model_.dof());
   for (int qi = 0; qi < model_.dof(); ++qi) {
     const robot::Joint& j = model_.joints()[model_.movableJoints()[qi]];
+    if (motor_mode_[qi] != MotorMode::Position) continue;
     targets_[qi] = j.limited() ? std::clamp(q[qi], j.lower, j.upper) : q[qi];
     if (!bt_->motors[qi]) continue;
     bt_->motors[qi]->setPositionTarget(targets_[qi], config_.motor_kp);
@@ -209,7 +258,7 @@ void World::planBraking(const Eigen::VectorXd& q) {
   for (int k = 0; k <= 4; ++k) M = M.cwiseMax(robot::jointInertias(model_, q0 + (q - q0) * (k / 4.0)));
   for (int qi = 0; qi < model_.dof(); ++qi) {
     const robot::Joint& j = model_.joints()[model_.movableJoints()[qi]];
-    const double effort = j.effort > 0 ? j.effort : config_.default_effort;
+    const double effort = effortOf(j, config_);
     brake_accel_[qi] = M[qi] > 0 ? kBrakeShare * effort / M[qi] : std::numeric_limits<double>::infinity();
   }
 }
@@ -218,11 +267,7 @@ void World::setConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) {
   model_.checkConfiguration(q);
   // the motors hold q; they are already there, so no braking plan is needed (and nothing is allocated)
   targets_ = q;
-  for (int qi = 0; qi < model_.dof(); ++qi) {
-    if (!bt_->motors[qi]) continue;
-    bt_->motors[qi]->setPositionTarget(q[qi], config_.motor_kp);
-    bt_->motors[qi]->setVelocityTarget(0.0, config_.motor_kd);
-  }
+  holdPositions();
   btMultiBody& mb = *bt_->body;
   for (int qi = 0; qi < model_.dof(); ++qi) {
     const int link = plan_.body_of_q[qi] - 1;
@@ -239,6 +284,7 @@ StepStatus World::step() {
     // sqrt(2 a |e|), from which deceleration a stops the joint at the target, nor more than the URDF limit
     const btMultiBody& mb = *bt_->body;
     for (int qi = 0; qi < model_.dof(); ++qi) {
+      if (motor_mode_[qi] != MotorMode::Position) continue;
       const double e = targets_[qi] - mb.getJointPos(plan_.body_of_q[qi] - 1);
       const double v_limit = model_.joints()[model_.movableJoints()[qi]].velocity;
       double v = std::sqrt(2.0 * brake_accel_[qi] * std::abs(e));
@@ -293,6 +339,10 @@ const std::vector<robot::Pose>& World::readLinkPoses() {
       X_WL.R.noalias() = X_WC.R * l.X_CL.R;
   }
   return X_WL_;
+}
+
+robot::Pose World::basePose() const {
+  return fromBt(bt_->colliders[0]->getWorldTransform()) * plan_.links[model_.rootLink()].X_CL;
 }
 
 Eigen::VectorXd World::jointPositions() const {

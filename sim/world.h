@@ -1,4 +1,4 @@
-// A Bullet world holding one robot as a fixed-base btMultiBody, stepped headlessly; link poses read back in
+// A Bullet world holding one robot as a btMultiBody (fixed or floating base), stepped headlessly; link poses read back in
 // the same Pose type that robot/ computes, so simulation and analytic model compare directly.
 #pragma once
 
@@ -14,7 +14,8 @@ class btMultiBodyDynamicsWorld;
 
 namespace sim {
 
-/// A ground plane: the horizontal plane z = height, which free bodies rest on (the robot passes through it).
+/// A ground plane: the horizontal plane z = height, which free bodies rest on. A fixed-base robot passes
+/// through it; a floating-base robot stands, rolls or falls on it.
 struct GroundDef {
   bool enabled = false;  ///< false: no ground
   double height = 0.0;   ///< m, world z of the plane
@@ -46,7 +47,12 @@ struct WorldConfig {
   /// true: each motor asks for no more speed than its joint's URDF velocity limit, nor more than it can brake
   /// from, with half its effort, before the target (so saturated motors arrive without overshoot)
   bool motor_speed_limits = true;
-  robot::Pose X_WR;                  ///< the fixed base's root link in the world
+  robot::Pose X_WR;                  ///< the root link in the world (for a floating base: its initial pose)
+  /// false: the root link is a free-floating rigid body (six degrees of freedom besides q, Bullet's floating
+  /// base) that also collides with the ground; true: it is welded to the world at X_WR
+  bool fixed_base = true;
+  double link_friction = 0.5;        ///< Coulomb friction of the robot's colliders, >= 0 (Bullet multiplies the
+                                     ///< two friction coefficients of a contact)
   GroundDef ground;                  ///< the ground plane (none by default)
 };
 
@@ -55,6 +61,9 @@ class SimError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// How a joint motor is driven: to a position target (the default), at a velocity, or not at all.
+enum class MotorMode : unsigned char { Position, Velocity, Free };
 
 /// What one step reports; the step itself never throws.
 enum class StepStatus { Ok, NonFinite };
@@ -67,12 +76,14 @@ struct DriveResult {
   double max_error = 0;     ///< largest |q - target| at the end, rad or m
 };
 
-/// One robot in a Bullet world (float64 Bullet). Joint values are the model's configuration vector q.
+/// One robot in a Bullet world (float64 Bullet). Joint values are the model's configuration vector q; a floating
+/// base's pose is state besides q (read it with basePose()).
 class World {
  public:
   /// Builds the multibody of `model` (kept by reference: it must outlive the world), with joint limits, one
   /// position motor per movable joint (holding q = 0 at first), colliders and gravity.
-  /// @throws SimError for a bad config; robot::ModelError for a model that cannot be simulated.
+  /// @throws SimError for a bad config or a massless floating base; robot::ModelError for a model that cannot
+  /// be simulated.
   explicit World(const robot::Model& model, const WorldConfig& config = {});
   ~World();
   World(const World&) = delete;
@@ -85,17 +96,31 @@ class World {
   /// Notes about parts of the model the simulator approximates or leaves out (for example mesh colliders).
   const std::vector<std::string>& warnings() const { return warnings_; }
 
-  /// Sets the joints to q with zero velocity, kinematically (SAPIEN's set_qpos), and points the motors at q.
-  /// Allocates nothing.
+  /// Sets the joints to q with zero velocity, kinematically (SAPIEN's set_qpos), and points the motors at q
+  /// (every motor in position mode). A floating base keeps its pose. Allocates nothing.
   /// @throws robot::ModelError if q has the wrong size, a non-finite value or a value outside a limit.
   void setConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q);
-  /// Points the joint motors at q (the joints then move there as the world steps). Checked like setConfiguration.
+  /// Points the joint motors at q (the joints then move there as the world steps), every motor in position
+  /// mode. Checked like setConfiguration.
   /// Allocates (it sizes up the inertia each motor moves on the way to q).
   void setMotorTargets(const Eigen::Ref<const Eigen::VectorXd>& q);
   /// Points the motors at q with feed-forward joint velocity qdot (rad/s or m/s) along a trajectory, without
   /// re-planning their braking (see setMotorTargets, which a trajectory should be started with). Values outside
-  /// a joint's limits are clamped to them. Allocates nothing and never throws; q and qdot must have dof() values.
+  /// a joint's limits are clamped to them; motors in velocity mode are left alone. Allocates nothing and never
+  /// throws; q and qdot must have dof() values.
   void trackMotorTargets(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot);
+  /// Puts the motor of joint `qi` (q index) in velocity mode: it drives the joint at `velocity` (rad/s or m/s,
+  /// clamped to the URDF velocity limit when there is one) with at most its URDF effort, as a wheel motor does,
+  /// until setMotorTargets or setConfiguration puts it back in position mode. Allocates nothing.
+  /// @throws robot::ModelError "joint index: expected 0 to N-1, got M" or for a non-finite velocity; SimError
+  /// when the world was made without motors.
+  void setMotorVelocity(int qi, double velocity);
+  /// Releases the motor of joint `qi`: the joint then moves freely (a free-rolling wheel, say) until
+  /// setMotorTargets or setConfiguration takes hold of it again. Allocates nothing.
+  /// @throws robot::ModelError for an index out of range.
+  void releaseMotor(int qi);
+  /// How the motor of joint `qi` is driven now.
+  MotorMode motorMode(int qi) const { return motor_mode_[qi]; }
   /// Sets the joint velocities (rad/s or m/s, q order), keeping the positions.
   /// @throws robot::ModelError "expected N joint velocities, got M" or for a non-finite value.
   void setJointVelocities(const Eigen::Ref<const Eigen::VectorXd>& qdot);
@@ -116,6 +141,8 @@ class World {
   /// Reads every free body's pose back, X_WB indexed like rigidBodies(). Allocates nothing.
   const std::vector<robot::Pose>& readBodyPoses();
 
+  /// The root link's pose in the world, X_WR: the base pose (constant for a fixed base).
+  robot::Pose basePose() const;
   /// Reads every link frame back from Bullet, X_WL indexed like Model::links(). Allocates nothing.
   const std::vector<robot::Pose>& readLinkPoses();
   /// The current joint positions, rad or m, in q order.
@@ -133,6 +160,10 @@ class World {
   struct Bullet;
   // sets brake_accel_ for a drive from the current joint positions to q
   void planBraking(const Eigen::VectorXd& q);
+  // puts every motor in position mode, aimed at targets_ with zero velocity
+  void holdPositions();
+  // the q index checked, for the motor-mode setters
+  const robot::Joint& checkedJoint(int qi) const;
   // adds the ground plane of the config, if any
   void addGround();
   const robot::Model& model_;
@@ -146,6 +177,7 @@ class World {
   std::vector<robot::Pose> X_WB_;  // per free body
   Eigen::VectorXd targets_;      // motor position targets, q order
   Eigen::VectorXd brake_accel_;  // per joint: deceleration the motor can count on, rad/s^2 or m/s^2
+  std::vector<MotorMode> motor_mode_;  // per joint
   double time_ = 0.0;
 };
 
