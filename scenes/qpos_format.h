@@ -6,7 +6,8 @@
 
 namespace scenes {
 
-/// A joint vector as "[a, b, c]": six significant digits, magnitudes below 1e-9 printed as 0 (robot::formatNumber).
+/// A joint vector as "[a, b, c]": six significant digits, magnitudes below 1e-9 printed as 0 (robot::formatNumber),
+/// NaN (no position target) as "-".
 std::string formatQpos(const Eigen::VectorXd& q);
 
 }  // namespace scenes

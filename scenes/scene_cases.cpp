@@ -12,9 +12,10 @@ using yaml_fields::Field;
 using yaml_fields::formatShortest;
 using yaml_fields::Mapping;
 
-const std::vector<std::string> kCaseKeys = {"name",  "set",      "drive",     "trajectory", "passive", "start",
-                                            "steps", "duration", "log_every", "snapshots",  "check",   "tolerance"};
-const std::vector<std::string> kModes = {"set", "drive", "trajectory", "passive"};
+const std::vector<std::string> kCaseKeys = {"name",     "set",       "drive",     "trajectory", "passive",
+                                            "velocity", "start",     "steps",     "duration",   "log_every",
+                                            "snapshots", "check",    "tolerance"};
+const std::vector<std::string> kModes = {"set", "drive", "trajectory", "passive", "velocity"};
 
 bool before(SourceMark a, SourceMark b) { return a.line != b.line ? a.line < b.line : a.column < b.column; }
 
@@ -24,7 +25,7 @@ std::string readModeKey(const Mapping& m, const std::string& name) {
   for (const std::string& mode : kModes)
     if (m.has(mode)) found.push_back(mode);
   if (found.empty())
-    m.self().failPlain("case '" + name + "' has no mode: give one of set, drive, trajectory or passive");
+    m.self().failPlain("case '" + name + "' has no mode: give one of set, drive, trajectory, passive or velocity");
   if (found.size() > 1) {
     std::sort(found.begin(), found.end(),
               [&](const std::string& a, const std::string& b) { return before(m.keyMark(a), m.keyMark(b)); });
@@ -65,6 +66,26 @@ void readPassive(const Field& f, CaseDef& c) {
     c.qvel = yaml_fields::readNumbers(*qvel, &c.qvel_value_marks);
     c.qvel_mark = qvel->mark;
   }
+}
+
+// joint name -> number entries of a velocity case
+std::vector<JointCommand> readCommands(const Field& f) {
+  std::vector<JointCommand> out;
+  for (const yaml_fields::NamedField& e : yaml_fields::readNamedEntries(f))
+    out.push_back(JointCommand{e.name, yaml_fields::readNumber(e.value), e.name_mark, e.value.mark});
+  return out;
+}
+
+void readVelocity(const Field& f, CaseDef& c) {
+  const Mapping m(f, "velocity", {"qvel", "q", "free"});
+  const Field qvel = m.require("qvel");
+  c.q_mark = qvel.mark;
+  c.velocities = readCommands(qvel);
+  if (c.velocities.empty()) qvel.fail("expected at least one joint and its velocity");
+  if (const auto q = m.get("q")) c.holds = readCommands(*q);
+  if (const auto free = m.get("free"))
+    for (const Field& item : yaml_fields::readSequence(*free))
+      c.free.push_back(JointCommand{yaml_fields::readText(item), 0.0, item.mark, item.mark});
 }
 
 // steps from `steps` or `duration` (s); by default a trajectory lasts until its last waypoint, others 2 s
@@ -132,13 +153,16 @@ CaseDef readCase(const Field& item, const SceneDef& scene, std::map<std::string,
   } else if (mode == "trajectory") {
     c.mode = CaseMode::Trajectory;
     readTrajectory(body, c);
+  } else if (mode == "velocity") {
+    c.mode = CaseMode::Velocity;
+    readVelocity(body, c);
   } else {
     c.mode = CaseMode::Passive;
     readPassive(body, c);
   }
   if (const auto start = m.get("start")) {
-    if (c.mode != CaseMode::Drive && c.mode != CaseMode::Trajectory)
-      start->fail("applies to drive and trajectory cases only (a " + mode + " case starts at its own q)");
+    if (c.mode == CaseMode::Set || c.mode == CaseMode::Passive)
+      start->fail("applies to drive, trajectory and velocity cases only (a " + mode + " case starts at its own q)");
     c.start = yaml_fields::readNumbers(*start, &c.start_value_marks);
     c.start_mark = start->mark;
   }

@@ -42,6 +42,41 @@ struct Checker {
     }
   }
 
+  // the joints a velocity case names: movable joints of the robot, each named once, values finite, held
+  // positions within the limits
+  void commands(const CaseDef& c, const std::string& prefix) const {
+    std::vector<std::string> movable;
+    for (const int j : model.movableJoints()) movable.push_back(model.joints()[static_cast<std::size_t>(j)].name);
+    std::vector<const JointCommand*> seen;
+    const auto check = [&](const std::vector<JointCommand>& list, const char* key) {
+      for (const JointCommand& cmd : list) {
+        const std::string where = prefix + ": velocity." + key;
+        const int ji = model.findJoint(cmd.joint);
+        if (ji < 0 || model.joints()[static_cast<std::size_t>(ji)].q_index < 0) {
+          const std::string hint = yaml_fields::didYouMean(cmd.joint, movable);
+          fail(cmd.mark, where + ": no movable joint " + yaml_fields::quoted(cmd.joint) + " in " + model.name() +
+                             (hint.empty() ? " (movable joints: " + jointNames() + ")" : hint));
+        }
+        for (const JointCommand* other : seen)
+          if (other->joint == cmd.joint)
+            fail(cmd.mark, where + ": joint '" + cmd.joint + "' is already given a command at line " +
+                               std::to_string(other->mark.line) + "; give each joint one of qvel, q or free");
+        seen.push_back(&cmd);
+        const robot::Joint& joint = model.joints()[static_cast<std::size_t>(ji)];
+        if (!std::isfinite(cmd.value))
+          fail(cmd.value_mark, where + ": joint '" + joint.name + "' value " + formatShortest(cmd.value) +
+                                   " is not a finite number");
+        if (std::string(key) == "q" && joint.limited() && (cmd.value < joint.lower || cmd.value > joint.upper))
+          fail(cmd.value_mark, where + ": joint '" + joint.name + "' value " + formatShortest(cmd.value) +
+                                   " is outside its limits [" + formatShortest(joint.lower) + ", " +
+                                   formatShortest(joint.upper) + "]");
+      }
+    };
+    check(c.velocities, "qvel");
+    check(c.holds, "q");
+    check(c.free, "free");
+  }
+
   void oneCase(const CaseDef& c) const {
     const std::string prefix = "case '" + c.name + "'";
     switch (c.mode) {
@@ -60,6 +95,7 @@ struct Checker {
         jointValues(c.q, c.q_mark, c.q_value_marks, prefix + ": passive q", true);
         if (c.qvel.size() > 0) jointValues(c.qvel, c.qvel_mark, c.qvel_value_marks, prefix + ": passive qvel", false);
         break;
+      case CaseMode::Velocity: commands(c, prefix); break;
     }
     if (c.start.size() > 0) jointValues(c.start, c.start_mark, c.start_value_marks, prefix + ": start", true);
   }

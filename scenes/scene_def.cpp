@@ -12,6 +12,8 @@ const char* caseModeName(CaseMode mode) {
       return "trajectory";
     case CaseMode::Passive:
       return "passive";
+    case CaseMode::Velocity:
+      return "velocity";
   }
   return "?";
 }

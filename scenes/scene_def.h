@@ -24,9 +24,10 @@ enum class CaseMode {
   Drive,       ///< the motors drive the joints from the start configuration to `q` under gravity
   Trajectory,  ///< the motors track timed waypoints, interpolated linearly or by cubic Hermite splines
   Passive,     ///< no motors: the robot moves under gravity from `q` with velocity `qvel`
+  Velocity,    ///< named joints driven at velocities (wheels), others held at positions or left free
 };
 
-/// The spelling of a case mode in scene files ("set", "drive", "trajectory", "passive").
+/// The spelling of a case mode in scene files ("set", "drive", "trajectory", "passive", "velocity").
 const char* caseModeName(CaseMode mode);
 
 /// How trajectory waypoints are joined.
@@ -43,14 +44,25 @@ struct Waypoint {
   std::vector<SourceMark> q_value_marks;  ///< where each value of q was written (empty if unknown)
 };
 
+/// A joint named in a velocity case, with its value and where it was written.
+struct JointCommand {
+  std::string joint;  ///< a movable joint of the robot
+  double value = 0;   ///< rad or m (held joints), rad/s or m/s (driven ones); unused for free joints
+  SourceMark mark;    ///< where the joint's name was written
+  SourceMark value_mark;  ///< where its value was written
+};
+
 /// One experiment of a scene, run in a fresh world.
 struct CaseDef {
   std::string name;
   CaseMode mode = CaseMode::Drive;
   Eigen::VectorXd q;                  ///< Set and Drive: the target; Passive: the initial configuration
   Eigen::VectorXd qvel;               ///< Passive: initial joint velocities (empty: zero)
-  Eigen::VectorXd start;              ///< Drive and Trajectory: where the robot starts (empty: q = 0)
+  Eigen::VectorXd start;              ///< Drive, Trajectory, Velocity: where the robot starts (empty: q = 0)
   std::vector<Waypoint> waypoints;    ///< Trajectory, times strictly increasing
+  std::vector<JointCommand> velocities;  ///< Velocity: joints whose motors drive these velocities
+  std::vector<JointCommand> holds;       ///< Velocity: joints held at these positions (the unnamed hold `start`)
+  std::vector<JointCommand> free;        ///< Velocity: joints whose motors are released
   Interpolation interpolation = Interpolation::Cubic;
   int steps = 480;                    ///< steps simulated (duration / timestep if the file gives a duration)
   int log_every = 0;                  ///< log every N steps (0: only the final state)
@@ -94,8 +106,8 @@ struct SceneDef {
   std::string name;                 ///< defaults to the file's stem
   std::string source;               ///< the file it came from (or "<built-in>")
   std::string robot = "toy_arm";    ///< a built-in robot name or a URDF path, resolved against the scene's folder
-  robot::Pose X_WR;                 ///< the fixed base in the world
-  sim::WorldConfig world;           ///< gravity, timestep, solver iterations, ground plane
+  robot::Pose X_WR;                 ///< the root link in the world (a floating base's initial pose)
+  sim::WorldConfig world;           ///< gravity, timestep, solver iterations, ground plane; fixed or floating base
   std::vector<sim::RigidBodyDef> bodies;
   std::vector<CaseDef> cases;
   std::vector<SceneCamera> cameras;

@@ -99,7 +99,7 @@ std::string defaultName(const std::string& source) {
 }
 
 void readRobot(const Mapping& top, const std::string& base_dir, SceneDef& scene) {
-  const Mapping m(top.require("robot"), "robot", {"urdf", "base"});
+  const Mapping m(top.require("robot"), "robot", {"urdf", "base", "fixed_base", "friction"});
   const Field urdf = m.require("urdf");
   const std::string spec = yaml_fields::readText(urdf);
   scene.robot_mark = urdf.mark;
@@ -126,6 +126,8 @@ void readRobot(const Mapping& top, const std::string& base_dir, SceneDef& scene)
   }
   if (const auto base = m.get("base"))
     scene.X_WR = sections::readPlacement(Mapping(*base, "base", {"position", "rpy", "quaternion"}));
+  if (const auto fixed = m.get("fixed_base")) scene.world.fixed_base = yaml_fields::readBool(*fixed);
+  if (const auto friction = m.get("friction")) scene.world.link_friction = yaml_fields::readNonNegative(*friction);
 }
 
 void readWorld(const Mapping& top, SceneDef& scene) {

@@ -34,12 +34,25 @@ std::vector<int> closedFormLinks(const robot::Model& model) {
   return out;
 }
 
-// the joint values the motors are meant to reach, per mode
-Eigen::VectorXd targetOf(const CaseDef& c, int dof) {
+int qIndexOf(const robot::Model& model, const std::string& joint) {
+  return model.joints()[static_cast<std::size_t>(model.findJoint(joint))].q_index;
+}
+
+// the joint values the motors are meant to reach, per mode; NaN for the joints of a velocity case that are
+// driven at a velocity or left free
+Eigen::VectorXd targetOf(const CaseDef& c, const robot::Model& model) {
+  const int dof = model.dof();
   switch (c.mode) {
     case CaseMode::Set:
     case CaseMode::Drive: return c.q;
     case CaseMode::Trajectory: return c.waypoints.back().q;
+    case CaseMode::Velocity: {
+      Eigen::VectorXd q = c.start.size() == dof ? c.start : Eigen::VectorXd::Zero(dof);
+      for (const JointCommand& h : c.holds) q[qIndexOf(model, h.joint)] = h.value;
+      for (const auto* list : {&c.velocities, &c.free})
+        for (const JointCommand& v : *list) q[qIndexOf(model, v.joint)] = std::numeric_limits<double>::quiet_NaN();
+      return q;
+    }
     case CaseMode::Passive: break;
   }
   return c.q.size() == dof ? c.q : Eigen::VectorXd::Zero(dof);
@@ -70,7 +83,7 @@ class CaseRun {
     CaseOutcome out;
     out.name = c_.name;
     out.mode = c_.mode;
-    out.target = targetOf(c_, model_.dof());
+    out.target = targetOf(c_, model_);
     out.checked = c_.check && c_.mode != CaseMode::Passive;
 
     sim::WorldConfig config = scene_.world;
@@ -79,7 +92,7 @@ class CaseRun {
     sim::World world(model_, config);
     for (const sim::RigidBodyDef& b : scene_.bodies) world.addRigidBody(b);
     state_.fk.X_WR = scene_.X_WR;
-    start(world);
+    start(world, out.target);
 
     const double dt = config.timestep;
     for (long step = 0;; ++step) {
@@ -104,12 +117,12 @@ class CaseRun {
       if (control_.steps_done) control_.steps_done->fetch_add(1, std::memory_order_relaxed);
     }
     out.final_X_WL = world.readLinkPoses();
-    if (out.checked) checkFinal(out);
+    if (out.checked) checkFinal(world, out);
     return out;
   }
 
  private:
-  void start(sim::World& world) {
+  void start(sim::World& world, const Eigen::VectorXd& target) {
     const int n = model_.dof();
     switch (c_.mode) {
       case CaseMode::Set: world.setConfiguration(c_.q); break;
@@ -125,6 +138,14 @@ class CaseRun {
         world.setConfiguration(c_.q);
         if (c_.qvel.size() == n) world.setJointVelocities(c_.qvel);
         break;
+      case CaseMode::Velocity: {
+        world.setConfiguration(c_.start.size() == n ? c_.start : Eigen::VectorXd::Zero(n));
+        // held joints go to their positions; then the driven and the free joints leave position mode
+        world.setMotorTargets(target.unaryExpr([](double v) { return std::isnan(v) ? 0.0 : v; }));
+        for (const JointCommand& v : c_.velocities) world.setMotorVelocity(qIndexOf(model_, v.joint), v.value);
+        for (const JointCommand& f : c_.free) world.releaseMotor(qIndexOf(model_, f.joint));
+        break;
+      }
     }
   }
 
@@ -136,6 +157,7 @@ class CaseRun {
   void logState(sim::World& world, long step, double time, CaseOutcome& out) {
     const std::vector<robot::Pose>& X_sim = world.readLinkPoses();
     world.readJointState(state_.q, state_.qdot);
+    if (!scene_.world.fixed_base) state_.fk.X_WR = world.basePose();
     // the analytic model at the joint values the simulation has: how consistent Bullet's frames are with FK
     robot::forwardKinematics(model_, state_.q, state_.fk);
     for (int li : links_) {
@@ -155,20 +177,28 @@ class CaseRun {
     for (int qi = 0; qi < model_.dof(); ++qi) {
       const double target = c_.mode == CaseMode::Passive ? std::numeric_limits<double>::quiet_NaN()
                             : c_.mode == CaseMode::Trajectory ? state_.q_ref[qi]
-                                                              : targetOf(c_, model_.dof())[qi];
+                                                              : out.target[qi];
       log_.addJoint(scene_.name, c_.name, step, time, model_.joints()[model_.movableJoints()[qi]].name,
                     state_.q[qi], state_.qdot[qi], target);
     }
   }
 
-  // the final poses against the analytic model at the target, and for the toy arm its closed form too
-  void checkFinal(CaseOutcome& out) {
-    robot::forwardKinematics(model_, out.target, state_.fk);
+  // the final poses against the analytic model at the target (a velocity case: at the simulated values of the
+  // driven and free joints; a floating base: from its simulated pose), and for the toy arm its closed form too
+  void checkFinal(const sim::World& world, CaseOutcome& out) {
+    world.readJointState(state_.q, state_.qdot);
+    Eigen::VectorXd& q_check = state_.q_ref;
+    for (Eigen::Index qi = 0; qi < out.target.size(); ++qi)
+      q_check[qi] = std::isnan(out.target[qi]) ? state_.q[qi] : out.target[qi];
+    state_.fk.X_WR = scene_.world.fixed_base ? scene_.X_WR : world.basePose();
+    robot::forwardKinematics(model_, q_check, state_.fk);
     for (int li : links_) {
       out.position_error = std::max(out.position_error, robot::translationDistance(out.final_X_WL[li], state_.fk.X_WL[li]));
       out.rotation_error = std::max(out.rotation_error, robot::rotationDistance(out.final_X_WL[li], state_.fk.X_WL[li]));
     }
-    if (cf_links_.empty() || !scene_.X_WR.R.isIdentity(0.0) || !scene_.X_WR.p.isZero(0.0)) return;
+    if (cf_links_.empty() || !scene_.world.fixed_base || !scene_.X_WR.R.isIdentity(0.0) ||
+        !scene_.X_WR.p.isZero(0.0))
+      return;
     const std::array<robot::Pose, 7> X_cf = robot::toyArmClosedFormPoses(out.target);
     for (size_t k = 0; k < cf_links_.size(); ++k) {
       const robot::Pose& X = out.final_X_WL[cf_links_[k]];
@@ -244,7 +274,10 @@ std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, cons
     j += ", \"target\": [";
     for (Eigen::Index k = 0; k < c.target.size(); ++k) {
       if (k) j += ", ";
-      appendNumber(j, c.target[k]);
+      if (std::isfinite(c.target[k]))
+        appendNumber(j, c.target[k]);
+      else
+        j += "null";  // a joint driven at a velocity or left free
     }
     j += "], \"steps\": ";
     appendNumber(j, static_cast<double>(c.steps));

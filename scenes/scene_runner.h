@@ -17,7 +17,9 @@ namespace scenes {
 struct CaseOutcome {
   std::string name;
   CaseMode mode = CaseMode::Drive;
-  Eigen::VectorXd target;        ///< the configuration checked against: set/drive q, a trajectory's last waypoint
+  /// the configuration checked against: set/drive q, a trajectory's last waypoint, a velocity case's held
+  /// positions (NaN for its driven and free joints, which are checked at their simulated values)
+  Eigen::VectorXd target;
   long steps = 0;                ///< steps simulated
   bool checked = false;          ///< compared with the analytic model at the end
   bool diverged = false;         ///< the simulation produced a non-finite state and stopped

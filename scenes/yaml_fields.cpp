@@ -136,6 +136,24 @@ Mapping::Mapping(const Field& field, const std::string& what, const std::vector<
   }
 }
 
+std::vector<NamedField> readNamedEntries(const Field& field) {
+  if (!field.node.IsMap()) field.fail("expected a mapping of names to values, got " + describe(field.node));
+  std::vector<NamedField> out;
+  for (auto it = field.node.begin(); it != field.node.end(); ++it) {
+    const SourceMark key_mark = markOf(it->first, field.mark);
+    field.reader->count(key_mark);
+    if (!it->first.IsScalar()) field.reader->fail(key_mark, "expected a name, got " + describe(it->first));
+    const std::string name = it->first.Scalar();
+    for (const NamedField& e : out)
+      if (e.name == name)
+        field.reader->fail(key_mark, field.key + ": " + quoted(name) + " is given twice (first at line " +
+                                         std::to_string(e.name_mark.line) + ")");
+    const SourceMark value_mark = it->second.IsNull() ? key_mark : markOf(it->second, key_mark);
+    out.push_back(NamedField{name, key_mark, Field{field.reader, it->second, value_mark, field.key + "." + name}});
+  }
+  return out;
+}
+
 const Mapping::Entry* Mapping::find(const std::string& key) const {
   for (const Entry& e : entries_)
     if (e.key == key) return &e;

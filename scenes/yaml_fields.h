@@ -94,6 +94,15 @@ class Mapping {
   std::vector<Entry> entries_;
 };
 
+/// One entry of a mapping whose keys are names the file chooses (joint names, say).
+struct NamedField {
+  std::string name;      ///< the key
+  SourceMark name_mark;  ///< where the key was written
+  Field value;           ///< its value
+};
+/// The entries of a mapping with free-form keys, in file order; keys must be scalars, written once each.
+std::vector<NamedField> readNamedEntries(const Field& field);
+
 /// A number: a plain or quoted scalar holding a decimal or a pi expression (see evaluateValueExpression).
 /// Fails "expected a number, got 'abc'" or "expected a finite number, got '.nan'".
 double readNumber(const Field& field);

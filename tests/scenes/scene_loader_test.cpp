@@ -348,11 +348,11 @@ TEST_CASE("scene loader refuses duplicate case, body and camera names and duplic
 
 TEST_CASE("scene loader refuses a case with no mode or with two modes", "[scenes][loader]") {
   CHECK(loadError(withRobot("cases:\n  - name: idle\n    steps: 10\n")) ==
-        "scene.yaml:4:5: case 'idle' has no mode: give one of set, drive, trajectory or passive");
+        "scene.yaml:4:5: case 'idle' has no mode: give one of set, drive, trajectory, passive or velocity");
   CHECK(loadError(withRobot("cases:\n  - name: both\n    drive: [0, 0, 0]\n    set: [0, 0, 0]\n")) ==
         "scene.yaml:6:5: case 'both' has two modes, 'drive' and 'set': give one");
   CHECK(loadError(withRobot("cases:\n  - {name: a, set: [0, 0, 0], start: [0, 0, 0]}\n")) ==
-        "scene.yaml:4:38: start: applies to drive and trajectory cases only (a set case starts at its own q)");
+        "scene.yaml:4:38: start: applies to drive, trajectory and velocity cases only (a set case starts at its own q)");
 }
 
 TEST_CASE("scene loader refuses waypoint times that do not increase strictly", "[scenes][loader]") {
