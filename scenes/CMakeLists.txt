@@ -6,6 +6,7 @@ configure_file(builtin_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene.cp
 
 add_library(robosandbox_scenes STATIC
   atomic_file.cpp
+  log_files.cpp
   scene_def.cpp
   value_expression.cpp
   yaml_fields.cpp

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace scenes {
 
@@ -12,8 +13,37 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A file written in pieces that is complete or absent: the pieces go to a temporary file beside `path`
+/// ("PATH.tmp.XXXXXX"), which commit() flushes to disk and renames into place; a writer destroyed before its
+/// commit (an error, an interruption) removes the temporary file.
+class AtomicFileWriter {
+ public:
+  /// Creates missing parent folders and the temporary file. @throws OutputError naming the path.
+  explicit AtomicFileWriter(std::string path);
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+  /// Appends `text` to the temporary file. @throws OutputError naming the path when the write fails.
+  void append(std::string_view text);
+  /// fsyncs the temporary file and renames it to the path; once only. @throws OutputError naming the path.
+  void commit();
+  /// The final path.
+  const std::string& path() const { return path_; }
+
+ private:
+  // closes and removes the temporary file, then throws OutputError "PATH: WHAT: strerror(err)"
+  [[noreturn]] void fail(const char* what, int err);
+  std::string path_, tmp_;
+  int fd_ = -1;
+};
+
 /// Writes `contents` to `path` atomically: a temporary file beside it, fsync, rename. On failure nothing is left
 /// behind and OutputError names the path. Creates missing parent folders.
 void writeFileAtomically(const std::string& path, const std::string& contents);
+
+/// Removes temporary files that writers killed before their commit (kill -9, a power cut) left in `folder`
+/// ("NAME.tmp.XXXXXX"); nothing else is touched, and a missing folder is fine.
+void removeStaleTemporaries(const std::string& folder);
 
 }  // namespace scenes

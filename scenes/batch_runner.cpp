@@ -8,12 +8,14 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <thread>
 
 #include "robot/xml_guard.h"
 #include "scenes/atomic_file.h"
+#include "scenes/log_files.h"
 #include "scenes/robot_source.h"
 #include "scenes/scene_loader.h"
 
@@ -173,6 +175,13 @@ class Batch {
     }
     const Clock::time_point t0 = Clock::now();
     const std::string folder = options_.out_dir + "/" + p->scene.name;
+    std::optional<LogFiles> files;
+    // an unfinished scene leaves nothing: its temporary files go, and its folder if that is left empty
+    const auto discard = [&] {
+      files.reset();
+      std::error_code ec;
+      fs::remove(folder, ec);  // removes an empty folder only
+    };
     try {
       r.cases = static_cast<int>(p->scene.cases.size());
       if (options_.resume && complete(folder, p->scene, p->inputs)) {
@@ -180,7 +189,10 @@ class Batch {
         announce(r);
         return;
       }
-      PoseLog log;
+      // the logs stream into temporary files as the scene runs; they are renamed into place once it is done
+      removeStaleTemporaries(folder);
+      files.emplace(folder, p->scene.output.joint_states);
+      PoseLog log(*files);
       RunControl control;
       control.stop = options_.stop;
       control.steps_done = &steps_done_;
@@ -189,18 +201,19 @@ class Batch {
       r.steps = o.steps;
       if (o.interrupted) {
         r.status = SceneStatus::Interrupted;
+        discard();
         return;
       }
       summarise(*p, o, r);
       // the summary goes last: a folder with a summary is complete
-      writeOutput(folder + "/poses.csv", log.posesCsv(), r);
-      writeOutput(folder + "/poses.jsonl", log.posesJsonl(), r);
-      if (p->scene.output.joint_states) writeOutput(folder + "/joints.csv", log.jointsCsv(), r);
+      log.flush();
+      for (const std::string& path : files->commit()) r.files.push_back(path);
       writeOutput(folder + "/summary.json", summaryJson(p->scene, o, p->inputs), r);
       r.status = o.passed ? SceneStatus::Passed : SceneStatus::Failed;
     } catch (const std::exception& e) {
       r.status = SceneStatus::Error;
       r.error = oneLine(e.what());
+      discard();
     }
     r.wall_time = secondsSince(t0);
     prepared_[i].reset();  // the model and logs go now, so memory stays flat however many scenes there are

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 namespace scenes {
 
@@ -60,10 +61,20 @@ void appendCsvField(std::string& out, const std::string& text) {
   out += '"';
 }
 
+void NumberText::set(double v) {
+  const char* special = v == 0.0 ? "0" : std::isnan(v) ? "nan" : std::isinf(v) ? (v > 0 ? "inf" : "-inf") : nullptr;
+  if (special != nullptr) {
+    size = static_cast<unsigned char>(std::strlen(special));
+    std::memcpy(text, special, size);
+    return;
+  }
+  size = static_cast<unsigned char>(std::to_chars(text, text + sizeof text, v).ptr - text);
+}
+
 namespace {
 
 // a pose's numbers in log order: x, y, z, qw, qx, qy, qz (w-first, canonical hemisphere)
-void poseNumbers(const robot::Pose& X, double (&v)[7]) {
+void poseNumbers(const robot::Pose& X, double* v) {
   const Eigen::Quaterniond r = X.quaternion();
   v[0] = X.p.x();
   v[1] = X.p.y();
@@ -74,11 +85,11 @@ void poseNumbers(const robot::Pose& X, double (&v)[7]) {
   v[6] = r.z();
 }
 
-void appendJsonTriple(std::string& out, const double* v, int n) {
+void appendJsonList(std::string& out, const NumberText* v, int n) {
   out += '[';
   for (int i = 0; i < n; ++i) {
     if (i) out += ", ";
-    appendNumber(out, v[i]);
+    v[i].appendTo(out);
   }
   out += ']';
 }
@@ -87,34 +98,81 @@ void appendJsonTriple(std::string& out, const double* v, int n) {
 
 PoseLog::PoseLog() : poses_csv_(kPoseLogCsvHeader), joints_csv_(kJointLogCsvHeader) {}
 
+PoseLog::PoseLog(LogSink& sink, std::size_t chunk_bytes) : PoseLog() {
+  sink_ = &sink;
+  chunk_bytes_ = chunk_bytes;
+  // room for a chunk and the row that passes it, so the buffers never grow
+  for (std::string* b : {&poses_csv_, &poses_jsonl_, &joints_csv_}) b->reserve(chunk_bytes + 4096);
+}
+
+void PoseLog::spill() {
+  if (poses_csv_.size() >= chunk_bytes_) {
+    sink_->write(LogStream::PosesCsv, poses_csv_);
+    poses_csv_.clear();
+  }
+  if (poses_jsonl_.size() >= chunk_bytes_) {
+    sink_->write(LogStream::PosesJsonl, poses_jsonl_);
+    poses_jsonl_.clear();
+  }
+  if (joints_csv_.size() >= chunk_bytes_) {
+    sink_->write(LogStream::JointsCsv, joints_csv_);
+    joints_csv_.clear();
+  }
+}
+
+void PoseLog::flush() {
+  if (!sink_) return;
+  sink_->write(LogStream::PosesCsv, poses_csv_);
+  sink_->write(LogStream::PosesJsonl, poses_jsonl_);
+  sink_->write(LogStream::JointsCsv, joints_csv_);
+  poses_csv_.clear();
+  poses_jsonl_.clear();
+  joints_csv_.clear();
+}
+
 void PoseLog::addPose(const PoseRecord& r) {
-  double sim[7], fk[7];
-  poseNumbers(*r.simulated, sim);
+  // the numbers of the row, each formatted once: the simulated pose, the analytic pose, the errors; the time
+  // once per step
+  double values[16];
+  poseNumbers(*r.simulated, values);
   const bool has_fk = r.analytic != nullptr;
-  if (has_fk) poseNumbers(*r.analytic, fk);
+  if (has_fk) {
+    poseNumbers(*r.analytic, values + 7);
+    values[14] = r.position_error;
+    values[15] = r.rotation_error;
+  }
+  const int n = has_fk ? 16 : 7;
+  NumberText num[16];
+  for (int i = 0; i < n; ++i) num[i].set(values[i]);
+  if (r.time != last_time_) {
+    last_time_ = r.time;
+    last_time_text_.set(r.time);
+  }
+  char step_text[24];
+  const auto step_size =
+      static_cast<std::size_t>(std::to_chars(step_text, step_text + sizeof step_text, r.step).ptr - step_text);
+  const NumberText& time = last_time_text_;
+  const NumberText* sim = num;
+  const NumberText* fk = num + 7;
 
   std::string& c = poses_csv_;
   appendCsvField(c, *r.scene);
   c += ',';
   appendCsvField(c, *r.case_name);
   c += ',';
-  appendNumber(c, static_cast<double>(r.step));
+  c.append(step_text, step_size);
   c += ',';
-  appendNumber(c, r.time);
+  time.appendTo(c);
   c += ',';
   appendCsvField(c, *r.link);
-  for (double v : sim) {
+  for (int i = 0; i < 7; ++i) {
     c += ',';
-    appendNumber(c, v);
+    sim[i].appendTo(c);
   }
-  for (double v : fk) {
+  for (int i = 0; i < 9; ++i) {  // the analytic pose and the two errors, empty without an analytic pose
     c += ',';
-    if (has_fk) appendNumber(c, v);
+    if (has_fk) fk[i].appendTo(c);
   }
-  c += ',';
-  if (has_fk) appendNumber(c, r.position_error);
-  c += ',';
-  if (has_fk) appendNumber(c, r.rotation_error);
   c += '\n';
 
   std::string& j = poses_jsonl_;
@@ -123,26 +181,27 @@ void PoseLog::addPose(const PoseRecord& r) {
   j += ", \"case\": ";
   appendJsonString(j, *r.case_name);
   j += ", \"step\": ";
-  appendNumber(j, static_cast<double>(r.step));
+  j.append(step_text, step_size);
   j += ", \"time\": ";
-  appendNumber(j, r.time);
+  time.appendTo(j);
   j += ", \"link\": ";
   appendJsonString(j, *r.link);
   j += ", \"position\": ";
-  appendJsonTriple(j, sim, 3);
+  appendJsonList(j, sim, 3);
   j += ", \"quaternion\": ";
-  appendJsonTriple(j, sim + 3, 4);
+  appendJsonList(j, sim + 3, 4);
   if (has_fk) {
     j += ", \"fk_position\": ";
-    appendJsonTriple(j, fk, 3);
+    appendJsonList(j, fk, 3);
     j += ", \"fk_quaternion\": ";
-    appendJsonTriple(j, fk + 3, 4);
+    appendJsonList(j, fk + 3, 4);
     j += ", \"position_error_m\": ";
-    appendNumber(j, r.position_error);
+    fk[7].appendTo(j);
     j += ", \"rotation_error_rad\": ";
-    appendNumber(j, r.rotation_error);
+    fk[8].appendTo(j);
   }
   j += "}\n";
+  if (sink_) spill();
 }
 
 void PoseLog::addJoint(const std::string& scene, const std::string& case_name, long step, double time,
@@ -164,6 +223,7 @@ void PoseLog::addJoint(const std::string& scene, const std::string& case_name, l
   c += ',';
   if (!std::isnan(target)) appendNumber(c, target);
   c += '\n';
+  if (sink_) spill();
 }
 
 }  // namespace scenes

@@ -1,9 +1,11 @@
 // The pose logs of a scene run: link poses (CSV and JSON Lines) and joint states (CSV), formatted into memory
-// buffers with the shortest exact text of every number, then written out whole.
+// buffers with the shortest exact text of every number, kept whole or handed to a sink in chunks.
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "robot/pose.h"
@@ -28,10 +30,40 @@ struct PoseRecord {
   double rotation_error;         ///< rad (0 if not compared)
 };
 
-/// Growing text buffers of one scene's logs. Appending allocates only when a buffer grows.
+/// A number's log text, formatted once for both logs: what appendNumber writes.
+struct NumberText {
+  char text[32];
+  unsigned char size = 0;
+  /// Formats `v`.
+  void set(double v);
+  /// Appends the text to `out`.
+  void appendTo(std::string& out) const { out.append(text, size); }
+};
+
+/// The three texts of a pose log.
+enum class LogStream { PosesCsv, PosesJsonl, JointsCsv };
+
+/// Receives a PoseLog's text in chunks, in order within each stream, as its buffers fill. Called from the step
+/// loop, so it must not throw: a sink keeps its first error for its owner to report after the run.
+class LogSink {
+ public:
+  virtual ~LogSink() = default;
+  /// Takes the next chunk of `stream`.
+  virtual void write(LogStream stream, std::string_view text) noexcept = 0;
+};
+
+/// Text buffers of one scene's logs: kept whole in memory, or, with a sink, handed to it whenever a buffer
+/// passes its chunk size and reused, so memory stays flat however long the run. Appending allocates only when
+/// a buffer grows.
 class PoseLog {
  public:
+  /// Keeps all text in memory (the accessors below return it whole).
   PoseLog();
+  /// Hands the text to `sink` (which must outlive the log) in chunks of about `chunk_bytes`; call flush() at
+  /// the end. The accessors then return only the text not yet handed over.
+  explicit PoseLog(LogSink& sink, std::size_t chunk_bytes = std::size_t{1} << 18);
+  /// Hands every buffered text to the sink, if there is one.
+  void flush();
   /// Appends one link pose to the CSV and JSON Lines buffers.
   void addPose(const PoseRecord& r);
   /// Appends one joint's state: position (rad or m), velocity (rad/s or m/s) and the motor target (NaN: none).
@@ -45,7 +77,14 @@ class PoseLog {
   const std::string& jointsCsv() const { return joints_csv_; }
 
  private:
+  // hands full buffers to the sink
+  void spill();
   std::string poses_csv_, poses_jsonl_, joints_csv_;
+  // the time of the last row, which the other links of its step share
+  double last_time_ = -1.0;
+  NumberText last_time_text_;
+  LogSink* sink_ = nullptr;
+  std::size_t chunk_bytes_ = 0;
 };
 
 /// Appends the shortest text that reads back as exactly `v` ("0" for both zeros, "nan", "inf", "-inf").

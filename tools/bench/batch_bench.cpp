@@ -3,46 +3,87 @@
 #include <stdlib.h>
 #include <sys/resource.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
 #include "alloc_counter.h"
 #include "bench_common.h"
 #include "scenes/batch_runner.h"
+#include "scenes/log_files.h"
 #include "scenes/scene_loader.h"
+#include "sim/world.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-// a toy-arm scene of `cases` drive cases of 480 steps (2 s) each, logged every 24 steps (10 Hz)
+// the cases of one scene of the batch below: 25 (200 cases in 8 files)
+constexpr int kSceneCases = 25;
+
+// a toy-arm scene of `cases` drive cases of 480 steps (2 s) each, logged every 24 steps (10 Hz), driving to
+// bench::toyArmConfigurations() from `offset` on (written exactly)
 std::string driveScene(const std::string& name, int cases, int offset) {
   std::string s = "name: " + name + "\nrobot:\n  urdf: toy_arm\ncases:\n";
   const auto& qs = bench::toyArmConfigurations();
   for (int c = 0; c < cases; ++c) {
     const Eigen::Vector3d& q = qs[static_cast<size_t>(offset + c) % qs.size()];
-    s += "  - name: c" + std::to_string(c) + "\n    drive: [" + std::to_string(q[0]) + ", " + std::to_string(q[1]) +
-         ", " + std::to_string(q[2]) + "]\n    steps: 480\n    log_every: 24\n";
+    char line[160];
+    std::snprintf(line, sizeof line, "  - name: c%d\n    drive: [%.17g, %.17g, %.17g]\n    steps: 480\n    log_every: 24\n",
+                  c, q[0], q[1], q[2]);
+    s += line;
   }
   return s;
 }
 
-// one scene of 8 cases run by the scene runner, logs included; reported per simulated step
+// one scene of the batch (25 cases) run by the scene runner, its logs streamed to files as the batch runner
+// writes them (temporary files, committed at the end); reported per scene and per simulated step
 void BM_SceneRunnerPerStep(benchmark::State& state) {
-  const scenes::SceneDef scene = scenes::loadSceneString(driveScene("runner", 8, 0), "runner.yaml", ".");
+  const scenes::SceneDef scene = scenes::loadSceneString(driveScene("runner", kSceneCases, 0), "runner.yaml", ".");
   const robot::Model& model = bench::toyArm();
+  std::string dir = (fs::temp_directory_path() / "robosandbox_bench_XXXXXX").string();
+  if (!mkdtemp(dir.data())) {
+    state.SkipWithError("no temporary folder");
+    return;
+  }
   long steps = 0;
   for (auto _ : state) {
-    scenes::PoseLog log;
+    scenes::LogFiles files(dir + "/runner", true);
+    scenes::PoseLog log(files);
     const scenes::SceneOutcome o = scenes::runScene(scene, model, log);
+    log.flush();
+    files.commit();
     steps += o.steps;
-    benchmark::DoNotOptimize(log.posesCsv().data());
   }
+  fs::remove_all(dir);
   state.SetItemsProcessed(steps);
   state.counters["ns/step"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate |
                                                                                 benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_SceneRunnerPerStep)->Unit(benchmark::kMillisecond);
+
+// the same drives without the runner: a fresh World per case (built and aimed outside the timing), then 480
+// bare World::step calls each (a Bullet step and the motors' speed clamps: see BM_WorldMotorStepAndRead against
+// BM_BulletBareStep); reported, like the runner, per scene of 25 cases
+void BM_WorldDriveSteps(benchmark::State& state) {
+  const robot::Model& model = bench::toyArm();
+  const auto& qs = bench::toyArmConfigurations();
+  for (auto _ : state) {
+    for (int c = 0; c < kSceneCases; ++c) {
+      state.PauseTiming();
+      {
+        sim::World world(model);
+        world.setMotorTargets(qs[static_cast<size_t>(c) % qs.size()]);
+        state.ResumeTiming();
+        for (int i = 0; i < 480; ++i) world.step();
+        benchmark::DoNotOptimize(world.readLinkPoses().data());
+        state.PauseTiming();
+      }
+      state.ResumeTiming();
+    }
+  }
+}
+BENCHMARK(BM_WorldDriveSteps)->Unit(benchmark::kMillisecond);
 
 // 200 cases x 480 steps in 8 scene files, run as a batch with state.range(0) workers, outputs written
 void BM_Batch200Cases(benchmark::State& state) {
@@ -53,7 +94,8 @@ void BM_Batch200Cases(benchmark::State& state) {
   }
   std::vector<scenes::SceneSource> sources;
   for (int i = 0; i < 8; ++i)
-    sources.push_back({"s" + std::to_string(i) + ".yaml", driveScene("s" + std::to_string(i), 25, 25 * i)});
+    sources.push_back({"s" + std::to_string(i) + ".yaml",
+                       driveScene("s" + std::to_string(i), kSceneCases, kSceneCases * i)});
   scenes::BatchOptions options;
   options.out_dir = dir + "/out";
   options.jobs = static_cast<int>(state.range(0));

@@ -125,9 +125,13 @@ int main(int argc, char** argv) {
                                    std::tuple{"BM_RenderCommandProcess/real_time",
                                               "robosandbox render as a process, start to PNG on disk", 250.0}})
     if (has(name)) all &= target(what, m.at(name) / 1e6, limit, " ms");
+  if (has("BM_SceneRunnerPerStep") && has("BM_WorldDriveSteps"))
+    all &= target("scene runner per step (logs at 10 Hz) / bare World steps of the same drives",
+                  m.at("BM_SceneRunnerPerStep") / m.at("BM_WorldDriveSteps"), 1.1, "x");
   if (has("BM_SceneRunnerPerStep") && has("BM_BulletBareStep"))
-    all &= target("scene runner cost per step (logs at 10 Hz) / bare Bullet step",
-                  m.at("BM_SceneRunnerPerStep") / (8 * 480) * 1e6 / m.at("BM_BulletBareStep"), 1.1, "x");
+    std::printf("  %-64s %8.3fx (for comparison: a held arm solves fewer active rows than a moving one)\n",
+                "scene runner per step / bare Bullet step holding still",
+                m.at("BM_SceneRunnerPerStep") / (25 * 480) * 1e6 / m.at("BM_BulletBareStep"));
   if (has("BM_Batch200Cases/1/iterations:3/real_time") && has("BM_Batch200Cases/2/iterations:3/real_time")) {
     const double speedup =
         m.at("BM_Batch200Cases/1/iterations:3/real_time") / m.at("BM_Batch200Cases/2/iterations:3/real_time");

@@ -1,0 +1,33 @@
+// The log files of one scene run, written while it runs: poses.csv, poses.jsonl and (if asked) joints.csv in
+// the scene's folder, each complete or absent.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scenes/atomic_file.h"
+#include "scenes/pose_log.h"
+
+namespace scenes {
+
+/// A LogSink writing each stream to its file through an AtomicFileWriter: the chunks go to temporary files as
+/// the run goes, commit() puts the finished files in place; dropped before commit(), it leaves nothing.
+class LogFiles : public LogSink {
+ public:
+  /// Opens the temporary files in `folder` (created if missing); joints.csv only if `joint_states`.
+  /// @throws OutputError naming the file.
+  LogFiles(const std::string& folder, bool joint_states);
+
+  /// Appends a chunk; after a failed write it keeps the first error and drops the rest.
+  void write(LogStream stream, std::string_view text) noexcept override;
+  /// Renames the finished files into place, in stream order, and returns their paths.
+  /// @throws OutputError with the first write error, or naming the file that cannot be committed.
+  std::vector<std::string> commit();
+
+ private:
+  std::unique_ptr<AtomicFileWriter> files_[3];  // by LogStream; joints.csv may be null
+  std::string error_;
+};
+
+}  // namespace scenes
