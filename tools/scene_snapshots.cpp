@@ -10,6 +10,12 @@
 
 namespace tools {
 
+std::vector<sim::render::PropDef> sceneProps(const scenes::SceneDef& scene) {
+  std::vector<sim::render::PropDef> props;
+  for (const sim::RigidBodyDef& b : scene.bodies) props.push_back({b.name, b.geometry, b.rgba});
+  return props;
+}
+
 scenes::SnapshotFn makeSnapshotWriter(const scenes::SceneDef& scene, const robot::Model& model,
                                       const std::string& folder) {
   if (!scene.output.images) return {};
@@ -30,14 +36,19 @@ scenes::SnapshotFn makeSnapshotWriter(const scenes::SceneDef& scene, const robot
   auto renderer = std::make_shared<std::unique_ptr<sim::render::Renderer>>();
   const robot::Model* m = &model;
   sim::render::RenderOptions options;
-  if (!scenes::isBuiltinRobot(scene.robot)) options.robot_folder = std::filesystem::path(scene.robot).parent_path().string();
-  return [checked, renderer, m, folder, options](const scenes::CaseDef& c, long step, const std::vector<robot::Pose>& X_WL,
-                                         const std::vector<robot::Pose>&) {
-    if (!*renderer) *renderer = std::make_unique<sim::render::Renderer>(*m, options);
+  if (!scenes::isBuiltinRobot(scene.robot))
+    options.robot_folder = std::filesystem::path(scene.robot).parent_path().string();
+  if (scene.world.ground.enabled) options.ground_height = scene.world.ground.height;
+  auto props = std::make_shared<const std::vector<sim::render::PropDef>>(sceneProps(scene));
+  auto frame = std::make_shared<sim::render::Frame>();
+  return [checked, renderer, m, folder, options, props, frame](const scenes::CaseDef& c, long step,
+                                                               const std::vector<robot::Pose>& X_WL,
+                                                               const std::vector<robot::Pose>& X_WB) {
+    if (!*renderer) *renderer = std::make_unique<sim::render::Renderer>(*m, *props, options);
     for (const auto& [name, camera] : *checked) {
-      const sim::render::Frame frame = (*renderer)->render(X_WL, camera);
+      (*renderer)->render(X_WL, X_WB, camera, sim::render::RenderOutputs{}, *frame);
       scenes::writeFileAtomically(folder + "/" + c.name + "_" + std::to_string(step) + "_" + name + ".png",
-                                  sim::render::encodePng(frame.colour));
+                                  sim::render::encodePng(frame->colour));
     }
   };
 }

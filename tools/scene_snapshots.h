@@ -1,16 +1,23 @@
-// Snapshots of scene runs: the robot rendered off-screen from each of the scene's cameras when a case asks.
+// Snapshots of scene runs: the robot and the scene's free bodies rendered off-screen from each of the scene's
+// cameras when a case asks.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "scenes/scene_runner.h"
+#include "sim/render/prop.h"
 
 namespace tools {
 
-/// Makes the snapshot handler of one scene: each snapshot renders the robot from every camera of the scene (or
-/// one default camera) and writes CASE_STEP_CAMERA.png into `folder`, atomically. Returns an empty handler if
-/// the scene's output turns images off. The renderer is created at the first snapshot, in the calling thread.
-/// Free bodies are not drawn yet.
+/// The scene's free bodies as the renderer's props, in the scene's order (the order of the poses the scene
+/// runner passes to a snapshot): name, shape and colour.
+std::vector<sim::render::PropDef> sceneProps(const scenes::SceneDef& scene);
+
+/// Makes the snapshot handler of one scene: each snapshot renders the robot and the free bodies at their poses
+/// from every camera of the scene (or one default camera) over the scene's ground height, and writes
+/// CASE_STEP_CAMERA.png into `folder`, atomically. Returns an empty handler if the scene's output turns images
+/// off. The renderer is created at the first snapshot, in the calling thread.
 scenes::SnapshotFn makeSnapshotWriter(const scenes::SceneDef& scene, const robot::Model& model,
                                       const std::string& folder);
 

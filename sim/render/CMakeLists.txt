@@ -20,6 +20,9 @@ add_library(robosandbox_render STATIC
   render_targets.cpp
   light_frame.cpp
   renderer.cpp
+  backdrop.cpp
+  colour_pass.cpp
+  label_pass.cpp
   png_codec.cpp
   parallel_deflate.cpp
   label_preview.cpp

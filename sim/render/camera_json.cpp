@@ -34,7 +34,7 @@ std::string quoted(const std::string& s) {
 
 }  // namespace
 
-std::string cameraJson(const Camera& camera, const robot::Model& model) {
+std::string cameraJson(const Camera& camera, const robot::Model& model, const std::vector<PropDef>& props) {
   std::string s = "{\n";
   s += "  \"width\": " + std::to_string(camera.width()) + ",\n";
   s += "  \"height\": " + std::to_string(camera.height()) + ",\n";
@@ -52,10 +52,12 @@ std::string cameraJson(const Camera& camera, const robot::Model& model) {
   s += "  ],\n";
   s += "  \"depth_unit_m\": " + number(kDepthUnitM) + ",\n";
   s += "  \"labels\": {";
-  const auto& links = model.links();
-  for (size_t i = 0; i < links.size(); ++i)
-    s += std::string(i ? ",\n" : "\n") + "    \"" + std::to_string(i + 1) + "\": " + quoted(links[i].name);
-  s += links.empty() ? "}\n" : "\n  }\n";
+  std::vector<std::string> names;
+  for (const robot::Link& l : model.links()) names.push_back(l.name);
+  for (const PropDef& p : props) names.push_back(p.name);
+  for (size_t i = 0; i < names.size(); ++i)
+    s += std::string(i ? ",\n" : "\n") + "    \"" + std::to_string(i + 1) + "\": " + quoted(names[i]);
+  s += names.empty() ? "}\n" : "\n  }\n";
   return s + "}\n";
 }
 

@@ -3,15 +3,17 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "robot/model.h"
 #include "sim/render/camera.h"
+#include "sim/render/prop.h"
 
 namespace sim::render {
 
 /// The camera as JSON text: {"width", "height", "fx", "fy", "cx", "cy" (pixels), "world_to_camera" (X_CW as
 /// 4x4 row-major, metres), "depth_unit_m" (0.001), "labels" ({"1": first link's name, ...}: segmentation value
-/// = link index in `model` + 1)}. Numbers at full double precision.
-std::string cameraJson(const Camera& camera, const robot::Model& model);
+/// = link index in `model` + 1, then each prop's name under its propLabel)}. Numbers at full double precision.
+std::string cameraJson(const Camera& camera, const robot::Model& model, const std::vector<PropDef>& props = {});
 
 }  // namespace sim::render

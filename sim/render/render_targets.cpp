@@ -48,11 +48,21 @@ void RenderTargets::ensureColour(int w, int h, int samples) {
   if (w == colour_w_ && h == colour_h_ && samples == colour_samples_) return;
   releaseColour();
   checkSize(w, h);
-  colour_rb_ = renderbuffer(GL_RGBA8, samples, w, h);
   depth_rb_ = renderbuffer(GL_DEPTH_COMPONENT24, samples, w, h);
   glGenFramebuffers(1, &colour_fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, colour_fbo);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_rb_);
+  if (samples > 1) {
+    // a texture, so that a shader resolves it: much cheaper in llvmpipe than a blit, which also compiles its own
+    // shaders on every start
+    glGenTextures(1, &colour_samples);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, colour_samples);
+    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_RGBA8, w, h, GL_TRUE);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, colour_samples, 0);
+  } else {
+    colour_rb_ = renderbuffer(GL_RGBA8, 1, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_rb_);
+  }
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
   checkComplete("colour");
   if (samples > 1) {
@@ -74,7 +84,7 @@ void RenderTargets::ensureLabels(int w, int h) {
   releaseLabels();
   checkSize(w, h);
   label_ids_ = renderbuffer(GL_R16UI, 1, w, h);
-  label_z_ = renderbuffer(GL_R32F, 1, w, h);
+  label_z_ = renderbuffer(GL_R16UI, 1, w, h);
   label_depth_ = renderbuffer(GL_DEPTH_COMPONENT24, 1, w, h);
   glGenFramebuffers(1, &label_fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, label_fbo);
@@ -117,6 +127,8 @@ void RenderTargets::releaseColour() {
   deleteFbo(colour_fbo);
   deleteFbo(resolve_fbo);
   deleteRb(colour_rb_);
+  if (colour_samples) glDeleteTextures(1, &colour_samples);
+  colour_samples = 0;
   deleteRb(depth_rb_);
   deleteRb(resolve_rb_);
   colour_w_ = colour_h_ = colour_samples_ = 0;

@@ -9,18 +9,21 @@ namespace sim::render {
 /// Framebuffer objects and their storage, owned by the renderer's GL context.
 class RenderTargets {
  public:
-  /// Makes the colour target width x height with `samples` (1 or 4) and, when multisampled, its resolve target.
+  /// Makes the colour target width x height with `samples` (1 or 4): RGBA8 and 24-bit depth; when multisampled
+  /// its colour is the texture colour_samples, resolved by a shader into resolve_fbo.
   /// @throws RenderError when the size exceeds GL_MAX_RENDERBUFFER_SIZE or a framebuffer is incomplete.
   void ensureColour(int width, int height, int samples);
-  /// Makes the label target: attachment 0 R16UI labels, attachment 1 R32F camera depth, a depth buffer.
+  /// Makes the label target: attachment 0 R16UI labels, attachment 1 R16UI camera depth in depth units, a
+  /// 24-bit depth buffer.
   void ensureLabels(int width, int height);
   /// Makes the size x size 16-bit shadow map with depth comparison and bilinear filtering.
   void ensureShadowMap(int size);
   /// Deletes everything.
   void release();
 
-  GLuint colour_fbo = 0;   ///< draw the shaded image here
-  GLuint resolve_fbo = 0;  ///< the single-sampled copy to read back (0 when not multisampled)
+  GLuint colour_fbo = 0;      ///< draw the shaded image here
+  GLuint colour_samples = 0;  ///< its multisampled RGBA8 texture (0 when not multisampled)
+  GLuint resolve_fbo = 0;     ///< the single-sampled copy to read back (0 when not multisampled)
   GLuint label_fbo = 0;    ///< draw labels and depth here
   GLuint shadow_fbo = 0;   ///< draw the light's depth here
   GLuint shadow_map = 0;   ///< the shadow map texture

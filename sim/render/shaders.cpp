@@ -67,7 +67,7 @@ out vec3 v_light;
 out float v_fog;
 void main() {
   v_checker = a_position.xy * 2.0;  // 0.5 m squares
-  v_light = (u_light_from_world * vec4(a_position.xy, u_normal_offset, 1.0)).xyz;
+  v_light = (u_light_from_world * vec4(a_position.xy, a_position.z + u_normal_offset, 1.0)).xyz;
   v_fog = smoothstep(u_fog_range.x, u_fog_range.y, distance(u_eye, a_position));
   gl_Position = u_clip_from_world * vec4(a_position, 1.0);
 }
@@ -127,11 +127,13 @@ void main() {
 const char* const kLabelFragment = R"(#version 330 core
 in float v_depth;
 uniform uint u_label;
+uniform float u_per_depth_unit;  // depth units per metre
 layout(location = 0) out uint o_label;
-layout(location = 1) out float o_depth;
+layout(location = 1) out uint o_depth;
 void main() {
   o_label = u_label;
-  o_depth = v_depth;
+  float d = floor(v_depth * u_per_depth_unit + 0.5);
+  o_depth = d <= 0.0 ? 0u : uint(min(d, 65535.0));
 }
 )";
 
@@ -154,6 +156,23 @@ const char* const kSkyFragment = R"(#version 330 core
 in vec3 v_colour;
 out vec4 o_colour;
 void main() { o_colour = vec4(v_colour, 1.0); }
+)";
+
+const char* const kResolveVertex = R"(#version 330 core
+void main() {
+  // one triangle over the whole screen
+  gl_Position = vec4(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0, 0.0, 1.0);
+}
+)";
+
+const char* const kResolveFragment = R"(#version 330 core
+uniform sampler2DMS u_samples;
+out vec4 o_colour;
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  o_colour = 0.25 * (texelFetch(u_samples, p, 0) + texelFetch(u_samples, p, 1) + texelFetch(u_samples, p, 2) +
+                     texelFetch(u_samples, p, 3));
+}
 )";
 
 std::string withDefines(const char* source, const std::string& defines) {

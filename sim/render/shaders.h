@@ -19,12 +19,18 @@ extern const char* const kShadowVertex;
 extern const char* const kShadowFragment;
 /// Label and camera depth: the vertex stage also passes z along the optical axis.
 extern const char* const kLabelVertex;
-/// Writes u_label (unsigned) to attachment 0 and the camera z in metres to attachment 1.
+/// Writes u_label (unsigned) to attachment 0 and the camera z in depth units (rounded, saturated, 0 for none)
+/// to attachment 1.
 extern const char* const kLabelFragment;
 /// A grid over the screen at the far plane, coloured per vertex by the elevation of its view ray.
 extern const char* const kSkyVertex;
 /// The interpolated sky colour.
 extern const char* const kSkyFragment;
+
+/// One triangle covering the screen.
+extern const char* const kResolveVertex;
+/// The mean of the four samples of u_samples at each pixel: the multisample resolve.
+extern const char* const kResolveFragment;
 
 /// `source` with `defines` (whole lines) inserted after its #version line.
 std::string withDefines(const char* source, const std::string& defines);

@@ -1,0 +1,140 @@
+// The shaded image: the shadow map from the light, then the shapes, the ground and the sky, multisampled and
+// resolved by a shader, read back as RGB rows top first (the pass draws upside down, see flippedClipFromWorld).
+#include <GL/gl.h>
+
+#include <algorithm>
+
+#include "sim/render/renderer_impl.h"
+#include "sim/render/shaders.h"
+
+namespace sim::render {
+namespace {
+
+const Eigen::Vector3d kSkyColour(0.50, 0.66, 0.86);
+const Eigen::Vector3d kHorizonColour(0.86, 0.89, 0.93);
+// as in the scene shader: the hemisphere ambient on an upward face, and the light's colour
+const Eigen::Vector3d kAmbientUp(0.42, 0.45, 0.50);
+const Eigen::Vector3d kLightColour(1.0, 0.98, 0.94);
+constexpr GLint kShadowUnit = 0, kSamplesUnit = 1;
+
+}  // namespace
+
+void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
+  const int w = camera.width(), h = camera.height();
+  targets.ensureColour(w, h, options.samples);
+  const Eigen::Matrix4d clip_from_world = flippedClipFromWorld(camera);
+  const Eigen::Vector3d eye = camera.def().position;
+  const Eigen::Vector3d to_light = options.to_light.normalized();
+
+  // shadow pass: the shapes' depth from the light, over a rectangle fitted around them in the light's axes
+  corners.clear();
+  worldCorners(corners);
+  const bool shadows = options.shadows && !corners.empty();
+  LightFrame light;
+  if (shadows) {
+    targets.ensureShadowMap(options.shadow_map_size);
+    light = lightFrame(to_light, corners, options.ground_height);
+    if (!shadow) shadow.emplace("shadow", shaders::kShadowVertex, shaders::kShadowFragment);
+    glBindFramebuffer(GL_FRAMEBUFFER, targets.shadow_fbo);
+    glViewport(0, 0, options.shadow_map_size, options.shadow_map_size);
+    glFrontFace(GL_CCW);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.5f, 2.0f);
+    shadow->use();
+    setUniform(shadow->uniform("u_clip_from_world"), light.clip_from_world);
+    drawShapes(*shadow, false);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+  }
+  if (options.ground)
+    backdrop.prepareColourGround(options.ground_half_size, options.ground_height,
+                                 shadows ? shadowFootprint(light, options.ground_height) : Aabb{});
+
+  // colour pass: shapes first, then the ground around them, then the sky where it shows
+  glBindFramebuffer(GL_FRAMEBUFFER, targets.colour_fbo);
+  glViewport(0, 0, w, h);
+  glFrontFace(GL_CW);  // the flipped projection mirrors the winding
+  glClearColor(static_cast<float>(kHorizonColour.x()), static_cast<float>(kHorizonColour.y()),
+               static_cast<float>(kHorizonColour.z()), 1.0f);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glActiveTexture(GL_TEXTURE0 + kShadowUnit);
+  glBindTexture(GL_TEXTURE_2D, shadows ? targets.shadow_map : 0);
+  const float normal_offset = static_cast<float>(1.5 * light.texel(options.shadow_map_size));
+  auto common = [&](GlProgram& p) {
+    p.use();
+    setUniform(p.uniform("u_clip_from_world"), clip_from_world);
+    setUniform(p.uniform("u_eye"), eye);
+    glUniform1i(p.uniform("u_shadow_map"), kShadowUnit);
+    setUniform(p.uniform("u_light_from_world"), light.texture_from_world);
+    glUniform1f(p.uniform("u_normal_offset"), normal_offset);
+  };
+  GlProgram& lit = sceneProgram(shadows);
+  common(lit);
+  setUniform(lit.uniform("u_to_light"), to_light);
+  drawShapes(lit, false);
+  if (options.ground) {
+    // the ground faces up: its lighting is the same everywhere but for the shadow, looked up only where the
+    // shadow map reaches
+    const double g = options.ground_half_size;
+    for (bool lookup : {true, false}) {
+      if (lookup && !shadows) continue;
+      GlProgram& p = groundProgram(lookup);
+      common(p);
+      setUniform(p.uniform("u_ambient"), kAmbientUp);
+      setUniform(p.uniform("u_direct"), Eigen::Vector3d(0.72 * to_light.z() * kLightColour));
+      setUniform(p.uniform("u_horizon_colour"), kHorizonColour);
+      glUniform2f(p.uniform("u_fog_range"), static_cast<float>(0.35 * g), static_cast<float>(0.95 * g));
+      if (lookup)
+        backdrop.drawShadowedGround();
+      else
+        backdrop.drawOpenGround();
+    }
+  }
+  // the sky sits exactly on the far plane (depth 1, as cleared)
+  const Eigen::Matrix4d world_from_clip = clip_from_world.inverse();
+  backdrop.prepareSky(world_from_clip, eye);
+  if (!sky) sky.emplace("sky", shaders::kSkyVertex, shaders::kSkyFragment);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  sky->use();
+  setUniform(sky->uniform("u_world_from_clip"), world_from_clip);
+  setUniform(sky->uniform("u_eye"), eye);
+  setUniform(sky->uniform("u_sky_colour"), kSkyColour);
+  setUniform(sky->uniform("u_horizon_colour"), kHorizonColour);
+  backdrop.drawSky();
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
+  glFrontFace(GL_CCW);
+
+  // resolve the samples with a shader (a blit costs more in llvmpipe), then read the rows, already top first
+  GLuint read_fbo = targets.colour_fbo;
+  if (options.samples > 1) {
+    if (!resolve) resolve.emplace("resolve", shaders::kResolveVertex, shaders::kResolveFragment);
+    glBindFramebuffer(GL_FRAMEBUFFER, targets.resolve_fbo);
+    glDisable(GL_DEPTH_TEST);
+    resolve->use();
+    glActiveTexture(GL_TEXTURE0 + kSamplesUnit);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, targets.colour_samples);
+    glUniform1i(resolve->uniform("u_samples"), kSamplesUnit);
+    glBindVertexArray(empty_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    glActiveTexture(GL_TEXTURE0);
+    glEnable(GL_DEPTH_TEST);
+    read_fbo = targets.resolve_fbo;
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, read_fbo);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  out.resize(w, h);
+  glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, out.pixels.data());
+  checkGlError("drawing the colour image");
+}
+
+}  // namespace sim::render
