@@ -85,7 +85,7 @@ class Evaluator {
   }
 
   double factor() {
-    if (++depth_ > kMaxNesting) throw ExpressionError("nested more than 64 deep");
+    if (++depth_ > kMaxNesting) throw ExpressionError("nested more than 64 levels deep");
     const double v = unnestedFactor();
     --depth_;
     return v;

@@ -63,6 +63,6 @@ TEST_CASE("value expressions refuse malformed text with the reason", "[scenes][e
 
 TEST_CASE("value expressions refuse nesting deeper than 64 instead of overflowing the stack", "[scenes][expression]") {
   CHECK(evaluateValueExpression(std::string(60, '(') + "1" + std::string(60, ')')) == 1.0);
-  CHECK(reason(std::string(100000, '(') + "1") == "nested more than 64 deep");
-  CHECK(reason(std::string(100000, '-') + "1") == "nested more than 64 deep");
+  CHECK(reason(std::string(100000, '(') + "1") == "nested more than 64 levels deep");
+  CHECK(reason(std::string(100000, '-') + "1") == "nested more than 64 levels deep");
 }
