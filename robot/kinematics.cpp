@@ -1,15 +1,43 @@
 #include "robot/kinematics.h"
 
+#include "robot/sin_cos.h"
+
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 namespace robot {
 namespace {
+
+// Entries of a joint's origin rotation or axis within this of 0 or +-1 count as exactly 0 or +-1: quarter turns
+// written as rpy come out of cos(pi/2) as 6e-17 and its products; dropping such an entry moves a frame by less
+// than 1e-15.
+constexpr double kExact = 4 * std::numeric_limits<double>::epsilon();
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& w) {
   Eigen::Matrix3d K;
   K << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
   return K;
+}
+
+// The index m with v = sign e_m (sign +-1, the other entries zero, all to kExact), or -1.
+int unitIndex(const Eigen::Vector3d& v, double& sign) {
+  for (int m = 0; m < 3; ++m)
+    if (std::abs(std::abs(v[m]) - 1.0) <= kExact && std::abs(v[(m + 1) % 3]) <= kExact &&
+        std::abs(v[(m + 2) % 3]) <= kExact) {
+      sign = v[m] > 0 ? 1.0 : -1.0;
+      return m;
+    }
+  return -1;
+}
+
+// Writes a pose from its origin and the columns of its rotation, evaluated before the first write.
+inline void setPose(Pose& X, const Eigen::Vector3d& p, const Eigen::Vector3d& c0, const Eigen::Vector3d& c1,
+                    const Eigen::Vector3d& c2) {
+  X.p = p;
+  X.R.col(0) = c0;
+  X.R.col(1) = c1;
+  X.R.col(2) = c2;
 }
 
 }  // namespace
@@ -18,25 +46,47 @@ KinematicsData::KinematicsData(const Model& model) : X_WL(model.links().size()),
   steps_.reserve(model.traversal().size());
   for (int ji : model.traversal()) {
     const Joint& j = model.joints()[ji];
-    const Eigen::Matrix3d K = skew(j.axis);
-    Step s{Kind::Fixed, j.parent_link, j.child_link, j.q_index, 0, 1.0, j.X_PJ.R, j.X_PJ.R * K,
-           j.X_PJ.R * K * K, j.X_PJ.p, j.X_PJ.R * j.axis};
-    const bool unrotated = j.X_PJ.R.isIdentity(0.0);
-    int unit_axis = -1;
-    for (int k = 0; k < 3; ++k)
-      if (std::abs(j.axis[k]) == 1.0) unit_axis = k;
-    switch (j.type) {
-      case JointType::Fixed: s.kind = unrotated ? Kind::FixedTranslation : Kind::Fixed; break;
-      case JointType::Prismatic: s.kind = unrotated ? Kind::PrismaticUnrotated : Kind::Prismatic; break;
-      case JointType::Revolute:
-      case JointType::Continuous:  // moves like a revolute joint
-        s.kind = unrotated && unit_axis >= 0 ? Kind::RevoluteAboutFrameAxis : Kind::Revolute;
-        if (unit_axis >= 0) {
-          s.axis_index = unit_axis;
-          s.axis_sign = j.axis[unit_axis];
-        }
-        break;
+    const Eigen::Matrix3d& R = j.X_PJ.R;
+    const bool revolute = j.type == JointType::Revolute || j.type == JointType::Continuous;
+    Step s;
+    s.parent = j.parent_link;
+    s.child = j.child_link;
+    s.t = j.X_PJ.p;
+    // the child column that stays a signed parent column: a revolute joint's axis, or any for the others
+    const bool unrotated = (R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= kExact;
+    double axis_sign = 1.0;
+    int k = -1, m = -1;
+    if (revolute) {
+      k = unitIndex(j.axis, axis_sign);
+      if (k >= 0) m = unitIndex(R.col(k), s.sigma);
+    } else if (!unrotated) {
+      for (int c = 0; c < 3 && m < 0; ++c) {
+        k = c;
+        m = unitIndex(R.col(c), s.sigma);
+      }
     }
+    if (m >= 0) {
+      s.kind = Kind::Planar;
+      s.k = static_cast<unsigned char>(k);
+      s.a = static_cast<unsigned char>((k + 1) % 3);
+      s.b = static_cast<unsigned char>((k + 2) % 3);
+      s.m = static_cast<unsigned char>(m);
+      s.i = static_cast<unsigned char>((m + 1) % 3);
+      s.j = static_cast<unsigned char>((m + 2) % 3);
+      // R_PC = R_PJ R_k(axis_sign q): columns a and b turn in their plane, c = cos q, s = sin q
+      // R_PC(r, a) = c R(r, a) + axis_sign s R(r, b),  R_PC(r, b) = c R(r, b) - axis_sign s R(r, a)
+      s.G << R(s.i, s.a), R(s.j, s.a), R(s.i, s.b), R(s.j, s.b);
+      s.H << R(s.i, s.b), R(s.j, s.b), -R(s.i, s.a), -R(s.j, s.a);
+      s.H *= revolute ? axis_sign : 0.0;
+    } else if (revolute || !unrotated) {
+      s.kind = revolute ? Kind::Revolute : Kind::Rotated;
+      s.rotation = static_cast<int>(rotations_.size());
+      const Eigen::Matrix3d K = skew(j.axis);
+      rotations_.push_back(Rotation{R, R * K, R * K * K});
+    }
+    if (j.movable())
+      motions_.push_back(Motion{static_cast<int>(steps_.size()), j.q_index, j.type == JointType::Prismatic, j.X_PJ.p,
+                                R * j.axis});
     steps_.push_back(s);
   }
 }
@@ -47,41 +97,47 @@ void forwardKinematics(const Model& model, const Eigen::Ref<const Eigen::VectorX
   assert(data.X_WL.size() == model.links().size() && "KinematicsData built for another model");
   using Kind = KinematicsData::Kind;
 
-  data.X_WL[data.root_] = data.X_WR;
+  // the joint values first, so that the chain below is arithmetic only
+  for (const KinematicsData::Motion& mo : data.motions_) {
+    KinematicsData::Step& s = data.steps_[mo.step];
+    const double qi = q[mo.q_index];
+    if (mo.prismatic)
+      s.t = mo.p_PJ + qi * mo.axis_P;
+    else
+      sinCos(qi, s.sin_q, s.cos_q);
+  }
+
+  // Every pose is written and read a column at a time (16 + 8 bytes, as Eigen moves a Vector3d), and each step
+  // reads its parent before it writes the child, so that the loads are served by store forwarding and the
+  // compiler need not reload after a store that might alias the parent.
+  setPose(data.X_WL[data.root_], data.X_WR.p, data.X_WR.R.col(0), data.X_WR.R.col(1), data.X_WR.R.col(2));
   for (const KinematicsData::Step& s : data.steps_) {
     const Pose& X_WP = data.X_WL[s.parent];
     Pose& X_WC = data.X_WL[s.child];
-    // the joint origin, then the joint's motion about or along its axis
-    X_WC.p.noalias() = X_WP.R * s.p_PJ;
-    X_WC.p += X_WP.p;
+    // the joint origin (moved along a prismatic axis), then the rotation about or of the joint frame
+    const Eigen::Vector3d p = X_WP.R * s.t + X_WP.p;
     switch (s.kind) {
-      case Kind::RevoluteAboutFrameAxis: {
-        // R_WC = R_WP R_k(sign q): the two columns other than the axis turn in their plane
-        const double qi = s.axis_sign * q[s.q_index];
-        const double sn = std::sin(qi), cs = std::cos(qi);
-        const int a = (s.axis_index + 1) % 3, b = (s.axis_index + 2) % 3;
-        X_WC.R.col(s.axis_index) = X_WP.R.col(s.axis_index);
-        X_WC.R.col(a) = cs * X_WP.R.col(a) + sn * X_WP.R.col(b);
-        X_WC.R.col(b) = cs * X_WP.R.col(b) - sn * X_WP.R.col(a);
+      case Kind::Same: setPose(X_WC, p, X_WP.R.col(0), X_WP.R.col(1), X_WP.R.col(2)); break;
+      case Kind::Planar: {
+        const Eigen::Vector3d P_m = X_WP.R.col(s.m), P_i = X_WP.R.col(s.i), P_j = X_WP.R.col(s.j);
+        const Eigen::Vector4d g = s.cos_q * s.G + s.sin_q * s.H;
+        X_WC.p = p;
+        X_WC.R.col(s.k) = s.sigma * P_m;
+        X_WC.R.col(s.a) = g[0] * P_i + g[1] * P_j;
+        X_WC.R.col(s.b) = g[2] * P_i + g[3] * P_j;
+        break;
+      }
+      case Kind::Rotated: {
+        const Eigen::Matrix3d& A = data.rotations_[s.rotation].A;
+        setPose(X_WC, p, X_WP.R * A.col(0), X_WP.R * A.col(1), X_WP.R * A.col(2));
         break;
       }
       case Kind::Revolute: {
-        const double qi = q[s.q_index];
-        const double sn = std::sin(qi), vc = 1.0 - std::cos(qi);
-        const Eigen::Matrix3d R_PC = s.A + sn * s.B + vc * s.C;
-        X_WC.R.noalias() = X_WP.R * R_PC;
+        const KinematicsData::Rotation& r = data.rotations_[s.rotation];
+        const Eigen::Matrix3d R_PC = r.A + s.sin_q * r.B + (1.0 - s.cos_q) * r.C;
+        setPose(X_WC, p, X_WP.R * R_PC.col(0), X_WP.R * R_PC.col(1), X_WP.R * R_PC.col(2));
         break;
       }
-      case Kind::PrismaticUnrotated:
-        X_WC.R = X_WP.R;
-        X_WC.p.noalias() += X_WP.R * (q[s.q_index] * s.axis_P);
-        break;
-      case Kind::Prismatic:
-        X_WC.R.noalias() = X_WP.R * s.A;
-        X_WC.p.noalias() += X_WP.R * (q[s.q_index] * s.axis_P);
-        break;
-      case Kind::FixedTranslation: X_WC.R = X_WP.R; break;
-      case Kind::Fixed: X_WC.R.noalias() = X_WP.R * s.A; break;
     }
   }
 }

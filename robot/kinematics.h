@@ -21,21 +21,40 @@ class KinematicsData {
 
  private:
   friend void forwardKinematics(const Model&, const Eigen::Ref<const Eigen::VectorXd>&, KinematicsData&);
-  // how a step moves the child: the general forms, and the cheaper ones for joint frames that are not rotated
-  // in their parent (R_PJ = I), the common case, with revolute axes along a frame axis (as Pinocchio's RX/RY/RZ)
-  enum class Kind { Fixed, FixedTranslation, Revolute, RevoluteAboutFrameAxis, Prismatic, PrismaticUnrotated };
-  // one entry per joint in traversal order; for revolute joints the child rotation in the parent frame is
-  // R_PJ R(q) = A + sin(q) B + (1 - cos(q)) C with A = R_PJ, B = R_PJ [axis], C = R_PJ [axis]^2
+  // How a step turns the child's frame, cheapest first. Same: R_WC = R_WP (a fixed or prismatic joint whose
+  // frame is not rotated in its parent). Planar: the child's column k is a parent column m up to sign, and the
+  // other two child columns are combinations of the other two parent columns; this covers every revolute joint
+  // whose axis is a frame axis both in J and in P (Pinocchio's RX/RY/RZ, and DH-style quarter-turn origins),
+  // and fixed or prismatic joints whose frame is rotated about a parent axis (entries within 4 eps of 0 or +-1
+  // count as exact, as rpy quarter turns give them). Rotated: R_WC = R_WP R_PJ. Revolute, any other revolute
+  // joint: R_WC = R_WP (A + sin(q) B + (1 - cos(q)) C) with A = R_PJ, B = R_PJ [axis], C = R_PJ [axis]^2.
+  enum class Kind : unsigned char { Same, Planar, Rotated, Revolute };
+  // one entry per joint in traversal order; every step moves the child's origin to p_WP + R_WP t
   struct Step {
-    Kind kind;
-    int parent, child, q_index;
-    int axis_index;             // RevoluteAboutFrameAxis: 0, 1 or 2 (x, y, z)
-    double axis_sign;           // RevoluteAboutFrameAxis: +1 or -1
+    Kind kind = Kind::Same;
+    // Planar: child column k = sigma * parent column m; child columns a = k+1, b = k+2 (mod 3) take parent
+    // columns i = m+1, j = m+2 (mod 3) with the coefficients g = cos(q) G + sin(q) H, g = (R_PC(i,a), R_PC(j,a),
+    // R_PC(i,b), R_PC(j,b)); for fixed and prismatic joints cos_q, sin_q stay 1, 0, so g = G
+    unsigned char k = 0, a = 0, b = 0, m = 0, i = 0, j = 0;
+    int parent = 0, child = 0;
+    int rotation = -1;          // Rotated, Revolute: index into rotations_
+    double sigma = 1.0;         // Planar: +1 or -1
+    double cos_q = 1.0, sin_q = 0.0;  // revolute joints: cos q and sin q, written by forwardKinematics
+    Eigen::Vector3d t;          // the child's origin in the parent frame: p_PJ, plus q axis_P for prismatic joints
+    Eigen::Vector4d G = Eigen::Vector4d::Zero(), H = Eigen::Vector4d::Zero();  // Planar: see above
+  };
+  // the joint values a step reads: a revolute joint's sine and cosine, a prismatic joint's offset
+  struct Motion {
+    int step = 0, q_index = 0;
+    bool prismatic = false;
+    Eigen::Vector3d p_PJ, axis_P;  // prismatic: the joint origin and the axis in the parent frame
+  };
+  struct Rotation {  // the matrices of a Rotated (A = R_PJ only) or Revolute step
     Eigen::Matrix3d A, B, C;
-    Eigen::Vector3d p_PJ;       // joint origin in the parent frame, metres
-    Eigen::Vector3d axis_P;     // prismatic: the axis in the parent frame
   };
   std::vector<Step> steps_;
+  std::vector<Motion> motions_;
+  std::vector<Rotation> rotations_;
   int root_ = 0;
 };
 

@@ -6,6 +6,8 @@
 #include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/tree.hpp>
 #include <kdl_parser/kdl_parser.hpp>
+#include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 
@@ -29,10 +31,10 @@ struct Worst {
   double position = 0, rotation = 0, space = 0, body = 0;
 };
 
-Worst compareWithKdl(const std::string& file) {
-  const robot::Model model = robot::loadUrdfFile(file);
+Worst compareWithKdl(const std::string& urdf, const std::string& source) {
+  const robot::Model model = robot::loadUrdfString(urdf, source);
   KDL::Tree tree;
-  REQUIRE(kdl_parser::treeFromFile(file, tree));
+  REQUIRE(kdl_parser::treeFromString(urdf, tree));
   const std::string root = model.links()[model.rootLink()].name;
   std::vector<KdlLink> links;
   for (int l = 0; l < static_cast<int>(model.links().size()); ++l) {
@@ -89,14 +91,57 @@ Worst compareWithKdl(const std::string& file) {
   return worst;
 }
 
-void check(const std::string& name) {
-  const Worst w = compareWithKdl(ROBOSANDBOX_ASSETS_DIR "/" + name + ".urdf");
+void checkUrdf(const std::string& name, const std::string& urdf) {
+  const Worst w = compareWithKdl(urdf, name + ".urdf");
   INFO(name << ": largest differences: position " << w.position << " m, rotation " << w.rotation << ", space Jacobian "
             << w.space << ", body Jacobian " << w.body);
   CHECK(w.position <= kTolerance);
   CHECK(w.rotation <= kTolerance);
   CHECK(w.space <= kTolerance);
   CHECK(w.body <= kTolerance);
+}
+
+void check(const std::string& name) {
+  std::ifstream in(ROBOSANDBOX_ASSETS_DIR "/" + name + ".urdf");
+  REQUIRE(in);
+  checkUrdf(name, std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+}
+
+// A branched tree whose joints take every path of forward kinematics: quarter-turn origins (as DH-style arms
+// write them) with axes along +-x, +-y, +-z, origins turned about the joint axis, a general origin with an oblique
+// axis, and fixed and prismatic joints whose frames are quarter-turned, turned about one axis or turned generally.
+std::string quarterTurnUrdf() {
+  struct J {
+    const char *type, *parent, *xyz, *rpy, *axis;
+  };
+  const J joints[] = {
+      {"revolute", "base", "0 0 0.3", "0 0 0", "0 0 -1"},
+      {"revolute", "l1", "0 0 0", "-1.5707963267948966 0 0", "0 0 1"},
+      {"continuous", "l2", "0 -0.3 0", "1.5707963267948966 0 3.141592653589793", "0 -1 0"},
+      {"revolute", "l3", "0.08 0 0", "0 1.5707963267948966 0", "-1 0 0"},
+      {"revolute", "l4", "0 0.2 0.1", "1.5707963267948966 -1.5707963267948966 0", "0 1 0"},
+      {"revolute", "l5", "0 0 0.1", "0.4 0 1.5707963267948966", "1 0 0"},
+      {"prismatic", "l6", "0.1 0 0", "0 0 1.5707963267948966", "0 0 -1"},
+      {"fixed", "l7", "0 0 0.1", "0 0 -0.7853981633974483", "1 0 0"},
+      {"revolute", "l8", "0 0.05 0", "0.3 -0.2 0.1", "0.6 0 0.8"},
+      {"fixed", "l9", "0 0 0.1", "3.141592653589793 0 1.5707963267948966", "1 0 0"},
+      {"prismatic", "l2", "0.1 0.1 0", "0.3 0.2 0.1", "0 1 0"},
+      {"revolute", "l11", "0 0 0.2", "0 -1.5707963267948966 0", "0 0 1"},
+      {"fixed", "l12", "0.1 0 0", "0.5 0.6 0.7", "1 0 0"},
+      {"prismatic", "l3", "0 0 0.1", "-1.5707963267948966 0 0", "1 0 0"},
+  };
+  std::string urdf = "<robot name=\"quarter_turns\">\n  <link name=\"base\"/>\n";
+  int n = 0;
+  for (const J& j : joints) {
+    const std::string child = "l" + std::to_string(++n);
+    urdf += "  <link name=\"" + child + "\"/>\n  <joint name=\"j" + std::to_string(n) + "\" type=\"" + j.type +
+            "\">\n    <parent link=\"" + j.parent + "\"/>\n    <child link=\"" + child + "\"/>\n    <origin xyz=\"" +
+            j.xyz + "\" rpy=\"" + j.rpy + "\"/>\n    <axis xyz=\"" + j.axis + "\"/>\n";
+    if (std::string(j.type) == "revolute" || std::string(j.type) == "prismatic")
+      urdf += "    <limit lower=\"-3\" upper=\"3\" effort=\"10\" velocity=\"1\"/>\n";
+    urdf += "  </joint>\n";
+  }
+  return urdf + "</robot>\n";
 }
 
 }  // namespace
@@ -114,4 +159,10 @@ TEST_CASE("forward kinematics and jacobians of every link of the 7-DoF arm match
 TEST_CASE("forward kinematics and jacobians of every link of the branched toy car match KDL at 1000 configurations",
           "[kdl][kinematics][jacobian]") {
   check("toy_car");
+}
+
+TEST_CASE("forward kinematics and jacobians of quarter-turn joint origins with negative axes match KDL at 1000 "
+          "configurations",
+          "[kdl][kinematics][jacobian]") {
+  checkUrdf("quarter_turns", quarterTurnUrdf());
 }

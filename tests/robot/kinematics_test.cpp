@@ -1,8 +1,11 @@
 // Generic forward kinematics on small hand-made models.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
+#include <random>
 
 #include "robot/kinematics.h"
+#include "robot/sin_cos.h"
 #include "robot/model.h"
 
 namespace {
@@ -22,6 +25,20 @@ robot::ModelDef twoLinkDef(robot::JointType type, const Eigen::Vector3d& axis, c
   j.upper = 10;
   d.joints = {j};
   return d;
+}
+
+// Every link's X_WL composed joint by joint from the model's own transforms: X_WC = X_WP X_PJ motion(q).
+std::vector<robot::Pose> composedLinkPoses(const robot::Model& m, const Eigen::VectorXd& q) {
+  std::vector<robot::Pose> X(m.links().size());
+  for (int ji : m.traversal()) {
+    const robot::Joint& j = m.joints()[ji];
+    robot::Pose motion;
+    if (j.type == robot::JointType::Prismatic) motion.p = q[j.q_index] * j.axis;
+    if (j.type == robot::JointType::Revolute || j.type == robot::JointType::Continuous)
+      motion.R = robot::rotationAboutAxis(j.axis, q[j.q_index]);
+    X[j.child_link] = X[j.parent_link] * j.X_PJ * motion;
+  }
+  return X;
 }
 
 }  // namespace
@@ -125,4 +142,81 @@ TEST_CASE("forward kinematics agrees with composed joint transforms for axes alo
       CHECK((X[i + 1].R - X_W.R).cwiseAbs().maxCoeff() < 1e-14);
     }
   }
+}
+
+TEST_CASE("forward kinematics agrees with composed joint transforms for quarter-turn origins and negative axes",
+          "[robot][kinematics]") {
+  // chains of four joints from the root: every origin rpy with angles in {0, pi/2, -pi/2, pi, 0.4} (the quarter
+  // turns of DH-style arms, and turns about one frame axis) with every axis +-x, +-y, +-z, as revolute,
+  // continuous, prismatic and fixed joints, origins with zero and non-zero components
+  const double angles[] = {0.0, M_PI / 2, -M_PI / 2, M_PI, 0.4};
+  const Eigen::Vector3d axes[] = {Eigen::Vector3d::UnitX(),  -Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                  -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(),  -Eigen::Vector3d::UnitZ()};
+  const robot::JointType types[] = {robot::JointType::Revolute, robot::JointType::Continuous,
+                                    robot::JointType::Prismatic, robot::JointType::Fixed};
+  robot::ModelDef d;
+  d.name = "quarter_turns";
+  d.links.push_back(robot::LinkDef{"root", {}, {}, {}});
+  int n = 0;
+  for (double roll : angles)
+    for (double pitch : angles)
+      for (double yaw : angles)
+        for (const Eigen::Vector3d& axis : axes)
+          for (const robot::JointType type : types) {
+            const std::string child = "l" + std::to_string(n + 1);
+            d.links.push_back(robot::LinkDef{child, {}, {}, {}});
+            robot::JointDef j;
+            j.name = "j" + std::to_string(n);
+            j.type = type;
+            j.parent = n % 4 == 0 ? "root" : "l" + std::to_string(n);
+            j.child = child;
+            j.axis = axis;
+            j.lower = -10;
+            j.upper = 10;
+            j.X_PJ = robot::Pose::fromRpy({roll, pitch, yaw}, Eigen::Vector3d(n % 2 * 0.3, n % 3 * -0.2, 0.1));
+            d.joints.push_back(j);
+            ++n;
+          }
+  const robot::Model m = robot::Model::create(d);
+  robot::KinematicsData data(m);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-10.0, 10.0);  // several turns, every quadrant of sin and cos
+  double worst = 0;
+  for (int c = 0; c < 20; ++c) {
+    Eigen::VectorXd q(m.dof());
+    for (int i = 0; i < m.dof(); ++i)  // prismatic joints within +-1 m
+      q[i] = u(rng) * (m.joints()[m.movableJoints()[i]].type == robot::JointType::Prismatic ? 0.1 : 1.0);
+    robot::forwardKinematics(m, q, data);
+    const std::vector<robot::Pose> X = composedLinkPoses(m, q);
+    for (size_t l = 0; l < X.size(); ++l)
+      worst = std::max({worst, (data.X_WL[l].R - X[l].R).cwiseAbs().maxCoeff(),
+                        (data.X_WL[l].p - X[l].p).cwiseAbs().maxCoeff()});
+  }
+  INFO("largest difference " << worst << " over " << n << " joints");
+  CHECK(worst < 1e-14);
+}
+
+TEST_CASE("sinCos matches std::sin and std::cos to two units of roundoff for any angle", "[robot][kinematics]") {
+  std::vector<double> xs = {0.0, -0.0, 1e-300, -1e-12, M_PI, -M_PI, M_PI / 2, 1e5, -1e5, 1e5 + 0.5, 1e300};
+  for (int k = -400; k <= 400; ++k)  // around the multiples of pi/4, where the quadrant changes
+    for (const double x : {k * M_PI / 4, std::nextafter(k * M_PI / 4, -1e9), std::nextafter(k * M_PI / 4, 1e9)})
+      xs.push_back(x);
+  std::mt19937 rng(5);
+  for (const double range : {1e-3, 3.5, 10.0, 1e5, 1e7})
+    for (int i = 0; i < 20000; ++i) xs.push_back(std::uniform_real_distribution<double>(-range, range)(rng));
+  double worst = 0;
+  for (const double x : xs) {
+    double s = 0, c = 0;
+    robot::sinCos(x, s, c);
+    worst = std::max({worst, std::abs(s - std::sin(x)), std::abs(c - std::cos(x))});
+  }
+  INFO("largest difference " << worst << " over " << xs.size() << " angles");
+  CHECK(worst <= 2 * std::numeric_limits<double>::epsilon());
+  double s = 1, c = 0;
+  robot::sinCos(0.0, s, c);
+  CHECK((s == 0.0 && c == 1.0));
+  robot::sinCos(std::numeric_limits<double>::infinity(), s, c);
+  CHECK((std::isnan(s) && std::isnan(c)));
+  robot::sinCos(std::numeric_limits<double>::quiet_NaN(), s, c);
+  CHECK((std::isnan(s) && std::isnan(c)));
 }
