@@ -190,6 +190,11 @@ class Batch {
         return;
       }
       // the logs stream into temporary files as the scene runs; they are renamed into place once it is done
+      // a rerun first withdraws the old summary, so the folder never looks complete with logs of two runs,
+      // and drops the old joint log if this run writes none
+      std::error_code ec;
+      fs::remove(folder + "/summary.json", ec);
+      if (!p->scene.output.joint_states) fs::remove(folder + "/joints.csv", ec);
       removeStaleTemporaries(folder);
       files.emplace(folder, p->scene.output.joint_states);
       PoseLog log(*files);

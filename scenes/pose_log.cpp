@@ -211,7 +211,8 @@ void PoseLog::addJoint(const std::string& scene, const std::string& case_name, l
   c += ',';
   appendCsvField(c, case_name);
   c += ',';
-  appendNumber(c, static_cast<double>(step));
+  char step_text[24];
+  c.append(step_text, std::to_chars(step_text, step_text + sizeof step_text, step).ptr);
   c += ',';
   appendNumber(c, time);
   c += ',';

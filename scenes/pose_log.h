@@ -32,8 +32,8 @@ struct PoseRecord {
 
 /// A number's log text, formatted once for both logs: what appendNumber writes.
 struct NumberText {
-  char text[32];
-  unsigned char size = 0;
+  char text[32];           ///< the characters, not NUL-terminated
+  unsigned char size = 0;  ///< how many of them
   /// Formats `v`.
   void set(double v);
   /// Appends the text to `out`.

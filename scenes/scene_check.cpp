@@ -3,6 +3,7 @@
 
 #include "scenes/scene_loader.h"
 #include "scenes/yaml_fields.h"
+#include "sim/body_plan.h"
 
 namespace scenes {
 namespace {
@@ -118,6 +119,10 @@ struct Checker {
 
 void checkSceneAgainstModel(const SceneDef& scene, const robot::Model& model) {
   const Checker checker{scene, model};
+  if (!scene.world.fixed_base && !(sim::planMultibody(model).bodies[0].mass > 0.0))
+    checker.fail(scene.fixed_base_mark, "fixed_base: false needs a root with mass, and " + model.name() +
+                                            "'s root link '" + model.links()[model.rootLink()].name +
+                                            "' and the links fixed to it have none");
   for (const CaseDef& c : scene.cases) checker.oneCase(c);
   checker.links();
 }

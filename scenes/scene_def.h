@@ -113,6 +113,7 @@ struct SceneDef {
   std::vector<SceneCamera> cameras;
   OutputDef output;
   SourceMark robot_mark;
+  SourceMark fixed_base_mark;       ///< where `fixed_base` was written
 };
 
 }  // namespace scenes

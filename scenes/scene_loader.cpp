@@ -126,7 +126,10 @@ void readRobot(const Mapping& top, const std::string& base_dir, SceneDef& scene)
   }
   if (const auto base = m.get("base"))
     scene.X_WR = sections::readPlacement(Mapping(*base, "base", {"position", "rpy", "quaternion"}));
-  if (const auto fixed = m.get("fixed_base")) scene.world.fixed_base = yaml_fields::readBool(*fixed);
+  if (const auto fixed = m.get("fixed_base")) {
+    scene.world.fixed_base = yaml_fields::readBool(*fixed);
+    scene.fixed_base_mark = fixed->mark;
+  }
   if (const auto friction = m.get("friction")) scene.world.link_friction = yaml_fields::readNonNegative(*friction);
 }
 

@@ -34,6 +34,9 @@ std::vector<int> closedFormLinks(const robot::Model& model) {
   return out;
 }
 
+// the larger of a running maximum and a new value, where a NaN value sticks (std::max would drop it)
+double maxOf(double running, double v) { return v <= running ? running : v; }
+
 int qIndexOf(const robot::Model& model, const std::string& joint) {
   return model.joints()[static_cast<std::size_t>(model.findJoint(joint))].q_index;
 }
@@ -139,9 +142,11 @@ class CaseRun {
         if (c_.qvel.size() == n) world.setJointVelocities(c_.qvel);
         break;
       case CaseMode::Velocity: {
-        world.setConfiguration(c_.start.size() == n ? c_.start : Eigen::VectorXd::Zero(n));
-        // held joints go to their positions; then the driven and the free joints leave position mode
-        world.setMotorTargets(target.unaryExpr([](double v) { return std::isnan(v) ? 0.0 : v; }));
+        const Eigen::VectorXd q0 = c_.start.size() == n ? c_.start : Eigen::VectorXd::Zero(n);
+        world.setConfiguration(q0);
+        // held joints go to their positions (the driven and free ones stay at the start), then the driven and
+        // free joints leave position mode
+        world.setMotorTargets(target.binaryExpr(q0, [](double t, double s) { return std::isnan(t) ? s : t; }));
         for (const JointCommand& v : c_.velocities) world.setMotorVelocity(qIndexOf(model_, v.joint), v.value);
         for (const JointCommand& f : c_.free) world.releaseMotor(qIndexOf(model_, f.joint));
         break;
@@ -163,7 +168,7 @@ class CaseRun {
     for (int li : links_) {
       const robot::Pose& X_fk = state_.fk.X_WL[li];
       const double dp = robot::translationDistance(X_sim[li], X_fk), dr = robot::rotationDistance(X_sim[li], X_fk);
-      out.consistency_error = std::max({out.consistency_error, dp, dr});
+      out.consistency_error = maxOf(maxOf(out.consistency_error, dp), dr);
       log_.addPose({&scene_.name, &c_.name, step, time, &model_.links()[li].name, &X_sim[li],
                     scene_.output.analytic ? &X_fk : nullptr, dp, dr});
     }
@@ -193,17 +198,17 @@ class CaseRun {
     state_.fk.X_WR = scene_.world.fixed_base ? scene_.X_WR : world.basePose();
     robot::forwardKinematics(model_, q_check, state_.fk);
     for (int li : links_) {
-      out.position_error = std::max(out.position_error, robot::translationDistance(out.final_X_WL[li], state_.fk.X_WL[li]));
-      out.rotation_error = std::max(out.rotation_error, robot::rotationDistance(out.final_X_WL[li], state_.fk.X_WL[li]));
+      out.position_error = maxOf(out.position_error, robot::translationDistance(out.final_X_WL[li], state_.fk.X_WL[li]));
+      out.rotation_error = maxOf(out.rotation_error, robot::rotationDistance(out.final_X_WL[li], state_.fk.X_WL[li]));
     }
     if (cf_links_.empty() || !scene_.world.fixed_base || !scene_.X_WR.R.isIdentity(0.0) ||
         !scene_.X_WR.p.isZero(0.0))
       return;
-    const std::array<robot::Pose, 7> X_cf = robot::toyArmClosedFormPoses(out.target);
+    const std::array<robot::Pose, 7> X_cf = robot::toyArmClosedFormPoses(q_check);
     for (size_t k = 0; k < cf_links_.size(); ++k) {
       const robot::Pose& X = out.final_X_WL[cf_links_[k]];
-      out.position_error = std::max(out.position_error, robot::translationDistance(X, X_cf[k]));
-      out.rotation_error = std::max(out.rotation_error, robot::rotationDistance(X, X_cf[k]));
+      out.position_error = maxOf(out.position_error, robot::translationDistance(X, X_cf[k]));
+      out.rotation_error = maxOf(out.rotation_error, robot::rotationDistance(X, X_cf[k]));
     }
   }
 
@@ -229,8 +234,8 @@ SceneOutcome runScene(const SceneDef& scene, const robot::Model& model, PoseLog&
     CaseOutcome co = CaseRun(scene, model, c, log, control, links, cf_links).run();
     outcome.steps += co.steps;
     if (co.checked) {
-      outcome.position_error = std::max(outcome.position_error, co.position_error);
-      outcome.rotation_error = std::max(outcome.rotation_error, co.rotation_error);
+      outcome.position_error = maxOf(outcome.position_error, co.position_error);
+      outcome.rotation_error = maxOf(outcome.rotation_error, co.rotation_error);
     }
     all_passed = all_passed && co.passed(c.tolerance);
     const bool interrupted = co.final_X_WL.empty() && !co.diverged;

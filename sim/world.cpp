@@ -297,6 +297,13 @@ StepStatus World::step() {
   const btMultiBody& mb = *bt_->body;
   for (int i = 0; i < mb.getNumLinks(); ++i)
     if (!std::isfinite(mb.getJointPos(i)) || !std::isfinite(mb.getJointVel(i))) return StepStatus::NonFinite;
+  if (!config_.fixed_base) {
+    const btVector3 &p = mb.getBasePos(), &v = mb.getBaseVel(), &w = mb.getBaseOmega();
+    const btQuaternion& r = mb.getWorldToBaseRot();
+    const double sum = p.x() + p.y() + p.z() + v.x() + v.y() + v.z() + w.x() + w.y() + w.z() + r.x() + r.y() +
+                       r.z() + r.w();
+    if (!std::isfinite(sum)) return StepStatus::NonFinite;  // a NaN or infinity anywhere makes the sum one
+  }
   return StepStatus::Ok;
 }
 

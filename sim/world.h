@@ -2,6 +2,7 @@
 // the same Pose type that robot/ computes, so simulation and analytic model compare directly.
 #pragma once
 
+#include <cassert>
 #include <memory>
 #include <string>
 #include <vector>
@@ -120,7 +121,10 @@ class World {
   /// @throws robot::ModelError for an index out of range.
   void releaseMotor(int qi);
   /// How the motor of joint `qi` is driven now.
-  MotorMode motorMode(int qi) const { return motor_mode_[qi]; }
+  MotorMode motorMode(int qi) const {
+    assert(qi >= 0 && qi < static_cast<int>(motor_mode_.size()));
+    return motor_mode_[qi];
+  }
   /// Sets the joint velocities (rad/s or m/s, q order), keeping the positions.
   /// @throws robot::ModelError "expected N joint velocities, got M" or for a non-finite value.
   void setJointVelocities(const Eigen::Ref<const Eigen::VectorXd>& qdot);

@@ -15,8 +15,9 @@
 
 namespace sim {
 
-/// Collision groups: free bodies collide with everything; the robot's links and the static geometry (its base,
-/// the ground) collide with free bodies only.
+/// Collision groups: free bodies collide with everything; the static geometry (a fixed base, the ground) with free
+/// bodies, and the ground also with a floating-base robot; the robot's links with free bodies, and with the
+/// ground when the base floats; never with each other.
 constexpr int kFreeGroup = btBroadphaseProxy::DefaultFilter;
 constexpr int kStaticGroup = btBroadphaseProxy::StaticFilter;
 constexpr int kRobotGroup = 1 << 6;

@@ -101,6 +101,18 @@ TEST_CASE("scene check refuses a joint given two commands and a held position ou
   CHECK(carCheckError("cases:\n  - {name: v, velocity: {qvel: {rear_left_wheel_joint: 50}}}\n") == "passed");
 }
 
+TEST_CASE("scene check refuses a floating base without mass at its fixed_base key", "[scenes][loader]") {
+  const robot::Model ghost = robot::loadUrdfString(
+      R"(<robot name="g"><link name="root"/><link name="arm"><inertial><mass value="1"/><inertia ixx="1" iyy="1"
+      izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link><joint name="j" type="revolute"><parent link="root"/>
+      <child link="arm"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>)");
+  const scenes::SceneDef scene = scenes::loadSceneString(
+      "robot:\n  urdf: toy_arm\n  fixed_base: false\ncases: [{name: a, set: [0]}]\n", "g.yaml", ".");
+  CHECK_THROWS_WITH(scenes::checkSceneAgainstModel(scene, ghost),
+                    "g.yaml:3:15: fixed_base: false needs a root with mass, and g's root link 'root' and the links "
+                    "fixed to it have none");
+}
+
 TEST_CASE("a velocity case drives its wheels, holds its steering and checks the car against FK from its base",
           "[scenes][runner]") {
   scenes::SceneDef scene = scenes::loadSceneString(kCarHeader + R"(  base: {position: [0, 0, 0.41]}
