@@ -15,6 +15,7 @@
 #include "sim/render/framing.h"
 #include "sim/render/label_preview.h"
 #include "sim/render/png_codec.h"
+#include "sim/render/process_heap.h"
 #include "sim/render/renderer.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
@@ -120,6 +121,7 @@ CommandAction addRenderCommand(CLI::App& app) {
     options.shadows = !o->no_shadows;
     options.samples = o->samples;
     if (o->robot != "toy_arm") options.robot_folder = fs::absolute(o->robot).parent_path().string();
+    render::reserveRenderHeap();  // one frame, then exit: fault the memory it needs in at once
     render::Renderer renderer(model, options);
 
     render::CameraDef def;

@@ -8,6 +8,7 @@ packages=(
   catch2 libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev
   libcairo2-dev fonts-dejavu-core
+  libmujoco-dev  # benchmark only: MuJoCo's renderer beside ours (tools/bench/render_bench.cpp, loaded at run time)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -41,14 +41,15 @@ scenes::SnapshotFn makeSnapshotWriter(const scenes::SceneDef& scene, const robot
   if (scene.world.ground.enabled) options.ground_height = scene.world.ground.height;
   auto props = std::make_shared<const std::vector<sim::render::PropDef>>(sceneProps(scene));
   auto frame = std::make_shared<sim::render::Frame>();
-  return [checked, renderer, m, folder, options, props, frame](const scenes::CaseDef& c, long step,
+  auto png = std::make_shared<std::string>();
+  return [checked, renderer, m, folder, options, props, frame, png](const scenes::CaseDef& c, long step,
                                                                const std::vector<robot::Pose>& X_WL,
                                                                const std::vector<robot::Pose>& X_WB) {
     if (!*renderer) *renderer = std::make_unique<sim::render::Renderer>(*m, *props, options);
     for (const auto& [name, camera] : *checked) {
       (*renderer)->render(X_WL, X_WB, camera, sim::render::RenderOutputs{}, *frame);
-      scenes::writeFileAtomically(folder + "/" + c.name + "_" + std::to_string(step) + "_" + name + ".png",
-                                  sim::render::encodePng(frame->colour));
+      sim::render::encodePng(frame->colour, *png);
+      scenes::writeFileAtomically(folder + "/" + c.name + "_" + std::to_string(step) + "_" + name + ".png", *png);
     }
   };
 }

@@ -23,6 +23,8 @@ add_library(robosandbox_render STATIC
   backdrop.cpp
   colour_pass.cpp
   label_pass.cpp
+  process_heap.cpp
+  program_cache.cpp
   png_codec.cpp
   parallel_deflate.cpp
   label_preview.cpp

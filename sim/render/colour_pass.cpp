@@ -34,7 +34,7 @@ void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
   if (shadows) {
     targets.ensureShadowMap(options.shadow_map_size);
     light = lightFrame(to_light, corners, options.ground_height);
-    if (!shadow) shadow.emplace("shadow", shaders::kShadowVertex, shaders::kShadowFragment);
+    if (!shadow) shadow.emplace("shadow", shaders::kShadowVertex, shaders::kShadowFragment, &program_cache);
     glBindFramebuffer(GL_FRAMEBUFFER, targets.shadow_fbo);
     glViewport(0, 0, options.shadow_map_size, options.shadow_map_size);
     glFrontFace(GL_CCW);
@@ -99,7 +99,7 @@ void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
   // the sky sits exactly on the far plane (depth 1, as cleared)
   const Eigen::Matrix4d world_from_clip = clip_from_world.inverse();
   backdrop.prepareSky(world_from_clip, eye);
-  if (!sky) sky.emplace("sky", shaders::kSkyVertex, shaders::kSkyFragment);
+  if (!sky) sky.emplace("sky", shaders::kSkyVertex, shaders::kSkyFragment, &program_cache);
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
   sky->use();
@@ -115,7 +115,7 @@ void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
   // resolve the samples with a shader (a blit costs more in llvmpipe), then read the rows, already top first
   GLuint read_fbo = targets.colour_fbo;
   if (options.samples > 1) {
-    if (!resolve) resolve.emplace("resolve", shaders::kResolveVertex, shaders::kResolveFragment);
+    if (!resolve) resolve.emplace("resolve", shaders::kResolveVertex, shaders::kResolveFragment, &program_cache);
     glBindFramebuffer(GL_FRAMEBUFFER, targets.resolve_fbo);
     glDisable(GL_DEPTH_TEST);
     resolve->use();

@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "sim/render/program_cache.h"
 #include "sim/render/render_error.h"
 
 namespace sim::render {
@@ -30,7 +31,14 @@ GLuint compile(const std::string& name, GLenum stage, const char* source) {
 
 }  // namespace
 
-GlProgram::GlProgram(const std::string& name, const char* vertex_source, const char* fragment_source) {
+GlProgram::GlProgram(const std::string& name, const char* vertex_source, const char* fragment_source,
+                     const ProgramCache* cache) {
+  if (cache && cache->enabled()) {
+    id_ = glCreateProgram();
+    if (cache->load(id_, vertex_source, fragment_source)) return;
+    glDeleteProgram(id_);
+    id_ = 0;
+  }
   const GLuint vs = compile(name, GL_VERTEX_SHADER, vertex_source);
   GLuint fs = 0;
   try {
@@ -42,6 +50,7 @@ GlProgram::GlProgram(const std::string& name, const char* vertex_source, const c
   id_ = glCreateProgram();
   glAttachShader(id_, vs);
   glAttachShader(id_, fs);
+  if (cache && cache->enabled()) glProgramParameteri(id_, GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE);
   glLinkProgram(id_);
   glDeleteShader(vs);
   glDeleteShader(fs);
@@ -56,6 +65,7 @@ GlProgram::GlProgram(const std::string& name, const char* vertex_source, const c
     id_ = 0;
     throw RenderError("shader " + name + ": does not link: " + std::string(log.data()));
   }
+  if (cache) cache->store(id_, vertex_source, fragment_source);
 }
 
 GlProgram::~GlProgram() {

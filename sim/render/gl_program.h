@@ -8,12 +8,16 @@
 
 namespace sim::render {
 
+class ProgramCache;
+
 /// A GLSL program owned by the current GL context. Create and use it with that context current.
 class GlProgram {
  public:
   GlProgram() = default;
-  /// Compiles and links the two stages. @throws RenderError naming `name` with the compiler's log.
-  GlProgram(const std::string& name, const char* vertex_source, const char* fragment_source);
+  /// Compiles and links the two stages, or loads the program from `cache` when it holds it (storing it there
+  /// after a compile). @throws RenderError naming `name` with the compiler's log.
+  GlProgram(const std::string& name, const char* vertex_source, const char* fragment_source,
+            const ProgramCache* cache = nullptr);
   ~GlProgram();
   GlProgram(GlProgram&& other) noexcept;
   GlProgram& operator=(GlProgram&& other) noexcept;

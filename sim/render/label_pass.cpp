@@ -11,7 +11,7 @@ namespace sim::render {
 void Renderer::Impl::renderLabels(const Camera& camera, Frame& frame, bool want_depth, bool want_labels) {
   const int w = camera.width(), h = camera.height();
   targets.ensureLabels(w, h);
-  if (!label) label.emplace("label", shaders::kLabelVertex, shaders::kLabelFragment);
+  if (!label) label.emplace("label", shaders::kLabelVertex, shaders::kLabelFragment, &program_cache);
   glBindFramebuffer(GL_FRAMEBUFFER, targets.label_fbo);
   glViewport(0, 0, w, h);
   glFrontFace(GL_CW);  // the flipped projection mirrors the winding

@@ -12,7 +12,8 @@ namespace sim::render {
 /// type 1 (SUB) and filtered with `bytes_per_pixel`; `swap16` first turns 16-bit samples big-endian. Large images
 /// are cut into a fixed number of segments, so that the bytes do not depend on the number of cores.
 /// `level` is the zlib level, 0 to 9.
-std::string subFilteredZlibStream(const std::uint8_t* data, int height, std::size_t row_bytes, int bytes_per_pixel,
-                                  bool swap16, int level);
+/// The stream is appended to `out`.
+void appendSubFilteredZlibStream(const std::uint8_t* data, int height, std::size_t row_bytes, int bytes_per_pixel,
+                                 bool swap16, int level, std::string& out);
 
 }  // namespace sim::render

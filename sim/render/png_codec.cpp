@@ -1,6 +1,7 @@
 #include "sim/render/png_codec.h"
 
 #include <png.h>
+#include <zlib.h>
 
 #include <csetjmp>
 #include <cstdio>
@@ -49,10 +50,11 @@ void checkImage(int width, int height, std::size_t values, std::size_t per_pixel
     throw RenderError("png compression_level: expected 0 to 9, got " + std::to_string(o.compression_level));
 }
 
-// Encodes rows in PNG sample order but for 16-bit endianness, which is swapped here.
-std::string encode(const std::uint8_t* data, int width, int height, int colour_type, int bit_depth,
-                   std::size_t row_bytes, const PngOptions& o) {
-  std::string out;
+// Encodes rows in PNG sample order (but for 16-bit endianness, which is swapped here) into `out`, replacing its
+// contents and keeping its capacity.
+void encode(const std::uint8_t* data, int width, int height, int colour_type, int bit_depth, std::size_t row_bytes,
+            const PngOptions& o, std::string& out) {
+  out.clear();
   std::vector<png_bytep> rows(o.sub_filter_only ? 0 : static_cast<std::size_t>(height));
   for (size_t y = 0; y < rows.size(); ++y) rows[y] = const_cast<png_bytep>(data + y * row_bytes);
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, onError, onWarning);
@@ -75,12 +77,17 @@ std::string encode(const std::uint8_t* data, int width, int height, int colour_t
   std::memcpy(&first, &probe, 1);
   const bool swap16 = bit_depth == 16 && first == 1;  // PNG is big-endian
   if (o.sub_filter_only) {
-    // the image data compressed on several threads, framed as one IDAT chunk by libpng
+    // the image data compressed on several threads straight into one IDAT chunk: length, type, data, CRC
     const int bytes_per_pixel = (bit_depth / 8) * (colour_type == PNG_COLOR_TYPE_RGB ? 3 : 1);
-    const std::string idat =
-        subFilteredZlibStream(data, height, row_bytes, bytes_per_pixel, swap16, o.compression_level);
-    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), reinterpret_cast<png_const_bytep>(idat.data()),
-                    idat.size());
+    const std::size_t chunk = out.size();
+    out.append("\0\0\0\0IDAT", 8);
+    appendSubFilteredZlibStream(data, height, row_bytes, bytes_per_pixel, swap16, o.compression_level, out);
+    const std::size_t length = out.size() - chunk - 8;
+    if (length > 0x7fffffffu) throw RenderError("png: image data over 2 GiB");
+    for (std::size_t k = 0; k < 4; ++k) out[chunk + k] = static_cast<char>((length >> (24 - 8 * k)) & 0xff);
+    const uLong crc = crc32(crc32(0, nullptr, 0), reinterpret_cast<const Bytef*>(out.data() + chunk + 4),
+                            static_cast<uInt>(length + 4));
+    for (int shift : {24, 16, 8, 0}) out += static_cast<char>((crc >> shift) & 0xff);
     png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
   } else {
     if (swap16) png_set_swap(png);
@@ -88,21 +95,32 @@ std::string encode(const std::uint8_t* data, int width, int height, int colour_t
     png_write_end(png, nullptr);
   }
   png_destroy_write_struct(&png, &info);
-  return out;
 }
 
 }  // namespace
 
-std::string encodePng(const RgbImage& image, const PngOptions& options) {
+void encodePng(const RgbImage& image, std::string& out, const PngOptions& options) {
   checkImage(image.width, image.height, image.pixels.size(), 3, options);
-  return encode(image.pixels.data(), image.width, image.height, PNG_COLOR_TYPE_RGB, 8,
-                static_cast<std::size_t>(image.width) * 3, options);
+  encode(image.pixels.data(), image.width, image.height, PNG_COLOR_TYPE_RGB, 8,
+         static_cast<std::size_t>(image.width) * 3, options, out);
+}
+
+void encodePng(const Image16& image, std::string& out, const PngOptions& options) {
+  checkImage(image.width, image.height, image.pixels.size(), 1, options);
+  encode(reinterpret_cast<const std::uint8_t*>(image.pixels.data()), image.width, image.height, PNG_COLOR_TYPE_GRAY,
+         16, static_cast<std::size_t>(image.width) * 2, options, out);
+}
+
+std::string encodePng(const RgbImage& image, const PngOptions& options) {
+  std::string out;
+  encodePng(image, out, options);
+  return out;
 }
 
 std::string encodePng(const Image16& image, const PngOptions& options) {
-  checkImage(image.width, image.height, image.pixels.size(), 1, options);
-  return encode(reinterpret_cast<const std::uint8_t*>(image.pixels.data()), image.width, image.height,
-                PNG_COLOR_TYPE_GRAY, 16, static_cast<std::size_t>(image.width) * 2, options);
+  std::string out;
+  encodePng(image, out, options);
+  return out;
 }
 
 DecodedPng decodePng(const std::string& bytes) {

@@ -21,6 +21,10 @@ struct PngOptions {
 std::string encodePng(const RgbImage& image, const PngOptions& options = {});
 /// A 16-bit greyscale PNG of `image` (depth in millimetres, or labels). @throws RenderError likewise.
 std::string encodePng(const Image16& image, const PngOptions& options = {});
+/// encodePng into `out`, replacing its contents and reusing its capacity: no allocation when images repeat.
+void encodePng(const RgbImage& image, std::string& out, const PngOptions& options = {});
+/// encodePng of a 16-bit image into `out`, likewise.
+void encodePng(const Image16& image, std::string& out, const PngOptions& options = {});
 
 /// A decoded PNG: every sample widened to 16 bits, rows top to bottom, channels interleaved.
 struct DecodedPng {

@@ -80,7 +80,8 @@ GlProgram& Renderer::Impl::sceneProgram(bool shadows) {
   auto& p = scene[shadows ? 1 : 0];
   if (!p) {
     const std::string d = shadows ? "#define SHADOWS 1\n" : "#define SHADOWS 0\n";
-    p.emplace("scene", shaders::kSceneVertex, shaders::withDefines(shaders::kSceneFragment, d).c_str());
+    p.emplace("scene", shaders::kSceneVertex, shaders::withDefines(shaders::kSceneFragment, d).c_str(),
+              &program_cache);
   }
   return *p;
 }
@@ -89,7 +90,8 @@ GlProgram& Renderer::Impl::groundProgram(bool shadows) {
   auto& p = ground_program[shadows ? 1 : 0];
   if (!p) {
     const std::string d = shadows ? "#define SHADOWS 1\n" : "#define SHADOWS 0\n";
-    p.emplace("ground", shaders::kGroundVertex, shaders::withDefines(shaders::kGroundFragment, d).c_str());
+    p.emplace("ground", shaders::kGroundVertex, shaders::withDefines(shaders::kGroundFragment, d).c_str(),
+              &program_cache);
   }
   return *p;
 }

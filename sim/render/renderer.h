@@ -21,7 +21,7 @@ namespace sim::render {
 struct RenderOptions {
   bool shadows = true;               ///< a shadow map from the directional light
   int samples = 4;                   ///< multisampling of the colour image: 1 (none) or 4
-  int shadow_map_size = 1024;        ///< shadow map side, texels, 256 to 8192
+  int shadow_map_size = 512;         ///< shadow map side, texels, 256 to 8192 (fitted around the shapes)
   bool ground = true;                ///< a checkered ground plane at z = ground_height (label 0; it has depth)
   double ground_height = 0.0;        ///< world z of the ground plane, metres
   double ground_half_size = 60.0;    ///< the ground square's half side, metres; fades into the horizon

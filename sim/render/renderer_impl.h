@@ -15,6 +15,7 @@
 #include "sim/render/gl_program.h"
 #include "sim/render/gpu_mesh.h"
 #include "sim/render/light_frame.h"
+#include "sim/render/program_cache.h"
 #include "sim/render/renderer.h"
 #include "sim/render/render_targets.h"
 
@@ -32,6 +33,7 @@ struct DrawShape {
 struct Renderer::Impl {
   RenderOptions options;
   GlContext context;
+  ProgramCache program_cache{context.description()};
   int link_count = 0;
   std::vector<PropDef> props;
   std::vector<GpuMesh> meshes;

@@ -9,7 +9,7 @@ namespace sim::render::shaders {
 extern const char* const kSceneVertex;
 /// Blinn-Phong with a directional light, hemisphere ambient and a PCF shadow lookup: the links.
 extern const char* const kSceneFragment;
-/// The ground grid at z = 0: checker coordinates, shadow lookup coordinates and fog per vertex.
+/// The ground grid (at its height): checker coordinates, shadow lookup coordinates and fog per vertex.
 extern const char* const kGroundVertex;
 /// The ground: a filtered checker lit from above, shadowed, fading into the horizon with distance.
 extern const char* const kGroundFragment;

@@ -99,6 +99,34 @@ TEST_CASE("the same render twice gives identical bytes, and so does one with ano
   }
 }
 
+TEST_CASE("a render from cached programs gives the same bytes as one compiled from source", "[render][cli]") {
+  TempDir dir;
+  const std::vector<std::string> args = {"render", "--qpos", "0.4,0.9,0.2", "--width", "320", "--height", "240"};
+  std::vector<std::string> bytes;
+  // compiled from source (the caches off), then twice from the caches (the first of which may fill them)
+  for (const char* cache_off : {"true", "", ""}) {
+    const std::string stem = dir.path() + "/run" + std::to_string(bytes.size());
+    std::vector<std::string> a = args;
+    a.insert(a.end(), {"--out", stem + ".png"});
+    const char* old = std::getenv("MESA_SHADER_CACHE_DISABLE");
+    const std::string saved = old ? old : "";
+    if (*cache_off)
+      setenv("MESA_SHADER_CACHE_DISABLE", cache_off, 1);
+    else
+      unsetenv("MESA_SHADER_CACHE_DISABLE");
+    const auto r = runCli(a);
+    if (old)
+      setenv("MESA_SHADER_CACHE_DISABLE", saved.c_str(), 1);
+    else
+      unsetenv("MESA_SHADER_CACHE_DISABLE");
+    INFO("MESA_SHADER_CACHE_DISABLE=" << cache_off << " stderr: " << r.err);
+    REQUIRE(r.exit_code == 0);
+    bytes.push_back(readFile(stem + ".png"));
+  }
+  CHECK(bytes[1] == bytes[0]);
+  CHECK(bytes[2] == bytes[0]);
+}
+
 TEST_CASE("render refuses an unwritable output path with exit 2 and writes nothing", "[render][cli]") {
   TempDir dir;
   const std::string blocker = dir.write("blocker", "a file, not a folder");
