@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <utility>
 
 namespace scenes {
 
@@ -105,29 +106,18 @@ PoseLog::PoseLog(LogSink& sink, std::size_t chunk_bytes) : PoseLog() {
   for (std::string* b : {&poses_csv_, &poses_jsonl_, &joints_csv_}) b->reserve(chunk_bytes + 4096);
 }
 
-void PoseLog::spill() {
-  if (poses_csv_.size() >= chunk_bytes_) {
-    sink_->write(LogStream::PosesCsv, poses_csv_);
-    poses_csv_.clear();
-  }
-  if (poses_jsonl_.size() >= chunk_bytes_) {
-    sink_->write(LogStream::PosesJsonl, poses_jsonl_);
-    poses_jsonl_.clear();
-  }
-  if (joints_csv_.size() >= chunk_bytes_) {
-    sink_->write(LogStream::JointsCsv, joints_csv_);
-    joints_csv_.clear();
-  }
+void PoseLog::spill(std::size_t threshold) {
+  for (auto [stream, text] : {std::pair{LogStream::PosesCsv, &poses_csv_}, std::pair{LogStream::PosesJsonl, &poses_jsonl_},
+                              std::pair{LogStream::JointsCsv, &joints_csv_}})
+    if (text->size() >= threshold) {
+      sink_->write(stream, *text);
+      text->clear();
+    }
 }
 
 void PoseLog::flush() {
   if (!sink_) return;
-  sink_->write(LogStream::PosesCsv, poses_csv_);
-  sink_->write(LogStream::PosesJsonl, poses_jsonl_);
-  sink_->write(LogStream::JointsCsv, joints_csv_);
-  poses_csv_.clear();
-  poses_jsonl_.clear();
-  joints_csv_.clear();
+  spill(0);
 }
 
 void PoseLog::addPose(const PoseRecord& r) {
@@ -201,7 +191,7 @@ void PoseLog::addPose(const PoseRecord& r) {
     fk[8].appendTo(j);
   }
   j += "}\n";
-  if (sink_) spill();
+  if (sink_) spill(chunk_bytes_);
 }
 
 void PoseLog::addJoint(const std::string& scene, const std::string& case_name, long step, double time,
@@ -224,7 +214,7 @@ void PoseLog::addJoint(const std::string& scene, const std::string& case_name, l
   c += ',';
   if (!std::isnan(target)) appendNumber(c, target);
   c += '\n';
-  if (sink_) spill();
+  if (sink_) spill(chunk_bytes_);
 }
 
 }  // namespace scenes

@@ -77,8 +77,8 @@ class PoseLog {
   const std::string& jointsCsv() const { return joints_csv_; }
 
  private:
-  // hands full buffers to the sink
-  void spill();
+  // hands every buffer holding at least `threshold` bytes to the sink
+  void spill(std::size_t threshold);
   std::string poses_csv_, poses_jsonl_, joints_csv_;
   // the time of the last row, which the other links of its step share
   double last_time_ = -1.0;

@@ -49,7 +49,7 @@ struct Checker {
     std::vector<std::string> movable;
     for (const int j : model.movableJoints()) movable.push_back(model.joints()[static_cast<std::size_t>(j)].name);
     std::vector<const JointCommand*> seen;
-    const auto check = [&](const std::vector<JointCommand>& list, const char* key) {
+    const auto check = [&](const std::vector<JointCommand>& list, const char* key, bool positions) {
       for (const JointCommand& cmd : list) {
         const std::string where = prefix + ": velocity." + key;
         const int ji = model.findJoint(cmd.joint);
@@ -67,15 +67,15 @@ struct Checker {
         if (!std::isfinite(cmd.value))
           fail(cmd.value_mark, where + ": joint '" + joint.name + "' value " + formatShortest(cmd.value) +
                                    " is not a finite number");
-        if (std::string(key) == "q" && joint.limited() && (cmd.value < joint.lower || cmd.value > joint.upper))
+        if (positions && joint.limited() && (cmd.value < joint.lower || cmd.value > joint.upper))
           fail(cmd.value_mark, where + ": joint '" + joint.name + "' value " + formatShortest(cmd.value) +
                                    " is outside its limits [" + formatShortest(joint.lower) + ", " +
                                    formatShortest(joint.upper) + "]");
       }
     };
-    check(c.velocities, "qvel");
-    check(c.holds, "q");
-    check(c.free, "free");
+    check(c.velocities, "qvel", false);
+    check(c.holds, "q", true);
+    check(c.free, "free", false);
   }
 
   void oneCase(const CaseDef& c) const {

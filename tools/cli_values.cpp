@@ -1,9 +1,5 @@
 #include "tools/cli_values.h"
 
-#include <cctype>
-#include <cmath>
-#include <cstdlib>
-
 #include "robot/kinematic_chain.h"
 #include "robot/toy_arm.h"
 #include "robot/urdf_loader.h"
