@@ -16,6 +16,7 @@ add_library(robosandbox_scenes STATIC
   scene_check.cpp
   toy_arm_job.cpp
   qpos_format.cpp
+  shortest_double.cpp
   pose_log.cpp
   trajectory.cpp
   scene_runner.cpp

@@ -1,5 +1,7 @@
 #include "scenes/pose_log.h"
 
+#include "scenes/shortest_double.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -22,9 +24,8 @@ void appendNumber(std::string& out, double v) {
     out += std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
     return;
   }
-  char buf[32];
-  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
-  out.append(buf, end);
+  char buf[kShortestDoubleBuffer];
+  out.append(buf, writeShortest(v, buf));
 }
 
 void appendJsonString(std::string& out, const std::string& text) {
@@ -69,7 +70,7 @@ void NumberText::set(double v) {
     std::memcpy(text, special, size);
     return;
   }
-  size = static_cast<unsigned char>(std::to_chars(text, text + sizeof text, v).ptr - text);
+  size = static_cast<unsigned char>(writeShortest(v, text) - text);
 }
 
 namespace {
@@ -86,18 +87,77 @@ void poseNumbers(const robot::Pose& X, double* v) {
   v[6] = r.z();
 }
 
-void appendJsonList(std::string& out, const NumberText* v, int n) {
-  out += '[';
-  for (int i = 0; i < n; ++i) {
-    if (i) out += ", ";
-    v[i].appendTo(out);
-  }
-  out += ']';
+// Row writers: each puts its text at p, which has room for it (see rowBound), and returns the end. Numbers are
+// copied in blocks of fixed size, which may write scratch past their end but within the row's room.
+template <std::size_t N>
+char* put(char* p, const char (&literal)[N]) {
+  std::memcpy(p, literal, N - 1);
+  return p + N - 1;
 }
+
+char* put(char* p, const NumberText& t) {
+  static_assert(sizeof t.text >= 32);
+  std::memcpy(p, t.text, 32);
+  return p + t.size;
+}
+
+char* putCsvField(char* p, const std::string& text) {
+  bool plain = true;
+  for (const char c : text) plain = plain && c != ',' && c != '"' && c != '\r' && c != '\n';
+  if (plain) {
+    std::memcpy(p, text.data(), text.size());
+    return p + text.size();
+  }
+  *p++ = '"';
+  for (const char c : text) {
+    if (c == '"') *p++ = '"';
+    *p++ = c;
+  }
+  *p++ = '"';
+  return p;
+}
+
+char* putJsonString(char* p, const std::string& text) {
+  *p++ = '"';
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && c != '"' && c != '\\') {
+      *p++ = c;
+      continue;
+    }
+    *p++ = '\\';
+    switch (c) {
+      case '"': *p++ = '"'; break;
+      case '\\': *p++ = '\\'; break;
+      case '\n': *p++ = 'n'; break;
+      case '\t': *p++ = 't'; break;
+      case '\r': *p++ = 'r'; break;
+      default:
+        p = put(p, "u00");
+        *p++ = "0123456789abcdef"[u >> 4];
+        *p++ = "0123456789abcdef"[u & 15];
+    }
+  }
+  *p++ = '"';
+  return p;
+}
+
+char* putList(char* p, const NumberText* v, int n) {
+  *p++ = '[';
+  for (int i = 0; i < n; ++i) {
+    if (i) p = put(p, ", ");
+    p = put(p, v[i]);
+  }
+  *p++ = ']';
+  return p;
+}
+
+// the room a row needs: its names escaped at worst (6 characters each), its numbers and their blocks, the keys
+std::size_t rowBound(std::size_t name_chars) { return 6 * name_chars + 24 * sizeof(NumberText::text) + 512; }
 
 }  // namespace
 
-PoseLog::PoseLog() : poses_csv_(kPoseLogCsvHeader), joints_csv_(kJointLogCsvHeader) {}
+PoseLog::PoseLog() : poses_csv_(kPoseLogCsvHeader), joints_csv_(kJointLogCsvHeader), row_(rowBound(64)) {}
 
 PoseLog::PoseLog(LogSink& sink, std::size_t chunk_bytes) : PoseLog() {
   sink_ = &sink;
@@ -120,9 +180,24 @@ void PoseLog::flush() {
   spill(0);
 }
 
+void PoseLog::setStepText(long step, double time) {
+  if (step == last_step_ && time == last_time_) return;
+  last_step_ = step;
+  last_time_ = time;
+  char* const t = last_step_text_.text;
+  last_step_text_.size = static_cast<unsigned char>(std::to_chars(t, t + sizeof last_step_text_.text, step).ptr - t);
+  last_time_text_.set(time);
+}
+
+char* PoseLog::rowSpace(std::size_t name_chars) {
+  const std::size_t need = rowBound(name_chars);
+  if (row_.size() < need) row_.resize(need);  // only for names longer than any before
+  return row_.data();
+}
+
 void PoseLog::addPose(const PoseRecord& r) {
   // the numbers of the row, each formatted once: the simulated pose, the analytic pose, the errors; the time
-  // once per step
+  // and step once per step
   double values[16];
   poseNumbers(*r.simulated, values);
   const bool has_fk = r.analytic != nullptr;
@@ -134,86 +209,86 @@ void PoseLog::addPose(const PoseRecord& r) {
   const int n = has_fk ? 16 : 7;
   NumberText num[16];
   for (int i = 0; i < n; ++i) num[i].set(values[i]);
-  if (r.time != last_time_) {
-    last_time_ = r.time;
-    last_time_text_.set(r.time);
-  }
-  char step_text[24];
-  const auto step_size =
-      static_cast<std::size_t>(std::to_chars(step_text, step_text + sizeof step_text, r.step).ptr - step_text);
+  setStepText(r.step, r.time);
   const NumberText& time = last_time_text_;
+  const NumberText& step = last_step_text_;
   const NumberText* sim = num;
   const NumberText* fk = num + 7;
+  char* const row = rowSpace(r.scene->size() + r.case_name->size() + r.link->size());
 
-  std::string& c = poses_csv_;
-  appendCsvField(c, *r.scene);
-  c += ',';
-  appendCsvField(c, *r.case_name);
-  c += ',';
-  c.append(step_text, step_size);
-  c += ',';
-  time.appendTo(c);
-  c += ',';
-  appendCsvField(c, *r.link);
+  char* p = putCsvField(row, *r.scene);
+  *p++ = ',';
+  p = putCsvField(p, *r.case_name);
+  *p++ = ',';
+  p = put(p, step);
+  *p++ = ',';
+  p = put(p, time);
+  *p++ = ',';
+  p = putCsvField(p, *r.link);
   for (int i = 0; i < 7; ++i) {
-    c += ',';
-    sim[i].appendTo(c);
+    *p++ = ',';
+    p = put(p, sim[i]);
   }
   for (int i = 0; i < 9; ++i) {  // the analytic pose and the two errors, empty without an analytic pose
-    c += ',';
-    if (has_fk) fk[i].appendTo(c);
+    *p++ = ',';
+    if (has_fk) p = put(p, fk[i]);
   }
-  c += '\n';
+  *p++ = '\n';
+  poses_csv_.append(row, p);
 
-  std::string& j = poses_jsonl_;
-  j += "{\"scene\": ";
-  appendJsonString(j, *r.scene);
-  j += ", \"case\": ";
-  appendJsonString(j, *r.case_name);
-  j += ", \"step\": ";
-  j.append(step_text, step_size);
-  j += ", \"time\": ";
-  time.appendTo(j);
-  j += ", \"link\": ";
-  appendJsonString(j, *r.link);
-  j += ", \"position\": ";
-  appendJsonList(j, sim, 3);
-  j += ", \"quaternion\": ";
-  appendJsonList(j, sim + 3, 4);
+  p = put(row, "{\"scene\": ");
+  p = putJsonString(p, *r.scene);
+  p = put(p, ", \"case\": ");
+  p = putJsonString(p, *r.case_name);
+  p = put(p, ", \"step\": ");
+  p = put(p, step);
+  p = put(p, ", \"time\": ");
+  p = put(p, time);
+  p = put(p, ", \"link\": ");
+  p = putJsonString(p, *r.link);
+  p = put(p, ", \"position\": ");
+  p = putList(p, sim, 3);
+  p = put(p, ", \"quaternion\": ");
+  p = putList(p, sim + 3, 4);
   if (has_fk) {
-    j += ", \"fk_position\": ";
-    appendJsonList(j, fk, 3);
-    j += ", \"fk_quaternion\": ";
-    appendJsonList(j, fk + 3, 4);
-    j += ", \"position_error_m\": ";
-    fk[7].appendTo(j);
-    j += ", \"rotation_error_rad\": ";
-    fk[8].appendTo(j);
+    p = put(p, ", \"fk_position\": ");
+    p = putList(p, fk, 3);
+    p = put(p, ", \"fk_quaternion\": ");
+    p = putList(p, fk + 3, 4);
+    p = put(p, ", \"position_error_m\": ");
+    p = put(p, fk[7]);
+    p = put(p, ", \"rotation_error_rad\": ");
+    p = put(p, fk[8]);
   }
-  j += "}\n";
+  p = put(p, "}\n");
+  poses_jsonl_.append(row, p);
   if (sink_) spill(chunk_bytes_);
 }
 
 void PoseLog::addJoint(const std::string& scene, const std::string& case_name, long step, double time,
                        const std::string& joint, double position, double velocity, double target) {
-  std::string& c = joints_csv_;
-  appendCsvField(c, scene);
-  c += ',';
-  appendCsvField(c, case_name);
-  c += ',';
-  char step_text[24];
-  c.append(step_text, std::to_chars(step_text, step_text + sizeof step_text, step).ptr);
-  c += ',';
-  appendNumber(c, time);
-  c += ',';
-  appendCsvField(c, joint);
-  c += ',';
-  appendNumber(c, position);
-  c += ',';
-  appendNumber(c, velocity);
-  c += ',';
-  if (!std::isnan(target)) appendNumber(c, target);
-  c += '\n';
+  setStepText(step, time);
+  NumberText num[3];
+  num[0].set(position);
+  num[1].set(velocity);
+  if (!std::isnan(target)) num[2].set(target);
+  char* p = rowSpace(scene.size() + case_name.size() + joint.size());
+  char* const row = p;
+  p = putCsvField(p, scene);
+  *p++ = ',';
+  p = putCsvField(p, case_name);
+  *p++ = ',';
+  p = put(p, last_step_text_);
+  *p++ = ',';
+  p = put(p, last_time_text_);
+  *p++ = ',';
+  p = putCsvField(p, joint);
+  for (const NumberText& t : num) {
+    *p++ = ',';
+    p = put(p, t);
+  }
+  *p++ = '\n';
+  joints_csv_.append(row, p);
   if (sink_) spill(chunk_bytes_);
 }
 

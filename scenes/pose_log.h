@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "robot/pose.h"
+#include "scenes/shortest_double.h"
 
 namespace scenes {
 
@@ -32,12 +33,10 @@ struct PoseRecord {
 
 /// A number's log text, formatted once for both logs: what appendNumber writes.
 struct NumberText {
-  char text[32];           ///< the characters, not NUL-terminated
+  char text[kShortestDoubleBuffer];  ///< the characters, not NUL-terminated (and scratch after them)
   unsigned char size = 0;  ///< how many of them
   /// Formats `v`.
   void set(double v);
-  /// Appends the text to `out`.
-  void appendTo(std::string& out) const { out.append(text, size); }
 };
 
 /// The three texts of a pose log.
@@ -79,10 +78,16 @@ class PoseLog {
  private:
   // hands every buffer holding at least `threshold` bytes to the sink
   void spill(std::size_t threshold);
+  // the texts of the step and time of the rows to come
+  void setStepText(long step, double time);
+  // room for one row whose names have `name_chars` characters in all
+  char* rowSpace(std::size_t name_chars);
   std::string poses_csv_, poses_jsonl_, joints_csv_;
-  // the time of the last row, which the other links of its step share
+  std::vector<char> row_;  // a row as it is put together
+  // the time and step of the last row, which the other links of its step share
   double last_time_ = -1.0;
-  NumberText last_time_text_;
+  long last_step_ = -1;
+  NumberText last_time_text_, last_step_text_;
   LogSink* sink_ = nullptr;
   std::size_t chunk_bytes_ = 0;
 };
