@@ -204,6 +204,7 @@ class Batch {
       if (options_.snapshots) control.snapshot = options_.snapshots(p->scene, *p->model, folder);
       const SceneOutcome o = runScene(p->scene, *p->model, log, control);
       r.steps = o.steps;
+      files->checkWrites();  // a failed write ends the scene as an error, the moment it happened
       if (o.interrupted) {
         r.status = SceneStatus::Interrupted;
         discard();

@@ -19,8 +19,12 @@ void LogFiles::write(LogStream stream, std::string_view text) noexcept {
   }
 }
 
-std::vector<std::string> LogFiles::commit() {
+void LogFiles::checkWrites() const {
   if (!error_.empty()) throw OutputError(error_);
+}
+
+std::vector<std::string> LogFiles::commit() {
+  checkWrites();
   std::vector<std::string> paths;
   for (auto& f : files_) {
     if (!f) continue;

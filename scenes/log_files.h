@@ -21,6 +21,10 @@ class LogFiles : public LogSink {
 
   /// Appends a chunk; after a failed write it keeps the first error and drops the rest.
   void write(LogStream stream, std::string_view text) noexcept override;
+  /// Whether a write has failed.
+  bool failed() const noexcept override { return !error_.empty(); }
+  /// @throws OutputError with the first write error, if one failed.
+  void checkWrites() const;
   /// Renames the finished files into place, in stream order, and returns their paths.
   /// @throws OutputError with the first write error, or naming the file that cannot be committed.
   std::vector<std::string> commit();

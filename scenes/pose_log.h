@@ -49,6 +49,8 @@ class LogSink {
   virtual ~LogSink() = default;
   /// Takes the next chunk of `stream`.
   virtual void write(LogStream stream, std::string_view text) noexcept = 0;
+  /// Whether a write has failed (the logs can no longer be complete): a run stops at its next logged step.
+  virtual bool failed() const noexcept { return false; }
 };
 
 /// Text buffers of one scene's logs: kept whole in memory, or, with a sink, handed to it whenever a buffer
@@ -63,6 +65,8 @@ class PoseLog {
   explicit PoseLog(LogSink& sink, std::size_t chunk_bytes = std::size_t{1} << 18);
   /// Hands every buffered text to the sink, if there is one.
   void flush();
+  /// Whether the sink has failed to take some text (never without a sink).
+  bool failed() const noexcept { return sink_ != nullptr && sink_->failed(); }
   /// Appends one link pose to the CSV and JSON Lines buffers.
   void addPose(const PoseRecord& r);
   /// Appends one joint's state: position (rad or m), velocity (rad/s or m/s) and the motor target (NaN: none).

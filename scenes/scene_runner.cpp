@@ -104,7 +104,10 @@ class CaseRun {
         world.trackMotorTargets(state_.q_ref, state_.qdot_ref);
       }
       const bool last = step == c_.steps;
-      if (last || (c_.log_every > 0 && step % c_.log_every == 0)) logState(world, step, step * dt, out);
+      if (last || (c_.log_every > 0 && step % c_.log_every == 0)) {
+        logState(world, step, step * dt, out);
+        if (log_.failed()) return out;
+      }
       if (control_.snapshot && (snapshotDue(c_, step, dt) || (last && c_.snapshot_at_end)))
         control_.snapshot(c_, step, world.readLinkPoses(), world.readBodyPoses());
       if (c_.mode == CaseMode::Drive && out.settle_time < 0 && settled(world, out.target))
@@ -238,14 +241,18 @@ SceneOutcome runScene(const SceneDef& scene, const robot::Model& model, PoseLog&
       outcome.rotation_error = maxOf(outcome.rotation_error, co.rotation_error);
     }
     all_passed = all_passed && co.passed(c.tolerance);
-    const bool interrupted = co.final_X_WL.empty() && !co.diverged;
+    const bool stopped = co.final_X_WL.empty() && !co.diverged;
     outcome.cases.push_back(std::move(co));
-    if (interrupted) {
+    if (log.failed()) {
+      outcome.log_failed = true;
+      break;
+    }
+    if (stopped) {
       outcome.interrupted = true;
       break;
     }
   }
-  outcome.passed = all_passed && !outcome.interrupted;
+  outcome.passed = all_passed && !outcome.interrupted && !outcome.log_failed;
   return outcome;
 }
 

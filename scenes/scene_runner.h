@@ -41,6 +41,7 @@ struct SceneOutcome {
   double position_error = 0;     ///< m, largest over checked cases
   double rotation_error = 0;     ///< rad, likewise
   bool interrupted = false;      ///< a stop was requested before the scene finished
+  bool log_failed = false;       ///< the log's sink failed (a full disk, say), so the run stopped there
   bool passed = false;           ///< every case passed and the scene was not interrupted
 };
 
@@ -56,7 +57,8 @@ struct RunControl {
 };
 
 /// Runs every case of `scene` on `model` (already checked with checkSceneAgainstModel), appending the logs the
-/// scene's output section asks for to `log`. The toy arm is also checked against its closed-form T(q).
+/// scene's output section asks for to `log`. The toy arm is also checked against its closed-form T(q). A log whose
+/// sink fails stops the run at its next logged step (SceneOutcome::log_failed).
 /// @throws sim::SimError or robot::ModelError for a world the scene cannot build (bad bodies, bad world values).
 SceneOutcome runScene(const SceneDef& scene, const robot::Model& model, PoseLog& log, const RunControl& control = {});
 

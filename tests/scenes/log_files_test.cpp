@@ -104,3 +104,20 @@ TEST_CASE("stale temporaries of a killed run are swept and nothing else is", "[s
   CHECK(fs::exists(keep3));
   CHECK_NOTHROW(scenes::removeStaleTemporaries((dir.path() / "missing").string()));
 }
+
+TEST_CASE("a scene run stops at the next logged step once its log sink has failed", "[scenes][log]") {
+  // a sink that takes the first chunk and fails from the second on, as a disk that fills up
+  struct FillingSink : scenes::LogSink {
+    int writes = 0;
+    void write(scenes::LogStream, std::string_view) noexcept override { ++writes; }
+    bool failed() const noexcept override { return writes > 1; }
+  } sink;
+  scenes::PoseLog log(sink, 4096);
+  const scenes::SceneOutcome o = scenes::runScene(loggedScene(), robot::toyArmModel(), log);
+  CHECK(o.log_failed);
+  CHECK_FALSE(o.passed);
+  CHECK_FALSE(o.interrupted);
+  // 4 KB hold a few logged steps of the first case (one per step): it stops within them, not after 720 steps
+  CHECK(o.steps < 20);
+  CHECK(o.cases.size() == 1);
+}

@@ -1,7 +1,9 @@
 #include "cli_runner.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -59,6 +61,43 @@ CliResult runCli(const std::vector<std::string>& args, const std::string& cwd) {
   const int rc = posix_spawn(&pid, ROBOSANDBOX_CLI, &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) throw std::runtime_error("cannot start " ROBOSANDBOX_CLI);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+  }
+  CliResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = readFile(out_path);
+  r.err = readFile(err_path);
+  return r;
+}
+
+CliResult runCliWithFileLimit(const std::vector<std::string>& args, std::size_t max_file_bytes) {
+  TempDir capture;
+  const std::string out_path = capture.path() + "/stdout", err_path = capture.path() + "/stderr";
+  std::vector<std::string> argv_s = {ROBOSANDBOX_CLI};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  // the captures are opened before the limit applies, so that they are not limited
+  const int in = open("/dev/null", O_RDONLY), out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644),
+            err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (in < 0 || out < 0 || err < 0) throw std::runtime_error("cannot open the captures");
+  const pid_t pid = fork();
+  if (pid == 0) {  // only async-signal-safe calls until exec
+    dup2(in, 0);
+    dup2(out, 1);
+    dup2(err, 2);
+    signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{static_cast<rlim_t>(max_file_bytes), static_cast<rlim_t>(max_file_bytes)};
+    setrlimit(RLIMIT_FSIZE, &limit);
+    execve(ROBOSANDBOX_CLI, argv.data(), environ);
+    _exit(127);
+  }
+  close(in);
+  close(out);
+  close(err);
+  if (pid < 0) throw std::runtime_error("cannot start " ROBOSANDBOX_CLI);
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
   }

@@ -1,6 +1,7 @@
 // Runs the robosandbox executable as a child process and captures what it prints, for the CLI tests.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,10 @@ struct CliResult {
 
 /// Runs ROBOSANDBOX_CLI with `args` in the working directory `cwd` (empty: the current one), stdin empty.
 CliResult runCli(const std::vector<std::string>& args, const std::string& cwd = "");
+
+/// Runs ROBOSANDBOX_CLI with `args` as runCli does, but with files limited to `max_file_bytes` (RLIMIT_FSIZE,
+/// SIGXFSZ ignored): a write past it fails with EFBIG, as on a full disk.
+CliResult runCliWithFileLimit(const std::vector<std::string>& args, std::size_t max_file_bytes);
 
 /// A fresh empty directory under the system's temporary folder; removed by the destructor.
 class TempDir {

@@ -184,6 +184,38 @@ TEST_CASE("run exits 2 naming the path when the pose logs cannot be written, lea
   CHECK_FALSE(std::filesystem::exists(dir.path() + "/blocker/logs"));
 }
 
+TEST_CASE("run stops a scene at the write that fails on a full disk, names the file and leaves nothing of it",
+          "[tools][cli][sim]") {
+  TempDir dir;
+  // 40,000 steps logged every step would write some 300 MB; the files may hold 256 KB each
+  const std::string big = dir.write("big.yaml",
+                                    "name: big\nrobot: {urdf: toy_arm}\ncases:\n"
+                                    "  - {name: a, drive: [1, 0.5, 0.2], steps: 20000, log_every: 1}\n"
+                                    "  - {name: b, drive: [2, 0.5, 0.2], steps: 20000, log_every: 1}\n");
+  const std::string small = dir.write("small.yaml",
+                                      "name: small\nrobot: {urdf: toy_arm}\ncases:\n"
+                                      "  - {name: a, drive: [1, 0.5, 0.2], steps: 48, log_every: 24}\n");
+  const auto r = tools_test::runCliWithFileLimit({"run", big, small, "--out", dir.path() + "/out", "-j", "1"}, 256 << 10);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains(dir.path() + "/out/big/poses") && Contains("write failed"));
+  CHECK_FALSE(std::filesystem::exists(dir.path() + "/out/big"));
+  // the other scene is complete
+  CHECK(std::filesystem::exists(dir.path() + "/out/small/summary.json"));
+  CHECK(std::filesystem::exists(dir.path() + "/out/small/poses.csv"));
+  // the summary row of the failed scene: it stopped within the first few hundred steps, not after 40,000
+  std::istringstream table(r.out);
+  long steps = -1;
+  for (std::string line; std::getline(table, line);)
+    if (line.rfind("big ", 0) == 0) {
+      std::istringstream row(line);
+      std::string name;
+      int cases = 0;
+      row >> name >> cases >> steps;
+    }
+  CHECK(steps >= 0);
+  CHECK(steps < 2000);
+}
+
 TEST_CASE("an unknown subcommand or option exits 2 with one line, and --help exits 0", "[tools][cli]") {
   const auto bad = runCli({"fly"});
   CHECK(bad.exit_code == 2);
