@@ -27,6 +27,8 @@ add_library(robosandbox_render STATIC
   program_cache.cpp
   png_codec.cpp
   parallel_deflate.cpp
+  fast_deflate.cpp
+  huffman_lengths.cpp
   label_preview.cpp
   caption_font.cpp
   contact_sheet.cpp

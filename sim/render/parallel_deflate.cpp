@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <array>
+#include <string>
 #include <thread>
 #include <vector>
 
+#include "sim/render/fast_deflate.h"
 #include "sim/render/render_error.h"
 
 namespace sim::render {
@@ -14,34 +16,59 @@ namespace {
 
 constexpr int kSegments = 4;                          // fixed, so that the output is the same on any machine
 constexpr std::size_t kParallelFrom = 256u << 10;     // filtered bytes from which segments pay off
+constexpr int kFastLevel = 1;                         // the level FastDeflate stands for
+
+// One row's SUB filter: each byte minus the byte one pixel (B bytes) to its left, the first pixel as it is;
+// with kSwap16 the 16-bit samples are read with their two bytes swapped (big-endian out).
+template <int B, bool kSwap16>
+void filterRow(const std::uint8_t* __restrict r, std::size_t row_bytes, std::uint8_t* __restrict o) {
+  const std::size_t head = std::min<std::size_t>(B, row_bytes);
+  if constexpr (kSwap16) {
+    for (std::size_t i = 0; i < head; ++i) o[i] = r[i ^ 1];
+    for (std::size_t i = B; i + 1 < row_bytes; i += 2) {
+      o[i] = static_cast<std::uint8_t>(r[i + 1] - r[i + 1 - B]);
+      o[i + 1] = static_cast<std::uint8_t>(r[i] - r[i - B]);
+    }
+  } else {
+    for (std::size_t i = 0; i < head; ++i) o[i] = r[i];
+    for (std::size_t i = B; i < row_bytes; ++i) o[i] = static_cast<std::uint8_t>(r[i] - r[i - B]);
+  }
+}
 
 // Filters rows [first, last) into `o`, (last - first) * (row_bytes + 1) bytes: per row one filter byte (1, SUB),
-// then each byte minus the byte one pixel to its left; `swap16` reads 16-bit samples with their bytes swapped.
+// then the filtered row; `swap16` reads 16-bit samples with their bytes swapped.
 void filterRows(const std::uint8_t* data, int first, int last, std::size_t row_bytes, int bpp, bool swap16,
                 std::uint8_t* o) {
-  const auto b = static_cast<std::size_t>(bpp);
-  const std::size_t flip = swap16 ? 1 : 0;
-  for (int y = first; y < last; ++y) {
+  for (int y = first; y < last; ++y, o += row_bytes + 1) {
     const std::uint8_t* r = data + static_cast<std::size_t>(y) * row_bytes;
-    *o++ = 1;
-    for (std::size_t i = 0; i < b && i < row_bytes; ++i) *o++ = r[i ^ flip];
-    if (flip)
-      for (std::size_t i = b; i < row_bytes; ++i) *o++ = static_cast<std::uint8_t>(r[i ^ 1] - r[(i - b) ^ 1]);
+    *o = 1;
+    if (swap16 && bpp == 2)
+      filterRow<2, true>(r, row_bytes, o + 1);
+    else if (bpp == 3)
+      filterRow<3, false>(r, row_bytes, o + 1);
+    else if (bpp == 2)
+      filterRow<2, false>(r, row_bytes, o + 1);
+    else if (bpp == 1)
+      filterRow<1, false>(r, row_bytes, o + 1);
+    else if (bpp == 4)
+      filterRow<4, false>(r, row_bytes, o + 1);
     else
-      for (std::size_t i = b; i < row_bytes; ++i) *o++ = static_cast<std::uint8_t>(r[i] - r[i - b]);
+      filterRow<6, false>(r, row_bytes, o + 1);  // the only other size appendSubFilteredZlibStream() lets through
   }
 }
 
 // One segment's filtered rows and their raw deflate, ended by a sync flush (or by the final block when `last`),
-// with its Adler-32. Kept from call to call with its zlib stream: allocating them anew costs more than the
-// compression on a machine where fresh pages are dear.
+// with its Adler-32. Kept from call to call with its compressor: allocating them anew costs more than the
+// compression on a machine where fresh pages are dear. Level 1 uses FastDeflate, the others zlib.
 struct Segment {
   std::vector<std::uint8_t> filtered;
   std::string deflated;
   uLong adler = 1;
   bool ok = false;
+  bool fast = false;  // FastDeflate rather than zlib
+  FastDeflate fast_deflate;
   z_stream z{};
-  int level = -1;  // the level the stream was set up for; -1: none
+  int level = -1;  // the level the zlib stream was set up for; -1: none
 
   Segment() = default;
   Segment(const Segment&) = delete;
@@ -55,6 +82,13 @@ struct Segment {
 // the memory comes from its heap (see reserveRenderHeap) and the workers only fill it.
 void prepare(Segment& s, int level, std::size_t filtered_bytes) {
   s.ok = false;
+  s.fast = level == kFastLevel;
+  if (s.fast) {
+    s.filtered.resize(filtered_bytes);
+    s.deflated.reserve(FastDeflate::bound(filtered_bytes));
+    s.ok = true;
+    return;
+  }
   if (s.level != level) {
     if (s.level >= 0) deflateEnd(&s.z);
     s.z = z_stream{};
@@ -71,6 +105,12 @@ void prepare(Segment& s, int level, std::size_t filtered_bytes) {
 
 void compress(Segment& s, bool last) {
   if (!s.ok) return;
+  if (s.fast) {
+    s.deflated.clear();
+    s.fast_deflate.compress(s.filtered.data(), s.filtered.size(), last, s.deflated);
+    s.adler = adler32(1, s.filtered.data(), static_cast<uInt>(s.filtered.size()));
+    return;
+  }
   z_stream& z = s.z;
   z.next_in = s.filtered.data();
   z.avail_in = static_cast<uInt>(s.filtered.size());
@@ -89,6 +129,11 @@ thread_local std::array<Segment, kSegments> t_segments;
 
 void appendSubFilteredZlibStream(const std::uint8_t* data, int height, std::size_t row_bytes, int bpp,
                                  bool swap16, int level, std::string& out) {
+  // checked here, before any worker runs: the filter has a loop for each of these pixel sizes
+  const bool supported = swap16 ? bpp == 2 : (bpp >= 1 && bpp <= 4) || bpp == 6;
+  if (!supported)
+    throw RenderError("png: unsupported pixel size: expected 1, 2, 3, 4 or 6 bytes, got " + std::to_string(bpp) +
+                      (swap16 ? " with 16-bit samples" : ""));
   const std::size_t total = static_cast<std::size_t>(height) * (row_bytes + 1);
   const int n = total >= kParallelFrom ? std::min(kSegments, height) : 1;
   std::array<Segment, kSegments>& segments = t_segments;

@@ -11,7 +11,9 @@ namespace sim::render {
 
 /// How PNGs are compressed. Validated by the encoders.
 struct PngOptions {
-  int compression_level = 1;  ///< zlib level 0 (none) to 9 (smallest); 1 is about 4x faster than the default 6
+  /// zlib level 0 (none) to 9 (smallest); 1 is about 4x faster than the default 6, and with sub_filter_only
+  /// twice as fast again (FastDeflate in place of zlib, slightly smaller)
+  int compression_level = 1;
   /// The SUB row filter alone, compressed in four segments on up to four threads (fast); false lets libpng
   /// choose a filter per row on one thread (smaller files).
   bool sub_filter_only = true;
