@@ -11,6 +11,7 @@ add_executable(robosandbox_bench
   world_bench.cpp
   batch_bench.cpp
   render_bench.cpp
+  mujoco_bench.cpp
   jacobian_bench.cpp
 )
 target_link_libraries(robosandbox_bench PRIVATE robosandbox::robot robosandbox::sim robosandbox::scenes benchmark::benchmark
