@@ -159,11 +159,34 @@ std::size_t rowBound(std::size_t name_chars) { return 6 * name_chars + 24 * size
 
 PoseLog::PoseLog() : poses_csv_(kPoseLogCsvHeader), joints_csv_(kJointLogCsvHeader), row_(rowBound(64)) {}
 
+namespace {
+
+// the buffers of the last streaming log the thread finished: taken by its next one
+thread_local std::string t_spare_buffers[3];
+
+}  // namespace
+
 PoseLog::PoseLog(LogSink& sink, std::size_t chunk_bytes) : PoseLog() {
   sink_ = &sink;
   chunk_bytes_ = chunk_bytes;
   // room for a chunk and the row that passes it, so the buffers never grow
-  for (std::string* b : {&poses_csv_, &poses_jsonl_, &joints_csv_}) b->reserve(chunk_bytes + 4096);
+  std::string* buffers[3] = {&poses_csv_, &poses_jsonl_, &joints_csv_};
+  for (int i = 0; i < 3; ++i) {
+    std::string& spare = t_spare_buffers[i];
+    if (spare.capacity() >= chunk_bytes + 4096) {
+      spare.assign(*buffers[i]);  // the header, if any
+      buffers[i]->swap(spare);
+      spare = std::string();
+    }
+    buffers[i]->reserve(chunk_bytes + 4096);
+  }
+}
+
+PoseLog::~PoseLog() {
+  if (!sink_) return;  // an in-memory log's buffers are as large as the whole log: not kept
+  std::string* buffers[3] = {&poses_csv_, &poses_jsonl_, &joints_csv_};
+  for (int i = 0; i < 3; ++i)
+    if (buffers[i]->capacity() > t_spare_buffers[i].capacity()) t_spare_buffers[i].swap(*buffers[i]);
 }
 
 void PoseLog::spill(std::size_t threshold) {

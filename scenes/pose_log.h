@@ -62,7 +62,13 @@ class PoseLog {
   PoseLog();
   /// Hands the text to `sink` (which must outlive the log) in chunks of about `chunk_bytes`; call flush() at
   /// the end. The accessors then return only the text not yet handed over.
+  /// The buffers come from the last streaming log this thread finished, if any, so that a worker running scene
+  /// after scene reuses the same memory instead of faulting in fresh pages for every scene.
   explicit PoseLog(LogSink& sink, std::size_t chunk_bytes = std::size_t{1} << 18);
+  /// A streaming log leaves its buffers to the thread's next one.
+  ~PoseLog();
+  PoseLog(PoseLog&&) = default;
+  PoseLog& operator=(PoseLog&&) = default;
   /// Hands every buffered text to the sink, if there is one.
   void flush();
   /// Whether the sink has failed to take some text (never without a sink).

@@ -121,3 +121,19 @@ TEST_CASE("a scene run stops at the next logged step once its log sink has faile
   CHECK(o.steps < 20);
   CHECK(o.cases.size() == 1);
 }
+
+TEST_CASE("a streaming pose log takes over the buffers of the thread's last one, headers in place", "[scenes][log]") {
+  CollectingSink sink;
+  const char* first_buffer = nullptr;
+  {
+    scenes::PoseLog log(sink, 8192);
+    scenes::runScene(loggedScene(), robot::toyArmModel(), log);
+    log.flush();
+    first_buffer = log.posesCsv().data();
+  }
+  scenes::PoseLog next(sink, 8192);
+  CHECK(next.posesCsv().data() == first_buffer);  // the same memory, no fresh pages
+  CHECK(next.posesCsv() == scenes::kPoseLogCsvHeader);
+  CHECK(next.jointsCsv() == scenes::kJointLogCsvHeader);
+  CHECK(next.posesJsonl().empty());
+}
