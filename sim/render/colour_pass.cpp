@@ -1,5 +1,6 @@
-// The shaded image: the shadow map from the light, then the shapes, the ground and the sky, multisampled and
-// resolved by a shader, read back as RGB rows top first (the pass draws upside down, see flippedClipFromWorld).
+// The shaded image: the shadow map from the light, then the shapes, the ground and the sky (multisampled: the
+// shapes alone, over a single-sampled ground and sky), resolved by a shader, read back as RGB rows top first (the
+// pass draws upside down, see flippedClipFromWorld).
 #include <GL/gl.h>
 
 #include <algorithm>
@@ -15,7 +16,7 @@ const Eigen::Vector3d kHorizonColour(0.86, 0.89, 0.93);
 // as in the scene shader: the hemisphere ambient on an upward face, and the light's colour
 const Eigen::Vector3d kAmbientUp(0.42, 0.45, 0.50);
 const Eigen::Vector3d kLightColour(1.0, 0.98, 0.94);
-constexpr GLint kShadowUnit = 0, kSamplesUnit = 1;
+constexpr GLint kShadowUnit = 0, kSamplesUnit = 1, kBackdropUnit = 2;
 
 }  // namespace
 
@@ -53,16 +54,16 @@ void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
     backdrop.prepareColourGround(options.ground_half_size, options.ground_height,
                                  shadows ? shadowFootprint(light, options.ground_height) : Aabb{});
 
-  // colour pass: shapes first, then the ground around them, then the sky where it shows
-  glBindFramebuffer(GL_FRAMEBUFFER, targets.colour_fbo);
+  // With multisampling, the ground and sky (most of the frame) are drawn single-sampled into the backdrop
+  // target and only the shapes into the multisampled one, cut off at the ground, then laid over the backdrop by
+  // their coverage: the same image as all of it multisampled (the shapes' edges are what needs the samples; the
+  // ground's checker is filtered in its shader), at a fraction of llvmpipe's per-sample cost. Without, or with
+  // the eye below the ground: shapes first, then the ground around them, then the sky where it shows.
+  const bool layered = options.samples > 1 && (!options.ground || eye.z() > options.ground_height);
   glViewport(0, 0, w, h);
   glFrontFace(GL_CW);  // the flipped projection mirrors the winding
-  glClearColor(static_cast<float>(kHorizonColour.x()), static_cast<float>(kHorizonColour.y()),
-               static_cast<float>(kHorizonColour.z()), 1.0f);
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glActiveTexture(GL_TEXTURE0 + kShadowUnit);
   glBindTexture(GL_TEXTURE_2D, shadows ? targets.shadow_map : 0);
   const float normal_offset = static_cast<float>(1.5 * light.texel(options.shadow_map_size));
@@ -74,56 +75,94 @@ void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
     setUniform(p.uniform("u_light_from_world"), light.texture_from_world);
     glUniform1f(p.uniform("u_normal_offset"), normal_offset);
   };
-  GlProgram& lit = sceneProgram(shadows);
-  common(lit);
-  setUniform(lit.uniform("u_to_light"), to_light);
-  drawShapes(lit, false);
-  if (options.ground) {
-    // the ground faces up: its lighting is the same everywhere but for the shadow, looked up only where the
-    // shadow map reaches
-    const double g = options.ground_half_size;
-    for (bool lookup : {true, false}) {
-      if (lookup && !shadows) continue;
-      GlProgram& p = groundProgram(lookup);
-      common(p);
-      setUniform(p.uniform("u_ambient"), kAmbientUp);
-      setUniform(p.uniform("u_direct"), Eigen::Vector3d(0.72 * to_light.z() * kLightColour));
-      setUniform(p.uniform("u_horizon_colour"), kHorizonColour);
-      glUniform2f(p.uniform("u_fog_range"), static_cast<float>(0.35 * g), static_cast<float>(0.95 * g));
-      if (lookup)
-        backdrop.drawShadowedGround();
-      else
-        backdrop.drawOpenGround();
+  auto clear = [&](float r, float g, float b, float a) {
+    glClearColor(r, g, b, a);
+    glDepthFunc(GL_LESS);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  };
+  auto drawLitShapes = [&](bool cut_at_ground) {
+    GlProgram& lit = sceneProgram(shadows);
+    common(lit);
+    setUniform(lit.uniform("u_to_light"), to_light);
+    // far below everything when not cutting: llvmpipe clips by a written gl_ClipDistance even when disabled
+    glUniform1f(lit.uniform("u_clip_height"), cut_at_ground ? static_cast<float>(options.ground_height) : -1e30f);
+    if (cut_at_ground) glEnable(GL_CLIP_DISTANCE0);
+    drawShapes(lit, false);
+    if (cut_at_ground) glDisable(GL_CLIP_DISTANCE0);
+  };
+  auto drawGroundAndSky = [&] {
+    if (options.ground) {
+      // the ground faces up: its lighting is the same everywhere but for the shadow, looked up only where the
+      // shadow map reaches
+      const double g = options.ground_half_size;
+      for (bool lookup : {true, false}) {
+        if (lookup && !shadows) continue;
+        GlProgram& p = groundProgram(lookup);
+        common(p);
+        setUniform(p.uniform("u_ambient"), kAmbientUp);
+        setUniform(p.uniform("u_direct"), Eigen::Vector3d(0.72 * to_light.z() * kLightColour));
+        setUniform(p.uniform("u_horizon_colour"), kHorizonColour);
+        glUniform2f(p.uniform("u_fog_range"), static_cast<float>(0.35 * g), static_cast<float>(0.95 * g));
+        if (lookup)
+          backdrop.drawShadowedGround();
+        else
+          backdrop.drawOpenGround();
+      }
     }
+    // the sky sits exactly on the far plane (depth 1, as cleared)
+    const Eigen::Matrix4d world_from_clip = clip_from_world.inverse();
+    backdrop.prepareSky(world_from_clip, eye);
+    if (!sky) sky.emplace("sky", shaders::kSkyVertex, shaders::kSkyFragment, &program_cache);
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    sky->use();
+    setUniform(sky->uniform("u_world_from_clip"), world_from_clip);
+    setUniform(sky->uniform("u_eye"), eye);
+    setUniform(sky->uniform("u_sky_colour"), kSkyColour);
+    setUniform(sky->uniform("u_horizon_colour"), kHorizonColour);
+    backdrop.drawSky();
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
+  };
+  const auto horizon = kHorizonColour.cast<float>();
+  if (layered) {
+    glBindFramebuffer(GL_FRAMEBUFFER, targets.backdrop_fbo);
+    clear(horizon.x(), horizon.y(), horizon.z(), 1.0f);
+    drawGroundAndSky();
+    glBindFramebuffer(GL_FRAMEBUFFER, targets.colour_fbo);
+    clear(0.0f, 0.0f, 0.0f, 0.0f);
+    drawLitShapes(options.ground);
+  } else {
+    glBindFramebuffer(GL_FRAMEBUFFER, targets.colour_fbo);
+    clear(horizon.x(), horizon.y(), horizon.z(), 1.0f);
+    drawLitShapes(false);
+    drawGroundAndSky();
   }
-  // the sky sits exactly on the far plane (depth 1, as cleared)
-  const Eigen::Matrix4d world_from_clip = clip_from_world.inverse();
-  backdrop.prepareSky(world_from_clip, eye);
-  if (!sky) sky.emplace("sky", shaders::kSkyVertex, shaders::kSkyFragment, &program_cache);
-  glDepthFunc(GL_LEQUAL);
-  glDepthMask(GL_FALSE);
-  sky->use();
-  setUniform(sky->uniform("u_world_from_clip"), world_from_clip);
-  setUniform(sky->uniform("u_eye"), eye);
-  setUniform(sky->uniform("u_sky_colour"), kSkyColour);
-  setUniform(sky->uniform("u_horizon_colour"), kHorizonColour);
-  backdrop.drawSky();
-  glDepthMask(GL_TRUE);
-  glDepthFunc(GL_LESS);
   glFrontFace(GL_CCW);
 
-  // resolve the samples with a shader (a blit costs more in llvmpipe), then read the rows, already top first
+  // resolve the samples with a shader (a blit costs more in llvmpipe), over the backdrop when layered, then read
+  // the rows, already top first
   GLuint read_fbo = targets.colour_fbo;
   if (options.samples > 1) {
-    if (!resolve) resolve.emplace("resolve", shaders::kResolveVertex, shaders::kResolveFragment, &program_cache);
+    std::optional<GlProgram>& program = layered ? composite : resolve;
+    if (!program)
+      program.emplace(layered ? "composite" : "resolve", shaders::kResolveVertex,
+                      layered ? shaders::kCompositeFragment : shaders::kResolveFragment, &program_cache);
     glBindFramebuffer(GL_FRAMEBUFFER, targets.resolve_fbo);
     glDisable(GL_DEPTH_TEST);
-    resolve->use();
+    program->use();
     glActiveTexture(GL_TEXTURE0 + kSamplesUnit);
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, targets.colour_samples);
-    glUniform1i(resolve->uniform("u_samples"), kSamplesUnit);
+    glUniform1i(program->uniform("u_samples"), kSamplesUnit);
+    if (layered) {
+      glActiveTexture(GL_TEXTURE0 + kBackdropUnit);
+      glBindTexture(GL_TEXTURE_2D, targets.backdrop_colour);
+      glUniform1i(program->uniform("u_backdrop"), kBackdropUnit);
+    }
     glBindVertexArray(empty_vao);
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    if (layered) glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE0 + kSamplesUnit);
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
     glActiveTexture(GL_TEXTURE0);
     glEnable(GL_DEPTH_TEST);

@@ -71,6 +71,18 @@ void RenderTargets::ensureColour(int w, int h, int samples) {
     glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_rb_);
     checkComplete("resolve");
+    glGenTextures(1, &backdrop_colour);
+    glBindTexture(GL_TEXTURE_2D, backdrop_colour);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    backdrop_depth_rb_ = renderbuffer(GL_DEPTH_COMPONENT24, 1, w, h);
+    glGenFramebuffers(1, &backdrop_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, backdrop_fbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, backdrop_colour, 0);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, backdrop_depth_rb_);
+    checkComplete("backdrop");
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   checkGlError("creating the colour framebuffer");
@@ -126,6 +138,10 @@ void RenderTargets::ensureShadowMap(int size) {
 void RenderTargets::releaseColour() {
   deleteFbo(colour_fbo);
   deleteFbo(resolve_fbo);
+  deleteFbo(backdrop_fbo);
+  if (backdrop_colour) glDeleteTextures(1, &backdrop_colour);
+  backdrop_colour = 0;
+  deleteRb(backdrop_depth_rb_);
   deleteRb(colour_rb_);
   if (colour_samples) glDeleteTextures(1, &colour_samples);
   colour_samples = 0;

@@ -10,7 +10,8 @@ namespace sim::render {
 class RenderTargets {
  public:
   /// Makes the colour target width x height with `samples` (1 or 4): RGBA8 and 24-bit depth; when multisampled
-  /// its colour is the texture colour_samples, resolved by a shader into resolve_fbo.
+  /// its colour is the texture colour_samples, resolved by a shader into resolve_fbo, and a single-sampled
+  /// backdrop target (texture backdrop_colour, 24-bit depth) is made beside it.
   /// @throws RenderError when the size exceeds GL_MAX_RENDERBUFFER_SIZE or a framebuffer is incomplete.
   void ensureColour(int width, int height, int samples);
   /// Makes the label target: attachment 0 R16UI labels, attachment 1 R16UI camera depth in depth units, a
@@ -24,13 +25,15 @@ class RenderTargets {
   GLuint colour_fbo = 0;      ///< draw the shaded image here
   GLuint colour_samples = 0;  ///< its multisampled RGBA8 texture (0 when not multisampled)
   GLuint resolve_fbo = 0;     ///< the single-sampled copy to read back (0 when not multisampled)
+  GLuint backdrop_fbo = 0;    ///< the ground and sky, single-sampled, under the multisampled shapes (or 0)
+  GLuint backdrop_colour = 0; ///< its RGBA8 texture (0 when not multisampled)
   GLuint label_fbo = 0;    ///< draw labels and depth here
   GLuint shadow_fbo = 0;   ///< draw the light's depth here
   GLuint shadow_map = 0;   ///< the shadow map texture
 
  private:
   int colour_w_ = 0, colour_h_ = 0, colour_samples_ = 0, label_w_ = 0, label_h_ = 0, shadow_size_ = 0;
-  GLuint colour_rb_ = 0, depth_rb_ = 0, resolve_rb_ = 0, label_ids_ = 0, label_z_ = 0, label_depth_ = 0;
+  GLuint colour_rb_ = 0, depth_rb_ = 0, resolve_rb_ = 0, backdrop_depth_rb_ = 0, label_ids_ = 0, label_z_ = 0, label_depth_ = 0;
   void releaseColour();
   void releaseLabels();
   void releaseShadowMap();

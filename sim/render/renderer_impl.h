@@ -43,7 +43,7 @@ struct Renderer::Impl {
   Backdrop backdrop;
   GLuint empty_vao = 0;  // for the resolve's screen triangle, which has no vertex data
   // compiled on first use: llvmpipe compiles each program at a cost, and many runs need only some
-  std::optional<GlProgram> scene[2], ground_program[2], shadow, label, sky, resolve;
+  std::optional<GlProgram> scene[2], ground_program[2], shadow, label, sky, resolve, composite;
 
   // per frame, reused
   std::vector<Eigen::Matrix4d> X_WG;   // every shape in the world

@@ -10,6 +10,7 @@ uniform mat3 u_normal_to_world;
 uniform mat4 u_clip_from_world;
 uniform mat4 u_light_from_world;  // shadow map texture coordinates and depth, all in [0, 1]
 uniform float u_normal_offset;    // metres along the normal before the shadow lookup
+uniform float u_clip_height;      // world z below which the shapes are cut off (with GL_CLIP_DISTANCE0 on)
 out vec3 v_world;
 out vec3 v_normal;
 out vec3 v_light;
@@ -19,6 +20,7 @@ void main() {
   v_normal = u_normal_to_world * a_normal;
   // affine in the world, so interpolating it per vertex is exact
   v_light = (u_light_from_world * vec4(w.xyz + normalize(v_normal) * u_normal_offset, 1.0)).xyz;
+  gl_ClipDistance[0] = w.z - u_clip_height;
   gl_Position = u_clip_from_world * w;
 }
 )";
@@ -172,6 +174,18 @@ void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   o_colour = 0.25 * (texelFetch(u_samples, p, 0) + texelFetch(u_samples, p, 1) + texelFetch(u_samples, p, 2) +
                      texelFetch(u_samples, p, 3));
+}
+)";
+
+const char* const kCompositeFragment = R"(#version 330 core
+uniform sampler2DMS u_samples;  // the shapes, premultiplied: alpha is their coverage, 0 where none
+uniform sampler2D u_backdrop;   // the ground and sky, one sample per pixel
+out vec4 o_colour;
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  vec4 s = 0.25 * (texelFetch(u_samples, p, 0) + texelFetch(u_samples, p, 1) + texelFetch(u_samples, p, 2) +
+                   texelFetch(u_samples, p, 3));
+  o_colour = vec4(s.rgb + (1.0 - s.a) * texelFetch(u_backdrop, p, 0).rgb, 1.0);
 }
 )";
 

@@ -31,6 +31,8 @@ extern const char* const kSkyFragment;
 extern const char* const kResolveVertex;
 /// The mean of the four samples of u_samples at each pixel: the multisample resolve.
 extern const char* const kResolveFragment;
+/// Resolves the multisampled shapes over the single-sampled backdrop.
+extern const char* const kCompositeFragment;
 
 /// `source` with `defines` (whole lines) inserted after its #version line.
 std::string withDefines(const char* source, const std::string& defines);
