@@ -58,7 +58,7 @@ void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
   // target and only the shapes into the multisampled one, cut off at the ground, then laid over the backdrop by
   // their coverage: the same image as all of it multisampled (the shapes' edges are what needs the samples; the
   // ground's checker is filtered in its shader), at a fraction of llvmpipe's per-sample cost. Without, or with
-  // the eye below the ground: shapes first, then the ground around them, then the sky where it shows.
+  // the eye below the ground: shapes first, then the sky and ground where they show.
   const bool layered = options.samples > 1 && (!options.ground || eye.z() > options.ground_height);
   glViewport(0, 0, w, h);
   glFrontFace(GL_CW);  // the flipped projection mirrors the winding
@@ -90,7 +90,26 @@ void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
     drawShapes(lit, false);
     if (cut_at_ground) glDisable(GL_CLIP_DISTANCE0);
   };
-  auto drawGroundAndSky = [&] {
+  // the sky, then the ground over it (it is nearer everywhere, and flat): neither writes depth, and with
+  // `behind_shapes` both are tested against the shapes' depth, else not tested at all
+  auto drawSkyAndGround = [&](bool behind_shapes) {
+    if (behind_shapes)
+      glEnable(GL_DEPTH_TEST);
+    else
+      glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    // the sky sits exactly on the far plane (depth 1, as cleared)
+    const Eigen::Matrix4d world_from_clip = clip_from_world.inverse();
+    backdrop.prepareSky(world_from_clip, eye);
+    if (!sky) sky.emplace("sky", shaders::kSkyVertex, shaders::kSkyFragment, &program_cache);
+    glDepthFunc(GL_LEQUAL);
+    sky->use();
+    setUniform(sky->uniform("u_world_from_clip"), world_from_clip);
+    setUniform(sky->uniform("u_eye"), eye);
+    setUniform(sky->uniform("u_sky_colour"), kSkyColour);
+    setUniform(sky->uniform("u_horizon_colour"), kHorizonColour);
+    backdrop.drawSky();
+    glDepthFunc(GL_LESS);
     if (options.ground) {
       // the ground faces up: its lighting is the same everywhere but for the shadow, looked up only where the
       // shadow map reaches
@@ -109,26 +128,15 @@ void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
           backdrop.drawOpenGround();
       }
     }
-    // the sky sits exactly on the far plane (depth 1, as cleared)
-    const Eigen::Matrix4d world_from_clip = clip_from_world.inverse();
-    backdrop.prepareSky(world_from_clip, eye);
-    if (!sky) sky.emplace("sky", shaders::kSkyVertex, shaders::kSkyFragment, &program_cache);
-    glDepthFunc(GL_LEQUAL);
-    glDepthMask(GL_FALSE);
-    sky->use();
-    setUniform(sky->uniform("u_world_from_clip"), world_from_clip);
-    setUniform(sky->uniform("u_eye"), eye);
-    setUniform(sky->uniform("u_sky_colour"), kSkyColour);
-    setUniform(sky->uniform("u_horizon_colour"), kHorizonColour);
-    backdrop.drawSky();
     glDepthMask(GL_TRUE);
-    glDepthFunc(GL_LESS);
+    glEnable(GL_DEPTH_TEST);
   };
   const auto horizon = kHorizonColour.cast<float>();
   if (layered) {
     glBindFramebuffer(GL_FRAMEBUFFER, targets.backdrop_fbo);
-    clear(horizon.x(), horizon.y(), horizon.z(), 1.0f);
-    drawGroundAndSky();
+    glClearColor(horizon.x(), horizon.y(), horizon.z(), 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    drawSkyAndGround(false);
     glBindFramebuffer(GL_FRAMEBUFFER, targets.colour_fbo);
     clear(0.0f, 0.0f, 0.0f, 0.0f);
     drawLitShapes(options.ground);
@@ -136,7 +144,7 @@ void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
     glBindFramebuffer(GL_FRAMEBUFFER, targets.colour_fbo);
     clear(horizon.x(), horizon.y(), horizon.z(), 1.0f);
     drawLitShapes(false);
-    drawGroundAndSky();
+    drawSkyAndGround(true);
   }
   glFrontFace(GL_CCW);
 
