@@ -77,11 +77,9 @@ void RenderTargets::ensureColour(int w, int h, int samples) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glBindTexture(GL_TEXTURE_2D, 0);
-    backdrop_depth_rb_ = renderbuffer(GL_DEPTH_COMPONENT24, 1, w, h);
     glGenFramebuffers(1, &backdrop_fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, backdrop_fbo);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, backdrop_colour, 0);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, backdrop_depth_rb_);
     checkComplete("backdrop");
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -141,7 +139,6 @@ void RenderTargets::releaseColour() {
   deleteFbo(backdrop_fbo);
   if (backdrop_colour) glDeleteTextures(1, &backdrop_colour);
   backdrop_colour = 0;
-  deleteRb(backdrop_depth_rb_);
   deleteRb(colour_rb_);
   if (colour_samples) glDeleteTextures(1, &colour_samples);
   colour_samples = 0;

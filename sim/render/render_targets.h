@@ -11,7 +11,7 @@ class RenderTargets {
  public:
   /// Makes the colour target width x height with `samples` (1 or 4): RGBA8 and 24-bit depth; when multisampled
   /// its colour is the texture colour_samples, resolved by a shader into resolve_fbo, and a single-sampled
-  /// backdrop target (texture backdrop_colour, 24-bit depth) is made beside it.
+  /// backdrop target (texture backdrop_colour, no depth: the ground and sky need none) is made beside it.
   /// @throws RenderError when the size exceeds GL_MAX_RENDERBUFFER_SIZE or a framebuffer is incomplete.
   void ensureColour(int width, int height, int samples);
   /// Makes the label target: attachment 0 R16UI labels, attachment 1 R16UI camera depth in depth units, a
@@ -33,7 +33,7 @@ class RenderTargets {
 
  private:
   int colour_w_ = 0, colour_h_ = 0, colour_samples_ = 0, label_w_ = 0, label_h_ = 0, shadow_size_ = 0;
-  GLuint colour_rb_ = 0, depth_rb_ = 0, resolve_rb_ = 0, backdrop_depth_rb_ = 0, label_ids_ = 0, label_z_ = 0, label_depth_ = 0;
+  GLuint colour_rb_ = 0, depth_rb_ = 0, resolve_rb_ = 0, label_ids_ = 0, label_z_ = 0, label_depth_ = 0;
   void releaseColour();
   void releaseLabels();
   void releaseShadowMap();
