@@ -49,6 +49,10 @@ void runnerSteps(benchmark::State& state, int log_every) {
   }
   long steps = 0;
   for (auto _ : state) {
+    // each run writes new files, as a batch does into a fresh output folder: the previous run's go untimed
+    state.PauseTiming();
+    fs::remove_all(dir + "/runner");
+    state.ResumeTiming();
     scenes::LogFiles files(dir + "/runner", true);
     scenes::PoseLog log(files);
     const scenes::SceneOutcome o = scenes::runScene(scene, model, log);
