@@ -42,25 +42,20 @@ std::string TempDir::write(const std::string& name, const std::string& text) con
   return p;
 }
 
-CliResult runCli(const std::vector<std::string>& args, const std::string& cwd) {
-  TempDir capture;
-  const std::string out_path = capture.path() + "/stdout", err_path = capture.path() + "/stderr";
-  // stdin from /dev/null, stdout and stderr to files, and the working directory set in the child
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
-  std::vector<std::string> argv_s = {ROBOSANDBOX_CLI};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
+namespace {
+
+// The CLI's argument vector: the executable, then `args`; pointers into `storage`.
+std::vector<char*> argvOf(const std::vector<std::string>& args, std::vector<std::string>& storage) {
+  storage = {ROBOSANDBOX_CLI};
+  storage.insert(storage.end(), args.begin(), args.end());
   std::vector<char*> argv;
-  for (std::string& a : argv_s) argv.push_back(a.data());
+  for (std::string& a : storage) argv.push_back(a.data());
   argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, ROBOSANDBOX_CLI, &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot start " ROBOSANDBOX_CLI);
+  return argv;
+}
+
+// Waits for the child `pid` and collects its exit code and the captured output.
+CliResult collect(pid_t pid, const std::string& out_path, const std::string& err_path) {
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
   }
@@ -71,14 +66,32 @@ CliResult runCli(const std::vector<std::string>& args, const std::string& cwd) {
   return r;
 }
 
+}  // namespace
+
+CliResult runCli(const std::vector<std::string>& args, const std::string& cwd) {
+  TempDir capture;
+  const std::string out_path = capture.path() + "/stdout", err_path = capture.path() + "/stderr";
+  // stdin from /dev/null, stdout and stderr to files, and the working directory set in the child
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
+  std::vector<std::string> storage;
+  std::vector<char*> argv = argvOf(args, storage);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, ROBOSANDBOX_CLI, &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error("cannot start " ROBOSANDBOX_CLI);
+  return collect(pid, out_path, err_path);
+}
+
 CliResult runCliWithFileLimit(const std::vector<std::string>& args, std::size_t max_file_bytes) {
   TempDir capture;
   const std::string out_path = capture.path() + "/stdout", err_path = capture.path() + "/stderr";
-  std::vector<std::string> argv_s = {ROBOSANDBOX_CLI};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
+  std::vector<std::string> storage;
+  std::vector<char*> argv = argvOf(args, storage);
   // the captures are opened before the limit applies, so that they are not limited
   const int in = open("/dev/null", O_RDONLY), out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644),
             err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -98,14 +111,7 @@ CliResult runCliWithFileLimit(const std::vector<std::string>& args, std::size_t 
   close(out);
   close(err);
   if (pid < 0) throw std::runtime_error("cannot start " ROBOSANDBOX_CLI);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-  }
-  CliResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = readFile(out_path);
-  r.err = readFile(err_path);
-  return r;
+  return collect(pid, out_path, err_path);
 }
 
 }  // namespace tools_test
