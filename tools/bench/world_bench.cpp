@@ -107,3 +107,15 @@ void BM_BulletBareStep(benchmark::State& state) {
 BENCHMARK(BM_BulletBareStep);
 
 }  // namespace
+
+namespace {
+// a World of the toy arm built and torn down: what every case of a scene pays once, before its steps
+void BM_WorldCreateAndDestroy(benchmark::State& state) {
+  const robot::Model& model = bench::toyArm();
+  for (auto _ : state) {
+    sim::World world(model);
+    benchmark::DoNotOptimize(&world);
+  }
+}
+BENCHMARK(BM_WorldCreateAndDestroy)->Unit(benchmark::kMicrosecond);
+}  // namespace
