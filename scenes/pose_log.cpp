@@ -161,8 +161,18 @@ PoseLog::PoseLog() : poses_csv_(kPoseLogCsvHeader), joints_csv_(kJointLogCsvHead
 
 namespace {
 
-// the buffers of the last streaming log the thread finished: taken by its next one
-thread_local std::string t_spare_buffers[3];
+// The buffers of the last streaming log the thread finished, taken by its next one. Its state is a plain flag,
+// readable to the thread's end, so that a log destroyed after the spares (a static one, say) leaves them be.
+enum class SpareState : unsigned char { NotMade, Alive, Gone };
+thread_local SpareState t_spare_state = SpareState::NotMade;
+struct SpareBuffers {
+  std::string text[3];
+  SpareBuffers() { t_spare_state = SpareState::Alive; }
+  ~SpareBuffers() { t_spare_state = SpareState::Gone; }
+  SpareBuffers(const SpareBuffers&) = delete;
+  SpareBuffers& operator=(const SpareBuffers&) = delete;
+};
+thread_local SpareBuffers t_spares;
 
 }  // namespace
 
@@ -172,7 +182,7 @@ PoseLog::PoseLog(LogSink& sink, std::size_t chunk_bytes) : PoseLog() {
   // room for a chunk and the row that passes it, so the buffers never grow
   std::string* buffers[3] = {&poses_csv_, &poses_jsonl_, &joints_csv_};
   for (int i = 0; i < 3; ++i) {
-    std::string& spare = t_spare_buffers[i];
+    std::string& spare = t_spares.text[i];
     if (spare.capacity() >= chunk_bytes + 4096) {
       spare.assign(*buffers[i]);  // the header, if any
       buffers[i]->swap(spare);
@@ -183,11 +193,24 @@ PoseLog::PoseLog(LogSink& sink, std::size_t chunk_bytes) : PoseLog() {
 }
 
 PoseLog::~PoseLog() {
-  if (!sink_) return;  // an in-memory log's buffers are as large as the whole log: not kept
+  // an in-memory log's buffers are as large as the whole log: not kept
+  if (!sink_ || t_spare_state != SpareState::Alive) return;
   std::string* buffers[3] = {&poses_csv_, &poses_jsonl_, &joints_csv_};
   for (int i = 0; i < 3; ++i)
-    if (buffers[i]->capacity() > t_spare_buffers[i].capacity()) t_spare_buffers[i].swap(*buffers[i]);
+    if (buffers[i]->capacity() > t_spares.text[i].capacity()) t_spares.text[i].swap(*buffers[i]);
 }
+
+PoseLog::PoseLog(PoseLog&& o) noexcept
+    : poses_csv_(std::move(o.poses_csv_)),
+      poses_jsonl_(std::move(o.poses_jsonl_)),
+      joints_csv_(std::move(o.joints_csv_)),
+      row_(std::move(o.row_)),
+      last_time_(o.last_time_),
+      last_step_(o.last_step_),
+      last_time_text_(o.last_time_text_),
+      last_step_text_(o.last_step_text_),
+      sink_(std::exchange(o.sink_, nullptr)),
+      chunk_bytes_(o.chunk_bytes_) {}
 
 void PoseLog::spill(std::size_t threshold) {
   for (auto [stream, text] : {std::pair{LogStream::PosesCsv, &poses_csv_}, std::pair{LogStream::PosesJsonl, &poses_jsonl_},

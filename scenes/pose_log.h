@@ -67,8 +67,10 @@ class PoseLog {
   explicit PoseLog(LogSink& sink, std::size_t chunk_bytes = std::size_t{1} << 18);
   /// A streaming log leaves its buffers to the thread's next one.
   ~PoseLog();
-  PoseLog(PoseLog&&) = default;
-  PoseLog& operator=(PoseLog&&) = default;
+  /// Takes over `o`'s text and sink; `o` is left without a sink.
+  PoseLog(PoseLog&& o) noexcept;
+  /// Not assignable: assigning over a streaming log would drop the text it has not handed over.
+  PoseLog& operator=(PoseLog&&) = delete;
   /// Hands every buffered text to the sink, if there is one.
   void flush();
   /// Whether the sink has failed to take some text (never without a sink).

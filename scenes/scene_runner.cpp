@@ -83,6 +83,15 @@ class CaseRun {
         state_(model) {}
 
   CaseOutcome run() {
+    CaseOutcome out = runSteps();
+    if (control_.steps_done) control_.steps_done->fetch_add(out.steps % kStepsPerCount, std::memory_order_relaxed);
+    return out;
+  }
+
+ private:
+  static constexpr long kStepsPerCount = 64;
+
+  CaseOutcome runSteps() {
     CaseOutcome out;
     out.name = c_.name;
     out.mode = c_.mode;
@@ -120,14 +129,15 @@ class CaseRun {
         return out;
       }
       out.steps = step + 1;
-      if (control_.steps_done) control_.steps_done->fetch_add(1, std::memory_order_relaxed);
+      // counted in blocks: workers adding to one counter every step would pass its cache line back and forth
+      if (control_.steps_done && out.steps % kStepsPerCount == 0)
+        control_.steps_done->fetch_add(kStepsPerCount, std::memory_order_relaxed);
     }
     out.final_X_WL = world.readLinkPoses();
     if (out.checked) checkFinal(world, out);
     return out;
   }
 
- private:
   void start(sim::World& world, const Eigen::VectorXd& target) {
     const int n = model_.dof();
     switch (c_.mode) {

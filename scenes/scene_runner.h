@@ -52,7 +52,7 @@ using SnapshotFn = std::function<void(const CaseDef& c, long step, const std::ve
 /// What a scene run is given besides the scene: where to stop and count, and what to do with snapshots.
 struct RunControl {
   const std::atomic<bool>* stop = nullptr;  ///< checked every step: when true, the run returns interrupted
-  std::atomic<long>* steps_done = nullptr;  ///< if set, increased as steps are taken (for progress reports)
+  std::atomic<long>* steps_done = nullptr;  ///< if set, increased as steps are taken, in blocks of 64 (for progress)
   SnapshotFn snapshot;                      ///< if set, called for every snapshot the cases ask for
 };
 

@@ -57,7 +57,8 @@ void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
   // With multisampling, the ground and sky (most of the frame) are drawn single-sampled into the backdrop
   // target and only the shapes into the multisampled one, cut off at the ground, then laid over the backdrop by
   // their coverage: the same image as all of it multisampled (the shapes' edges are what needs the samples; the
-  // ground's checker is filtered in its shader), at a fraction of llvmpipe's per-sample cost. Without, or with
+  // ground's checker is filtered in its shader), at a fraction of llvmpipe's per-sample cost. (The cut also hides
+  // what lies below the ground's height past its edge, ground_half_size out, which a single-sampled frame shows.) Without, or with
   // the eye below the ground: shapes first, then the sky and ground where they show.
   const bool layered = options.samples > 1 && (!options.ground || eye.z() > options.ground_height);
   glViewport(0, 0, w, h);

@@ -109,7 +109,7 @@ struct FastDeflate::Writer {
       const std::uint8_t header[4] = {static_cast<std::uint8_t>(k), static_cast<std::uint8_t>(k >> 8),
                                       static_cast<std::uint8_t>(~k), static_cast<std::uint8_t>(~k >> 8)};
       std::memcpy(p, header, 4);
-      std::memcpy(p + 4, in, k);
+      if (k > 0) std::memcpy(p + 4, in, k);
       p += 4 + k;
       in += k;
     } while (n > 0);
@@ -211,13 +211,18 @@ void FastDeflate::flushBlock(Writer& w, const std::uint8_t* in, std::size_t begi
   std::memset(dist_freq_, 0, sizeof dist_freq_);
 }
 
-void FastDeflate::compress(const std::uint8_t* in, std::size_t n, bool last, std::string& out) {
-  head_.assign(std::size_t{1} << kHashBits, -1);
+void FastDeflate::reserve(std::size_t n) {
+  head_.reserve(std::size_t{1} << kHashBits);
   syms_.reserve(kBlockSymbols);
+  if (buffer_.size() < bound(n)) buffer_.resize(bound(n));  // grows once: zero-filling it per call would cost
+}
+
+void FastDeflate::compress(const std::uint8_t* in, std::size_t n, bool last, std::string& out) {
+  reserve(n);  // nothing to do if reserved before
+  head_.assign(std::size_t{1} << kHashBits, -1);
   syms_.clear();
   std::memset(lit_freq_, 0, sizeof lit_freq_);
   std::memset(dist_freq_, 0, sizeof dist_freq_);
-  if (buffer_.size() < bound(n)) buffer_.resize(bound(n));  // grows once: zero-filling it per call would cost
   Writer w{buffer_.data()};
   std::size_t i = 0, block = 0;
   while (i < n) {

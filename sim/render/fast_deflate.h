@@ -20,6 +20,10 @@ class FastDeflate {
   /// aligned, so that another piece may follow directly.
   void compress(const std::uint8_t* in, std::size_t n, bool last, std::string& out);
 
+  /// Sizes the tables and buffers for pieces of up to `n` bytes, so that compress() then allocates nothing (call it
+  /// on the thread whose heap should hold them).
+  void reserve(std::size_t n);
+
   /// The most bytes compress() appends for `n` input bytes.
   static std::size_t bound(std::size_t n);
 

@@ -86,6 +86,7 @@ void prepare(Segment& s, int level, std::size_t filtered_bytes) {
   if (s.fast) {
     s.filtered.resize(filtered_bytes);
     s.deflated.reserve(FastDeflate::bound(filtered_bytes));
+    s.fast_deflate.reserve(filtered_bytes);
     s.ok = true;
     return;
   }

@@ -1,6 +1,7 @@
 // The PNG encoder's own deflate: complete length-limited Huffman codes, and lossless PNGs of large images of
 // every kind (noise that falls back to stored blocks, flat areas, gradients, 16-bit), cut into segments.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -93,4 +94,19 @@ TEST_CASE("PNGs of large images of every kind decode to the same pixels and repe
   bool same = true;
   for (size_t i = 0; i < depth.pixels.size(); ++i) same = same && d.samples[i] == depth.pixels[i];
   CHECK(same);
+}
+
+TEST_CASE("PNGs of tiny images, one segment each, decode to the same pixels", "[render]") {
+  std::mt19937 rng(11);
+  for (int w = 1; w <= 7; ++w)
+    for (int h = 1; h <= 6; ++h) {
+      render::RgbImage rgb;
+      rgb.resize(w, h);
+      for (std::uint8_t& v : rgb.pixels) v = static_cast<std::uint8_t>(rng() % 3 == 0 ? rng() : 77);
+      const render::DecodedPng d = render::decodePng(render::encodePng(rgb));
+      INFO(w << "x" << h);
+      REQUIRE(d.width == w);
+      REQUIRE(d.height == h);
+      CHECK(std::equal(rgb.pixels.begin(), rgb.pixels.end(), d.samples.begin(), d.samples.end()));
+    }
 }

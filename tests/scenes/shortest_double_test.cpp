@@ -35,11 +35,13 @@ double fromBits(std::uint64_t bits) {
   return v;
 }
 
-// the first value whose text differs from std::to_chars's, as "value: ours vs reference", or "" if none
+// the first value whose text differs from std::to_chars's, as "ours vs reference (bits)", or "" if none
 std::string firstMismatch(const std::vector<double>& values) {
   for (const double v : values) {
     const std::string a = shortest(v), b = reference(v);
-    if (a != b) return b + ": " + a + " vs " + b;
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof bits);
+    if (a != b) return a + " vs " + b + " (bits " + std::to_string(bits) + ")";
   }
   return "";
 }
@@ -55,7 +57,7 @@ TEST_CASE("shortest double text matches std::to_chars on values a pose log holds
     values.push_back(metres(rng));
     values.push_back(unit(rng) * 1e-3);
   }
-  CHECK(firstMismatch(values).empty());
+  CHECK(firstMismatch(values) == "");
 }
 
 TEST_CASE("shortest double text matches std::to_chars over every binary exponent", "[scenes][log]") {
@@ -70,7 +72,7 @@ TEST_CASE("shortest double text matches std::to_chars over every binary exponent
   std::uniform_int_distribution<std::uint64_t> fraction(0, (std::uint64_t{1} << 52) - 1);
   std::uniform_int_distribution<std::uint64_t> biased(1003, 1075);
   for (int i = 0; i < 600000; ++i) values.push_back(fromBits((biased(rng) << 52) | fraction(rng)));
-  CHECK(firstMismatch(values).empty());
+  CHECK(firstMismatch(values) == "");
 }
 
 TEST_CASE("shortest double text matches std::to_chars on short decimals, integers and edge cases", "[scenes][log]") {
@@ -113,7 +115,7 @@ TEST_CASE("shortest double text matches std::to_chars on short decimals, integer
   // the log's times: steps times a timestep
   for (const double dt : {1.0 / 240.0, 1.0 / 1000.0, 0.002, 0.01})
     for (int step = 0; step < 5000; ++step) values.push_back(step * dt);
-  CHECK(firstMismatch(values).empty());
+  CHECK(firstMismatch(values) == "");
 }
 
 TEST_CASE("shortest double text reads back as the same double", "[scenes][log]") {

@@ -92,7 +92,7 @@ CliResult runCliWithFileLimit(const std::vector<std::string>& args, std::size_t 
   const std::string out_path = capture.path() + "/stdout", err_path = capture.path() + "/stderr";
   std::vector<std::string> storage;
   std::vector<char*> argv = argvOf(args, storage);
-  // the captures are opened before the limit applies, so that they are not limited
+  // the limit applies to every write of the child, the captures' included: they hold a few lines
   const int in = open("/dev/null", O_RDONLY), out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644),
             err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (in < 0 || out < 0 || err < 0) throw std::runtime_error("cannot open the captures");

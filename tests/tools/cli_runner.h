@@ -18,7 +18,8 @@ struct CliResult {
 CliResult runCli(const std::vector<std::string>& args, const std::string& cwd = "");
 
 /// Runs ROBOSANDBOX_CLI with `args` as runCli does, but with files limited to `max_file_bytes` (RLIMIT_FSIZE,
-/// SIGXFSZ ignored): a write past it fails with EFBIG, as on a full disk.
+/// SIGXFSZ ignored): a write past it fails with EFBIG, as on a full disk. The captured stdout and stderr are
+/// limited too, so the run should print less than that.
 CliResult runCliWithFileLimit(const std::vector<std::string>& args, std::size_t max_file_bytes);
 
 /// A fresh empty directory under the system's temporary folder; removed by the destructor.

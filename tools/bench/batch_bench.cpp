@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "alloc_counter.h"
@@ -97,7 +98,7 @@ BENCHMARK(BM_WorldDriveSteps)->Unit(benchmark::kMillisecond);
 // one link pose row of the logs, CSV and JSON Lines, with the analytic pose and the errors: 16 numbers of full
 // precision, formatted into memory (the buffers handed on every 1000 rows, as a sink would take them)
 void BM_PoseLogRow(benchmark::State& state) {
-  scenes::PoseLog log;
+  auto log = std::make_unique<scenes::PoseLog>();
   const std::string scene = "runner", case_name = "c12", link = "link2";
   robot::Pose X_sim;
   X_sim.p = Eigen::Vector3d(0.7144523659878934, 0.35994140736278357, 1.7);
@@ -106,9 +107,9 @@ void BM_PoseLogRow(benchmark::State& state) {
   X_fk.p.y() += 1.1102230246251565e-16;
   long step = 0;
   for (auto _ : state) {
-    log.addPose({&scene, &case_name, step, static_cast<double>(step) / 240.0, &link, &X_sim, &X_fk,
-                 1.1102230246251565e-16, 5.551115123125783e-17});
-    if (++step % 1000 == 0) log = scenes::PoseLog();
+    log->addPose({&scene, &case_name, step, static_cast<double>(step) / 240.0, &link, &X_sim, &X_fk,
+                  1.1102230246251565e-16, 5.551115123125783e-17});
+    if (++step % 1000 == 0) log = std::make_unique<scenes::PoseLog>();
   }
 }
 BENCHMARK(BM_PoseLogRow);
