@@ -12,6 +12,8 @@
 
 #include <cmath>
 
+#include "robot/sin_cos.h"
+
 namespace robot {
 namespace {
 
@@ -86,8 +88,9 @@ Model toyArmModel() { return toyArmBuilder().build(); }
 
 Pose toyArmEndEffectorPose(const Eigen::Vector3d& q) {
   // both revolute axes are -z, so the arm's heading is the angle sum q1 + q2, measured from +y towards +x
-  const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);
-  const double s12 = std::sin(q[0] + q[1]), c12 = std::cos(q[0] + q[1]);
+  double s1, c1, s12, c12;
+  sinCos(q[0], s1, c1);
+  sinCos(q[0] + q[1], s12, c12);
   Pose T;
   T.R << c12, s12, 0, -s12, c12, 0, 0, 0, 1;
   T.p << 1.6 * s1 + 2.0 * s12, 1.6 * c1 + 2.0 * c12, 0.85 - q[2];
@@ -95,8 +98,9 @@ Pose toyArmEndEffectorPose(const Eigen::Vector3d& q) {
 }
 
 std::array<Pose, 7> toyArmClosedFormPoses(const Eigen::Vector3d& q) {
-  const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);
-  const double s12 = std::sin(q[0] + q[1]), c12 = std::cos(q[0] + q[1]);
+  double s1, c1, s12, c12;
+  sinCos(q[0], s1, c1);
+  sinCos(q[0] + q[1], s12, c12);
   Pose base, link1, link2, link3, ee, left, right;
   link1.R << c1, s1, 0, -s1, c1, 0, 0, 0, 1;
   link1.p << 0.8 * s1, 0.8 * c1, 1.7;
