@@ -9,13 +9,29 @@ namespace scenes {
 
 bool isBuiltinRobot(const std::string& spec) { return spec == "toy_arm"; }
 
+namespace {
+
+// the built-in robot's URDF and its model as loaded from it, made once per process (a batch of scenes of the toy
+// arm would otherwise build, write and parse it twice a scene)
+const std::string& builtinUrdf() {
+  static const std::string text = robot::writeUrdf(robot::toyArmModel());
+  return text;
+}
+
+const robot::Model& builtinModel() {
+  static const robot::Model model = robot::loadUrdfString(builtinUrdf(), "toy_arm.urdf");
+  return model;
+}
+
+}  // namespace
+
 std::string robotUrdfText(const std::string& spec) {
-  if (isBuiltinRobot(spec)) return robot::writeUrdf(robot::toyArmModel());
+  if (isBuiltinRobot(spec)) return builtinUrdf();
   return robot::readRobotFile(spec, robot::UrdfLoadOptions{}.max_bytes);
 }
 
 robot::Model loadSceneRobot(const std::string& spec) {
-  if (isBuiltinRobot(spec)) return robot::loadUrdfString(robotUrdfText(spec), spec + ".urdf");
+  if (isBuiltinRobot(spec)) return builtinModel();
   return robot::loadUrdfFile(spec);
 }
 
