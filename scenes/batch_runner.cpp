@@ -109,9 +109,9 @@ class Batch {
 
   BatchReport run() {
     const Clock::time_point t0 = Clock::now();
-    prepareAll();
     int jobs = options_.jobs > 0 ? options_.jobs : static_cast<int>(std::thread::hardware_concurrency());
     jobs = std::max(1, std::min<int>(jobs, static_cast<int>(sources_.size())));
+    prepareAll(jobs);
     std::vector<std::thread> workers;
     for (int w = 0; w < jobs; ++w)
       workers.emplace_back([this] {
@@ -130,38 +130,61 @@ class Batch {
  private:
   bool stopped() const { return options_.stop && options_.stop->load(); }
 
-  // loading is quick and sequential, so duplicate names are found in the order given
-  void prepareAll() {
+  // Loads every scene, `jobs` at a time (a few ms each: its YAML, its robot, the checks), then finds duplicate
+  // names in the order given and reports the scenes that cannot run, in that order, so that the output does not
+  // depend on the timing.
+  void prepareAll(int jobs) {
+    std::vector<char> named(sources_.size(), 0);  // whether the scene got as far as its name
+    std::atomic<size_t> next{0};
+    auto work = [&] {
+      for (size_t i = next.fetch_add(1); i < sources_.size(); i = next.fetch_add(1)) prepareOne(i, named[i]);
+    };
+    std::vector<std::thread> loaders;
+    for (int w = 1; w < jobs; ++w) loaders.emplace_back(work);
+    work();
+    for (std::thread& t : loaders) t.join();
     std::map<std::string, std::string> names;  // scene name -> the file that has it
     for (size_t i = 0; i < sources_.size(); ++i) {
       SceneReport& r = report_.scenes[i];
-      r.source = sources_[i].path;
-      try {
-        const SceneSource& src = sources_[i];
-        auto p = std::make_unique<Prepared>();
-        p->scene = src.text.empty() ? loadSceneFile(src.path) : loadSceneString(src.text, src.path, ".");
-        const std::string text = src.text.empty() ? readAccepted(src.path) : src.text;
-        if (p->scene.name.empty()) p->scene.name = fs::path(src.path).stem().string();
-        if (options_.tolerance >= 0)
-          for (CaseDef& c : p->scene.cases) c.tolerance = options_.tolerance;
-        r.name = p->scene.name;
-        const auto [it, fresh] = names.emplace(r.name, src.path);
-        if (!fresh) throw SceneError(src.path + ": scene name '" + r.name + "' is also the name of " + it->second);
-        try {
-          p->model = std::make_unique<robot::Model>(loadSceneRobot(p->scene.robot));
-        } catch (const robot::ModelError& e) {  // the robot's own error, placed at the scene's `urdf:` key
-          throw SceneError(p->scene.source, p->scene.robot_mark, e.what());
+      if (named[i]) {
+        const auto [it, fresh] = names.emplace(r.name, sources_[i].path);
+        if (!fresh) {  // the name's error comes first, as the name comes before the rest of a scene
+          prepared_[i].reset();
+          r.status = SceneStatus::Error;
+          r.error = oneLine(sources_[i].path + ": scene name '" + r.name + "' is also the name of " + it->second);
         }
-        checkSceneAgainstModel(p->scene, *p->model);
-        char tol[32];
-        std::snprintf(tol, sizeof tol, "%.17g", options_.tolerance);
-        p->inputs = hex(fnv1a(tol, fnv1a(robotUrdfText(p->scene.robot), fnv1a(text))));
-        prepared_[i] = std::move(p);
-      } catch (const std::exception& e) {
-        r.status = SceneStatus::Error;
-        r.error = oneLine(e.what());
-        announce(r);
       }
+      if (!prepared_[i]) announce(r);
+    }
+  }
+
+  // loads scene i into prepared_[i], or puts the reason it cannot run into its report
+  void prepareOne(size_t i, char& named) {
+    SceneReport& r = report_.scenes[i];
+    r.source = sources_[i].path;
+    try {
+      const SceneSource& src = sources_[i];
+      auto p = std::make_unique<Prepared>();
+      p->scene = src.text.empty() ? loadSceneFile(src.path) : loadSceneString(src.text, src.path, ".");
+      const std::string text = src.text.empty() ? readAccepted(src.path) : src.text;
+      if (p->scene.name.empty()) p->scene.name = fs::path(src.path).stem().string();
+      if (options_.tolerance >= 0)
+        for (CaseDef& c : p->scene.cases) c.tolerance = options_.tolerance;
+      r.name = p->scene.name;
+      named = 1;
+      try {
+        p->model = std::make_unique<robot::Model>(loadSceneRobot(p->scene.robot));
+      } catch (const robot::ModelError& e) {  // the robot's own error, placed at the scene's `urdf:` key
+        throw SceneError(p->scene.source, p->scene.robot_mark, e.what());
+      }
+      checkSceneAgainstModel(p->scene, *p->model);
+      char tol[32];
+      std::snprintf(tol, sizeof tol, "%.17g", options_.tolerance);
+      p->inputs = hex(fnv1a(tol, fnv1a(robotUrdfText(p->scene.robot), fnv1a(text))));
+      prepared_[i] = std::move(p);
+    } catch (const std::exception& e) {
+      r.status = SceneStatus::Error;
+      r.error = oneLine(e.what());
     }
   }
 

@@ -108,6 +108,48 @@ TEST_CASE("a scene that cannot be run fails alone and the others complete", "[sc
   CHECK(r.exitCode() == 2);
 }
 
+TEST_CASE("scenes load on every worker, and errors and duplicate names are reported in the order given",
+          "[scenes][batch]") {
+  TempDir in, out;
+  std::vector<scenes::SceneSource> sources;
+  for (int i = 0; i < 6; ++i) {
+    const std::string name = "s" + std::to_string(i);
+    sources.push_back({in.write(name + ".yaml", smallScene(name, 0.1 * i)), ""});
+  }
+  sources[2] = {in.write("again.yaml", smallScene("s0", 0.3)), ""};  // the name of s0.yaml
+  sources[4] = {in.write("broken.yaml", "robot: {urdf: toy_arm}\ncases:\n  - {name: x, drive: [0]}\n"), ""};
+  sources.push_back({in.write("late.yaml", smallScene("s0", 0.4)), ""});  // s0 a third time
+  for (int jobs : {1, 2}) {
+    INFO(jobs << " workers");
+    std::ostringstream progress;
+    scenes::BatchOptions options;
+    options.out_dir = out.path + "/" + std::to_string(jobs);
+    options.jobs = jobs;
+    options.progress = &progress;
+    const scenes::BatchReport r = scenes::runBatch(sources, options);
+    REQUIRE(r.scenes.size() == 7);
+    CHECK(r.scenes[0].status == scenes::SceneStatus::Passed);  // the first with the name keeps it
+    CHECK(r.scenes[2].status == scenes::SceneStatus::Error);
+    CHECK_THAT(r.scenes[2].error, Catch::Matchers::Contains("again.yaml: scene name 's0' is also the name of") &&
+                                      Catch::Matchers::Contains("s0.yaml"));
+    CHECK(r.scenes[4].status == scenes::SceneStatus::Error);
+    CHECK_THAT(r.scenes[4].error, Catch::Matchers::Contains("broken.yaml:3:"));
+    CHECK(r.scenes[6].status == scenes::SceneStatus::Error);
+    CHECK_THAT(r.scenes[6].error, Catch::Matchers::Contains("late.yaml: scene name 's0'"));
+    for (int i : {1, 3, 5}) CHECK(r.scenes[static_cast<size_t>(i)].status == scenes::SceneStatus::Passed);
+    // the errors are announced first, in the order of the files
+    const std::string text = progress.str();
+    const size_t again = text.find("again.yaml: ERROR"), broken = text.find("broken.yaml: ERROR"),
+                 late = text.find("late.yaml: ERROR");
+    REQUIRE(again != std::string::npos);
+    REQUIRE(broken != std::string::npos);
+    REQUIRE(late != std::string::npos);
+    CHECK(again < broken);
+    CHECK(broken < late);
+    CHECK(text.find("PASS") > late);
+  }
+}
+
 TEST_CASE("resume skips scenes whose outputs are complete and reruns the ones that changed", "[scenes][batch]") {
   TempDir in, out;
   const std::string a = in.write("a.yaml", smallScene("a", 0.1));
