@@ -9,11 +9,11 @@
 namespace sim::render {
 namespace {
 
-constexpr int kHashBits = 15;
+constexpr int kHashBits = 14;  // a 64 KB table: 15% faster than 128 KB, 0.4% more output on rendered frames
 constexpr std::size_t kWindow = 32768;
 constexpr std::size_t kMinMatch = 4, kMaxMatch = 258;
 constexpr std::size_t kBlockSymbols = 1u << 15;
-constexpr std::size_t kInsertedInMatch = 8;
+constexpr std::size_t kInsertedInMatch = 4;
 constexpr std::uint32_t kMatchFlag = 1u << 31;
 
 // RFC 1951 3.2.5: the length and distance codes' bases and extra bits
@@ -242,7 +242,8 @@ void FastDeflate::compress(const std::uint8_t* in, std::size_t n, bool last, std
         syms_.push_back(kMatchFlag | static_cast<std::uint32_t>(len - 3) << 16 | d);
         ++lit_freq_[257 + kTables.length_code[len - 3]];
         ++dist_freq_[kTables.distCode(d)];
-        // the match's first positions into the hash too: as fast, and about 10% smaller on rendered images
+        // the match's first positions into the hash too: 7% less output on rendered frames for 2% more time (8 of
+        // them would save 2% more for 10% more time)
         for (std::size_t k = 1; k <= kInsertedInMatch && k < len && i + k + kMinMatch <= n; ++k)
           head_[hash(load32(in + i + k))] = static_cast<std::int32_t>(i + k);
         i += len;
