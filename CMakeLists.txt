@@ -14,6 +14,10 @@ option(ROBOSANDBOX_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
 # math functions never report through errno here, which lets the compiler pair sin and cos into one sincos call
 add_compile_options(-fno-math-errno)
+# the libraries also go into the render module (tools/), which is loaded at run time: position-independent code,
+# with calls inside the project bound and inlined as in an executable
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -12,19 +12,32 @@ add_executable(robosandbox
   cmd_sim.cpp
   cmd_run.cpp
   cmd_render.cpp
-  fig1.cpp
-  scene_snapshots.cpp
   number_text.cpp
   cmd_so3.cpp
   cmd_jacobian.cpp
   cmd_velocity.cpp
   cmd_workspace.cpp
-  workspace_plots.cpp
+  render_module_loader.cpp
 )
 target_link_libraries(robosandbox PRIVATE robosandbox::robot robosandbox::sim robosandbox::scenes
-  CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_link_libraries(robosandbox PRIVATE robosandbox::render)
-target_link_libraries(robosandbox PRIVATE robosandbox::plot)
+  CLI11::CLI11 nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+
+# the drawing (OSMesa, LLVM, assimp, cairo), loaded by the executable from its own folder when a command first
+# draws something (render_module.h); building the executable builds it
+add_library(robosandbox_render_module MODULE
+  render_module_entry.cpp
+  render_job.cpp
+  fig1.cpp
+  scene_snapshots.cpp
+  workspace_plots.cpp
+)
+target_link_libraries(robosandbox_render_module PRIVATE robosandbox::render robosandbox::plot robosandbox::scenes)
+set_target_properties(robosandbox_render_module PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+target_link_options(robosandbox_render_module PRIVATE -Wl,--no-undefined -Wl,-Bsymbolic -Wl,--exclude-libs,ALL)
+robosandbox_warnings(robosandbox_render_module)
+add_dependencies(robosandbox robosandbox_render_module)
 robosandbox_warnings(robosandbox)
 
 if(ROBOSANDBOX_BUILD_BENCH)

@@ -9,16 +9,11 @@
 #include <memory>
 #include <optional>
 
-#include "robot/kinematics.h"
 #include "scenes/atomic_file.h"
-#include "sim/render/camera_json.h"
-#include "sim/render/framing.h"
-#include "sim/render/label_preview.h"
-#include "sim/render/png_codec.h"
-#include "sim/render/process_heap.h"
-#include "sim/render/renderer.h"
+#include "sim/render/camera.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
+#include "tools/render_module.h"
 
 namespace tools {
 namespace {
@@ -113,62 +108,24 @@ CommandAction addRenderCommand(CLI::App& app) {
     for (const std::string& p : paths) checkOutputPath(p);
 
     const robot::Model model = loadRobot(o->robot);
-    const Eigen::VectorXd q = parseValueList(o->qpos, "--qpos");
-    model.checkConfiguration(q);
-    const std::vector<robot::Pose> X_WL = robot::computeLinkPoses(model, q);
-
-    render::RenderOptions options;
-    options.shadows = !o->no_shadows;
-    options.samples = o->samples;
-    if (o->robot != "toy_arm") options.robot_folder = fs::absolute(o->robot).parent_path().string();
-    render::reserveRenderHeap();  // one frame, then exit: fault the memory it needs in at once
-    render::Renderer renderer(model, options);
-
-    render::CameraDef def;
-    def.width = o->width;
-    def.height = o->height;
-    def.fov_y_deg = o->fov;
-    if (!position || !look_at) {
-      render::FramingDef framing;
-      framing.width = o->width;
-      framing.height = o->height;
-      framing.fov_y_deg = o->fov;
-      render::Aabb box = renderer.bounds(X_WL);
-      if (box.empty()) box.extend(Eigen::Vector3d::Zero());
-      def = render::frameBox(box, framing);
-      if (look_at) def.position = *look_at + (def.position - def.look_at), def.look_at = *look_at;
-      if (position) def.position = *position;
-    } else {
-      def.position = *position;
-      def.look_at = *look_at;
-    }
-    const render::Camera camera = render::Camera::create(def);
-
-    render::RenderOutputs outputs;
-    outputs.depth = !o->depth.empty();
-    outputs.labels = !o->segmentation.empty();
-    render::Frame frame;
-    renderer.render(X_WL, camera, outputs, frame);
-
-    // everything encoded first, then written; a failed write takes back the files written before it
-    std::vector<std::pair<std::string, std::string>> files = {{o->out, render::encodePng(frame.colour)}};
-    if (outputs.depth) files.emplace_back(o->depth, render::encodePng(frame.depth));
-    if (outputs.labels) {
-      files.emplace_back(o->segmentation, render::encodePng(frame.labels));
-      files.emplace_back(preview_path, render::encodePng(render::colourLabels(frame.labels)));
-    }
-    files.emplace_back(json_path, render::cameraJson(camera, model));
-    std::vector<std::string> written;
-    try {
-      for (const auto& [path, bytes] : files) {
-        scenes::writeFileAtomically(path, bytes);
-        written.push_back(path);
-      }
-    } catch (const scenes::OutputError&) {
-      std::error_code ec;
-      for (const std::string& p : written) fs::remove(p, ec);
-      throw;
-    }
+    RenderJob job;
+    job.model = &model;
+    job.q = parseValueList(o->qpos, "--qpos");
+    model.checkConfiguration(job.q);
+    if (o->robot != "toy_arm") job.robot_folder = fs::absolute(o->robot).parent_path().string();
+    job.width = o->width;
+    job.height = o->height;
+    job.fov_y_deg = o->fov;
+    job.position = position;
+    job.look_at = look_at;
+    job.shadows = !o->no_shadows;
+    job.samples = o->samples;
+    job.out = o->out;
+    job.json = json_path;
+    job.depth = o->depth;
+    job.segmentation = o->segmentation;
+    job.preview = preview_path;
+    const std::vector<std::string> written = renderModule().render(job);
     for (const std::string& p : written)
       std::cout << (p == json_path ? "camera " : "wrote ") << p << "\n";
     return 0;

@@ -7,17 +7,29 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "scenes/batch_runner.h"
 #include "scenes/builtin_scene.h"
 #include "scenes/scene_loader.h"
-#include "tools/fig1.h"
-#include "tools/scene_snapshots.h"
+#include "tools/render_module.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 
 namespace tools {
 namespace {
+
+// A scene's snapshot handler that loads the render module, and has it make the real handler, only when a case
+// first asks for a snapshot: a batch that takes none never loads the renderer.
+scenes::SnapshotFn lazySnapshotWriter(const scenes::SceneDef& scene, const robot::Model& model,
+                                      const std::string& folder) {
+  auto made = std::make_shared<std::optional<scenes::SnapshotFn>>();
+  return [made, &scene, &model, folder](const scenes::CaseDef& c, long step, const std::vector<robot::Pose>& X_WL,
+                                        const std::vector<robot::Pose>& X_WB) {
+    if (!*made) *made = renderModule().snapshot_writer(scene, model, folder);
+    if (**made) (**made)(c, step, X_WL, X_WB);
+  };
+}
 
 std::atomic<bool> g_stop{false};
 volatile std::sig_atomic_t g_signal = 0;
@@ -103,7 +115,7 @@ CommandAction addRunCommand(CLI::App& app) {
     options.resume = o->resume;
     options.tolerance = o->tolerance;
     options.stop = &g_stop;
-    options.snapshots = makeSnapshotWriter;
+    options.snapshots = lazySnapshotWriter;
     options.progress = sources.size() > 1 ? &std::cerr : nullptr;
     options.progress_bar = isatty(STDERR_FILENO) == 1;
     const scenes::BatchReport r = scenes::runBatch(sources, options);
@@ -123,7 +135,7 @@ CommandAction addRunCommand(CLI::App& app) {
       const scenes::SceneDef fig2 = scenes::loadSceneString(scenes::builtinFig2Scene(), "<built-in>", ".");
       std::vector<Eigen::VectorXd> qs;
       for (const scenes::CaseDef& c : fig2.cases) qs.push_back(c.q);
-      const std::vector<std::string> images = writeFig1(loadRobot(fig2.robot), qs, o->out);
+      const std::vector<std::string> images = renderModule().write_fig1(loadRobot(fig2.robot), qs, o->out);
       files.insert(files.end(), images.begin(), images.end());
     }
     if (r.scenes.size() > 1) {

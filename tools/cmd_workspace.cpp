@@ -14,7 +14,7 @@
 #include "tools/commands.h"
 #include "tools/number_text.h"
 #include "tools/plot/chart.h"
-#include "tools/workspace_plots.h"
+#include "tools/render_module.h"
 
 namespace tools {
 namespace {
@@ -137,13 +137,14 @@ CommandAction addWorkspaceCommand(CLI::App& app) {
       if (ec) throw UsageError("--out: cannot create '" + o->out + "': " + ec.message());
       const std::string title = model.name() + " " + name;
       try {
-        plots.push_back(writeTopView(o->out, title, s, closed));
-        plots.push_back(writeSideView(o->out, title, s, closed));
+        plots.push_back(renderModule().top_view(o->out, title, s, closed));
+        plots.push_back(renderModule().side_view(o->out, title, s, closed));
       } catch (const plot::PlotError& e) {
         throw UsageError(std::string("--out: ") + e.what());
       }
       try {
-        plots.push_back(writePerspectiveView(o->out, title, model, viewConfiguration(def.ranges), s));
+        const Eigen::VectorXd q_view = viewConfiguration(def.ranges);
+        plots.push_back(renderModule().perspective_view(o->out, title, model, q_view, s));
       } catch (const sim::render::RenderError& e) {
         notes.push_back(std::string("no 3-D view: ") + e.what());
       } catch (const plot::PlotError& e) {

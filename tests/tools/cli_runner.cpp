@@ -44,9 +44,10 @@ std::string TempDir::write(const std::string& name, const std::string& text) con
 
 namespace {
 
-// The CLI's argument vector: the executable, then `args`; pointers into `storage`.
-std::vector<char*> argvOf(const std::vector<std::string>& args, std::vector<std::string>& storage) {
-  storage = {ROBOSANDBOX_CLI};
+// The argument vector: the executable `exe`, then `args`; pointers into `storage`.
+std::vector<char*> argvOf(const std::string& exe, const std::vector<std::string>& args,
+                          std::vector<std::string>& storage) {
+  storage = {exe};
   storage.insert(storage.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (std::string& a : storage) argv.push_back(a.data());
@@ -69,6 +70,10 @@ CliResult collect(pid_t pid, const std::string& out_path, const std::string& err
 }  // namespace
 
 CliResult runCli(const std::vector<std::string>& args, const std::string& cwd) {
+  return runProgram(ROBOSANDBOX_CLI, args, cwd);
+}
+
+CliResult runProgram(const std::string& exe, const std::vector<std::string>& args, const std::string& cwd) {
   TempDir capture;
   const std::string out_path = capture.path() + "/stdout", err_path = capture.path() + "/stderr";
   // stdin from /dev/null, stdout and stderr to files, and the working directory set in the child
@@ -79,11 +84,11 @@ CliResult runCli(const std::vector<std::string>& args, const std::string& cwd) {
   posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
   std::vector<std::string> storage;
-  std::vector<char*> argv = argvOf(args, storage);
+  std::vector<char*> argv = argvOf(exe, args, storage);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, ROBOSANDBOX_CLI, &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot start " ROBOSANDBOX_CLI);
+  if (rc != 0) throw std::runtime_error("cannot start " + exe);
   return collect(pid, out_path, err_path);
 }
 
@@ -91,7 +96,7 @@ CliResult runCliWithFileLimit(const std::vector<std::string>& args, std::size_t 
   TempDir capture;
   const std::string out_path = capture.path() + "/stdout", err_path = capture.path() + "/stderr";
   std::vector<std::string> storage;
-  std::vector<char*> argv = argvOf(args, storage);
+  std::vector<char*> argv = argvOf(ROBOSANDBOX_CLI, args, storage);
   // the limit applies to every write of the child, the captures' included: they hold a few lines
   const int in = open("/dev/null", O_RDONLY), out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644),
             err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);

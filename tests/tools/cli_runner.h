@@ -16,6 +16,8 @@ struct CliResult {
 
 /// Runs ROBOSANDBOX_CLI with `args` in the working directory `cwd` (empty: the current one), stdin empty.
 CliResult runCli(const std::vector<std::string>& args, const std::string& cwd = "");
+/// Runs the executable `exe` as runCli runs the CLI.
+CliResult runProgram(const std::string& exe, const std::vector<std::string>& args, const std::string& cwd = "");
 
 /// Runs ROBOSANDBOX_CLI with `args` as runCli does, but with files limited to `max_file_bytes` (RLIMIT_FSIZE,
 /// SIGXFSZ ignored): a write past it fails with EFBIG, as on a full disk. The captured stdout and stderr are

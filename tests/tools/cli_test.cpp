@@ -195,7 +195,8 @@ TEST_CASE("run stops a scene at the write that fails on a full disk, names the f
   const std::string small = dir.write("small.yaml",
                                       "name: small\nrobot: {urdf: toy_arm}\ncases:\n"
                                       "  - {name: a, drive: [1, 0.5, 0.2], steps: 48, log_every: 24}\n");
-  const auto r = tools_test::runCliWithFileLimit({"run", big, small, "--out", dir.path() + "/out", "-j", "1"}, 256 << 10);
+  const auto r =
+      tools_test::runCliWithFileLimit({"run", big, small, "--out", dir.path() + "/out", "-j", "1"}, 256 << 10);
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Contains(dir.path() + "/out/big/poses") && Contains("write failed"));
   CHECK_FALSE(std::filesystem::exists(dir.path() + "/out/big"));
@@ -214,6 +215,22 @@ TEST_CASE("run stops a scene at the write that fails on a full disk, names the f
     }
   CHECK(steps >= 0);
   CHECK(steps < 2000);
+}
+
+TEST_CASE("commands that draw nothing run without the render module; drawing without it exits 2 naming it",
+          "[tools][cli]") {
+  // a copy of the executable alone in a folder: the module it loads from its own folder is not there
+  TempDir dir;
+  const std::string exe = dir.path() + "/robosandbox";
+  std::filesystem::copy_file(ROBOSANDBOX_CLI, exe);
+  const auto fk = tools_test::runProgram(exe, {"fk", "--qpos", "0,pi/4,0.7"});
+  CHECK(fk.exit_code == 0);
+  CHECK_THAT(fk.out, Contains("Link link3's pose is: Pose([1.41421, 3.01421, 1.4]"));
+  const auto render = tools_test::runProgram(exe, {"render", "--qpos", "0,0,0", "--out", dir.path() + "/a.png"});
+  CHECK(render.exit_code == 2);
+  CHECK_THAT(render.err, Contains("cannot load the render module " + dir.path() + "/librobosandbox_render_module.so"));
+  CHECK(std::count(render.err.begin(), render.err.end(), '\n') == 1);
+  CHECK_FALSE(std::filesystem::exists(dir.path() + "/a.png"));
 }
 
 TEST_CASE("an unknown subcommand or option exits 2 with one line, and --help exits 0", "[tools][cli]") {

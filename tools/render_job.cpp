@@ -1,0 +1,78 @@
+// The render command's drawing, in the render module: the robot at q from the job's camera (or one that frames
+// it), the images it asks for, written atomically, and the camera as JSON.
+#include <filesystem>
+
+#include "robot/kinematics.h"
+#include "scenes/atomic_file.h"
+#include "sim/render/camera_json.h"
+#include "sim/render/framing.h"
+#include "sim/render/label_preview.h"
+#include "sim/render/png_codec.h"
+#include "sim/render/process_heap.h"
+#include "sim/render/renderer.h"
+#include "tools/render_job.h"
+
+namespace tools {
+
+namespace render = sim::render;
+
+std::vector<std::string> renderJob(const RenderJob& job) {
+  const robot::Model& model = *job.model;
+  const std::vector<robot::Pose> X_WL = robot::computeLinkPoses(model, job.q);
+
+  render::RenderOptions options;
+  options.shadows = job.shadows;
+  options.samples = job.samples;
+  options.robot_folder = job.robot_folder;
+  render::reserveRenderHeap();  // one frame, then exit: fault the memory it needs in at once
+  render::Renderer renderer(model, options);
+
+  render::CameraDef def;
+  def.width = job.width;
+  def.height = job.height;
+  def.fov_y_deg = job.fov_y_deg;
+  if (!job.position || !job.look_at) {
+    render::FramingDef framing;
+    framing.width = job.width;
+    framing.height = job.height;
+    framing.fov_y_deg = job.fov_y_deg;
+    render::Aabb box = renderer.bounds(X_WL);
+    if (box.empty()) box.extend(Eigen::Vector3d::Zero());
+    def = render::frameBox(box, framing);
+    if (job.look_at) def.position = *job.look_at + (def.position - def.look_at), def.look_at = *job.look_at;
+    if (job.position) def.position = *job.position;
+  } else {
+    def.position = *job.position;
+    def.look_at = *job.look_at;
+  }
+  const render::Camera camera = render::Camera::create(def);
+
+  render::RenderOutputs outputs;
+  outputs.depth = !job.depth.empty();
+  outputs.labels = !job.segmentation.empty();
+  render::Frame frame;
+  renderer.render(X_WL, camera, outputs, frame);
+
+  // everything encoded first, then written; a failed write takes back the files written before it
+  std::vector<std::pair<std::string, std::string>> files = {{job.out, render::encodePng(frame.colour)}};
+  if (outputs.depth) files.emplace_back(job.depth, render::encodePng(frame.depth));
+  if (outputs.labels) {
+    files.emplace_back(job.segmentation, render::encodePng(frame.labels));
+    files.emplace_back(job.preview, render::encodePng(render::colourLabels(frame.labels)));
+  }
+  files.emplace_back(job.json, render::cameraJson(camera, model));
+  std::vector<std::string> written;
+  try {
+    for (const auto& [path, bytes] : files) {
+      scenes::writeFileAtomically(path, bytes);
+      written.push_back(path);
+    }
+  } catch (const scenes::OutputError&) {
+    std::error_code ec;
+    for (const std::string& p : written) std::filesystem::remove(p, ec);
+    throw;
+  }
+  return written;
+}
+
+}  // namespace tools

@@ -1,0 +1,63 @@
+// The drawing part of the command line (the render command's images, Fig. 1, scene snapshots, workspace plots),
+// built as a module of its own, librobosandbox_render_module.so beside the executable, and loaded the first time
+// a command draws something: the commands that draw nothing then start without OSMesa, LLVM, assimp and cairo
+// (about 0.01 s instead of 0.1 s).
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "robot/model.h"
+#include "robot/workspace.h"
+#include "robot/workspace_closed_form.h"
+#include "scenes/scene_runner.h"
+
+namespace tools {
+
+/// One `robosandbox render` job with its arguments checked: what to draw, from where, and which files to write.
+struct RenderJob {
+  const robot::Model* model = nullptr;
+  Eigen::VectorXd q;                              ///< joint values, rad or m, movable joints in file order
+  std::string robot_folder;                       ///< the URDF's folder, against which meshes resolve; "" for built-ins
+  int width = 640, height = 480;                  ///< pixels
+  double fov_y_deg = 40.0;                        ///< vertical field of view, degrees
+  std::optional<Eigen::Vector3d> position;        ///< camera centre in W, metres; framed around the robot if not set
+  std::optional<Eigen::Vector3d> look_at;         ///< point looked at in W, metres; the robot's centre if not set
+  bool shadows = true;
+  int samples = 4;                                ///< multisampling of the RGB image: 1 or 4
+  std::string out, json;                          ///< the RGB PNG and the camera JSON
+  std::string depth, segmentation, preview;       ///< the other images, each "" when not asked for
+};
+
+/// The module's entry points.
+struct RenderModule {
+  /// Renders a job and writes its files atomically (a failed write takes back the ones before it); returns the
+  /// paths written, the camera JSON last. @throws sim::render::RenderError, scenes::OutputError.
+  std::vector<std::string> (*render)(const RenderJob& job);
+  /// tools::writeFig1 (fig1.h).
+  std::vector<std::string> (*write_fig1)(const robot::Model& model, const std::vector<Eigen::VectorXd>& qs,
+                                         const std::string& out_dir);
+  /// tools::makeSnapshotWriter (scene_snapshots.h).
+  scenes::SnapshotFn (*snapshot_writer)(const scenes::SceneDef& scene, const robot::Model& model,
+                                        const std::string& folder);
+  /// tools::writeTopView (workspace_plots.h).
+  std::string (*top_view)(const std::string& dir, const std::string& title, const robot::WorkspaceSamples& s,
+                          const std::optional<robot::AnnularWorkspace>& closed);
+  /// tools::writeSideView (workspace_plots.h).
+  std::string (*side_view)(const std::string& dir, const std::string& title, const robot::WorkspaceSamples& s,
+                           const std::optional<robot::AnnularWorkspace>& closed);
+  /// tools::writePerspectiveView (workspace_plots.h).
+  std::string (*perspective_view)(const std::string& dir, const std::string& title, const robot::Model& model,
+                                  const Eigen::VectorXd& q, const robot::WorkspaceSamples& s);
+};
+
+/// The module, loaded on first use (from any thread). @throws sim::render::RenderError naming the file when it
+/// cannot be loaded.
+const RenderModule& renderModule();
+
+}  // namespace tools
+
+/// The module's one exported symbol: its entry points.
+extern "C" const tools::RenderModule* robosandbox_render_module();

@@ -1,0 +1,43 @@
+// Loads the render module from the executable's own folder, once.
+#include <dlfcn.h>
+#include <limits.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "sim/render/render_error.h"
+#include "tools/render_module.h"
+
+namespace tools {
+namespace {
+
+constexpr const char* kModuleFile = "librobosandbox_render_module.so";
+
+std::string executableFolder() {
+  char path[PATH_MAX];
+  const ssize_t n = ::readlink("/proc/self/exe", path, sizeof path - 1);
+  if (n <= 0) throw sim::render::RenderError("cannot find the render module: /proc/self/exe is not readable");
+  path[n] = '\0';
+  return std::filesystem::path(path).parent_path().string();
+}
+
+const RenderModule& load() {
+  const std::string file = executableFolder() + "/" + kModuleFile;
+  // never closed: the snapshot handlers it makes run its code until the process ends
+  void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) throw sim::render::RenderError("cannot load the render module " + file + ": " + ::dlerror());
+  using Entry = const RenderModule* (*)();
+  const auto entry = reinterpret_cast<Entry>(::dlsym(handle, "robosandbox_render_module"));
+  if (!entry) throw sim::render::RenderError(file + ": not a render module (no robosandbox_render_module)");
+  return *entry();
+}
+
+}  // namespace
+
+const RenderModule& renderModule() {
+  static const RenderModule& module = load();  // a failed load throws, and the next call tries again
+  return module;
+}
+
+}  // namespace tools
