@@ -16,16 +16,9 @@ const char* const kPoseLogCsvHeader =
 const char* const kJointLogCsvHeader = "scene,case,step,time,joint,position,velocity,target\n";
 
 void appendNumber(std::string& out, double v) {
-  if (v == 0.0) {
-    out += '0';
-    return;
-  }
-  if (!std::isfinite(v)) {
-    out += std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
-    return;
-  }
-  char buf[kShortestDoubleBuffer];
-  out.append(buf, writeShortest(v, buf));
+  NumberText t;
+  t.set(v);
+  out.append(t.text, t.size);
 }
 
 void appendJsonString(std::string& out, const std::string& text) {

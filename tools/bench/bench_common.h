@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,12 @@ const std::string& toyArmUrdf();
 const robot::Model& toyArm();
 /// 1024 configurations of the toy arm drawn uniformly within its joint limits (fixed seed).
 const std::vector<Eigen::Vector3d>& toyArmConfigurations();
+/// CPU time of the whole process (every thread), milliseconds.
+inline double processCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
 /// Records heap allocations per iteration as the counter "allocs/iter"; pass the count from before the loop.
 void reportAllocations(benchmark::State& state, std::uint64_t allocations_before);
 

@@ -28,13 +28,6 @@ namespace {
 
 namespace render = sim::render;
 
-// CPU time of the whole process (every thread), milliseconds.
-double processCpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-}
-
 // The camera of render_bench.cpp: the toy arm's workspace framed at 640x480. Its renderer (needed to find the
 // workspace) is kept for the whole process: a GL context torn down among the static destructors crashes.
 const render::Camera& toyArmCamera() {
@@ -221,7 +214,7 @@ void mujocoFrames(benchmark::State& state, bool shadows, int samples, bool png) 
   };
   frame();  // compiles what this look needs
   std::string encoded;
-  const double cpu_before = processCpuMs();
+  const double cpu_before = bench::processCpuMs();
   for (auto _ : state) {
     frame();
     if (png) {
@@ -230,7 +223,7 @@ void mujocoFrames(benchmark::State& state, bool shadows, int samples, bool png) 
     }
     benchmark::ClobberMemory();
   }
-  state.counters["cpu_ms"] = (processCpuMs() - cpu_before) / static_cast<double>(state.iterations());
+  state.counters["cpu_ms"] = (bench::processCpuMs() - cpu_before) / static_cast<double>(state.iterations());
 }
 
 void BM_MujocoShadowsMsaa640x480(benchmark::State& state) { mujocoFrames(state, true, 4, false); }

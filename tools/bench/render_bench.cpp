@@ -26,13 +26,6 @@ namespace {
 
 namespace render = sim::render;
 
-// CPU time of the whole process (every thread), milliseconds.
-double processCpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-}
-
 // One renderer per look, built on first use, with the camera that frames the toy arm's workspace.
 struct Setup {
   std::unique_ptr<render::Renderer> renderer;
@@ -68,7 +61,7 @@ void renderFrames(benchmark::State& state, bool shadows, int samples, bool png, 
   std::string encoded;  // reused, as a program writing frame after frame would
   robot::forwardKinematics(bench::toyArm(), qs[0], s.data);
   s.renderer->render(s.data.X_WL, s.camera, outputs, frame);  // compiles what this look needs
-  const double cpu_before = processCpuMs();
+  const double cpu_before = bench::processCpuMs();
   for (auto _ : state) {
     robot::forwardKinematics(bench::toyArm(), qs[i++ & 1023], s.data);
     s.renderer->render(s.data.X_WL, s.camera, outputs, frame);
@@ -79,7 +72,7 @@ void renderFrames(benchmark::State& state, bool shadows, int samples, bool png, 
     }
     benchmark::ClobberMemory();
   }
-  state.counters["cpu_ms"] = (processCpuMs() - cpu_before) / static_cast<double>(state.iterations());
+  state.counters["cpu_ms"] = (bench::processCpuMs() - cpu_before) / static_cast<double>(state.iterations());
   state.counters["triangles"] = static_cast<double>(s.renderer->triangleCount());
   if (png) state.counters["png_bytes"] = static_cast<double>(bytes) / static_cast<double>(state.iterations());
 }
@@ -106,12 +99,12 @@ void BM_PngEncodeRgb640x480(benchmark::State& state) {
   robot::forwardKinematics(bench::toyArm(), bench::toyArmConfigurations()[0], s.data);
   const render::Frame frame = s.renderer->render(s.data.X_WL, s.camera);
   std::string encoded;
-  const double cpu_before = processCpuMs();
+  const double cpu_before = bench::processCpuMs();
   for (auto _ : state) {
     render::encodePng(frame.colour, encoded);
     benchmark::DoNotOptimize(encoded.data());
   }
-  state.counters["cpu_ms"] = (processCpuMs() - cpu_before) / static_cast<double>(state.iterations());
+  state.counters["cpu_ms"] = (bench::processCpuMs() - cpu_before) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_PngEncodeRgb640x480)->UseRealTime();
 
