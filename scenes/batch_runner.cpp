@@ -134,10 +134,9 @@ class Batch {
   // names in the order given and reports the scenes that cannot run, in that order, so that the output does not
   // depend on the timing.
   void prepareAll(int jobs) {
-    std::vector<char> named(sources_.size(), 0);  // whether the scene got as far as its name
     std::atomic<size_t> next{0};
     auto work = [&] {
-      for (size_t i = next.fetch_add(1); i < sources_.size(); i = next.fetch_add(1)) prepareOne(i, named[i]);
+      for (size_t i = next.fetch_add(1); i < sources_.size(); i = next.fetch_add(1)) prepareOne(i);
     };
     std::vector<std::thread> loaders;
     for (int w = 1; w < jobs; ++w) loaders.emplace_back(work);
@@ -146,7 +145,7 @@ class Batch {
     std::map<std::string, std::string> names;  // scene name -> the file that has it
     for (size_t i = 0; i < sources_.size(); ++i) {
       SceneReport& r = report_.scenes[i];
-      if (named[i]) {
+      if (!r.name.empty()) {  // the scene got as far as its name
         const auto [it, fresh] = names.emplace(r.name, sources_[i].path);
         if (!fresh) {  // the name's error comes first, as the name comes before the rest of a scene
           prepared_[i].reset();
@@ -159,7 +158,7 @@ class Batch {
   }
 
   // loads scene i into prepared_[i], or puts the reason it cannot run into its report
-  void prepareOne(size_t i, char& named) {
+  void prepareOne(size_t i) {
     SceneReport& r = report_.scenes[i];
     r.source = sources_[i].path;
     try {
@@ -171,7 +170,6 @@ class Batch {
       if (options_.tolerance >= 0)
         for (CaseDef& c : p->scene.cases) c.tolerance = options_.tolerance;
       r.name = p->scene.name;
-      named = 1;
       try {
         p->model = std::make_unique<robot::Model>(loadSceneRobot(p->scene.robot));
       } catch (const robot::ModelError& e) {  // the robot's own error, placed at the scene's `urdf:` key
