@@ -4,6 +4,7 @@
 #include <GL/gl.h>
 
 #include <algorithm>
+#include <cassert>
 
 #include "sim/render/renderer_impl.h"
 #include "sim/render/shaders.h"
@@ -22,7 +23,7 @@ constexpr GLint kShadowUnit = 0, kSamplesUnit = 1, kBackdropUnit = 2;
 
 void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
   const int w = camera.width(), h = camera.height();
-  targets.ensureColour(w, h, options.samples);
+  if (targets.ensureColour(w, h, options.samples)) clean_backdrop.reset();
   const Eigen::Matrix4d clip_from_world = flippedClipFromWorld(camera);
   const Eigen::Vector3d eye = camera.def().position;
   const Eigen::Vector3d to_light = options.to_light.normalized();
@@ -50,17 +51,15 @@ void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
     drawShapes(*shadow, false);
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
-  if (options.ground)
-    backdrop.prepareColourGround(options.ground_half_size, options.ground_height,
-                                 shadows ? shadowFootprint(light, options.ground_height) : Aabb{});
-
-  // With multisampling, the ground and sky (most of the frame) are drawn single-sampled into the backdrop
-  // target and only the shapes into the multisampled one, cut off at the ground, then laid over the backdrop by
+  // With the eye above the ground (or no ground), the frame is laid in layers: the sky and the ground without
+  // shadows (most of the frame, and the same as long as the camera stays) are drawn once into the clean backdrop
+  // and kept; each frame copies them, draws the shadowed cells of the ground over the copy, and then the shapes,
+  // cut off at the ground. With multisampling the shapes alone are multisampled and laid over the backdrop by
   // their coverage: the same image as all of it multisampled (the shapes' edges are what needs the samples; the
   // ground's checker is filtered in its shader), at a fraction of llvmpipe's per-sample cost. (The cut also hides
-  // what lies below the ground's height past its edge, ground_half_size out, which a single-sampled frame shows.) Without, or with
-  // the eye below the ground: shapes first, then the sky and ground where they show.
-  const bool layered = options.samples > 1 && (!options.ground || eye.z() > options.ground_height);
+  // what lies below the ground's height past its edge, ground_half_size out.) With the eye below the ground:
+  // shapes first, then the sky and ground where they show.
+  const bool layered = !options.ground || eye.z() > options.ground_height;
   glViewport(0, 0, w, h);
   glFrontFace(GL_CW);  // the flipped projection mirrors the winding
   glEnable(GL_DEPTH_TEST);
@@ -91,15 +90,9 @@ void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
     drawShapes(lit, false);
     if (cut_at_ground) glDisable(GL_CLIP_DISTANCE0);
   };
-  // the sky, then the ground over it (it is nearer everywhere, and flat): neither writes depth, and with
-  // `behind_shapes` both are tested against the shapes' depth, else not tested at all
-  auto drawSkyAndGround = [&](bool behind_shapes) {
-    if (behind_shapes)
-      glEnable(GL_DEPTH_TEST);
-    else
-      glDisable(GL_DEPTH_TEST);
-    glDepthMask(GL_FALSE);
-    // the sky sits exactly on the far plane (depth 1, as cleared)
+  // the sky, exactly on the far plane (depth 1, as cleared), tested against the depth buffer (LEQUAL) if the
+  // caller left the test on
+  auto drawSky = [&] {
     const Eigen::Matrix4d world_from_clip = clip_from_world.inverse();
     backdrop.prepareSky(world_from_clip, eye);
     if (!sky) sky.emplace("sky", shaders::kSkyVertex, shaders::kSkyFragment, &program_cache);
@@ -111,41 +104,80 @@ void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
     setUniform(sky->uniform("u_horizon_colour"), kHorizonColour);
     backdrop.drawSky();
     glDepthFunc(GL_LESS);
-    if (options.ground) {
-      // the ground faces up: its lighting is the same everywhere but for the shadow, looked up only where the
-      // shadow map reaches
-      const double g = options.ground_half_size;
-      for (bool lookup : {true, false}) {
-        if (lookup && !shadows) continue;
-        GlProgram& p = groundProgram(lookup);
-        common(p);
-        setUniform(p.uniform("u_ambient"), kAmbientUp);
-        setUniform(p.uniform("u_direct"), Eigen::Vector3d(0.72 * to_light.z() * kLightColour));
-        setUniform(p.uniform("u_horizon_colour"), kHorizonColour);
-        glUniform2f(p.uniform("u_fog_range"), static_cast<float>(0.35 * g), static_cast<float>(0.95 * g));
-        if (lookup)
-          backdrop.drawShadowedGround();
-        else
-          backdrop.drawOpenGround();
-      }
-    }
-    glDepthMask(GL_TRUE);
-    glEnable(GL_DEPTH_TEST);
+  };
+  // the ground faces up: its lighting is the same everywhere but for the shadow, looked up only where the shadow
+  // map reaches; `lookup` picks that program, and `draw` the cells
+  auto drawGround = [&](bool lookup, auto draw) {
+    const double g = options.ground_half_size;
+    GlProgram& p = groundProgram(lookup);
+    common(p);
+    setUniform(p.uniform("u_ambient"), kAmbientUp);
+    setUniform(p.uniform("u_direct"), Eigen::Vector3d(0.72 * to_light.z() * kLightColour));
+    setUniform(p.uniform("u_horizon_colour"), kHorizonColour);
+    glUniform2f(p.uniform("u_fog_range"), static_cast<float>(0.35 * g), static_cast<float>(0.95 * g));
+    draw();
   };
   const auto horizon = kHorizonColour.cast<float>();
+  GLuint composite_backdrop = 0;  // the texture the shapes' samples are laid over, when multisampled
   if (layered) {
-    glBindFramebuffer(GL_FRAMEBUFFER, targets.backdrop_fbo);
-    glClearColor(horizon.x(), horizon.y(), horizon.z(), 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    drawSkyAndGround(false);
+    if (!clean_backdrop || clean_backdrop->first != clip_from_world || clean_backdrop->second != eye) {
+      glBindFramebuffer(GL_FRAMEBUFFER, targets.clean_backdrop_fbo);
+      glClearColor(horizon.x(), horizon.y(), horizon.z(), 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+      glDisable(GL_DEPTH_TEST);
+      drawSky();
+      if (options.ground)
+        drawGround(false, [&] { backdrop.drawPlainGround(options.ground_half_size, options.ground_height); });
+      clean_backdrop.emplace(clip_from_world, eye);
+    }
+    // the shadowed cells over a copy of the clean backdrop: the multisampled frame's backdrop, or the frame itself
+    const bool shadowed_ground = options.ground && shadows;
+    const bool multisampled = options.samples > 1;
+    if (!multisampled || shadowed_ground) {
+      GLuint to_fbo = multisampled ? targets.backdrop_fbo : targets.colour_fbo;
+      if (multisampled)
+        glCopyImageSubData(targets.clean_backdrop_colour, GL_TEXTURE_2D, 0, 0, 0, 0, targets.backdrop_colour,
+                           GL_TEXTURE_2D, 0, 0, 0, 0, w, h, 1);
+      else
+        glCopyImageSubData(targets.clean_backdrop_colour, GL_TEXTURE_2D, 0, 0, 0, 0, targets.colourRenderbuffer(),
+                           GL_RENDERBUFFER, 0, 0, 0, 0, w, h, 1);
+      if (shadowed_ground) {
+        backdrop.prepareColourGround(options.ground_half_size, options.ground_height,
+                                     shadowFootprint(light, options.ground_height));
+        glBindFramebuffer(GL_FRAMEBUFFER, to_fbo);
+        glDisable(GL_DEPTH_TEST);
+        drawGround(true, [&] { backdrop.drawShadowedGround(); });
+      }
+    }
+    composite_backdrop = shadowed_ground ? targets.backdrop_colour : targets.clean_backdrop_colour;
     glBindFramebuffer(GL_FRAMEBUFFER, targets.colour_fbo);
-    clear(0.0f, 0.0f, 0.0f, 0.0f);
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_TRUE);
+    if (multisampled) {
+      clear(0.0f, 0.0f, 0.0f, 0.0f);
+    } else {
+      glDepthFunc(GL_LESS);
+      glClear(GL_DEPTH_BUFFER_BIT);
+    }
     drawLitShapes(options.ground);
   } else {
+    // neither the sky nor the ground writes depth; both are tested against the shapes'
     glBindFramebuffer(GL_FRAMEBUFFER, targets.colour_fbo);
     clear(horizon.x(), horizon.y(), horizon.z(), 1.0f);
     drawLitShapes(false);
-    drawSkyAndGround(true);
+    glDepthMask(GL_FALSE);
+    drawSky();
+    if (options.ground) {
+      if (shadows) {
+        backdrop.prepareColourGround(options.ground_half_size, options.ground_height,
+                                     shadowFootprint(light, options.ground_height));
+        drawGround(true, [&] { backdrop.drawShadowedGround(); });
+      } else {
+        backdrop.prepareColourGround(options.ground_half_size, options.ground_height, Aabb{});
+      }
+      drawGround(false, [&] { backdrop.drawOpenGround(); });
+    }
+    glDepthMask(GL_TRUE);
   }
   glFrontFace(GL_CCW);
 
@@ -154,6 +186,7 @@ void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
   GLuint read_fbo = targets.colour_fbo;
   if (options.samples > 1) {
     std::optional<GlProgram>& program = layered ? composite : resolve;
+    assert(!layered || composite_backdrop != 0);
     if (!program)
       program.emplace(layered ? "composite" : "resolve", shaders::kResolveVertex,
                       layered ? shaders::kCompositeFragment : shaders::kResolveFragment, &program_cache);
@@ -165,7 +198,7 @@ void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
     glUniform1i(program->uniform("u_samples"), kSamplesUnit);
     if (layered) {
       glActiveTexture(GL_TEXTURE0 + kBackdropUnit);
-      glBindTexture(GL_TEXTURE_2D, targets.backdrop_colour);
+      glBindTexture(GL_TEXTURE_2D, composite_backdrop);
       glUniform1i(program->uniform("u_backdrop"), kBackdropUnit);
     }
     glBindVertexArray(empty_vao);

@@ -32,6 +32,20 @@ void checkSize(int w, int h) {
                       std::to_string(w) + "x" + std::to_string(h));
 }
 
+// A single-sampled RGBA8 texture of w x h read texel by texel, and a framebuffer drawing into it.
+void colourTexture(int w, int h, GLuint& texture, GLuint& fbo, const char* what) {
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+  checkComplete(what);
+}
+
 void deleteFbo(GLuint& f) {
   if (f) glDeleteFramebuffers(1, &f);
   f = 0;
@@ -44,8 +58,8 @@ void deleteRb(GLuint& r) {
 
 }  // namespace
 
-void RenderTargets::ensureColour(int w, int h, int samples) {
-  if (w == colour_w_ && h == colour_h_ && samples == colour_samples_) return;
+bool RenderTargets::ensureColour(int w, int h, int samples) {
+  if (w == colour_w_ && h == colour_h_ && samples == colour_samples_) return false;
   releaseColour();
   checkSize(w, h);
   depth_rb_ = renderbuffer(GL_DEPTH_COMPONENT24, samples, w, h);
@@ -71,22 +85,15 @@ void RenderTargets::ensureColour(int w, int h, int samples) {
     glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_rb_);
     checkComplete("resolve");
-    glGenTextures(1, &backdrop_colour);
-    glBindTexture(GL_TEXTURE_2D, backdrop_colour);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    glGenFramebuffers(1, &backdrop_fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, backdrop_fbo);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, backdrop_colour, 0);
-    checkComplete("backdrop");
+    colourTexture(w, h, backdrop_colour, backdrop_fbo, "backdrop");
   }
+  colourTexture(w, h, clean_backdrop_colour, clean_backdrop_fbo, "clean backdrop");
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   checkGlError("creating the colour framebuffer");
   colour_w_ = w;
   colour_h_ = h;
   colour_samples_ = samples;
+  return true;
 }
 
 void RenderTargets::ensureLabels(int w, int h) {
@@ -139,6 +146,9 @@ void RenderTargets::releaseColour() {
   deleteFbo(backdrop_fbo);
   if (backdrop_colour) glDeleteTextures(1, &backdrop_colour);
   backdrop_colour = 0;
+  deleteFbo(clean_backdrop_fbo);
+  if (clean_backdrop_colour) glDeleteTextures(1, &clean_backdrop_colour);
+  clean_backdrop_colour = 0;
   deleteRb(colour_rb_);
   if (colour_samples) glDeleteTextures(1, &colour_samples);
   colour_samples = 0;

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "sim/render/backdrop.h"
@@ -44,6 +45,9 @@ struct Renderer::Impl {
   GLuint empty_vao = 0;  // for the resolve's screen triangle, which has no vertex data
   // compiled on first use: llvmpipe compiles each program at a cost, and many runs need only some
   std::optional<GlProgram> scene[2], ground_program[2], shadow, label, sky, resolve, composite;
+
+  // the camera (clip from world, eye) the clean backdrop target holds the sky and ground for; none: not drawn
+  std::optional<std::pair<Eigen::Matrix4d, Eigen::Vector3d>> clean_backdrop;
 
   // per frame, reused
   std::vector<Eigen::Matrix4d> X_WG;   // every shape in the world

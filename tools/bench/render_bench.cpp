@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <ctime>
 #include <cstdlib>
 #include <filesystem>
@@ -52,12 +53,14 @@ Setup& setup(bool shadows, int samples) {
   return *s;
 }
 
-// Renders a new configuration per iteration; with `png` also encodes the RGB image (level 1, SUB filter).
+// Renders a new configuration per iteration; with `png` also encodes the RGB image (level 1, SUB filter) and
+// reports the encoding's share of the real time as "png_ms".
 void renderFrames(benchmark::State& state, bool shadows, int samples, bool png, render::RenderOutputs outputs = {}) {
   Setup& s = setup(shadows, samples);
   const auto& qs = bench::toyArmConfigurations();
   render::Frame frame;
   size_t i = 0, bytes = 0;
+  double png_ns = 0;
   std::string encoded;  // reused, as a program writing frame after frame would
   robot::forwardKinematics(bench::toyArm(), qs[0], s.data);
   s.renderer->render(s.data.X_WL, s.camera, outputs, frame);  // compiles what this look needs
@@ -66,7 +69,9 @@ void renderFrames(benchmark::State& state, bool shadows, int samples, bool png, 
     robot::forwardKinematics(bench::toyArm(), qs[i++ & 1023], s.data);
     s.renderer->render(s.data.X_WL, s.camera, outputs, frame);
     if (png) {
+      const auto t0 = std::chrono::steady_clock::now();
       render::encodePng(frame.colour, encoded);
+      png_ns += std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
       bytes += encoded.size();
       benchmark::DoNotOptimize(encoded.data());
     }
@@ -74,6 +79,7 @@ void renderFrames(benchmark::State& state, bool shadows, int samples, bool png, 
   }
   state.counters["cpu_ms"] = (bench::processCpuMs() - cpu_before) / static_cast<double>(state.iterations());
   state.counters["triangles"] = static_cast<double>(s.renderer->triangleCount());
+  if (png) state.counters["png_ms"] = png_ns / 1e6 / static_cast<double>(state.iterations());
   if (png) state.counters["png_bytes"] = static_cast<double>(bytes) / static_cast<double>(state.iterations());
 }
 
