@@ -27,6 +27,7 @@ add_library(robosandbox_render STATIC
   program_cache.cpp
   png_codec.cpp
   parallel_deflate.cpp
+  worker_pool.cpp
   fast_deflate.cpp
   huffman_lengths.cpp
   label_preview.cpp

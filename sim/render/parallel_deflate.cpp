@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <array>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "sim/render/fast_deflate.h"
 #include "sim/render/render_error.h"
+#include "sim/render/worker_pool.h"
 
 namespace sim::render {
 namespace {
@@ -149,14 +149,8 @@ void appendSubFilteredZlibStream(const std::uint8_t* data, int height, std::size
     filterRows(data, first, last, row_bytes, bpp, swap16, s.filtered.data());
     compress(s, i == n - 1);
   };
-  const int threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, n);
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t)
-    pool.emplace_back([&, t] {
-      for (int i = t; i < n; i += threads) work(i);
-    });
-  for (int i = 0; i < n; i += threads) work(i);
-  for (std::thread& t : pool) t.join();
+  using Work = decltype(work);
+  WorkerPool::shared(kSegments - 1).run(n, [](void* w, int i) { (*static_cast<Work*>(w))(i); }, &work);
 
   std::size_t size = out.size() + 6;
   for (int i = 0; i < n; ++i) size += segments[static_cast<std::size_t>(i)].deflated.size();

@@ -14,6 +14,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <vector>
+
+#include <Eigen/Geometry>
 
 #include "bench_common.h"
 #include "robot/kinematics.h"
@@ -31,6 +34,7 @@ namespace render = sim::render;
 struct Setup {
   std::unique_ptr<render::Renderer> renderer;
   render::Camera camera;
+  std::vector<render::Camera> orbit;  // the same camera turned about the vertical through its look-at point
   robot::KinematicsData data{bench::toyArm()};
 };
 
@@ -49,13 +53,21 @@ Setup& setup(bool shadows, int samples) {
     f.width = 640;
     f.height = 480;
     s->camera = render::Camera::create(render::frameBox(render::workspaceBounds(bench::toyArm(), *s->renderer), f));
+    for (int k = 0; k < 64; ++k) {
+      render::CameraDef d = s->camera.def();
+      const Eigen::Vector3d r = d.position - d.look_at;
+      d.position = d.look_at + Eigen::AngleAxisd(0.01 * k, Eigen::Vector3d::UnitZ()) * r;
+      s->orbit.push_back(render::Camera::create(d));
+    }
   }
   return *s;
 }
 
 // Renders a new configuration per iteration; with `png` also encodes the RGB image (level 1, SUB filter) and
 // reports the encoding's share of the real time as "png_ms".
-void renderFrames(benchmark::State& state, bool shadows, int samples, bool png, render::RenderOutputs outputs = {}) {
+// With `moving`, each frame's camera is another of the orbit's, so that nothing drawn for the last one holds.
+void renderFrames(benchmark::State& state, bool shadows, int samples, bool png, render::RenderOutputs outputs = {},
+                  bool moving = false) {
   Setup& s = setup(shadows, samples);
   const auto& qs = bench::toyArmConfigurations();
   render::Frame frame;
@@ -66,8 +78,9 @@ void renderFrames(benchmark::State& state, bool shadows, int samples, bool png, 
   s.renderer->render(s.data.X_WL, s.camera, outputs, frame);  // compiles what this look needs
   const double cpu_before = bench::processCpuMs();
   for (auto _ : state) {
-    robot::forwardKinematics(bench::toyArm(), qs[i++ & 1023], s.data);
-    s.renderer->render(s.data.X_WL, s.camera, outputs, frame);
+    robot::forwardKinematics(bench::toyArm(), qs[i & 1023], s.data);
+    s.renderer->render(s.data.X_WL, moving ? s.orbit[i & 63] : s.camera, outputs, frame);
+    ++i;
     if (png) {
       const auto t0 = std::chrono::steady_clock::now();
       render::encodePng(frame.colour, encoded);
@@ -88,6 +101,15 @@ BENCHMARK(BM_RenderShadowsMsaa640x480Png)->UseRealTime();
 
 void BM_RenderPlain640x480Png(benchmark::State& state) { renderFrames(state, false, 1, true); }
 BENCHMARK(BM_RenderPlain640x480Png)->UseRealTime();
+
+// the camera moving every frame: the sky and ground drawn anew each time
+void BM_RenderPlainMovingCamera640x480Png(benchmark::State& state) { renderFrames(state, false, 1, true, {}, true); }
+BENCHMARK(BM_RenderPlainMovingCamera640x480Png)->UseRealTime();
+
+void BM_RenderShadowsMsaaMovingCamera640x480Png(benchmark::State& state) {
+  renderFrames(state, true, 4, true, {}, true);
+}
+BENCHMARK(BM_RenderShadowsMsaaMovingCamera640x480Png)->UseRealTime();
 
 void BM_RenderShadowsMsaa640x480(benchmark::State& state) { renderFrames(state, true, 4, false); }
 BENCHMARK(BM_RenderShadowsMsaa640x480)->UseRealTime();
