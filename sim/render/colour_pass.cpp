@@ -1,10 +1,12 @@
 // The shaded image: the shadow map from the light, then the shapes, the ground and the sky (multisampled: the
-// shapes alone, over a single-sampled ground and sky), resolved by a shader, read back as RGB rows top first (the
-// pass draws upside down, see flippedClipFromWorld).
+// shapes alone, over a single-sampled ground and sky), resolved by a shader, read back as RGBA rows top first (the
+// pass draws upside down, see flippedClipFromWorld) and put in RGB.
 #include <GL/gl.h>
 
 #include <algorithm>
 #include <cassert>
+#include <cstdint>
+#include <cstring>
 
 #include "sim/render/renderer_impl.h"
 #include "sim/render/shaders.h"
@@ -18,6 +20,19 @@ const Eigen::Vector3d kHorizonColour(0.86, 0.89, 0.93);
 const Eigen::Vector3d kAmbientUp(0.42, 0.45, 0.50);
 const Eigen::Vector3d kLightColour(1.0, 0.98, 0.94);
 constexpr GLint kShadowUnit = 0, kSamplesUnit = 1, kBackdropUnit = 2;
+
+// n RGBA pixels at `in` to n RGB pixels at `out`, two at a time (as one little-endian word: bytes 0-2 and 4-6)
+void dropAlpha(const std::uint8_t* in, std::size_t n, std::uint8_t* out) {
+  static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "dropAlpha reads pixels as little-endian words");
+  std::size_t i = 0;
+  for (; i + 2 <= n; i += 2) {
+    std::uint64_t a;
+    std::memcpy(&a, in + 4 * i, 8);
+    const std::uint64_t b = (a & 0xFFFFFFu) | ((a >> 8) & 0xFFFFFF000000u);
+    std::memcpy(out + 3 * i, &b, 6);
+  }
+  for (; i < n; ++i) std::memcpy(out + 3 * i, in + 4 * i, 3);
+}
 
 }  // namespace
 
@@ -214,7 +229,10 @@ void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   out.resize(w, h);
-  glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, out.pixels.data());
+  // read as RGBA, llvmpipe's own layout, then dropped to RGB here: a third of the time of reading RGB
+  rgba_rows.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba_rows.data());
+  dropAlpha(rgba_rows.data(), static_cast<std::size_t>(w) * static_cast<std::size_t>(h), out.pixels.data());
   checkGlError("drawing the colour image");
 }
 

@@ -52,6 +52,7 @@ struct Renderer::Impl {
   // per frame, reused
   std::vector<Eigen::Matrix4d> X_WG;   // every shape in the world
   std::vector<Eigen::Vector3d> corners;
+  std::vector<std::uint8_t> rgba_rows;  // the colour image as read back, before its alpha is dropped
 
   /// The program of the links and props, with or without the shadow lookup.
   GlProgram& sceneProgram(bool shadows);
