@@ -26,6 +26,7 @@ add_library(robosandbox_render STATIC
   process_heap.cpp
   program_cache.cpp
   png_codec.cpp
+  adler32.cpp
   parallel_deflate.cpp
   worker_pool.cpp
   fast_deflate.cpp

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/render/adler32.h"
 #include "sim/render/fast_deflate.h"
 #include "sim/render/render_error.h"
 #include "sim/render/worker_pool.h"
@@ -109,7 +110,7 @@ void compress(Segment& s, bool last) {
   if (s.fast) {
     s.deflated.clear();
     s.fast_deflate.compress(s.filtered.data(), s.filtered.size(), last, s.deflated);
-    s.adler = adler32(1, s.filtered.data(), static_cast<uInt>(s.filtered.size()));
+    s.adler = updateAdler32(1, s.filtered.data(), s.filtered.size());
     return;
   }
   z_stream& z = s.z;
@@ -120,7 +121,7 @@ void compress(Segment& s, bool last) {
   const int rc = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
   s.ok = last ? rc == Z_STREAM_END : (rc == Z_OK && z.avail_in == 0);
   s.deflated.resize(z.total_out);
-  s.adler = adler32(1, s.filtered.data(), static_cast<uInt>(s.filtered.size()));
+  s.adler = updateAdler32(1, s.filtered.data(), s.filtered.size());
 }
 
 // every thread's segments, reused by its next image
