@@ -73,22 +73,20 @@ std::size_t matchLength(const std::uint8_t* a, const std::uint8_t* b, std::size_
 
 }  // namespace
 
-// LSB-first bit output into memory sized by bound()
+// LSB-first bit output into memory sized by bound(), which leaves room for put()'s eight-byte stores
 struct FastDeflate::Writer {
   std::uint8_t* p;
   std::uint64_t acc = 0;
-  int bits = 0;
+  int bits = 0;  // below 8 between calls
 
-  void put(std::uint32_t value, int count) {  // count <= 32
-    acc |= static_cast<std::uint64_t>(value) << bits;
+  // count <= 56 bits of `value` (nothing above them set); stores the whole bytes at once, without a branch
+  void put(std::uint64_t value, int count) {
+    acc |= value << bits;
     bits += count;
-    if (bits >= 32) {
-      const auto low = static_cast<std::uint32_t>(acc);
-      std::memcpy(p, &low, 4);
-      p += 4;
-      acc >>= 32;
-      bits -= 32;
-    }
+    std::memcpy(p, &acc, 8);
+    p += bits >> 3;
+    acc >>= bits & ~7;
+    bits &= 7;
   }
   void alignToByte() {
     while (bits > 0) {
@@ -190,19 +188,25 @@ void FastDeflate::flushBlock(Writer& w, const std::uint8_t* in, std::size_t begi
       w.put(cl_code[s], cl_len[s]);
       if (s >= 16) w.put(rle_extra[i], kClExtra[s]);
     }
+    // every match length's code and extra bits as one value, and its bit count
+    std::uint32_t length_value[256];
+    std::uint8_t length_bits[256];
+    for (std::uint32_t l = 0; l < 256; ++l) {
+      const std::size_t lc = kTables.length_code[l];
+      length_value[l] = lit_code[257 + lc] | (l + 3 - static_cast<std::uint32_t>(kLengthBase[lc])) << lit_len[257 + lc];
+      length_bits[l] = static_cast<std::uint8_t>(lit_len[257 + lc] + kLengthExtra[lc]);
+    }
     for (const std::uint32_t sym : syms_) {
       if (!(sym & kMatchFlag)) {
         w.put(lit_code[sym], lit_len[sym]);
         continue;
       }
+      // the length's and the distance's codes with their extra bits, at most 20 + 28 bits, in one put
       const std::uint32_t l = (sym >> 16) & 0xff, d = sym & 0xffff;
-      const int lc = kTables.length_code[l], dc = kTables.distCode(d);
-      w.put(lit_code[257 + lc] | ((l + 3 - static_cast<std::uint32_t>(kLengthBase[static_cast<std::size_t>(lc)]))
-                                  << lit_len[257 + lc]),
-            lit_len[257 + lc] + kLengthExtra[static_cast<std::size_t>(lc)]);
-      w.put(dist_code[dc] |
-                ((d + 1 - static_cast<std::uint32_t>(kDistBase[static_cast<std::size_t>(dc)])) << dist_len[dc]),
-            dist_len[dc] + kDistExtra[static_cast<std::size_t>(dc)]);
+      const auto dc = static_cast<std::size_t>(kTables.distCode(d));
+      const std::uint64_t dist =
+          dist_code[dc] | (d + 1 - static_cast<std::uint32_t>(kDistBase[dc])) << dist_len[dc];
+      w.put(length_value[l] | dist << length_bits[l], length_bits[l] + dist_len[dc] + kDistExtra[dc]);
     }
     w.put(lit_code[256], lit_len[256]);
   }
