@@ -106,6 +106,9 @@ BENCHMARK(BM_RenderPlain640x480Png)->UseRealTime();
 void BM_RenderPlainMovingCamera640x480Png(benchmark::State& state) { renderFrames(state, false, 1, true, {}, true); }
 BENCHMARK(BM_RenderPlainMovingCamera640x480Png)->UseRealTime();
 
+void BM_RenderPlainMovingCamera640x480(benchmark::State& state) { renderFrames(state, false, 1, false, {}, true); }
+BENCHMARK(BM_RenderPlainMovingCamera640x480)->UseRealTime();
+
 void BM_RenderShadowsMsaaMovingCamera640x480Png(benchmark::State& state) {
   renderFrames(state, true, 4, true, {}, true);
 }
