@@ -1,6 +1,7 @@
-// The shaded image: the shadow map from the light, then the shapes, the ground and the sky (multisampled: the
-// shapes alone, over a single-sampled ground and sky), resolved by a shader, read back as RGBA rows top first (the
-// pass draws upside down, see flippedClipFromWorld) and put in RGB.
+// The shaded image: the shadow map from the light; the sky and the unshadowed ground, kept while the camera
+// stays; over a copy of them the shadowed ground and the shapes (multisampled: the shapes alone, laid over the
+// single-sampled copy by a shader); read back as RGBA rows top first (the pass draws upside down, see
+// flippedClipFromWorld) and put in RGB.
 #include <GL/gl.h>
 
 #include <algorithm>
