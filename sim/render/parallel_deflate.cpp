@@ -151,7 +151,8 @@ void appendSubFilteredZlibStream(const std::uint8_t* data, int height, std::size
     compress(s, i == n - 1);
   };
   using Work = decltype(work);
-  WorkerPool::shared(kSegments - 1).run(n, [](void* w, int i) { (*static_cast<Work*>(w))(i); }, &work);
+  // nothing in a segment's work throws: its buffers were sized above
+  WorkerPool::shared(kSegments - 1).run(n, [](void* w, int i) noexcept { (*static_cast<Work*>(w))(i); }, &work);
 
   std::size_t size = out.size() + 6;
   for (int i = 0; i < n; ++i) size += segments[static_cast<std::size_t>(i)].deflated.size();

@@ -31,10 +31,9 @@ bool WorkerPool::claim(int& i) {
   return true;
 }
 
-void WorkerPool::run(int n, void (*task)(void*, int), void* context) {
-  if (n <= 0) return;
-  std::lock_guard<std::mutex> one_job(run_mutex_);
-  if (threads_.empty() || n == 1) {
+void WorkerPool::run(int n, Task task, void* context) {
+  std::unique_lock<std::mutex> one_job(run_mutex_, std::defer_lock);
+  if (threads_.empty() || n <= 1 || !one_job.try_lock()) {
     for (int i = 0; i < n; ++i) task(context, i);
     return;
   }
@@ -71,7 +70,7 @@ void WorkerPool::serve() {
     int i = 0;
     bool finished_last = false;
     while (claim(i)) {
-      void (*task)(void*, int) = task_;
+      const Task task = task_;
       void* context = context_;
       lock.unlock();
       task(context, i);

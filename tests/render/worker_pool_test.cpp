@@ -17,7 +17,7 @@ struct Counts {
   explicit Counts(int n) : runs(static_cast<std::size_t>(n)) {}
 };
 
-void count(void* context, int i) {
+void count(void* context, int i) noexcept {
   auto& c = *static_cast<Counts*>(context);
   // some work, so that helpers take part
   volatile double x = 0;
