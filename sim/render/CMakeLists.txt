@@ -21,6 +21,7 @@ add_library(robosandbox_render STATIC
   light_frame.cpp
   renderer.cpp
   backdrop.cpp
+  backdrop_cache.cpp
   colour_pass.cpp
   label_pass.cpp
   process_heap.cpp

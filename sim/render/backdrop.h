@@ -27,6 +27,8 @@ class Backdrop {
   void prepareColourGround(double half, double height, const Aabb& inner);
   /// Draws the cells of the colour pass's ground inside `inner`; false if there are none.
   bool drawShadowedGround() const;
+  /// Whether the colour pass's ground has cells inside `inner`.
+  bool hasShadowedGround() const { return colour_inner_ > 0; }
   /// Draws the cells of the colour pass's ground outside `inner`.
   void drawOpenGround() const;
   /// Makes and draws the depth and label pass's ground: the same square as one grid of regular cells, which

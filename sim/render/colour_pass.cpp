@@ -1,7 +1,7 @@
-// The shaded image: the shadow map from the light; the sky and the unshadowed ground, kept while the camera
-// stays; over a copy of them the shadowed ground and the shapes (multisampled: the shapes alone, laid over the
-// single-sampled copy by a shader); read back as RGBA rows top first (the pass draws upside down, see
-// flippedClipFromWorld) and put in RGB.
+// The shaded image: the shadow map from the light; the sky and the unshadowed ground, kept per camera; over them
+// the shadowed ground and the shapes (multisampled: the shapes alone, laid by a shader over the single-sampled
+// backdrop, or a copy of it with the shadowed ground); read back as RGBA rows top first (the pass draws upside
+// down, see flippedClipFromWorld) and put in RGB.
 #include <GL/gl.h>
 
 #include <algorithm>
@@ -39,7 +39,7 @@ void dropAlpha(const std::uint8_t* in, std::size_t n, std::uint8_t* out) {
 
 void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
   const int w = camera.width(), h = camera.height();
-  if (targets.ensureColour(w, h, options.samples)) clean_backdrop.reset();
+  targets.ensureColour(w, h, options.samples);
   const Eigen::Matrix4d clip_from_world = flippedClipFromWorld(camera);
   const Eigen::Vector3d eye = camera.def().position;
   const Eigen::Vector3d to_light = options.to_light.normalized();
@@ -68,10 +68,10 @@ void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
   // With the eye above the ground (or no ground), the frame is laid in layers: the sky and the ground without
-  // shadows (most of the frame, and the same as long as the camera stays) are drawn once into the clean backdrop
-  // and kept; each frame copies them, draws the shadowed cells of the ground over the copy, and then the shapes,
-  // cut off at the ground. With multisampling the shapes alone are multisampled and laid over the backdrop by
-  // their coverage: the same image as all of it multisampled (the shapes' edges are what needs the samples; the
+  // shadows (most of the frame, and the same as long as the camera stays) are drawn once per camera and kept
+  // (BackdropCache); each frame copies them, draws the shadowed cells of the ground over the copy, and then the
+  // shapes, cut off at the ground. With multisampling the shapes alone are multisampled and laid over the
+  // backdrop by their coverage: the same image as all of it multisampled (the shapes' edges are what needs the samples; the
   // ground's checker is filtered in its shader), at a fraction of llvmpipe's per-sample cost. (The cut also hides
   // what lies below the ground's height past its edge, ground_half_size out.) With the eye below the ground:
   // shapes first, then the sky and ground where they show.
@@ -136,36 +136,40 @@ void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
   const auto horizon = kHorizonColour.cast<float>();
   GLuint composite_backdrop = 0;  // the texture the shapes' samples are laid over, when multisampled
   if (layered) {
-    if (!clean_backdrop || clean_backdrop->first != clip_from_world || clean_backdrop->second != eye) {
-      glBindFramebuffer(GL_FRAMEBUFFER, targets.clean_backdrop_fbo);
+    const BackdropCache::Key key{clip_from_world, eye, w, h};
+    GLuint clean = backdrops.find(key);
+    if (!clean) {
+      glBindFramebuffer(GL_FRAMEBUFFER, backdrops.begin(key));
       glClearColor(horizon.x(), horizon.y(), horizon.z(), 1.0f);
       glClear(GL_COLOR_BUFFER_BIT);
       glDisable(GL_DEPTH_TEST);
       drawSky();
       if (options.ground)
         drawGround(false, [&] { backdrop.drawPlainGround(options.ground_half_size, options.ground_height); });
-      clean_backdrop.emplace(clip_from_world, eye);
+      checkGlError("drawing the backdrop");
+      clean = backdrops.commit();
     }
-    // the shadowed cells over a copy of the clean backdrop: the multisampled frame's backdrop, or the frame itself
-    const bool shadowed_ground = options.ground && shadows;
+    // the shadowed cells of the ground over a copy of the kept backdrop: the multisampled frame's backdrop, or
+    // the single-sampled frame itself
+    bool shadowed_ground = false;
+    if (options.ground && shadows) {
+      backdrop.prepareColourGround(options.ground_half_size, options.ground_height,
+                                   shadowFootprint(light, options.ground_height));
+      shadowed_ground = backdrop.hasShadowedGround();
+    }
     const bool multisampled = options.samples > 1;
-    if (!multisampled || shadowed_ground) {
-      GLuint to_fbo = multisampled ? targets.backdrop_fbo : targets.colour_fbo;
-      if (multisampled)
-        glCopyImageSubData(targets.clean_backdrop_colour, GL_TEXTURE_2D, 0, 0, 0, 0, targets.backdrop_colour,
-                           GL_TEXTURE_2D, 0, 0, 0, 0, w, h, 1);
-      else
-        glCopyImageSubData(targets.clean_backdrop_colour, GL_TEXTURE_2D, 0, 0, 0, 0, targets.colourRenderbuffer(),
-                           GL_RENDERBUFFER, 0, 0, 0, 0, w, h, 1);
-      if (shadowed_ground) {
-        backdrop.prepareColourGround(options.ground_half_size, options.ground_height,
-                                     shadowFootprint(light, options.ground_height));
-        glBindFramebuffer(GL_FRAMEBUFFER, to_fbo);
-        glDisable(GL_DEPTH_TEST);
-        drawGround(true, [&] { backdrop.drawShadowedGround(); });
-      }
+    if (!multisampled)
+      glCopyImageSubData(clean, GL_TEXTURE_2D, 0, 0, 0, 0, targets.colourRenderbuffer(), GL_RENDERBUFFER, 0, 0, 0,
+                         0, w, h, 1);
+    else if (shadowed_ground)
+      glCopyImageSubData(clean, GL_TEXTURE_2D, 0, 0, 0, 0, targets.backdrop_colour, GL_TEXTURE_2D, 0, 0, 0, 0, w,
+                         h, 1);
+    if (shadowed_ground) {
+      glBindFramebuffer(GL_FRAMEBUFFER, multisampled ? targets.backdrop_fbo : targets.colour_fbo);
+      glDisable(GL_DEPTH_TEST);
+      drawGround(true, [&] { backdrop.drawShadowedGround(); });
     }
-    composite_backdrop = shadowed_ground ? targets.backdrop_colour : targets.clean_backdrop_colour;
+    composite_backdrop = shadowed_ground ? targets.backdrop_colour : clean;
     glBindFramebuffer(GL_FRAMEBUFFER, targets.colour_fbo);
     glEnable(GL_DEPTH_TEST);
     glDepthMask(GL_TRUE);

@@ -3,6 +3,7 @@
 #include <GL/osmesa.h>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "sim/render/render_error.h"
@@ -37,6 +38,23 @@ GlContext::GlContext() : impl_(std::make_unique<Impl>()) {
   const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
   description_ = std::string(renderer ? renderer : "?") + ", " + (version ? version : "?");
+  // the renderer copies its kept backdrop with glCopyImageSubData: core in 4.3, else an extension
+  GLint major = 0, minor = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  bool copy_image = major > 4 || (major == 4 && minor >= 3);
+  GLint extensions = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &extensions);
+  for (GLint i = 0; i < extensions && !copy_image; ++i) {
+    const auto* name = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
+    copy_image = name && std::string(name) == "GL_ARB_copy_image";
+  }
+  if (!copy_image) {
+    OSMesaDestroyContext(impl_->ctx);
+    impl_->ctx = nullptr;
+    throw RenderError("OpenGL: " + description_ +
+                      " has neither version 4.3 nor GL_ARB_copy_image, which the renderer needs");
+  }
 }
 
 GlContext::~GlContext() {

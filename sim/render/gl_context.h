@@ -1,4 +1,5 @@
-// An OSMesa (llvmpipe) OpenGL 3.3+ core context for drawing into framebuffer objects, made current on demand.
+// An OSMesa (llvmpipe) OpenGL 3.3+ core context with glCopyImageSubData (4.3, or GL_ARB_copy_image) for drawing
+// into framebuffer objects, made current on demand.
 #pragma once
 
 #include <memory>
@@ -9,7 +10,8 @@ namespace sim::render {
 /// A software OpenGL core-profile context of its own; not copyable, not shared between threads.
 class GlContext {
  public:
-  /// Creates the context. @throws RenderError when OSMesa cannot create or bind a core 3.3 context.
+  /// Creates the context. @throws RenderError when OSMesa cannot create or bind a core 3.3 context, or the
+  /// context has no glCopyImageSubData.
   GlContext();
   ~GlContext();
   GlContext(const GlContext&) = delete;

@@ -58,8 +58,8 @@ void deleteRb(GLuint& r) {
 
 }  // namespace
 
-bool RenderTargets::ensureColour(int w, int h, int samples) {
-  if (w == colour_w_ && h == colour_h_ && samples == colour_samples_) return false;
+void RenderTargets::ensureColour(int w, int h, int samples) {
+  if (w == colour_w_ && h == colour_h_ && samples == colour_samples_) return;
   releaseColour();
   checkSize(w, h);
   depth_rb_ = renderbuffer(GL_DEPTH_COMPONENT24, samples, w, h);
@@ -87,13 +87,11 @@ bool RenderTargets::ensureColour(int w, int h, int samples) {
     checkComplete("resolve");
     colourTexture(w, h, backdrop_colour, backdrop_fbo, "backdrop");
   }
-  colourTexture(w, h, clean_backdrop_colour, clean_backdrop_fbo, "clean backdrop");
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   checkGlError("creating the colour framebuffer");
   colour_w_ = w;
   colour_h_ = h;
   colour_samples_ = samples;
-  return true;
 }
 
 void RenderTargets::ensureLabels(int w, int h) {
@@ -146,9 +144,6 @@ void RenderTargets::releaseColour() {
   deleteFbo(backdrop_fbo);
   if (backdrop_colour) glDeleteTextures(1, &backdrop_colour);
   backdrop_colour = 0;
-  deleteFbo(clean_backdrop_fbo);
-  if (clean_backdrop_colour) glDeleteTextures(1, &clean_backdrop_colour);
-  clean_backdrop_colour = 0;
   deleteRb(colour_rb_);
   if (colour_samples) glDeleteTextures(1, &colour_samples);
   colour_samples = 0;

@@ -11,10 +11,9 @@ class RenderTargets {
  public:
   /// Makes the colour target width x height with `samples` (1 or 4): RGBA8 and 24-bit depth; when multisampled
   /// its colour is the texture colour_samples, resolved by a shader into resolve_fbo, and a single-sampled
-  /// backdrop target (texture backdrop_colour, no depth: the ground and sky need none) is made beside it. The
-  /// clean backdrop target is made for any sample count. True when it (re)made them: their contents are undefined.
+  /// backdrop target (texture backdrop_colour, no depth) is made beside it.
   /// @throws RenderError when the size exceeds GL_MAX_RENDERBUFFER_SIZE or a framebuffer is incomplete.
-  bool ensureColour(int width, int height, int samples);
+  void ensureColour(int width, int height, int samples);
   /// Makes the label target: attachment 0 R16UI labels, attachment 1 R16UI camera depth in depth units, a
   /// 24-bit depth buffer.
   void ensureLabels(int width, int height);
@@ -26,15 +25,15 @@ class RenderTargets {
   GLuint colour_fbo = 0;      ///< draw the shaded image here
   GLuint colour_samples = 0;  ///< its multisampled RGBA8 texture (0 when not multisampled)
   GLuint resolve_fbo = 0;     ///< the single-sampled copy to read back (0 when not multisampled)
-  GLuint backdrop_fbo = 0;    ///< the ground and sky, single-sampled, under the multisampled shapes (or 0)
+  /// a kept backdrop with the shadowed ground drawn over it, under the multisampled shapes (0 when not
+  /// multisampled)
+  GLuint backdrop_fbo = 0;
   GLuint backdrop_colour = 0; ///< its RGBA8 texture (0 when not multisampled)
-  GLuint clean_backdrop_fbo = 0;    ///< the sky and the ground without shadows, kept while the camera stays
-  GLuint clean_backdrop_colour = 0; ///< its RGBA8 texture
   GLuint label_fbo = 0;    ///< draw labels and depth here
   GLuint shadow_fbo = 0;   ///< draw the light's depth here
   GLuint shadow_map = 0;   ///< the shadow map texture
 
- /// The single-sampled colour target's RGBA8 renderbuffer (0 when multisampled).
+  /// The single-sampled colour target's RGBA8 renderbuffer (0 when multisampled).
   GLuint colourRenderbuffer() const { return colour_rb_; }
 
  private:

@@ -185,6 +185,7 @@ Renderer::~Renderer() {
   m.targets.release();
   for (GpuMesh& g : m.meshes) releaseMesh(g);
   m.backdrop.release();
+  m.backdrops.release();
   if (m.empty_vao) glDeleteVertexArrays(1, &m.empty_vao);
 }
 

@@ -8,10 +8,10 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
-#include <utility>
 #include <vector>
 
 #include "sim/render/backdrop.h"
+#include "sim/render/backdrop_cache.h"
 #include "sim/render/gl_context.h"
 #include "sim/render/gl_program.h"
 #include "sim/render/gpu_mesh.h"
@@ -46,8 +46,7 @@ struct Renderer::Impl {
   // compiled on first use: llvmpipe compiles each program at a cost, and many runs need only some
   std::optional<GlProgram> scene[2], ground_program[2], shadow, label, sky, resolve, composite;
 
-  // the camera (clip from world, eye) the clean backdrop target holds the sky and ground for; none: not drawn
-  std::optional<std::pair<Eigen::Matrix4d, Eigen::Vector3d>> clean_backdrop;
+  BackdropCache backdrops;  // the sky and unshadowed ground of the last few cameras
 
   // per frame, reused
   std::vector<Eigen::Matrix4d> X_WG;   // every shape in the world
