@@ -5,22 +5,67 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 
 namespace scenes {
 
 namespace fs = std::filesystem;
 
 AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
-  const fs::path target(path_);
+  if (path_.empty()) throw OutputError("output path: expected a file name, got an empty one");
   std::error_code ec;
+  // where the bytes go: through a symbolic link to its target (the link stays), into a character device, a FIFO
+  // or a descriptor as they are (written straight, not renamed over: /dev/null stays a device)
+  fs::path target(path_);
+  struct stat st {};
+  if (::stat(path_.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) throw OutputError(path_ + ": is a directory");
+    // /dev/stdout, /dev/fd/N and the like name an open file of the caller's, which a rename would not reach:
+    // appended to, whatever it is
+    const bool descriptor = path_.rfind("/dev/", 0) == 0 || path_.rfind("/proc/", 0) == 0;
+    if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode) || (descriptor && S_ISREG(st.st_mode))) {
+      // the process's own standard output or error by another name: written through that descriptor, so that
+      // the bytes and what the process prints around them stay in order
+      for (int own : {STDOUT_FILENO, STDERR_FILENO}) {
+        struct stat o {};
+        if (::fstat(own, &o) == 0 && o.st_dev == st.st_dev && o.st_ino == st.st_ino) {
+          std::cout.flush();
+          std::cerr.flush();
+          std::fflush(nullptr);
+          fd_ = ::fcntl(own, F_DUPFD_CLOEXEC, 0);
+          if (fd_ < 0) throw OutputError(path_ + ": cannot write: " + std::strerror(errno));
+          direct_ = true;
+          return;
+        }
+      }
+      // without a reader, opening a FIFO would wait for one: refuse instead
+      fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_NONBLOCK | O_CLOEXEC);
+      if (fd_ < 0)
+        throw OutputError(path_ + ": cannot write: " +
+                          (errno == ENXIO ? "no process reads the FIFO" : std::strerror(errno)));
+      ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) & ~O_NONBLOCK);
+      direct_ = true;
+      return;
+    }
+    if (!S_ISREG(st.st_mode))
+      throw OutputError(path_ + ": is neither a regular file nor a character device or FIFO");
+    target = fs::canonical(target, ec);
+    if (ec) throw OutputError(path_ + ": cannot resolve: " + ec.message());
+  } else if (struct stat lst {}; ::lstat(path_.c_str(), &lst) == 0 && S_ISLNK(lst.st_mode)) {
+    // a link to a file yet to be made: make the file
+    const fs::path to = fs::read_symlink(target, ec);
+    if (ec) throw OutputError(path_ + ": cannot resolve: " + ec.message());
+    target = to.is_absolute() ? to : target.parent_path() / to;
+  }
   if (target.has_parent_path()) {
     fs::create_directories(target.parent_path(), ec);
     if (ec) throw OutputError(path_ + ": cannot create folder " + target.parent_path().string() + ": " + ec.message());
   }
-  if (fs::is_directory(target, ec)) throw OutputError(path_ + ": is a directory");
-  tmp_ = path_ + ".tmp.XXXXXX";
+  target_ = target.string();
+  tmp_ = target_ + ".tmp.XXXXXX";
   fd_ = mkstemp(tmp_.data());
   if (fd_ < 0) throw OutputError(path_ + ": cannot write: " + std::strerror(errno));
 }
@@ -28,13 +73,13 @@ AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
 AtomicFileWriter::~AtomicFileWriter() {
   if (fd_ < 0) return;
   ::close(fd_);
-  ::unlink(tmp_.c_str());
+  if (!direct_) ::unlink(tmp_.c_str());
 }
 
 void AtomicFileWriter::fail(const char* what, int err) {
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
-  ::unlink(tmp_.c_str());
+  if (!direct_) ::unlink(tmp_.c_str());
   throw OutputError(path_ + ": " + what + ": " + std::strerror(err));
 }
 
@@ -53,6 +98,12 @@ void AtomicFileWriter::append(std::string_view text) {
 
 void AtomicFileWriter::commit() {
   if (fd_ < 0) throw OutputError(path_ + ": committed twice");
+  if (direct_) {
+    const int fd = fd_;
+    fd_ = -1;
+    if (::close(fd) != 0) throw OutputError(path_ + ": write failed: " + std::strerror(errno));
+    return;
+  }
   ::fchmod(fd_, 0644);
   if (::fsync(fd_) != 0) fail("write failed", errno);
   const int fd = fd_;
@@ -62,7 +113,7 @@ void AtomicFileWriter::commit() {
     ::unlink(tmp_.c_str());
     throw OutputError(path_ + ": write failed: " + std::strerror(err));
   }
-  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+  if (std::rename(tmp_.c_str(), target_.c_str()) != 0) {
     const int err = errno;
     ::unlink(tmp_.c_str());
     throw OutputError(path_ + ": cannot rename into place: " + std::strerror(err));

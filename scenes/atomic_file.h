@@ -15,10 +15,14 @@ class OutputError : public std::runtime_error {
 
 /// A file written in pieces that is complete or absent: the pieces go to a temporary file beside `path`
 /// ("PATH.tmp.XXXXXX"), which commit() flushes to disk and renames into place; a writer destroyed before its
-/// commit (an error, an interruption) removes the temporary file.
+/// commit (an error, an interruption) removes the temporary file. A symbolic link is written through: its target
+/// is replaced, the link kept. A character device, a FIFO or a file named through /dev or /proc (/dev/null, a
+/// named pipe with a reader, /dev/stdout whatever it leads to) is written straight into (appended to), as a
+/// rename would replace the device or miss the caller's open file.
 class AtomicFileWriter {
  public:
-  /// Creates missing parent folders and the temporary file. @throws OutputError naming the path.
+  /// Creates missing parent folders and the temporary file (opens the device or FIFO).
+  /// @throws OutputError naming the path: an empty path, a folder, a FIFO nobody reads, a block device or socket.
   explicit AtomicFileWriter(std::string path);
   ~AtomicFileWriter();
   AtomicFileWriter(const AtomicFileWriter&) = delete;
@@ -34,8 +38,9 @@ class AtomicFileWriter {
  private:
   // closes and removes the temporary file, then throws OutputError "PATH: WHAT: strerror(err)"
   [[noreturn]] void fail(const char* what, int err);
-  std::string path_, tmp_;
+  std::string path_, target_, tmp_;  // as given; where the file lands (the link's target); the temporary file
   int fd_ = -1;
+  bool direct_ = false;  // writing straight into a device or FIFO
 };
 
 /// Writes `contents` to `path` atomically: a temporary file beside it, fsync, rename. On failure nothing is left

@@ -47,6 +47,13 @@ TEST_CASE("urdf toy_arm prints the committed asset byte for byte and -o writes t
   CHECK(tools_test::readFile(dir.path() + "/arm.urdf") == r.out);
 }
 
+TEST_CASE("urdf -o /dev/stdout writes into standard output and leaves /dev/stdout a link", "[tools][cli]") {
+  const auto r = runCli({"urdf", "toy_arm", "-o", "/dev/stdout"});
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out == tools_test::readFile(kAsset) + "wrote /dev/stdout\n");
+  CHECK(std::filesystem::is_symlink("/dev/stdout"));
+}
+
 TEST_CASE("urdf rejects a robot name it does not know", "[tools][cli]") {
   requireUsageError(runCli({"urdf", "octopus"}), "octopus");
 }
