@@ -4,6 +4,7 @@ add_subdirectory(plot)  # robosandbox::plot, the workspace command's PNG charts 
 
 add_executable(robosandbox
   main.cpp
+  cli_checks.cpp
   cli_values.cpp
   pose_output.cpp
   cmd_urdf.cpp

@@ -11,6 +11,7 @@
 
 #include "scenes/atomic_file.h"
 #include "sim/render/camera.h"
+#include "tools/cli_checks.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 #include "tools/render_module.h"
@@ -70,10 +71,13 @@ CommandAction addRenderCommand(CLI::App& app) {
   cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)")
       ->required();
   cmd->add_option("--out", o->out, "RGB PNG to write; the camera JSON goes beside it as .json")
-      ->capture_default_str();
-  cmd->add_option("--depth", o->depth, "16-bit depth PNG to write, millimetres along the optical axis, 0 = none");
+      ->capture_default_str()
+      ->check(nonEmpty("a file name"));
+  cmd->add_option("--depth", o->depth, "16-bit depth PNG to write, millimetres along the optical axis, 0 = none")
+      ->check(nonEmpty("a file name"));
   cmd->add_option("--segmentation", o->segmentation,
-                  "16-bit label PNG to write (link index + 1, 0 = background), with a coloured _preview.png");
+                  "16-bit label PNG to write (link index + 1, 0 = background), with a coloured _preview.png")
+      ->check(nonEmpty("a file name"));
   cmd->add_option("--width", o->width, "Image width, pixels")->capture_default_str();
   cmd->add_option("--height", o->height, "Image height, pixels")->capture_default_str();
   cmd->add_option("--camera-position", o->camera_position, "Camera position X,Y,Z in metres (default: framed)");

@@ -13,6 +13,7 @@
 #include "scenes/builtin_scene.h"
 #include "scenes/scene_loader.h"
 #include "tools/render_module.h"
+#include "tools/cli_checks.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 
@@ -91,12 +92,15 @@ CommandAction addRunCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "run", "Run scene files (without any: the built-in job, the toy arm's Fig. 2 simulated and checked)");
   cmd->add_option("scenes", o->scenes, "Scene files (YAML, see scenes/README.md)");
-  cmd->add_option("--out", o->out, "Folder for the outputs, one subfolder per scene")->capture_default_str();
-  cmd->add_option("-j,--jobs", o->jobs, "Scenes run at once (default: one per core)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--out", o->out, "Folder for the outputs, one subfolder per scene")
+      ->capture_default_str()
+      ->check(nonEmpty("a folder name"));
+  cmd->add_option("-j,--jobs", o->jobs, "Scenes run at once (default: one per core)")->check(wholeNumber(1, 1024));
   cmd->add_flag("--resume", o->resume, "Skip scenes whose outputs are complete and were made from the same inputs");
-  cmd->add_option("--shard", o->shard, "Run only shard K of N (K/N) of the scenes, a stable split");
+  cmd->add_option("--shard", o->shard, "Run only shard K of N (K/N) of the scenes, a stable split")
+      ->check(nonEmpty("K/N"));
   cmd->add_option("--tolerance", o->tolerance, "Largest deviation that passes, m and rad (default: each case's)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   return [o] {
     std::vector<scenes::SceneSource> sources;
     if (o->scenes.empty())

@@ -5,6 +5,7 @@
 #include "robot/kinematics.h"
 #include "scenes/qpos_format.h"
 #include "sim/world.h"
+#include "tools/cli_checks.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 #include "tools/pose_output.h"
@@ -26,10 +27,10 @@ CommandAction addSimCommand(CLI::App& app) {
   cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)")
       ->required();
   cmd->add_option("--steps", o->steps, "Steps of 1/240 s to simulate")->capture_default_str()->check(
-      CLI::Range(1, 100000000));
+      wholeNumber(1, 100000000));
   cmd->add_option("--tolerance", o->tolerance, "Largest deviation from FK that passes, m and rad")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   cmd->add_flag("--json", o->json, "Print JSON");
   return [o] {
     const robot::Model model = loadRobot(o->robot);

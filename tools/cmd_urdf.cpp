@@ -5,6 +5,7 @@
 #include "robot/toy_arm.h"
 #include "robot/urdf_writer.h"
 #include "scenes/atomic_file.h"
+#include "tools/cli_checks.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 
@@ -18,7 +19,7 @@ CommandAction addUrdfCommand(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("urdf", "Write the generated URDF of a built-in robot");
   cmd->add_option("robot", o->robot, "Built-in robot: toy_arm")->required();
-  cmd->add_option("-o,--output", o->out, "Write to FILE instead of standard output");
+  cmd->add_option("-o,--output", o->out, "Write to FILE instead of standard output")->check(nonEmpty("a file name"));
   return [o] {
     if (o->robot != "toy_arm") throw UsageError("urdf: unknown built-in robot '" + o->robot + "' (known: toy_arm)");
     const std::string text = robot::writeUrdf(robot::toyArmModel());

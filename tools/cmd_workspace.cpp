@@ -10,6 +10,7 @@
 #include "robot/workspace.h"
 #include "robot/workspace_closed_form.h"
 #include "sim/render/render_error.h"
+#include "tools/cli_checks.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 #include "tools/number_text.h"
@@ -106,13 +107,14 @@ CommandAction addWorkspaceCommand(CLI::App& app) {
                   "The configuration box Q, one LO:HI per joint value (default the joint limits; continuous "
                   "joints [-pi, pi]), e.g. 0:2pi,-pi/2:pi/2,-1:1");
   cmd->add_option("--samples", o->samples, "Configurations sampled uniformly in Q")
-      ->check(CLI::Range(1, 50000000))
+      ->check(wholeNumber(1, 50000000))
       ->capture_default_str();
   cmd->add_option("--probes", o->probes, "Points tested for reachability in the volume estimate")
-      ->check(CLI::Range(0, 10000000))
+      ->check(wholeNumber(0, 10000000))
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Random seed")->capture_default_str();
-  cmd->add_option("--out", o->out, "Write workspace_top.png, workspace_side.png and workspace_3d.png here");
+  cmd->add_option("--out", o->out, "Write workspace_top.png, workspace_side.png and workspace_3d.png here")
+      ->check(nonEmpty("a folder name"));
   cmd->add_flag("--json", o->json, "Print JSON");
   return [o] {
     const robot::Model model = loadRobot(o->robot);

@@ -1,6 +1,10 @@
 // robosandbox: the command-line front end. Parses arguments, runs one subcommand, maps errors to exit codes:
 // 0 success, 1 a failed comparison, 2 bad input (arguments, robot files, configurations) or an I/O error.
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <string>
 
 #include "robot/model.h"
 #include "scenes/atomic_file.h"
@@ -8,6 +12,20 @@
 #include "sim/world.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
+
+namespace {
+
+// `code`, unless what was printed could not all be written (a full disk, a closed pipe): then an error and 2
+int checkedStdout(int code) {
+  std::cout.flush();
+  if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::cerr << "robosandbox: error: cannot write the standard output: " << std::strerror(errno) << "\n";
+    return 2;
+  }
+  return code;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"robosandbox: describe, simulate and check robots headlessly", "robosandbox"};
@@ -23,6 +41,19 @@ int main(int argc, char** argv) {
       {"velocity", tools::addVelocityCommand(app)},
       {"workspace", tools::addWorkspaceCommand(app)},
   };
+  // a first word that names no command (CLI11 would only say that one is required)
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const auto& [name, action] : actions) {
+      known = known || name == argv[1];
+      names += (names.empty() ? "" : ", ") + name;
+    }
+    if (!known) {
+      std::cerr << "robosandbox: error: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -37,7 +68,7 @@ int main(int argc, char** argv) {
   }
   try {
     for (auto& [name, action] : actions)
-      if (app.got_subcommand(name)) return action();
+      if (app.got_subcommand(name)) return checkedStdout(action());
   } catch (const tools::UsageError& e) {
     std::cerr << "robosandbox: error: " << e.what() << "\n";
     return 2;

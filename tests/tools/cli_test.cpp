@@ -267,3 +267,34 @@ TEST_CASE("a joint value nested a hundred thousand levels deep is refused, not a
   requireUsageError(runCli({"fk", "--qpos", std::string(100000, '-') + "0,0,0"}), "nested more than 64 levels");
   requireUsageError(runCli({"fk", "--qpos", std::string(100000, '(') + "0,0,0"}), "nested more than 64 levels");
 }
+
+TEST_CASE("an empty output path is refused, naming the option, and nothing is written", "[tools][cli]") {
+  TempDir dir;
+  requireUsageError(runCli({"run", "--out", ""}, dir.path()), "--out: expected a folder name, got an empty one");
+  requireUsageError(runCli({"urdf", "toy_arm", "-o", ""}, dir.path()), "--output: expected a file name");
+  requireUsageError(runCli({"workspace", "--out", ""}, dir.path()), "--out: expected a folder name");
+  requireUsageError(runCli({"run", "--shard", ""}, dir.path()), "--shard: expected K/N");
+  requireUsageError(runCli({"render", "--qpos", "0,0,0", "--depth", ""}, dir.path()), "--depth: expected a file name");
+  CHECK(std::filesystem::is_empty(dir.path()));
+}
+
+TEST_CASE("tolerances, step and job counts must be numbers in range, said in words", "[tools][cli]") {
+  requireUsageError(runCli({"sim", "--qpos", "0,0,0", "--tolerance", "nan"}),
+                    "--tolerance: expected a positive number, got 'nan'");
+  requireUsageError(runCli({"sim", "--qpos", "0,0,0", "--tolerance", "0"}), "expected a positive number, got '0'");
+  requireUsageError(runCli({"run", "--tolerance", "inf"}), "--tolerance: expected a positive number, got 'inf'");
+  requireUsageError(runCli({"sim", "--qpos", "0,0,0", "--steps", "1.5"}),
+                    "--steps: expected a whole number from 1 to 100000000, got '1.5'");
+  requireUsageError(runCli({"run", "-j", "0"}), "--jobs: expected a whole number from 1 to 1024, got '0'");
+}
+
+TEST_CASE("an unknown command is named in the error with the commands there are", "[tools][cli]") {
+  requireUsageError(runCli({"bogus"}), "unknown command 'bogus' (commands: urdf, check, fk,");
+}
+
+TEST_CASE("standard output that cannot be written is an error, not a silent success", "[tools][cli]") {
+  const auto r = tools_test::runProgram("/bin/sh", {"-c", std::string("exec '") + ROBOSANDBOX_CLI +
+                                                              "' fk --qpos 0,0,0 > /dev/full"});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("cannot write the standard output: No space left on device"));
+}
