@@ -126,6 +126,11 @@ void writeFileAtomically(const std::string& path, const std::string& contents) {
   w.commit();
 }
 
+void removeWrittenFile(const std::string& path) {
+  std::error_code ec;
+  if (fs::symlink_status(path, ec).type() == fs::file_type::regular) fs::remove(path, ec);
+}
+
 void removeStaleTemporaries(const std::string& folder) {
   std::error_code ec;
   for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {

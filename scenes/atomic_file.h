@@ -47,6 +47,10 @@ class AtomicFileWriter {
 /// behind and OutputError names the path. Creates missing parent folders.
 void writeFileAtomically(const std::string& path, const std::string& contents);
 
+/// Takes back a file that writeFileAtomically wrote, as when a later one of a set fails: removes `path` if it is a
+/// regular file; a device, a FIFO or a symbolic link (written through, not made) is left as it is.
+void removeWrittenFile(const std::string& path);
+
 /// Removes temporary files that writers killed before their commit (kill -9, a power cut) left in `folder`
 /// ("NAME.tmp.XXXXXX"); nothing else is touched, and a missing folder is fine.
 void removeStaleTemporaries(const std::string& folder);

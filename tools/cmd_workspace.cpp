@@ -9,6 +9,7 @@
 
 #include "robot/workspace.h"
 #include "robot/workspace_closed_form.h"
+#include "scenes/atomic_file.h"
 #include "sim/render/render_error.h"
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"
@@ -138,10 +139,15 @@ CommandAction addWorkspaceCommand(CLI::App& app) {
       std::filesystem::create_directories(o->out, ec);
       if (ec) throw UsageError("--out: cannot create '" + o->out + "': " + ec.message());
       const std::string title = model.name() + " " + name;
+      // each plot is written atomically; one that fails takes back those before it
+      auto takeBack = [&plots] {
+        for (const std::string& p : plots) scenes::removeWrittenFile(p);
+      };
       try {
         plots.push_back(renderModule().top_view(o->out, title, s, closed));
         plots.push_back(renderModule().side_view(o->out, title, s, closed));
       } catch (const plot::PlotError& e) {
+        takeBack();
         throw UsageError(std::string("--out: ") + e.what());
       }
       try {
@@ -150,6 +156,7 @@ CommandAction addWorkspaceCommand(CLI::App& app) {
       } catch (const sim::render::RenderError& e) {
         notes.push_back(std::string("no 3-D view: ") + e.what());
       } catch (const plot::PlotError& e) {
+        takeBack();
         throw UsageError(std::string("--out: ") + e.what());
       }
     }

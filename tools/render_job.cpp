@@ -68,8 +68,7 @@ std::vector<std::string> renderJob(const RenderJob& job) {
       written.push_back(path);
     }
   } catch (const scenes::OutputError&) {
-    std::error_code ec;
-    for (const std::string& p : written) std::filesystem::remove(p, ec);
+    for (const std::string& p : written) scenes::removeWrittenFile(p);
     throw;
   }
   return written;

@@ -298,3 +298,15 @@ TEST_CASE("standard output that cannot be written is an error, not a silent succ
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Contains("cannot write the standard output: No space left on device"));
 }
+
+TEST_CASE("workspace plots that cannot be written whole leave no file behind", "[tools][cli]") {
+  TempDir dir;
+  const std::string out = dir.path() + "/ws";
+  // every plot is larger than the limit: each write fails part way
+  const auto r = tools_test::runCliWithFileLimit({"workspace", "--samples", "1000", "--probes", "100", "--out", out},
+                                                 20000);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("workspace_top.png"));
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir.path()))
+    CHECK_FALSE(e.is_regular_file());
+}

@@ -1,5 +1,7 @@
 #include "tools/plot/chart.h"
 
+#include "scenes/atomic_file.h"
+
 #include <cairo.h>
 
 #include <algorithm>
@@ -30,10 +32,23 @@ void centredText(cairo_t* cr, const std::string& s, double x, double y) {
   cairo_show_text(cr, s.c_str());
 }
 
+// encoded in memory, then written atomically: complete or absent
 void writeSurface(cairo_surface_t* surface, const std::string& path) {
-  const cairo_status_t status = cairo_surface_write_to_png(surface, path.c_str());
+  std::string png;
+  const cairo_status_t status = cairo_surface_write_to_png_stream(
+      surface,
+      [](void* closure, const unsigned char* data, unsigned int length) {
+        static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+        return CAIRO_STATUS_SUCCESS;
+      },
+      &png);
   if (status != CAIRO_STATUS_SUCCESS)
-    throw PlotError(path + ": cannot write the PNG (" + cairo_status_to_string(status) + ")");
+    throw PlotError(path + ": cannot encode the PNG (" + cairo_status_to_string(status) + ")");
+  try {
+    scenes::writeFileAtomically(path, png);
+  } catch (const scenes::OutputError& e) {
+    throw PlotError(e.what());
+  }
 }
 
 }  // namespace
