@@ -40,7 +40,10 @@ json describeRotation(const Eigen::Quaterniond& r, std::string& text) {
   const robot::AxisAngle aa = robot::axisAngleOf(r);
   const Eigen::Vector3d w = robot::expCoordsOf(r);
   const Eigen::Quaterniond minus_r(-r.coeffs());
-  const Eigen::Vector3d w_minus = robot::expCoordsOf(minus_r);
+  // -r has the angle 2 pi - theta about the opposite axis: w(-r) = w(r) - 2 pi axis, also for the identity, whose
+  // -r = [-1, 0, 0, 0] turns by 2 pi about any axis (the one shown)
+  Eigen::Vector3d w_minus = robot::expCoordsOf(minus_r);
+  if (w_minus.norm() < 1e-9) w_minus = w - 2.0 * M_PI * aa.axis;
   const Eigen::Vector3d w_canonical = robot::canonicalExpCoords(w);
   text += "rotation matrix M(r):\n" + formatMatrix(M);
   text += "axis: " + formatVector(aa.axis) + "\n";
@@ -118,7 +121,8 @@ json runMid(const std::vector<std::string>& args, std::string& text) {
   const QuaternionInput p = parseQuaternion(args.at(0), "--mid P");
   const QuaternionInput q = parseQuaternion(args.at(1), "--mid Q");
   const Eigen::Vector4d half = 0.5 * (wxyz(p.unit) + wxyz(q.unit));
-  if (!(half.norm() > 1e-12)) throw UsageError("--mid: P and Q are opposite, their midpoint is zero");
+  if (!(half.norm() > 1e-12))
+    throw UsageError("--mid: Q = -P (the same rotation), so (P + Q) / 2 = 0 has no direction to normalise");
   const Eigen::Quaterniond r = robot::normalizedQuaternion(Eigen::Quaterniond(half[0], half[1], half[2], half[3]));
   const Eigen::Quaterniond s = robot::slerp(p.unit, q.unit, 0.5);
   const double geodesic = robot::geodesicAngle(p.unit, q.unit);
@@ -133,6 +137,17 @@ json runMid(const std::vector<std::string>& args, std::string& text) {
   json j = {{"p", jsonVector(wxyz(p.unit))}, {"q", jsonVector(wxyz(q.unit))},   {"half_sum", jsonVector(half)},
             {"half_sum_norm", half.norm()},  {"midpoint", jsonVector(wxyz(r))}, {"slerp_half", jsonVector(wxyz(s))}};
   j.update(describeRotation(r, text));
+  if (wxyz(p.unit).dot(wxyz(q.unit)) < 0) {
+    // the double cover: p and q are more than 90 degrees apart on the 3-sphere, so r halves the long way between
+    // the two rotations; -q, the same rotation as q, gives the midpoint of the short way
+    const Eigen::Quaterniond near =
+        robot::normalizedQuaternion(Eigen::Quaterniond(p.unit.coeffs() - q.unit.coeffs()));
+    text += "p . q < 0: r halves the long way between the rotations (" +
+            formatAngle(robot::geodesicAngle(p.unit, r)) + " from p); with -q, the same rotation as q, the midpoint " +
+            "of the short way is " + formatVector(wxyz(near)) + " (" + formatAngle(robot::geodesicAngle(p.unit, near)) +
+            " from p)\n";
+    j["midpoint_with_negated_q"] = jsonVector(wxyz(near));
+  }
   text += "distances of p and q: geodesic angle " + formatAngle(geodesic) + "; |p - q| = " + robot::formatNumber(l2) +
           ", |p - (-q)| = " + robot::formatNumber(l2_negated) +
           " (-q is the same rotation as q); min(|p - q|, |p + q|) = " + robot::formatNumber(antipodal) + "\n";

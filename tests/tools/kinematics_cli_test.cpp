@@ -92,6 +92,27 @@ TEST_CASE("so3 --mid of the homework's p and q: midpoint norm 0.866, normalised 
   CHECK(j.at("distances").at("antipodal_min_l2").get<double>() == Approx(1.0));
 }
 
+TEST_CASE("so3 --mid of quaternions more than 90 degrees apart also gives the short way's midpoint through -q",
+          "[tools][so3]") {
+  const auto r = runCli({"so3", "--mid", "1,0,0,0", "-0.8,0.6,0,0"});
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Contains("143.1 deg from p"));
+  CHECK_THAT(r.out, Contains("the midpoint of the short way is [0.948683, -0.316228, 0, 0]"));
+  CHECK_THAT(r.out, Contains("36.9 deg from p"));
+  const auto j = runJson({"so3", "--mid", "1,0,0,0", "-0.8,0.6,0,0", "--json"});
+  CHECK(vec(j.at("midpoint_with_negated_q"))[0] == Approx(3 / std::sqrt(10.0)));
+  // the homework's p and q are nearer than 90 degrees: no such line
+  CHECK_FALSE(runJson({"so3", "--mid", "1/sqrt2,1/sqrt2,0,0", "1/sqrt2,0,1/sqrt2,0", "--json"})
+                  .contains("midpoint_with_negated_q"));
+  requireBadInput(runCli({"so3", "--mid", "1,0,0,0", "-1,0,0,0"}), "Q = -P (the same rotation)");
+}
+
+TEST_CASE("so3 --quat of the identity: -r turns by 2 pi, its exponential coordinates 2 pi from r's", "[tools][so3]") {
+  const auto j = runJson({"so3", "--quat", "1,0,0,0", "--json"});
+  const std::vector<double> w = vec(j.at("exp_coords_of_negated"));
+  CHECK(std::hypot(w[0], w[1], w[2]) == Approx(2 * M_PI));
+}
+
 TEST_CASE("so3 exits 2 with one line for no mode, a wrong count, a zero quaternion and two modes", "[tools][so3]") {
   requireBadInput(runCli({"so3"}), "--quat");
   requireBadInput(runCli({"so3", "--quat", "1,2,3"}), "--quat: expected 4 values");
