@@ -1,6 +1,7 @@
 // Model::create: the one place a robot definition is validated.
 #include "robot/model.h"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
@@ -47,6 +48,13 @@ void checkLink(const LinkDef& l) {
     if (in.mass < 0) throw ModelError(where + ": negative mass " + std::to_string(in.mass));
     if ((in.I_I - in.I_I.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + in.I_I.cwiseAbs().maxCoeff()))
       throw ModelError(where + ": inertia tensor is not symmetric");
+    // a body's principal moments are never negative (zero for a massless link)
+    const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(in.I_I, Eigen::EigenvaluesOnly)
+                                .eigenvalues()
+                                .minCoeff();
+    if (smallest < -1e-9 * (1.0 + in.I_I.cwiseAbs().maxCoeff()))
+      throw ModelError(where + ": inertia tensor has a negative principal moment (" + formatNumber(smallest) +
+                       " kg m^2), which no body has");
   }
   for (size_t i = 0; i < l.visuals.size(); ++i) checkShape(where + " visual " + std::to_string(i), l.visuals[i]);
   for (size_t i = 0; i < l.collisions.size(); ++i)

@@ -277,6 +277,9 @@ JointDef jointOf(const ScannedJoint& sj, const urdf::ModelInterface& m, const Ur
     def.velocity = j->limits->velocity;
   }
   if (j->dynamics) def.damping = j->dynamics->damping;
+  // a mimic joint is simulated and solved as a joint of its own; the one it names must exist all the same
+  if (j->mimic && !m.getJoint(j->mimic->joint_name))
+    err.fail(line, where + ": mimics joint " + quoted(j->mimic->joint_name) + ", which the robot does not have");
   return def;
 }
 

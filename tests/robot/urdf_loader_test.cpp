@@ -368,6 +368,30 @@ TEST_CASE("urdf loader rejects an inertial that did not parse", "[robot][urdf]")
                       Contains("robot.urdf:3: link 'arm': inertial failed to parse (Inertial element must have"));
 }
 
+TEST_CASE("urdf loader rejects an inertia with a negative principal moment, naming its line", "[robot][urdf]") {
+  REQUIRE_THROWS_WITH(
+      load(urdf({"<link name=\"arm\">", "<inertial><mass value=\"1\"/>",
+                 "<inertia ixx=\"1\" iyy=\"1\" izz=\"-1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>", "</inertial></link>"})),
+      "robot.urdf:3: link 'arm': inertia tensor has a negative principal moment (-1 kg m^2), which no body has");
+  // positive diagonal, but off-diagonal terms that make it indefinite
+  REQUIRE_THROWS_WITH(
+      load(urdf({"<link name=\"arm\">", "<inertial><mass value=\"1\"/>",
+                 "<inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"2\" ixz=\"0\" iyz=\"0\"/>", "</inertial></link>"})),
+      Contains("negative principal moment (-1 kg m^2)"));
+  // a massless link's zero inertia is fine
+  CHECK_NOTHROW(load(urdf({"<link name=\"arm\">", "<inertial><mass value=\"0\"/>",
+                           "<inertia ixx=\"0\" iyy=\"0\" izz=\"0\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>",
+                           "</inertial></link>"})));
+}
+
+TEST_CASE("urdf loader rejects a mimic joint that names no joint", "[robot][urdf]") {
+  REQUIRE_THROWS_WITH(
+      load(urdf({"<link name=\"a\"/>", "<link name=\"b\"/>",
+                 "<joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/>"
+                 "<axis xyz=\"0 0 1\"/><mimic joint=\"zz\"/></joint>"})),
+      "robot.urdf:4: joint 'j': mimics joint 'zz', which the robot does not have");
+}
+
 TEST_CASE("urdf loader rejects a shape without geometry or with two", "[robot][urdf]") {
   REQUIRE_THROWS_WITH(load(urdf({"<link name=\"a\">", "<visual/></link>"})),
                       "robot.urdf:3: link 'a' visual 0 has no <geometry>");
