@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -70,16 +71,47 @@ bool fileExists(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
-// the outputs of a finished scene are all there, and its summary names the same inputs
-bool complete(const std::string& folder, const SceneDef& scene, const std::string& inputs) {
-  const std::string summary = folder + "/summary.json";
-  if (!fileExists(summary) || !fileExists(folder + "/poses.csv") || !fileExists(folder + "/poses.jsonl")) return false;
+// the value of a top-level key of a summary as summaryJson writes it (two spaces in, one key a line), or ""
+std::string summaryValue(const std::string& summary, const std::string& key) {
+  const std::string head = "\n  \"" + key + "\": ";
+  const std::size_t at = summary.find(head);
+  if (at == std::string::npos) return "";
+  const std::size_t begin = at + head.size();
+  return summary.substr(begin, summary.find_first_of(",\n", begin) - begin);
+}
+
+// the scene passed in an earlier run made from the same inputs, and every file this run would write is there:
+// the logs, the summary and, when snapshots are written (`images`), every snapshot of every camera
+bool passedBefore(const std::string& folder, const SceneDef& scene, const std::string& inputs, bool images,
+                  std::string& summary) {
+  if (!fileExists(folder + "/summary.json") || !fileExists(folder + "/poses.csv") ||
+      !fileExists(folder + "/poses.jsonl"))
+    return false;
   if (scene.output.joint_states && !fileExists(folder + "/joints.csv")) return false;
   try {
-    return robot::readRobotFile(summary, kMaxSceneBytes).find("\"inputs\": \"" + inputs + "\"") != std::string::npos;
+    summary = robot::readRobotFile(folder + "/summary.json", kMaxSceneBytes);
   } catch (const std::exception&) {
     return false;
   }
+  if (summaryValue(summary, "inputs") != "\"" + inputs + "\"" || summaryValue(summary, "passed") != "true")
+    return false;
+  if (!images) return true;
+  std::vector<std::string> cameras;
+  for (const SceneCamera& camera : scene.cameras) cameras.push_back(camera.name);
+  if (cameras.empty()) cameras.push_back(SceneCamera{}.name);  // the snapshot handler's default camera
+  for (const CaseDef& c : scene.cases)
+    for (const long step : snapshotSteps(c, scene.world.timestep))
+      for (const std::string& camera : cameras)
+        if (!fileExists(folder + "/" + snapshotFileName(c, step, camera))) return false;
+  return true;
+}
+
+// a number of the summary, 0 if it holds none (a summary made by an older version)
+double summaryNumber(const std::string& summary, const std::string& key) {
+  const std::string text = summaryValue(summary, key);
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  return ec == std::errc() && end == text.data() + text.size() ? v : 0.0;
 }
 
 std::string caseLine(const CaseOutcome& c, double tolerance) {
@@ -205,8 +237,12 @@ class Batch {
     };
     try {
       r.cases = static_cast<int>(p->scene.cases.size());
-      if (options_.resume && complete(folder, p->scene, p->inputs)) {
-        r.status = SceneStatus::Skipped;
+      // a scene that passed before is not run again; one that failed, or lost a file, is
+      std::string summary;
+      if (options_.resume &&
+          passedBefore(folder, p->scene, p->inputs, options_.snapshots && p->scene.output.images, summary)) {
+        summariseSkipped(*p, summary, r);
+        prepared_[i].reset();
         announce(r);
         return;
       }
@@ -247,19 +283,42 @@ class Batch {
     announce(r);
   }
 
+  // the links each checked case compares
+  static int loggedLinkCount(const Prepared& p) {
+    return p.scene.output.links.empty() ? static_cast<int>(p.model->links().size())
+                                        : static_cast<int>(p.scene.output.links.size());
+  }
+  // the cases' tolerance if they share one, else -1
+  static double sharedTolerance(const SceneDef& scene) {
+    double tolerance = scene.cases.empty() ? -1 : scene.cases.front().tolerance;
+    for (const CaseDef& c : scene.cases)
+      if (c.tolerance != tolerance) tolerance = -1;
+    return tolerance;
+  }
+
   void summarise(const Prepared& p, const SceneOutcome& o, SceneReport& r) {
     r.position_error = o.position_error;
     r.rotation_error = o.rotation_error;
-    const int links = p.scene.output.links.empty() ? static_cast<int>(p.model->links().size())
-                                                   : static_cast<int>(p.scene.output.links.size());
-    r.tolerance = p.scene.cases.empty() ? -1 : p.scene.cases.front().tolerance;
-    for (const CaseDef& c : p.scene.cases)
-      if (c.tolerance != r.tolerance) r.tolerance = -1;
+    const int links = loggedLinkCount(p);
+    r.tolerance = sharedTolerance(p.scene);
     for (size_t k = 0; k < o.cases.size(); ++k) {
       if (o.cases[k].checked) r.links_checked += links;
       r.case_lines.push_back(caseLine(o.cases[k], p.scene.cases[k].tolerance));
     }
     if (p.scene.output.print_poses) r.figure = formatFigureBlocks(p.scene, *p.model, o);
+  }
+
+  // a scene skipped because it passed before: its steps, checks and deviations as that run's summary has them
+  void summariseSkipped(const Prepared& p, const std::string& summary, SceneReport& r) {
+    r.status = SceneStatus::Skipped;
+    r.note = "passed before with the same inputs, and its outputs are all there";
+    r.steps = static_cast<long>(summaryNumber(summary, "steps"));
+    r.position_error = summaryNumber(summary, "position_error_m");
+    r.rotation_error = summaryNumber(summary, "rotation_error_rad");
+    r.tolerance = sharedTolerance(p.scene);
+    const std::string checked = "\"checked\": true";
+    for (std::size_t at = summary.find(checked); at != std::string::npos; at = summary.find(checked, at + 1))
+      r.links_checked += loggedLinkCount(p);
   }
 
   void writeOutput(const std::string& path, const std::string& text, SceneReport& r) {
@@ -275,6 +334,9 @@ class Batch {
     if (r.status == SceneStatus::Error)
       std::snprintf(line, sizeof line, "[%d/%zu] %s: ERROR: %s\n", done, sources_.size(), r.source.c_str(),
                     r.error.c_str());
+    else if (r.status == SceneStatus::Skipped)
+      std::snprintf(line, sizeof line, "[%d/%zu] %s: %s: %s (%d cases, %ld steps)\n", done, sources_.size(),
+                    r.name.c_str(), sceneStatusName(r.status), r.note.c_str(), r.cases, r.steps);
     else
       std::snprintf(line, sizeof line, "[%d/%zu] %s: %s (%d cases, %ld steps, %.2f s)\n", done, sources_.size(),
                     r.name.c_str(), sceneStatusName(r.status), r.cases, r.steps, r.wall_time);

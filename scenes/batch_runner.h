@@ -21,7 +21,9 @@ struct SceneSource {
 struct BatchOptions {
   std::string out_dir = "out";  ///< each scene writes to out_dir/<scene name>/
   int jobs = 0;                 ///< worker threads; 0: one per core
-  bool resume = false;          ///< skip scenes whose outputs are complete and were made from the same inputs
+  /// skip scenes that passed before: their summary says they passed and names the same inputs, and every file
+  /// this run would write (logs, summary, snapshots) is there. A skipped scene counts as passed.
+  bool resume = false;
   double tolerance = -1;        ///< if >= 0, replaces every case's tolerance (m and rad)
   const std::atomic<bool>* stop = nullptr;  ///< when set to true, workers stop within a step and write nothing more
   std::ostream* progress = nullptr;         ///< progress reports (stderr), or none
@@ -42,6 +44,7 @@ struct SceneReport {
   std::string name;              ///< the scene's name (its folder under out_dir); empty if it did not load
   SceneStatus status = SceneStatus::Error;
   std::string error;             ///< for Error: the one-line reason, naming file, line and column
+  std::string note;              ///< for Skipped: why it was not run again (it passed before, outputs all there)
   int cases = 0;
   long steps = 0;
   int links_checked = 0;         ///< link poses compared with the analytic model
@@ -59,7 +62,7 @@ struct BatchReport {
   std::vector<SceneReport> scenes;
   bool interrupted = false;
   double wall_time = 0;  ///< s
-  /// 0 if every scene passed (or was skipped as complete), 2 if a scene could not be run, 1 if one failed,
+  /// 0 if every scene passed (or was skipped, having passed before), 2 if a scene could not be run, 1 if one failed,
   /// 130 if the batch was stopped.
   int exitCode() const;
 };

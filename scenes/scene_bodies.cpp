@@ -120,8 +120,11 @@ void readCameras(const Mapping& top, SceneDef& scene) {
       if (!(camera.fov_deg > 0.0 && camera.fov_deg < 180.0))
         f->fail("must be in (0, 180) degrees, got " + yaml_fields::formatShortest(camera.fov_deg));
     }
-    if (const auto f = m.get("width")) camera.width = static_cast<int>(yaml_fields::readInteger(*f, 1, 16384));
-    if (const auto f = m.get("height")) camera.height = static_cast<int>(yaml_fields::readInteger(*f, 1, 16384));
+    // the renderer's limit, so that a size it would refuse at run time is refused here, at its line and column
+    if (const auto f = m.get("width"))
+      camera.width = static_cast<int>(yaml_fields::readCount(*f, 1, kMaxCameraImageSide, "pixels"));
+    if (const auto f = m.get("height"))
+      camera.height = static_cast<int>(yaml_fields::readCount(*f, 1, kMaxCameraImageSide, "pixels"));
     const Eigen::Vector3d view = camera.look_at - camera.position;
     if (view.norm() < 1e-9) m.get("look_at").value_or(m.self()).fail("must differ from the camera's position");
     if (camera.up.norm() < 1e-9 || view.normalized().cross(camera.up.normalized()).norm() < 1e-6)

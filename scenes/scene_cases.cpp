@@ -47,6 +47,7 @@ void readTrajectory(const Field& f, CaseDef& c) {
     Waypoint wp;
     const Field time = w.require("time");
     wp.time = yaml_fields::readNonNegative(time);
+    wp.time_mark = time.mark;
     if (!c.waypoints.empty() && !(wp.time > c.waypoints.back().time))
       time.fail("waypoint times must increase strictly: " + formatShortest(wp.time) + " s comes after " +
                 formatShortest(c.waypoints.back().time) + " s");
@@ -111,6 +112,19 @@ void readLength(const Mapping& m, CaseDef& c, double timestep) {
   c.steps = static_cast<int>(n);
 }
 
+// a trajectory reaches every waypoint before its case ends: the first waypoint after the end is refused at its time
+// (a time within half a step of the end counts as reached, as the nearest step is the last one)
+void checkWaypointsWithin(const Mapping& m, const CaseDef& c, double timestep) {
+  const double end = c.steps * timestep;
+  for (const Waypoint& wp : c.waypoints) {
+    if (wp.time <= end + 0.5 * timestep) continue;
+    const std::string steps = m.has("steps") ? " (" + std::to_string(c.steps) + " steps)" : "";
+    m.self().reader->fail(wp.time_mark, "time: waypoint time " + formatShortest(wp.time) +
+                                            " s is later than the case's duration of " + robot::formatNumber(end) +
+                                            " s" + steps + ", so the case would end before reaching it");
+  }
+}
+
 void readSnapshots(const Field& f, CaseDef& c, double timestep) {
   const Mapping m(f, "snapshots", {"times", "every", "at_end"});
   if (const auto times = m.get("times")) {
@@ -169,6 +183,7 @@ CaseDef readCase(const Field& item, const SceneDef& scene, std::map<std::string,
 
   const double timestep = scene.world.timestep;
   readLength(m, c, timestep);
+  if (c.mode == CaseMode::Trajectory) checkWaypointsWithin(m, c, timestep);
   if (const auto f = m.get("log_every")) c.log_every = static_cast<int>(yaml_fields::readInteger(*f, 0, kMaxSteps));
   if (const auto f = m.get("snapshots")) readSnapshots(*f, c, timestep);
   c.check = c.mode != CaseMode::Passive;

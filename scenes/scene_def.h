@@ -41,6 +41,7 @@ struct Waypoint {
   double time = 0.0;
   Eigen::VectorXd q;
   SourceMark mark;
+  SourceMark time_mark;                   ///< where its time was written
   std::vector<SourceMark> q_value_marks;  ///< where each value of q was written (empty if unknown)
 };
 
@@ -80,6 +81,11 @@ struct CaseDef {
   std::vector<SourceMark> qvel_value_marks;   ///< where each value of `qvel` was written
 };
 
+/// The largest camera image width or height a scene may ask for, pixels. It is the renderer's limit,
+/// sim::render::kMaxImageSide in sim/render/camera.h, written again here because scenes/ does not depend on the
+/// renderer (a separate library, loaded at run time by tools/); a test in tests/scenes fails if the two differ.
+inline constexpr int kMaxCameraImageSide = 8192;
+
 /// A camera of a scene (pinhole, looking from `position` at `look_at`).
 struct SceneCamera {
   std::string name = "camera";
@@ -87,8 +93,8 @@ struct SceneCamera {
   Eigen::Vector3d look_at = Eigen::Vector3d(0.0, 1.2, 1.0);    ///< m, world frame
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
   double fov_deg = 45.0;  ///< vertical field of view, degrees
-  int width = 640;        ///< pixels
-  int height = 480;       ///< pixels
+  int width = 640;        ///< pixels, 1 to kMaxCameraImageSide
+  int height = 480;       ///< pixels, 1 to kMaxCameraImageSide
 };
 
 /// What a scene writes.

@@ -1,5 +1,6 @@
 #include "scenes/scene_runner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -61,6 +62,8 @@ Eigen::VectorXd targetOf(const CaseDef& c, const robot::Model& model) {
   return c.q.size() == dof ? c.q : Eigen::VectorXd::Zero(dof);
 }
 
+// whether a case takes a snapshot at `step`, besides at its end; snapshotSteps lists the same steps (a test in
+// tests/scenes checks that the two agree)
 bool snapshotDue(const CaseDef& c, long step, double dt) {
   if (c.snapshot_every > 0 && step % c.snapshot_every == 0) return true;
   for (double t : c.snapshot_times)
@@ -264,6 +267,24 @@ SceneOutcome runScene(const SceneDef& scene, const robot::Model& model, PoseLog&
   }
   outcome.passed = all_passed && !outcome.interrupted && !outcome.log_failed;
   return outcome;
+}
+
+std::vector<long> snapshotSteps(const CaseDef& c, double timestep) {
+  std::vector<long> steps;
+  if (c.snapshot_every > 0)
+    for (long step = 0; step <= c.steps; step += c.snapshot_every) steps.push_back(step);
+  for (double t : c.snapshot_times) {
+    const long step = std::lround(t / timestep);
+    if (step >= 0 && step <= c.steps) steps.push_back(step);
+  }
+  if (c.snapshot_at_end) steps.push_back(c.steps);
+  std::sort(steps.begin(), steps.end());
+  steps.erase(std::unique(steps.begin(), steps.end()), steps.end());
+  return steps;
+}
+
+std::string snapshotFileName(const CaseDef& c, long step, const std::string& camera) {
+  return c.name + "_" + std::to_string(step) + "_" + camera + ".png";
 }
 
 std::string formatFigureBlocks(const SceneDef& scene, const robot::Model& model, const SceneOutcome& outcome) {

@@ -209,18 +209,30 @@ double readInRange(const Field& field, double lo, double hi) {
   return v;
 }
 
-long readInteger(const Field& field, long lo, long hi) {
+namespace {
+
+// a whole number in [lo, hi]; `range` starts the message for one outside it ("must be in [1, 10], got ")
+long readWhole(const Field& field, long lo, long hi, const std::string& range) {
   const std::string& text = scalarText(field, "a whole number");
   long v = 0;
   const char* begin = text.data() + (text.size() > 1 && text[0] == '+' ? 1 : 0);
   const auto [end, ec] = std::from_chars(begin, text.data() + text.size(), v);
-  if (ec == std::errc::result_out_of_range)
-    field.fail("must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + quoted(text));
+  if (ec == std::errc::result_out_of_range) field.fail(range + quoted(text));
   if (ec != std::errc() || end != text.data() + text.size() || text.empty())
     field.fail("expected a whole number, got " + quoted(text));
-  if (v < lo || v > hi)
-    field.fail("must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(v));
+  if (v < lo || v > hi) field.fail(range + std::to_string(v));
   return v;
+}
+
+}  // namespace
+
+long readInteger(const Field& field, long lo, long hi) {
+  return readWhole(field, lo, hi, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got ");
+}
+
+long readCount(const Field& field, long lo, long hi, const std::string& unit) {
+  return readWhole(field, lo, hi,
+                   "expected " + std::to_string(lo) + " to " + std::to_string(hi) + " " + unit + ", got ");
 }
 
 bool readBool(const Field& field) {

@@ -114,6 +114,9 @@ double readNonNegative(const Field& field);
 double readInRange(const Field& field, double lo, double hi);
 /// A whole number written in decimal digits, in [lo, hi].
 long readInteger(const Field& field, long lo, long hi);
+/// A whole number of `unit` ("pixels") written in decimal digits, in [lo, hi]; outside it fails as the renderer
+/// words it, "expected 1 to 8192 pixels, got 8193".
+long readCount(const Field& field, long lo, long hi, const std::string& unit);
 /// true or false (also True, TRUE, False, FALSE).
 bool readBool(const Field& field);
 /// A scalar's text.

@@ -9,6 +9,7 @@
 
 #include "scenes/batch_runner.h"
 #include "scenes/builtin_scene.h"
+#include "scenes/scene_loader.h"
 
 namespace fs = std::filesystem;
 
@@ -170,6 +171,86 @@ TEST_CASE("resume skips scenes whose outputs are complete and reruns the ones th
   const scenes::BatchReport again = scenes::runBatch({{a, ""}, {b, ""}, {c, ""}}, options);
   for (const auto& s : again.scenes) CHECK(s.status == scenes::SceneStatus::Skipped);
   CHECK(again.exitCode() == 0);
+}
+
+TEST_CASE("resume runs a scene that failed before again and skips one that passed, which counts as passed",
+          "[scenes][batch]") {
+  TempDir in, out;
+  const std::string good = in.write("good.yaml", smallScene("good", 0.2));
+  // a drive too short to settle: it ends far from its target and fails its check
+  const std::string bad = in.write("bad.yaml", "name: bad\nrobot:\n  urdf: toy_arm\ncases:\n  - name: reach\n"
+                                               "    drive: [3, 1, 0.9]\n    steps: 10\n");
+  scenes::BatchOptions options;
+  options.out_dir = out.path;
+  const scenes::BatchReport first = scenes::runBatch({{good, ""}, {bad, ""}}, options);
+  REQUIRE(first.scenes[0].status == scenes::SceneStatus::Passed);
+  REQUIRE(first.scenes[1].status == scenes::SceneStatus::Failed);
+  REQUIRE(first.exitCode() == 1);
+  options.resume = true;
+  std::ostringstream progress;
+  options.progress = &progress;
+  const scenes::BatchReport again = scenes::runBatch({{good, ""}, {bad, ""}}, options);
+  CHECK(again.scenes[1].status == scenes::SceneStatus::Failed);  // run again, and failed again
+  CHECK_THAT(slurp(out.path + "/bad/summary.json"), Catch::Matchers::Contains("\"passed\": false"));
+  CHECK(again.exitCode() == 1);
+  // the skipped scene reports what its passing run found
+  const scenes::SceneReport& skipped = again.scenes[0];
+  CHECK(skipped.status == scenes::SceneStatus::Skipped);
+  CHECK_THAT(skipped.note, Catch::Matchers::StartsWith("passed before with the same inputs"));
+  CHECK(skipped.steps == first.scenes[0].steps);
+  CHECK(skipped.links_checked == first.scenes[0].links_checked);
+  CHECK(skipped.position_error == first.scenes[0].position_error);
+  CHECK(skipped.rotation_error == first.scenes[0].rotation_error);
+  CHECK_THAT(progress.str(), Catch::Matchers::Contains("good: SKIPPED: passed before with the same inputs"));
+  options.progress = nullptr;
+  const scenes::BatchReport alone = scenes::runBatch({{good, ""}}, options);
+  CHECK(alone.scenes[0].status == scenes::SceneStatus::Skipped);
+  CHECK(alone.exitCode() == 0);
+}
+
+TEST_CASE("resume runs a scene again when one of its snapshot images is missing", "[scenes][batch]") {
+  TempDir in, out;
+  const std::string path = in.write(
+      "shots.yaml", "name: shots\nrobot:\n  urdf: toy_arm\ncases:\n  - name: hold\n    set: [0, 0, 0]\n"
+                    "    steps: 20\n    snapshots: {times: [0.0125], every: 8, at_end: true}\ncameras:\n"
+                    "  - {name: front}\n  - {name: side, position: [6.5, 6.5, 5]}\n");
+  // a stand-in for the renderer's snapshot handler: an image file per camera, named as the real one names it
+  std::vector<long> steps;
+  std::vector<std::string> images;
+  scenes::BatchOptions options;
+  options.out_dir = out.path;
+  options.snapshots = [&](const scenes::SceneDef& scene, const robot::Model&, const std::string& folder) {
+    return scenes::SnapshotFn([&, cameras = scene.cameras, folder](const scenes::CaseDef& c, long step,
+                                                                  const std::vector<robot::Pose>&,
+                                                                  const std::vector<robot::Pose>&) {
+      steps.push_back(step);
+      for (const scenes::SceneCamera& camera : cameras) {
+        images.push_back(folder + "/" + c.name + "_" + std::to_string(step) + "_" + camera.name + ".png");
+        std::ofstream(images.back()) << "png";
+      }
+    });
+  };
+  REQUIRE(scenes::runBatch({{path, ""}}, options).exitCode() == 0);
+  // 0.0125 s is step 3 at 1/240 s; every 8 steps from 0; the last step
+  CHECK(steps == std::vector<long>{0, 3, 8, 16, 20});
+  CHECK(steps == scenes::snapshotSteps(scenes::loadSceneFile(path).cases[0], 1.0 / 240));
+  REQUIRE(images.size() == 10);
+  CHECK(fs::exists(out.path + "/shots/hold_8_side.png"));
+
+  options.resume = true;
+  steps.clear();
+  images.clear();
+  CHECK(scenes::runBatch({{path, ""}}, options).scenes[0].status == scenes::SceneStatus::Skipped);
+  CHECK(images.empty());
+  fs::remove(out.path + "/shots/hold_8_side.png");
+  const scenes::BatchReport again = scenes::runBatch({{path, ""}}, options);
+  CHECK(again.scenes[0].status == scenes::SceneStatus::Passed);  // run again: the image is back
+  CHECK(images.size() == 10);
+  CHECK(fs::exists(out.path + "/shots/hold_8_side.png"));
+  // without a renderer a run writes no images, so missing ones do not make it run again
+  fs::remove(out.path + "/shots/hold_8_side.png");
+  options.snapshots = nullptr;
+  CHECK(scenes::runBatch({{path, ""}}, options).scenes[0].status == scenes::SceneStatus::Skipped);
 }
 
 TEST_CASE("shards split a batch into disjoint parts that cover it, whatever the order", "[scenes][batch]") {

@@ -6,6 +6,7 @@
 #include "robot/toy_arm.h"
 #include "scene_test_util.h"
 #include "scenes/scene_loader.h"
+#include "sim/render/camera.h"  // the renderer's image size limit only, which the loader must match
 
 using scene_test::loadError;
 using scene_test::withRobot;
@@ -367,6 +368,26 @@ TEST_CASE("scene loader refuses waypoint times that do not increase strictly", "
   CHECK(loadError(head + "        []\n") == "scene.yaml:7:9: waypoints: expected at least one waypoint");
 }
 
+TEST_CASE("scene loader refuses a trajectory waypoint later than the case's duration, at the waypoint's time",
+          "[scenes][loader]") {
+  const std::string head = withRobot("cases:\n  - name: t\n    trajectory:\n      waypoints:\n"
+                                     "        - {time: 0, q: [0, 0, 0]}\n        - {time: 1, q: [0.5, 0, 0]}\n"
+                                     "        - {time: 3, q: [1, 0, 0]}\n");
+  CHECK(loadError(head + "    duration: 2\n") ==
+        "scene.yaml:9:18: time: waypoint time 3 s is later than the case's duration of 2 s, so the case would end "
+        "before reaching it");
+  CHECK(loadError(head + "    steps: 360\n") ==
+        "scene.yaml:9:18: time: waypoint time 3 s is later than the case's duration of 1.5 s (360 steps), so the case "
+        "would end before reaching it");
+  CHECK(loadError(head + "    duration: 0.75\n") ==
+        "scene.yaml:8:18: time: waypoint time 1 s is later than the case's duration of 0.75 s, so the case would end "
+        "before reaching it");
+  // the default duration ends at the last waypoint, and a duration that does, or runs past it, is fine
+  CHECK(scenes::loadSceneString(head, "scene.yaml", ".").cases[0].steps == 720);
+  CHECK(scenes::loadSceneString(head + "    duration: 3\n", "scene.yaml", ".").cases[0].steps == 720);
+  CHECK(scenes::loadSceneString(head + "    duration: 4\n", "scene.yaml", ".").cases[0].steps == 960);
+}
+
 TEST_CASE("scene loader refuses unknown shapes and interpolations and suggests the closest", "[scenes][loader]") {
   const std::string body = withRobot("bodies:\n  - {name: b, shape: ");
   CHECK(loadError(body + "cube, size: [1, 1, 1]}\n" + kOneCase) ==
@@ -458,5 +479,21 @@ TEST_CASE("scene loader refuses cameras that cannot see", "[scenes][loader]") {
   CHECK(loadError(head + "{position: [0, 0, 5], look_at: [0, 0, 0], up: [0, 0, 1]}\n") ==
         "scene.yaml:6:51: up: must not be zero or parallel to the view direction");
   CHECK(loadError(head + "{fov: 180}\n") == "scene.yaml:6:11: fov: must be in (0, 180) degrees, got 180");
-  CHECK(loadError(head + "{width: 0}\n") == "scene.yaml:6:13: width: must be in [1, 16384], got 0");
+  CHECK(loadError(head + "{width: 0}\n") == "scene.yaml:6:13: width: expected 1 to 8192 pixels, got 0");
+}
+
+TEST_CASE("scene loader refuses a camera larger than the renderer draws, at its line and column", "[scenes][loader]") {
+  // the loader's limit is the renderer's: a size the renderer would refuse only when the scene runs fails here
+  CHECK(scenes::kMaxCameraImageSide == sim::render::kMaxImageSide);
+  const std::string head = withRobot(kOneCase) + "cameras:\n  - ";
+  const scenes::SceneDef s = scenes::loadSceneString(head + "{width: 8192, height: 8192}\n", "scene.yaml", ".");
+  REQUIRE(s.cameras.size() == 1);
+  CHECK(s.cameras[0].width == 8192);
+  CHECK(s.cameras[0].height == 8192);
+  CHECK(loadError(head + "{width: 8193}\n") == "scene.yaml:6:13: width: expected 1 to 8192 pixels, got 8193");
+  CHECK(loadError(head + "{width: 640, height: 16384}\n") ==
+        "scene.yaml:6:26: height: expected 1 to 8192 pixels, got 16384");
+  CHECK(loadError(head + "{height: 99999999999999999999}\n") ==
+        "scene.yaml:6:14: height: expected 1 to 8192 pixels, got '99999999999999999999'");
+  CHECK(loadError(head + "{width: 640.0}\n") == "scene.yaml:6:13: width: expected a whole number, got '640.0'");
 }
