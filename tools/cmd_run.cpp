@@ -63,11 +63,12 @@ std::string verdict(const scenes::BatchReport& r, double tolerance_override) {
                   "%.3g m, %.3g rad)\n",
                   ok ? "PASS" : "FAIL", s.links_checked, s.cases, ok ? "agree with" : "do NOT agree with", tol.c_str(),
                   s.position_error, s.rotation_error);
+    if (s.status == scenes::SceneStatus::Skipped) return std::string(line) + "(not run again: " + s.note + ")\n";
     return line;
   }
   int passed = 0, failed = 0, errors = 0, skipped = 0;
   for (const scenes::SceneReport& s : r.scenes) {
-    passed += s.status == scenes::SceneStatus::Passed;
+    passed += s.status == scenes::SceneStatus::Passed || s.status == scenes::SceneStatus::Skipped;
     failed += s.status == scenes::SceneStatus::Failed || s.status == scenes::SceneStatus::Interrupted;
     errors += s.status == scenes::SceneStatus::Error;
     skipped += s.status == scenes::SceneStatus::Skipped;
@@ -96,7 +97,8 @@ CommandAction addRunCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(nonEmpty("a folder name"));
   cmd->add_option("-j,--jobs", o->jobs, "Scenes run at once (default: one per core)")->check(wholeNumber(1, 1024));
-  cmd->add_flag("--resume", o->resume, "Skip scenes whose outputs are complete and were made from the same inputs");
+  cmd->add_flag("--resume", o->resume,
+                "Skip scenes that passed before with the same inputs and whose outputs are all there");
   cmd->add_option("--shard", o->shard, "Run only shard K of N (K/N) of the scenes, a stable split")
       ->check(nonEmpty("K/N"));
   cmd->add_option("--tolerance", o->tolerance, "Largest deviation that passes, m and rad (default: each case's)")

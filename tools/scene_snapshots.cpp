@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "scenes/atomic_file.h"
+#include "scenes/scene_runner.h"
 #include "scenes/robot_source.h"
 #include "sim/render/png_codec.h"
 #include "sim/render/renderer.h"
@@ -49,7 +50,7 @@ scenes::SnapshotFn makeSnapshotWriter(const scenes::SceneDef& scene, const robot
     for (const auto& [name, camera] : *checked) {
       (*renderer)->render(X_WL, X_WB, camera, sim::render::RenderOutputs{}, *frame);
       sim::render::encodePng(frame->colour, *png);
-      scenes::writeFileAtomically(folder + "/" + c.name + "_" + std::to_string(step) + "_" + name + ".png", *png);
+      scenes::writeFileAtomically(folder + "/" + scenes::snapshotFileName(c, step, name), *png);
     }
   };
 }
