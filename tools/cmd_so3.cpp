@@ -78,6 +78,10 @@ json runExp(const std::string& arg, std::string& text) {
   const Eigen::Matrix3d K = robot::skew(w), R = robot::expSO3(w);
   const Eigen::Quaterniond r = robot::quaternionFromExpCoords(w);
   const robot::AxisAngle aa = robot::axisAngleOf(w);
+  // beyond about 1e15 rad the angle modulo 2 pi is lost to rounding, and sin and cos of it mean nothing
+  if (!(w.stableNorm() < 1e15) || !R.allFinite())
+    throw UsageError("--exp: expected an angle |w| below 1e15 rad, whose turn modulo 2 pi is still known, got " +
+                     robot::formatNumber(w.stableNorm()));
   text += "w = " + formatVector(w) + "\n";
   text += "[w]:\n" + formatMatrix(K);
   text += "exp([w]):\n" + formatMatrix(R);
@@ -92,6 +96,10 @@ json runExp(const std::string& arg, std::string& text) {
 json runCompose(const std::vector<std::string>& args, std::string& text) {
   const Eigen::Vector3d a = parseVector3(args.at(0), "--compose A");
   const Eigen::Vector3d b = parseVector3(args.at(1), "--compose B");
+  for (const auto& [v, name] : {std::pair{a, "--compose A"}, std::pair{b, "--compose B"}})
+    if (!(v.stableNorm() < 1e15))
+      throw UsageError(std::string(name) + ": expected an angle below 1e15 rad, got " +
+                       robot::formatNumber(v.stableNorm()));
   const Eigen::Matrix3d Ka = robot::skew(a), Kb = robot::skew(b);
   const Eigen::Matrix3d sum = robot::expSO3(a + b), product = robot::expSO3(a) * robot::expSO3(b);
   const Eigen::Matrix3d commutator = Ka * Kb - Kb * Ka;

@@ -47,6 +47,8 @@ CommandAction addVelocityCommand(CLI::App& app) {
     const Eigen::Vector3d p_W = X_WL * p_L;
     const Eigen::Vector3d v_s = robot::pointVelocity(model, data, link, p_L, qdot);
     const Eigen::Vector3d v_e = X_WL.R.transpose() * v_s;
+    if (!(p_W.allFinite() && v_s.allFinite() && v_e.allFinite()))
+      throw UsageError("velocity: the result overflows for these --point, --qpos and --qvel (it is not finite)");
     const std::string& name = model.links()[link].name;
     if (o->json) {
       std::cout << nlohmann::json{{"robot", model.name()},

@@ -246,3 +246,11 @@ TEST_CASE("workspace takes the configuration box from --limits and prints the cl
   requireBadInput(runCli({"workspace", "--limits", "0:1,1:0,0:1"}), "--limits range 2");
   requireBadInput(runCli({"workspace", "--link", "hand"}), "--link: no link 'hand'");
 }
+
+TEST_CASE("velocity and so3 refuse inputs whose results would not be finite numbers", "[tools][so3]") {
+  requireBadInput(runCli({"velocity", "--link", "left_pad", "--qpos", "0,0,0", "--qvel", "1e308,1e308,1e308",
+                          "--point", "1e308,1e308,0"}),
+                  "velocity: the result overflows");
+  requireBadInput(runCli({"so3", "--exp", "1e300,0,0"}), "--exp: expected an angle |w| below 1e15 rad");
+  requireBadInput(runCli({"so3", "--compose", "0,1,0", "1e300,0,0"}), "--compose B: expected an angle below 1e15");
+}
