@@ -30,6 +30,14 @@ Eigen::VectorXd parseValueList(const std::string& text, const std::string& what)
   return Eigen::Map<Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
+Eigen::VectorXd parseQpos(const std::string& text, const robot::Model& model) {
+  if (!text.empty()) return parseValueList(text, "--qpos");
+  if (model.dof() == 0) return Eigen::VectorXd(0);
+  std::string names;
+  for (int j : model.movableJoints()) names += (names.empty() ? "" : ", ") + model.joints()[j].name;
+  throw UsageError("--qpos is required: expected " + std::to_string(model.dof()) + " joint values (" + names + ")");
+}
+
 Eigen::Vector3d parseVector3(const std::string& text, const std::string& what) {
   const Eigen::VectorXd v = parseValueList(text, what);
   if (v.size() != 3) throw UsageError(what + ": expected 3 values (x, y, z), got " + std::to_string(v.size()));

@@ -23,6 +23,11 @@ double parseValue(const std::string& text, const std::string& what);
 /// Parses a comma-separated list of values (see parseValue), e.g. "0,pi/4,0.7".
 Eigen::VectorXd parseValueList(const std::string& text, const std::string& what);
 
+/// The joint values given to --qpos for `model` (see parseValueList); none for a robot without movable joints.
+/// @throws UsageError "--qpos is required: expected N joint values (NAMES)" when `text` is empty and the robot has
+/// joints to set.
+Eigen::VectorXd parseQpos(const std::string& text, const robot::Model& model);
+
 /// Parses exactly three comma-separated values (a point or a vector, see parseValue).
 /// @throws UsageError naming `what` if there are not three.
 Eigen::Vector3d parseVector3(const std::string& text, const std::string& what);

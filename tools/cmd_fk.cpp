@@ -102,14 +102,10 @@ CommandAction addFkCommand(CLI::App& app) {
   cmd->add_option("--link", o->link, "With --symbolic: the link (default end_effector, else the deepest link)")
       ->needs(symbolic);
   cmd->add_flag("--latex", o->latex, "With --symbolic: print LaTeX")->needs(symbolic);
-  // --qpos is required unless --symbolic is given; the same message as a required option
-  cmd->parse_complete_callback([o] {
-    if (!o->symbolic && o->qpos.empty()) throw CLI::RequiredError("--qpos");
-  });
   return [o] {
     const robot::Model model = loadRobot(o->robot);
     if (o->symbolic) return runSymbolic(model, o->link, o->qpos, o->latex, o->json);
-    const Eigen::VectorXd q = parseValueList(o->qpos, "--qpos");
+    const Eigen::VectorXd q = parseQpos(o->qpos, model);
     model.checkConfiguration(q);
     const std::vector<robot::Pose> X_WL = robot::computeLinkPoses(model, q);
     if (o->json) {

@@ -55,8 +55,7 @@ CommandAction addJacobianCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("jacobian", "The twist Jacobian of a link, rows [v; w], one column per joint");
   cmd->add_option("--robot", o->robot, "toy_arm or a URDF file")->capture_default_str();
   cmd->add_option("--link", o->link, "The link")->required();
-  cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)")
-      ->required();
+  cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)");
   cmd->add_option("--frame", o->frame,
                   "space: twist in the world, v of the body point at the world origin; "
                   "body: twist in the link frame, v of the link origin")
@@ -66,7 +65,7 @@ CommandAction addJacobianCommand(CLI::App& app) {
   return [o] {
     const robot::Model model = loadRobot(o->robot);
     const int link = parseLink(model, o->link, "--link");
-    const Eigen::VectorXd q = parseValueList(o->qpos, "--qpos");
+    const Eigen::VectorXd q = parseQpos(o->qpos, model);
     const std::vector<std::string> notes = checkJointValues(model, q);
     const bool space = o->frame == "space";
     robot::JacobianData data(model);

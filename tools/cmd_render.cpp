@@ -68,8 +68,7 @@ CommandAction addRenderCommand(CLI::App& app) {
       "render", "Render a robot off-screen (OSMesa): RGB, depth and segmentation PNGs plus the camera as JSON");
   cmd->add_option("--robot", o->robot, "toy_arm or a URDF file (meshes resolved against its folder)")
       ->capture_default_str();
-  cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)")
-      ->required();
+  cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)");
   cmd->add_option("--out", o->out, "RGB PNG to write; the camera JSON goes beside it as .json")
       ->capture_default_str()
       ->check(nonEmpty("a file name"));
@@ -114,7 +113,7 @@ CommandAction addRenderCommand(CLI::App& app) {
     const robot::Model model = loadRobot(o->robot);
     RenderJob job;
     job.model = &model;
-    job.q = parseValueList(o->qpos, "--qpos");
+    job.q = parseQpos(o->qpos, model);
     model.checkConfiguration(job.q);
     if (o->robot != "toy_arm") job.robot_folder = fs::absolute(o->robot).parent_path().string();
     job.width = o->width;

@@ -24,8 +24,7 @@ CommandAction addSimCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "sim", "Drive the joints to a configuration in Bullet, step, read every link back and compare with FK");
   cmd->add_option("--robot", o->robot, "toy_arm or a URDF file")->capture_default_str();
-  cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)")
-      ->required();
+  cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)");
   cmd->add_option("--steps", o->steps, "Steps of 1/240 s to simulate")->capture_default_str()->check(
       wholeNumber(1, 100000000));
   cmd->add_option("--tolerance", o->tolerance, "Largest deviation from FK that passes, m and rad")
@@ -34,7 +33,7 @@ CommandAction addSimCommand(CLI::App& app) {
   cmd->add_flag("--json", o->json, "Print JSON");
   return [o] {
     const robot::Model model = loadRobot(o->robot);
-    const Eigen::VectorXd q = parseValueList(o->qpos, "--qpos");
+    const Eigen::VectorXd q = parseQpos(o->qpos, model);
     model.checkConfiguration(q);
     sim::World world(model);
     for (const std::string& w : world.warnings()) std::cerr << "warning: " << w << "\n";

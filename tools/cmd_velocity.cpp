@@ -27,15 +27,14 @@ CommandAction addVelocityCommand(CLI::App& app) {
   cmd->add_option("--robot", o->robot, "toy_arm or a URDF file")->capture_default_str();
   cmd->add_option("--link", o->link, "The link the point is fixed on")->required();
   cmd->add_option("--point", o->point, "The point's coordinates in the link frame, metres")->capture_default_str();
-  cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)")
-      ->required();
+  cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)");
   cmd->add_option("--qvel", o->qvel, "Joint velocities, same order (rad/s or m/s)")->required();
   cmd->add_flag("--json", o->json, "Print JSON");
   return [o] {
     const robot::Model model = loadRobot(o->robot);
     const int link = parseLink(model, o->link, "--link");
     const Eigen::Vector3d p_L = parseVector3(o->point, "--point");
-    const Eigen::VectorXd q = parseValueList(o->qpos, "--qpos");
+    const Eigen::VectorXd q = parseQpos(o->qpos, model);
     const std::vector<std::string> notes = checkJointValues(model, q);
     const Eigen::VectorXd qdot = parseValueList(o->qvel, "--qvel");
     if (qdot.size() != model.dof())

@@ -22,6 +22,16 @@ void checkFinite(const Eigen::Vector3d& v, const char* what) {
   if (!v.allFinite()) throw RenderError(std::string("camera ") + what + ": expected finite values, got " + format(v));
 }
 
+// points farther out than this lose their centimetres in the GPU's float32 arithmetic
+constexpr double kMaxCoordinate = 1e6;  // metres
+
+void checkPoint(const Eigen::Vector3d& p, const char* what) {
+  checkFinite(p, what);
+  if (p.cwiseAbs().maxCoeff() > kMaxCoordinate)
+    throw RenderError(std::string("camera ") + what + ": expected coordinates within 1e6 m of the origin, got " +
+                      format(p));
+}
+
 }  // namespace
 
 Camera Camera::create(const CameraDef& def) {
@@ -32,8 +42,8 @@ Camera Camera::create(const CameraDef& def) {
   if (!(def.fov_y_deg > 0.0 && def.fov_y_deg < 180.0))
     throw RenderError("camera fov: expected a vertical field of view in (0, 180) degrees, got " +
                       format(def.fov_y_deg));
-  checkFinite(def.position, "position");
-  checkFinite(def.look_at, "look_at");
+  checkPoint(def.position, "position");
+  checkPoint(def.look_at, "look_at");
   checkFinite(def.up, "up");
   if (!(def.near_m > 0.0 && std::isfinite(def.far_m) && def.far_m > def.near_m))
     throw RenderError("camera clipping: expected 0 < near < far, got near " + format(def.near_m) + " m, far " +

@@ -4,6 +4,7 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <cctype>
 #include <assimp/Importer.hpp>
 #include <filesystem>
 #include <fstream>
@@ -104,7 +105,18 @@ TriangleMesh loadMeshFile(const std::string& path, const Eigen::Vector3d& scale)
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenNormals |
                          aiProcess_PreTransformVertices | aiProcess_SortByPType;
   const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags, ext.c_str());
-  if (!scene) throw RenderError("mesh " + path + ": not a readable mesh: " + importer.GetErrorString());
+  if (!scene) {
+    // assimp names a file read from memory by a placeholder of its own: say the file's name instead
+    std::string why = importer.GetErrorString();
+    const std::string placeholder = "$$$___magic___$$$", name = std::filesystem::path(path).filename().string();
+    for (std::size_t at = why.find(placeholder); at != std::string::npos; at = why.find(placeholder, at)) {
+      std::size_t end = at + placeholder.size();  // and the extension after it
+      while (end < why.size() && (std::isalnum(static_cast<unsigned char>(why[end])) || why[end] == '.')) ++end;
+      why.replace(at, end - at, name);
+      at += name.size();
+    }
+    throw RenderError("mesh " + path + ": not a readable mesh: " + why);
+  }
 
   TriangleMesh m;
   m.closed = false;

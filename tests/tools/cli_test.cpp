@@ -310,3 +310,17 @@ TEST_CASE("workspace plots that cannot be written whole leave no file behind", "
   for (const auto& e : std::filesystem::recursive_directory_iterator(dir.path()))
     CHECK_FALSE(e.is_regular_file());
 }
+
+TEST_CASE("a robot without movable joints needs no --qpos; one with joints names them when it is missing",
+          "[tools][cli]") {
+  TempDir dir;
+  const std::string urdf = dir.write(
+      "solo.urdf", "<robot name=\"solo\"><link name=\"a\"><visual><geometry><box size=\"1 1 1\"/></geometry>"
+                   "</visual></link></robot>\n");
+  const auto fk = runCli({"fk", "--robot", urdf});
+  CHECK(fk.exit_code == 0);
+  CHECK_THAT(fk.out, Contains("Link a's pose is: Pose([0, 0, 0], [1, 0, 0, 0])."));
+  CHECK(runCli({"sim", "--robot", urdf}).exit_code == 0);
+  requireUsageError(runCli({"fk"}), "--qpos is required: expected 3 joint values (joint1, joint2, joint3)");
+  requireUsageError(runCli({"sim"}), "--qpos is required: expected 3 joint values");
+}
