@@ -57,7 +57,12 @@ std::string verdict(const scenes::BatchReport& r, double tolerance_override) {
     if (s.status == scenes::SceneStatus::Error) return "";  // its one-line reason is on stderr
     const bool ok = s.status == scenes::SceneStatus::Passed || s.status == scenes::SceneStatus::Skipped;
     const double t = tolerance_override >= 0 ? tolerance_override : s.tolerance;
-    const std::string tol = t >= 0 ? robot::formatNumber(t) + " m and rad" : "each case's tolerance";
+    char t_text[32];
+    std::snprintf(t_text, sizeof t_text, "%g", t);  // not formatNumber, which writes 1e-20 as 0
+    const std::string tol = t >= 0 ? std::string(t_text) + " m and rad" : "each case's tolerance";
+    if (ok && s.links_checked == 0)
+      return std::string("PASS: ") + (s.status == scenes::SceneStatus::Skipped ? "(not run again: " + s.note + ") " : "") +
+             "nothing to compare: no case of the scene checks link poses against the analytic model\n";
     std::snprintf(line, sizeof line,
                   "%s: %d link poses of %d configurations %s the analytic model within %s (largest deviation "
                   "%.3g m, %.3g rad)\n",

@@ -324,3 +324,16 @@ TEST_CASE("a robot without movable joints needs no --qpos; one with joints names
   requireUsageError(runCli({"fk"}), "--qpos is required: expected 3 joint values (joint1, joint2, joint3)");
   requireUsageError(runCli({"sim"}), "--qpos is required: expected 3 joint values");
 }
+
+TEST_CASE("run says when a scene has nothing to compare, and prints a tiny tolerance as it is", "[tools][cli]") {
+  TempDir dir;
+  const std::string scene = dir.write("passive.yaml", "name: passive_only\nrobot:\n  urdf: toy_arm\ncases:\n"
+                                                      "  - name: fall\n    passive: {q: [0, 0, 0]}\n"
+                                                      "    duration: 0.1\n");
+  const auto r = runCli({"run", scene, "--out", dir.path() + "/out"});
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Contains("PASS: nothing to compare: no case of the scene checks link poses"));
+  const auto t = runCli({"run", "--tolerance", "1e-20", "--out", dir.path() + "/out2"});
+  CHECK(t.exit_code == 1);
+  CHECK_THAT(t.out, Contains("within 1e-20 m and rad"));
+}
