@@ -9,51 +9,38 @@
 #include <sstream>
 #include <thread>
 
+#include "scene_test_util.h"
 #include "scenes/atomic_file.h"
 
 namespace fs = std::filesystem;
 
-namespace {
-
-fs::path freshFolder(const char* name) {
-  const fs::path d = fs::temp_directory_path() / (std::string("robosandbox_") + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string readAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-}  // namespace
+using scene_test::readText;
+using scene_test::ScratchDir;
 
 TEST_CASE("an atomic write through a symbolic link replaces its target and keeps the link", "[scenes][output]") {
-  const fs::path d = freshFolder("link");
+  const ScratchDir scratch("link");
+  const fs::path& d = scratch.path();
   std::ofstream(d / "target.txt") << "old";
   fs::create_symlink("target.txt", d / "link.txt");
   scenes::writeFileAtomically((d / "link.txt").string(), "new");
   CHECK(fs::is_symlink(d / "link.txt"));
-  CHECK(readAll(d / "target.txt") == "new");
+  CHECK(readText((d / "target.txt").string()) == "new");
   // a dangling link: the file it names is made
   fs::create_symlink("later.txt", d / "dangling.txt");
   scenes::writeFileAtomically((d / "dangling.txt").string(), "made");
   CHECK(fs::is_symlink(d / "dangling.txt"));
-  CHECK(readAll(d / "later.txt") == "made");
+  CHECK(readText((d / "later.txt").string()) == "made");
   for (const auto& e : fs::directory_iterator(d)) CHECK(e.path().filename().string().find(".tmp.") == std::string::npos);
-  fs::remove_all(d);
 }
 
 TEST_CASE("an atomic write into a FIFO goes straight to its reader and leaves the FIFO in place", "[scenes][output]") {
-  const fs::path d = freshFolder("fifo");
+  const ScratchDir scratch("fifo");
+  const fs::path& d = scratch.path();
   const fs::path fifo = d / "pipe";
   REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
   SECTION("with a reader") {
     std::string got;
-    std::thread reader([&] { got = readAll(fifo); });
+    std::thread reader([&] { got = readText(fifo.string()); });
     // the reader's open may come after ours is tried: try until it is there
     bool written = false;
     for (int attempt = 0; attempt < 500 && !written; ++attempt) {
@@ -79,7 +66,6 @@ TEST_CASE("an atomic write into a FIFO goes straight to its reader and leaves th
   struct stat st {};
   REQUIRE(::stat(fifo.c_str(), &st) == 0);
   CHECK(S_ISFIFO(st.st_mode));
-  fs::remove_all(d);
 }
 
 TEST_CASE("an atomic write to an empty path is refused", "[scenes][output]") {

@@ -20,6 +20,7 @@
 #include "scenes/toy_arm_job.h"
 
 using scene_test::loadError;
+using scene_test::readText;
 using scene_test::ScratchDir;
 using scene_test::withRobot;
 
@@ -48,13 +49,6 @@ std::string fileError(const std::string& path) {
   } catch (const scenes::SceneError& e) {
     return e.what();
   }
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 }  // namespace

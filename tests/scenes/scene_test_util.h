@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "scenes/scene_loader.h"
@@ -26,6 +27,14 @@ inline std::string loadError(const std::string& yaml, const std::string& base_di
 
 /// The scene text `body` after a toy-arm robot section (two lines: the body starts on line 3).
 inline std::string withRobot(const std::string& body) { return "robot:\n  urdf: toy_arm\n" + body; }
+
+/// The bytes of the file at `path` (empty if it cannot be read).
+inline std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
 
 /// A fresh empty folder under the system's temporary folder, removed when the object goes.
 class ScratchDir {
