@@ -29,6 +29,7 @@ add_library(robosandbox_render_module MODULE
   render_module_entry.cpp
   render_job.cpp
   fig1.cpp
+  mesh_check.cpp
   scene_snapshots.cpp
   workspace_plots.cpp
 )

@@ -1,9 +1,12 @@
 // robosandbox check FILE.urdf
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "robot/urdf_loader.h"
+#include "sim/render/render_error.h"
 #include "tools/commands.h"
+#include "tools/render_module.h"
 
 namespace tools {
 
@@ -13,6 +16,18 @@ CommandAction addCheckCommand(CLI::App& app) {
   cmd->add_option("file", *path, "URDF file")->required();
   return [path] {
     const robot::Model m = robot::loadUrdfFile(*path);
+    // the mesh files too, read as the renderer reads them (through the drawing module, only when there are any)
+    int meshes = 0;
+    for (const robot::Link& l : m.links())
+      for (const auto* shapes : {&l.visuals, &l.collisions})
+        for (const robot::Shape& s : *shapes) meshes += s.geometry.type == robot::GeometryType::Mesh;
+    if (meshes > 0) {
+      try {
+        renderModule().check_meshes(m, std::filesystem::absolute(*path).parent_path().string());
+      } catch (const sim::render::RenderError& e) {
+        throw sim::render::RenderError(*path + ": " + e.what());
+      }
+    }
     std::cout << *path << ": valid\n"
               << "robot: " << m.name() << "\n"
               << "links: " << m.links().size() << " (root " << m.links()[m.rootLink()].name << ")\n"
@@ -25,6 +40,7 @@ CommandAction addCheckCommand(CLI::App& app) {
       std::cout << ")\n";
     }
     std::cout << "total mass: " << robot::formatNumber(m.totalMass()) << " kg\n";
+    if (meshes > 0) std::cout << "mesh files: " << meshes << ", all found inside the robot's folder and readable\n";
     return 0;
   };
 }

@@ -51,6 +51,8 @@ struct RenderModule {
   /// tools::writePerspectiveView (workspace_plots.h).
   std::string (*perspective_view)(const std::string& dir, const std::string& title, const robot::Model& model,
                                   const Eigen::VectorXd& q, const robot::WorkspaceSamples& s);
+  /// tools::checkMeshFiles (mesh_check.h).
+  int (*check_meshes)(const robot::Model& model, const std::string& robot_folder);
 };
 
 /// The module, loaded on first use (from any thread). @throws sim::render::RenderError naming the file when it

@@ -1,5 +1,6 @@
 // The render module's entry points (see render_module.h): the drawing the command-line front end loads on demand.
 #include "tools/fig1.h"
+#include "tools/mesh_check.h"
 #include "tools/render_job.h"
 #include "tools/render_module.h"
 #include "tools/scene_snapshots.h"
@@ -7,6 +8,7 @@
 
 extern "C" __attribute__((visibility("default"))) const tools::RenderModule* robosandbox_render_module() {
   static const tools::RenderModule module{&tools::renderJob,      &tools::writeFig1,     &tools::makeSnapshotWriter,
-                                          &tools::writeTopView,   &tools::writeSideView, &tools::writePerspectiveView};
+                                          &tools::writeTopView,   &tools::writeSideView, &tools::writePerspectiveView,
+                                          &tools::checkMeshFiles};
   return &module;
 }

@@ -1,0 +1,15 @@
+// The mesh files a URDF names, resolved and read as the renderer would: `check` reports a missing, escaping or
+// unreadable mesh at once instead of leaving it to the first render.
+#pragma once
+
+#include <string>
+
+#include "robot/model.h"
+
+namespace tools {
+
+/// Resolves against `robot_folder` and reads every mesh of every visual and collision of `model`; returns how many
+/// it read. @throws sim::render::RenderError "link 'L' visual N: mesh ...: WHY" for the first that fails.
+int checkMeshFiles(const robot::Model& model, const std::string& robot_folder);
+
+}  // namespace tools
