@@ -14,35 +14,46 @@ namespace scenes {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// the process's file mode creation mask, read once (umask() can only be read by setting it)
+mode_t processUmask() {
+  static const mode_t mask = [] {
+    const mode_t m = ::umask(022);
+    ::umask(m);
+    return m;
+  }();
+  return mask;
+}
+
+}  // namespace
+
 AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
   if (path_.empty()) throw OutputError("output path: expected a file name, got an empty one");
   std::error_code ec;
-  // where the bytes go: through a symbolic link to its target (the link stays), into a character device, a FIFO
-  // or a descriptor as they are (written straight, not renamed over: /dev/null stays a device)
+  // where the bytes go: the process's own standard output or error, by whatever name, through that descriptor;
+  // a character device or a FIFO straight into (not renamed over: /dev/null stays a device); a regular file,
+  // through any symbolic links to it, by a temporary file renamed over it (the links stay)
   fs::path target(path_);
   struct stat st {};
   if (::stat(path_.c_str(), &st) == 0) {
     if (S_ISDIR(st.st_mode)) throw OutputError(path_ + ": is a directory");
-    // /dev/stdout, /dev/fd/N and the like name an open file of the caller's, which a rename would not reach:
-    // appended to, whatever it is
-    const bool descriptor = path_.rfind("/dev/", 0) == 0 || path_.rfind("/proc/", 0) == 0;
-    if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode) || (descriptor && S_ISREG(st.st_mode))) {
-      // the process's own standard output or error by another name: written through that descriptor, so that
-      // the bytes and what the process prints around them stay in order
-      for (int own : {STDOUT_FILENO, STDERR_FILENO}) {
-        struct stat o {};
-        if (::fstat(own, &o) == 0 && o.st_dev == st.st_dev && o.st_ino == st.st_ino) {
-          std::cout.flush();
-          std::cerr.flush();
-          std::fflush(nullptr);
-          fd_ = ::fcntl(own, F_DUPFD_CLOEXEC, 0);
-          if (fd_ < 0) throw OutputError(path_ + ": cannot write: " + std::strerror(errno));
-          direct_ = true;
-          return;
-        }
+    for (int own : {STDOUT_FILENO, STDERR_FILENO}) {
+      struct stat o {};
+      if (::fstat(own, &o) == 0 && o.st_dev == st.st_dev && o.st_ino == st.st_ino) {
+        // so that the bytes and what the process prints around them stay in order
+        std::cout.flush();
+        std::cerr.flush();
+        std::fflush(nullptr);
+        fd_ = ::fcntl(own, F_DUPFD_CLOEXEC, 0);
+        if (fd_ < 0) throw OutputError(path_ + ": cannot write: " + std::strerror(errno));
+        direct_ = true;
+        return;
       }
+    }
+    if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) {
       // without a reader, opening a FIFO would wait for one: refuse instead
-      fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_NONBLOCK | O_CLOEXEC);
+      fd_ = ::open(path_.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
       if (fd_ < 0)
         throw OutputError(path_ + ": cannot write: " +
                           (errno == ENXIO ? "no process reads the FIFO" : std::strerror(errno)));
@@ -54,11 +65,18 @@ AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
       throw OutputError(path_ + ": is neither a regular file nor a character device or FIFO");
     target = fs::canonical(target, ec);
     if (ec) throw OutputError(path_ + ": cannot resolve: " + ec.message());
-  } else if (struct stat lst {}; ::lstat(path_.c_str(), &lst) == 0 && S_ISLNK(lst.st_mode)) {
-    // a link to a file yet to be made: make the file
-    const fs::path to = fs::read_symlink(target, ec);
-    if (ec) throw OutputError(path_ + ": cannot resolve: " + ec.message());
-    target = to.is_absolute() ? to : target.parent_path() / to;
+    mode_ = st.st_mode & 07777;  // the file it replaces keeps its permissions
+  } else {
+    // links to a file yet to be made, each relative to its own folder: make the file at the end of the chain
+    for (int hops = 0;; ++hops) {
+      struct stat lst {};
+      if (::lstat(target.c_str(), &lst) != 0 || !S_ISLNK(lst.st_mode)) break;
+      if (hops == 40) throw OutputError(path_ + ": cannot resolve: too many levels of symbolic links");
+      const fs::path to = fs::read_symlink(target, ec);
+      if (ec) throw OutputError(path_ + ": cannot resolve: " + ec.message());
+      target = to.is_absolute() ? to : target.parent_path() / to;
+    }
+    mode_ = 0666 & ~processUmask();
   }
   if (target.has_parent_path()) {
     fs::create_directories(target.parent_path(), ec);
@@ -104,7 +122,7 @@ void AtomicFileWriter::commit() {
     if (::close(fd) != 0) throw OutputError(path_ + ": write failed: " + std::strerror(errno));
     return;
   }
-  ::fchmod(fd_, 0644);
+  ::fchmod(fd_, mode_);
   if (::fsync(fd_) != 0) fail("write failed", errno);
   const int fd = fd_;
   fd_ = -1;

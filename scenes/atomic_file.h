@@ -16,9 +16,10 @@ class OutputError : public std::runtime_error {
 /// A file written in pieces that is complete or absent: the pieces go to a temporary file beside `path`
 /// ("PATH.tmp.XXXXXX"), which commit() flushes to disk and renames into place; a writer destroyed before its
 /// commit (an error, an interruption) removes the temporary file. A symbolic link is written through: its target
-/// is replaced, the link kept. A character device, a FIFO or a file named through /dev or /proc (/dev/null, a
-/// named pipe with a reader, /dev/stdout whatever it leads to) is written straight into (appended to), as a
-/// rename would replace the device or miss the caller's open file.
+/// is replaced (keeping its permissions; a new file gets 0666 less the umask), the link kept. The process's own
+/// standard output or error, by whatever name (/dev/stdout, a link to it, the file it is redirected to), is
+/// written through that descriptor; a character device or a FIFO (/dev/null, a named pipe with a reader) straight
+/// into, as a rename would replace the device or miss the open file.
 class AtomicFileWriter {
  public:
   /// Creates missing parent folders and the temporary file (opens the device or FIFO).
@@ -41,6 +42,7 @@ class AtomicFileWriter {
   std::string path_, target_, tmp_;  // as given; where the file lands (the link's target); the temporary file
   int fd_ = -1;
   bool direct_ = false;  // writing straight into a device or FIFO
+  unsigned mode_ = 0644;  // the permissions the file gets
 };
 
 /// Writes `contents` to `path` atomically: a temporary file beside it, fsync, rename. On failure nothing is left

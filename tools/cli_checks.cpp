@@ -13,7 +13,8 @@ CLI::Validator positiveNumber() {
         char* end = nullptr;
         errno = 0;
         const double v = std::strtod(text.c_str(), &end);
-        if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v) || v <= 0)
+        // (a denormal such as 1e-310 sets ERANGE but is a positive number all the same)
+        if (text.empty() || *end != '\0' || !std::isfinite(v) || v <= 0)
           return "expected a positive number, got '" + text + "'";
         return {};
       },
@@ -29,6 +30,7 @@ CLI::Validator wholeNumber(std::int64_t lo, std::int64_t hi) {
         if (text.empty() || *end != '\0' || errno == ERANGE || v < lo || v > hi)
           return "expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got '" +
                  text + "'";
+        text = std::to_string(v);  // as read here: CLI11 would take a leading 0 for octal
         return {};
       },
       "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");

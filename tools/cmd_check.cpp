@@ -21,9 +21,16 @@ CommandAction addCheckCommand(CLI::App& app) {
     for (const robot::Link& l : m.links())
       for (const auto* shapes : {&l.visuals, &l.collisions})
         for (const robot::Shape& s : *shapes) meshes += s.geometry.type == robot::GeometryType::Mesh;
+    std::string unchecked;  // why the meshes could not be checked: the module is not there
     if (meshes > 0) {
+      const RenderModule* module = nullptr;
       try {
-        renderModule().check_meshes(m, std::filesystem::absolute(*path).parent_path().string());
+        module = &renderModule();
+      } catch (const sim::render::RenderError& e) {
+        unchecked = e.what();
+      }
+      try {
+        if (module) module->check_meshes(m, std::filesystem::absolute(*path).parent_path().string());
       } catch (const sim::render::RenderError& e) {
         throw sim::render::RenderError(*path + ": " + e.what());
       }
@@ -40,7 +47,10 @@ CommandAction addCheckCommand(CLI::App& app) {
       std::cout << ")\n";
     }
     std::cout << "total mass: " << robot::formatNumber(m.totalMass()) << " kg\n";
-    if (meshes > 0) std::cout << "mesh files: " << meshes << ", all found inside the robot's folder and readable\n";
+    if (meshes > 0 && unchecked.empty())
+      std::cout << "mesh files: " << meshes << ", all found inside the robot's folder and readable\n";
+    else if (meshes > 0)
+      std::cout << "mesh files: " << meshes << ", not checked (" << unchecked << ")\n";
     return 0;
   };
 }

@@ -1,6 +1,7 @@
 // robosandbox render [--robot toy_arm|FILE.urdf] --qpos A,B,C [--out FILE.png] [--depth FILE.png]
 //   [--segmentation FILE.png] [--width W --height H] [--camera-position X,Y,Z --look-at X,Y,Z --fov DEG]
 //   [--no-shadows] [--samples 1|4]
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -99,6 +100,14 @@ CommandAction addRenderCommand(CLI::App& app) {
     if (position && look_at && (*position - *look_at).norm() < 1e-9)
       throw UsageError("--look-at: expected a point other than --camera-position, got " + o->look_at);
     if (o->out.empty()) throw UsageError("--out: expected a file name");
+    // the camera JSON and the label preview go beside their images: a device or FIFO has no such place (and
+    // /dev/null.json would be a file among the devices)
+    for (const auto& [flag, p] : {std::pair{"--out", o->out}, std::pair{"--segmentation", o->segmentation}}) {
+      struct stat st {};
+      if (!p.empty() && ::stat(p.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode))
+        throw UsageError(std::string(flag) + ": expected a file, got '" + p +
+                         "', a device or FIFO, which has no folder for the files written beside it");
+    }
     const std::string json_path = besides(o->out, ".json");
     const std::string preview_path = o->segmentation.empty() ? "" : besides(o->segmentation, "_preview.png");
     std::vector<std::string> paths = {o->out, json_path};

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <charconv>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -58,10 +59,12 @@ std::string verdict(const scenes::BatchReport& r, double tolerance_override) {
     const bool ok = s.status == scenes::SceneStatus::Passed || s.status == scenes::SceneStatus::Skipped;
     const double t = tolerance_override >= 0 ? tolerance_override : s.tolerance;
     char t_text[32];
-    std::snprintf(t_text, sizeof t_text, "%g", t);  // not formatNumber, which writes 1e-20 as 0
+    // the shortest text that reads back as t (formatNumber would write 1e-20 as 0)
+    *std::to_chars(t_text, t_text + sizeof t_text - 1, t).ptr = '\0';
     const std::string tol = t >= 0 ? std::string(t_text) + " m and rad" : "each case's tolerance";
     if (ok && s.links_checked == 0)
-      return std::string("PASS: ") + (s.status == scenes::SceneStatus::Skipped ? "(not run again: " + s.note + ") " : "") +
+      return std::string("PASS: ") +
+             (s.status == scenes::SceneStatus::Skipped ? "(not run again: " + s.note + ") " : "") +
              "nothing to compare: no case of the scene checks link poses against the analytic model\n";
     std::snprintf(line, sizeof line,
                   "%s: %d link poses of %d configurations %s the analytic model within %s (largest deviation "
@@ -101,7 +104,8 @@ CommandAction addRunCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "Folder for the outputs, one subfolder per scene")
       ->capture_default_str()
       ->check(nonEmpty("a folder name"));
-  cmd->add_option("-j,--jobs", o->jobs, "Scenes run at once (default: one per core)")->check(wholeNumber(1, 1024));
+  cmd->add_option("-j,--jobs", o->jobs, "Scenes run at once (default: one per core)")
+      ->transform(wholeNumber(1, 1024));
   cmd->add_flag("--resume", o->resume,
                 "Skip scenes that passed before with the same inputs and whose outputs are all there");
   cmd->add_option("--shard", o->shard, "Run only shard K of N (K/N) of the scenes, a stable split")

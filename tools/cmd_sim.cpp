@@ -25,7 +25,7 @@ CommandAction addSimCommand(CLI::App& app) {
       "sim", "Drive the joints to a configuration in Bullet, step, read every link back and compare with FK");
   cmd->add_option("--robot", o->robot, "toy_arm or a URDF file")->capture_default_str();
   cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)");
-  cmd->add_option("--steps", o->steps, "Steps of 1/240 s to simulate")->capture_default_str()->check(
+  cmd->add_option("--steps", o->steps, "Steps of 1/240 s to simulate")->capture_default_str()->transform(
       wholeNumber(1, 100000000));
   cmd->add_option("--tolerance", o->tolerance, "Largest deviation from FK that passes, m and rad")
       ->capture_default_str()

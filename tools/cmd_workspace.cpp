@@ -108,10 +108,10 @@ CommandAction addWorkspaceCommand(CLI::App& app) {
                   "The configuration box Q, one LO:HI per joint value (default the joint limits; continuous "
                   "joints [-pi, pi]), e.g. 0:2pi,-pi/2:pi/2,-1:1");
   cmd->add_option("--samples", o->samples, "Configurations sampled uniformly in Q")
-      ->check(wholeNumber(1, 50000000))
+      ->transform(wholeNumber(1, 50000000))
       ->capture_default_str();
   cmd->add_option("--probes", o->probes, "Points tested for reachability in the volume estimate")
-      ->check(wholeNumber(0, 10000000))
+      ->transform(wholeNumber(0, 10000000))
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Random seed")->capture_default_str();
   cmd->add_option("--out", o->out, "Write workspace_top.png, workspace_side.png and workspace_3d.png here")

@@ -1,6 +1,7 @@
 // robosandbox: the command-line front end. Parses arguments, runs one subcommand, maps errors to exit codes:
 // 0 success, 1 a failed comparison, 2 bad input (arguments, robot files, configurations) or an I/O error.
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -15,11 +16,15 @@
 
 namespace {
 
-// `code`, unless what was printed could not all be written (a full disk, a closed pipe): then an error and 2
+// `code`, unless what was printed could not all be written: a reader that went away (`| head`) ends the run
+// quietly with 141, as SIGPIPE would have; anything else (a full disk) is an error, 2
 int checkedStdout(int code) {
+  errno = 0;
   std::cout.flush();
   if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
-    std::cerr << "robosandbox: error: cannot write the standard output: " << std::strerror(errno) << "\n";
+    if (errno == EPIPE) return 141;
+    std::cerr << "robosandbox: error: cannot write the standard output" << (errno ? ": " : "")
+              << (errno ? std::strerror(errno) : "") << "\n";
     return 2;
   }
   return code;
@@ -28,6 +33,8 @@ int checkedStdout(int code) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // a reader that goes away (a FIFO, a pipe) makes writes fail with EPIPE, reported, instead of killing the process
+  std::signal(SIGPIPE, SIG_IGN);
   CLI::App app{"robosandbox: describe, simulate and check robots headlessly", "robosandbox"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "robosandbox 0.1.0");

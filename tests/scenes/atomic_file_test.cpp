@@ -71,3 +71,29 @@ TEST_CASE("an atomic write into a FIFO goes straight to its reader and leaves th
 TEST_CASE("an atomic write to an empty path is refused", "[scenes][output]") {
   CHECK_THROWS_WITH(scenes::writeFileAtomically("", "x"), "output path: expected a file name, got an empty one");
 }
+
+TEST_CASE("an atomic write keeps the permissions of the file it replaces, and a new file follows the umask",
+          "[scenes][output]") {
+  const ScratchDir scratch("mode");
+  const std::string old_file = (scratch.path() / "old.txt").string(), new_file = (scratch.path() / "new.txt").string();
+  scenes::writeFileAtomically(old_file, "a");
+  fs::permissions(old_file, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  scenes::writeFileAtomically(old_file, "b");
+  CHECK(fs::status(old_file).permissions() == (fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read));
+  const mode_t mask = ::umask(022);
+  ::umask(mask);
+  scenes::writeFileAtomically(new_file, "c");
+  CHECK(static_cast<mode_t>(fs::status(new_file).permissions()) == (0666 & ~mask));
+}
+
+TEST_CASE("an atomic write through a chain of dangling links makes the file at its end", "[scenes][output]") {
+  const ScratchDir scratch("chain");
+  const fs::path& d = scratch.path();
+  fs::create_directories(d / "sub");
+  fs::create_symlink("l2", d / "l1");
+  fs::create_symlink("sub/target.txt", d / "l2");
+  scenes::writeFileAtomically((d / "l1").string(), "end");
+  CHECK(fs::is_symlink(d / "l1"));
+  CHECK(fs::is_symlink(d / "l2"));
+  CHECK(readText((d / "sub" / "target.txt").string()) == "end");
+}

@@ -354,3 +354,9 @@ TEST_CASE("check reads the URDF's mesh files and refuses a missing, escaping or 
   requireUsageError(runCli({"check", robot("../outside.stl")}), "outside the robot's folder");
   requireUsageError(runCli({"check", robot("bad.stl")}), "not a readable mesh");
 }
+
+TEST_CASE("whole numbers with a leading zero are read as decimals", "[tools][cli]") {
+  const auto r = runCli({"workspace", "--samples", "010", "--probes", "0", "--json"});
+  REQUIRE(r.exit_code == 0);
+  CHECK(nlohmann::json::parse(r.out).at("samples") == 10);
+}
