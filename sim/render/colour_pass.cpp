@@ -188,13 +188,9 @@ void Renderer::Impl::renderColour(const Camera& camera, RgbImage& out) {
     glDepthMask(GL_FALSE);
     drawSky();
     if (options.ground) {
-      if (shadows) {
-        backdrop.prepareColourGround(options.ground_half_size, options.ground_height,
-                                     shadowFootprint(light, options.ground_height));
-        drawGround(true, [&] { backdrop.drawShadowedGround(); });
-      } else {
-        backdrop.prepareColourGround(options.ground_half_size, options.ground_height, Aabb{});
-      }
+      backdrop.prepareColourGround(options.ground_half_size, options.ground_height,
+                                   shadows ? shadowFootprint(light, options.ground_height) : Aabb{});
+      if (shadows) drawGround(true, [&] { backdrop.drawShadowedGround(); });
       drawGround(false, [&] { backdrop.drawOpenGround(); });
     }
     glDepthMask(GL_TRUE);

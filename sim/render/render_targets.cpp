@@ -32,20 +32,6 @@ void checkSize(int w, int h) {
                       std::to_string(w) + "x" + std::to_string(h));
 }
 
-// A single-sampled RGBA8 texture of w x h read texel by texel, and a framebuffer drawing into it.
-void colourTexture(int w, int h, GLuint& texture, GLuint& fbo, const char* what) {
-  glGenTextures(1, &texture);
-  glBindTexture(GL_TEXTURE_2D, texture);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glBindTexture(GL_TEXTURE_2D, 0);
-  glGenFramebuffers(1, &fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
-  checkComplete(what);
-}
-
 void deleteFbo(GLuint& f) {
   if (f) glDeleteFramebuffers(1, &f);
   f = 0;
@@ -57,6 +43,21 @@ void deleteRb(GLuint& r) {
 }
 
 }  // namespace
+
+void makeColourTexture(int w, int h, GLuint& texture, GLuint& fbo, const char* what) {
+  GLint bound = 0;  // put back after: the caller may have a texture bound on the active unit
+  glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+  if (!texture) glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(bound));
+  if (!fbo) glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+  checkComplete(what);
+}
 
 void RenderTargets::ensureColour(int w, int h, int samples) {
   if (w == colour_w_ && h == colour_h_ && samples == colour_samples_) return;
@@ -85,7 +86,7 @@ void RenderTargets::ensureColour(int w, int h, int samples) {
     glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_rb_);
     checkComplete("resolve");
-    colourTexture(w, h, backdrop_colour, backdrop_fbo, "backdrop");
+    makeColourTexture(w, h, backdrop_colour, backdrop_fbo, "backdrop");
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   checkGlError("creating the colour framebuffer");

@@ -6,6 +6,11 @@
 
 namespace sim::render {
 
+/// Gives `texture` (made if 0) RGBA8 storage of w x h, read texel by texel, and attaches it to `fbo` (made if 0),
+/// which stays bound; the texture bound to the active unit is left as it was.
+/// @throws RenderError "OpenGL: the WHAT framebuffer is incomplete".
+void makeColourTexture(int w, int h, GLuint& texture, GLuint& fbo, const char* what);
+
 /// Framebuffer objects and their storage, owned by the renderer's GL context.
 class RenderTargets {
  public:
