@@ -14,6 +14,7 @@ add_library(robosandbox_robot STATIC
   xml_guard.cpp
   urdf_loader.cpp
   urdf_scan.cpp
+  resource_path.cpp
   rotation.cpp
   kinematic_chain.cpp
   jacobian.cpp

@@ -27,6 +27,8 @@ struct Geometry {
   double radius = 0.0;                                 ///< Cylinder, Sphere, Capsule: radius, metres
   double length = 0.0;  ///< Cylinder, Capsule: length of the cylindrical part along z, metres
   std::string mesh_filename;                             ///< Mesh: the file name as written in the URDF
+  std::string mesh_path;     ///< Mesh: the file it resolved to when loaded (absolute); empty if not resolved
+  std::string mesh_missing;  ///< Mesh not found when loaded: why, with every place looked in
   Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();  ///< Mesh: scale per axis
 
   /// A box with full edge lengths (x, y, z), metres.

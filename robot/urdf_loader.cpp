@@ -6,7 +6,9 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <Eigen/Eigenvalues>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -91,13 +93,13 @@ std::optional<std::string> failsAlone(const UrdfScan& scan, UrdfPart part, size_
   for (size_t mi = 0; mi < scan.materials().size(); ++mi) {
     const ScannedMaterial& m = scan.materials()[mi];
     if (auto why = failsAlone(scan, UrdfPart::Material, mi)) {
-      const std::string what = m.name ? "material " + quoted(*m.name) : std::string("a material");
+      const std::string what = m.name ? "material " + robot::quoted(*m.name) : std::string("a material");
       err.fail(m.line, what + " failed to parse (" + *why + ")");
     }
   }
   for (size_t li = 0; li < scan.links().size(); ++li) {
     const ScannedLink& l = scan.links()[li];
-    const std::string where = "link " + quoted(l.name) + ": ";
+    const std::string where = "link " + robot::quoted(l.name) + ": ";
     const auto part = [&](UrdfPart kind, size_t i, int line, const std::string& what) {
       if (auto why = failsAlone(scan, kind, li, i)) err.fail(line, where + what + " failed to parse (" + *why + ")");
     };
@@ -111,7 +113,7 @@ std::optional<std::string> failsAlone(const UrdfScan& scan, UrdfPart part, size_
   for (size_t ji = 0; ji < scan.joints().size(); ++ji) {
     const ScannedJoint& j = scan.joints()[ji];
     if (auto why = failsAlone(scan, UrdfPart::Joint, ji))
-      err.fail(j.line, "joint " + quoted(j.name) + ": failed to parse (" + *why + ")");
+      err.fail(j.line, "joint " + robot::quoted(j.name) + ": failed to parse (" + *why + ")");
   }
   err.fail(scan.robotLine(), "urdfdom refused the robot (" + scan.restore(explain(whole.errors)) + ")");
 }
@@ -208,9 +210,10 @@ std::vector<Shape> shapesOf(const std::vector<std::shared_ptr<Element>>& parsed,
     s.name = scan.restore(e.name);
     s.X_LG = poseOf(e.origin);
     s.geometry = geometryOf(e.geometry, line, scanned[i].label, scan, err);
+    if (scanned[i].capsule) s.geometry = Geometry::capsule(s.geometry.radius, s.geometry.length);
     if constexpr (std::is_same_v<Element, urdf::Visual>) {
       if (!e.material_name.empty() && !e.material)
-        err.fail(line, scanned[i].label + ": material " + quoted(scan.restore(e.material_name)) + " is not defined");
+        err.fail(line, scanned[i].label + ": material " + robot::quoted(scan.restore(e.material_name)) + " is not defined");
       s.material = scan.restore(e.material_name);
       s.rgba = scanned[i].rgba;
     }
@@ -221,9 +224,43 @@ std::vector<Shape> shapesOf(const std::vector<std::shared_ptr<Element>>& parsed,
   return shapes;
 }
 
+// An inertia tensor with a negative principal moment (rounding in an exporter, or a tiny part) has its negative
+// moments raised to 1e-6 of the largest, for simulation; a tensor with no positive moment at all is left for
+// Model::create to refuse.
+void clampInertia(Inertial& in, const std::string& where, int line, const UrdfErrors& err) {
+  if (!in.I_I.allFinite() || (in.I_I - in.I_I.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + in.I_I.cwiseAbs().maxCoeff()))
+    return;  // Model::create names these
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(in.I_I);
+  const Eigen::Vector3d moments = eig.eigenvalues();
+  const double largest = moments.maxCoeff(), smallest = moments.minCoeff();
+  if (smallest >= -1e-9 * (1.0 + in.I_I.cwiseAbs().maxCoeff()) || largest <= 0) return;
+  err.warn(line, where + ": inertia tensor has a negative principal moment (" + formatNumber(smallest) + " kg m^2)",
+           "raised to " + formatNumber(1e-6 * largest) + " kg m^2 (1e-6 of the largest) for simulation", true);
+  const Eigen::Vector3d clamped = moments.cwiseMax(1e-6 * largest);
+  in.I_I = eig.eigenvectors() * clamped.asDiagonal() * eig.eigenvectors().transpose();
+  in.I_I = 0.5 * (in.I_I + in.I_I.transpose()).eval();
+}
+
+// Resolves the mesh file names of a link's shapes; a name that resolves to no file is a warning (the robot still
+// has its kinematics; drawing or simulating that shape reports it).
+void resolveMeshes(std::vector<Shape>& shapes, const std::string& what, const std::vector<int>& lines,
+                   const UrdfLoadOptions& options, const UrdfErrors& err) {
+  for (size_t i = 0; i < shapes.size(); ++i) {
+    Geometry& g = shapes[i].geometry;
+    if (g.type != GeometryType::Mesh) continue;
+    const ResolvedResource r = resolveResource(g.mesh_filename, options.folder, options.packages);
+    g.mesh_path = r.path;
+    if (!r.path.empty()) continue;
+    g.mesh_missing = describeMissing(r);
+    err.warn(i < lines.size() ? lines[i] : 0,
+             what + " " + std::to_string(i) + ": mesh " + robot::quoted(g.mesh_filename) + " " + g.mesh_missing,
+             "the shape cannot be drawn or simulated");
+  }
+}
+
 LinkDef linkOf(const ScannedLink& sl, const urdf::ModelInterface& m, LinkLines& lines, const UrdfScan& scan,
-               const UrdfErrors& err) {
-  const std::string where = "link " + quoted(sl.name);
+               const UrdfLoadOptions& options, const UrdfErrors& err) {
+  const std::string where = "link " + robot::quoted(sl.name);
   const urdf::LinkConstSharedPtr l = m.getLink(scan.hide(sl.name));
   if (!l) err.fail(sl.line, where + " failed to parse");
   LinkDef def;
@@ -237,6 +274,7 @@ LinkDef linkOf(const ScannedLink& sl, const urdf::ModelInterface& m, LinkLines& 
     in.mass = u.mass;
     in.X_LI = poseOf(u.origin);
     in.I_I << u.ixx, u.ixy, u.ixz, u.ixy, u.iyy, u.iyz, u.ixz, u.iyz, u.izz;
+    clampInertia(in, where, lines.inertial, err);
     def.inertial = in;
   } else if (l->inertial) {
     err.fail(lines.link, where + ": urdfdom found an inertial the file does not have");
@@ -247,12 +285,14 @@ LinkDef linkOf(const ScannedLink& sl, const urdf::ModelInterface& m, LinkLines& 
   for (const ScannedShape& s : sl.collisions) lines.collisions.push_back(s.line);
   fuseCapsules(def.visuals, lines.visuals);
   fuseCapsules(def.collisions, lines.collisions);
+  resolveMeshes(def.visuals, where + " visual", lines.visuals, options, err);
+  resolveMeshes(def.collisions, where + " collision", lines.collisions, options, err);
   return def;
 }
 
 JointDef jointOf(const ScannedJoint& sj, const urdf::ModelInterface& m, const UrdfScan& scan, const UrdfErrors& err) {
   const int line = sj.line;
-  const std::string where = "joint " + quoted(sj.name);
+  const std::string where = "joint " + robot::quoted(sj.name);
   const urdf::JointConstSharedPtr j = m.getJoint(scan.hide(sj.name));
   if (!j) err.fail(line, where + " failed to parse");
   JointDef def;
@@ -279,7 +319,7 @@ JointDef jointOf(const ScannedJoint& sj, const urdf::ModelInterface& m, const Ur
   if (j->dynamics) def.damping = j->dynamics->damping;
   // a mimic joint is simulated and solved as a joint of its own; the one it names must exist all the same
   if (j->mimic && !m.getJoint(j->mimic->joint_name))
-    err.fail(line, where + ": mimics joint " + quoted(j->mimic->joint_name) + ", which the robot does not have");
+    err.fail(line, where + ": mimics joint " + robot::quoted(j->mimic->joint_name) + ", which the robot does not have");
   return def;
 }
 
@@ -289,7 +329,7 @@ int lineOf(const std::string& message, const Lines& lines) {
     auto best = map.end();
     size_t best_size = 0;
     for (auto it = map.begin(); it != map.end(); ++it) {
-      const std::string prefix = kind + " " + quoted(it->first);
+      const std::string prefix = kind + " " + robot::quoted(it->first);
       if (message.rfind(prefix, 0) == 0 && prefix.size() > best_size) {
         best = it;
         best_size = prefix.size();
@@ -315,8 +355,14 @@ int lineOf(const std::string& message, const Lines& lines) {
 
 }  // namespace
 
-Model loadUrdfString(const std::string& xml, const std::string& source, const UrdfLoadOptions& options) {
-  const UrdfErrors err{source};
+std::string formatWarning(const std::string& source, const UrdfWarning& w) {
+  return source + (w.line > 0 ? ":" + std::to_string(w.line) : std::string()) + ": warning: " + w.message;
+}
+
+Model loadUrdfString(const std::string& xml, const std::string& source, const UrdfLoadOptions& options,
+                     std::vector<UrdfWarning>* warnings) {
+  std::vector<UrdfWarning> found;
+  const UrdfErrors err{source, options.strict, &found};
   if (xml.size() > options.max_bytes)
     err.fail(0, "text is " + std::to_string(xml.size()) + " bytes, larger than the limit of " +
                     std::to_string(options.max_bytes) + " bytes");
@@ -330,7 +376,7 @@ Model loadUrdfString(const std::string& xml, const std::string& source, const Ur
   ModelDef def;
   Lines lines;
   def.name = scan.robotName();
-  for (const ScannedLink& l : scan.links()) def.links.push_back(linkOf(l, m, lines.links[l.name], scan, err));
+  for (const ScannedLink& l : scan.links()) def.links.push_back(linkOf(l, m, lines.links[l.name], scan, options, err));
   for (const ScannedJoint& j : scan.joints()) {
     def.joints.push_back(jointOf(j, m, scan, err));
     lines.joints[j.name] = j.line;
@@ -340,14 +386,18 @@ Model loadUrdfString(const std::string& xml, const std::string& source, const Ur
                                    std::to_string(m.joints_.size()) + " joints, the file has " +
                                    std::to_string(def.links.size()) + " and " + std::to_string(def.joints.size()));
   try {
-    return Model::create(std::move(def));
+    Model model = Model::create(std::move(def));
+    if (warnings) warnings->insert(warnings->end(), found.begin(), found.end());
+    return model;
   } catch (const ModelError& e) {
     err.fail(lineOf(e.what(), lines), e.what());
   }
 }
 
-Model loadUrdfFile(const std::string& path, const UrdfLoadOptions& options) {
-  return loadUrdfString(readRobotFile(path, options.max_bytes), path, options);
+Model loadUrdfFile(const std::string& path, const UrdfLoadOptions& options, std::vector<UrdfWarning>* warnings) {
+  UrdfLoadOptions o = options;
+  if (o.folder.empty()) o.folder = std::filesystem::absolute(path).parent_path().string();
+  return loadUrdfString(readRobotFile(path, o.max_bytes), path, o, warnings);
 }
 
 }  // namespace robot

@@ -7,11 +7,13 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <stdexcept>
 
 #include "robot/model.h"
+#include "robot/urdf_loader.h"
 
 namespace robot {
 namespace {
@@ -104,7 +106,7 @@ void checkFinite(const TiXmlElement* root, const std::string& label, const UrdfE
       if (!v) continue;  // not numbers at all: urdfdom explains that
       for (double x : *v)
         if (!std::isfinite(x))
-          err.fail(e->Row(), label + ": " + e->ValueStr() + " " + a->Name() + " " + quoted(a->ValueStr()) +
+          err.fail(e->Row(), label + ": " + e->ValueStr() + " " + a->Name() + " " + robot::quoted(a->ValueStr()) +
                                  " has a non-finite number");
     }
   }
@@ -132,7 +134,7 @@ std::optional<Eigen::Vector4d> colorOf(const TiXmlElement* material, const std::
   if (!color || !color->Attribute("rgba")) return std::nullopt;
   const auto v = numbers(color->Attribute("rgba"));
   if (!v || v->size() != 4)
-    err.fail(color->Row(), label + ": color rgba " + quoted(color->Attribute("rgba")) + " is not four numbers");
+    err.fail(color->Row(), label + ": color rgba " + robot::quoted(color->Attribute("rgba")) + " is not four numbers");
   return Eigen::Vector4d((*v)[0], (*v)[1], (*v)[2], (*v)[3]);
 }
 
@@ -166,16 +168,25 @@ class Scanner {
  public:
   explicit Scanner(const UrdfErrors& err) : err_(err) {}
 
-  Scanned scan(const TiXmlDocument& doc) {
-    const TiXmlElement* robot = doc.RootElement();
+  /// Whether the scan changed the document to take a warning's fallback (urdfdom is then given it reprinted).
+  bool repaired() const { return repaired_; }
+
+  Scanned scan(TiXmlDocument& doc) {
+    TiXmlElement* robot = doc.RootElement();
     if (!robot) err_.fail(0, "no <robot> element");
     if (robot->ValueStr() != "robot")
       err_.fail(robot->Row(), "the root element is <" + robot->ValueStr() + ">, not <robot>");
     if (const TiXmlElement* second = robot->NextSiblingElement())
       err_.fail(second->Row(), "a second root element <" + second->ValueStr() + "> after <robot>");
     scan_.robot_line = robot->Row();
-    if (!robot->Attribute("name")) err_.fail(robot->Row(), "the robot has no name attribute");
-    if (!*robot->Attribute("name")) err_.fail(robot->Row(), "the robot has an empty name");
+    if (!robot->Attribute("name") || !*robot->Attribute("name")) {
+      std::string stem = std::filesystem::path(err_.source).stem().string();
+      if (stem.empty() || stem[0] == '<') stem = "robot";
+      err_.warn(robot->Row(), robot->Attribute("name") ? "the robot has an empty name" : "the robot has no name attribute",
+                "named " + robot::quoted(stem) + " after the file");
+      robot->SetAttribute("name", stem);
+      repaired_ = true;
+    }
     scan_.robot_name = robot->Attribute("name");
 
     // urdfdom reads every top-level material before any link, wherever it stands in the file
@@ -184,24 +195,24 @@ class Scanner {
       scan_.materials.push_back({m->Row(), name ? std::optional<std::string>(name) : std::nullopt});
       scan_.material_xml.push_back(m);
       if (!name) continue;  // urdfdom reports it
-      const std::string label = "material " + quoted(name);
+      const std::string label = "material " + robot::quoted(name);
       checkFinite(m, label, err_);
       if (!top_colors_.emplace(name, colorOf(m, label, err_)).second) err_.fail(m->Row(), label + " is declared twice");
     }
-    for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    for (TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
       if (e->ValueStr() == "link") scanLink(e);
       if (e->ValueStr() == "joint") scanJoint(e);
     }
-    if (scan_.links.empty()) err_.fail(robot->Row(), "robot " + quoted(robot->Attribute("name")) + " has no links");
+    if (scan_.links.empty()) err_.fail(robot->Row(), "robot " + robot::quoted(robot->Attribute("name")) + " has no links");
     checkTree();
     return std::move(scan_);
   }
 
  private:
-  void scanLink(const TiXmlElement* e) {
+  void scanLink(TiXmlElement* e) {
     ScannedLink link{requireName(e, "link", err_), e->Row(), std::nullopt, {}, {}};
     LinkXml xml{e, nullptr, {}, {}};
-    const std::string where = "link " + quoted(link.name);
+    const std::string where = "link " + robot::quoted(link.name);
     const auto dup = link_index_.find(link.name);
     if (dup != link_index_.end())
       err_.fail(e->Row(), where + " is declared twice (first at line " +
@@ -212,14 +223,22 @@ class Scanner {
       link.inertial_line = xml.inertial->Row();
       atMostOne(xml.inertial, "origin", where + " inertial", err_);
       checkFinite(xml.inertial, where + " inertial", err_);
+      completeInertia(e->FirstChildElement("inertial"), where);
     }
     for (const char* tag : {"visual", "collision"}) {
       const bool visual = std::string(tag) == "visual";
       auto& shapes = visual ? link.visuals : link.collisions;
       auto& elements = visual ? xml.visuals : xml.collisions;
-      for (const TiXmlElement* s = e->FirstChildElement(tag); s; s = s->NextSiblingElement(tag)) {
-        shapes.push_back(scanShape(s, where + " " + tag + " " + std::to_string(shapes.size())));
-        elements.push_back(s);
+      for (TiXmlElement* s = e->FirstChildElement(tag); s;) {
+        TiXmlElement* const next = s->NextSiblingElement(tag);
+        if (auto shape = scanShape(s, where + " " + tag + " " + std::to_string(shapes.size()))) {
+          shapes.push_back(*shape);
+          elements.push_back(s);
+        } else {
+          e->RemoveChild(s);  // a shape left out, with a warning
+          repaired_ = true;
+        }
+        s = next;
       }
     }
     link_index_.emplace(link.name, scan_.links.size());
@@ -227,18 +246,61 @@ class Scanner {
     scan_.link_xml.push_back(std::move(xml));
   }
 
-  ScannedShape scanShape(const TiXmlElement* e, const std::string& label) {
+  // Missing terms of an inertia tensor are taken as 0 (urdfdom refuses the link).
+  void completeInertia(TiXmlElement* inertial, const std::string& where) {
+    TiXmlElement* inertia = inertial->FirstChildElement("inertia");
+    if (!inertia) {
+      err_.warn(inertial->Row(), where + " inertial has no <inertia>", "its inertia is taken as zero", true);
+      TiXmlElement zero("inertia");
+      inertial->InsertEndChild(zero);
+      inertia = inertial->FirstChildElement("inertia");
+      repaired_ = true;
+    }
+    for (const char* term : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}) {
+      if (inertia->Attribute(term)) continue;
+      err_.warn(inertia->Row(), where + " inertia has no " + term + " attribute", "taken as 0",
+                term[1] == term[2]);
+      inertia->SetAttribute(term, "0");
+      repaired_ = true;
+    }
+  }
+
+  // The shape of a visual or collision, checked; nothing for a shape left out with a warning (PyBullet's <plane>).
+  std::optional<ScannedShape> scanShape(TiXmlElement* e, const std::string& label) {
     ScannedShape s{e->Row(), label, std::nullopt};
     atMostOne(e, "origin", label, err_);
     atMostOne(e, "geometry", label, err_);
-    const TiXmlElement* g = e->FirstChildElement("geometry");
+    TiXmlElement* g = e->FirstChildElement("geometry");
     if (!g) err_.fail(e->Row(), label + " has no <geometry>");
+    // a <material> written inside <geometry> is the visual's material (urdfdom would see two shapes)
+    for (TiXmlElement* c = g->FirstChildElement("material"); c;) {
+      TiXmlElement* const next = c->NextSiblingElement("material");
+      const bool used = e->ValueStr() == "visual" && !e->FirstChildElement("material");
+      err_.warn(c->Row(), label + ": a <material> inside <geometry>",
+                used ? "read as the visual's material" : "ignored");
+      if (used) e->InsertEndChild(*c);
+      g->RemoveChild(c);
+      repaired_ = true;
+      c = next;
+    }
     int shapes = 0;
     for (const TiXmlElement* c = g->FirstChildElement(); c; c = c->NextSiblingElement()) ++shapes;
     if (shapes != 1)
       err_.fail(g->Row(), label + ": <geometry> must hold exactly one shape, it holds " + std::to_string(shapes));
+    TiXmlElement* shape = g->FirstChildElement();
+    if (shape->ValueStr() == "plane") {
+      err_.warn(shape->Row(), label + ": PyBullet's <plane> is not URDF",
+                "left out (a plane is no part of a link here; a scene's ground stands for it)");
+      return std::nullopt;
+    }
+    if (shape->ValueStr() == "capsule") {
+      err_.warn(shape->Row(), label + ": PyBullet's <capsule> is not URDF", "read as a capsule along z");
+      shape->SetValue("cylinder");  // urdfdom reads its radius and length; the loader makes it a capsule
+      s.capsule = true;
+      repaired_ = true;
+    }
     checkFinite(e, label, err_);
-    const TiXmlElement* m = e->FirstChildElement("material");
+    TiXmlElement* m = e->FirstChildElement("material");
     if (e->ValueStr() != "visual" || !m || !m->Attribute("name")) return s;
     atMostOne(e, "material", label, err_);
     // the visual's own colour first, then a top-level material of that name, then an earlier in-place one
@@ -253,15 +315,18 @@ class Scanner {
     } else if (earlier != inline_colors_.end()) {
       s.rgba = earlier->second;
     } else if (!definesMaterial(m)) {
-      err_.fail(m->Row(), label + ": material " + quoted(name) + " is not defined");
+      err_.warn(m->Row(), label + ": material " + robot::quoted(name) + " is not defined", "drawn in the default colour");
+      e->RemoveChild(m);
+      repaired_ = true;
+      return s;
     }
     if (definesMaterial(m) && top == top_colors_.end()) inline_colors_.emplace(name, own);
     return s;
   }
 
-  void scanJoint(const TiXmlElement* e) {
+  void scanJoint(TiXmlElement* e) {
     ScannedJoint j{requireName(e, "joint", err_), e->Row(), {}, {}};
-    const std::string where = "joint " + quoted(j.name);
+    const std::string where = "joint " + robot::quoted(j.name);
     const auto dup = joint_index_.find(j.name);
     if (dup != joint_index_.end())
       err_.fail(e->Row(), where + " is declared twice (first at line " +
@@ -269,10 +334,11 @@ class Scanner {
     const char* type = e->Attribute("type");
     if (!type) err_.fail(e->Row(), where + " has no type attribute");
     const std::string t = type;
-    if (t == "floating" || t == "planar") err_.fail(e->Row(), where + ": type " + quoted(t) + " is not supported");
+    if (t == "floating" || t == "planar") err_.fail(e->Row(), where + ": type " + robot::quoted(t) + " is not supported");
     if (t != "revolute" && t != "continuous" && t != "prismatic" && t != "fixed")
-      err_.fail(e->Row(), where + ": unknown type " + quoted(t));
+      err_.fail(e->Row(), where + ": unknown type " + robot::quoted(t));
     for (const char* tag : {"parent", "child", "origin", "axis", "limit", "dynamics"}) atMostOne(e, tag, where, err_);
+    if (t == "revolute") unlimitReversed(e, where);
     for (const char* tag : {"parent", "child"}) {
       const TiXmlElement* x = e->FirstChildElement(tag);
       const char* link = x ? x->Attribute("link") : nullptr;
@@ -285,6 +351,24 @@ class Scanner {
     scan_.joint_xml.push_back(e);
   }
 
+  // A revolute joint whose lower limit is above its upper one has no limit, as PyBullet reads it.
+  void unlimitReversed(TiXmlElement* joint, const std::string& where) {
+    const TiXmlElement* limit = joint->FirstChildElement("limit");
+    if (!limit) return;
+    const auto value = [&](const char* name) {
+      const char* text = limit->Attribute(name);
+      const auto v = text ? numbers(text) : std::optional<std::vector<double>>(std::vector<double>{0.0});
+      return v && v->size() == 1 ? (*v)[0] : 0.0;
+    };
+    const double lower = value("lower"), upper = value("upper");
+    if (!(lower > upper)) return;
+    err_.warn(limit->Row(),
+              where + ": lower limit " + formatNumber(lower) + " is above upper limit " + formatNumber(upper),
+              "read as unlimited (a continuous joint), as PyBullet does");
+    joint->SetAttribute("type", "continuous");
+    repaired_ = true;
+  }
+
   // every link named, one parent each, one root, no cycle
   void checkTree() {
     const size_t n = scan_.links.size();
@@ -293,15 +377,15 @@ class Scanner {
     for (size_t ji = 0; ji < scan_.joints.size(); ++ji) {
       const ScannedJoint& j = scan_.joints[ji];
       const int line = j.line;
-      const std::string where = "joint " + quoted(j.name);
+      const std::string where = "joint " + robot::quoted(j.name);
       const auto p = link_index_.find(j.parent);
       const auto c = link_index_.find(j.child);
-      if (p == link_index_.end()) err_.fail(line, where + ": parent link " + quoted(j.parent) + " does not exist");
-      if (c == link_index_.end()) err_.fail(line, where + ": child link " + quoted(j.child) + " does not exist");
-      if (p->second == c->second) err_.fail(line, where + ": link " + quoted(j.child) + " is its own parent");
+      if (p == link_index_.end()) err_.fail(line, where + ": parent link " + robot::quoted(j.parent) + " does not exist");
+      if (c == link_index_.end()) err_.fail(line, where + ": child link " + robot::quoted(j.child) + " does not exist");
+      if (p->second == c->second) err_.fail(line, where + ": link " + robot::quoted(j.child) + " is its own parent");
       if (parent_joint[c->second] >= 0)
-        err_.fail(line, "link " + quoted(j.child) + " has two parents: joints " +
-                            quoted(scan_.joints[parent_joint[c->second]].name) + " and " + quoted(j.name));
+        err_.fail(line, "link " + robot::quoted(j.child) + " has two parents: joints " +
+                            robot::quoted(scan_.joints[parent_joint[c->second]].name) + " and " + robot::quoted(j.name));
       parent_joint[c->second] = static_cast<int>(ji);
       children[p->second].push_back(c->second);
     }
@@ -309,8 +393,8 @@ class Scanner {
     for (size_t i = 0; i < n; ++i) {
       if (parent_joint[i] >= 0) continue;
       if (root >= 0)
-        err_.fail(scan_.links[i].line, "links " + quoted(scan_.links[root].name) + " and " +
-                                           quoted(scan_.links[i].name) +
+        err_.fail(scan_.links[i].line, "links " + robot::quoted(scan_.links[root].name) + " and " +
+                                           robot::quoted(scan_.links[i].name) +
                                            " both have no parent; a robot has one root link");
       root = static_cast<int>(i);
     }
@@ -336,15 +420,16 @@ class Scanner {
       size_t m = k;
       do {
         const ScannedJoint& j = scan_.joints[parent_joint[m]];
-        through = quoted(j.name) + (through.empty() ? "" : ", ") + through;
+        through = robot::quoted(j.name) + (through.empty() ? "" : ", ") + through;
         m = link_index_.at(j.parent);
       } while (m != k);
       err_.fail(scan_.links[k].line,
-                "link " + quoted(scan_.links[k].name) + " is part of a kinematic cycle through joints " + through);
+                "link " + robot::quoted(scan_.links[k].name) + " is part of a kinematic cycle through joints " + through);
     }
   }
 
   const UrdfErrors& err_;
+  bool repaired_ = false;
   Scanned scan_;
   std::map<std::string, size_t> link_index_, joint_index_;
   std::map<std::string, std::optional<Eigen::Vector4d>> top_colors_, inline_colors_;
@@ -358,19 +443,31 @@ void UrdfErrors::fail(int line, std::string message) const {
   throw ModelError(source + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + message);
 }
 
+void UrdfErrors::warn(int line, const std::string& finding, const std::string& fallback, bool changes_physics) const {
+  if (strict) fail(line, finding);
+  if (!warnings) return;
+  std::string message = finding + "; " + fallback;
+  for (char& c : message)
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+  warnings->push_back({line, std::move(message), changes_physics});
+}
+
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
 struct UrdfScan::Impl {
   TiXmlDocument doc;
   Percent percent;
   Scanned scanned;
+  bool repaired = false;
 };
 
 UrdfScan::UrdfScan(const std::string& xml, const UrdfErrors& err) : impl_(std::make_unique<Impl>()) {
   TiXmlDocument& doc = impl_->doc;
   doc.Parse(xml.c_str());  // as urdfdom parses it
   if (doc.Error()) err.fail(doc.ErrorRow(), std::string("XML error: ") + doc.ErrorDesc());
-  impl_->scanned = Scanner(err).scan(doc);
+  Scanner scanner(err);
+  impl_->scanned = scanner.scan(doc);
+  impl_->repaired = scanner.repaired();
   impl_->percent = Percent(doc);
 }
 
@@ -386,7 +483,7 @@ std::string UrdfScan::hide(const std::string& s) const { return impl_->percent.h
 std::string UrdfScan::restore(const std::string& s) const { return impl_->percent.restore(s); }
 
 std::string UrdfScan::urdfdomText(const std::string& xml) const {
-  return impl_->percent.placeholder.empty() ? xml : impl_->percent.text(impl_->doc);
+  return impl_->percent.placeholder.empty() && !impl_->repaired ? xml : impl_->percent.text(impl_->doc);
 }
 
 std::string UrdfScan::urdfdomText(UrdfPart part, std::size_t index, std::size_t shape) const {
@@ -401,7 +498,7 @@ std::string UrdfScan::urdfdomText(UrdfPart part, std::size_t index, std::size_t 
     robot.InsertEndChild(link);
   };
   const auto inLink = [&](const TiXmlElement* e) {
-    if (!e) throw std::out_of_range("link " + quoted(s.links.at(index).name) + " has no inertial");
+    if (!e) throw std::out_of_range("link " + robot::quoted(s.links.at(index).name) + " has no inertial");
     TiXmlElement link("link");
     link.SetAttribute("name", s.links.at(index).name);
     link.InsertEndChild(*e);

@@ -12,12 +12,19 @@
 
 namespace robot {
 
-/// Where error messages come from: throws ModelError "SOURCE:LINE: message" or "SOURCE: message".
+struct UrdfWarning;
+
+/// Where error messages come from: throws ModelError "SOURCE:LINE: message" or "SOURCE: message"; and where
+/// warnings go.
 struct UrdfErrors {
-  std::string source;  ///< names the text in every message
+  std::string source;                           ///< names the text in every message
+  bool strict = false;                          ///< warnings are errors
+  std::vector<UrdfWarning>* warnings = nullptr;  ///< where warnings are added; null: dropped
 
   /// Throws "SOURCE:LINE: message" (line > 0) or "SOURCE: message", with line breaks and tabs made spaces.
   [[noreturn]] void fail(int line, std::string message) const;
+  /// Records the warning "FINDING; FALLBACK" once the fallback has been taken, or throws "FINDING" when strict.
+  void warn(int line, const std::string& finding, const std::string& fallback, bool changes_physics = false) const;
 };
 
 /// `s` in single quotes, as messages quote names.
@@ -34,6 +41,7 @@ struct ScannedShape {
   int line = 0;                         ///< line of the element
   std::string label;                    ///< how messages name it: "link 'a' visual 0"
   std::optional<Eigen::Vector4d> rgba;  ///< resolved colour in double precision (urdfdom keeps floats)
+  bool capsule = false;                 ///< PyBullet's <capsule>, given to urdfdom as a cylinder of its size
 };
 
 /// A <link> element.

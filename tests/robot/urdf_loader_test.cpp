@@ -28,6 +28,13 @@ std::string urdf(std::initializer_list<const char*> lines) {
 
 robot::Model load(const std::string& xml) { return robot::loadUrdfString(xml, "robot.urdf"); }
 
+// with every warning an error
+robot::Model loadStrict(const std::string& xml) {
+  robot::UrdfLoadOptions o;
+  o.strict = true;
+  return robot::loadUrdfString(xml, "robot.urdf", o);
+}
+
 const char* kInertia = "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/>";
 
 // a temporary directory, removed with everything in it
@@ -353,29 +360,30 @@ TEST_CASE("urdf loader rejects a link whose shape did not parse", "[robot][urdf]
   REQUIRE_THROWS_WITH(
       load(urdf({"<link name=\"arm\">", "<visual><geometry><box size=\"a b c\"/></geometry></visual>", "</link>"})),
       Contains("robot.urdf:3: link 'arm': visual 0 failed to parse (Unable to parse component [a]"));
-  REQUIRE_THROWS_WITH(load(urdf({"<link name=\"arm\">", "<collision><geometry><capsule radius=\"1\" length=\"1\"/>",
+  REQUIRE_THROWS_WITH(load(urdf({"<link name=\"arm\">", "<collision><geometry><cone radius=\"1\" length=\"1\"/>",
                                  "</geometry></collision></link>"})),
-                      "robot.urdf:3: link 'arm': collision 0 failed to parse (Unknown geometry type 'capsule')");
+                      "robot.urdf:3: link 'arm': collision 0 failed to parse (Unknown geometry type 'cone')");
   REQUIRE_THROWS_WITH(load(urdf({"<link name=\"arm\">", "<visual><geometry><sphere/></geometry></visual></link>"})),
                       Contains("robot.urdf:3: link 'arm': visual 0 failed to parse ("));
 }
 
-TEST_CASE("urdf loader rejects an inertial that did not parse", "[robot][urdf]") {
+TEST_CASE("urdf loader with strict checks rejects an inertial that did not parse", "[robot][urdf]") {
   REQUIRE_THROWS_WITH(
       load(urdf({"<link name=\"arm\">", "<inertial>", "<mass value=\"abc\"/>", kInertia, "</inertial></link>"})),
       "robot.urdf:3: link 'arm': inertial failed to parse (Inertial: mass [abc] is not a float)");
-  REQUIRE_THROWS_WITH(load(urdf({"<link name=\"arm\">", "<inertial><mass value=\"1\"/></inertial></link>"})),
-                      Contains("robot.urdf:3: link 'arm': inertial failed to parse (Inertial element must have"));
+  REQUIRE_THROWS_WITH(loadStrict(urdf({"<link name=\"arm\">", "<inertial><mass value=\"1\"/></inertial></link>"})),
+                      "robot.urdf:3: link 'arm' inertial has no <inertia>");
 }
 
-TEST_CASE("urdf loader rejects an inertia with a negative principal moment, naming its line", "[robot][urdf]") {
+TEST_CASE("urdf loader with strict checks rejects an inertia with a negative principal moment, naming its line",
+          "[robot][urdf]") {
   REQUIRE_THROWS_WITH(
-      load(urdf({"<link name=\"arm\">", "<inertial><mass value=\"1\"/>",
+      loadStrict(urdf({"<link name=\"arm\">", "<inertial><mass value=\"1\"/>",
                  "<inertia ixx=\"1\" iyy=\"1\" izz=\"-1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>", "</inertial></link>"})),
-      "robot.urdf:3: link 'arm': inertia tensor has a negative principal moment (-1 kg m^2), which no body has");
+      "robot.urdf:3: link 'arm': inertia tensor has a negative principal moment (-1 kg m^2)");
   // positive diagonal, but off-diagonal terms that make it indefinite
   REQUIRE_THROWS_WITH(
-      load(urdf({"<link name=\"arm\">", "<inertial><mass value=\"1\"/>",
+      loadStrict(urdf({"<link name=\"arm\">", "<inertial><mass value=\"1\"/>",
                  "<inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"2\" ixz=\"0\" iyz=\"0\"/>", "</inertial></link>"})),
       Contains("negative principal moment (-1 kg m^2)"));
   // a massless link's zero inertia is fine
@@ -506,8 +514,8 @@ TEST_CASE("urdf loader rejects a joint that urdfdom fails to parse, with urdfdom
       "specify limits)");
 }
 
-TEST_CASE("urdf loader rejects a material that is not defined", "[robot][urdf]") {
-  REQUIRE_THROWS_WITH(load(urdf({"<link name=\"a\"><visual><geometry><box size=\"1 1 1\"/></geometry>",
+TEST_CASE("urdf loader with strict checks rejects a material that is not defined", "[robot][urdf]") {
+  REQUIRE_THROWS_WITH(loadStrict(urdf({"<link name=\"a\"><visual><geometry><box size=\"1 1 1\"/></geometry>",
                                  "<material name=\"nope\"/></visual></link>"})),
                       "robot.urdf:3: link 'a' visual 0: material 'nope' is not defined");
 }

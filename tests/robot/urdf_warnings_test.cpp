@@ -1,0 +1,170 @@
+// The URDF loader's lenient reading: problems the robot can be built despite are warnings with a stated fallback,
+// and strict loading turns each into an error at its line.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+
+#include "robot/urdf_loader.h"
+
+using Catch::Matchers::Contains;
+
+namespace {
+
+std::string urdf(std::initializer_list<const char*> lines, const char* robot = "<robot name=\"r\">") {
+  std::string s = std::string(robot) + "\n";
+  for (const char* l : lines) s += std::string(l) + "\n";
+  return s + "</robot>\n";
+}
+
+struct Loaded {
+  robot::Model model;
+  std::vector<robot::UrdfWarning> warnings;
+};
+
+Loaded loadLenient(const std::string& xml, const std::string& source = "robot.urdf") {
+  std::vector<robot::UrdfWarning> w;
+  robot::Model m = robot::loadUrdfString(xml, source, {}, &w);
+  return {std::move(m), std::move(w)};
+}
+
+robot::Model loadStrict(const std::string& xml) {
+  robot::UrdfLoadOptions o;
+  o.strict = true;
+  return robot::loadUrdfString(xml, "robot.urdf", o);
+}
+
+const char* kTwoLinks = "<link name=\"a\"/><link name=\"b\"/>";
+
+}  // namespace
+
+TEST_CASE("urdf loader draws a visual with an undefined material in the default colour, with a warning",
+          "[robot][urdf]") {
+  const std::string xml = urdf({"<link name=\"a\"><visual><geometry><box size=\"1 1 1\"/></geometry>",
+                                "<material name=\"nope\"/></visual></link>"});
+  const Loaded l = loadLenient(xml);
+  REQUIRE(l.warnings.size() == 1);
+  CHECK(l.warnings[0].line == 3);
+  CHECK(l.warnings[0].message == "link 'a' visual 0: material 'nope' is not defined; drawn in the default colour");
+  CHECK_FALSE(l.warnings[0].changes_physics);
+  CHECK(robot::formatWarning("robot.urdf", l.warnings[0]) ==
+        "robot.urdf:3: warning: link 'a' visual 0: material 'nope' is not defined; drawn in the default colour");
+  const robot::Shape& v = l.model.links()[0].visuals.at(0);
+  CHECK_FALSE(v.rgba.has_value());
+  CHECK(v.material.empty());
+  REQUIRE_THROWS_WITH(loadStrict(xml), "robot.urdf:3: link 'a' visual 0: material 'nope' is not defined");
+}
+
+TEST_CASE("urdf loader takes missing inertia terms as zero, with a warning per term", "[robot][urdf]") {
+  const std::string xml = urdf({"<link name=\"a\"><inertial><mass value=\"2\"/>",
+                                "<inertia ixx=\"0.1\" iyy=\"0.2\" izz=\"0.3\" ixz=\"0.01\"/></inertial></link>"});
+  const Loaded l = loadLenient(xml);
+  REQUIRE(l.warnings.size() == 2);
+  CHECK(l.warnings[0].message == "link 'a' inertia has no ixy attribute; taken as 0");
+  CHECK(l.warnings[1].message == "link 'a' inertia has no iyz attribute; taken as 0");
+  CHECK(l.warnings[0].line == 3);
+  const Eigen::Matrix3d& I = l.model.links()[0].inertial->I_I;
+  CHECK(I(0, 0) == 0.1);
+  CHECK(I(0, 1) == 0.0);
+  CHECK(I(0, 2) == 0.01);
+  CHECK(I(2, 2) == 0.3);
+  CHECK(l.model.links()[0].inertial->mass == 2.0);
+  REQUIRE_THROWS_WITH(loadStrict(xml), "robot.urdf:3: link 'a' inertia has no ixy attribute");
+}
+
+TEST_CASE("urdf loader names a robot with an empty name after its file, with a warning", "[robot][urdf]") {
+  const Loaded l = loadLenient(urdf({"<link name=\"a\"/>"}, "<robot name=\"\">"), "/some/where/my_bot.urdf");
+  CHECK(l.model.name() == "my_bot");
+  REQUIRE(l.warnings.size() == 1);
+  CHECK(l.warnings[0].message == "the robot has an empty name; named 'my_bot' after the file");
+  const Loaded unnamed = loadLenient(urdf({"<link name=\"a\"/>"}, "<robot>"), "x/other.urdf");
+  CHECK(unnamed.model.name() == "other");
+  REQUIRE_THROWS_WITH(loadStrict(urdf({"<link name=\"a\"/>"}, "<robot name=\"\">")),
+                      "robot.urdf:1: the robot has an empty name");
+}
+
+TEST_CASE("urdf loader reads a revolute joint with lower above upper as unlimited, as PyBullet does",
+          "[robot][urdf]") {
+  const std::string xml =
+      urdf({kTwoLinks, "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>",
+            "<axis xyz=\"0 0 1\"/><limit lower=\"1\" upper=\"-1\" effort=\"5\" velocity=\"2\"/></joint>"});
+  const Loaded l = loadLenient(xml);
+  REQUIRE(l.warnings.size() == 1);
+  CHECK(l.warnings[0].line == 4);
+  CHECK(l.warnings[0].message ==
+        "joint 'j': lower limit 1 is above upper limit -1; read as unlimited (a continuous joint), as PyBullet does");
+  const robot::Joint& j = l.model.joints()[0];
+  CHECK(j.type == robot::JointType::Continuous);
+  CHECK(j.effort == 5.0);
+  CHECK(j.velocity == 2.0);
+  Eigen::VectorXd q(1);
+  q << 3.0;
+  CHECK_NOTHROW(l.model.checkConfiguration(q));
+  REQUIRE_THROWS_WITH(loadStrict(xml), "robot.urdf:4: joint 'j': lower limit 1 is above upper limit -1");
+}
+
+TEST_CASE("urdf loader raises a negative principal moment of inertia for simulation, with a warning that says so",
+          "[robot][urdf]") {
+  // a tensor as an exporter wrote it for a tiny part: positive diagonal, indefinite with its products
+  const std::string xml = urdf({"<link name=\"antenna\"><inertial><mass value=\"0.000001\"/>",
+                                "<inertia ixx=\"2.371e-8\" ixy=\"6.119e-8\" ixz=\"1.179e-8\" iyy=\"2.833e-8\" "
+                                "iyz=\"7.74e-9\" izz=\"3.849e-8\"/></inertial></link>"});
+  const Loaded l = loadLenient(xml);
+  REQUIRE(l.warnings.size() == 1);
+  CHECK(l.warnings[0].changes_physics);
+  CHECK(l.warnings[0].line == 2);
+  CHECK_THAT(l.warnings[0].message, Contains("link 'antenna': inertia tensor has a negative principal moment ("));
+  CHECK_THAT(l.warnings[0].message, Contains("(1e-6 of the largest) for simulation"));
+  const Eigen::Matrix3d& I = l.model.links()[0].inertial->I_I;
+  const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
+  CHECK(moments.minCoeff() > 0);
+  CHECK(std::abs(moments.minCoeff() - 1e-6 * moments.maxCoeff()) <= 1e-12 * moments.maxCoeff());
+  CHECK((I - I.transpose()).cwiseAbs().maxCoeff() == 0.0);
+  CHECK_THROWS_WITH(loadStrict(xml), Contains("robot.urdf:2: link 'antenna': inertia tensor has a negative principal"));
+}
+
+TEST_CASE("urdf loader reads PyBullet's capsule and leaves out its plane, each with a warning", "[robot][urdf]") {
+  const std::string xml =
+      urdf({"<link name=\"a\">", "<collision><geometry><capsule radius=\"0.1\" length=\"0.5\"/></geometry></collision>",
+            "<collision><geometry><plane normal=\"0 0 1\"/></geometry></collision>",
+            "<visual><geometry><box size=\"1 1 1\"/></geometry></visual>", "</link>"});
+  const Loaded l = loadLenient(xml);
+  const robot::Link& a = l.model.links()[0];
+  REQUIRE(a.collisions.size() == 1);
+  CHECK(a.collisions[0].geometry.type == robot::GeometryType::Capsule);
+  CHECK(a.collisions[0].geometry.radius == 0.1);
+  CHECK(a.collisions[0].geometry.length == 0.5);
+  REQUIRE(a.visuals.size() == 1);
+  REQUIRE(l.warnings.size() == 2);
+  CHECK(l.warnings[0].message == "link 'a' collision 0: PyBullet's <capsule> is not URDF; read as a capsule along z");
+  CHECK_THAT(l.warnings[1].message, Contains("link 'a' collision 1: PyBullet's <plane> is not URDF; left out"));
+  CHECK(l.warnings[1].line == 4);
+  REQUIRE_THROWS_WITH(loadStrict(xml), "robot.urdf:3: link 'a' collision 0: PyBullet's <capsule> is not URDF");
+}
+
+TEST_CASE("urdf loader reads a material written inside geometry as the visual's material", "[robot][urdf]") {
+  const std::string xml = urdf({"<material name=\"red\"><color rgba=\"1 0 0 1\"/></material>",
+                                "<link name=\"a\"><visual><geometry><box size=\"1 1 1\"/>",
+                                "<material name=\"red\"/></geometry></visual></link>"});
+  const Loaded l = loadLenient(xml);
+  REQUIRE(l.warnings.size() == 1);
+  CHECK(l.warnings[0].line == 4);
+  CHECK(l.warnings[0].message == "link 'a' visual 0: a <material> inside <geometry>; read as the visual's material");
+  const robot::Shape& v = l.model.links()[0].visuals.at(0);
+  CHECK(v.geometry.type == robot::GeometryType::Box);
+  REQUIRE(v.rgba.has_value());
+  CHECK(*v.rgba == Eigen::Vector4d(1, 0, 0, 1));
+  REQUIRE_THROWS_WITH(loadStrict(xml), "robot.urdf:4: link 'a' visual 0: a <material> inside <geometry>");
+}
+
+TEST_CASE("urdf loader keeps real errors errors however lenient it is", "[robot][urdf]") {
+  CHECK_THROWS_WITH(loadLenient(urdf({"<link name=\"a\"/>",
+                                      "<joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"z\"/></joint>"})),
+                    "robot.urdf:3: joint 'j': child link 'z' does not exist");
+  CHECK_THROWS_WITH(loadLenient(urdf({kTwoLinks, "<joint name=\"j\" type=\"screw\"><parent link=\"a\"/>"
+                                                 "<child link=\"b\"/></joint>"})),
+                    "robot.urdf:3: joint 'j': unknown type 'screw'");
+}
