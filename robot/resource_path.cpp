@@ -185,10 +185,11 @@ ResolvedResource resolveResource(const std::string& name, const std::string& urd
       return r;
     }
     const std::string pkg = rest.substr(0, slash), inner = rest.substr(slash + 1);
-    if (auto dir = findPackage(pkg, folder, search, r.looked)) {
-      if (tryFile(*dir / inner)) return r;
-    }
-    if (!tryRelative(inner, true)) r.problem = "no such file";
+    const auto dir = findPackage(pkg, folder, search, r.looked);
+    if (dir && tryFile(*dir / inner)) return r;
+    if (!tryRelative(inner, true))
+      r.problem = dir ? "no such file in package '" + pkg + "' at " + dir->string()
+                      : "package '" + pkg + "' found nowhere, nor the file beside the URDF";
     return r;
   }
   const std::string path = startsWith(name, "file://") ? name.substr(7) : name;

@@ -203,10 +203,12 @@ class Batch {
         for (CaseDef& c : p->scene.cases) c.tolerance = options_.tolerance;
       r.name = p->scene.name;
       try {
-        p->model = std::make_unique<robot::Model>(loadSceneRobot(p->scene.robot));
+        p->model = std::make_unique<robot::Model>(
+            loadSceneRobot(p->scene.robot, p->scene.package_paths, p->scene.strict, &p->scene.robot_warnings));
       } catch (const robot::ModelError& e) {  // the robot's own error, placed at the scene's `urdf:` key
         throw SceneError(p->scene.source, p->scene.robot_mark, e.what());
       }
+      r.warnings = p->scene.robot_warnings;
       checkSceneAgainstModel(p->scene, *p->model);
       char tol[32];
       std::snprintf(tol, sizeof tol, "%.17g", options_.tolerance);

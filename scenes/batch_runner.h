@@ -55,6 +55,7 @@ struct SceneReport {
   std::string figure;            ///< the Fig. 2 print, for scenes whose output asks for it
   std::vector<std::string> files;  ///< the files written
   std::vector<std::string> case_lines;  ///< one line per case: target, settling, deviation
+  std::vector<std::string> warnings;    ///< the robot loader's warnings, "FILE:LINE: warning: ..."
 };
 
 /// A whole batch's report, scenes in the order given.

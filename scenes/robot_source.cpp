@@ -30,9 +30,17 @@ std::string robotUrdfText(const std::string& spec) {
   return robot::readRobotFile(spec, robot::UrdfLoadOptions{}.max_bytes);
 }
 
-robot::Model loadSceneRobot(const std::string& spec) {
+robot::Model loadSceneRobot(const std::string& spec, const std::vector<std::string>& package_paths, bool strict,
+                            std::vector<std::string>* warnings) {
   if (isBuiltinRobot(spec)) return builtinModel();
-  return robot::loadUrdfFile(spec);
+  robot::UrdfLoadOptions options;
+  options.strict = strict;
+  options.packages.package_paths = package_paths;
+  std::vector<robot::UrdfWarning> found;
+  robot::Model model = robot::loadUrdfFile(spec, options, &found);
+  if (warnings)
+    for (const robot::UrdfWarning& w : found) warnings->push_back(robot::formatWarning(spec, w));
+  return model;
 }
 
 }  // namespace scenes

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "robot/model.h"
 
@@ -12,8 +13,11 @@ bool isBuiltinRobot(const std::string& spec);
 /// The URDF text of a robot: the generated URDF of a built-in one, else the file's bytes.
 /// @throws robot::ModelError naming the file if it cannot be read.
 std::string robotUrdfText(const std::string& spec);
-/// Loads the robot: a built-in name or a URDF path, with every check of the URDF loader.
+/// Loads the robot: a built-in name or a URDF path, with every check of the URDF loader; package:// names are
+/// looked up in `package_paths` first; `strict` makes every loader warning an error; the warnings are added to
+/// `warnings` (when given) as "FILE:LINE: warning: ...".
 /// @throws robot::ModelError naming the file and the problem.
-robot::Model loadSceneRobot(const std::string& spec);
+robot::Model loadSceneRobot(const std::string& spec, const std::vector<std::string>& package_paths = {},
+                            bool strict = false, std::vector<std::string>* warnings = nullptr);
 
 }  // namespace scenes

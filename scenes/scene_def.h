@@ -112,6 +112,11 @@ struct SceneDef {
   std::string name;                 ///< defaults to the file's stem
   std::string source;               ///< the file it came from (or "<built-in>")
   std::string robot = "toy_arm";    ///< a built-in robot name or a URDF path, resolved against the scene's folder
+  /// `robot.package_path`: folders where the robot's package:// names are looked up first (absolute)
+  std::vector<std::string> package_paths;
+  bool strict = false;              ///< `robot.strict`: every warning of the URDF loader is an error
+  /// the URDF loader's warnings, "FILE:LINE: warning: ...", filled when the robot is loaded
+  std::vector<std::string> robot_warnings;
   robot::Pose X_WR;                 ///< the root link in the world (a floating base's initial pose)
   sim::WorldConfig world;           ///< gravity, timestep, solver iterations, ground plane; fixed or floating base
   std::vector<sim::RigidBodyDef> bodies;

@@ -99,7 +99,8 @@ std::string defaultName(const std::string& source) {
 }
 
 void readRobot(const Mapping& top, const std::string& base_dir, SceneDef& scene) {
-  const Mapping m(top.require("robot"), "robot", {"urdf", "base", "fixed_base", "friction"});
+  const Mapping m(top.require("robot"), "robot",
+                  {"urdf", "base", "fixed_base", "friction", "package_path", "strict"});
   const Field urdf = m.require("urdf");
   const std::string spec = yaml_fields::readText(urdf);
   scene.robot_mark = urdf.mark;
@@ -131,6 +132,21 @@ void readRobot(const Mapping& top, const std::string& base_dir, SceneDef& scene)
     scene.fixed_base_mark = fixed->mark;
   }
   if (const auto friction = m.get("friction")) scene.world.link_friction = yaml_fields::readNonNegative(*friction);
+  if (const auto packages = m.get("package_path")) {
+    // one folder or a sequence of them, each relative to the scene's folder
+    const std::vector<Field> items =
+        packages->node.IsSequence() ? yaml_fields::readSequence(*packages) : std::vector<Field>{*packages};
+    for (const Field& item : items) {
+      const std::string dir = yaml_fields::readText(item);
+      fs::path path(dir);
+      if (dir.empty()) item.fail("expected a folder");
+      if (path.is_relative() && !base_dir.empty()) path = fs::path(base_dir) / path;
+      std::error_code ec;
+      if (!fs::is_directory(path, ec)) item.fail("package path " + yaml_fields::quoted(dir) + " is not a folder");
+      scene.package_paths.push_back(path.lexically_normal().string());
+    }
+  }
+  if (const auto strict = m.get("strict")) scene.strict = yaml_fields::readBool(*strict);
 }
 
 void readWorld(const Mapping& top, SceneDef& scene) {

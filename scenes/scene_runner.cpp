@@ -306,6 +306,12 @@ std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, cons
   appendJsonString(j, scene.robot);
   j += ",\n  \"inputs\": ";
   appendJsonString(j, inputs);
+  j += ",\n  \"robot_warnings\": [";
+  for (size_t i = 0; i < scene.robot_warnings.size(); ++i) {
+    j += i ? ",\n    " : "\n    ";
+    appendJsonString(j, scene.robot_warnings[i]);
+  }
+  j += scene.robot_warnings.empty() ? "]" : "\n  ]";
   j += ",\n  \"cases\": [";
   for (size_t i = 0; i < outcome.cases.size(); ++i) {
     const CaseOutcome& c = outcome.cases[i];

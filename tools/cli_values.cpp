@@ -1,5 +1,7 @@
 #include "tools/cli_values.h"
 
+#include <iostream>
+
 #include "robot/kinematic_chain.h"
 #include "robot/toy_arm.h"
 #include "robot/urdf_loader.h"
@@ -76,9 +78,39 @@ std::vector<std::string> checkJointValues(const robot::Model& model, const Eigen
   return notes;
 }
 
+void addRobotOptions(CLI::App* cmd, RobotSpec& spec, const std::string& help) {
+  cmd->add_option("--robot", spec.robot, help)->capture_default_str();
+  addLoadOptions(cmd, spec);
+}
+
+void addLoadOptions(CLI::App* cmd, RobotSpec& spec) {
+  cmd->add_option("--package-path", spec.package_paths,
+                  "A folder where package:// names are looked up first (a package, or a folder of packages); "
+                  "repeatable, searched before ROS_PACKAGE_PATH and AMENT_PREFIX_PATH")
+      ->type_name("DIR")
+      ->allow_extra_args(false);
+  cmd->add_flag("--strict", spec.strict, "Refuse the robot on any loader warning (plain, complete URDF only)");
+}
+
 robot::Model loadRobot(const std::string& spec) {
-  if (spec == "toy_arm") return robot::loadUrdfString(robot::writeUrdf(robot::toyArmModel()), "toy_arm.urdf");
-  return robot::loadUrdfFile(spec);
+  RobotSpec s;
+  s.robot = spec;
+  return loadRobot(s);
+}
+
+robot::Model loadRobot(const RobotSpec& spec, std::vector<robot::UrdfWarning>* warnings) {
+  if (spec.robot == "toy_arm") return robot::loadUrdfString(robot::writeUrdf(robot::toyArmModel()), "toy_arm.urdf");
+  robot::UrdfLoadOptions options;
+  options.strict = spec.strict;
+  options.packages.package_paths = spec.package_paths;
+  std::vector<robot::UrdfWarning> found;
+  robot::Model model = robot::loadUrdfFile(spec.robot, options, &found);
+  if (warnings) {
+    warnings->insert(warnings->end(), found.begin(), found.end());
+  } else {
+    for (const robot::UrdfWarning& w : found) std::cerr << robot::formatWarning(spec.robot, w) << "\n";
+  }
+  return model;
 }
 
 }  // namespace tools

@@ -6,7 +6,10 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "robot/model.h"
+#include "robot/urdf_loader.h"
 
 namespace tools {
 
@@ -41,8 +44,24 @@ int parseLink(const robot::Model& model, const std::string& name, const std::str
 /// @throws robot::ModelError for a wrong size or a non-finite value.
 std::vector<std::string> checkJointValues(const robot::Model& model, const Eigen::VectorXd& q);
 
+/// The robot a command works on, as its options name it.
+struct RobotSpec {
+  std::string robot = "toy_arm";           ///< --robot: "toy_arm" or a URDF file
+  std::vector<std::string> package_paths;  ///< --package-path: folders where package:// names are looked up first
+  bool strict = false;                     ///< --strict: every loader warning is an error
+};
+
+/// Adds --package-path and --strict to `cmd`, filling `spec`.
+void addLoadOptions(CLI::App* cmd, RobotSpec& spec);
+/// Adds --robot (described by `help`), --package-path and --strict to `cmd`, filling `spec`.
+void addRobotOptions(CLI::App* cmd, RobotSpec& spec, const std::string& help = "toy_arm or a URDF file");
+
 /// Loads the robot named on the command line: "toy_arm" (generated URDF read back through the loader) or a
-/// path to a URDF file. @throws robot::ModelError naming the file.
+/// path to a URDF file. The loader's warnings are printed on stderr, once each, as "FILE:LINE: warning: ...".
+/// @throws robot::ModelError naming the file.
 robot::Model loadRobot(const std::string& spec);
+/// As loadRobot(spec.robot), with the package paths and strictness of `spec`; the warnings go to `warnings`
+/// when given, else to stderr.
+robot::Model loadRobot(const RobotSpec& spec, std::vector<robot::UrdfWarning>* warnings = nullptr);
 
 }  // namespace tools

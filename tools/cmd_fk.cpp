@@ -84,7 +84,7 @@ int runSymbolic(const robot::Model& model, const std::string& link_name, const s
 
 CommandAction addFkCommand(CLI::App& app) {
   struct Options {
-    std::string robot = "toy_arm";
+    RobotSpec robot;
     std::string qpos;
     bool json = false;
     bool symbolic = false;
@@ -93,7 +93,7 @@ CommandAction addFkCommand(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("fk", "Analytic forward kinematics: the world pose of every link");
-  cmd->add_option("--robot", o->robot, "toy_arm or a URDF file")->capture_default_str();
+  addRobotOptions(cmd, o->robot, "toy_arm or a URDF file");
   cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)");
   cmd->add_flag("--json", o->json, "Print JSON");
   auto* symbolic = cmd->add_flag("--symbolic", o->symbolic,

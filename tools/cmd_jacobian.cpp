@@ -45,7 +45,7 @@ std::string jacobianTable(const robot::Matrix6Xd& J, const std::vector<std::stri
 
 CommandAction addJacobianCommand(CLI::App& app) {
   struct Options {
-    std::string robot = "toy_arm";
+    RobotSpec robot;
     std::string link;
     std::string qpos;
     std::string frame = "space";
@@ -53,7 +53,7 @@ CommandAction addJacobianCommand(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("jacobian", "The twist Jacobian of a link, rows [v; w], one column per joint");
-  cmd->add_option("--robot", o->robot, "toy_arm or a URDF file")->capture_default_str();
+  addRobotOptions(cmd, o->robot, "toy_arm or a URDF file");
   cmd->add_option("--link", o->link, "The link")->required();
   cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)");
   cmd->add_option("--frame", o->frame,

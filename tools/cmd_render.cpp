@@ -54,7 +54,7 @@ void checkOutputPath(const std::string& path) {
 
 CommandAction addRenderCommand(CLI::App& app) {
   struct Options {
-    std::string robot = "toy_arm";
+    RobotSpec robot;
     std::string qpos;
     std::string out = "out/render.png";
     std::string depth, segmentation;
@@ -67,8 +67,7 @@ CommandAction addRenderCommand(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "render", "Render a robot off-screen (OSMesa): RGB, depth and segmentation PNGs plus the camera as JSON");
-  cmd->add_option("--robot", o->robot, "toy_arm or a URDF file (meshes resolved against its folder)")
-      ->capture_default_str();
+  addRobotOptions(cmd, o->robot, "toy_arm or a URDF file (meshes resolved against its folder)");
   cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)");
   cmd->add_option("--out", o->out, "RGB PNG to write; the camera JSON goes beside it as .json")
       ->capture_default_str()
@@ -124,7 +123,7 @@ CommandAction addRenderCommand(CLI::App& app) {
     job.model = &model;
     job.q = parseQpos(o->qpos, model);
     model.checkConfiguration(job.q);
-    if (o->robot != "toy_arm") job.robot_folder = fs::absolute(o->robot).parent_path().string();
+    if (o->robot.robot != "toy_arm") job.robot_folder = fs::absolute(o->robot.robot).parent_path().string();
     job.width = o->width;
     job.height = o->height;
     job.fov_y_deg = o->fov;

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <set>
 
 #include "scenes/batch_runner.h"
 #include "scenes/builtin_scene.h"
@@ -137,6 +138,11 @@ CommandAction addRunCommand(CLI::App& app) {
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
 
+    // the robot loader's warnings, once per robot file
+    std::set<std::string> warned;
+    for (const scenes::SceneReport& s : r.scenes)
+      for (const std::string& w : s.warnings)
+        if (warned.insert(w).second) std::cerr << w << "\n";
     for (const scenes::SceneReport& s : r.scenes) std::cout << s.figure;
     if (r.scenes.size() == 1 && !r.scenes.front().case_lines.empty()) {
       std::cout << "\nChecked against the analytic model:\n";

@@ -14,7 +14,7 @@ namespace tools {
 
 CommandAction addSimCommand(CLI::App& app) {
   struct Options {
-    std::string robot = "toy_arm";
+    RobotSpec robot;
     std::string qpos;
     int steps = 480;
     double tolerance = 1e-6;
@@ -23,7 +23,7 @@ CommandAction addSimCommand(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "sim", "Drive the joints to a configuration in Bullet, step, read every link back and compare with FK");
-  cmd->add_option("--robot", o->robot, "toy_arm or a URDF file")->capture_default_str();
+  addRobotOptions(cmd, o->robot, "toy_arm or a URDF file");
   cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)");
   cmd->add_option("--steps", o->steps, "Steps of 1/240 s to simulate")->capture_default_str()->transform(
       wholeNumber(1, 100000000));

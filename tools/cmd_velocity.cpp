@@ -15,7 +15,7 @@ namespace tools {
 
 CommandAction addVelocityCommand(CLI::App& app) {
   struct Options {
-    std::string robot = "toy_arm";
+    RobotSpec robot;
     std::string link;
     std::string point = "0,0,0";
     std::string qpos, qvel;
@@ -24,7 +24,7 @@ CommandAction addVelocityCommand(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd =
       app.add_subcommand("velocity", "The velocity of a point fixed on a link, in the world and link frames");
-  cmd->add_option("--robot", o->robot, "toy_arm or a URDF file")->capture_default_str();
+  addRobotOptions(cmd, o->robot, "toy_arm or a URDF file");
   cmd->add_option("--link", o->link, "The link the point is fixed on")->required();
   cmd->add_option("--point", o->point, "The point's coordinates in the link frame, metres")->capture_default_str();
   cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)");

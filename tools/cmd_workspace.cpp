@@ -91,7 +91,7 @@ Eigen::VectorXd viewConfiguration(const robot::JointRanges& r) {
 
 CommandAction addWorkspaceCommand(CLI::App& app) {
   struct Options {
-    std::string robot = "toy_arm";
+    RobotSpec robot;
     std::string link, point = "0,0,0", limits, out;
     int samples = 100000, probes = 20000;
     unsigned seed = 1;
@@ -101,7 +101,7 @@ CommandAction addWorkspaceCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("workspace",
                                      "The reachable workspace of a point on a link: sampled, measured, "
                                      "its volume estimated and plotted");
-  cmd->add_option("--robot", o->robot, "toy_arm or a URDF file")->capture_default_str();
+  addRobotOptions(cmd, o->robot, "toy_arm or a URDF file");
   cmd->add_option("--link", o->link, "The link (default end_effector, else the deepest link)");
   cmd->add_option("--point", o->point, "The point in the link frame, metres")->capture_default_str();
   cmd->add_option("--limits", o->limits,

@@ -13,7 +13,7 @@ int checkMeshFiles(const robot::Model& model, const std::string& robot_folder) {
         const robot::Geometry& g = (*shapes)[i].geometry;
         if (g.type != robot::GeometryType::Mesh) continue;
         try {
-          sim::render::loadMeshFile(sim::render::resolveMeshPath(g.mesh_filename, robot_folder), g.mesh_scale);
+          sim::render::loadMeshFile(sim::render::meshFileOf(g, robot_folder), g.mesh_scale);
         } catch (const sim::render::RenderError& e) {
           throw sim::render::RenderError("link '" + link.name + "' " + kind + " " + std::to_string(i) + ": " +
                                          e.what());

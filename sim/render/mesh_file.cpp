@@ -10,27 +10,12 @@
 #include <fstream>
 #include <iterator>
 
+#include "robot/resource_path.h"
 #include "sim/render/render_error.h"
 
 namespace sim::render {
 namespace fs = std::filesystem;
 namespace {
-
-bool startsWith(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
-
-// True when `p` is `folder` or lies below it; both already canonical.
-bool isInside(const fs::path& p, const fs::path& folder) {
-  auto f = folder.begin(), q = p.begin();
-  for (; f != folder.end(); ++f, ++q)
-    if (q == p.end() || *q != *f) return false;
-  return true;
-}
-
-fs::path canonicalOrAbsolute(const fs::path& p) {
-  std::error_code ec;
-  fs::path c = fs::weakly_canonical(p, ec);
-  return ec ? fs::absolute(p).lexically_normal() : c;
-}
 
 std::string lowerExtension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
@@ -41,44 +26,15 @@ std::string lowerExtension(const std::string& path) {
 }  // namespace
 
 std::string resolveMeshPath(const std::string& filename, const std::string& robot_folder) {
-  const std::string what = "mesh \"" + filename + "\"";
-  if (robot_folder.empty()) throw RenderError(what + ": no robot folder given to resolve it against");
-  const fs::path root = canonicalOrAbsolute(robot_folder);
-  fs::path folder = root;  // the folder the mesh must stay inside
-  std::vector<fs::path> candidates;
-  if (startsWith(filename, "package://")) {
-    const std::string rest = filename.substr(10);
-    const size_t slash = rest.find('/');
-    if (slash == std::string::npos || slash == 0 || slash + 1 == rest.size())
-      throw RenderError(what + ": expected package://PACKAGE/PATH");
-    const std::string package = rest.substr(0, slash), inner = rest.substr(slash + 1);
-    for (fs::path a = root; !a.empty(); a = a.parent_path()) {
-      if (a.filename() == package) {
-        folder = a;
-        break;
-      }
-      if (a == a.parent_path()) break;
-    }
-    if (folder != root) {
-      candidates.push_back(folder / inner);
-    } else {
-      candidates.push_back(root / package / inner);
-      candidates.push_back(root / inner);
-    }
-  } else {
-    const std::string path = startsWith(filename, "file://") ? filename.substr(7) : filename;
-    if (path.empty()) throw RenderError(what + ": expected a file name");
-    candidates.push_back(fs::path(path).is_absolute() ? fs::path(path) : root / path);
-  }
-  for (const fs::path& c : candidates) {
-    const fs::path resolved = canonicalOrAbsolute(c);
-    if (!isInside(resolved, folder))
-      throw RenderError(what + ": resolves to " + resolved.string() + ", outside the robot's folder " +
-                        folder.string());
-    std::error_code ec;
-    if (fs::is_regular_file(resolved, ec)) return resolved.string();
-  }
-  throw RenderError(what + ": no such file " + canonicalOrAbsolute(candidates.front()).string());
+  const robot::ResolvedResource r = robot::resolveResource(filename, robot_folder);
+  if (r.path.empty()) throw RenderError("mesh \"" + filename + "\": " + robot::describeMissing(r));
+  return r.path;
+}
+
+std::string meshFileOf(const robot::Geometry& mesh, const std::string& robot_folder) {
+  if (!mesh.mesh_path.empty()) return mesh.mesh_path;
+  if (!mesh.mesh_missing.empty()) throw RenderError("mesh \"" + mesh.mesh_filename + "\": " + mesh.mesh_missing);
+  return resolveMeshPath(mesh.mesh_filename, robot_folder);
 }
 
 TriangleMesh loadMeshFile(const std::string& path, const Eigen::Vector3d& scale) {

@@ -1,10 +1,11 @@
-// Mesh files of URDF visuals: their names resolved against the robot's folder (package:// and relative paths,
-// never escaping it), and their triangles read through assimp (STL, OBJ, Collada).
+// Mesh files of URDF visuals: their names resolved as ROS resolves them (robot/resource_path.h), and their
+// triangles read through assimp (STL, OBJ, Collada).
 #pragma once
 
 #include <Eigen/Core>
 #include <string>
 
+#include "robot/model.h"
 #include "sim/render/primitive_mesh.h"
 
 namespace sim::render {
@@ -12,13 +13,16 @@ namespace sim::render {
 /// The largest mesh file read, bytes.
 inline constexpr std::size_t kMaxMeshFileBytes = 256u << 20;
 
-/// Resolves a mesh file name as a URDF writes it against `robot_folder` (the folder of the URDF file):
-/// "package://PKG/REST" is REST in the nearest folder named PKG among robot_folder and its ancestors, else
-/// robot_folder/PKG/REST or robot_folder/REST, whichever exists; "file://PATH", absolute and relative paths are
-/// taken as they are, relative ones from robot_folder. The file must exist and lie inside that package folder
-/// (or robot_folder), symbolic links and ".." followed.
-/// @throws RenderError naming the file name: no robot folder given, a path that escapes it, a missing file.
+/// Resolves a mesh file name as a URDF writes it against `robot_folder` (the folder of the URDF file) through
+/// robot::resolveResource: package:// through the package search path and the folder's ancestors, "file://PATH",
+/// absolute and relative paths (".." allowed) as they are, relative ones from robot_folder.
+/// @throws RenderError naming the file name and every place looked in when no file is found.
 std::string resolveMeshPath(const std::string& filename, const std::string& robot_folder);
+
+/// The file of a mesh geometry: the path the URDF loader resolved it to, else `filename` resolved against
+/// `robot_folder` (a model built in code). @throws RenderError when the loader found no file (its places looked
+/// in) or the name resolves to none.
+std::string meshFileOf(const robot::Geometry& mesh, const std::string& robot_folder);
 
 /// Reads the triangles of the mesh file at `path` (.stl, .obj or .dae, at most kMaxMeshFileBytes) in its own
 /// frame, coordinates multiplied per axis by `scale`; normals from the file, else generated per face.

@@ -100,7 +100,7 @@ void Renderer::Impl::addShape(int body, const robot::Pose& X_BG, const robot::Ge
                               const Eigen::Vector3d& colour) {
   TriangleMesh tm;
   if (geometry.type == robot::GeometryType::Mesh) {
-    const std::string path = resolveMeshPath(geometry.mesh_filename, options.robot_folder);
+    const std::string path = meshFileOf(geometry, options.robot_folder);
     tm = loadMeshFile(path, geometry.mesh_scale);
   } else {
     tm = primitiveMesh(geometry, options.tessellation);

@@ -1,4 +1,4 @@
-// Mesh visuals: file names resolved against the robot's folder, never outside it, and real mesh files only.
+// Mesh visuals: file names resolved against the robot's folder as ROS resolves them, and real mesh files only.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -85,19 +85,19 @@ TEST_CASE("mesh file names resolve against the robot's folder: package://, relat
   CHECK(render::resolveMeshPath("package://other/meshes/tetra.obj", r.urdf_dir) == tetra);
 }
 
-TEST_CASE("a mesh path that escapes the robot's folder is refused, also through a symbolic link", "[render]") {
+TEST_CASE("mesh paths outside the robot's folder are read as ROS reads them, and a missing one names where it was "
+          "looked for", "[render]") {
   RobotFolder r;
-  CHECK_THROWS_WITH(render::resolveMeshPath("../../outside.stl", r.urdf_dir), Contains("outside the robot's folder"));
-  CHECK_THROWS_WITH(render::resolveMeshPath(r.tmp.path() + "/outside.stl", r.urdf_dir),
-                    Contains("outside the robot's folder"));
-  CHECK_THROWS_WITH(render::resolveMeshPath("package://my_robot/../outside.stl", r.urdf_dir),
-                    Contains("outside the robot's folder"));
-  CHECK_THROWS_WITH(render::resolveMeshPath("package://other/../../outside.stl", r.urdf_dir),
-                    Contains("outside the robot's folder"));
+  const std::string outside = fs::canonical(r.tmp.path() + "/outside.stl").string();
+  CHECK(render::resolveMeshPath("../../outside.stl", r.urdf_dir) == outside);
+  CHECK(render::resolveMeshPath(r.tmp.path() + "/outside.stl", r.urdf_dir) == outside);
+  CHECK(render::resolveMeshPath("package://my_robot/../outside.stl", r.urdf_dir) == outside);
   fs::create_symlink(r.tmp.path() + "/outside.stl", r.urdf_dir + "/meshes/link.stl");
-  CHECK_THROWS_WITH(render::resolveMeshPath("meshes/link.stl", r.urdf_dir), Contains("outside the robot's folder"));
-  CHECK_THROWS_WITH(render::resolveMeshPath("meshes/missing.stl", r.urdf_dir), Contains("no such file"));
-  CHECK_THROWS_WITH(render::resolveMeshPath("meshes/tetra.obj", ""), Contains("no robot folder"));
+  CHECK(render::resolveMeshPath("meshes/link.stl", r.urdf_dir) == outside);
+  const std::string missing = fs::weakly_canonical(r.urdf_dir + "/meshes/missing.stl").string();
+  CHECK_THROWS_WITH(render::resolveMeshPath("meshes/missing.stl", r.urdf_dir),
+                    "mesh \"meshes/missing.stl\": no such file (looked in " + missing + ")");
+  CHECK_THROWS_WITH(render::resolveMeshPath("meshes/tetra.obj", ""), Contains("no folder to resolve it against"));
 }
 
 TEST_CASE("a file that is not a mesh is an error naming it, not a silent empty shape", "[render]") {

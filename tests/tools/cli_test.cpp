@@ -338,7 +338,7 @@ TEST_CASE("run says when a scene has nothing to compare, and prints a tiny toler
   CHECK_THAT(t.out, Contains("within 1e-20 m and rad"));
 }
 
-TEST_CASE("check reads the URDF's mesh files and refuses a missing, escaping or unreadable one, naming the link",
+TEST_CASE("check reads the URDF's mesh files and refuses a missing or unreadable one, naming the link",
           "[tools][cli]") {
   TempDir dir;
   auto robot = [&](const std::string& mesh) {
@@ -349,9 +349,9 @@ TEST_CASE("check reads the URDF's mesh files and refuses a missing, escaping or 
   dir.write("bad.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0\n");
   const auto ok = runCli({"check", robot("tri.obj")});
   CHECK(ok.exit_code == 0);
-  CHECK_THAT(ok.out, Contains("mesh files: 1, all found inside the robot's folder and readable"));
+  CHECK_THAT(ok.out, Contains("mesh files: 1, all found and readable"));
   requireUsageError(runCli({"check", robot("missing.stl")}), "link 'a' visual 0: mesh \"missing.stl\": no such file");
-  requireUsageError(runCli({"check", robot("../outside.stl")}), "outside the robot's folder");
+  requireUsageError(runCli({"check", robot("../nowhere/outside.stl")}), "no such file (looked in ");
   requireUsageError(runCli({"check", robot("bad.stl")}), "not a readable mesh");
 }
 

@@ -1,0 +1,92 @@
+// A scene's robot section: package_path folders for package:// meshes, strict loading, and the loader's warnings
+// carried into the report and summary.json.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "scenes/batch_runner.h"
+#include "scenes/scene_loader.h"
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+
+namespace {
+
+struct Folder {
+  Folder() {
+    std::string pattern = (fs::temp_directory_path() / "robosandbox_scene_robot_XXXXXX").string();
+    path = mkdtemp(pattern.data());
+  }
+  ~Folder() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  std::string write(const std::string& name, const std::string& text) const {
+    fs::create_directories(fs::path(path + "/" + name).parent_path());
+    std::ofstream(path + "/" + name) << text;
+    return path + "/" + name;
+  }
+  std::string path;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// a one-link robot whose visual is a package:// mesh and names an undefined material (a warning)
+const char* kRobot =
+    "<robot name=\"bot\">\n"
+    "  <link name=\"a\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" "
+    "iyz=\"0\"/></inertial>\n"
+    "    <visual><geometry><mesh filename=\"package://my_robot/meshes/tri.obj\"/></geometry>"
+    "<material name=\"nope\"/></visual></link>\n"
+    "</robot>\n";
+
+std::string scene(const std::string& extra) {
+  return "name: s\nrobot:\n  urdf: robot/bot.urdf\n" + extra + "cases:\n  - name: hold\n    set: []\n    steps: 2\n";
+}
+
+}  // namespace
+
+TEST_CASE("a scene's package_path is read relative to the scene and given to the URDF loader", "[scenes][robot]") {
+  Folder f;
+  f.write("robot/bot.urdf", kRobot);
+  f.write("deps/a/b/c/pkg/package.xml", "<package><name>my_robot</name></package>\n");
+  f.write("deps/a/b/c/pkg/meshes/tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const std::string file = f.write("s.yaml", scene("  package_path: deps\n"));
+  const scenes::SceneDef def = scenes::loadSceneFile(file);
+  REQUIRE(def.package_paths.size() == 1);
+  CHECK(def.package_paths[0] == fs::path(f.path + "/deps").lexically_normal().string());
+  CHECK_THROWS_WITH(scenes::loadSceneString(scene("  package_path: [deps, missing]\n"), f.path + "/t.yaml", f.path),
+                    Contains("package path 'missing' is not a folder"));
+
+  scenes::BatchOptions options;
+  options.out_dir = f.path + "/out";
+  const scenes::BatchReport r = scenes::runBatch({{file, ""}}, options);
+  REQUIRE(r.scenes.size() == 1);
+  INFO(r.scenes[0].error);
+  REQUIRE(r.scenes[0].status == scenes::SceneStatus::Passed);
+  REQUIRE(r.scenes[0].warnings.size() == 1);
+  CHECK_THAT(r.scenes[0].warnings[0], Contains("bot.urdf:3: warning: link 'a' visual 0: material 'nope' is not defined"));
+  const nlohmann::json summary = nlohmann::json::parse(slurp(f.path + "/out/s/summary.json"));
+  REQUIRE(summary.at("robot_warnings").size() == 1);
+  CHECK(summary["robot_warnings"][0] == r.scenes[0].warnings[0]);
+}
+
+TEST_CASE("a scene with strict: true refuses a robot the loader has a warning for", "[scenes][robot]") {
+  Folder f;
+  f.write("robot/bot.urdf", kRobot);
+  const std::string file = f.write("s.yaml", scene("  strict: true\n"));
+  scenes::BatchOptions options;
+  options.out_dir = f.path + "/out";
+  const scenes::BatchReport r = scenes::runBatch({{file, ""}}, options);
+  REQUIRE(r.scenes.size() == 1);
+  CHECK(r.scenes[0].status == scenes::SceneStatus::Error);
+  CHECK_THAT(r.scenes[0].error, Contains("material 'nope' is not defined"));
+  CHECK(r.exitCode() == 2);
+}
