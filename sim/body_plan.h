@@ -35,12 +35,15 @@ struct MultibodyPlan {
   std::vector<BodyPlan> bodies;
   std::vector<LinkPlacement> links;
   std::vector<int> body_of_q;  ///< for each configuration index, the body its joint moves
+  std::vector<std::string> warnings;  ///< what the plan changed to make the model simulable (massless bodies)
 };
 
 /// Plans the multibody of `model`. Inertias with off-diagonal terms or rotated inertial frames are combined
 /// exactly (parallel-axis theorem) and diagonalised; a principal moment of zero is raised to 1e-9 of the largest
 /// (or 1e-12 kg m^2) so the articulated inertia stays invertible.
-/// @throws robot::ModelError naming the link if a movable body has no mass.
+/// A movable body without mass whose descendants have mass gets 1e-6 of their mass, with a warning in `warnings`
+/// (it carries them; a kinematic set is unchanged and the rest of the dynamics changes by that fraction).
+/// @throws robot::ModelError naming the link if a movable body and all its descendants have no mass.
 MultibodyPlan planMultibody(const robot::Model& model);
 
 }  // namespace sim

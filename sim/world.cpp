@@ -58,6 +58,7 @@ World::World(const robot::Model& model, const WorldConfig& config)
     : model_(model), config_(config), bt_(std::make_unique<Bullet>()) {
   checkConfig(config_);
   plan_ = planMultibody(model_);
+  warnings_.insert(warnings_.end(), plan_.warnings.begin(), plan_.warnings.end());
   const int n_links = static_cast<int>(plan_.bodies.size()) - 1;
   btMultiBodyDynamicsWorld& world = bt_->world;
   world.setGravity(toBt(config_.gravity));

@@ -17,6 +17,7 @@ CommandAction addSimCommand(CLI::App& app) {
     RobotSpec robot;
     std::string qpos;
     int steps = 480;
+    int solver_iterations = sim::WorldConfig{}.solver_iterations;
     double tolerance = 1e-6;
     bool json = false;
   };
@@ -27,6 +28,11 @@ CommandAction addSimCommand(CLI::App& app) {
   cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)");
   cmd->add_option("--steps", o->steps, "Steps of 1/240 s to simulate")->capture_default_str()->transform(
       wholeNumber(1, 100000000));
+  cmd->add_option("--solver-iterations", o->solver_iterations,
+                  "Iterations of Bullet's constraint solver a step (joint motors and limits); long chains under "
+                  "gravity hold their targets more closely with more")
+      ->capture_default_str()
+      ->transform(wholeNumber(1, 100000));
   cmd->add_option("--tolerance", o->tolerance, "Largest deviation from FK that passes, m and rad")
       ->capture_default_str()
       ->check(positiveNumber());
@@ -35,7 +41,9 @@ CommandAction addSimCommand(CLI::App& app) {
     const robot::Model model = loadRobot(o->robot);
     const Eigen::VectorXd q = parseQpos(o->qpos, model);
     model.checkConfiguration(q);
-    sim::World world(model);
+    sim::WorldConfig config;
+    config.solver_iterations = o->solver_iterations;
+    sim::World world(model, config);
     for (const std::string& w : world.warnings()) std::cerr << "warning: " << w << "\n";
     // motors carry the joints from q = 0 to the target under gravity
     world.setMotorTargets(q);

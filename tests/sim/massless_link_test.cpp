@@ -1,0 +1,55 @@
+// Moving links without mass: simulated when what they carry has mass (with a warning), refused when nothing does.
+#include <catch2/catch.hpp>
+
+#include "robot/kinematics.h"
+#include "robot/urdf_loader.h"
+#include "sim/world.h"
+
+using Catch::Matchers::Contains;
+
+namespace {
+
+// base -> (revolute z) massless frame -> (revolute y) a 1 kg arm; `tip_mass` 0 makes the whole chain massless
+std::string chain(const char* tip_mass) {
+  return std::string(R"(<robot name="chain">
+  <link name="base"><inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="frame"/>
+  <link name="arm"><inertial><origin xyz="0.25 0 0"/><mass value=")") +
+         tip_mass + R"("/><inertia ixx="0.001" iyy="0.02" izz="0.02" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <joint name="yaw" type="revolute"><parent link="base"/><child link="frame"/><origin xyz="0 0 0.3"/>
+    <axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="100" velocity="5"/></joint>
+  <joint name="pitch" type="revolute"><parent link="frame"/><child link="arm"/><origin xyz="0 0 0.1"/>
+    <axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="100" velocity="5"/></joint>
+</robot>)";
+}
+
+}  // namespace
+
+TEST_CASE("a massless link that carries mass is simulated with a warning, and a kinematic set is exact",
+          "[sim][mass]") {
+  const robot::Model model = robot::loadUrdfString(chain("1"), "chain.urdf");
+  sim::World world(model);
+  REQUIRE(world.warnings().size() == 1);
+  CHECK(world.warnings()[0] ==
+        "link 'frame' moves but has no mass; given 1e-06 kg (1e-6 of the mass it carries) so that it can be simulated");
+  Eigen::VectorXd q(2);
+  q << 0.7, -0.4;
+  world.setConfiguration(q);
+  const std::vector<robot::Pose> X_fk = robot::computeLinkPoses(model, q);
+  const std::vector<robot::Pose>& X_sim = world.readLinkPoses();
+  for (size_t i = 0; i < X_fk.size(); ++i) {
+    CHECK(robot::translationDistance(X_sim[i], X_fk[i]) <= 1e-9);
+    CHECK(robot::rotationDistance(X_sim[i], X_fk[i]) <= 1e-9);
+  }
+  // and the motors drive it there under gravity
+  sim::World driven(model);
+  driven.setMotorTargets(q);
+  for (int i = 0; i < 480; ++i) REQUIRE(driven.step() == sim::StepStatus::Ok);
+  CHECK(std::abs(driven.jointPositions()[0] - q[0]) <= 1e-6);
+  CHECK(std::abs(driven.jointPositions()[1] - q[1]) <= 1e-6);
+}
+
+TEST_CASE("a moving part with no mass anywhere is refused, naming its link", "[sim][mass]") {
+  const robot::Model model = robot::loadUrdfString(chain("0"), "chain.urdf");
+  CHECK_THROWS_WITH(sim::World(model), Contains("link 'frame', the links fixed to it and everything it carries have no mass"));
+}
