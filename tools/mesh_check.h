@@ -1,4 +1,4 @@
-// The mesh files a URDF names, resolved and read as the renderer would: `check` reports a missing, escaping or
+// The mesh files a URDF names, resolved and read as the renderer would: `check` reports a missing or
 // unreadable mesh at once instead of leaving it to the first render.
 #pragma once
 
