@@ -15,6 +15,7 @@ add_library(robosandbox_robot STATIC
   urdf_loader.cpp
   urdf_scan.cpp
   resource_path.cpp
+  collision_visuals.cpp
   rotation.cpp
   kinematic_chain.cpp
   jacobian.cpp

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 
+#include "robot/collision_visuals.h"
 #include "scenes/atomic_file.h"
 #include "sim/render/camera.h"
 #include "tools/cli_checks.h"
@@ -118,7 +119,11 @@ CommandAction addRenderCommand(CLI::App& app) {
           throw UsageError("output files: expected distinct paths, got " + paths[i] + " twice");
     for (const std::string& p : paths) checkOutputPath(p);
 
-    const robot::Model model = loadRobot(o->robot);
+    const robot::Model loaded = loadRobot(o->robot);
+    const bool from_collisions = robot::hasOnlyCollisions(loaded);
+    if (from_collisions)
+      std::cerr << "warning: robot '" << loaded.name() << "' has no visuals; drawn from its collision shapes\n";
+    const robot::Model model = from_collisions ? robot::withCollisionsAsVisuals(loaded) : loaded;
     RenderJob job;
     job.model = &model;
     job.q = parseQpos(o->qpos, model);

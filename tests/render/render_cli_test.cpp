@@ -162,3 +162,22 @@ TEST_CASE("render refuses a camera whose look-at equals its position, or bad joi
   requireRefused(runCli({"render", "--qpos", "0,0,0", "--out", out, "--camera-position", "0,0,8", "--look-at", "0,0,0"}),
                  "camera up", dir);
 }
+
+TEST_CASE("render draws a robot that has only collision shapes from them, with a warning", "[render][cli]") {
+  TempDir dir;
+  const std::string urdf = dir.write(
+      "bare.urdf",
+      "<robot name=\"bare\"><link name=\"block\"><collision><origin xyz=\"0 0 0.5\"/><geometry>"
+      "<box size=\"1 1 1\"/></geometry></collision></link></robot>\n");
+  const std::string out = dir.path() + "/bare.png", seg = dir.path() + "/bare_labels.png";
+  const auto r = runCli({"render", "--robot", urdf, "--out", out, "--segmentation", seg, "--camera-position",
+                         "3,3,2", "--look-at", "0,0,0.5"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.err == "warning: robot 'bare' has no visuals; drawn from its collision shapes\n");
+  const auto labels = sim::render::decodePng(readFile(seg));
+  int block = 0;
+  for (int y = 0; y < labels.height; ++y)
+    for (int x = 0; x < labels.width; ++x) block += labels.at(x, y) != 0;
+  CHECK(block > labels.width * labels.height / 50);
+}
