@@ -2,41 +2,26 @@
 // carried into the report and summary.json.
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "scenes/batch_runner.h"
 #include "scenes/scene_loader.h"
+#include "scene_test_util.h"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 
 namespace {
 
+// a scratch folder whose files may sit in subfolders
 struct Folder {
-  Folder() {
-    std::string pattern = (fs::temp_directory_path() / "robosandbox_scene_robot_XXXXXX").string();
-    path = mkdtemp(pattern.data());
-  }
-  ~Folder() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
+  scene_test::ScratchDir dir{"robot"};
+  const std::string path = dir.path().string();
   std::string write(const std::string& name, const std::string& text) const {
     fs::create_directories(fs::path(path + "/" + name).parent_path());
-    std::ofstream(path + "/" + name) << text;
-    return path + "/" + name;
+    return dir.write(name, text);
   }
-  std::string path;
 };
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // a one-link robot whose visual is a package:// mesh and names an undefined material (a warning)
 const char* kRobot =
@@ -73,7 +58,7 @@ TEST_CASE("a scene's package_path is read relative to the scene and given to the
   REQUIRE(r.scenes[0].status == scenes::SceneStatus::Passed);
   REQUIRE(r.scenes[0].warnings.size() == 1);
   CHECK_THAT(r.scenes[0].warnings[0], Contains("bot.urdf:3: warning: link 'a' visual 0: material 'nope' is not defined"));
-  const nlohmann::json summary = nlohmann::json::parse(slurp(f.path + "/out/s/summary.json"));
+  const nlohmann::json summary = nlohmann::json::parse(scene_test::readText(f.path + "/out/s/summary.json"));
   REQUIRE(summary.at("robot_warnings").size() == 1);
   CHECK(summary["robot_warnings"][0] == r.scenes[0].warnings[0]);
 }
