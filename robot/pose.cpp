@@ -77,6 +77,12 @@ std::string formatNumber(double v) {
   return buf;
 }
 
+std::string formatShort(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
 std::string formatPose(const Pose& X) {
   const Eigen::Quaterniond q = X.quaternion();
   return "Pose([" + formatNumber(X.p.x()) + ", " + formatNumber(X.p.y()) + ", " + formatNumber(X.p.z()) + "], [" +

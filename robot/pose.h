@@ -50,6 +50,8 @@ double rotationDistance(const Pose& a, const Pose& b);
 
 /// Formats one number with six significant digits (printf %g); magnitudes below 1e-9 print as 0.
 std::string formatNumber(double v);
+/// Formats one number with three significant digits (printf %.3g), small magnitudes kept ("2.5e-13").
+std::string formatShort(double v);
 /// Formats a pose as `Pose([x, y, z], [w, x, y, z])` with formatNumber for each value.
 std::string formatPose(const Pose& X);
 

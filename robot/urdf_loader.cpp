@@ -7,7 +7,6 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -225,13 +224,6 @@ std::vector<Shape> shapesOf(const std::vector<std::shared_ptr<Element>>& parsed,
   return shapes;
 }
 
-// `v` with three significant digits, small values kept ("2.5e-13")
-std::string shortNumber(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
-
 // An inertia tensor with a negative principal moment (rounding in an exporter, or a tiny part) has its negative
 // moments raised to 1e-6 of the largest, for simulation; a tensor with no positive moment at all is left for
 // Model::create to refuse.
@@ -243,7 +235,7 @@ void clampInertia(Inertial& in, const std::string& where, int line, const UrdfEr
   const double largest = moments.maxCoeff(), smallest = moments.minCoeff();
   if (smallest >= -1e-9 * (1.0 + in.I_I.cwiseAbs().maxCoeff()) || largest <= 0) return;
   err.warn(line, where + ": inertia tensor has a negative principal moment (" + formatNumber(smallest) + " kg m^2)",
-           "raised to " + shortNumber(1e-6 * largest) + " kg m^2 (1e-6 of the largest) for simulation", true);
+           "raised to " + formatShort(1e-6 * largest) + " kg m^2 (1e-6 of the largest) for simulation", true);
   const Eigen::Vector3d clamped = moments.cwiseMax(1e-6 * largest);
   in.I_I = eig.eigenvectors() * clamped.asDiagonal() * eig.eigenvectors().transpose();
   in.I_I = 0.5 * (in.I_I + in.I_I.transpose()).eval();

@@ -437,19 +437,25 @@ class Scanner {
 
 }  // namespace
 
-void UrdfErrors::fail(int line, std::string message) const {
+namespace {
+
+// `message` on one line: line breaks and tabs made spaces
+std::string oneLine(std::string message) {
   for (char& c : message)
     if (c == '\n' || c == '\r' || c == '\t') c = ' ';
-  throw ModelError(source + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + message);
+  return message;
+}
+
+}  // namespace
+
+void UrdfErrors::fail(int line, std::string message) const {
+  throw ModelError(source + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
+                   oneLine(std::move(message)));
 }
 
 void UrdfErrors::warn(int line, const std::string& finding, const std::string& fallback, bool changes_physics) const {
   if (strict) fail(line, finding);
-  if (!warnings) return;
-  std::string message = finding + "; " + fallback;
-  for (char& c : message)
-    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
-  warnings->push_back({line, std::move(message), changes_physics});
+  if (warnings) warnings->push_back({line, oneLine(finding + "; " + fallback), changes_physics});
 }
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }

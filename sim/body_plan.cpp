@@ -1,18 +1,9 @@
 #include "sim/body_plan.h"
 
-#include <cstdio>
-
 #include <Eigen/Eigenvalues>
 
 namespace sim {
 namespace {
-
-// a mass in kg with three significant digits
-std::string formatMass(double kg) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", kg);
-  return buf;
-}
 
 // the inertia of `body`'s welded links, about its centre of mass, in frame B; and that centre
 void combineMass(const robot::Model& model, const MultibodyPlan& plan, int body, double& mass,
@@ -68,23 +59,22 @@ MultibodyPlan planMultibody(const robot::Model& model) {
     plan.bodies.push_back(b);
   }
 
-  // the mass each body carries: its own and its descendants' (bodies are parent-first)
+  // each body's welded mass, and the mass it carries: its own and its descendants' (bodies are parent-first)
   const int n_bodies = static_cast<int>(plan.bodies.size());
-  std::vector<double> own(n_bodies, 0.0), carried(n_bodies, 0.0);
+  std::vector<Eigen::Vector3d> coms(n_bodies);
+  std::vector<Eigen::Matrix3d> inertias(n_bodies);
+  std::vector<double> carried(n_bodies, 0.0);
   for (int bi = 0; bi < n_bodies; ++bi) {
-    Eigen::Vector3d com;
-    Eigen::Matrix3d I;
-    combineMass(model, plan, bi, own[bi], com, I);
-    carried[bi] = own[bi];
+    combineMass(model, plan, bi, plan.bodies[bi].mass, coms[bi], inertias[bi]);
+    carried[bi] = plan.bodies[bi].mass;
   }
   for (int bi = n_bodies - 1; bi > 0; --bi) carried[plan.bodies[bi].parent_body] += carried[bi];
 
   // mass properties at the centre of mass, along principal axes
   for (int bi = 0; bi < n_bodies; ++bi) {
     BodyPlan& b = plan.bodies[bi];
-    Eigen::Vector3d com;
-    Eigen::Matrix3d I;
-    combineMass(model, plan, bi, b.mass, com, I);
+    Eigen::Vector3d& com = coms[bi];
+    Eigen::Matrix3d& I = inertias[bi];
     if (b.joint >= 0 && !(b.mass > 0.0)) {
       const std::string name = model.links()[b.lead_link].name;
       if (!(carried[bi] > 0.0))
@@ -93,7 +83,7 @@ MultibodyPlan planMultibody(const robot::Model& model) {
       b.mass = 1e-6 * carried[bi];
       com.setZero();
       I = Eigen::Matrix3d::Identity() * (1e-12 * b.mass);  // raised below to the floor of the moments
-      plan.warnings.push_back("link '" + name + "' moves but has no mass; given " + formatMass(b.mass) +
+      plan.warnings.push_back("link '" + name + "' moves but has no mass; given " + robot::formatShort(b.mass) +
                               " kg (1e-6 of the mass it carries) so that it can be simulated");
     }
     Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
