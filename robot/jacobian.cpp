@@ -21,13 +21,17 @@ void checkColumns(const Model& model, Eigen::Index cols, const char* what) {
 
 }  // namespace
 
-JacobianData::JacobianData(const Model& model) : kinematics(model), dof_(model.dof()) {
+JacobianData::JacobianData(const Model& model) : kinematics(model) {
   begin_.reserve(model.links().size() + 1);
   for (int l = 0; l < static_cast<int>(model.links().size()); ++l) {
     begin_.push_back(static_cast<int>(chain_.size()));
-    for (int ji : movableChainToLink(model, l)) {
+    const std::vector<int> joints = movableChainToLink(model, l);
+    bool any_mimic = false;
+    for (int ji : joints) any_mimic = any_mimic || model.joints()[ji].mimics();
+    every_.push_back(!any_mimic && static_cast<int>(joints.size()) == model.dof());
+    for (int ji : joints) {
       const Joint& j = model.joints()[ji];
-      ChainJoint c{j.child_link, j.q_index, j.type == JointType::Prismatic, j.axis.normalized(), -1, 1.0};
+      ChainJoint c{j.child_link, j.q_index, j.q_scale, j.type == JointType::Prismatic, j.axis.normalized(), -1, 1.0};
       for (int k = 0; k < 3; ++k)
         if (std::abs(c.axis_C[k]) == 1.0) {
           c.axis_index = k;
@@ -46,14 +50,15 @@ void updateKinematics(const Model& model, const Eigen::Ref<const Eigen::VectorXd
 void linkJacobian(const Model& model, const JacobianData& data, int link, TwistFrame frame, Eigen::Ref<Matrix6Xd> J) {
   checkLink(model, link);
   checkColumns(model, J.cols(), "the Jacobian");
-  if (!data.movedByEveryJoint(link)) J.setZero();  // else every column is written below
+  // every column written once, or (joints not moving the link, mimic joints adding to their leader's) summed
+  const bool once = data.movedByEveryJoint(link);
+  if (!once) J.setZero();
   const std::vector<Pose>& X_WL = data.kinematics.X_WL;
   const Pose& X_WT = X_WL[link];  // the link whose Jacobian this is, T for target
   for (const JacobianData::ChainJoint* c = data.chainBegin(link); c != data.chainEnd(link); ++c) {
     const Pose& X_WC = X_WL[c->child_link];
     const Eigen::Vector3d a_W = c->axisInWorld(X_WC.R);  // the axis is fixed in the child frame
-    auto v = J.col(c->q_index).head<3>();
-    auto w = J.col(c->q_index).tail<3>();
+    Eigen::Vector3d v, w;
     if (frame == TwistFrame::Space) {
       if (c->prismatic) {
         v = a_W;
@@ -70,6 +75,13 @@ void linkJacobian(const Model& model, const JacobianData& data, int link, TwistF
       v.noalias() = X_WT.R.transpose() * v_W;
       w.noalias() = X_WT.R.transpose() * a_W;
     }
+    if (once) {
+      J.col(c->q_index).head<3>() = v;
+      J.col(c->q_index).tail<3>() = w;
+    } else {
+      J.col(c->q_index).head<3>() += c->scale * v;
+      J.col(c->q_index).tail<3>() += c->scale * w;
+    }
   }
 }
 
@@ -84,9 +96,9 @@ void pointJacobian(const Model& model, const JacobianData& data, int link, const
     const Pose& X_WC = X_WL[c->child_link];
     const Eigen::Vector3d a_W = c->axisInWorld(X_WC.R);
     if (c->prismatic)
-      Jv_WP.col(c->q_index) = a_W;
+      Jv_WP.col(c->q_index) += c->scale * a_W;
     else
-      Jv_WP.col(c->q_index) = a_W.cross(p_WP - X_WC.p);
+      Jv_WP.col(c->q_index) += c->scale * a_W.cross(p_WP - X_WC.p);
   }
 }
 
@@ -102,7 +114,7 @@ Eigen::Vector3d pointVelocity(const Model& model, const JacobianData& data, int 
   for (const JacobianData::ChainJoint* c = data.chainBegin(link); c != data.chainEnd(link); ++c) {
     const Pose& X_WC = X_WL[c->child_link];
     const Eigen::Vector3d a_W = c->axisInWorld(X_WC.R);
-    const double qd = qdot[c->q_index];
+    const double qd = c->scale * qdot[c->q_index];
     v_WP += c->prismatic ? Eigen::Vector3d(qd * a_W) : Eigen::Vector3d(qd * a_W.cross(p_WP - X_WC.p));
   }
   return v_WP;

@@ -47,7 +47,8 @@ class JacobianData {
   /// One movable joint on the way from the root to a link.
   struct ChainJoint {
     int child_link;          ///< the joint's child link C, whose frame lies on the joint axis
-    int q_index;             ///< the column of the joint in q and in the Jacobians
+    int q_index;             ///< the column of the joint in q and in the Jacobians (a mimic joint's: its leader's)
+    double scale;            ///< d(joint value)/d(q[q_index]): 1, or a mimic joint's multiplier
     bool prismatic;          ///< true for prismatic joints, false for revolute and continuous ones
     Eigen::Vector3d axis_C;  ///< the unit joint axis in C (the same as in the joint frame)
     int axis_index;          ///< 0, 1 or 2 if axis_C is +-x, +-y or +-z of C, else -1
@@ -61,13 +62,14 @@ class JacobianData {
   const ChainJoint* chainBegin(int link) const { return chain_.data() + begin_[link]; }
   /// See chainBegin.
   const ChainJoint* chainEnd(int link) const { return chain_.data() + begin_[link + 1]; }
-  /// True if every degree of freedom moves `link` (its Jacobians then have no zero column to clear).
-  bool movedByEveryJoint(int link) const { return begin_[link + 1] - begin_[link] == dof_; }
+  /// True if every degree of freedom moves `link` through one joint each (its Jacobians then have every column
+  /// written once, none to clear or add to).
+  bool movedByEveryJoint(int link) const { return every_[link]; }
 
  private:
   std::vector<ChainJoint> chain_;
   std::vector<int> begin_;  // per link, plus one past the end
-  int dof_ = 0;
+  std::vector<bool> every_;  // per link: movedByEveryJoint
 };
 
 /// Runs forwardKinematics(model, q, data.kinematics). Allocates nothing. @throws ModelError for a wrong size.

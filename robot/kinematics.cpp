@@ -85,8 +85,8 @@ KinematicsData::KinematicsData(const Model& model) : X_WL(model.links().size()),
       rotations_.push_back(Rotation{R, R * K, R * K * K});
     }
     if (j.movable())
-      motions_.push_back(Motion{static_cast<int>(steps_.size()), j.q_index, j.type == JointType::Prismatic, j.X_PJ.p,
-                                R * j.axis});
+      motions_.push_back(Motion{static_cast<int>(steps_.size()), j.q_index, j.q_scale, j.q_offset,
+                                j.type == JointType::Prismatic, j.X_PJ.p, R * j.axis});
     steps_.push_back(s);
   }
 }
@@ -100,7 +100,7 @@ void forwardKinematics(const Model& model, const Eigen::Ref<const Eigen::VectorX
   // the joint values first, so that the chain below is arithmetic only
   for (const KinematicsData::Motion& mo : data.motions_) {
     KinematicsData::Step& s = data.steps_[mo.step];
-    const double qi = q[mo.q_index];
+    const double qi = mo.scale * q[mo.q_index] + mo.offset;
     if (mo.prismatic)
       s.t = mo.p_PJ + qi * mo.axis_P;
     else

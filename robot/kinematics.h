@@ -46,6 +46,7 @@ class KinematicsData {
   // the joint values a step reads: a revolute joint's sine and cosine, a prismatic joint's offset
   struct Motion {
     int step = 0, q_index = 0;
+    double scale = 1.0, offset = 0.0;  // the joint value is scale * q[q_index] + offset (a mimic joint's coupling)
     bool prismatic = false;
     Eigen::Vector3d p_PJ, axis_P;  // prismatic: the joint origin and the axis in the parent frame
   };

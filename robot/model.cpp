@@ -134,11 +134,38 @@ Model Model::create(ModelDef def) {
     static_cast<JointDef&>(j) = jd;
     j.parent_link = parent->second;
     j.child_link = child->second;
-    if (j.movable()) {
+    if (j.movable() && !j.mimic) {
       j.q_index = static_cast<int>(m.movable_.size());
       m.movable_.push_back(ji);
+    } else if (j.mimic) {
+      if (!j.movable()) throw ModelError(where + ": a fixed joint cannot mimic another");
+      if (!std::isfinite(j.mimic->multiplier) || !std::isfinite(j.mimic->offset))
+        throw ModelError(where + ": mimic multiplier and offset must be finite numbers");
+      m.mimic_.push_back(ji);
     }
     m.joints_.push_back(std::move(j));
+  }
+  // mimic joints: each follows an independent joint, through any chain of mimics
+  for (int ji : m.mimic_) {
+    Joint& j = m.joints_[ji];
+    const std::string where = "joint " + quoted(j.name);
+    double scale = 1.0, offset = 0.0;
+    int at = ji;
+    for (size_t hops = 0; m.joints_[at].mimic; ++hops) {
+      const Mimic& mi = *m.joints_[at].mimic;
+      const auto leader = joint_index.find(mi.joint);
+      if (leader == joint_index.end())
+        throw ModelError(where + ": mimics joint " + quoted(mi.joint) + ", which the robot does not have");
+      if (hops > m.mimic_.size()) throw ModelError(where + ": its mimic joints form a cycle");
+      offset = scale * mi.offset + offset;  // v_at = mult * v_leader + off, composed from the follower down
+      scale *= mi.multiplier;
+      at = leader->second;
+      if (!m.joints_[at].movable()) throw ModelError(where + ": mimics fixed joint " + quoted(mi.joint));
+    }
+    j.leader = at;
+    j.q_index = m.joints_[at].q_index;
+    j.q_scale = scale;
+    j.q_offset = offset;
   }
   // every joint's range in q order; unlimited joints take all finite values
   m.q_lower_.resize(m.dof());

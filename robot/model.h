@@ -75,6 +75,13 @@ enum class JointType { Revolute, Continuous, Prismatic, Fixed };
 /// The URDF spelling of a joint type ("revolute", ...).
 const char* jointTypeName(JointType type);
 
+/// A joint that follows another instead of being a value of q: its value is multiplier × the leader's + offset.
+struct Mimic {
+  std::string joint;        ///< the leader joint's name
+  double multiplier = 1.0;  ///< the follower's value per unit of the leader's (rad or m per rad or m)
+  double offset = 0.0;      ///< the follower's value when the leader's is 0, rad or m
+};
+
 /// A joint definition: the child link's frame C sits at X_PJ(q) in the parent link's frame P.
 /// At q = 0 the child frame equals the joint frame J; revolute joints rotate C about `axis` by q radians,
 /// prismatic joints translate C along `axis` by q metres; `axis` is expressed in J.
@@ -90,6 +97,7 @@ struct JointDef {
   double effort = 0.0;    ///< largest joint force or torque, N or N m (0: unlimited)
   double velocity = 0.0;  ///< largest joint speed, rad/s or m/s (0: unlimited)
   double damping = 0.0;   ///< viscous damping, N s/m or N m s/rad
+  std::optional<Mimic> mimic;  ///< set for a movable joint coupled to another (URDF <mimic>)
 };
 
 /// A whole robot definition, links and joints in the order they were declared.
@@ -109,7 +117,15 @@ struct Link : LinkDef {
 struct Joint : JointDef {
   int parent_link = -1;  ///< index into Model::links()
   int child_link = -1;   ///< index into Model::links()
-  int q_index = -1;      ///< index into the configuration vector q; -1 for fixed joints
+  /// index into the configuration vector q; -1 for fixed joints; a mimic joint's is its leader's
+  int q_index = -1;
+  int leader = -1;        ///< for a mimic joint, the independent joint it follows (chains of mimics resolved)
+  double q_scale = 1.0;   ///< the joint's value is q_scale * q[q_index] + q_offset (1 and 0 unless it mimics)
+  double q_offset = 0.0;  ///< rad or m
+  /// True for a mimic joint: moved through its leader's value of q, not a value of q itself.
+  bool mimics() const { return leader >= 0; }
+  /// The joint's value (rad or m) at the configuration q.
+  double valueAt(const Eigen::Ref<const Eigen::VectorXd>& q) const { return q_scale * q[q_index] + q_offset; }
   /// True for joints that have a degree of freedom (revolute, continuous, prismatic).
   bool movable() const { return type != JointType::Fixed; }
   /// True for joints with a position limit (revolute, prismatic).
@@ -117,7 +133,8 @@ struct Joint : JointDef {
 };
 
 /// An immutable robot: a tree of links rooted at one link, joints in declaration order.
-/// The configuration vector q holds one value per movable joint, in declaration order.
+/// The configuration vector q holds one value per movable joint that mimics no other, in declaration order; a
+/// mimic joint's value follows its leader's.
 class Model {
  public:
   /// Validates a definition and builds the model.
@@ -136,8 +153,10 @@ class Model {
   int rootLink() const { return root_; }
   /// Joint indices ordered so that every joint comes after the joint of its parent link.
   const std::vector<int>& traversal() const { return traversal_; }
-  /// The movable joints' indices, in q order.
+  /// The independent movable joints' indices, in q order (mimic joints are not among them).
   const std::vector<int>& movableJoints() const { return movable_; }
+  /// The mimic joints' indices, in declaration order.
+  const std::vector<int>& mimicJoints() const { return mimic_; }
   /// The number of degrees of freedom (the size of q).
   int dof() const { return static_cast<int>(movable_.size()); }
   /// The index of the link with this name, or -1.
@@ -156,6 +175,7 @@ class Model {
   std::vector<Joint> joints_;
   std::vector<int> traversal_;
   std::vector<int> movable_;
+  std::vector<int> mimic_;
   Eigen::VectorXd q_lower_, q_upper_;  // per q index: the limits, or the largest finite range if unlimited
   int root_ = -1;
 };

@@ -81,6 +81,9 @@ SymbolicPose symbolicForwardKinematics(const Model& model, int link) {
       for (int k = 0; k < 3; ++k)
         if (j.X_PJ.p[k] != 0.0) p[r] = p[r] + R[r][k].scaled(j.X_PJ.p[k]);
     R = timesConstant(R, j.X_PJ.R);
+    if (j.mimics() && (j.q_scale != 1.0 || j.q_offset != 0.0))
+      throw ModelError("joint '" + j.name + "' mimics another with a multiplier or offset, which the closed form "
+                       "does not write");
     switch (j.type) {
       case JointType::Revolute:
       case JointType::Continuous:

@@ -317,9 +317,8 @@ JointDef jointOf(const ScannedJoint& sj, const urdf::ModelInterface& m, const Ur
     def.velocity = j->limits->velocity;
   }
   if (j->dynamics) def.damping = j->dynamics->damping;
-  // a mimic joint is simulated and solved as a joint of its own; the one it names must exist all the same
-  if (j->mimic && !m.getJoint(j->mimic->joint_name))
-    err.fail(line, where + ": mimics joint " + robot::quoted(j->mimic->joint_name) + ", which the robot does not have");
+  // a mimic joint follows its leader (Model::create resolves the name)
+  if (j->mimic) def.mimic = Mimic{scan.restore(j->mimic->joint_name), j->mimic->multiplier, j->mimic->offset};
   return def;
 }
 

@@ -156,6 +156,9 @@ std::string writeUrdf(const Model& model) {
       if (j.limited()) out << " lower=\"" << formatShortest(j.lower) << "\" upper=\"" << formatShortest(j.upper) << "\"";
       out << " effort=\"" << formatShortest(j.effort) << "\" velocity=\"" << formatShortest(j.velocity) << "\"/>\n";
       if (j.damping > 0) out << "    <dynamics damping=\"" << formatShortest(j.damping) << "\"/>\n";
+      if (j.mimic)
+        out << "    <mimic joint=\"" << escaped(j.mimic->joint) << "\" multiplier=\"" << formatShortest(j.mimic->multiplier)
+            << "\" offset=\"" << formatShortest(j.mimic->offset) << "\"/>\n";
     }
     out << "  </joint>\n";
   }

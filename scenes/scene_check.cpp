@@ -58,6 +58,10 @@ struct Checker {
           fail(cmd.mark, where + ": no movable joint " + yaml_fields::quoted(cmd.joint) + " in " + model.name() +
                              (hint.empty() ? " (movable joints: " + jointNames() + ")" : hint));
         }
+        if (model.joints()[static_cast<std::size_t>(ji)].mimics())
+          fail(cmd.mark, where + ": joint " + yaml_fields::quoted(cmd.joint) + " mimics joint " +
+                             yaml_fields::quoted(model.joints()[static_cast<std::size_t>(ji)].mimic->joint) +
+                             "; give its leader the command");
         for (const JointCommand* other : seen)
           if (other->joint == cmd.joint)
             fail(cmd.mark, where + ": joint '" + cmd.joint + "' is already given a command at line " +

@@ -54,7 +54,7 @@ MultibodyPlan planMultibody(const robot::Model& model) {
     b.parent_body = parent.body;
     b.lead_link = j.child_link;
     b.X_PJ = parent.X_BL * j.X_PJ;
-    plan.body_of_q[j.q_index] = static_cast<int>(plan.bodies.size());
+    (j.mimics() ? plan.mimic_bodies.emplace_back() : plan.body_of_q[j.q_index]) = static_cast<int>(plan.bodies.size());
     plan.links[j.child_link] = LinkPlacement{static_cast<int>(plan.bodies.size()), robot::Pose::identity(), {}};
     plan.bodies.push_back(b);
   }

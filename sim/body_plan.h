@@ -35,6 +35,7 @@ struct MultibodyPlan {
   std::vector<BodyPlan> bodies;
   std::vector<LinkPlacement> links;
   std::vector<int> body_of_q;  ///< for each configuration index, the body its joint moves
+  std::vector<int> mimic_bodies;  ///< the bodies moved by mimic joints (each body's `joint` is the mimic joint)
   std::vector<std::string> warnings;  ///< what the plan changed to make the model simulable (massless bodies)
 };
 

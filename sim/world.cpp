@@ -160,6 +160,16 @@ World::World(const robot::Model& model, const WorldConfig& config)
     bt_->constraints.push_back(std::move(motor));
   }
 
+  // mimic joints: a motor on each, with no bound on its impulse (a coupling is a rigid linkage, not an actuator),
+  // holds it at multiplier x its leader + offset, whatever drives the leader
+  for (int body : plan_.mimic_bodies) {
+    auto coupling = std::make_unique<btMultiBodyJointMotor>(&mb, body - 1, 0.0, SIMD_INFINITY);
+    world.addMultiBodyConstraint(coupling.get());
+    bt_->couplings.push_back(coupling.get());
+    bt_->constraints.push_back(std::move(coupling));
+  }
+  holdMimicJoints();
+
   targets_ = Eigen::VectorXd::Zero(model_.dof());
   motor_mode_.assign(model_.dof(), MotorMode::Position);
   brake_accel_ = Eigen::VectorXd::Zero(model_.dof());
@@ -171,6 +181,26 @@ World::World(const robot::Model& model, const WorldConfig& config)
 }
 
 World::~World() = default;
+
+void World::holdMimicJoints() {
+  btMultiBody& mb = *bt_->body;
+  for (size_t k = 0; k < plan_.mimic_bodies.size(); ++k) {
+    const robot::Joint& j = model_.joints()[plan_.bodies[plan_.mimic_bodies[k]].joint];
+    const int leader = plan_.body_of_q[j.q_index] - 1;
+    bt_->couplings[k]->setPositionTarget(j.q_scale * mb.getJointPos(leader) + j.q_offset, 1.0);
+    bt_->couplings[k]->setVelocityTarget(j.q_scale * mb.getJointVel(leader), 1.0);
+  }
+}
+
+void World::placeMimicJoints() {
+  btMultiBody& mb = *bt_->body;
+  for (int body : plan_.mimic_bodies) {
+    const robot::Joint& j = model_.joints()[plan_.bodies[body].joint];
+    const int leader = plan_.body_of_q[j.q_index] - 1;
+    mb.setJointPos(body - 1, j.q_scale * mb.getJointPos(leader) + j.q_offset);
+    mb.setJointVel(body - 1, j.q_scale * mb.getJointVel(leader));
+  }
+}
 
 btMultiBody* World::multibody() { return bt_->body.get(); }
 btMultiBodyDynamicsWorld* World::dynamicsWorld() { return &bt_->world; }
@@ -242,6 +272,7 @@ void World::setJointVelocities(const Eigen::Ref<const Eigen::VectorXd>& qdot) {
                             std::to_string(qdot.size()));
   if (!qdot.allFinite()) throw robot::ModelError("joint velocities must be finite numbers");
   for (int qi = 0; qi < model_.dof(); ++qi) bt_->body->setJointVel(plan_.body_of_q[qi] - 1, qdot[qi]);
+  placeMimicJoints();
 }
 
 void World::readJointState(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const {
@@ -275,6 +306,7 @@ void World::setConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) {
     mb.setJointPos(link, q[qi]);
     mb.setJointVel(link, 0.0);
   }
+  placeMimicJoints();
   // the colliders' world transforms, which readback and the next step's collision detection use
   mb.updateCollisionObjectWorldTransforms(bt_->scratch_rot, bt_->scratch_pos);
 }
@@ -293,6 +325,7 @@ StepStatus World::step() {
       bt_->motors[qi]->setRhsClamp(std::max(v, kMinRhsClamp));
     }
   }
+  holdMimicJoints();
   bt_->world.stepSimulation(config_.timestep, 0, config_.timestep);
   time_ += config_.timestep;
   const btMultiBody& mb = *bt_->body;
@@ -321,6 +354,11 @@ DriveResult World::driveTo(const Eigen::Ref<const Eigen::VectorXd>& q, double ma
       const int link = plan_.body_of_q[qi] - 1;
       err = std::max(err, std::abs(mb.getJointPos(link) - q[qi]));
       speed = std::max(speed, std::abs(mb.getJointVel(link)));
+    }
+    for (int body : plan_.mimic_bodies) {  // and every mimic joint where it follows to
+      const robot::Joint& j = model_.joints()[plan_.bodies[body].joint];
+      err = std::max(err, std::abs(mb.getJointPos(body - 1) - j.valueAt(q)));
+      speed = std::max(speed, std::abs(mb.getJointVel(body - 1)));
     }
     r.max_error = err;
     if (err <= tolerance && speed <= tolerance) {

@@ -166,6 +166,10 @@ class World {
   void planBraking(const Eigen::VectorXd& q);
   // puts every motor in position mode, aimed at targets_ with zero velocity
   void holdPositions();
+  // aims each mimic joint's coupling motor at its leader's current position and velocity, as coupled
+  void holdMimicJoints();
+  // sets each mimic joint's position and velocity from its leader's
+  void placeMimicJoints();
   // the q index checked, for the motor-mode setters
   const robot::Joint& checkedJoint(int qi) const;
   // adds the ground plane of the config, if any

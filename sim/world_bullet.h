@@ -46,6 +46,7 @@ struct World::Bullet {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // per body, index like plan bodies
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
   std::vector<btMultiBodyJointMotor*> motors;  // per q index
+  std::vector<btMultiBodyJointMotor*> couplings;  // per MultibodyPlan::mimic_bodies: holds the mimic joint
   btAlignedObjectArray<btQuaternion> scratch_rot;
   btAlignedObjectArray<btVector3> scratch_pos;
 

@@ -86,13 +86,20 @@ void printDetails(const FileCheck& c) {
   std::cout << c.path << ": valid" << (c.warnings.empty() ? "" : " with warnings") << "\n"
             << "robot: " << m.name() << "\n"
             << "links: " << m.links().size() << " (root " << m.links()[m.rootLink()].name << ")\n"
-            << "joints: " << m.joints().size() << " (" << m.dof() << " movable)\n"
+            << "joints: " << m.joints().size() << " (" << m.dof() << " movable"
+            << (m.mimicJoints().empty() ? "" : ", " + std::to_string(m.mimicJoints().size()) + " mimic") << ")\n"
             << "degrees of freedom: " << m.dof() << "\n";
   for (int qi = 0; qi < m.dof(); ++qi) {
     const robot::Joint& j = m.joints()[m.movableJoints()[qi]];
     std::cout << "  q" << qi + 1 << ": " << j.name << " (" << robot::jointTypeName(j.type);
     if (j.limited()) std::cout << ", [" << robot::formatNumber(j.lower) << ", " << robot::formatNumber(j.upper) << "]";
     std::cout << ")\n";
+  }
+  for (int ji : m.mimicJoints()) {
+    const robot::Joint& j = m.joints()[ji];
+    std::cout << "  mimic: " << j.name << " (" << robot::jointTypeName(j.type) << ") = "
+              << robot::formatNumber(j.mimic->multiplier) << " * " << j.mimic->joint << " + "
+              << robot::formatNumber(j.mimic->offset) << "\n";
   }
   std::cout << "total mass: " << robot::formatNumber(m.totalMass()) << " kg\n";
   if (c.meshes > 0 && c.unchecked.empty())
@@ -112,6 +119,14 @@ nlohmann::json toJson(const FileCheck& c) {
     j["links"] = c.model->links().size();
     j["joints"] = c.model->joints().size();
     j["dof"] = c.model->dof();
+    j["mimic_joints"] = nlohmann::json::array();
+    for (int ji : c.model->mimicJoints()) {
+      const robot::Joint& mj = c.model->joints()[ji];
+      j["mimic_joints"].push_back({{"joint", mj.name},
+                                   {"leader", mj.mimic->joint},
+                                   {"multiplier", mj.mimic->multiplier},
+                                   {"offset", mj.mimic->offset}});
+    }
     j["mesh_files"] = c.meshes;
     j["meshes_checked"] = c.unchecked.empty();
   }
