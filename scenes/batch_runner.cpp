@@ -209,6 +209,7 @@ class Batch {
         throw SceneError(p->scene.source, p->scene.robot_mark, e.what());
       }
       r.warnings = p->scene.robot_warnings;
+      p->scene.world.mesh_vertices = options_.mesh_vertices;
       checkSceneAgainstModel(p->scene, *p->model);
       char tol[32];
       std::snprintf(tol, sizeof tol, "%.17g", options_.tolerance);
@@ -308,6 +309,7 @@ class Batch {
       r.case_lines.push_back(caseLine(o.cases[k], p.scene.cases[k].tolerance));
     }
     if (p.scene.output.print_poses) r.figure = formatFigureBlocks(p.scene, *p.model, o);
+    for (const std::string& w : o.sim_warnings) r.warnings.push_back(p.scene.name + ": warning: " + w);
   }
 
   // a scene skipped because it passed before: its steps, checks and deviations as that run's summary has them

@@ -30,6 +30,8 @@ struct BatchOptions {
   bool progress_bar = false;                ///< a live progress line (a terminal) instead of a line per scene
   /// If set, makes the snapshot handler of a scene, given the scene, its model and its output folder.
   std::function<SnapshotFn(const SceneDef&, const robot::Model&, const std::string&)> snapshots;
+  /// If set, reads collision mesh vertices for every scene's world (see sim::WorldConfig::mesh_vertices).
+  sim::MeshVertexReader mesh_vertices;
 };
 
 /// How one scene of a batch ended.

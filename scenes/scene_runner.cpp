@@ -105,6 +105,8 @@ class CaseRun {
     config.X_WR = scene_.X_WR;
     if (c_.mode == CaseMode::Passive) config.joint_motors = false;
     sim::World world(model_, config);
+    out.sim_warnings = world.warnings();
+    out.collision_shapes = world.collisionShapes();
     for (const sim::RigidBodyDef& b : scene_.bodies) world.addRigidBody(b);
     state_.fk.X_WR = scene_.X_WR;
     start(world, out.target);
@@ -254,6 +256,10 @@ SceneOutcome runScene(const SceneDef& scene, const robot::Model& model, PoseLog&
       outcome.rotation_error = maxOf(outcome.rotation_error, co.rotation_error);
     }
     all_passed = all_passed && co.passed(c.tolerance);
+    if (outcome.cases.empty()) {
+      outcome.sim_warnings = co.sim_warnings;
+      outcome.collision_shapes = co.collision_shapes;
+    }
     const bool stopped = co.final_X_WL.empty() && !co.diverged;
     outcome.cases.push_back(std::move(co));
     if (log.failed()) {
@@ -312,6 +318,22 @@ std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, cons
     appendJsonString(j, scene.robot_warnings[i]);
   }
   j += scene.robot_warnings.empty() ? "]" : "\n  ]";
+  j += ",\n  \"sim_warnings\": [";
+  for (size_t i = 0; i < outcome.sim_warnings.size(); ++i) {
+    j += i ? ",\n    " : "\n    ";
+    appendJsonString(j, outcome.sim_warnings[i]);
+  }
+  j += outcome.sim_warnings.empty() ? "]" : "\n  ]";
+  const sim::CollisionShapes& cs = outcome.collision_shapes;
+  j += ",\n  \"collision_shapes\": {\"primitives\": ";
+  appendNumber(j, cs.primitives);
+  j += ", \"mesh_hulls\": ";
+  appendNumber(j, cs.mesh_hulls);
+  j += ", \"hull_points\": ";
+  appendNumber(j, cs.hull_points);
+  j += ", \"left_out\": ";
+  appendNumber(j, cs.left_out);
+  j += "}";
   j += ",\n  \"cases\": [";
   for (size_t i = 0; i < outcome.cases.size(); ++i) {
     const CaseOutcome& c = outcome.cases[i];

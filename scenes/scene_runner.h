@@ -28,6 +28,8 @@ struct CaseOutcome {
   double rotation_error = 0;     ///< rad: likewise for orientations
   double consistency_error = 0;  ///< m or rad: largest Bullet-vs-FK(simulated q) difference over logged steps
   std::vector<robot::Pose> final_X_WL;  ///< every link's final pose, Model::links() order
+  std::vector<std::string> sim_warnings;  ///< what the simulation could not take as given (sim::World::warnings)
+  sim::CollisionShapes collision_shapes;  ///< what the robot's collision geometry became
   /// True if the case ran to the end without diverging and, if checked, within its tolerance.
   bool passed(double tolerance) const {
     return !diverged && (!checked || (position_error <= tolerance && rotation_error <= tolerance));
@@ -40,6 +42,8 @@ struct SceneOutcome {
   long steps = 0;                ///< steps simulated over all cases
   double position_error = 0;     ///< m, largest over checked cases
   double rotation_error = 0;     ///< rad, likewise
+  std::vector<std::string> sim_warnings;  ///< the first case's simulation warnings (every case's world is alike)
+  sim::CollisionShapes collision_shapes;  ///< the first case's collision geometry, likewise
   bool interrupted = false;      ///< a stop was requested before the scene finished
   bool log_failed = false;       ///< the log's sink failed (a full disk, say), so the run stopped there
   bool passed = false;           ///< every case passed and the scene was not interrupted

@@ -5,6 +5,7 @@ add_library(robosandbox_sim STATIC
   body_plan.cpp
   world.cpp
   rigid_bodies.cpp
+  convex_hull.cpp
 )
 add_library(robosandbox::sim ALIAS robosandbox_sim)
 target_link_libraries(robosandbox_sim PUBLIC robosandbox::robot PkgConfig::BULLET)

@@ -106,11 +106,22 @@ World::World(const robot::Model& model, const WorldConfig& config)
     auto compound = std::make_unique<btCompoundShape>();
     for (size_t li = 0; li < plan_.links.size(); ++li) {
       if (plan_.links[li].body != bi) continue;
-      for (const robot::Shape& s : model_.links()[li].collisions) {
-        auto shape = makeCollisionShape(s.geometry);
-        if (!shape) {
-          warnings_.push_back("link '" + model_.links()[li].name + "': mesh collision geometry is left out of the simulation");
-          continue;
+      const std::vector<robot::Shape>& collisions = model_.links()[li].collisions;
+      for (size_t si = 0; si < collisions.size(); ++si) {
+        const robot::Shape& s = collisions[si];
+        std::unique_ptr<btCollisionShape> shape;
+        if (s.geometry.type == robot::GeometryType::Mesh) {
+          std::string why;
+          shape = meshCollisionShape("link '" + model_.links()[li].name + "' collision " + std::to_string(si),
+                                     s.geometry, why);
+          if (!shape) {
+            warnings_.push_back(why);
+            ++collision_shapes_.left_out;
+            continue;
+          }
+        } else {
+          shape = makeCollisionShape(s.geometry);
+          ++collision_shapes_.primitives;
         }
         compound->addChildShape(toBt(plan_.links[li].X_CL * s.X_LG), shape.get());
         bt_->shapes.push_back(std::move(shape));
@@ -181,6 +192,33 @@ World::World(const robot::Model& model, const WorldConfig& config)
 }
 
 World::~World() = default;
+
+std::unique_ptr<btCollisionShape> World::meshCollisionShape(const std::string& what, const robot::Geometry& g,
+                                                            std::string& why) {
+  const std::string mesh = what + ": mesh '" + g.mesh_filename + "'";
+  if (g.mesh_path.empty()) {
+    why = mesh + " was not found" + (g.mesh_missing.empty() ? "" : " (" + g.mesh_missing + ")") +
+          "; left out of the simulation";
+    return nullptr;
+  }
+  if (!config_.mesh_vertices) {
+    why = mesh + ": no mesh reader was given; left out of the simulation";
+    return nullptr;
+  }
+  try {
+    const auto hull = convexHullPoints(g.mesh_path, g.mesh_scale, config_.mesh_vertices);
+    auto shape = std::make_unique<btConvexHullShape>();
+    for (const Eigen::Vector3d& p : *hull) shape->addPoint(btVector3(p.x(), p.y(), p.z()), false);
+    shape->recalcLocalAabb();
+    shape->setMargin(0.001);  // m, as PyBullet gives its mesh hulls
+    ++collision_shapes_.mesh_hulls;
+    collision_shapes_.hull_points += static_cast<int>(hull->size());
+    return shape;
+  } catch (const std::exception& e) {
+    why = mesh + " cannot be read (" + std::string(e.what()) + "); left out of the simulation";
+    return nullptr;
+  }
+}
 
 void World::holdMimicJoints() {
   btMultiBody& mb = *bt_->body;

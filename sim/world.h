@@ -9,9 +9,11 @@
 
 #include "robot/model.h"
 #include "sim/body_plan.h"
+#include "sim/convex_hull.h"
 
 class btMultiBody;
 class btMultiBodyDynamicsWorld;
+class btCollisionShape;
 
 namespace sim {
 
@@ -55,6 +57,17 @@ struct WorldConfig {
   double link_friction = 0.5;        ///< Coulomb friction of the robot's colliders, >= 0 (Bullet multiplies the
                                      ///< two friction coefficients of a contact)
   GroundDef ground;                  ///< the ground plane (none by default)
+  /// Reads the vertices of collision meshes, each simulated as its convex hull; unset: collision meshes are left
+  /// out, with a warning
+  MeshVertexReader mesh_vertices;
+};
+
+/// What the robot's collision geometry became in the simulation.
+struct CollisionShapes {
+  int primitives = 0;   ///< boxes, spheres, cylinders and capsules
+  int mesh_hulls = 0;   ///< meshes simulated as convex hulls
+  int hull_points = 0;  ///< the vertices of those hulls, all together
+  int left_out = 0;     ///< shapes not simulated (each with a warning)
 };
 
 /// Thrown for an invalid world configuration or a model the simulator cannot take.
@@ -96,6 +109,8 @@ class World {
   const WorldConfig& config() const { return config_; }
   /// Notes about parts of the model the simulator approximates or leaves out (for example mesh colliders).
   const std::vector<std::string>& warnings() const { return warnings_; }
+  /// What the robot's collision geometry became in the simulation.
+  const CollisionShapes& collisionShapes() const { return collision_shapes_; }
 
   /// Sets the joints to q with zero velocity, kinematically (SAPIEN's set_qpos), and points the motors at q
   /// (every motor in position mode). A floating base keeps its pose. Allocates nothing.
@@ -174,6 +189,9 @@ class World {
   const robot::Joint& checkedJoint(int qi) const;
   // adds the ground plane of the config, if any
   void addGround();
+  // the convex hull collider of a collision mesh, or null with `why` (a warning) when it cannot be made
+  std::unique_ptr<btCollisionShape> meshCollisionShape(const std::string& what, const robot::Geometry& g,
+                                                       std::string& why);
   const robot::Model& model_;
   WorldConfig config_;
   MultibodyPlan plan_;
@@ -181,6 +199,7 @@ class World {
   std::vector<robot::Pose> X_WC_;  // per body: centre-of-mass frame in the world
   std::vector<robot::Pose> X_WL_;  // per link
   std::vector<std::string> warnings_;
+  CollisionShapes collision_shapes_;
   std::vector<RigidBodyDef> body_defs_;
   std::vector<robot::Pose> X_WB_;  // per free body
   Eigen::VectorXd targets_;      // motor position targets, q order

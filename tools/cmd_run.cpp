@@ -132,6 +132,7 @@ CommandAction addRunCommand(CLI::App& app) {
     options.tolerance = o->tolerance;
     options.stop = &g_stop;
     options.snapshots = lazySnapshotWriter;
+    options.mesh_vertices = moduleMeshReader();
     options.progress = sources.size() > 1 ? &std::cerr : nullptr;
     options.progress_bar = isatty(STDERR_FILENO) == 1;
     const scenes::BatchReport r = scenes::runBatch(sources, options);

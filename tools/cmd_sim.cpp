@@ -9,6 +9,7 @@
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 #include "tools/pose_output.h"
+#include "tools/render_module.h"
 
 namespace tools {
 
@@ -43,6 +44,7 @@ CommandAction addSimCommand(CLI::App& app) {
     model.checkConfiguration(q);
     sim::WorldConfig config;
     config.solver_iterations = o->solver_iterations;
+    config.mesh_vertices = moduleMeshReader();
     sim::World world(model, config);
     for (const std::string& w : world.warnings()) std::cerr << "warning: " << w << "\n";
     // motors carry the joints from q = 0 to the target under gravity

@@ -13,6 +13,7 @@
 #include "robot/workspace.h"
 #include "robot/workspace_closed_form.h"
 #include "scenes/scene_runner.h"
+#include "sim/convex_hull.h"
 
 namespace tools {
 
@@ -53,11 +54,17 @@ struct RenderModule {
                                   const Eigen::VectorXd& q, const robot::WorkspaceSamples& s);
   /// tools::checkMeshFiles (mesh_check.h).
   int (*check_meshes)(const robot::Model& model, const std::string& robot_folder);
+  /// tools::readMeshVertices (mesh_check.h).
+  std::vector<Eigen::Vector3d> (*mesh_vertices)(const std::string& path, const Eigen::Vector3d& scale);
 };
 
 /// The module, loaded on first use (from any thread). @throws sim::render::RenderError naming the file when it
 /// cannot be loaded.
 const RenderModule& renderModule();
+
+/// A reader of collision mesh vertices for sim::WorldConfig::mesh_vertices, through the module (loaded on the
+/// first mesh read). @throws std::runtime_error naming the file or the module that cannot be loaded.
+sim::MeshVertexReader moduleMeshReader();
 
 }  // namespace tools
 

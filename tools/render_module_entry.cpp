@@ -9,6 +9,6 @@
 extern "C" __attribute__((visibility("default"))) const tools::RenderModule* robosandbox_render_module() {
   static const tools::RenderModule module{&tools::renderJob,      &tools::writeFig1,     &tools::makeSnapshotWriter,
                                           &tools::writeTopView,   &tools::writeSideView, &tools::writePerspectiveView,
-                                          &tools::checkMeshFiles};
+                                          &tools::checkMeshFiles, &tools::readMeshVertices};
   return &module;
 }

@@ -40,4 +40,8 @@ const RenderModule& renderModule() {
   return module;
 }
 
+sim::MeshVertexReader moduleMeshReader() {
+  return [](const std::string& path, const Eigen::Vector3d& scale) { return renderModule().mesh_vertices(path, scale); };
+}
+
 }  // namespace tools
