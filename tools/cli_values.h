@@ -31,6 +31,17 @@ Eigen::VectorXd parseValueList(const std::string& text, const std::string& what)
 /// joints to set.
 Eigen::VectorXd parseQpos(const std::string& text, const robot::Model& model);
 
+/// Where a command puts the robot's root link: --base X,Y,Z[,ROLL,PITCH,YAW] or, where allowed, auto.
+struct BaseSpec {
+  robot::Pose X_WR;        ///< the root link in the world (metres; roll, pitch, yaw in rad about fixed x, y, z)
+  bool automatic = false;  ///< "auto": lifted so that the robot's lowest visual point touches the ground
+};
+/// Parses --base: "" (the origin), "X,Y,Z", "X,Y,Z,ROLL,PITCH,YAW" (see parseValue) or, when `allow_auto`, "auto".
+/// @throws UsageError "--base: expected ..., got N values".
+BaseSpec parseBase(const std::string& text, bool allow_auto);
+/// Every pose of X_RL (link frames relative to the root placed at the origin) moved to the root at X_WR.
+void placeAtBase(const robot::Pose& X_WR, std::vector<robot::Pose>& X_RL);
+
 /// Parses exactly three comma-separated values (a point or a vector, see parseValue).
 /// @throws UsageError naming `what` if there are not three.
 Eigen::Vector3d parseVector3(const std::string& text, const std::string& what);

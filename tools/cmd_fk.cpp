@@ -90,6 +90,7 @@ CommandAction addFkCommand(CLI::App& app) {
     bool symbolic = false;
     std::string link;
     bool latex = false;
+    std::string base;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("fk", "Analytic forward kinematics: the world pose of every link");
@@ -102,12 +103,15 @@ CommandAction addFkCommand(CLI::App& app) {
   cmd->add_option("--link", o->link, "With --symbolic: the link (default end_effector, else the deepest link)")
       ->needs(symbolic);
   cmd->add_flag("--latex", o->latex, "With --symbolic: print LaTeX")->needs(symbolic);
+  cmd->add_option("--base", o->base, "The root link in the world: X,Y,Z[,ROLL,PITCH,YAW] (m, rad; default origin)");
   return [o] {
+    const BaseSpec base = parseBase(o->base, false);
     const robot::Model model = loadRobot(o->robot);
     if (o->symbolic) return runSymbolic(model, o->link, o->qpos, o->latex, o->json);
     const Eigen::VectorXd q = parseQpos(o->qpos, model);
     model.checkConfiguration(q);
-    const std::vector<robot::Pose> X_WL = robot::computeLinkPoses(model, q);
+    std::vector<robot::Pose> X_WL = robot::computeLinkPoses(model, q);
+    placeAtBase(base.X_WR, X_WL);
     if (o->json) {
       std::cout << posesJson(model, q, X_WL).dump(2) << "\n";
     } else {

@@ -64,6 +64,7 @@ CommandAction addRenderCommand(CLI::App& app) {
     double fov = 40.0;
     bool no_shadows = false;
     int samples = 4;
+    std::string base, ground = "0";
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -85,6 +86,10 @@ CommandAction addRenderCommand(CLI::App& app) {
   cmd->add_option("--fov", o->fov, "Vertical field of view, degrees")->capture_default_str();
   cmd->add_flag("--no-shadows", o->no_shadows, "Draw without the shadow map");
   cmd->add_option("--samples", o->samples, "Multisampling of the RGB image: 1 or 4")->capture_default_str();
+  cmd->add_option("--base", o->base,
+                  "The root link in the world: X,Y,Z[,ROLL,PITCH,YAW] (m, rad), or auto: lifted so that the "
+                  "robot's lowest visual point at q touches the ground (default: the origin)");
+  cmd->add_option("--ground", o->ground, "The ground plane's height z in metres, or none")->capture_default_str();
   return [o] {
     // every argument checked before anything is loaded, rendered or written
     for (auto [value, flag] : {std::pair{o->width, "--width"}, std::pair{o->height, "--height"}})
@@ -100,6 +105,11 @@ CommandAction addRenderCommand(CLI::App& app) {
     if (position && look_at && (*position - *look_at).norm() < 1e-9)
       throw UsageError("--look-at: expected a point other than --camera-position, got " + o->look_at);
     if (o->out.empty()) throw UsageError("--out: expected a file name");
+    const BaseSpec base = parseBase(o->base, true);
+    const bool ground = o->ground != "none";
+    const double ground_height = ground ? parseValue(o->ground, "--ground") : 0.0;
+    if (!std::isfinite(ground_height) || std::abs(ground_height) > 1e6)
+      throw UsageError("--ground: expected a height within 1e6 m or none, got " + o->ground);
     // the camera JSON and the label preview go beside their images: a device or FIFO has no such place (and
     // /dev/null.json would be a file among the devices)
     for (const auto& [flag, p] : {std::pair{"--out", o->out}, std::pair{"--segmentation", o->segmentation}}) {
@@ -141,6 +151,10 @@ CommandAction addRenderCommand(CLI::App& app) {
     job.depth = o->depth;
     job.segmentation = o->segmentation;
     job.preview = preview_path;
+    job.X_WR = base.X_WR;
+    job.base_auto = base.automatic;
+    job.ground = ground;
+    job.ground_height = ground_height;
     const std::vector<std::string> written = renderModule().render(job);
     for (const std::string& p : written)
       std::cout << (p == json_path ? "camera " : "wrote ") << p << "\n";

@@ -18,14 +18,26 @@ namespace render = sim::render;
 
 std::vector<std::string> renderJob(const RenderJob& job) {
   const robot::Model& model = *job.model;
-  const std::vector<robot::Pose> X_WL = robot::computeLinkPoses(model, job.q);
+  const std::vector<robot::Pose> X_RL = robot::computeLinkPoses(model, job.q);
+  std::vector<robot::Pose> X_WL = X_RL;
+  for (robot::Pose& X : X_WL) X = job.X_WR * X;
 
   render::RenderOptions options;
+  options.ground = job.ground;
+  options.ground_height = job.ground_height;
   options.shadows = job.shadows;
   options.samples = job.samples;
   options.robot_folder = job.robot_folder;
   render::reserveRenderHeap();  // one frame, then exit: fault the memory it needs in at once
   render::Renderer renderer(model, options);
+  if (job.base_auto) {  // the lowest point of what is drawn onto the ground
+    const render::Aabb box = renderer.bounds(X_WL);
+    if (!box.empty()) {
+      robot::Pose X_WR = job.X_WR;
+      X_WR.p.z() += job.ground_height - box.min.z();
+      for (size_t i = 0; i < X_WL.size(); ++i) X_WL[i] = X_WR * X_RL[i];
+    }
+  }
 
   render::CameraDef def;
   def.width = job.width;

@@ -181,3 +181,45 @@ TEST_CASE("render draws a robot that has only collision shapes from them, with a
     for (int x = 0; x < labels.width; ++x) block += labels.at(x, y) != 0;
   CHECK(block > labels.width * labels.height / 50);
 }
+
+TEST_CASE("render --base auto lifts a legged robot onto the ground so that its feet show, and --ground moves it",
+          "[render][cli]") {
+  TempDir dir;
+  // a body at the root with two legs hanging 0.5 m below it, each ending in a foot link
+  std::string urdf = "<robot name=\"legs\"><link name=\"body\"><visual><geometry><box size=\"0.6 0.3 0.1\"/>"
+                     "</geometry></visual></link>";
+  for (const char* side : {"left", "right"}) {
+    const std::string y = std::string(side) == "left" ? "0.1" : "-0.1";
+    urdf += std::string("<link name=\"") + side + "_leg\"><visual><origin xyz=\"0 0 -0.2\"/><geometry><cylinder " +
+            "radius=\"0.03\" length=\"0.4\"/></geometry></visual></link><link name=\"" + side +
+            "_foot\"><visual><geometry><sphere radius=\"0.05\"/></geometry></visual></link>" + "<joint name=\"" +
+            side + "_hip\" type=\"revolute\"><parent link=\"body\"/><child link=\"" + side +
+            "_leg\"/><origin xyz=\"0 " + y + " 0\"/><axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" " +
+            "effort=\"1\" velocity=\"1\"/></joint><joint name=\"" + side + "_ankle\" type=\"fixed\"><parent link=\"" +
+            side + "_leg\"/><child link=\"" + side + "_foot\"/><origin xyz=\"0 0 -0.45\"/></joint>";
+  }
+  const std::string file = dir.write("legs.urdf", urdf + "</robot>\n");
+  const auto footPixels = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"render", "--robot", file, "--qpos", "0.3,-0.2", "--out", dir.path() + "/l.png",
+                                     "--segmentation", dir.path() + "/l_seg.png", "--camera-position", "2,-2,0.3",
+                                     "--look-at", "0,0,0"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = runCli(args);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const auto labels = sim::render::decodePng(readFile(dir.path() + "/l_seg.png"));
+    int feet = 0;
+    for (int y = 0; y < labels.height; ++y)
+      for (int x = 0; x < labels.width; ++x) feet += labels.at(x, y) == 3 || labels.at(x, y) == 5;
+    return feet;
+  };
+  // links in file order: body 1, left_leg 2, left_foot 3, right_leg 4, right_foot 5 (label = index + 1)
+  CHECK(footPixels({}) == 0);  // under the ground at z = 0
+  CHECK(footPixels({"--base", "auto"}) > 50);
+  CHECK(footPixels({"--ground", "none"}) > 50);
+  CHECK(footPixels({"--ground", "-1"}) > 50);
+  CHECK(footPixels({"--base", "0,0,0.6"}) > 50);
+  const auto bad = runCli({"render", "--robot", file, "--qpos", "0,0", "--base", "1,2", "--out", dir.path() + "/x.png"});
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Contains("--base: expected X,Y,Z or X,Y,Z,ROLL,PITCH,YAW or auto, got 2 values"));
+}

@@ -254,3 +254,22 @@ TEST_CASE("velocity and so3 refuse inputs whose results would not be finite numb
   requireBadInput(runCli({"so3", "--exp", "1e300,0,0"}), "--exp: expected an angle |w| below 1e15 rad");
   requireBadInput(runCli({"so3", "--compose", "0,1,0", "1e300,0,0"}), "--compose B: expected an angle below 1e15");
 }
+
+TEST_CASE("fk --base places the root link in the world and moves every link with it", "[tools][fk]") {
+  const auto at0 = runCli({"fk", "--qpos", "0.3,0.2,0.1", "--json"});
+  const auto moved = runCli({"fk", "--qpos", "0.3,0.2,0.1", "--json", "--base", "1,2,3,0,0,pi/2"});
+  REQUIRE(at0.exit_code == 0);
+  REQUIRE(moved.exit_code == 0);
+  const auto a = nlohmann::json::parse(at0.out)["links"], b = nlohmann::json::parse(moved.out)["links"];
+  REQUIRE(a.size() == b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    // a quarter turn about z, then (1, 2, 3): (x, y, z) -> (1 - y, 2 + x, 3 + z)
+    const double x = a[i]["position"][0], y = a[i]["position"][1], z = a[i]["position"][2];
+    CHECK(double(b[i]["position"][0]) == Approx(1 - y).margin(1e-12));
+    CHECK(double(b[i]["position"][1]) == Approx(2 + x).margin(1e-12));
+    CHECK(double(b[i]["position"][2]) == Approx(3 + z).margin(1e-12));
+  }
+  const auto bad = runCli({"fk", "--qpos", "0,0,0", "--base", "auto"});
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Contains("--base: 'auto' is only for render"));
+}
