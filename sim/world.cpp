@@ -193,6 +193,13 @@ World::World(const robot::Model& model, const WorldConfig& config)
 
 World::~World() = default;
 
+double World::motorLoad(int qi) const {
+  const robot::Joint& j = checkedJoint(qi);
+  btMultiBodyJointMotor* motor = bt_->motors[qi];
+  if (!motor) return 0.0;
+  return std::min(1.0, std::abs(motor->getAppliedImpulse(0)) / (effortOf(j, config_) * config_.timestep));
+}
+
 std::unique_ptr<btCollisionShape> World::meshCollisionShape(const std::string& what, const robot::Geometry& g,
                                                             std::string& why) {
   const std::string mesh = what + ": mesh '" + g.mesh_filename + "'";

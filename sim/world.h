@@ -135,6 +135,9 @@ class World {
   /// setMotorTargets or setConfiguration takes hold of it again. Allocates nothing.
   /// @throws robot::ModelError for an index out of range.
   void releaseMotor(int qi);
+  /// How much of its effort limit the motor of joint `qi` used in the last step: |impulse| / (effort x timestep),
+  /// from 0 to 1 (0 without motors). @throws robot::ModelError for an index out of range.
+  double motorLoad(int qi) const;
   /// How the motor of joint `qi` is driven now.
   MotorMode motorMode(int qi) const {
     assert(qi >= 0 && qi < static_cast<int>(motor_mode_.size()));

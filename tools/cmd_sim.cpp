@@ -1,4 +1,7 @@
-// robosandbox sim [--robot toy_arm|FILE.urdf] --qpos A,B,C [--steps N] [--tolerance T] [--json]
+// robosandbox sim [--robot toy_arm|FILE.urdf] --qpos A,B,C [--steps N] [--solver-iterations N] [--base X,Y,Z[,R,P,Y]]
+// [--floating-base] [--tolerance T] [--json]
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -12,13 +15,75 @@
 #include "tools/render_module.h"
 
 namespace tools {
+namespace {
+
+constexpr double kSettleTime = 1.0;  // s beyond the slowest joint's travel at its velocity limit
+
+// Steps long enough for every joint to travel from 0 to its target at its velocity limit, plus kSettleTime;
+// at least 2 s.
+int defaultSteps(const robot::Model& model, const Eigen::VectorXd& q, double dt) {
+  double travel = 0;
+  for (int qi = 0; qi < model.dof(); ++qi) {
+    const robot::Joint& j = model.joints()[model.movableJoints()[qi]];
+    if (j.velocity > 0) travel = std::max(travel, std::abs(q[qi]) / j.velocity);
+  }
+  return std::max(480, static_cast<int>(std::ceil((travel + kSettleTime) / dt)));
+}
+
+// 50 solver iterations per movable joint on the longest chain from the root, from 50 to 1000: with 50 in all, a
+// 7-joint arm under gravity keeps a steady error of 1e-6 to 1e-5 (the panda 9.8e-7 m, 2.9e-6 rad at one pose)
+int defaultSolverIterations(const robot::Model& model) {
+  std::vector<int> depth(model.links().size(), 0);
+  int deepest = 0;
+  for (int ji : model.traversal()) {
+    const robot::Joint& j = model.joints()[ji];
+    depth[j.child_link] = depth[j.parent_link] + (j.movable() ? 1 : 0);
+    deepest = std::max(deepest, depth[j.child_link]);
+  }
+  return std::clamp(50 * deepest, 50, 1000);
+}
+
+// One joint at the end of the drive.
+struct JointVerdict {
+  double target = 0, final = 0, error = 0, speed = 0;
+  bool settled = false;
+  std::string why;  // when not settled
+};
+
+JointVerdict judge(const robot::Model& model, const sim::World& world, int qi, double target, double final,
+                   double speed, double tolerance, double duration) {
+  JointVerdict v{target, final, std::abs(final - target), speed, false, ""};
+  v.settled = v.error <= tolerance && speed <= tolerance;
+  if (v.settled) return v;
+  const robot::Joint& j = model.joints()[model.movableJoints()[qi]];
+  char why[200];
+  if (j.velocity > 0 && std::abs(target) / j.velocity > duration)
+    std::snprintf(why, sizeof why, "velocity limit: %g %s at %g a second needs %.3g s, more than the %.3g s run",
+                  std::abs(target), j.type == robot::JointType::Prismatic ? "m" : "rad", j.velocity,
+                  std::abs(target) / j.velocity, duration);
+  else if (world.motorLoad(qi) >= 0.999)
+    std::snprintf(why, sizeof why, "effort limit: the motor gives all of its %g %s and cannot hold the target",
+                  j.effort > 0 ? j.effort : sim::WorldConfig{}.default_effort,
+                  j.type == robot::JointType::Prismatic ? "N" : "N m");
+  else if (speed <= tolerance)
+    std::snprintf(why, sizeof why, "solver not converged: a steady error of %.3g (try more --solver-iterations)",
+                  v.error);
+  else
+    std::snprintf(why, sizeof why, "still moving at %.3g a second", speed);
+  v.why = why;
+  return v;
+}
+
+}  // namespace
 
 CommandAction addSimCommand(CLI::App& app) {
   struct Options {
     RobotSpec robot;
     std::string qpos;
-    int steps = 480;
-    int solver_iterations = sim::WorldConfig{}.solver_iterations;
+    int steps = 0;  // 0: long enough for the slowest joint (defaultSteps)
+    int solver_iterations = 0;  // 0: scaled with the longest chain (defaultSolverIterations)
+    std::string base;
+    bool floating = false;
     double tolerance = 1e-6;
     bool json = false;
   };
@@ -27,53 +92,90 @@ CommandAction addSimCommand(CLI::App& app) {
       "sim", "Drive the joints to a configuration in Bullet, step, read every link back and compare with FK");
   addRobotOptions(cmd, o->robot, "toy_arm or a URDF file");
   cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)");
-  cmd->add_option("--steps", o->steps, "Steps of 1/240 s to simulate")->capture_default_str()->transform(
-      wholeNumber(1, 100000000));
+  cmd->add_option("--steps", o->steps,
+                  "Steps of 1/240 s to simulate (default: every joint's travel at its velocity limit plus 1 s, at "
+                  "least 480)")
+      ->transform(wholeNumber(1, 100000000));
   cmd->add_option("--solver-iterations", o->solver_iterations,
-                  "Iterations of Bullet's constraint solver a step (joint motors and limits); long chains under "
-                  "gravity hold their targets more closely with more")
-      ->capture_default_str()
+                  "Iterations of Bullet's constraint solver a step (joint motors and limits; default: 50 per "
+                  "movable joint on the longest chain, 50 to 1000): long chains under gravity hold their targets "
+                  "more closely with more")
       ->transform(wholeNumber(1, 100000));
+  cmd->add_option("--base", o->base, "The root link in the world: X,Y,Z[,ROLL,PITCH,YAW] (m, rad; default origin)");
+  cmd->add_flag("--floating-base", o->floating,
+                "The root link is a free body (starting at --base) on a ground plane at z = 0, not welded");
   cmd->add_option("--tolerance", o->tolerance, "Largest deviation from FK that passes, m and rad")
       ->capture_default_str()
       ->check(positiveNumber());
   cmd->add_flag("--json", o->json, "Print JSON");
   return [o] {
+    const BaseSpec base = parseBase(o->base, false);
     const robot::Model model = loadRobot(o->robot);
     const Eigen::VectorXd q = parseQpos(o->qpos, model);
     model.checkConfiguration(q);
     sim::WorldConfig config;
-    config.solver_iterations = o->solver_iterations;
+    config.solver_iterations = o->solver_iterations > 0 ? o->solver_iterations : defaultSolverIterations(model);
     config.mesh_vertices = moduleMeshReader();
+    config.X_WR = base.X_WR;
+    config.fixed_base = !o->floating;
+    config.ground.enabled = o->floating;
     sim::World world(model, config);
     for (const std::string& w : world.warnings()) std::cerr << "warning: " << w << "\n";
+    const int steps = o->steps > 0 ? o->steps : defaultSteps(model, q, config.timestep);
     // motors carry the joints from q = 0 to the target under gravity
     world.setMotorTargets(q);
-    for (int i = 0; i < o->steps; ++i)
+    for (int i = 0; i < steps; ++i)
       if (world.step() != sim::StepStatus::Ok) throw std::runtime_error("simulation diverged (non-finite state)");
     const std::vector<robot::Pose>& X_sim = world.readLinkPoses();
-    const std::vector<robot::Pose> X_fk = robot::computeLinkPoses(model, q);
+    std::vector<robot::Pose> X_fk = robot::computeLinkPoses(model, q);
+    placeAtBase(world.basePose(), X_fk);  // a floating base is compared where it ended up
     double dp = 0, dr = 0;
     for (size_t i = 0; i < X_fk.size(); ++i) {
       dp = std::max(dp, robot::translationDistance(X_sim[i], X_fk[i]));
       dr = std::max(dr, robot::rotationDistance(X_sim[i], X_fk[i]));
     }
     const bool ok = dp <= o->tolerance && dr <= o->tolerance;
+    const Eigen::VectorXd q_end = world.jointPositions(), qdot_end = world.jointVelocities();
+    std::vector<JointVerdict> verdicts;
+    for (int qi = 0; qi < model.dof(); ++qi)
+      verdicts.push_back(judge(model, world, qi, q[qi], q_end[qi], std::abs(qdot_end[qi]), o->tolerance,
+                               steps * config.timestep));
     if (o->json) {
       nlohmann::json j = posesJson(model, q, X_sim);
-      j["steps"] = o->steps;
+      j["steps"] = steps;
       j["max_position_deviation_m"] = dp;
       j["max_rotation_deviation_rad"] = dr;
       j["tolerance"] = o->tolerance;
       j["passed"] = ok;
+      j["joint_report"] = nlohmann::json::array();
+      for (int qi = 0; qi < model.dof(); ++qi) {
+        const JointVerdict& v = verdicts[qi];
+        nlohmann::json r = {{"joint", model.joints()[model.movableJoints()[qi]].name},
+                            {"target", v.target},
+                            {"final", v.final},
+                            {"error", v.error},
+                            {"speed", v.speed},
+                            {"settled", v.settled}};
+        if (!v.settled) r["why"] = v.why;
+        j["joint_report"].push_back(r);
+      }
       std::cout << j.dump(2) << "\n";
     } else {
       char line[160];
       std::snprintf(line, sizeof line, "largest deviation from the analytic poses: %.3g m, %.3g rad (tolerance %g): %s\n",
                     dp, dr, o->tolerance, ok ? "PASS" : "FAIL");
-      std::cout << "Simulated " << model.name() << " for " << o->steps << " steps to qpos: " << scenes::formatQpos(q)
+      std::cout << "Simulated " << model.name() << " for " << steps << " steps to qpos: " << scenes::formatQpos(q)
                 << ".\n"
-                << posesText(model, X_sim) << line;
+                << posesText(model, X_sim);
+      for (int qi = 0; qi < model.dof(); ++qi) {
+        const JointVerdict& v = verdicts[qi];
+        if (v.settled) continue;
+        char row[320];
+        std::snprintf(row, sizeof row, "joint %s: %.3g from its target, not settled: %s\n",
+                      model.joints()[model.movableJoints()[qi]].name.c_str(), v.error, v.why.c_str());
+        std::cout << row;
+      }
+      std::cout << line;
     }
     return ok ? 0 : 1;
   };

@@ -1,0 +1,80 @@
+// robosandbox sim: per-joint verdicts that name why a joint did not settle, a default duration long enough for
+// slow joints, solver iterations scaled with the chain, --base and --floating-base.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.h"
+
+using Catch::Matchers::Contains;
+using tools_test::runCli;
+using tools_test::TempDir;
+
+namespace {
+
+// one arm on a revolute joint about y (gravity pulls it down) with the given effort and velocity limits
+std::string pendulum(const char* effort, const char* velocity) {
+  return std::string("<robot name=\"pendulum\"><link name=\"base\"/><link name=\"arm\"><inertial>") +
+         "<origin xyz=\"0.5 0 0\"/><mass value=\"2\"/><inertia ixx=\"0.01\" iyy=\"0.05\" izz=\"0.05\" ixy=\"0\" " +
+         "ixz=\"0\" iyz=\"0\"/></inertial></link><joint name=\"swing\" type=\"revolute\"><parent link=\"base\"/>" +
+         "<child link=\"arm\"/><origin xyz=\"0 0 1\"/><axis xyz=\"0 1 0\"/><limit lower=\"-3\" upper=\"3\" effort=\"" +
+         effort + "\" velocity=\"" + velocity + "\"/></joint></robot>\n";
+}
+
+nlohmann::json simJson(const std::vector<std::string>& args) {
+  std::vector<std::string> all = {"sim", "--json"};
+  all.insert(all.end(), args.begin(), args.end());
+  const auto r = runCli(all);
+  INFO(r.err);
+  REQUIRE((r.exit_code == 0 || r.exit_code == 1));
+  return nlohmann::json::parse(r.out);
+}
+
+}  // namespace
+
+TEST_CASE("sim runs long enough for a slow joint by default, and names the velocity limit when cut short",
+          "[tools][sim]") {
+  TempDir dir;
+  const std::string slow = dir.write("slow.urdf", pendulum("100", "0.5"));
+  const nlohmann::json full = simJson({"--robot", slow, "--qpos", "-1.5"});
+  CHECK(full["steps"] == 960);  // (1.5 rad / 0.5 rad/s + 1 s) x 240
+  CHECK(full["passed"] == true);
+  CHECK(full["joint_report"][0]["settled"] == true);
+  const nlohmann::json cut = simJson({"--robot", slow, "--qpos", "-1.5", "--steps", "240"});
+  CHECK(cut["passed"] == false);
+  REQUIRE(cut["joint_report"][0]["settled"] == false);
+  CHECK_THAT(cut["joint_report"][0]["why"].get<std::string>(),
+             Contains("velocity limit: 1.5 rad at 0.5 a second needs 3 s, more than the 1 s run"));
+  const auto text = runCli({"sim", "--robot", slow, "--qpos", "-1.5", "--steps", "240"});
+  CHECK(text.exit_code == 1);
+  CHECK_THAT(text.out, Contains("joint swing: "));
+  CHECK_THAT(text.out, Contains(" from its target, not settled: velocity limit"));
+}
+
+TEST_CASE("sim names the effort limit when a motor cannot hold its joint against gravity", "[tools][sim]") {
+  TempDir dir;
+  // 2 kg at 0.5 m needs 9.81 N m held horizontal; the motor has 2
+  const std::string weak = dir.write("weak.urdf", pendulum("2", "5"));
+  const nlohmann::json j = simJson({"--robot", weak, "--qpos", "-1.5708"});
+  CHECK(j["passed"] == false);
+  REQUIRE(j["joint_report"][0]["settled"] == false);
+  CHECK_THAT(j["joint_report"][0]["why"].get<std::string>(), Contains("effort limit: the motor gives all of its 2 N m"));
+}
+
+TEST_CASE("sim --floating-base drops the robot from --base onto the ground and compares FK where it lands",
+          "[tools][sim]") {
+  TempDir dir;
+  const std::string crate = dir.write(
+      "crate.urdf",
+      "<robot name=\"crate\"><link name=\"crate\"><inertial><mass value=\"2\"/><inertia ixx=\"0.05\" iyy=\"0.05\" "
+      "izz=\"0.05\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial><collision><geometry><box size=\"0.4 0.4 0.4\"/>"
+      "</geometry></collision></link></robot>\n");
+  const nlohmann::json j = simJson({"--robot", crate, "--floating-base", "--base", "1,2,0.5"});
+  CHECK(j["passed"] == true);
+  const auto& p = j["links"][0]["position"];
+  CHECK(double(p[0]) == Approx(1).margin(0.05));
+  CHECK(double(p[1]) == Approx(2).margin(0.05));
+  CHECK(double(p[2]) == Approx(0.2).margin(0.01));  // resting on the ground
+  // welded at --base without --floating-base
+  const nlohmann::json fixed = simJson({"--robot", crate, "--base", "1,2,0.5"});
+  CHECK(double(fixed["links"][0]["position"][2]) == Approx(0.5).margin(1e-12));
+}
