@@ -1,5 +1,6 @@
 #include "sim/render/mesh_file.h"
 
+#include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -37,7 +38,7 @@ std::string meshFileOf(const robot::Geometry& mesh, const std::string& robot_fol
   return resolveMeshPath(mesh.mesh_filename, robot_folder);
 }
 
-TriangleMesh loadMeshFile(const std::string& path, const Eigen::Vector3d& scale) {
+std::vector<MeshPart> loadMeshParts(const std::string& path, const Eigen::Vector3d& scale) {
   const std::string ext = lowerExtension(path);
   if (ext != "stl" && ext != "obj" && ext != "dae")
     throw RenderError("mesh " + path + ": expected an .stl, .obj or .dae file, got \"" + ext + "\"");
@@ -74,13 +75,30 @@ TriangleMesh loadMeshFile(const std::string& path, const Eigen::Vector3d& scale)
     throw RenderError("mesh " + path + ": not a readable mesh: " + why);
   }
 
-  TriangleMesh m;
-  m.closed = false;
+  // one part per material, in the order the materials first appear
+  std::vector<MeshPart> parts;
+  std::vector<int> part_of_material(scene->mNumMaterials, -1);
   const Eigen::Vector3d inv = scale.cwiseInverse();
   const bool mirrored = scale.prod() < 0.0;
   for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
     const aiMesh* mesh = scene->mMeshes[i];
     if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || !mesh->HasNormals()) continue;
+    const unsigned mi = mesh->mMaterialIndex;
+    int& pi = part_of_material.at(mi < part_of_material.size() ? mi : 0);
+    if (pi < 0) {
+      pi = static_cast<int>(parts.size());
+      parts.emplace_back();
+      parts.back().mesh.closed = false;
+      const aiMaterial* material = mi < scene->mNumMaterials ? scene->mMaterials[mi] : nullptr;
+      aiString name;
+      aiColor3D diffuse;
+      // assimp gives a file without materials its default one: that is no colour of the file's
+      if (material && material->Get(AI_MATKEY_NAME, name) == AI_SUCCESS &&
+          std::string(name.C_Str()) != AI_DEFAULT_MATERIAL_NAME &&
+          material->Get(AI_MATKEY_COLOR_DIFFUSE, diffuse) == AI_SUCCESS)
+        parts.back().diffuse = Eigen::Vector3d(diffuse.r, diffuse.g, diffuse.b).cwiseMax(0.0).cwiseMin(1.0);
+    }
+    TriangleMesh& m = parts[static_cast<size_t>(pi)].mesh;
     const auto base = static_cast<std::uint32_t>(m.positions.size());
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D& p = mesh->mVertices[v];
@@ -97,9 +115,26 @@ TriangleMesh loadMeshFile(const std::string& path, const Eigen::Vector3d& scale)
       m.indices.push_back(base + face.mIndices[mirrored ? 1 : 2]);
     }
   }
-  if (m.indices.empty()) throw RenderError("mesh " + path + ": not a mesh (no triangles)");
-  for (const Eigen::Vector3f& p : m.positions)
-    if (!p.allFinite()) throw RenderError("mesh " + path + ": not a mesh (non-finite vertex)");
+  std::vector<MeshPart> out;
+  for (MeshPart& part : parts) {
+    for (const Eigen::Vector3f& p : part.mesh.positions)
+      if (!p.allFinite()) throw RenderError("mesh " + path + ": not a mesh (non-finite vertex)");
+    if (!part.mesh.indices.empty()) out.push_back(std::move(part));
+  }
+  if (out.empty()) throw RenderError("mesh " + path + ": not a mesh (no triangles)");
+  return out;
+}
+
+TriangleMesh loadMeshFile(const std::string& path, const Eigen::Vector3d& scale) {
+  std::vector<MeshPart> parts = loadMeshParts(path, scale);
+  TriangleMesh m = std::move(parts.front().mesh);
+  for (size_t i = 1; i < parts.size(); ++i) {
+    const TriangleMesh& p = parts[i].mesh;
+    const auto base = static_cast<std::uint32_t>(m.positions.size());
+    m.positions.insert(m.positions.end(), p.positions.begin(), p.positions.end());
+    m.normals.insert(m.normals.end(), p.normals.begin(), p.normals.end());
+    for (std::uint32_t index : p.indices) m.indices.push_back(base + index);
+  }
   return m;
 }
 

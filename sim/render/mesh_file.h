@@ -3,7 +3,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "robot/model.h"
 #include "sim/render/primitive_mesh.h"
@@ -23,6 +25,18 @@ std::string resolveMeshPath(const std::string& filename, const std::string& robo
 /// `robot_folder` (a model built in code). @throws RenderError when the loader found no file (its places looked
 /// in) or the name resolves to none.
 std::string meshFileOf(const robot::Geometry& mesh, const std::string& robot_folder);
+
+/// The triangles of a mesh file that share one material.
+struct MeshPart {
+  TriangleMesh mesh;
+  std::optional<Eigen::Vector3d> diffuse;  ///< the material's diffuse colour, each channel in [0, 1]; none for
+                                           ///< a file that names no material of its own (STL, OBJ without .mtl)
+};
+
+/// Reads the mesh file at `path` as loadMeshFile does, one part per material, with each material's diffuse colour
+/// (Collada files carry theirs; other files' parts have none).
+/// @throws RenderError as loadMeshFile does.
+std::vector<MeshPart> loadMeshParts(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
 
 /// Reads the triangles of the mesh file at `path` (.stl, .obj or .dae, at most kMaxMeshFileBytes) in its own
 /// frame, coordinates multiplied per axis by `scale`; normals from the file, else generated per face.

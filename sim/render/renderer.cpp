@@ -98,13 +98,20 @@ GlProgram& Renderer::Impl::groundProgram(bool shadows) {
 
 void Renderer::Impl::addShape(int body, const robot::Pose& X_BG, const robot::Geometry& geometry,
                               const Eigen::Vector3d& colour) {
-  TriangleMesh tm;
-  if (geometry.type == robot::GeometryType::Mesh) {
-    const std::string path = meshFileOf(geometry, options.robot_folder);
-    tm = loadMeshFile(path, geometry.mesh_scale);
-  } else {
-    tm = primitiveMesh(geometry, options.tessellation);
-  }
+  if (geometry.type == robot::GeometryType::Mesh)
+    addTriangles(body, X_BG, loadMeshFile(meshFileOf(geometry, options.robot_folder), geometry.mesh_scale), colour);
+  else
+    addTriangles(body, X_BG, primitiveMesh(geometry, options.tessellation), colour);
+}
+
+void Renderer::Impl::addMeshParts(int body, const robot::Pose& X_BG, const robot::Geometry& mesh,
+                                  const Eigen::Vector3d& fallback) {
+  for (const MeshPart& part : loadMeshParts(meshFileOf(mesh, options.robot_folder), mesh.mesh_scale))
+    addTriangles(body, X_BG, part.mesh, part.diffuse.value_or(fallback));
+}
+
+void Renderer::Impl::addTriangles(int body, const robot::Pose& X_BG, const TriangleMesh& tm,
+                                  const Eigen::Vector3d& colour) {
   DrawShape d;
   d.body = body;
   d.X_BG = X_BG;
@@ -161,10 +168,17 @@ Renderer::Renderer(const robot::Model& model, const std::vector<PropDef>& props,
                       std::to_string(m.link_count + props.size()));
   for (const PropDef& p : props) validate(p);
   m.context.makeCurrent();
+  // a visual's URDF colour wins; a mesh without one shows its materials' colours, as RViz draws it
   for (int l = 0; l < m.link_count; ++l)
-    for (const robot::Shape& s : model.links()[static_cast<size_t>(l)].visuals)
-      m.addShape(l, s.X_LG, s.geometry,
-                 s.rgba ? Eigen::Vector3d(s.rgba->head<3>()) : kPalette[static_cast<size_t>(l) % kPalette.size()]);
+    for (const robot::Shape& s : model.links()[static_cast<size_t>(l)].visuals) {
+      const Eigen::Vector3d palette = kPalette[static_cast<size_t>(l) % kPalette.size()];
+      if (s.rgba)
+        m.addShape(l, s.X_LG, s.geometry, s.rgba->head<3>());
+      else if (s.geometry.type == robot::GeometryType::Mesh)
+        m.addMeshParts(l, s.X_LG, s.geometry, palette);
+      else
+        m.addShape(l, s.X_LG, s.geometry, palette);
+    }
   for (size_t i = 0; i < props.size(); ++i)
     m.addShape(m.link_count + static_cast<int>(i), robot::Pose::identity(), props[i].geometry, props[i].rgba.head<3>());
   m.props = props;

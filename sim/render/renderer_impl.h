@@ -59,6 +59,10 @@ struct Renderer::Impl {
   GlProgram& groundProgram(bool shadows);
   /// Uploads one visual of body `body` at X_BG.
   void addShape(int body, const robot::Pose& X_BG, const robot::Geometry& geometry, const Eigen::Vector3d& colour);
+  // a mesh file's parts in their materials' colours, `fallback` for parts without one
+  void addMeshParts(int body, const robot::Pose& X_BG, const robot::Geometry& mesh, const Eigen::Vector3d& fallback);
+  // uploads triangles as one shape of `body`
+  void addTriangles(int body, const robot::Pose& X_BG, const TriangleMesh& tm, const Eigen::Vector3d& colour);
   /// Appends the corners of every shape's bounding box at X_WG to `out` (world, metres).
   void worldCorners(std::vector<Eigen::Vector3d>& out) const;
   /// Draws every shape with `p` bound; `labels` also sets u_label.

@@ -5,6 +5,7 @@
 
 #include "../tools/cli_runner.h"
 #include "sim/render/mesh_file.h"
+#include "sim/render/png_codec.h"
 #include "sim/render/render_error.h"
 #include "sim/render/renderer.h"
 
@@ -134,4 +135,91 @@ TEST_CASE("STL and OBJ meshes load scaled per axis and are drawn with their link
     const std::uint8_t* c = f.colour.at(320, 240);
     CHECK(c[0] + c[1] + c[2] > 60);  // lit, not black
   }
+}
+
+
+namespace {
+
+// a 2 m x 2 m square in the z = 0 plane: its left half red, its right half blue, as two Collada materials
+const char* kTwoMaterialDae = R"DAE(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="meter" meter="1"/><up_axis>Z_UP</up_axis></asset>
+  <library_effects>
+    <effect id="red-fx"><profile_COMMON><technique sid="common"><lambert><diffuse><color>0.9 0.1 0.1 1</color></diffuse></lambert></technique></profile_COMMON></effect>
+    <effect id="blue-fx"><profile_COMMON><technique sid="common"><lambert><diffuse><color>0.1 0.1 0.9 1</color></diffuse></lambert></technique></profile_COMMON></effect>
+  </library_effects>
+  <library_materials>
+    <material id="red" name="red"><instance_effect url="#red-fx"/></material>
+    <material id="blue" name="blue"><instance_effect url="#blue-fx"/></material>
+  </library_materials>
+  <library_geometries>
+    <geometry id="quad" name="quad"><mesh>
+      <source id="pos"><float_array id="pos-a" count="18">-1 -1 0 0 -1 0 0 1 0 -1 1 0 1 -1 0 1 1 0</float_array>
+        <technique_common><accessor source="#pos-a" count="6" stride="3"><param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
+      <vertices id="verts"><input semantic="POSITION" source="#pos"/></vertices>
+      <triangles material="m_red" count="2"><input semantic="VERTEX" source="#verts" offset="0"/><p>0 1 2 0 2 3</p></triangles>
+      <triangles material="m_blue" count="2"><input semantic="VERTEX" source="#verts" offset="0"/><p>1 4 5 1 5 2</p></triangles>
+    </mesh></geometry>
+  </library_geometries>
+  <library_visual_scenes>
+    <visual_scene id="scene"><node id="n"><instance_geometry url="#quad"><bind_material><technique_common>
+      <instance_material symbol="m_red" target="#red"/><instance_material symbol="m_blue" target="#blue"/>
+    </technique_common></bind_material></instance_geometry></node></visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url="#scene"/></scene>
+</COLLADA>
+)DAE";
+
+// counts the pixels of an RGB image whose red or blue channel clearly dominates
+std::pair<int, int> redAndBlue(const render::DecodedPng& png) {
+  int red = 0, blue = 0;
+  for (int y = 0; y < png.height; ++y)
+    for (int x = 0; x < png.width; ++x) {
+      const int r = png.at(x, y, 0), g = png.at(x, y, 1), b = png.at(x, y, 2);
+      red += r > 150 && g < 90 && b < 90;
+      blue += b > 150 && r < 90 && g < 90;
+    }
+  return {red, blue};
+}
+
+}  // namespace
+
+TEST_CASE("a Collada mesh is read one part per material with its diffuse colour, an STL with none", "[render]") {
+  RobotFolder r;
+  std::ofstream(r.urdf_dir + "/meshes/two.dae") << kTwoMaterialDae;
+  const auto parts = render::loadMeshParts(r.urdf_dir + "/meshes/two.dae");
+  REQUIRE(parts.size() == 2);
+  REQUIRE(parts[0].diffuse.has_value());
+  REQUIRE(parts[1].diffuse.has_value());
+  const bool red_first = parts[0].diffuse->x() > parts[1].diffuse->x();  // in assimp's order of materials
+  CHECK(parts[red_first ? 0 : 1].diffuse->isApprox(Eigen::Vector3d(0.9, 0.1, 0.1), 1e-6));
+  CHECK(parts[red_first ? 1 : 0].diffuse->isApprox(Eigen::Vector3d(0.1, 0.1, 0.9), 1e-6));
+  CHECK(parts[0].mesh.triangleCount() == 2);
+  CHECK(render::loadMeshFile(r.urdf_dir + "/meshes/two.dae").triangleCount() == 4);
+  const auto stl = render::loadMeshParts(r.pkg + "/meshes/cube.stl");
+  REQUIRE(stl.size() == 1);
+  CHECK_FALSE(stl[0].diffuse.has_value());
+}
+
+TEST_CASE("render draws a mesh without a URDF colour in its materials' colours, and a URDF rgba wins",
+          "[render][cli]") {
+  RobotFolder r;
+  std::ofstream(r.urdf_dir + "/meshes/two.dae") << kTwoMaterialDae;
+  const auto draw = [&](const std::string& material) {
+    const std::string urdf = r.urdf_dir + "/two.urdf";
+    std::ofstream(urdf) << "<robot name=\"two\"><link name=\"a\"><visual><origin xyz=\"0 0 0.5\"/><geometry>"
+                           "<mesh filename=\"meshes/two.dae\"/></geometry>" + material + "</visual></link></robot>\n";
+    const std::string out = r.tmp.path() + "/two.png";
+    const auto res = tools_test::runCli({"render", "--robot", urdf, "--out", out, "--camera-position", "0,0,4",
+                                         "--look-at", "0,0.01,0.5", "--no-shadows"});
+    INFO(res.err);
+    REQUIRE(res.exit_code == 0);
+    return redAndBlue(render::decodePng(tools_test::readFile(out)));
+  };
+  const auto [red, blue] = draw("");
+  CHECK(red > 20000);
+  CHECK(blue > 20000);
+  const auto [red_g, blue_g] = draw("<material name=\"green\"><color rgba=\"0.1 0.8 0.1 1\"/></material>");
+  CHECK(red_g == 0);
+  CHECK(blue_g == 0);
 }
