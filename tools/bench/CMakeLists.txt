@@ -13,10 +13,15 @@ add_executable(robosandbox_bench
   render_bench.cpp
   mujoco_bench.cpp
   jacobian_bench.cpp
+  load_bench.cpp
 )
 target_link_libraries(robosandbox_bench PRIVATE robosandbox::robot robosandbox::sim robosandbox::scenes benchmark::benchmark
   PkgConfig::KDL)
 target_link_libraries(robosandbox_bench PRIVATE robosandbox::render)
+# the load benchmark's floor: urdfdom and assimp called directly
+pkg_check_modules(BENCH_URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(BENCH_ASSIMP REQUIRED IMPORTED_TARGET assimp)
+target_link_libraries(robosandbox_bench PRIVATE PkgConfig::BENCH_URDFDOM PkgConfig::BENCH_ASSIMP)
 target_compile_definitions(robosandbox_bench PRIVATE ROBOSANDBOX_CLI="$<TARGET_FILE:robosandbox>")
 add_dependencies(robosandbox_bench robosandbox)
 target_compile_definitions(robosandbox_bench PRIVATE ROBOSANDBOX_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

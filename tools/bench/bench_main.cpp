@@ -125,6 +125,9 @@ int main(int argc, char** argv) {
                                    std::tuple{"BM_RenderCommandProcess/real_time",
                                               "robosandbox render as a process, start to PNG on disk", 250.0}})
     if (has(name)) all &= target(what, m.at(name) / 1e6, limit, " ms");
+  if (has("BM_LoadRobot50Meshes") && has("BM_Urdfdom50MeshesAssimp"))
+    all &= target("robot with 50 mesh files: load + read meshes / urdfdom + assimp alone",
+                  m.at("BM_LoadRobot50Meshes") / m.at("BM_Urdfdom50MeshesAssimp"), 1.5, "x");
   if (has("BM_SceneRunnerPerStep") && has("BM_WorldDriveSteps"))
     all &= target("scene runner per step (logs at 10 Hz) / bare World steps of the same drives",
                   m.at("BM_SceneRunnerPerStep") / m.at("BM_WorldDriveSteps"), 1.1, "x");
