@@ -199,6 +199,7 @@ class Scanner {
       checkFinite(m, label, err_);
       if (!top_colors_.emplace(name, colorOf(m, label, err_)).second) err_.fail(m->Row(), label + " is declared twice");
     }
+    dropFloatingRoot(robot);
     for (TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
       if (e->ValueStr() == "link") scanLink(e);
       if (e->ValueStr() == "joint") scanJoint(e);
@@ -209,6 +210,39 @@ class Scanner {
   }
 
  private:
+  // A `floating` joint from an empty root link (a "world" frame with no mass or shapes and no other joint) makes
+  // its child a free-floating root: both are left out, with a warning, and the child is the robot's root.
+  void dropFloatingRoot(TiXmlElement* robot) {
+    for (TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+      const char* type = j->Attribute("type");
+      const TiXmlElement* parent = j->FirstChildElement("parent");
+      const TiXmlElement* child = j->FirstChildElement("child");
+      if (!type || std::string(type) != "floating" || !parent || !child || !parent->Attribute("link") ||
+          !child->Attribute("link"))
+        continue;
+      const std::string root = parent->Attribute("link");
+      TiXmlElement* root_link = nullptr;
+      int links_named = 0, joints_touching = 0;
+      for (TiXmlElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link"))
+        if (l->Attribute("name") && root == l->Attribute("name")) root_link = l, ++links_named;
+      for (const TiXmlElement* o = robot->FirstChildElement("joint"); o; o = o->NextSiblingElement("joint"))
+        for (const char* tag : {"parent", "child"}) {
+          const TiXmlElement* x = o->FirstChildElement(tag);
+          joints_touching += x && x->Attribute("link") && root == x->Attribute("link");
+        }
+      if (links_named != 1 || joints_touching != 1 || root_link->FirstChildElement()) continue;
+      err_.warn(j->Row(), "joint " + robot::quoted(j->Attribute("name") ? j->Attribute("name") : "") +
+                              " is floating from the empty link " + robot::quoted(root),
+                "both left out: link " + robot::quoted(child->Attribute("link")) +
+                    " is the root, free to move where the simulation lets it float (fixed_base: false, "
+                    "--floating-base)");
+      robot->RemoveChild(root_link);
+      robot->RemoveChild(j);
+      repaired_ = true;
+      return;
+    }
+  }
+
   void scanLink(TiXmlElement* e) {
     ScannedLink link{requireName(e, "link", err_), e->Row(), std::nullopt, {}, {}};
     LinkXml xml{e, nullptr, {}, {}};

@@ -168,3 +168,29 @@ TEST_CASE("urdf loader keeps real errors errors however lenient it is", "[robot]
                                                  "<child link=\"b\"/></joint>"})),
                     "robot.urdf:3: joint 'j': unknown type 'screw'");
 }
+
+TEST_CASE("urdf loader reads a floating joint from an empty world link as a free root, with a warning",
+          "[robot][urdf]") {
+  const std::string xml =
+      urdf({"<link name=\"world\"/>", "<link name=\"base\"><visual><geometry><box size=\"1 1 1\"/></geometry>"
+                                      "</visual></link>",
+            "<link name=\"leg\"/>",
+            "<joint name=\"float\" type=\"floating\"><parent link=\"world\"/><child link=\"base\"/></joint>",
+            "<joint name=\"hip\" type=\"revolute\"><parent link=\"base\"/><child link=\"leg\"/><axis xyz=\"0 1 0\"/>"
+            "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>"});
+  const Loaded l = loadLenient(xml);
+  CHECK(l.model.links().size() == 2);
+  CHECK(l.model.links()[l.model.rootLink()].name == "base");
+  CHECK(l.model.dof() == 1);
+  REQUIRE(l.warnings.size() == 1);
+  CHECK(l.warnings[0].line == 5);
+  CHECK_THAT(l.warnings[0].message, Contains("joint 'float' is floating from the empty link 'world'; both left out"));
+  CHECK_THROWS_WITH(loadStrict(xml), "robot.urdf:5: joint 'float' is floating from the empty link 'world'");
+  // a floating joint anywhere else is still refused
+  CHECK_THROWS_WITH(loadLenient(urdf({"<link name=\"a\"><visual><geometry><box size=\"1 1 1\"/></geometry></visual>"
+                                      "</link>",
+                                      "<link name=\"b\"/>",
+                                      "<joint name=\"f\" type=\"floating\"><parent link=\"a\"/><child link=\"b\"/>"
+                                      "</joint>"})),
+                    "robot.urdf:4: joint 'f': type 'floating' is not supported");
+}
