@@ -305,6 +305,22 @@ std::string formatFigureBlocks(const SceneDef& scene, const robot::Model& model,
   return s;
 }
 
+namespace {
+
+// ",\n  "KEY": [...]": a top-level member holding strings, one a line
+void appendJsonTexts(std::string& j, const char* key, const std::vector<std::string>& texts) {
+  j += ",\n  \"";
+  j += key;
+  j += "\": [";
+  for (size_t i = 0; i < texts.size(); ++i) {
+    j += i ? ",\n    " : "\n    ";
+    appendJsonString(j, texts[i]);
+  }
+  j += texts.empty() ? "]" : "\n  ]";
+}
+
+}  // namespace
+
 std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, const std::string& inputs) {
   std::string j = "{\n  \"scene\": ";
   appendJsonString(j, scene.name);
@@ -312,18 +328,8 @@ std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, cons
   appendJsonString(j, scene.robot);
   j += ",\n  \"inputs\": ";
   appendJsonString(j, inputs);
-  j += ",\n  \"robot_warnings\": [";
-  for (size_t i = 0; i < scene.robot_warnings.size(); ++i) {
-    j += i ? ",\n    " : "\n    ";
-    appendJsonString(j, scene.robot_warnings[i]);
-  }
-  j += scene.robot_warnings.empty() ? "]" : "\n  ]";
-  j += ",\n  \"sim_warnings\": [";
-  for (size_t i = 0; i < outcome.sim_warnings.size(); ++i) {
-    j += i ? ",\n    " : "\n    ";
-    appendJsonString(j, outcome.sim_warnings[i]);
-  }
-  j += outcome.sim_warnings.empty() ? "]" : "\n  ]";
+  appendJsonTexts(j, "robot_warnings", scene.robot_warnings);
+  appendJsonTexts(j, "sim_warnings", outcome.sim_warnings);
   const sim::CollisionShapes& cs = outcome.collision_shapes;
   j += ",\n  \"collision_shapes\": {\"primitives\": ";
   appendNumber(j, cs.primitives);

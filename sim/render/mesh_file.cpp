@@ -77,7 +77,7 @@ std::vector<MeshPart> loadMeshParts(const std::string& path, const Eigen::Vector
 
   // one part per material, in the order the materials first appear
   std::vector<MeshPart> parts;
-  std::vector<int> part_of_material(scene->mNumMaterials, -1);
+  std::vector<int> part_of_material(std::max(1u, scene->mNumMaterials), -1);  // a file without any: one part
   const Eigen::Vector3d inv = scale.cwiseInverse();
   const bool mirrored = scale.prod() < 0.0;
   for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
