@@ -210,6 +210,11 @@ class Batch {
       }
       r.warnings = p->scene.robot_warnings;
       p->scene.world.mesh_vertices = options_.mesh_vertices;
+      if (p->scene.base_auto) {
+        sim::WorldConfig probe = p->scene.world;
+        probe.X_WR = p->scene.X_WR;
+        p->scene.X_WR = sim::liftOntoGround(*p->model, probe);
+      }
       checkSceneAgainstModel(p->scene, *p->model);
       char tol[32];
       std::snprintf(tol, sizeof tol, "%.17g", options_.tolerance);

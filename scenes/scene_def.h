@@ -118,6 +118,8 @@ struct SceneDef {
   /// the URDF loader's warnings, "FILE:LINE: warning: ...", filled when the robot is loaded
   std::vector<std::string> robot_warnings;
   robot::Pose X_WR;                 ///< the root link in the world (a floating base's initial pose)
+  /// `base: auto`: runBatch lifts X_WR so that the robot's lowest collision point at q = 0 touches the ground
+  bool base_auto = false;
   sim::WorldConfig world;           ///< gravity, timestep, solver iterations, ground plane; fixed or floating base
   std::vector<sim::RigidBodyDef> bodies;
   std::vector<CaseDef> cases;

@@ -125,8 +125,12 @@ void readRobot(const Mapping& top, const std::string& base_dir, SceneDef& scene)
     if (!fs::is_regular_file(status)) urdf.fail("robot file " + yaml_fields::quoted(spec) + " is not a regular file");
     scene.robot = path.string();
   }
-  if (const auto base = m.get("base"))
-    scene.X_WR = sections::readPlacement(Mapping(*base, "base", {"position", "rpy", "quaternion"}));
+  if (const auto base = m.get("base")) {
+    if (base->node.IsScalar() && base->node.Scalar() == "auto")
+      scene.base_auto = true;
+    else
+      scene.X_WR = sections::readPlacement(Mapping(*base, "base", {"position", "rpy", "quaternion"}));
+  }
   if (const auto fixed = m.get("fixed_base")) {
     scene.world.fixed_base = yaml_fields::readBool(*fixed);
     scene.fixed_base_mark = fixed->mark;

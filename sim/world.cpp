@@ -149,6 +149,7 @@ World::World(const robot::Model& model, const WorldConfig& config)
     else
       mb.getLink(bi - 1).m_collider = col.get();
     bt_->colliders.push_back(std::move(col));
+    bt_->placeholder.push_back(placeholder);
   }
 
   // joint limits and motors, one each per movable joint
@@ -192,6 +193,27 @@ World::World(const robot::Model& model, const WorldConfig& config)
 }
 
 World::~World() = default;
+
+double World::lowestCollisionPoint() const {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < bt_->colliders.size(); ++i) {
+    if (bt_->placeholder[i]) continue;
+    const btMultiBodyLinkCollider& c = *bt_->colliders[i];
+    btVector3 lo, hi;
+    c.getCollisionShape()->getAabb(c.getWorldTransform(), lo, hi);
+    lowest = std::min(lowest, static_cast<double>(lo.z()));
+  }
+  return lowest;
+}
+
+robot::Pose liftOntoGround(const robot::Model& model, const WorldConfig& config) {
+  WorldConfig probe = config;
+  probe.ground.enabled = false;
+  const double lowest = World(model, probe).lowestCollisionPoint();
+  robot::Pose X_WR = config.X_WR;
+  if (std::isfinite(lowest)) X_WR.p.z() += config.ground.height - lowest;
+  return X_WR;
+}
 
 double World::motorLoad(int qi) const {
   const robot::Joint& j = checkedJoint(qi);

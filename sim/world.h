@@ -70,6 +70,11 @@ struct CollisionShapes {
   int left_out = 0;     ///< shapes not simulated (each with a warning)
 };
 
+/// The root pose config.X_WR raised or lowered along world z so that the robot's lowest collision point at q = 0
+/// touches the ground plane (config.ground.height, also when the ground is off); unchanged for a robot without
+/// collision geometry. Builds a world of its own to measure.
+robot::Pose liftOntoGround(const robot::Model& model, const WorldConfig& config);
+
 /// Thrown for an invalid world configuration or a model the simulator cannot take.
 class SimError : public std::runtime_error {
  public:
@@ -111,6 +116,9 @@ class World {
   const std::vector<std::string>& warnings() const { return warnings_; }
   /// What the robot's collision geometry became in the simulation.
   const CollisionShapes& collisionShapes() const { return collision_shapes_; }
+  /// The lowest world z of the robot's collision geometry as it stands now (bounding boxes of its colliders,
+  /// Bullet's margins included), metres; infinity for a robot without collision geometry.
+  double lowestCollisionPoint() const;
 
   /// Sets the joints to q with zero velocity, kinematically (SAPIEN's set_qpos), and points the motors at q
   /// (every motor in position mode). A floating base keeps its pose. Allocates nothing.

@@ -44,6 +44,7 @@ struct World::Bullet {
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // per body, index like plan bodies
+  std::vector<bool> placeholder;  // per collider: it holds only the tiny stand-in of a body without geometry
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
   std::vector<btMultiBodyJointMotor*> motors;  // per q index
   std::vector<btMultiBodyJointMotor*> couplings;  // per MultibodyPlan::mimic_bodies: holds the mimic joint

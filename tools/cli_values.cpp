@@ -82,7 +82,8 @@ BaseSpec parseBase(const std::string& text, bool allow_auto) {
   BaseSpec b;
   if (text.empty()) return b;
   if (text == "auto") {
-    if (!allow_auto) throw UsageError("--base: 'auto' is only for render; expected X,Y,Z or X,Y,Z,ROLL,PITCH,YAW");
+    if (!allow_auto)
+      throw UsageError("--base: 'auto' is only for render and sim; expected X,Y,Z or X,Y,Z,ROLL,PITCH,YAW");
     b.automatic = true;
     return b;
   }

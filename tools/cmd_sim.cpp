@@ -101,7 +101,9 @@ CommandAction addSimCommand(CLI::App& app) {
                   "movable joint on the longest chain, 50 to 1000): long chains under gravity hold their targets "
                   "more closely with more")
       ->transform(wholeNumber(1, 100000));
-  cmd->add_option("--base", o->base, "The root link in the world: X,Y,Z[,ROLL,PITCH,YAW] (m, rad; default origin)");
+  cmd->add_option("--base", o->base,
+                  "The root link in the world: X,Y,Z[,ROLL,PITCH,YAW] (m, rad; default origin), or auto: lifted so "
+                  "that the lowest collision point at q = 0 touches z = 0");
   cmd->add_flag("--floating-base", o->floating,
                 "The root link is a free body (starting at --base) on a ground plane at z = 0, not welded");
   cmd->add_option("--tolerance", o->tolerance, "Largest deviation from FK that passes, m and rad")
@@ -109,7 +111,7 @@ CommandAction addSimCommand(CLI::App& app) {
       ->check(positiveNumber());
   cmd->add_flag("--json", o->json, "Print JSON");
   return [o] {
-    const BaseSpec base = parseBase(o->base, false);
+    const BaseSpec base = parseBase(o->base, true);
     const robot::Model model = loadRobot(o->robot);
     const Eigen::VectorXd q = parseQpos(o->qpos, model);
     model.checkConfiguration(q);
@@ -119,6 +121,7 @@ CommandAction addSimCommand(CLI::App& app) {
     config.X_WR = base.X_WR;
     config.fixed_base = !o->floating;
     config.ground.enabled = o->floating;
+    if (base.automatic) config.X_WR = sim::liftOntoGround(model, config);
     sim::World world(model, config);
     for (const std::string& w : world.warnings()) std::cerr << "warning: " << w << "\n";
     const int steps = o->steps > 0 ? o->steps : defaultSteps(model, q, config.timestep);

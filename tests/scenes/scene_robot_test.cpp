@@ -75,3 +75,24 @@ TEST_CASE("a scene with strict: true refuses a robot the loader has a warning fo
   CHECK_THAT(r.scenes[0].error, Contains("material 'nope' is not defined"));
   CHECK(r.exitCode() == 2);
 }
+
+TEST_CASE("a scene's base: auto lifts a robot onto the ground before its cases run", "[scenes][robot]") {
+  Folder f;
+  f.write("robot/crate.urdf",
+          "<robot name=\"crate\"><link name=\"crate\"><inertial><mass value=\"2\"/><inertia ixx=\"0.05\" "
+          "iyy=\"0.05\" izz=\"0.05\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial><collision><geometry><box "
+          "size=\"0.4 0.4 0.4\"/></geometry></collision></link></robot>\n");
+  const std::string file = f.write("s.yaml", "name: s\nrobot:\n  urdf: robot/crate.urdf\n  base: auto\n"
+                                             "  fixed_base: false\nworld:\n  ground: {height: 0.1}\ncases:\n"
+                                             "  - name: rest\n    set: []\n    steps: 60\n    log_every: 60\n");
+  CHECK(scenes::loadSceneFile(file).base_auto);
+  scenes::BatchOptions options;
+  options.out_dir = f.path + "/out";
+  const scenes::BatchReport r = scenes::runBatch({{file, ""}}, options);
+  REQUIRE(r.scenes.size() == 1);
+  INFO(r.scenes[0].error);
+  REQUIRE(r.scenes[0].status == scenes::SceneStatus::Passed);
+  const std::string log = scene_test::readText(f.path + "/out/s/poses.jsonl");
+  const auto last = nlohmann::json::parse(log.substr(log.rfind('\n', log.size() - 2) + 1));  // the last row
+  CHECK(double(last["position"][2]) == Approx(0.3).margin(0.005));  // resting on the ground at 0.1
+}

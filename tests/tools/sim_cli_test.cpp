@@ -78,3 +78,18 @@ TEST_CASE("sim --floating-base drops the robot from --base onto the ground and c
   const nlohmann::json fixed = simJson({"--robot", crate, "--base", "1,2,0.5"});
   CHECK(double(fixed["links"][0]["position"][2]) == Approx(0.5).margin(1e-12));
 }
+
+TEST_CASE("sim --base auto puts the robot's lowest collision point on the ground", "[tools][sim]") {
+  TempDir dir;
+  // a crate whose collision box hangs 0.3 m below its link frame
+  const std::string crate = dir.write(
+      "low.urdf",
+      "<robot name=\"low\"><link name=\"crate\"><inertial><mass value=\"2\"/><inertia ixx=\"0.05\" iyy=\"0.05\" "
+      "izz=\"0.05\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial><collision><origin xyz=\"0 0 -0.3\"/><geometry>"
+      "<box size=\"0.4 0.4 0.4\"/></geometry></collision></link></robot>\n");
+  const nlohmann::json fixed = simJson({"--robot", crate, "--base", "auto"});
+  CHECK(double(fixed["links"][0]["position"][2]) == Approx(0.5).margin(1e-9));
+  const nlohmann::json dropped = simJson({"--robot", crate, "--base", "auto", "--floating-base"});
+  CHECK(dropped["passed"] == true);
+  CHECK(double(dropped["links"][0]["position"][2]) == Approx(0.5).margin(0.005));
+}
