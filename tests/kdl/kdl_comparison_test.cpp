@@ -24,7 +24,7 @@ constexpr double kTolerance = 1e-12;
 struct KdlLink {
   int link = -1;
   KDL::Chain chain;
-  std::vector<int> q_index;  // per KDL joint of the chain
+  std::vector<int> joint;  // per KDL joint of the chain: our joint (a mimic joint's value follows its leader's q)
 };
 
 struct Worst {
@@ -46,9 +46,9 @@ Worst compareWithKdl(const std::string& urdf, const std::string& source) {
       if (s.getJoint().getType() == KDL::Joint::None) continue;
       const int j = model.findJoint(s.getJoint().getName());
       REQUIRE(j >= 0);
-      k.q_index.push_back(model.joints()[j].q_index);
+      k.joint.push_back(j);
     }
-    REQUIRE(static_cast<int>(k.q_index.size()) == static_cast<int>(k.chain.getNrOfJoints()));
+    REQUIRE(static_cast<int>(k.joint.size()) == static_cast<int>(k.chain.getNrOfJoints()));
     links.push_back(std::move(k));
   }
 
@@ -61,7 +61,8 @@ Worst compareWithKdl(const std::string& urdf, const std::string& source) {
     robot::updateKinematics(model, q, data);
     for (const KdlLink& k : links) {
       KDL::JntArray qk(k.chain.getNrOfJoints());
-      for (size_t i = 0; i < k.q_index.size(); ++i) qk(static_cast<unsigned>(i)) = q[k.q_index[i]];
+      // KDL reads mimic joints as joints of their own: given the expanded q, every joint's value
+      for (size_t i = 0; i < k.joint.size(); ++i) qk(static_cast<unsigned>(i)) = model.joints()[k.joint[i]].valueAt(q);
       KDL::Frame F;
       REQUIRE(KDL::ChainFkSolverPos_recursive(k.chain).JntToCart(qk, F) >= 0);
       const robot::Pose& X = data.kinematics.X_WL[k.link];
@@ -74,8 +75,10 @@ Worst compareWithKdl(const std::string& urdf, const std::string& source) {
       KDL::Jacobian jac(k.chain.getNrOfJoints());
       REQUIRE(KDL::ChainJntToJacSolver(k.chain).JntToJac(qk, jac) >= 0);
       robot::Matrix6Xd tip = robot::Matrix6Xd::Zero(6, model.dof());
-      for (size_t i = 0; i < k.q_index.size(); ++i)
-        for (int r = 0; r < 6; ++r) tip(r, k.q_index[i]) += jac(static_cast<unsigned>(r), static_cast<unsigned>(i));
+      for (size_t i = 0; i < k.joint.size(); ++i) {
+        const robot::Joint& j = model.joints()[k.joint[i]];
+        for (int r = 0; r < 6; ++r) tip(r, j.q_index) += j.q_scale * jac(static_cast<unsigned>(r), static_cast<unsigned>(i));
+      }
       robot::Matrix6Xd space(6, model.dof()), body(6, model.dof());
       for (int c = 0; c < model.dof(); ++c) {
         const Eigen::Vector3d v = tip.col(c).head<3>(), w = tip.col(c).tail<3>();
@@ -165,4 +168,23 @@ TEST_CASE("forward kinematics and jacobians of quarter-turn joint origins with n
           "configurations",
           "[kdl][kinematics][jacobian]") {
   checkUrdf("quarter_turns", quarterTurnUrdf());
+}
+
+TEST_CASE("forward kinematics and jacobians of mimic joints match KDL on the expanded q at 1000 configurations",
+          "[kdl][kinematics][jacobian][mimic]") {
+  // a two-finger gripper on a wrist: the right finger mimics the left (-1, +0.01), a tip mimics the right (2, 0.1)
+  checkUrdf("mimic_gripper", R"(<robot name="mimic_gripper">
+  <link name="base"/><link name="arm"/><link name="left"/><link name="right"/><link name="tip"/>
+  <joint name="shoulder" type="revolute"><parent link="base"/><child link="arm"/><origin xyz="0 0 0.5" rpy="0.1 0.2 0"/>
+    <axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="10" velocity="2"/></joint>
+  <joint name="left_slide" type="prismatic"><parent link="arm"/><child link="left"/><origin xyz="0.3 0.05 0"/>
+    <axis xyz="0 1 0"/><limit lower="0" upper="0.04" effort="10" velocity="0.2"/></joint>
+  <joint name="right_slide" type="prismatic"><parent link="arm"/><child link="right"/><origin xyz="0.3 -0.05 0"/>
+    <axis xyz="0 1 0"/><limit lower="-0.04" upper="0.01" effort="10" velocity="0.2"/>
+    <mimic joint="left_slide" multiplier="-1" offset="0.01"/></joint>
+  <joint name="tip_turn" type="revolute"><parent link="right"/><child link="tip"/><origin xyz="0.05 0 0" rpy="0 0.3 0"/>
+    <axis xyz="1 0 0"/><limit lower="-3" upper="3" effort="10" velocity="2"/>
+    <mimic joint="right_slide" multiplier="2" offset="0.1"/></joint>
+</robot>
+)");
 }
