@@ -29,7 +29,9 @@ if(TARGET robosandbox)
 endif()
 
 if(TARGET robosandbox::render AND TARGET robosandbox)
-  robosandbox_add_test(render_tests render robosandbox::render robosandbox::scenes nlohmann_json::nlohmann_json)
+  find_package(JPEG REQUIRED)  # the texture tests write a JPEG
+  robosandbox_add_test(render_tests render robosandbox::render robosandbox::scenes nlohmann_json::nlohmann_json
+    JPEG::JPEG)
   target_sources(render_tests PRIVATE tools/cli_runner.cpp ${PROJECT_SOURCE_DIR}/tools/fig1.cpp)
   target_sources(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/scene_snapshots.cpp)
   add_dependencies(render_tests robosandbox)

@@ -6,6 +6,7 @@ pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
 find_package(Threads REQUIRED)
+find_package(JPEG REQUIRED)  # mesh textures
 
 add_library(robosandbox_render STATIC
   camera.cpp
@@ -13,6 +14,7 @@ add_library(robosandbox_render STATIC
   framing.cpp
   primitive_mesh.cpp
   mesh_file.cpp
+  texture_image.cpp
   gl_context.cpp
   gl_program.cpp
   shaders.cpp
@@ -39,6 +41,6 @@ add_library(robosandbox_render STATIC
 )
 add_library(robosandbox::render ALIAS robosandbox_render)
 target_link_libraries(robosandbox_render PUBLIC robosandbox::robot
-  PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG PkgConfig::ASSIMP PkgConfig::ZLIB Threads::Threads)
+  PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG PkgConfig::ASSIMP PkgConfig::ZLIB JPEG::JPEG Threads::Threads)
 target_compile_definitions(robosandbox_render PRIVATE GL_GLEXT_PROTOTYPES)
 robosandbox_warnings(robosandbox_render)

@@ -6,11 +6,15 @@ GpuMesh uploadMesh(const TriangleMesh& m) {
   GpuMesh g;
   g.count = static_cast<GLsizei>(m.indices.size());
   g.closed = m.closed;
+  // position, normal and (for a textured mesh) texture coordinates, interleaved
+  const bool uvs = !m.uvs.empty() && m.uvs.size() == m.positions.size();
+  const int stride = uvs ? 8 : 6;
   std::vector<float> interleaved;
-  interleaved.reserve(m.positions.size() * 6);
+  interleaved.reserve(m.positions.size() * stride);
   for (size_t i = 0; i < m.positions.size(); ++i) {
     interleaved.insert(interleaved.end(), m.positions[i].data(), m.positions[i].data() + 3);
     interleaved.insert(interleaved.end(), m.normals[i].data(), m.normals[i].data() + 3);
+    if (uvs) interleaved.insert(interleaved.end(), m.uvs[i].data(), m.uvs[i].data() + 2);
   }
   glGenVertexArrays(1, &g.vao);
   glBindVertexArray(g.vao);
@@ -22,10 +26,15 @@ GpuMesh uploadMesh(const TriangleMesh& m) {
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)),
                m.indices.data(), GL_STATIC_DRAW);
+  const GLsizei bytes = static_cast<GLsizei>(stride * sizeof(float));
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, bytes, nullptr);
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, bytes, reinterpret_cast<void*>(3 * sizeof(float)));
+  if (uvs) {
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, bytes, reinterpret_cast<void*>(6 * sizeof(float)));
+  }
   glBindVertexArray(0);
   return g;
 }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <filesystem>
 #include <fstream>
@@ -22,6 +23,39 @@ std::string lowerExtension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext.empty() ? ext : ext.substr(1);
+}
+
+// The side files of a mesh (an OBJ's .mtl, textures): inside the mesh's folder only, relative names from there.
+class FolderIo : public Assimp::DefaultIOSystem {
+ public:
+  explicit FolderIo(fs::path folder) : folder_(std::move(folder)) {}
+  /// The file `name` stands for, or "" when it lies outside the folder or is no regular file of a sane size.
+  std::string resolve(const std::string& name) const {
+    if (name.empty()) return "";
+    fs::path p(name);
+    if (p.is_relative()) p = folder_ / p;
+    std::error_code ec;
+    p = fs::weakly_canonical(p, ec);
+    if (ec) return "";
+    const std::string s = p.string(), f = folder_.string() + "/";
+    if (s.compare(0, f.size(), f) != 0 || !fs::is_regular_file(p, ec) || fs::file_size(p, ec) > kMaxMeshFileBytes)
+      return "";
+    return s;
+  }
+  bool Exists(const char* file) const override { return !resolve(file).empty(); }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    const std::string p = resolve(file);
+    if (p.empty() || std::string(mode).find_first_of("wa+") != std::string::npos) return nullptr;
+    return DefaultIOSystem::Open(p.c_str(), mode);
+  }
+
+ private:
+  fs::path folder_;
+};
+
+bool isImage(const std::string& path) {
+  const std::string ext = lowerExtension(path);
+  return ext == "png" || ext == "jpg" || ext == "jpeg";
 }
 
 }  // namespace
@@ -55,8 +89,12 @@ std::vector<MeshPart> loadMeshParts(const std::string& path, const Eigen::Vector
   if (!in && !in.eof()) throw RenderError("mesh " + path + ": cannot read");
   if (bytes.empty()) throw RenderError("mesh " + path + ": not a mesh (empty file)");
 
-  // from memory, so that the importer opens no other file (no .mtl, no textures)
+  // from memory; the side files it names through FolderIo, which keeps them inside the mesh's folder
   Assimp::Importer importer;
+  std::error_code cec;
+  const fs::path folder = fs::weakly_canonical(fs::absolute(path), cec).parent_path();
+  auto* io = new FolderIo(folder);  // the importer owns it
+  importer.SetIOHandler(io);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenNormals |
@@ -97,15 +135,24 @@ std::vector<MeshPart> loadMeshParts(const std::string& path, const Eigen::Vector
           std::string(name.C_Str()) != AI_DEFAULT_MATERIAL_NAME &&
           material->Get(AI_MATKEY_COLOR_DIFFUSE, diffuse) == AI_SUCCESS)
         parts.back().diffuse = Eigen::Vector3d(diffuse.r, diffuse.g, diffuse.b).cwiseMax(0.0).cwiseMin(1.0);
+      aiString texture;
+      if (material && material->GetTexture(aiTextureType_DIFFUSE, 0, &texture) == AI_SUCCESS &&
+          texture.C_Str()[0] != '*' && isImage(texture.C_Str()))  // "*N": embedded, not read
+        parts.back().texture = io->resolve(texture.C_Str());
     }
-    TriangleMesh& m = parts[static_cast<size_t>(pi)].mesh;
+    MeshPart& part = parts[static_cast<size_t>(pi)];
+    TriangleMesh& m = part.mesh;
     const auto base = static_cast<std::uint32_t>(m.positions.size());
+    const bool uvs = !part.texture.empty() && mesh->HasTextureCoords(0);
+    if (!part.texture.empty() && (!uvs || m.uvs.size() != m.positions.size()))
+      part.texture.clear(), m.uvs.clear();  // a textured part needs coordinates on every vertex
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D& p = mesh->mVertices[v];
       const aiVector3D& n = mesh->mNormals[v];
       m.positions.push_back(Eigen::Vector3d(p.x, p.y, p.z).cwiseProduct(scale).cast<float>());
       Eigen::Vector3d nn = Eigen::Vector3d(n.x, n.y, n.z).cwiseProduct(inv);
       m.normals.push_back((nn.norm() > 0 ? nn.normalized() : Eigen::Vector3d::UnitZ()).cast<float>());
+      if (!part.texture.empty()) m.uvs.emplace_back(mesh->mTextureCoords[0][v].x, mesh->mTextureCoords[0][v].y);
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
@@ -135,6 +182,7 @@ TriangleMesh loadMeshFile(const std::string& path, const Eigen::Vector3d& scale)
     m.normals.insert(m.normals.end(), p.normals.begin(), p.normals.end());
     for (std::uint32_t index : p.indices) m.indices.push_back(base + index);
   }
+  m.uvs.clear();  // one untextured mesh
   return m;
 }
 

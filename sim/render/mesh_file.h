@@ -31,16 +31,19 @@ struct MeshPart {
   TriangleMesh mesh;
   std::optional<Eigen::Vector3d> diffuse;  ///< the material's diffuse colour, each channel in [0, 1]; none for
                                            ///< a file that names no material of its own (STL, OBJ without .mtl)
+  std::string texture;  ///< the material's diffuse texture image (PNG or JPEG), absolute; "" for none (the mesh
+                        ///< then has no uvs either)
 };
 
 /// Reads the mesh file at `path` as loadMeshFile does, one part per material, with each material's diffuse colour
-/// (Collada files carry theirs; other files' parts have none).
+/// and texture: Collada files carry their materials, OBJ files name a .mtl; the files they name (the .mtl, the
+/// images) are read only from the mesh's own folder and below.
 /// @throws RenderError as loadMeshFile does.
 std::vector<MeshPart> loadMeshParts(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
 
 /// Reads the triangles of the mesh file at `path` (.stl, .obj or .dae, at most kMaxMeshFileBytes) in its own
 /// frame, coordinates multiplied per axis by `scale`; normals from the file, else generated per face.
-/// Reads that one file only (no material or texture files).
+/// Reads no texture; an OBJ's .mtl only from the mesh's folder and below.
 /// @throws RenderError naming the path: an unsupported extension, a file that is not a mesh or has no triangles.
 TriangleMesh loadMeshFile(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
 

@@ -15,6 +15,7 @@ struct TriangleMesh {
   std::vector<Eigen::Vector3f> positions;  ///< vertex positions, metres
   std::vector<Eigen::Vector3f> normals;    ///< unit vertex normals, one per position
   std::vector<std::uint32_t> indices;      ///< three per triangle, counter-clockwise seen from outside
+  std::vector<Eigen::Vector2f> uvs;        ///< texture coordinates, one per position, or none
   bool closed = true;  ///< true when the surface is closed and consistently wound (back faces may be culled)
 
   /// The number of triangles.

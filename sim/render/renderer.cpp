@@ -7,12 +7,15 @@
 #include <limits>
 
 #include "sim/render/mesh_file.h"
+#include "sim/render/texture_image.h"
 #include "sim/render/render_error.h"
 #include "sim/render/renderer_impl.h"
 #include "sim/render/shaders.h"
 
 namespace sim::render {
 namespace {
+
+constexpr GLint kMeshTextureUnit = 3;  // after the colour pass's shadow map, samples and backdrop (0 to 2)
 
 // colours for links whose visuals carry none: muted, distinct, pleasant on the grey ground
 const std::array<Eigen::Vector3d, 8> kPalette = {{{0.90, 0.49, 0.20},
@@ -107,12 +110,34 @@ void Renderer::Impl::addShape(int body, const robot::Pose& X_BG, const robot::Ge
 void Renderer::Impl::addMeshParts(int body, const robot::Pose& X_BG, const robot::Geometry& mesh,
                                   const Eigen::Vector3d& fallback) {
   for (const MeshPart& part : loadMeshParts(meshFileOf(mesh, options.robot_folder), mesh.mesh_scale))
-    addTriangles(body, X_BG, part.mesh, part.diffuse.value_or(fallback));
+    addTriangles(body, X_BG, part.mesh, part.diffuse.value_or(fallback),
+                 part.texture.empty() ? 0 : textureOf(part.texture));
+}
+
+GLuint Renderer::Impl::textureOf(const std::string& path) {
+  const auto it = textures.find(path);
+  if (it != textures.end()) return it->second;
+  const RgbImage image = readTextureImage(path);
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, image.width, image.height, 0, GL_RGB, GL_UNSIGNED_BYTE, image.pixels.data());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  textures.emplace(path, t);
+  return t;
 }
 
 void Renderer::Impl::addTriangles(int body, const robot::Pose& X_BG, const TriangleMesh& tm,
-                                  const Eigen::Vector3d& colour) {
+                                  const Eigen::Vector3d& colour, GLuint texture) {
   DrawShape d;
+  d.texture = texture;
   d.body = body;
   d.X_BG = X_BG;
   d.mesh = static_cast<int>(meshes.size());
@@ -135,6 +160,11 @@ void Renderer::Impl::worldCorners(std::vector<Eigen::Vector3d>& out) const {
 void Renderer::Impl::drawShapes(const GlProgram& p, bool labels) {
   const GLint world_from_shape = p.uniform("u_world_from_shape"), normal = p.uniform("u_normal_to_world");
   const GLint colour = p.uniform("u_colour"), label_id = p.uniform("u_label");
+  const GLint textured = p.uniform("u_textured");
+  if (textured >= 0) {
+    glUniform1i(p.uniform("u_texture"), kMeshTextureUnit);
+    glActiveTexture(GL_TEXTURE0 + kMeshTextureUnit);
+  }
   bool culling = false;
   for (size_t i = 0; i < shapes.size(); ++i) {
     const DrawShape& s = shapes[i];
@@ -149,10 +179,18 @@ void Renderer::Impl::drawShapes(const GlProgram& p, bool labels) {
     setUniform(world_from_shape, X_WG[i]);
     if (normal >= 0) setUniform(normal, Eigen::Matrix3d(X_WG[i].block<3, 3>(0, 0)));
     if (colour >= 0) setUniform(colour, s.colour);
+    if (textured >= 0) {
+      glUniform1i(textured, s.texture != 0);
+      if (s.texture) glBindTexture(GL_TEXTURE_2D, s.texture);
+    }
     if (labels) glUniform1ui(label_id, static_cast<GLuint>(s.body + 1));
     drawMesh(g, 0, g.count);
   }
   glDisable(GL_CULL_FACE);
+  if (textured >= 0) {
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE0);
+  }
 }
 
 Renderer::Renderer(const robot::Model& model, const RenderOptions& options) : Renderer(model, {}, options) {}
@@ -198,6 +236,7 @@ Renderer::~Renderer() {
   }
   m.targets.release();
   for (GpuMesh& g : m.meshes) releaseMesh(g);
+  for (auto& [path, t] : m.textures) glDeleteTextures(1, &t);
   m.backdrop.release();
   m.backdrops.release();
   if (m.empty_vao) glDeleteVertexArrays(1, &m.empty_vao);

@@ -7,7 +7,9 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "sim/render/backdrop.h"
@@ -28,6 +30,7 @@ struct DrawShape {
   robot::Pose X_BG;                       ///< the shape frame G in the body frame
   int mesh = 0;                           ///< index into Renderer::Impl::meshes
   Eigen::Vector3d colour;                 ///< linear RGB in [0, 1]
+  GLuint texture = 0;                     ///< a texture that gives the colour instead (its mesh has uvs), or 0
   Eigen::Vector3d local_min, local_max;   ///< bounds in G, metres
 };
 
@@ -39,6 +42,7 @@ struct Renderer::Impl {
   std::vector<PropDef> props;
   std::vector<GpuMesh> meshes;
   std::vector<DrawShape> shapes;
+  std::map<std::string, GLuint> textures;  // mesh texture images by file, each uploaded once
   std::size_t triangles = 0;
   RenderTargets targets;
   Backdrop backdrop;
@@ -61,8 +65,11 @@ struct Renderer::Impl {
   void addShape(int body, const robot::Pose& X_BG, const robot::Geometry& geometry, const Eigen::Vector3d& colour);
   // a mesh file's parts in their materials' colours, `fallback` for parts without one
   void addMeshParts(int body, const robot::Pose& X_BG, const robot::Geometry& mesh, const Eigen::Vector3d& fallback);
-  // uploads triangles as one shape of `body`
-  void addTriangles(int body, const robot::Pose& X_BG, const TriangleMesh& tm, const Eigen::Vector3d& colour);
+  // uploads triangles as one shape of `body`, coloured by `texture` when it is not 0
+  void addTriangles(int body, const robot::Pose& X_BG, const TriangleMesh& tm, const Eigen::Vector3d& colour,
+                    GLuint texture = 0);
+  // the texture of the image file at `path`, uploaded on first use (mipmapped, repeating)
+  GLuint textureOf(const std::string& path);
   /// Appends the corners of every shape's bounding box at X_WG to `out` (world, metres).
   void worldCorners(std::vector<Eigen::Vector3d>& out) const;
   /// Draws every shape with `p` bound; `labels` also sets u_label.

@@ -5,6 +5,7 @@ namespace sim::render::shaders {
 const char* const kSceneVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_uv;  // (0, 0) for meshes without texture coordinates
 uniform mat4 u_world_from_shape;
 uniform mat3 u_normal_to_world;
 uniform mat4 u_clip_from_world;
@@ -14,7 +15,9 @@ uniform float u_clip_height;      // world z below which the shapes are cut off 
 out vec3 v_world;
 out vec3 v_normal;
 out vec3 v_light;
+out vec2 v_uv;
 void main() {
+  v_uv = a_uv;
   vec4 w = u_world_from_shape * vec4(a_position, 1.0);
   v_world = w.xyz;
   v_normal = u_normal_to_world * a_normal;
@@ -29,7 +32,10 @@ const char* const kSceneFragment = R"(#version 330 core
 in vec3 v_world;
 in vec3 v_normal;
 in vec3 v_light;
+in vec2 v_uv;
 uniform vec3 u_colour;
+uniform bool u_textured;      // the colour comes from u_texture at v_uv (image rows top first)
+uniform sampler2D u_texture;
 uniform vec3 u_eye;
 uniform vec3 u_to_light;
 #if SHADOWS
@@ -52,7 +58,8 @@ void main() {
   float spec = diffuse > 0.0 ? s32 * s8 : 0.0;
   vec3 ambient = mix(vec3(0.30, 0.29, 0.28), vec3(0.42, 0.45, 0.50), 0.5 + 0.5 * n.z);
   vec3 light = vec3(1.0, 0.98, 0.94) * shadow;
-  vec3 colour = u_colour * (ambient + 0.72 * diffuse * light) + 0.35 * spec * light;
+  vec3 base = u_textured ? texture(u_texture, vec2(v_uv.x, 1.0 - v_uv.y)).rgb : u_colour;
+  vec3 colour = base * (ambient + 0.72 * diffuse * light) + 0.35 * spec * light;
   o_colour = vec4(min(colour, vec3(1.0)), 1.0);
 }
 )";

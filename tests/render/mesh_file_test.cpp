@@ -1,11 +1,18 @@
 // Mesh visuals: file names resolved against the robot's folder as ROS resolves them, and real mesh files only.
+#include <cstddef>
+#include <cstdio>
+#include <jpeglib.h>
+
 #include <catch2/catch.hpp>
+#include <array>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 #include "../tools/cli_runner.h"
 #include "sim/render/mesh_file.h"
 #include "sim/render/png_codec.h"
+#include "sim/render/texture_image.h"
 #include "sim/render/render_error.h"
 #include "sim/render/renderer.h"
 
@@ -222,4 +229,112 @@ TEST_CASE("render draws a mesh without a URDF colour in its materials' colours, 
   const auto [red_g, blue_g] = draw("<material name=\"green\"><color rgba=\"0.1 0.8 0.1 1\"/></material>");
   CHECK(red_g == 0);
   CHECK(blue_g == 0);
+}
+
+
+namespace {
+
+// a 2 m x 2 m square in z = 0 with texture coordinates, its material in quad.mtl naming `image`
+void writeTexturedQuad(const std::string& dir, const std::string& image) {
+  std::ofstream(dir + "/quad.obj") << "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+                                      "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nusemtl skin\n"
+                                      "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n";
+  std::ofstream(dir + "/quad.mtl") << "newmtl skin\nKd 0.5 0.5 0.5\nmap_Kd " << image << "\n";
+}
+
+// a 2 x 1 image: red on the left, blue on the right
+std::string redBluePng() {
+  render::RgbImage img;
+  img.resize(2, 1);
+  img.pixels = {230, 20, 20, 20, 20, 230};
+  return render::encodePng(img);
+}
+
+// a 16 x 16 JPEG of one green
+std::string greenJpeg() {
+  jpeg_compress_struct info{};
+  jpeg_error_mgr err{};
+  info.err = jpeg_std_error(&err);
+  jpeg_create_compress(&info);
+  unsigned char* out = nullptr;
+  unsigned long size = 0;
+  jpeg_mem_dest(&info, &out, &size);
+  info.image_width = 16;
+  info.image_height = 16;
+  info.input_components = 3;
+  info.in_color_space = JCS_RGB;
+  jpeg_set_defaults(&info);
+  jpeg_start_compress(&info, TRUE);
+  std::vector<unsigned char> row(16 * 3);
+  for (int x = 0; x < 16; ++x) row[3 * x] = 20, row[3 * x + 1] = 210, row[3 * x + 2] = 20;
+  while (info.next_scanline < 16) {
+    JSAMPROW r = row.data();
+    jpeg_write_scanlines(&info, &r, 1);
+  }
+  jpeg_finish_compress(&info);
+  jpeg_destroy_compress(&info);
+  std::string bytes(reinterpret_cast<char*>(out), size);
+  std::free(out);
+  return bytes;
+}
+
+// pixels whose red, green or blue channel clearly dominates, in an RGB PNG
+std::array<int, 3> dominant(const render::DecodedPng& png) {
+  std::array<int, 3> n{0, 0, 0};
+  for (int y = 0; y < png.height; ++y)
+    for (int x = 0; x < png.width; ++x)
+      for (int c = 0; c < 3; ++c)
+        n[c] += png.at(x, y, c) > 150 && png.at(x, y, (c + 1) % 3) < 90 && png.at(x, y, (c + 2) % 3) < 90;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("an OBJ's .mtl texture is read from the mesh's folder with its coordinates, PNG or JPEG", "[render]") {
+  RobotFolder r;
+  const std::string dir = r.urdf_dir + "/meshes";
+  std::ofstream(dir + "/skin.png", std::ios::binary) << redBluePng();
+  writeTexturedQuad(dir, "skin.png");
+  const auto parts = render::loadMeshParts(dir + "/quad.obj");
+  REQUIRE(parts.size() == 1);
+  CHECK(parts[0].texture == fs::canonical(dir + "/skin.png").string());
+  CHECK(parts[0].mesh.uvs.size() == parts[0].mesh.positions.size());
+  // a texture outside the mesh's folder is not read
+  writeTexturedQuad(dir, "../../../outside.png");
+  std::ofstream(r.tmp.path() + "/outside.png", std::ios::binary) << redBluePng();
+  CHECK(render::loadMeshParts(dir + "/quad.obj")[0].texture.empty());
+  CHECK(render::loadMeshParts(dir + "/quad.obj")[0].mesh.uvs.empty());
+  std::ofstream(dir + "/skin.jpg", std::ios::binary) << greenJpeg();
+  const render::RgbImage green = render::readTextureImage(dir + "/skin.jpg");
+  CHECK(green.width == 16);
+  CHECK(std::abs(int(green.pixels[1]) - 210) < 8);
+  std::ofstream(dir + "/bad.png", std::ios::binary) << "not an image";
+  CHECK_THROWS_WITH(render::readTextureImage(dir + "/bad.png"), Contains("not a PNG or JPEG image"));
+}
+
+TEST_CASE("render draws a textured mesh in its texture's colours", "[render][cli]") {
+  RobotFolder r;
+  const std::string dir = r.urdf_dir + "/meshes";
+  const std::string urdf = r.urdf_dir + "/quad.urdf";
+  std::ofstream(urdf) << "<robot name=\"quad\"><link name=\"a\"><visual><origin xyz=\"0 0 0.5\"/><geometry>"
+                         "<mesh filename=\"meshes/quad.obj\"/></geometry></visual></link></robot>\n";
+  const auto draw = [&] {
+    const std::string out = r.tmp.path() + "/quad.png";
+    const auto res = tools_test::runCli({"render", "--robot", urdf, "--out", out, "--camera-position", "0,0,4",
+                                         "--look-at", "0,0.01,0.5", "--no-shadows"});
+    INFO(res.err);
+    REQUIRE(res.exit_code == 0);
+    return dominant(render::decodePng(tools_test::readFile(out)));
+  };
+  std::ofstream(dir + "/skin.png", std::ios::binary) << redBluePng();
+  writeTexturedQuad(dir, "skin.png");
+  const auto rb = draw();
+  CHECK(rb[0] > 20000);
+  CHECK(rb[2] > 20000);
+  CHECK(rb[1] == 0);
+  std::ofstream(dir + "/skin.jpg", std::ios::binary) << greenJpeg();
+  writeTexturedQuad(dir, "skin.jpg");
+  const auto g = draw();
+  CHECK(g[1] > 50000);
+  CHECK(g[0] == 0);
 }
