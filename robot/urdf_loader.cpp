@@ -290,7 +290,11 @@ LinkDef linkOf(const ScannedLink& sl, const urdf::ModelInterface& m, LinkLines& 
   return def;
 }
 
-JointDef jointOf(const ScannedJoint& sj, const urdf::ModelInterface& m, const UrdfScan& scan, const UrdfErrors& err) {
+// `planar` is set for a planar joint, returned as a fixed joint with its axis (the plane's normal) for
+// expandPlanarJoints.
+JointDef jointOf(const ScannedJoint& sj, const urdf::ModelInterface& m, const UrdfScan& scan, const UrdfErrors& err,
+                 bool& planar) {
+  planar = false;
   const int line = sj.line;
   const std::string where = "joint " + robot::quoted(sj.name);
   const urdf::JointConstSharedPtr j = m.getJoint(scan.hide(sj.name));
@@ -302,6 +306,7 @@ JointDef jointOf(const ScannedJoint& sj, const urdf::ModelInterface& m, const Ur
     case urdf::Joint::CONTINUOUS: def.type = JointType::Continuous; break;
     case urdf::Joint::PRISMATIC: def.type = JointType::Prismatic; break;
     case urdf::Joint::FIXED: def.type = JointType::Fixed; break;
+    case urdf::Joint::PLANAR: def.type = JointType::Fixed, planar = true; break;
     default: err.fail(line, where + ": type is not supported");
   }
   def.parent = sj.parent;
@@ -309,7 +314,7 @@ JointDef jointOf(const ScannedJoint& sj, const urdf::ModelInterface& m, const Ur
   def.X_PJ = poseOf(j->parent_to_joint_origin_transform);
   def.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
   // urdfdom leaves a fixed joint's axis at zero; a fixed joint keeps the default axis
-  if (def.type == JointType::Fixed && def.axis.isZero(0.0)) def.axis = Eigen::Vector3d::UnitX();
+  if (def.type == JointType::Fixed && !planar && def.axis.isZero(0.0)) def.axis = Eigen::Vector3d::UnitX();
   if (j->limits) {
     def.lower = j->limits->lower;
     def.upper = j->limits->upper;
@@ -320,6 +325,55 @@ JointDef jointOf(const ScannedJoint& sj, const urdf::ModelInterface& m, const Ur
   // a mimic joint follows its leader (Model::create resolves the name)
   if (j->mimic) def.mimic = Mimic{scan.restore(j->mimic->joint_name), j->mimic->multiplier, j->mimic->offset};
   return def;
+}
+
+// Each planar joint J (motion in the plane normal to its axis, 3 values: x, y, yaw) becomes three joints with
+// massless frames between them: J_x and J_y, prismatic along the plane's axes e1 and e2 (e1 the joint frame's x
+// axis made normal to the axis, else its y axis; e2 = axis x e1) within +-1e6 m, then J_yaw, continuous about
+// the axis. The links J_x_frame and J_y_frame are added.
+void expandPlanarJoints(ModelDef& def, const std::vector<size_t>& planar, Lines& lines, const UrdfErrors& err) {
+  constexpr double kTravel = 1e6;  // m: the plane's extent for the prismatic joints (a planar joint has no limit)
+  for (auto it = planar.rbegin(); it != planar.rend(); ++it) {
+    const JointDef p = def.joints[*it];
+    const int line = lines.joints[p.name];
+    const std::string where = "joint " + robot::quoted(p.name);
+    if (!p.axis.allFinite() || p.axis.norm() < 1e-12) err.fail(line, where + ": axis is zero");
+    const Eigen::Vector3d n = p.axis.normalized();
+    Eigen::Vector3d e1 = Eigen::Vector3d::UnitX() - n.x() * n;
+    if (e1.norm() < 0.5) e1 = Eigen::Vector3d::UnitY() - n.y() * n;
+    e1.normalize();
+    const Eigen::Vector3d e2 = n.cross(e1);
+    const std::string xf = p.name + "_x_frame", yf = p.name + "_y_frame";
+    for (const std::string& name : {xf, yf})
+      for (const LinkDef& l : def.links)
+        if (l.name == name) err.fail(line, where + ": planar, but link " + robot::quoted(name) + " exists already");
+    for (const std::string& name : {p.name + "_x", p.name + "_y", p.name + "_yaw"})
+      for (const JointDef& j : def.joints)
+        if (j.name == name) err.fail(line, where + ": planar, but joint " + robot::quoted(name) + " exists already");
+    const auto part = [&](const std::string& suffix, JointType type, const std::string& parent,
+                          const std::string& child, const Eigen::Vector3d& axis) {
+      JointDef j = p;
+      j.name = p.name + suffix;
+      j.type = type;
+      j.parent = parent;
+      j.child = child;
+      j.axis = axis;
+      j.lower = type == JointType::Prismatic ? -kTravel : 0.0;
+      j.upper = type == JointType::Prismatic ? kTravel : 0.0;
+      if (suffix != "_x") j.X_PJ = Pose::identity();
+      lines.joints[j.name] = line;
+      return j;
+    };
+    def.joints[*it] = part("_x", JointType::Prismatic, p.parent, xf, e1);
+    def.joints.insert(def.joints.begin() + static_cast<std::ptrdiff_t>(*it) + 1,
+                      {part("_y", JointType::Prismatic, xf, yf, e2), part("_yaw", JointType::Continuous, yf, p.child, n)});
+    for (const std::string& name : {xf, yf}) {
+      LinkDef l;
+      l.name = name;
+      def.links.push_back(l);
+      lines.links[name].link = line;
+    }
+  }
 }
 
 // The line of the element a Model::create message names ("link 'a' visual 1: ...", "joint 'j': ..."), or 0.
@@ -376,14 +430,18 @@ Model loadUrdfString(const std::string& xml, const std::string& source, const Ur
   Lines lines;
   def.name = scan.robotName();
   for (const ScannedLink& l : scan.links()) def.links.push_back(linkOf(l, m, lines.links[l.name], scan, options, err));
+  std::vector<size_t> planar;  // indices of planar joints in def.joints
   for (const ScannedJoint& j : scan.joints()) {
-    def.joints.push_back(jointOf(j, m, scan, err));
+    bool is_planar = false;
+    def.joints.push_back(jointOf(j, m, scan, err, is_planar));
+    if (is_planar) planar.push_back(def.joints.size() - 1);
     lines.joints[j.name] = j.line;
   }
   if (m.links_.size() != def.links.size() || m.joints_.size() != def.joints.size())
     err.fail(scan.robotLine(), "urdfdom found " + std::to_string(m.links_.size()) + " links and " +
                                    std::to_string(m.joints_.size()) + " joints, the file has " +
                                    std::to_string(def.links.size()) + " and " + std::to_string(def.joints.size()));
+  expandPlanarJoints(def, planar, lines, err);
   try {
     Model model = Model::create(std::move(def));
     if (warnings) warnings->insert(warnings->end(), found.begin(), found.end());

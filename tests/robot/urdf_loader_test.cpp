@@ -496,8 +496,9 @@ TEST_CASE("urdf loader rejects a joint whose parent link is missing", "[robot][u
 }
 
 TEST_CASE("urdf loader rejects an unsupported joint type", "[robot][urdf]") {
-  // (a floating joint from an empty root link is read as a free root: see urdf_warnings_test.cpp)
-  for (const char* type : {"floating", "planar"}) {
+  // (a floating joint from an empty root link is read as a free root: see urdf_warnings_test.cpp; planar joints
+  // are read as three joints: planar_joint_test.cpp)
+  for (const char* type : {"floating"}) {
     const std::string xml = "<robot name=\"r\"><link name=\"a\"><inertial><mass value=\"1\"/>" + std::string(kInertia) +
                             "</inertial></link><link name=\"b\"/>\n<joint name=\"x\" type=\"" +
                             std::string(type) + "\"><parent link=\"a\"/><child link=\"b\"/></joint></robot>";
