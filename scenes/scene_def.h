@@ -82,7 +82,7 @@ struct CaseDef {
 };
 
 /// The largest camera image width or height a scene may ask for, pixels. It is the renderer's limit,
-/// sim::render::kMaxImageSide in sim/render/camera.h, written again here because scenes/ does not depend on the
+/// render::kMaxImageSide in render/camera.h, written again here because scenes/ does not depend on the
 /// renderer (a separate library, loaded at run time by tools/); a test in tests/scenes fails if the two differ.
 inline constexpr int kMaxCameraImageSide = 8192;
 

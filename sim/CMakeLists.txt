@@ -11,4 +11,4 @@ add_library(robosandbox::sim ALIAS robosandbox_sim)
 target_link_libraries(robosandbox_sim PUBLIC robosandbox::robot PkgConfig::BULLET)
 robosandbox_warnings(robosandbox_sim)
 
-add_subdirectory(render)
+# rendering is its own target at the top level (render/), which knows nothing of Bullet

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "robot/urdf_loader.h"
-#include "sim/render/render_error.h"
+#include "render/render_error.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 #include "tools/render_module.h"
@@ -49,14 +49,14 @@ FileCheck checkFile(const std::string& path, const RobotSpec& spec) {
       const RenderModule* module = nullptr;
       try {
         module = &renderModule();
-      } catch (const sim::render::RenderError& e) {
+      } catch (const render::RenderError& e) {
         c.unchecked = e.what();
       }
       if (module) module->check_meshes(*c.model, fs::absolute(path).parent_path().string());
     }
   } catch (const robot::ModelError& e) {
     c.error = e.what();
-  } catch (const sim::render::RenderError& e) {
+  } catch (const render::RenderError& e) {
     c.error = path + ": " + e.what();
   }
   return c;

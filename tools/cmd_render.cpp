@@ -12,7 +12,7 @@
 
 #include "robot/collision_visuals.h"
 #include "scenes/atomic_file.h"
-#include "sim/render/camera.h"
+#include "render/camera.h"
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
@@ -22,7 +22,6 @@ namespace tools {
 namespace {
 
 namespace fs = std::filesystem;
-namespace render = sim::render;
 
 std::optional<Eigen::Vector3d> parsePoint(const std::string& text, const char* flag) {
   if (text.empty()) return std::nullopt;

@@ -10,7 +10,7 @@
 #include "robot/workspace.h"
 #include "robot/workspace_closed_form.h"
 #include "scenes/atomic_file.h"
-#include "sim/render/render_error.h"
+#include "render/render_error.h"
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
@@ -153,7 +153,7 @@ CommandAction addWorkspaceCommand(CLI::App& app) {
       try {
         const Eigen::VectorXd q_view = viewConfiguration(def.ranges);
         plots.push_back(renderModule().perspective_view(o->out, title, model, q_view, s));
-      } catch (const sim::render::RenderError& e) {
+      } catch (const render::RenderError& e) {
         notes.push_back(std::string("no 3-D view: ") + e.what());
       } catch (const plot::PlotError& e) {
         takeBack();

@@ -2,7 +2,7 @@
 
 #include "scenes/atomic_file.h"
 #include "scenes/qpos_format.h"
-#include "sim/render/figure.h"
+#include "render/figure.h"
 
 namespace tools {
 
@@ -10,9 +10,9 @@ std::vector<std::string> writeFig1(const robot::Model& model, const std::vector<
                                    const std::string& out_dir) {
   std::vector<std::string> captions;
   for (const Eigen::VectorXd& q : qs) captions.push_back("qpos " + scenes::formatQpos(q));
-  sim::render::FigureDef def;
+  render::FigureDef def;
   def.sheet.title = "Fig. 1: " + model.name() + " at its test configurations";
-  const sim::render::FigureImages fig = sim::render::renderFigure(model, qs, captions, def);
+  const render::FigureImages fig = render::renderFigure(model, qs, captions, def);
   const std::string dir = out_dir.empty() ? "." : out_dir;
   std::vector<std::string> written;
   for (size_t i = 0; i < fig.configuration_pngs.size(); ++i) {

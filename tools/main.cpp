@@ -9,7 +9,7 @@
 
 #include "robot/model.h"
 #include "scenes/atomic_file.h"
-#include "sim/render/render_error.h"
+#include "render/render_error.h"
 #include "sim/world.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
   } catch (const scenes::OutputError& e) {
     std::cerr << "robosandbox: error: " << e.what() << "\n";
     return 2;
-  } catch (const sim::render::RenderError& e) {
+  } catch (const render::RenderError& e) {
     std::cerr << "robosandbox: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

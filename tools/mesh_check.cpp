@@ -1,7 +1,7 @@
 #include "tools/mesh_check.h"
 
-#include "sim/render/mesh_file.h"
-#include "sim/render/render_error.h"
+#include "render/mesh_file.h"
+#include "render/render_error.h"
 
 namespace tools {
 
@@ -13,9 +13,9 @@ int checkMeshFiles(const robot::Model& model, const std::string& robot_folder) {
         const robot::Geometry& g = (*shapes)[i].geometry;
         if (g.type != robot::GeometryType::Mesh) continue;
         try {
-          sim::render::loadMeshFile(sim::render::meshFileOf(g, robot_folder), g.mesh_scale);
-        } catch (const sim::render::RenderError& e) {
-          throw sim::render::RenderError("link '" + link.name + "' " + kind + " " + std::to_string(i) + ": " +
+          render::loadMeshFile(render::meshFileOf(g, robot_folder), g.mesh_scale);
+        } catch (const render::RenderError& e) {
+          throw render::RenderError("link '" + link.name + "' " + kind + " " + std::to_string(i) + ": " +
                                          e.what());
         }
         ++read;
@@ -24,7 +24,7 @@ int checkMeshFiles(const robot::Model& model, const std::string& robot_folder) {
 }
 
 std::vector<Eigen::Vector3d> readMeshVertices(const std::string& path, const Eigen::Vector3d& scale) {
-  const sim::render::TriangleMesh mesh = sim::render::loadMeshFile(path, scale);
+  const render::TriangleMesh mesh = render::loadMeshFile(path, scale);
   std::vector<Eigen::Vector3d> out;
   out.reserve(mesh.positions.size());
   for (const Eigen::Vector3f& p : mesh.positions) out.push_back(p.cast<double>());

@@ -4,17 +4,16 @@
 
 #include "robot/kinematics.h"
 #include "scenes/atomic_file.h"
-#include "sim/render/camera_json.h"
-#include "sim/render/framing.h"
-#include "sim/render/label_preview.h"
-#include "sim/render/png_codec.h"
-#include "sim/render/process_heap.h"
-#include "sim/render/renderer.h"
+#include "render/camera_json.h"
+#include "render/framing.h"
+#include "render/label_preview.h"
+#include "render/png_codec.h"
+#include "render/process_heap.h"
+#include "render/renderer.h"
 #include "tools/render_job.h"
 
 namespace tools {
 
-namespace render = sim::render;
 
 std::vector<std::string> renderJob(const RenderJob& job) {
   const robot::Model& model = *job.model;

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "sim/render/render_error.h"
+#include "render/render_error.h"
 #include "tools/render_module.h"
 
 namespace tools {
@@ -17,7 +17,7 @@ constexpr const char* kModuleFile = "librobosandbox_render_module.so";
 std::string executableFolder() {
   char path[PATH_MAX];
   const ssize_t n = ::readlink("/proc/self/exe", path, sizeof path - 1);
-  if (n <= 0) throw sim::render::RenderError("cannot find the render module: /proc/self/exe is not readable");
+  if (n <= 0) throw render::RenderError("cannot find the render module: /proc/self/exe is not readable");
   path[n] = '\0';
   return std::filesystem::path(path).parent_path().string();
 }
@@ -26,10 +26,10 @@ const RenderModule& load() {
   const std::string file = executableFolder() + "/" + kModuleFile;
   // never closed: the snapshot handlers it makes run its code until the process ends
   void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle) throw sim::render::RenderError("cannot load the render module " + file + ": " + ::dlerror());
+  if (!handle) throw render::RenderError("cannot load the render module " + file + ": " + ::dlerror());
   using Entry = const RenderModule* (*)();
   const auto entry = reinterpret_cast<Entry>(::dlsym(handle, "robosandbox_render_module"));
-  if (!entry) throw sim::render::RenderError(file + ": not a render module (no robosandbox_render_module)");
+  if (!entry) throw render::RenderError(file + ": not a render module (no robosandbox_render_module)");
   return *entry();
 }
 

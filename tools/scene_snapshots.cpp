@@ -6,13 +6,13 @@
 #include "scenes/atomic_file.h"
 #include "scenes/scene_runner.h"
 #include "scenes/robot_source.h"
-#include "sim/render/png_codec.h"
-#include "sim/render/renderer.h"
+#include "render/png_codec.h"
+#include "render/renderer.h"
 
 namespace tools {
 
-std::vector<sim::render::PropDef> sceneProps(const scenes::SceneDef& scene) {
-  std::vector<sim::render::PropDef> props;
+std::vector<render::PropDef> sceneProps(const scenes::SceneDef& scene) {
+  std::vector<render::PropDef> props;
   for (const sim::RigidBodyDef& b : scene.bodies) props.push_back({b.name, b.geometry, b.rgba});
   return props;
 }
@@ -23,33 +23,33 @@ scenes::SnapshotFn makeSnapshotWriter(const scenes::SceneDef& scene, const robot
   std::vector<scenes::SceneCamera> cameras = scene.cameras;
   if (cameras.empty()) cameras.push_back(scenes::SceneCamera{});
   // the cameras are checked now, so that a bad one fails the scene before it runs
-  auto checked = std::make_shared<std::vector<std::pair<std::string, sim::render::Camera>>>();
+  auto checked = std::make_shared<std::vector<std::pair<std::string, render::Camera>>>();
   for (const scenes::SceneCamera& c : cameras) {
-    sim::render::CameraDef def;
+    render::CameraDef def;
     def.position = c.position;
     def.look_at = c.look_at;
     def.up = c.up;
     def.fov_y_deg = c.fov_deg;
     def.width = c.width;
     def.height = c.height;
-    checked->emplace_back(c.name, sim::render::Camera::create(def));
+    checked->emplace_back(c.name, render::Camera::create(def));
   }
-  auto renderer = std::make_shared<std::unique_ptr<sim::render::Renderer>>();
+  auto renderer = std::make_shared<std::unique_ptr<render::Renderer>>();
   const robot::Model* m = &model;
-  sim::render::RenderOptions options;
+  render::RenderOptions options;
   if (!scenes::isBuiltinRobot(scene.robot))
     options.robot_folder = std::filesystem::path(scene.robot).parent_path().string();
   if (scene.world.ground.enabled) options.ground_height = scene.world.ground.height;
-  auto props = std::make_shared<const std::vector<sim::render::PropDef>>(sceneProps(scene));
-  auto frame = std::make_shared<sim::render::Frame>();
+  auto props = std::make_shared<const std::vector<render::PropDef>>(sceneProps(scene));
+  auto frame = std::make_shared<render::Frame>();
   auto png = std::make_shared<std::string>();
   return [checked, renderer, m, folder, options, props, frame, png](const scenes::CaseDef& c, long step,
                                                                const std::vector<robot::Pose>& X_WL,
                                                                const std::vector<robot::Pose>& X_WB) {
-    if (!*renderer) *renderer = std::make_unique<sim::render::Renderer>(*m, *props, options);
+    if (!*renderer) *renderer = std::make_unique<render::Renderer>(*m, *props, options);
     for (const auto& [name, camera] : *checked) {
-      (*renderer)->render(X_WL, X_WB, camera, sim::render::RenderOutputs{}, *frame);
-      sim::render::encodePng(frame->colour, *png);
+      (*renderer)->render(X_WL, X_WB, camera, render::RenderOutputs{}, *frame);
+      render::encodePng(frame->colour, *png);
       scenes::writeFileAtomically(folder + "/" + scenes::snapshotFileName(c, step, name), *png);
     }
   };

@@ -6,13 +6,13 @@
 #include <vector>
 
 #include "scenes/scene_runner.h"
-#include "sim/render/prop.h"
+#include "render/prop.h"
 
 namespace tools {
 
 /// The scene's free bodies as the renderer's props, in the scene's order (the order of the poses the scene
 /// runner passes to a snapshot): name, shape and colour.
-std::vector<sim::render::PropDef> sceneProps(const scenes::SceneDef& scene);
+std::vector<render::PropDef> sceneProps(const scenes::SceneDef& scene);
 
 /// Makes the snapshot handler of one scene: each snapshot renders the robot and the free bodies at their poses
 /// from every camera of the scene (or one default camera) over the scene's ground height, and writes

@@ -5,8 +5,8 @@
 
 #include "robot/kinematics.h"
 #include "robot/pose.h"
-#include "sim/render/framing.h"
-#include "sim/render/renderer.h"
+#include "render/framing.h"
+#include "render/renderer.h"
 #include "tools/plot/chart.h"
 
 namespace tools {
@@ -119,7 +119,7 @@ std::string writeSideView(const std::string& dir, const std::string& title, cons
 
 std::string writePerspectiveView(const std::string& dir, const std::string& title, const robot::Model& model,
                                  const Eigen::VectorXd& q, const robot::WorkspaceSamples& s) {
-  namespace render = sim::render;
+  namespace render = render;
   render::RenderOptions options;
   options.ground = false;  // the workspace may reach below z = 0
   render::Renderer renderer(model, options);

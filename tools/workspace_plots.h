@@ -21,7 +21,7 @@ std::string writeTopView(const std::string& dir, const std::string& title, const
 std::string writeSideView(const std::string& dir, const std::string& title, const robot::WorkspaceSamples& s,
                           const std::optional<robot::AnnularWorkspace>& closed);
 /// Writes DIR/workspace_3d.png: the robot rendered at q, the samples drawn over it where not hidden behind it.
-/// @throws sim::render::RenderError or plot::PlotError.
+/// @throws render::RenderError or plot::PlotError.
 std::string writePerspectiveView(const std::string& dir, const std::string& title, const robot::Model& model,
                                  const Eigen::VectorXd& q, const robot::WorkspaceSamples& s);
 

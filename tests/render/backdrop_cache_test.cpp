@@ -7,9 +7,8 @@
 
 #include "robot/kinematics.h"
 #include "robot/toy_arm.h"
-#include "sim/render/renderer.h"
+#include "render/renderer.h"
 
-namespace render = sim::render;
 
 namespace {
 

@@ -4,12 +4,11 @@
 
 #include "ray_cast.h"
 #include "robot/toy_arm.h"
-#include "sim/render/camera_json.h"
-#include "sim/render/framing.h"
-#include "sim/render/render_error.h"
-#include "sim/render/renderer.h"
+#include "render/camera_json.h"
+#include "render/framing.h"
+#include "render/render_error.h"
+#include "render/renderer.h"
 
-namespace render = sim::render;
 using Catch::Matchers::Contains;
 
 TEST_CASE("a camera definition with a bad size, field of view, look-at, up or clipping is refused naming the field",

@@ -2,10 +2,9 @@
 #include <catch2/catch.hpp>
 
 #include "ray_cast.h"
-#include "sim/render/camera_json.h"
-#include "sim/render/renderer.h"
+#include "render/camera_json.h"
+#include "render/renderer.h"
 
-namespace render = sim::render;
 
 TEST_CASE("depth at the centre pixel of a box seen face-on equals the distance to its front face within 2 mm",
           "[render]") {

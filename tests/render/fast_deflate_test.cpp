@@ -6,10 +6,9 @@
 #include <random>
 #include <vector>
 
-#include "sim/render/huffman_lengths.h"
-#include "sim/render/png_codec.h"
+#include "render/huffman_lengths.h"
+#include "render/png_codec.h"
 
-namespace render = sim::render;
 
 namespace {
 

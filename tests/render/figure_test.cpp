@@ -6,13 +6,12 @@
 #include "ray_cast.h"
 #include "robot/kinematics.h"
 #include "robot/toy_arm.h"
-#include "sim/render/caption_font.h"
-#include "sim/render/contact_sheet.h"
-#include "sim/render/figure.h"
-#include "sim/render/render_error.h"
+#include "render/caption_font.h"
+#include "render/contact_sheet.h"
+#include "render/figure.h"
+#include "render/render_error.h"
 #include "tools/fig1.h"
 
-namespace render = sim::render;
 
 TEST_CASE("a figure renders every configuration from one camera that keeps the whole arm in view", "[render]") {
   const robot::Model model = robot::toyArmModel();

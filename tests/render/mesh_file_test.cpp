@@ -10,14 +10,13 @@
 #include <fstream>
 
 #include "../tools/cli_runner.h"
-#include "sim/render/mesh_file.h"
-#include "sim/render/png_codec.h"
-#include "sim/render/texture_image.h"
-#include "sim/render/render_error.h"
-#include "sim/render/renderer.h"
+#include "render/mesh_file.h"
+#include "render/png_codec.h"
+#include "render/texture_image.h"
+#include "render/render_error.h"
+#include "render/renderer.h"
 
 namespace fs = std::filesystem;
-namespace render = sim::render;
 using Catch::Matchers::Contains;
 
 namespace {

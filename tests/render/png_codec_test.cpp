@@ -1,10 +1,9 @@
 // PNG encoding round trips: 8-bit RGB and 16-bit grey, at every compression setting.
 #include <catch2/catch.hpp>
 
-#include "sim/render/png_codec.h"
-#include "sim/render/render_error.h"
+#include "render/png_codec.h"
+#include "render/render_error.h"
 
-namespace render = sim::render;
 
 TEST_CASE("PNG encoding round-trips RGB and 16-bit images exactly, rows top to bottom", "[render]") {
   render::RgbImage rgb;

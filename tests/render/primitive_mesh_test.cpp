@@ -2,9 +2,8 @@
 #include <catch2/catch.hpp>
 #include <map>
 
-#include "sim/render/primitive_mesh.h"
+#include "render/primitive_mesh.h"
 
-namespace render = sim::render;
 
 namespace {
 

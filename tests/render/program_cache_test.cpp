@@ -8,10 +8,9 @@
 #include "../tools/cli_runner.h"
 #include "robot/kinematics.h"
 #include "robot/toy_arm.h"
-#include "sim/render/renderer.h"
+#include "render/renderer.h"
 
 namespace fs = std::filesystem;
-namespace render = sim::render;
 
 namespace {
 

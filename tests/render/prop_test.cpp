@@ -9,13 +9,12 @@
 #include "robot/toy_arm.h"
 #include "scenes/robot_source.h"
 #include "scenes/scene_loader.h"
-#include "sim/render/camera_json.h"
-#include "sim/render/png_codec.h"
-#include "sim/render/render_error.h"
-#include "sim/render/renderer.h"
+#include "render/camera_json.h"
+#include "render/png_codec.h"
+#include "render/render_error.h"
+#include "render/renderer.h"
 #include "tools/scene_snapshots.h"
 
-namespace render = sim::render;
 using Catch::Matchers::Contains;
 
 namespace {

@@ -5,11 +5,10 @@
 #include "ray_cast.h"
 #include "robot/kinematics.h"
 #include "robot/toy_arm.h"
-#include "sim/render/camera_json.h"
-#include "sim/render/framing.h"
-#include "sim/render/renderer.h"
+#include "render/camera_json.h"
+#include "render/framing.h"
+#include "render/renderer.h"
 
-namespace render = sim::render;
 
 namespace {
 

@@ -6,9 +6,8 @@
 #include <thread>
 #include <vector>
 
-#include "sim/render/worker_pool.h"
+#include "render/worker_pool.h"
 
-namespace render = sim::render;
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include "robot/toy_arm.h"
 #include "scene_test_util.h"
 #include "scenes/scene_loader.h"
-#include "sim/render/camera.h"  // the renderer's image size limit only, which the loader must match
+#include "render/camera.h"  // the renderer's image size limit only, which the loader must match
 
 using scene_test::loadError;
 using scene_test::withRobot;
@@ -484,7 +484,7 @@ TEST_CASE("scene loader refuses cameras that cannot see", "[scenes][loader]") {
 
 TEST_CASE("scene loader refuses a camera larger than the renderer draws, at its line and column", "[scenes][loader]") {
   // the loader's limit is the renderer's: a size the renderer would refuse only when the scene runs fails here
-  CHECK(scenes::kMaxCameraImageSide == sim::render::kMaxImageSide);
+  CHECK(scenes::kMaxCameraImageSide == render::kMaxImageSide);
   const std::string head = withRobot(kOneCase) + "cameras:\n  - ";
   const scenes::SceneDef s = scenes::loadSceneString(head + "{width: 8192, height: 8192}\n", "scene.yaml", ".");
   REQUIRE(s.cameras.size() == 1);

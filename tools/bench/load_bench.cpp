@@ -13,7 +13,7 @@
 
 #include "bench_common.h"
 #include "robot/urdf_loader.h"
-#include "sim/render/mesh_file.h"
+#include "render/mesh_file.h"
 
 namespace {
 
@@ -87,7 +87,7 @@ void BM_LoadRobot50Meshes(benchmark::State& state) {
     std::size_t triangles = 0;
     for (const robot::Link& l : m.links())
       for (const robot::Shape& s : l.visuals)
-        triangles += sim::render::loadMeshFile(s.geometry.mesh_path, s.geometry.mesh_scale).triangleCount();
+        triangles += render::loadMeshFile(s.geometry.mesh_path, s.geometry.mesh_scale).triangleCount();
     benchmark::DoNotOptimize(triangles);
   }
 }

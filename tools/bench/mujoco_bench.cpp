@@ -20,13 +20,12 @@
 
 #include "bench_common.h"
 #include "robot/kinematics.h"
-#include "sim/render/framing.h"
-#include "sim/render/png_codec.h"
-#include "sim/render/renderer.h"
+#include "render/framing.h"
+#include "render/png_codec.h"
+#include "render/renderer.h"
 
 namespace {
 
-namespace render = sim::render;
 
 // The camera of render_bench.cpp: the toy arm's workspace framed at 640x480. Its renderer (needed to find the
 // workspace) is kept for the whole process: a GL context torn down among the static destructors crashes.

@@ -20,15 +20,14 @@
 
 #include "bench_common.h"
 #include "robot/kinematics.h"
-#include "sim/render/framing.h"
-#include "sim/render/png_codec.h"
-#include "sim/render/renderer.h"
+#include "render/framing.h"
+#include "render/png_codec.h"
+#include "render/renderer.h"
 
 extern char** environ;
 
 namespace {
 
-namespace render = sim::render;
 
 // One renderer per look, built on first use, with the camera that frames the toy arm's workspace.
 struct Setup {
