@@ -33,6 +33,7 @@ endfunction()
 
 add_subdirectory(robot)
 add_subdirectory(sim)
+add_subdirectory(image)
 add_subdirectory(render)
 add_subdirectory(scenes)
 add_subdirectory(tools)

@@ -2,10 +2,7 @@
 # own GL 3.3 core renderer. Knows nothing of Bullet. OSMesa comes through pkg-config alone: it exports the gl*
 # functions itself, and linking libGL/libOpenGL before it would turn every GL call into a silent no-op.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
-pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
-find_package(Threads REQUIRED)
 find_package(JPEG REQUIRED)  # mesh textures
 
 add_library(robosandbox_render STATIC
@@ -28,19 +25,13 @@ add_library(robosandbox_render STATIC
   label_pass.cpp
   process_heap.cpp
   program_cache.cpp
-  png_codec.cpp
-  adler32.cpp
-  parallel_deflate.cpp
-  worker_pool.cpp
-  fast_deflate.cpp
-  huffman_lengths.cpp
   label_preview.cpp
   caption_font.cpp
   contact_sheet.cpp
   figure.cpp
 )
 add_library(robosandbox::render ALIAS robosandbox_render)
-target_link_libraries(robosandbox_render PUBLIC robosandbox::robot
-  PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG PkgConfig::ASSIMP PkgConfig::ZLIB JPEG::JPEG Threads::Threads)
+target_link_libraries(robosandbox_render PUBLIC robosandbox::robot robosandbox::image
+  PRIVATE PkgConfig::OSMESA PkgConfig::ASSIMP JPEG::JPEG)
 target_compile_definitions(robosandbox_render PRIVATE GL_GLEXT_PROTOTYPES)
 robosandbox_warnings(robosandbox_render)

@@ -35,10 +35,10 @@ FigureImages renderFigure(const robot::Model& model, const std::vector<Eigen::Ve
   for (const Eigen::VectorXd& q : qs) {
     robot::forwardKinematics(model, q, data);
     renderer.render(data.X_WL, out.camera, RenderOutputs{}, frame);
-    out.configuration_pngs.push_back(encodePng(frame.colour, def.png));
+    out.configuration_pngs.push_back(image::encodePng(frame.colour, def.png));
     tiles.push_back(frame.colour);
   }
-  out.sheet_png = encodePng(composeContactSheet(tiles, captions, def.sheet), def.png);
+  out.sheet_png = image::encodePng(composeContactSheet(tiles, captions, def.sheet), def.png);
   return out;
 }
 

@@ -10,7 +10,7 @@
 #include "render/camera.h"
 #include "render/contact_sheet.h"
 #include "render/framing.h"
-#include "render/png_codec.h"
+#include "image/png.h"
 #include "render/renderer.h"
 
 namespace render {
@@ -24,7 +24,7 @@ struct FigureDef {
   int workspace_samples = 512;    ///< random configurations that outline the reachable workspace
   RenderOptions render;           ///< shadows, samples, mesh folder
   ContactSheetDef sheet;          ///< layout and title of the sheet
-  PngOptions png;                 ///< compression of every PNG
+  image::PngOptions png;                 ///< compression of every PNG
 };
 
 /// The encoded images of a figure, in memory; the caller writes them.

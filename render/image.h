@@ -1,48 +1,14 @@
-// Images in memory: 8-bit RGB for colour, 16-bit single channel for depth and labels. Rows top to bottom.
+// The renderer's images: the image library's RGB and 16-bit types, and the unit of depth images.
 #pragma once
 
-#include <cstdint>
-#include <vector>
+#include "image/image.h"
 
 namespace render {
 
 /// The unit of a depth image's values, metres: depth images hold millimetres along the camera's z axis.
 inline constexpr double kDepthUnitM = 0.001;
 
-/// An 8-bit RGB image, row-major with the top row first, 3 bytes per pixel.
-struct RgbImage {
-  int width = 0;                      ///< pixels
-  int height = 0;                     ///< pixels
-  std::vector<std::uint8_t> pixels;   ///< width * height * 3 bytes, R G B
-
-  /// Sizes the image to width x height (contents unspecified; no reallocation when the size is unchanged).
-  void resize(int w, int h) {
-    width = w;
-    height = h;
-    pixels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3);
-  }
-  /// The first of the three bytes of pixel (x, y), x right, y down.
-  std::uint8_t* at(int x, int y) { return pixels.data() + (static_cast<std::size_t>(y) * width + x) * 3; }
-  /// The first of the three bytes of pixel (x, y), x right, y down.
-  const std::uint8_t* at(int x, int y) const {
-    return pixels.data() + (static_cast<std::size_t>(y) * width + x) * 3;
-  }
-};
-
-/// A 16-bit single-channel image (depth in depth units, or link labels), row-major with the top row first.
-struct Image16 {
-  int width = 0;                      ///< pixels
-  int height = 0;                     ///< pixels
-  std::vector<std::uint16_t> pixels;  ///< width * height values
-
-  /// Sizes the image to width x height (contents unspecified; no reallocation when the size is unchanged).
-  void resize(int w, int h) {
-    width = w;
-    height = h;
-    pixels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
-  }
-  /// The value at pixel (x, y), x right, y down.
-  std::uint16_t at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
-};
+using image::Image16;
+using image::RgbImage;
 
 }  // namespace render

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "render/png_codec.h"
+#include "image/png.h"
 #include "render/render_error.h"
 
 namespace render {
@@ -21,10 +21,10 @@ void checkSize(const std::string& path, long w, long h) {
 }
 
 RgbImage fromPng(const std::string& path, const std::string& bytes) {
-  DecodedPng png;
+  image::DecodedPng png;
   try {
-    png = decodePng(bytes);
-  } catch (const RenderError& e) {
+    png = image::decodePng(bytes);
+  } catch (const image::ImageError& e) {
     throw RenderError("texture " + path + ": " + e.what());
   }
   checkSize(path, png.width, png.height);

@@ -7,7 +7,7 @@
 #include "render/camera_json.h"
 #include "render/framing.h"
 #include "render/label_preview.h"
-#include "render/png_codec.h"
+#include "image/png.h"
 #include "render/process_heap.h"
 #include "render/renderer.h"
 #include "tools/render_job.h"
@@ -65,11 +65,11 @@ std::vector<std::string> renderJob(const RenderJob& job) {
   renderer.render(X_WL, camera, outputs, frame);
 
   // everything encoded first, then written; a failed write takes back the files written before it
-  std::vector<std::pair<std::string, std::string>> files = {{job.out, render::encodePng(frame.colour)}};
-  if (outputs.depth) files.emplace_back(job.depth, render::encodePng(frame.depth));
+  std::vector<std::pair<std::string, std::string>> files = {{job.out, image::encodePng(frame.colour)}};
+  if (outputs.depth) files.emplace_back(job.depth, image::encodePng(frame.depth));
   if (outputs.labels) {
-    files.emplace_back(job.segmentation, render::encodePng(frame.labels));
-    files.emplace_back(job.preview, render::encodePng(render::colourLabels(frame.labels)));
+    files.emplace_back(job.segmentation, image::encodePng(frame.labels));
+    files.emplace_back(job.preview, image::encodePng(render::colourLabels(frame.labels)));
   }
   files.emplace_back(job.json, render::cameraJson(camera, model));
   std::vector<std::string> written;

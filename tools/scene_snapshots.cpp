@@ -6,7 +6,7 @@
 #include "scenes/atomic_file.h"
 #include "scenes/scene_runner.h"
 #include "scenes/robot_source.h"
-#include "render/png_codec.h"
+#include "image/png.h"
 #include "render/renderer.h"
 
 namespace tools {
@@ -49,7 +49,7 @@ scenes::SnapshotFn makeSnapshotWriter(const scenes::SceneDef& scene, const robot
     if (!*renderer) *renderer = std::make_unique<render::Renderer>(*m, *props, options);
     for (const auto& [name, camera] : *checked) {
       (*renderer)->render(X_WL, X_WB, camera, render::RenderOutputs{}, *frame);
-      render::encodePng(frame->colour, *png);
+      image::encodePng(frame->colour, *png);
       scenes::writeFileAtomically(folder + "/" + scenes::snapshotFileName(c, step, name), *png);
     }
   };

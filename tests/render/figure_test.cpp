@@ -23,9 +23,9 @@ TEST_CASE("a figure renders every configuration from one camera that keeps the w
   def.workspace_samples = 64;
   const render::FigureImages fig = render::renderFigure(model, qs, {"a", "b", "c"}, def);
   REQUIRE(fig.configuration_pngs.size() == 3);
-  std::vector<render::DecodedPng> tiles;
+  std::vector<image::DecodedPng> tiles;
   for (const std::string& png : fig.configuration_pngs) {
-    tiles.push_back(render::decodePng(png));
+    tiles.push_back(image::decodePng(png));
     CHECK((tiles.back().width == 240 && tiles.back().height == 200));
   }
   CHECK(tiles[0].samples != tiles[1].samples);
@@ -40,7 +40,7 @@ TEST_CASE("a figure renders every configuration from one camera that keeps the w
         CHECK((uvz.x() > 0 && uvz.x() < 239 && uvz.y() > 0 && uvz.y() < 199));
       }
   }
-  const render::DecodedPng sheet = render::decodePng(fig.sheet_png);
+  const image::DecodedPng sheet = image::decodePng(fig.sheet_png);
   CHECK(sheet.width == def.sheet.padding + 3 * (240 + def.sheet.padding));
   CHECK(sheet.height > 200 + render::textHeight(def.sheet.caption_scale));
 }
@@ -77,8 +77,8 @@ TEST_CASE("Fig. 1 writes one PNG per configuration, the contact sheet fig1.png a
   const std::vector<std::string> written = tools::writeFig1(model, qs, out);
   CHECK(written == std::vector<std::string>{out + "/fig1_1.png", out + "/fig1_2.png", out + "/fig1.png",
                                             out + "/fig1.json"});
-  const render::DecodedPng sheet = render::decodePng(tools_test::readFile(out + "/fig1.png"));
-  const render::DecodedPng one = render::decodePng(tools_test::readFile(out + "/fig1_1.png"));
+  const image::DecodedPng sheet = image::decodePng(tools_test::readFile(out + "/fig1.png"));
+  const image::DecodedPng one = image::decodePng(tools_test::readFile(out + "/fig1_1.png"));
   CHECK((one.width == 480 && one.height == 400));
   CHECK(sheet.width > 2 * one.width);
   CHECK(sheet.height > one.height);

@@ -11,7 +11,7 @@
 
 #include "../tools/cli_runner.h"
 #include "render/mesh_file.h"
-#include "render/png_codec.h"
+#include "image/png.h"
 #include "render/texture_image.h"
 #include "render/render_error.h"
 #include "render/renderer.h"
@@ -177,7 +177,7 @@ const char* kTwoMaterialDae = R"DAE(<?xml version="1.0" encoding="utf-8"?>
 )DAE";
 
 // counts the pixels of an RGB image whose red or blue channel clearly dominates
-std::pair<int, int> redAndBlue(const render::DecodedPng& png) {
+std::pair<int, int> redAndBlue(const image::DecodedPng& png) {
   int red = 0, blue = 0;
   for (int y = 0; y < png.height; ++y)
     for (int x = 0; x < png.width; ++x) {
@@ -220,7 +220,7 @@ TEST_CASE("render draws a mesh without a URDF colour in its materials' colours, 
                                          "--look-at", "0,0.01,0.5", "--no-shadows"});
     INFO(res.err);
     REQUIRE(res.exit_code == 0);
-    return redAndBlue(render::decodePng(tools_test::readFile(out)));
+    return redAndBlue(image::decodePng(tools_test::readFile(out)));
   };
   const auto [red, blue] = draw("");
   CHECK(red > 20000);
@@ -246,7 +246,7 @@ std::string redBluePng() {
   render::RgbImage img;
   img.resize(2, 1);
   img.pixels = {230, 20, 20, 20, 20, 230};
-  return render::encodePng(img);
+  return image::encodePng(img);
 }
 
 // a 16 x 16 JPEG of one green
@@ -278,7 +278,7 @@ std::string greenJpeg() {
 }
 
 // pixels whose red, green or blue channel clearly dominates, in an RGB PNG
-std::array<int, 3> dominant(const render::DecodedPng& png) {
+std::array<int, 3> dominant(const image::DecodedPng& png) {
   std::array<int, 3> n{0, 0, 0};
   for (int y = 0; y < png.height; ++y)
     for (int x = 0; x < png.width; ++x)
@@ -323,7 +323,7 @@ TEST_CASE("render draws a textured mesh in its texture's colours", "[render][cli
                                          "--look-at", "0,0.01,0.5", "--no-shadows"});
     INFO(res.err);
     REQUIRE(res.exit_code == 0);
-    return dominant(render::decodePng(tools_test::readFile(out)));
+    return dominant(image::decodePng(tools_test::readFile(out)));
   };
   std::ofstream(dir + "/skin.png", std::ios::binary) << redBluePng();
   writeTexturedQuad(dir, "skin.png");

@@ -10,7 +10,7 @@
 #include "scenes/robot_source.h"
 #include "scenes/scene_loader.h"
 #include "render/camera_json.h"
-#include "render/png_codec.h"
+#include "image/png.h"
 #include "render/render_error.h"
 #include "render/renderer.h"
 #include "tools/scene_snapshots.h"
@@ -147,7 +147,7 @@ TEST_CASE("a snapshot of the playground scene shows its bodies in their colours 
   scenes::PoseLog log;
   scenes::runScene(scene, model, log, control);
   REQUIRE(!last_png.empty());
-  const render::DecodedPng png = render::decodePng(tools_test::readFile(last_png));
+  const image::DecodedPng png = image::decodePng(tools_test::readFile(last_png));
 
   // which body each pixel shows, from the same camera and poses
   const scenes::SceneCamera& sc = scene.cameras[0];

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../tools/cli_runner.h"
-#include "render/png_codec.h"
+#include "image/png.h"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
@@ -65,13 +65,13 @@ TEST_CASE("render writes RGB, depth, labels, a label preview and the camera JSON
   const std::string json = dir.path() + "/shots/arm.json", preview = dir.path() + "/arm_labels_preview.png";
   CHECK(r.out == "wrote " + out + "\nwrote " + depth + "\nwrote " + seg + "\nwrote " + preview + "\ncamera " + json +
                      "\n");
-  const auto rgb = render::decodePng(readFile(out));
+  const auto rgb = image::decodePng(readFile(out));
   CHECK((rgb.width == 320 && rgb.height == 240 && rgb.channels == 3 && rgb.bit_depth == 8));
   for (const std::string& p : {depth, seg}) {
-    const auto g = render::decodePng(readFile(p));
+    const auto g = image::decodePng(readFile(p));
     CHECK((g.width == 320 && g.height == 240 && g.channels == 1 && g.bit_depth == 16));
   }
-  CHECK(render::decodePng(readFile(preview)).channels == 3);
+  CHECK(image::decodePng(readFile(preview)).channels == 3);
   const nlohmann::json j = nlohmann::json::parse(readFile(json));
   CHECK(j["width"] == 320);
   CHECK(j["labels"]["1"] == "base");
@@ -175,7 +175,7 @@ TEST_CASE("render draws a robot that has only collision shapes from them, with a
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(r.err == "warning: robot 'bare' has no visuals; drawn from its collision shapes\n");
-  const auto labels = render::decodePng(readFile(seg));
+  const auto labels = image::decodePng(readFile(seg));
   int block = 0;
   for (int y = 0; y < labels.height; ++y)
     for (int x = 0; x < labels.width; ++x) block += labels.at(x, y) != 0;
@@ -207,7 +207,7 @@ TEST_CASE("render --base auto lifts a legged robot onto the ground so that its f
     const auto r = runCli(args);
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
-    const auto labels = render::decodePng(readFile(dir.path() + "/l_seg.png"));
+    const auto labels = image::decodePng(readFile(dir.path() + "/l_seg.png"));
     int feet = 0;
     for (int y = 0; y < labels.height; ++y)
       for (int x = 0; x < labels.width; ++x) feet += labels.at(x, y) == 3 || labels.at(x, y) == 5;

@@ -21,7 +21,7 @@
 #include "bench_common.h"
 #include "robot/kinematics.h"
 #include "render/framing.h"
-#include "render/png_codec.h"
+#include "image/png.h"
 #include "render/renderer.h"
 
 namespace {
@@ -217,7 +217,7 @@ void mujocoFrames(benchmark::State& state, bool shadows, int samples, bool png) 
   for (auto _ : state) {
     frame();
     if (png) {
-      render::encodePng(image, encoded);
+      image::encodePng(image, encoded);
       benchmark::DoNotOptimize(encoded.data());
     }
     benchmark::ClobberMemory();

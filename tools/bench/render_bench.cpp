@@ -21,7 +21,7 @@
 #include "bench_common.h"
 #include "robot/kinematics.h"
 #include "render/framing.h"
-#include "render/png_codec.h"
+#include "image/png.h"
 #include "render/renderer.h"
 
 extern char** environ;
@@ -62,7 +62,7 @@ Setup& setup(bool shadows, int samples) {
   return *s;
 }
 
-// Renders a new configuration per iteration; with `png` also encodes the RGB image (level 1, SUB filter) and
+// Renders a new configuration per iteration; with `png` also encodes the RGB image (the default options) and
 // reports the encoding's share of the real time as "png_ms".
 // With `moving`, each frame's camera is another of the orbit's, so that nothing drawn for the last one holds.
 void renderFrames(benchmark::State& state, bool shadows, int samples, bool png, render::RenderOutputs outputs = {},
@@ -82,7 +82,7 @@ void renderFrames(benchmark::State& state, bool shadows, int samples, bool png, 
     ++i;
     if (png) {
       const auto t0 = std::chrono::steady_clock::now();
-      render::encodePng(frame.colour, encoded);
+      image::encodePng(frame.colour, encoded);
       png_ns += std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
       bytes += encoded.size();
       benchmark::DoNotOptimize(encoded.data());
@@ -124,19 +124,32 @@ void BM_RenderDepthAndLabels640x480(benchmark::State& state) {
 }
 BENCHMARK(BM_RenderDepthAndLabels640x480)->UseRealTime();
 
-void BM_PngEncodeRgb640x480(benchmark::State& state) {
+// One rendered frame (shadows, 4x MSAA) encoded again and again through `options`; counters: the process's CPU
+// time per image (cpu_ms) and the file's size (png_bytes).
+void encodeFrame(benchmark::State& state, const image::PngOptions& options) {
   Setup& s = setup(true, 4);
   robot::forwardKinematics(bench::toyArm(), bench::toyArmConfigurations()[0], s.data);
   const render::Frame frame = s.renderer->render(s.data.X_WL, s.camera);
   std::string encoded;
   const double cpu_before = bench::processCpuMs();
   for (auto _ : state) {
-    render::encodePng(frame.colour, encoded);
+    image::encodePng(frame.colour, encoded, options);
     benchmark::DoNotOptimize(encoded.data());
   }
   state.counters["cpu_ms"] = (bench::processCpuMs() - cpu_before) / static_cast<double>(state.iterations());
+  state.counters["png_bytes"] = static_cast<double>(encoded.size());
 }
+
+// the default: libdeflate level 1
+void BM_PngEncodeRgb640x480(benchmark::State& state) { encodeFrame(state, {}); }
 BENCHMARK(BM_PngEncodeRgb640x480)->UseRealTime();
+
+// the same through libpng's zlib stream, level 1, rows likewise unfiltered: the reference for the chunk framed
+// by hand in image/png.cpp
+void BM_PngEncodeRgb640x480Zlib(benchmark::State& state) {
+  encodeFrame(state, {1, image::PngOptions::Deflater::zlib});
+}
+BENCHMARK(BM_PngEncodeRgb640x480Zlib)->UseRealTime();
 
 // The whole `robosandbox render` process at its defaults (640x480, shadows, 4x MSAA): start, load the toy arm,
 // render, encode, write the PNG and the camera JSON, exit.

@@ -1,16 +1,15 @@
-#include "render/png_codec.h"
+#include "image/png.h"
 
+#include <libdeflate.h>
 #include <png.h>
-#include <zlib.h>
 
+#include <array>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 
-#include "render/parallel_deflate.h"
-#include "render/render_error.h"
-
-namespace render {
+namespace image {
 namespace {
 
 void appendBytes(png_structp png, png_bytep data, png_size_t length) {
@@ -44,55 +43,126 @@ void readBytes(png_structp png, png_bytep data, png_size_t length) {
 
 void checkImage(int width, int height, std::size_t values, std::size_t per_pixel, const PngOptions& o) {
   if (width < 1 || height < 1 || values != static_cast<std::size_t>(width) * height * per_pixel)
-    throw RenderError("png: expected a non-empty image with width * height pixels, got " + std::to_string(width) +
-                      "x" + std::to_string(height) + " and " + std::to_string(values) + " values");
-  if (o.compression_level < 0 || o.compression_level > 9)
-    throw RenderError("png compression_level: expected 0 to 9, got " + std::to_string(o.compression_level));
+    throw ImageError("png: expected a non-empty image with width * height pixels, got " + std::to_string(width) +
+                     "x" + std::to_string(height) + " and " + std::to_string(values) + " values");
+  const int top = o.deflater == PngOptions::Deflater::zlib ? 9 : 12;
+  if (o.compression_level < 0 || o.compression_level > top)
+    throw ImageError("png compression_level: expected 0 to " + std::to_string(top) + ", got " +
+                     std::to_string(o.compression_level));
+}
+
+// What one thread keeps between images, so that repeated images allocate nothing: a libdeflate compressor per
+// level (each holds some hundreds of KB of hash tables) and the filtered and compressed image data.
+struct Scratch {
+  struct FreeCompressor {
+    void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
+  };
+  std::array<std::unique_ptr<libdeflate_compressor, FreeCompressor>, 13> compressors;
+  std::vector<std::uint8_t> filtered;
+  std::vector<std::uint8_t> compressed;
+};
+
+Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
+
+bool littleEndian() {
+  const std::uint16_t probe = 1;
+  std::uint8_t first = 0;
+  std::memcpy(&first, &probe, 1);
+  return first == 1;
+}
+
+// The rows as PNG's filtered image data with filter type 0 (none) on every row, 16-bit samples in PNG's
+// big-endian order. No filter: on rendered frames, whose flat sky and ground libdeflate's matches cover well,
+// it compressed faster and smaller than SUB or UP (2.2 against 3.1 and 3.4 ms at level 1, 117 against 131 and
+// 169 kB, on a 640x480 frame of the toy arm).
+void filterRows(const std::uint8_t* data, int height, std::size_t row_bytes, bool swap16,
+                std::vector<std::uint8_t>& out) {
+  out.resize((row_bytes + 1) * static_cast<std::size_t>(height));
+  std::uint8_t* o = out.data();
+  for (int y = 0; y < height; ++y) {
+    const std::uint8_t* row = data + static_cast<std::size_t>(y) * row_bytes;
+    *o++ = 0;
+    if (swap16) {
+      for (std::size_t i = 0; i < row_bytes; i += 2) {
+        o[i] = row[i + 1];
+        o[i + 1] = row[i];
+      }
+    } else {
+      std::memcpy(o, row, row_bytes);
+    }
+    o += row_bytes;
+  }
+}
+
+void appendBigEndian32(std::string& out, std::uint32_t v) {
+  for (int shift : {24, 16, 8, 0}) out += static_cast<char>((v >> shift) & 0xff);
+}
+
+// The image data as one IDAT chunk (length, type, data, CRC), compressed by libdeflate in one call.
+void appendLibdeflateIdat(const std::uint8_t* data, int height, std::size_t row_bytes, bool swap16, int level,
+                          std::string& out) {
+  Scratch& s = scratch();
+  filterRows(data, height, row_bytes, swap16, s.filtered);
+  auto& compressor = s.compressors[static_cast<std::size_t>(level)];
+  if (!compressor) compressor.reset(libdeflate_alloc_compressor(level));
+  if (!compressor) throw ImageError("png: out of memory");
+  s.compressed.resize(libdeflate_zlib_compress_bound(compressor.get(), s.filtered.size()));
+  const std::size_t length = libdeflate_zlib_compress(compressor.get(), s.filtered.data(), s.filtered.size(),
+                                                      s.compressed.data(), s.compressed.size());
+  if (length == 0 || length > 0x7fffffffu) throw ImageError("png: image data too large to compress");
+  appendBigEndian32(out, static_cast<std::uint32_t>(length));
+  const std::size_t type_at = out.size();
+  out.append("IDAT", 4);
+  out.append(reinterpret_cast<const char*>(s.compressed.data()), length);
+  appendBigEndian32(out, libdeflate_crc32(0, out.data() + type_at, length + 4));
 }
 
 // Encodes rows in PNG sample order (but for 16-bit endianness, which is swapped here) into `out`, replacing its
 // contents and keeping its capacity.
+//
+// Why libdeflate and not libpng's zlib for the image data: on a rendered 640x480 frame libdeflate's level 1
+// takes 2.0 ms of CPU where zlib's level 1 takes 4.1 ms (2.0x, BM_PngEncodeRgb640x480 against
+// BM_PngEncodeRgb640x480Zlib, medians of one run), for a smaller file; libpng offers no way to hand it a
+// compressor, so the chunk is framed here and libpng writes the header and the end.
 void encode(const std::uint8_t* data, int width, int height, int colour_type, int bit_depth, std::size_t row_bytes,
             const PngOptions& o, std::string& out) {
   out.clear();
-  std::vector<png_bytep> rows(o.sub_filter_only ? 0 : static_cast<std::size_t>(height));
+  const bool use_zlib = o.deflater == PngOptions::Deflater::zlib;
+  std::vector<png_bytep> rows(use_zlib ? static_cast<std::size_t>(height) : 0);
   for (size_t y = 0; y < rows.size(); ++y) rows[y] = const_cast<png_bytep>(data + y * row_bytes);
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, onError, onWarning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {
     png_destroy_write_struct(&png, nullptr);
-    throw RenderError("png: out of memory");
+    throw ImageError("png: out of memory");
   }
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    throw RenderError(std::string("png: encoding failed: ") + g_png_message);
+    throw ImageError(std::string("png: encoding failed: ") + g_png_message);
   }
   png_set_write_fn(png, &out, appendBytes, noFlush);
-  png_set_compression_level(png, o.compression_level);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), bit_depth, colour_type,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  const std::uint16_t probe = 1;
-  std::uint8_t first = 0;
-  std::memcpy(&first, &probe, 1);
-  const bool swap16 = bit_depth == 16 && first == 1;  // PNG is big-endian
-  if (o.sub_filter_only) {
-    // the image data compressed on several threads straight into one IDAT chunk: length, type, data, CRC
-    const int bytes_per_pixel = (bit_depth / 8) * (colour_type == PNG_COLOR_TYPE_RGB ? 3 : 1);
-    const std::size_t chunk = out.size();
-    out.append("\0\0\0\0IDAT", 8);
-    appendSubFilteredZlibStream(data, height, row_bytes, bytes_per_pixel, swap16, o.compression_level, out);
-    const std::size_t length = out.size() - chunk - 8;
-    if (length > 0x7fffffffu) throw RenderError("png: image data over 2 GiB");
-    for (std::size_t k = 0; k < 4; ++k) out[chunk + k] = static_cast<char>((length >> (24 - 8 * k)) & 0xff);
-    const uLong crc = crc32(crc32(0, nullptr, 0), reinterpret_cast<const Bytef*>(out.data() + chunk + 4),
-                            static_cast<uInt>(length + 4));
-    for (int shift : {24, 16, 8, 0}) out += static_cast<char>((crc >> shift) & 0xff);
-    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
-  } else {
+  const bool swap16 = bit_depth == 16 && littleEndian();  // PNG is big-endian
+  if (use_zlib) {
+    png_set_compression_level(png, o.compression_level);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+    png_write_info(png, info);
     if (swap16) png_set_swap(png);
     png_write_image(png, rows.data());
     png_write_end(png, nullptr);
+  } else {
+    png_write_info(png, info);
+    try {
+      appendLibdeflateIdat(data, height, row_bytes, swap16, o.compression_level, out);
+    } catch (...) {
+      png_destroy_write_struct(&png, &info);
+      throw;
+    }
+    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
   }
   png_destroy_write_struct(&png, &info);
 }
@@ -125,7 +195,7 @@ std::string encodePng(const Image16& image, const PngOptions& options) {
 
 DecodedPng decodePng(const std::string& bytes) {
   if (bytes.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0)
-    throw RenderError("not a PNG: bad signature");
+    throw ImageError("not a PNG: bad signature");
   DecodedPng d;
   std::vector<std::uint8_t> raw;
   std::vector<png_bytep> rows;
@@ -134,11 +204,11 @@ DecodedPng decodePng(const std::string& bytes) {
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {
     png_destroy_read_struct(&png, nullptr, nullptr);
-    throw RenderError("png: out of memory");
+    throw ImageError("png: out of memory");
   }
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    throw RenderError(std::string("not a PNG: ") + g_png_message);
+    throw ImageError(std::string("not a PNG: ") + g_png_message);
   }
   png_set_read_fn(png, &reader, readBytes);
   png_read_info(png, info);
@@ -165,4 +235,4 @@ DecodedPng decodePng(const std::string& bytes) {
   return d;
 }
 
-}  // namespace render
+}  // namespace image

@@ -1,27 +1,29 @@
-// PNG encoding of the renderer's images in memory (libpng), and decoding for tests and tools.
+// PNG files in memory: encoding of RGB and 16-bit images (libpng, with the image data compressed by
+// libdeflate), and decoding (libpng) for textures, tests and tools.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "render/image.h"
+#include "image/image.h"
 
-namespace render {
+namespace image {
 
 /// How PNGs are compressed. Validated by the encoders.
 struct PngOptions {
-  /// zlib level 0 (none) to 9 (smallest); 1 is about 4x faster than the default 6, and with sub_filter_only
-  /// twice as fast again (FastDeflate in place of zlib, slightly smaller)
+  /// libdeflate level, 0 (stored) to 12 (smallest); 1 is the fastest that compresses
   int compression_level = 1;
-  /// The SUB row filter alone, compressed in four segments on up to four threads (fast); false lets libpng
-  /// choose a filter per row on one thread (smaller files).
-  bool sub_filter_only = true;
+  /// Which library compresses the image data; both leave the rows unfiltered (filter type 0).
+  enum class Deflater {
+    libdeflate,  ///< libdeflate, the whole image in one call (the default: see png.cpp for the measured reason)
+    zlib,        ///< libpng's own zlib stream, levels 0 to 9
+  } deflater = Deflater::libdeflate;
 };
 
-/// An 8-bit RGB PNG of `image`. @throws RenderError for an empty image or a bad compression level.
+/// An 8-bit RGB PNG of `image`. @throws ImageError for an empty image or a bad compression level.
 std::string encodePng(const RgbImage& image, const PngOptions& options = {});
-/// A 16-bit greyscale PNG of `image` (depth in millimetres, or labels). @throws RenderError likewise.
+/// A 16-bit greyscale PNG of `image` (depth or labels). @throws ImageError likewise.
 std::string encodePng(const Image16& image, const PngOptions& options = {});
 /// encodePng into `out`, replacing its contents and reusing its capacity: no allocation when images repeat.
 void encodePng(const RgbImage& image, std::string& out, const PngOptions& options = {});
@@ -42,7 +44,7 @@ struct DecodedPng {
   }
 };
 
-/// Decodes PNG bytes (no palette expansion beyond RGB). @throws RenderError "not a PNG: ..." on bad input.
+/// Decodes PNG bytes (a palette is expanded to RGB). @throws ImageError "not a PNG: ..." on bad input.
 DecodedPng decodePng(const std::string& bytes);
 
-}  // namespace render
+}  // namespace image
