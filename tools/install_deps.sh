@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libbullet-dev libeigen3-dev liburdfdom-dev liburdfdom-tools libtinyxml-dev libconsole-bridge-dev
-  libosmesa6-dev libpng-dev libjpeg-dev zlib1g-dev libassimp-dev
+  libosmesa6-dev libpng-dev libdeflate-dev libjpeg-dev libassimp-dev
   catch2 libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev
   libcairo2-dev fonts-dejavu-core
