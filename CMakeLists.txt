@@ -31,6 +31,7 @@ function(robosandbox_warnings target)
   endif()
 endfunction()
 
+add_subdirectory(io)
 add_subdirectory(robot)
 add_subdirectory(sim)
 add_subdirectory(image)

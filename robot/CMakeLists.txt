@@ -27,5 +27,5 @@ add_library(robosandbox_robot STATIC
 )
 add_library(robosandbox::robot ALIAS robosandbox_robot)
 target_include_directories(robosandbox_robot PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(robosandbox_robot PUBLIC Eigen3::Eigen PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML)
+target_link_libraries(robosandbox_robot PUBLIC Eigen3::Eigen robosandbox::io PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML)
 robosandbox_warnings(robosandbox_robot)

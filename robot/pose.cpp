@@ -77,6 +77,12 @@ std::string formatNumber(double v) {
   return buf;
 }
 
+std::string formatQpos(const Eigen::VectorXd& q) {
+  std::string s = "[";
+  for (int i = 0; i < q.size(); ++i) s += (i ? ", " : "") + (std::isnan(q[i]) ? std::string("-") : formatNumber(q[i]));
+  return s + "]";
+}
+
 std::string formatShort(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3g", v);

@@ -50,6 +50,9 @@ double rotationDistance(const Pose& a, const Pose& b);
 
 /// Formats one number with six significant digits (printf %g); magnitudes below 1e-9 print as 0.
 std::string formatNumber(double v);
+
+/// A joint vector as "[a, b, c]": formatNumber for each value, NaN (no position target) as "-".
+std::string formatQpos(const Eigen::VectorXd& q);
 /// Formats one number with three significant digits (printf %.3g), small magnitudes kept ("2.5e-13").
 std::string formatShort(double v);
 /// Formats a pose as `Pose([x, y, z], [w, x, y, z])` with formatNumber for each value.

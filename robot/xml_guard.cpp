@@ -2,35 +2,14 @@
 // away from input it would overflow its stack on or read past the end of.
 #include "robot/xml_guard.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cstdint>
 #include <cstring>
 
+#include "io/bounded_read.h"
 #include "robot/model.h"
 
 namespace robot {
 namespace {
-
-std::string fileKind(mode_t mode) {
-  if (S_ISDIR(mode)) return "a directory";
-  if (S_ISFIFO(mode)) return "a FIFO";
-  if (S_ISCHR(mode)) return "a character device";
-  if (S_ISBLK(mode)) return "a block device";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a regular file";
-}
-
-// closes a file descriptor on every path out
-struct Fd {
-  int fd;
-  ~Fd() {
-    if (fd >= 0) ::close(fd);
-  }
-};
 
 bool isSpace(unsigned char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
 // TinyXML's name characters: ASCII letters or '_' to start, then also digits, '-', '.', ':'; any byte >= 0x80
@@ -262,38 +241,11 @@ class XmlScanner {
 }  // namespace
 
 std::string readRobotFile(const std::string& path, std::size_t max_bytes) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) {
-    if (errno == ENOENT) throw ModelError(path + ": no such file");
-    throw ModelError(path + ": cannot access: " + std::strerror(errno));
+  try {
+    return io::readBoundedFile(path, max_bytes, "robot file");
+  } catch (const io::ReadError& e) {
+    throw ModelError(path + ": " + e.what());
   }
-  if (!S_ISREG(st.st_mode)) throw ModelError(path + ": is " + fileKind(st.st_mode) + ", not a robot file");
-  const std::string limit = "the limit of " + std::to_string(max_bytes) + " bytes";
-  if (static_cast<std::uintmax_t>(st.st_size) > max_bytes)
-    throw ModelError(path + ": file is " + std::to_string(st.st_size) + " bytes, larger than " + limit);
-
-  // O_NONBLOCK: should the path have been swapped for a FIFO since stat(), open() must not wait for a writer
-  Fd f{::open(path.c_str(), O_RDONLY | O_NOCTTY | O_NONBLOCK | O_CLOEXEC)};
-  if (f.fd < 0) throw ModelError(path + ": cannot open: " + std::strerror(errno));
-  struct stat fst {};
-  if (::fstat(f.fd, &fst) != 0 || !S_ISREG(fst.st_mode) || fst.st_dev != st.st_dev || fst.st_ino != st.st_ino)
-    throw ModelError(path + ": the file changed while it was opened");
-
-  std::string data;
-  data.reserve(static_cast<size_t>(fst.st_size));
-  char buf[65536];
-  for (;;) {
-    const ssize_t n = ::read(f.fd, buf, sizeof buf);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw ModelError(path + ": cannot read: " + std::strerror(errno));
-    }
-    if (n == 0) break;
-    if (data.size() + static_cast<size_t>(n) > max_bytes)
-      throw ModelError(path + ": file grew past " + limit + " while it was read");
-    data.append(buf, static_cast<size_t>(n));
-  }
-  return data;
 }
 
 void checkXmlNesting(const std::string& text, const std::string& source, int max_depth) {

@@ -5,18 +5,14 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/toy_arm_fig2.yaml FIG2_SCENE_TEXT)
 configure_file(builtin_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene.cpp @ONLY)
 
 add_library(robosandbox_scenes STATIC
-  atomic_file.cpp
   log_files.cpp
   scene_def.cpp
-  value_expression.cpp
   yaml_fields.cpp
   scene_loader.cpp
   scene_bodies.cpp
   scene_cases.cpp
   scene_check.cpp
   toy_arm_job.cpp
-  qpos_format.cpp
-  shortest_double.cpp
   pose_log.cpp
   trajectory.cpp
   scene_runner.cpp
@@ -29,5 +25,5 @@ find_package(Threads REQUIRED)
 find_package(yaml-cpp REQUIRED)
 target_link_libraries(robosandbox_scenes PRIVATE yaml-cpp)
 target_link_libraries(robosandbox_scenes PRIVATE Threads::Threads)
-target_link_libraries(robosandbox_scenes PUBLIC robosandbox::robot robosandbox::sim)
+target_link_libraries(robosandbox_scenes PUBLIC robosandbox::io robosandbox::robot robosandbox::sim)
 robosandbox_warnings(robosandbox_scenes)

@@ -15,7 +15,7 @@
 #include <thread>
 
 #include "robot/xml_guard.h"
-#include "scenes/atomic_file.h"
+#include "io/atomic_file.h"
 #include "scenes/log_files.h"
 #include "scenes/robot_source.h"
 #include "scenes/scene_loader.h"
@@ -116,7 +116,7 @@ double summaryNumber(const std::string& summary, const std::string& key) {
 
 std::string caseLine(const CaseOutcome& c, double tolerance) {
   char buf[256];
-  const std::string what = std::string(caseModeName(c.mode)) + " " + formatQpos(c.target);
+  const std::string what = std::string(caseModeName(c.mode)) + " " + robot::formatQpos(c.target);
   if (c.diverged) {
     std::snprintf(buf, sizeof buf, "  case %s (%s): DIVERGED after %ld steps", c.name.c_str(), what.c_str(), c.steps);
   } else if (!c.checked) {
@@ -260,7 +260,7 @@ class Batch {
       std::error_code ec;
       fs::remove(folder + "/summary.json", ec);
       if (!p->scene.output.joint_states) fs::remove(folder + "/joints.csv", ec);
-      removeStaleTemporaries(folder);
+      io::removeStaleTemporaries(folder);
       files.emplace(folder, p->scene.output.joint_states);
       PoseLog log(*files);
       RunControl control;
@@ -331,7 +331,7 @@ class Batch {
   }
 
   void writeOutput(const std::string& path, const std::string& text, SceneReport& r) {
-    writeFileAtomically(path, text);
+    io::writeFileAtomically(path, text);
     r.files.push_back(path);
   }
 

@@ -3,14 +3,14 @@
 namespace scenes {
 
 LogFiles::LogFiles(const std::string& folder, bool joint_states) {
-  files_[static_cast<int>(LogStream::PosesCsv)] = std::make_unique<AtomicFileWriter>(folder + "/poses.csv");
-  files_[static_cast<int>(LogStream::PosesJsonl)] = std::make_unique<AtomicFileWriter>(folder + "/poses.jsonl");
+  files_[static_cast<int>(LogStream::PosesCsv)] = std::make_unique<io::AtomicFileWriter>(folder + "/poses.csv");
+  files_[static_cast<int>(LogStream::PosesJsonl)] = std::make_unique<io::AtomicFileWriter>(folder + "/poses.jsonl");
   if (joint_states)
-    files_[static_cast<int>(LogStream::JointsCsv)] = std::make_unique<AtomicFileWriter>(folder + "/joints.csv");
+    files_[static_cast<int>(LogStream::JointsCsv)] = std::make_unique<io::AtomicFileWriter>(folder + "/joints.csv");
 }
 
 void LogFiles::write(LogStream stream, std::string_view text) noexcept {
-  AtomicFileWriter* f = files_[static_cast<int>(stream)].get();
+  io::AtomicFileWriter* f = files_[static_cast<int>(stream)].get();
   if (!f || !error_.empty() || text.empty()) return;
   try {
     f->append(text);
@@ -20,7 +20,7 @@ void LogFiles::write(LogStream stream, std::string_view text) noexcept {
 }
 
 void LogFiles::checkWrites() const {
-  if (!error_.empty()) throw OutputError(error_);
+  if (!error_.empty()) throw io::OutputError(error_);
 }
 
 std::vector<std::string> LogFiles::commit() {

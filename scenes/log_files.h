@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "scenes/atomic_file.h"
+#include "io/atomic_file.h"
 #include "scenes/pose_log.h"
 
 namespace scenes {
@@ -30,7 +30,7 @@ class LogFiles : public LogSink {
   std::vector<std::string> commit();
 
  private:
-  std::unique_ptr<AtomicFileWriter> files_[3];  // by LogStream; joints.csv may be null
+  std::unique_ptr<io::AtomicFileWriter> files_[3];  // by LogStream; joints.csv may be null
   std::string error_;
 };
 

@@ -1,6 +1,5 @@
 #include "scenes/pose_log.h"
 
-#include "scenes/shortest_double.h"
 
 #include <charconv>
 #include <cmath>
@@ -63,7 +62,8 @@ void NumberText::set(double v) {
     std::memcpy(text, special, size);
     return;
   }
-  size = static_cast<unsigned char>(writeShortest(v, text) - text);
+  // the shortest text that reads back as v, in fixed or scientific notation, whichever is shorter
+  size = static_cast<unsigned char>(std::to_chars(text, text + sizeof text, v).ptr - text);
 }
 
 namespace {

@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "robot/pose.h"
-#include "scenes/shortest_double.h"
 
 namespace scenes {
 
@@ -33,7 +32,7 @@ struct PoseRecord {
 
 /// A number's log text, formatted once for both logs: what appendNumber writes.
 struct NumberText {
-  char text[kShortestDoubleBuffer];  ///< the characters, not NUL-terminated (and scratch after them)
+  char text[32];           ///< the characters, not NUL-terminated (the longest double takes 24)
   unsigned char size = 0;  ///< how many of them
   /// Formats `v`.
   void set(double v);

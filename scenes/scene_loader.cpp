@@ -2,21 +2,18 @@
 // tree, then the top-level sections (robot, world, output here; bodies, cameras and cases in their own files).
 #include "scenes/scene_loader.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <set>
 #include <sstream>
 
+#include "io/bounded_read.h"
 #include "scenes/scene_sections.h"
 
 namespace scenes {
@@ -211,40 +208,12 @@ const std::vector<std::string>& builtinRobotNames() {
 }
 
 SceneDef loadSceneFile(const std::string& path) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0)
-    throw SceneError(path, {}, errno == ENOENT ? "no such file" : std::strerror(errno));
-  if (S_ISDIR(st.st_mode)) throw SceneError(path, {}, "is a directory, not a scene file");
-  if (!S_ISREG(st.st_mode)) throw SceneError(path, {}, "is not a regular file (a FIFO, device or socket is not read)");
-  const std::string too_large =
-      "is larger than the " + std::to_string(kMaxSceneFileBytes >> 20) + " MiB a scene file may hold";
-  if (static_cast<std::size_t>(st.st_size) > kMaxSceneFileBytes) throw SceneError(path, {}, too_large);
-  // O_NONBLOCK: should the path have become a FIFO since the stat, opening it still returns at once
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) throw SceneError(path, {}, std::string("cannot open: ") + std::strerror(errno));
   std::string text;
-  struct stat opened {};
-  if (::fstat(fd, &opened) != 0 || !S_ISREG(opened.st_mode)) {
-    ::close(fd);
-    throw SceneError(path, {}, "is not a regular file (a FIFO, device or socket is not read)");
+  try {
+    text = io::readBoundedFile(path, kMaxSceneFileBytes, "scene file");
+  } catch (const io::ReadError& e) {
+    throw SceneError(path, {}, e.what());
   }
-  char buffer[65536];
-  while (true) {
-    const ssize_t n = ::read(fd, buffer, sizeof buffer);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const int err = errno;
-      ::close(fd);
-      throw SceneError(path, {}, std::string("cannot read: ") + std::strerror(err));
-    }
-    if (n == 0) break;
-    text.append(buffer, static_cast<std::size_t>(n));
-    if (text.size() > kMaxSceneFileBytes) {
-      ::close(fd);
-      throw SceneError(path, {}, too_large);
-    }
-  }
-  ::close(fd);
   const std::string dir = fs::path(path).parent_path().string();
   return loadSceneString(text, path, dir.empty() ? "." : dir);
 }

@@ -298,7 +298,7 @@ std::string formatFigureBlocks(const SceneDef& scene, const robot::Model& model,
   std::string s;
   for (const CaseOutcome& c : outcome.cases) {
     if (c.final_X_WL.empty()) continue;
-    s += "Test with qpos: " + formatQpos(c.target) + ".\n";
+    s += "Test with qpos: " + robot::formatQpos(c.target) + ".\n";
     for (int li : links)
       s += "Link " + model.links()[li].name + "'s pose is: " + robot::formatPose(c.final_X_WL[li]) + ".\n";
   }

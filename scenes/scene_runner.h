@@ -8,7 +8,6 @@
 
 #include "robot/model.h"
 #include "scenes/pose_log.h"
-#include "scenes/qpos_format.h"
 #include "scenes/scene_def.h"
 
 namespace scenes {

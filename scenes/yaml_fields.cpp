@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "scenes/scene_loader.h"
-#include "scenes/value_expression.h"
+#include "io/value_expression.h"
 
 namespace scenes::yaml_fields {
 namespace {
@@ -181,8 +181,8 @@ double readNumber(const Field& field) {
   const std::string& text = scalarText(field, "a number");
   if (isNonFiniteSpelling(text)) field.fail("expected a finite number, got " + quoted(text));
   try {
-    return evaluateValueExpression(text);
-  } catch (const ExpressionError& e) {
+    return io::evaluateValueExpression(text);
+  } catch (const io::ExpressionError& e) {
     const std::string why = e.what();
     if (why.find("finite") != std::string::npos) field.fail("expected a finite number, got " + quoted(text));
     const bool whole_text_wrong = why == "expected a number at " + quoted(text);

@@ -18,6 +18,7 @@ function(robosandbox_add_test name folder)
   catch_discover_tests(${name} TEST_PREFIX "${folder}: ")
 endfunction()
 
+robosandbox_add_test(io_tests io robosandbox::io)
 robosandbox_add_test(robot_tests robot robosandbox::robot)
 if(TARGET robosandbox::sim)
   robosandbox_add_test(sim_tests sim robosandbox::sim)

@@ -6,14 +6,14 @@
 #include "robot/toy_arm.h"
 #include "robot/urdf_loader.h"
 #include "robot/urdf_writer.h"
-#include "scenes/value_expression.h"
+#include "io/value_expression.h"
 
 namespace tools {
 
 double parseValue(const std::string& text, const std::string& what) {
   try {
-    return scenes::evaluateValueExpression(text);
-  } catch (const scenes::ExpressionError& e) {
+    return io::evaluateValueExpression(text);
+  } catch (const io::ExpressionError& e) {
     const std::string shown = text.size() <= 60 ? text : text.substr(0, 57) + "...";
     throw UsageError(what + ": cannot read '" + shown + "' as a number: " + e.what());
   }

@@ -5,7 +5,6 @@
 
 #include "robot/kinematics.h"
 #include "robot/symbolic_fk.h"
-#include "scenes/qpos_format.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 #include "tools/number_text.h"
@@ -72,7 +71,7 @@ int runSymbolic(const robot::Model& model, const std::string& link_name, const s
               << X.text() << variablesText(model, X, false) << "\n";
   }
   if (q.size() > 0) {
-    std::cout << (latex ? "% " : "") << "at qpos " << scenes::formatQpos(q) << ":\n";
+    std::cout << (latex ? "% " : "") << "at qpos " << robot::formatQpos(q) << ":\n";
     std::cout << formatMatrix(at_q.matrix(), latex ? "% " : "  ");
     std::cout << (latex ? "% " : "") << "largest difference from forward kinematics: " << robot::formatNumber(deviation)
               << "\n";
@@ -115,7 +114,7 @@ CommandAction addFkCommand(CLI::App& app) {
     if (o->json) {
       std::cout << posesJson(model, q, X_WL).dump(2) << "\n";
     } else {
-      std::cout << "Forward kinematics of " << model.name() << " at qpos: " << scenes::formatQpos(q) << ".\n"
+      std::cout << "Forward kinematics of " << model.name() << " at qpos: " << robot::formatQpos(q) << ".\n"
                 << posesText(model, X_WL);
     }
     return 0;

@@ -5,7 +5,6 @@
 #include <memory>
 
 #include "robot/jacobian.h"
-#include "scenes/qpos_format.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 #include "tools/number_text.h"
@@ -84,7 +83,7 @@ CommandAction addJacobianCommand(CLI::App& app) {
       return 0;
     }
     std::cout << (space ? "Space" : "Body") << " Jacobian " << (space ? "J_s" : "J_b") << " of link " << name << " of "
-              << model.name() << " at qpos: " << scenes::formatQpos(q) << ".\n"
+              << model.name() << " at qpos: " << robot::formatQpos(q) << ".\n"
               << (space ? "Twist [v; w] in the world frame W: v is the velocity of the point of the link's body at "
                           "W's origin (m/s), w its angular velocity (rad/s), per unit joint velocity.\n"
                         : "Twist [v; w] in the link frame L: v is the velocity of L's origin (m/s), w the link's "

@@ -11,7 +11,7 @@
 #include <optional>
 
 #include "robot/collision_visuals.h"
-#include "scenes/atomic_file.h"
+#include "io/atomic_file.h"
 #include "render/camera.h"
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"
@@ -41,13 +41,13 @@ std::string besides(const std::string& path, const std::string& suffix) {
 // a file or in a folder that cannot be written.
 void checkOutputPath(const std::string& path) {
   std::error_code ec;
-  if (fs::is_directory(path, ec)) throw scenes::OutputError(path + ": is a directory");
+  if (fs::is_directory(path, ec)) throw io::OutputError(path + ": is a directory");
   fs::path parent = fs::absolute(path, ec).parent_path();
   while (!parent.empty() && !fs::exists(parent, ec) && parent != parent.parent_path()) parent = parent.parent_path();
   if (!fs::is_directory(parent, ec))
-    throw scenes::OutputError(path + ": cannot create folder: " + parent.string() + " is not a directory");
+    throw io::OutputError(path + ": cannot create folder: " + parent.string() + " is not a directory");
   if (::access(parent.c_str(), W_OK | X_OK) != 0)
-    throw scenes::OutputError(path + ": cannot write in " + parent.string());
+    throw io::OutputError(path + ": cannot write in " + parent.string());
 }
 
 }  // namespace

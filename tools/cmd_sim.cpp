@@ -6,7 +6,6 @@
 #include <memory>
 
 #include "robot/kinematics.h"
-#include "scenes/qpos_format.h"
 #include "sim/world.h"
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"
@@ -167,7 +166,7 @@ CommandAction addSimCommand(CLI::App& app) {
       char line[160];
       std::snprintf(line, sizeof line, "largest deviation from the analytic poses: %.3g m, %.3g rad (tolerance %g): %s\n",
                     dp, dr, o->tolerance, ok ? "PASS" : "FAIL");
-      std::cout << "Simulated " << model.name() << " for " << steps << " steps to qpos: " << scenes::formatQpos(q)
+      std::cout << "Simulated " << model.name() << " for " << steps << " steps to qpos: " << robot::formatQpos(q)
                 << ".\n"
                 << posesText(model, X_sim);
       for (int qi = 0; qi < model.dof(); ++qi) {

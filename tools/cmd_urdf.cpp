@@ -4,7 +4,7 @@
 
 #include "robot/toy_arm.h"
 #include "robot/urdf_writer.h"
-#include "scenes/atomic_file.h"
+#include "io/atomic_file.h"
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
@@ -26,7 +26,7 @@ CommandAction addUrdfCommand(CLI::App& app) {
     if (o->out.empty()) {
       std::cout << text;
     } else {
-      scenes::writeFileAtomically(o->out, text);
+      io::writeFileAtomically(o->out, text);
       std::cout << "wrote " << o->out << "\n";
     }
     return 0;

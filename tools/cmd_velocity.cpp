@@ -5,7 +5,6 @@
 #include <memory>
 
 #include "robot/jacobian.h"
-#include "scenes/qpos_format.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 #include "tools/number_text.h"
@@ -65,7 +64,7 @@ CommandAction addVelocityCommand(CLI::App& app) {
       return 0;
     }
     std::cout << "Velocity of the point " << formatVector(p_L) << " of link " << name << " of " << model.name()
-              << " at qpos: " << scenes::formatQpos(q) << ", qvel: " << scenes::formatQpos(qdot) << ".\n"
+              << " at qpos: " << robot::formatQpos(q) << ", qvel: " << robot::formatQpos(qdot) << ".\n"
               << "  point in the link frame        p_L = " << formatVector(p_L) << " m\n"
               << "  point in the spatial frame     p_W = X_WL p_L = " << formatVector(p_W) << " m\n"
               << "  velocity in the spatial frame  v_s = d(p_W)/dt = " << formatVector(v_s) << " m/s\n"

@@ -9,7 +9,7 @@
 
 #include "robot/workspace.h"
 #include "robot/workspace_closed_form.h"
-#include "scenes/atomic_file.h"
+#include "io/atomic_file.h"
 #include "render/render_error.h"
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"
@@ -141,7 +141,7 @@ CommandAction addWorkspaceCommand(CLI::App& app) {
       const std::string title = model.name() + " " + name;
       // each plot is written atomically; one that fails takes back those before it
       auto takeBack = [&plots] {
-        for (const std::string& p : plots) scenes::removeWrittenFile(p);
+        for (const std::string& p : plots) io::removeWrittenFile(p);
       };
       try {
         plots.push_back(renderModule().top_view(o->out, title, s, closed));

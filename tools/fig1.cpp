@@ -1,7 +1,6 @@
 #include "tools/fig1.h"
 
-#include "scenes/atomic_file.h"
-#include "scenes/qpos_format.h"
+#include "io/atomic_file.h"
 #include "render/figure.h"
 
 namespace tools {
@@ -9,7 +8,7 @@ namespace tools {
 std::vector<std::string> writeFig1(const robot::Model& model, const std::vector<Eigen::VectorXd>& qs,
                                    const std::string& out_dir) {
   std::vector<std::string> captions;
-  for (const Eigen::VectorXd& q : qs) captions.push_back("qpos " + scenes::formatQpos(q));
+  for (const Eigen::VectorXd& q : qs) captions.push_back("qpos " + robot::formatQpos(q));
   render::FigureDef def;
   def.sheet.title = "Fig. 1: " + model.name() + " at its test configurations";
   const render::FigureImages fig = render::renderFigure(model, qs, captions, def);
@@ -17,12 +16,12 @@ std::vector<std::string> writeFig1(const robot::Model& model, const std::vector<
   std::vector<std::string> written;
   for (size_t i = 0; i < fig.configuration_pngs.size(); ++i) {
     const std::string path = dir + "/fig1_" + std::to_string(i + 1) + ".png";
-    scenes::writeFileAtomically(path, fig.configuration_pngs[i]);
+    io::writeFileAtomically(path, fig.configuration_pngs[i]);
     written.push_back(path);
   }
-  scenes::writeFileAtomically(dir + "/fig1.png", fig.sheet_png);
+  io::writeFileAtomically(dir + "/fig1.png", fig.sheet_png);
   written.push_back(dir + "/fig1.png");
-  scenes::writeFileAtomically(dir + "/fig1.json", fig.camera_json);
+  io::writeFileAtomically(dir + "/fig1.json", fig.camera_json);
   written.push_back(dir + "/fig1.json");
   return written;
 }

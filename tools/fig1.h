@@ -14,7 +14,7 @@ namespace tools {
 /// fig1_1.png ... fig1_N.png (one per configuration, 480x400), fig1.png (the contact sheet, captioned
 /// "qpos [a, b, c]") and fig1.json (the shared camera, see render::cameraJson). Returns the paths written,
 /// in that order. @throws robot::ModelError for a bad configuration, render::RenderError on a rendering
-/// failure, scenes::OutputError when a file cannot be written.
+/// failure, io::OutputError when a file cannot be written.
 std::vector<std::string> writeFig1(const robot::Model& model, const std::vector<Eigen::VectorXd>& qs,
                                    const std::string& out_dir);
 

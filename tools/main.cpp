@@ -8,7 +8,7 @@
 #include <string>
 
 #include "robot/model.h"
-#include "scenes/atomic_file.h"
+#include "io/atomic_file.h"
 #include "render/render_error.h"
 #include "sim/world.h"
 #include "tools/cli_values.h"
@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
   } catch (const sim::SimError& e) {
     std::cerr << "robosandbox: error: " << e.what() << "\n";
     return 2;
-  } catch (const scenes::OutputError& e) {
+  } catch (const io::OutputError& e) {
     std::cerr << "robosandbox: error: " << e.what() << "\n";
     return 2;
   } catch (const render::RenderError& e) {

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "robot/kinematics.h"
-#include "scenes/atomic_file.h"
+#include "io/atomic_file.h"
 #include "render/camera_json.h"
 #include "render/framing.h"
 #include "render/label_preview.h"
@@ -75,11 +75,11 @@ std::vector<std::string> renderJob(const RenderJob& job) {
   std::vector<std::string> written;
   try {
     for (const auto& [path, bytes] : files) {
-      scenes::writeFileAtomically(path, bytes);
+      io::writeFileAtomically(path, bytes);
       written.push_back(path);
     }
-  } catch (const scenes::OutputError&) {
-    for (const std::string& p : written) scenes::removeWrittenFile(p);
+  } catch (const io::OutputError&) {
+    for (const std::string& p : written) io::removeWrittenFile(p);
     throw;
   }
   return written;

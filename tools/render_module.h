@@ -39,7 +39,7 @@ struct RenderJob {
 /// The module's entry points.
 struct RenderModule {
   /// Renders a job and writes its files atomically (a failed write takes back the ones before it); returns the
-  /// paths written, the camera JSON last. @throws render::RenderError, scenes::OutputError.
+  /// paths written, the camera JSON last. @throws render::RenderError, io::OutputError.
   std::vector<std::string> (*render)(const RenderJob& job);
   /// tools::writeFig1 (fig1.h).
   std::vector<std::string> (*write_fig1)(const robot::Model& model, const std::vector<Eigen::VectorXd>& qs,

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "scenes/atomic_file.h"
+#include "io/atomic_file.h"
 #include "scenes/scene_runner.h"
 #include "scenes/robot_source.h"
 #include "image/png.h"
@@ -50,7 +50,7 @@ scenes::SnapshotFn makeSnapshotWriter(const scenes::SceneDef& scene, const robot
     for (const auto& [name, camera] : *checked) {
       (*renderer)->render(X_WL, X_WB, camera, render::RenderOutputs{}, *frame);
       image::encodePng(frame->colour, *png);
-      scenes::writeFileAtomically(folder + "/" + scenes::snapshotFileName(c, step, name), *png);
+      io::writeFileAtomically(folder + "/" + scenes::snapshotFileName(c, step, name), *png);
     }
   };
 }

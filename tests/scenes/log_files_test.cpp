@@ -97,12 +97,12 @@ TEST_CASE("stale temporaries of a killed run are swept and nothing else is", "[s
   const std::string keep1 = dir.write("poses.csv", "complete");
   const std::string keep2 = dir.write("notes.tmp.txt", "a user's file");
   const std::string keep3 = dir.write("x.tmp.toolongname", "not mkstemp's");
-  scenes::removeStaleTemporaries(dir.path().string());
+  io::removeStaleTemporaries(dir.path().string());
   CHECK_FALSE(fs::exists(stale));
   CHECK(fs::exists(keep1));
   CHECK(fs::exists(keep2));
   CHECK(fs::exists(keep3));
-  CHECK_NOTHROW(scenes::removeStaleTemporaries((dir.path() / "missing").string()));
+  CHECK_NOTHROW(io::removeStaleTemporaries((dir.path() / "missing").string()));
 }
 
 TEST_CASE("a scene run stops at the next logged step once its log sink has failed", "[scenes][log]") {

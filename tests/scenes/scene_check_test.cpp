@@ -188,7 +188,8 @@ TEST_CASE("scene loader refuses a missing, oversized or non-regular scene file w
 
   const std::string big = dir.write("big.yaml", "");
   std::filesystem::resize_file(big, scenes::kMaxSceneFileBytes + 1);
-  CHECK(fileError(big) == big + ": is larger than the 16 MiB a scene file may hold");
+  CHECK(fileError(big) == big + ": file is " + std::to_string(scenes::kMaxSceneFileBytes + 1) +
+                          " bytes, larger than the limit of " + std::to_string(scenes::kMaxSceneFileBytes) + " bytes");
   CHECK(loadError(std::string(scenes::kMaxSceneFileBytes + 1, ' ')) ==
         "scene.yaml: is larger than the 16 MiB a scene may hold");
 
@@ -202,7 +203,7 @@ TEST_CASE("scene loader refuses a missing, oversized or non-regular scene file w
     if (writer >= 0) ::close(writer);
   }
   REQUIRE(finished);
-  CHECK(result.get() == fifo + ": is not a regular file (a FIFO, device or socket is not read)");
+  CHECK(result.get() == fifo + ": is a FIFO, not a scene file");
 
   const std::string named = dir.write("my-scene.v2.yaml", withRobot("cases:\n  - {name: a, set: [0, 0, 0]}\n"));
   const scenes::SceneDef scene = scenes::loadSceneFile(named);

@@ -1,6 +1,6 @@
 #include "tools/plot/chart.h"
 
-#include "scenes/atomic_file.h"
+#include "io/atomic_file.h"
 
 #include <cairo.h>
 
@@ -45,8 +45,8 @@ void writeSurface(cairo_surface_t* surface, const std::string& path) {
   if (status != CAIRO_STATUS_SUCCESS)
     throw PlotError(path + ": cannot encode the PNG (" + cairo_status_to_string(status) + ")");
   try {
-    scenes::writeFileAtomically(path, png);
-  } catch (const scenes::OutputError& e) {
+    io::writeFileAtomically(path, png);
+  } catch (const io::OutputError& e) {
     throw PlotError(e.what());
   }
 }

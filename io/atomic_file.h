@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-namespace scenes {
+namespace io {
 
 /// Thrown when an output file cannot be written; the message names the path and the reason.
 class OutputError : public std::runtime_error {
@@ -57,4 +57,4 @@ void removeWrittenFile(const std::string& path);
 /// ("NAME.tmp.XXXXXX"); nothing else is touched, and a missing folder is fine.
 void removeStaleTemporaries(const std::string& folder);
 
-}  // namespace scenes
+}  // namespace io

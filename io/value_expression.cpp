@@ -1,10 +1,10 @@
-#include "scenes/value_expression.h"
+#include "io/value_expression.h"
 
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
 
-namespace scenes {
+namespace io {
 namespace {
 
 constexpr int kMaxNesting = 64;
@@ -147,4 +147,4 @@ class Evaluator {
 
 double evaluateValueExpression(const std::string& text) { return Evaluator(text).run(); }
 
-}  // namespace scenes
+}  // namespace io

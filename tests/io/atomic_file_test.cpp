@@ -9,31 +9,31 @@
 #include <sstream>
 #include <thread>
 
-#include "scene_test_util.h"
-#include "scenes/atomic_file.h"
+#include "io_test_util.h"
+#include "io/atomic_file.h"
 
 namespace fs = std::filesystem;
 
-using scene_test::readText;
-using scene_test::ScratchDir;
+using io_test::readText;
+using io_test::ScratchDir;
 
-TEST_CASE("an atomic write through a symbolic link replaces its target and keeps the link", "[scenes][output]") {
+TEST_CASE("an atomic write through a symbolic link replaces its target and keeps the link", "[io][output]") {
   const ScratchDir scratch("link");
   const fs::path& d = scratch.path();
   std::ofstream(d / "target.txt") << "old";
   fs::create_symlink("target.txt", d / "link.txt");
-  scenes::writeFileAtomically((d / "link.txt").string(), "new");
+  io::writeFileAtomically((d / "link.txt").string(), "new");
   CHECK(fs::is_symlink(d / "link.txt"));
   CHECK(readText((d / "target.txt").string()) == "new");
   // a dangling link: the file it names is made
   fs::create_symlink("later.txt", d / "dangling.txt");
-  scenes::writeFileAtomically((d / "dangling.txt").string(), "made");
+  io::writeFileAtomically((d / "dangling.txt").string(), "made");
   CHECK(fs::is_symlink(d / "dangling.txt"));
   CHECK(readText((d / "later.txt").string()) == "made");
   for (const auto& e : fs::directory_iterator(d)) CHECK(e.path().filename().string().find(".tmp.") == std::string::npos);
 }
 
-TEST_CASE("an atomic write into a FIFO goes straight to its reader and leaves the FIFO in place", "[scenes][output]") {
+TEST_CASE("an atomic write into a FIFO goes straight to its reader and leaves the FIFO in place", "[io][output]") {
   const ScratchDir scratch("fifo");
   const fs::path& d = scratch.path();
   const fs::path fifo = d / "pipe";
@@ -45,9 +45,9 @@ TEST_CASE("an atomic write into a FIFO goes straight to its reader and leaves th
     bool written = false;
     for (int attempt = 0; attempt < 500 && !written; ++attempt) {
       try {
-        scenes::writeFileAtomically(fifo.string(), "through the pipe");
+        io::writeFileAtomically(fifo.string(), "through the pipe");
         written = true;
-      } catch (const scenes::OutputError&) {
+      } catch (const io::OutputError&) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
       }
     }
@@ -57,9 +57,9 @@ TEST_CASE("an atomic write into a FIFO goes straight to its reader and leaves th
   }
   SECTION("without a reader: an error naming the FIFO, not a wait") {
     try {
-      scenes::writeFileAtomically(fifo.string(), "nobody");
+      io::writeFileAtomically(fifo.string(), "nobody");
       FAIL("no error");
-    } catch (const scenes::OutputError& e) {
+    } catch (const io::OutputError& e) {
       CHECK(std::string(e.what()) == fifo.string() + ": cannot write: no process reads the FIFO");
     }
   }
@@ -68,31 +68,31 @@ TEST_CASE("an atomic write into a FIFO goes straight to its reader and leaves th
   CHECK(S_ISFIFO(st.st_mode));
 }
 
-TEST_CASE("an atomic write to an empty path is refused", "[scenes][output]") {
-  CHECK_THROWS_WITH(scenes::writeFileAtomically("", "x"), "output path: expected a file name, got an empty one");
+TEST_CASE("an atomic write to an empty path is refused", "[io][output]") {
+  CHECK_THROWS_WITH(io::writeFileAtomically("", "x"), "output path: expected a file name, got an empty one");
 }
 
 TEST_CASE("an atomic write keeps the permissions of the file it replaces, and a new file follows the umask",
-          "[scenes][output]") {
+          "[io][output]") {
   const ScratchDir scratch("mode");
   const std::string old_file = (scratch.path() / "old.txt").string(), new_file = (scratch.path() / "new.txt").string();
-  scenes::writeFileAtomically(old_file, "a");
+  io::writeFileAtomically(old_file, "a");
   fs::permissions(old_file, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
-  scenes::writeFileAtomically(old_file, "b");
+  io::writeFileAtomically(old_file, "b");
   CHECK(fs::status(old_file).permissions() == (fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read));
   const mode_t mask = ::umask(022);
   ::umask(mask);
-  scenes::writeFileAtomically(new_file, "c");
+  io::writeFileAtomically(new_file, "c");
   CHECK(static_cast<mode_t>(fs::status(new_file).permissions()) == (0666 & ~mask));
 }
 
-TEST_CASE("an atomic write through a chain of dangling links makes the file at its end", "[scenes][output]") {
+TEST_CASE("an atomic write through a chain of dangling links makes the file at its end", "[io][output]") {
   const ScratchDir scratch("chain");
   const fs::path& d = scratch.path();
   fs::create_directories(d / "sub");
   fs::create_symlink("l2", d / "l1");
   fs::create_symlink("sub/target.txt", d / "l2");
-  scenes::writeFileAtomically((d / "l1").string(), "end");
+  io::writeFileAtomically((d / "l1").string(), "end");
   CHECK(fs::is_symlink(d / "l1"));
   CHECK(fs::is_symlink(d / "l2"));
   CHECK(readText((d / "sub" / "target.txt").string()) == "end");

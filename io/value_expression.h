@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace scenes {
+namespace io {
 
 /// Thrown by evaluateValueExpression; the message is the reason alone ("division by zero"), without the text.
 class ExpressionError : public std::runtime_error {
@@ -23,4 +23,4 @@ class ExpressionError : public std::runtime_error {
 /// number or a result that is not finite.
 double evaluateValueExpression(const std::string& text);
 
-}  // namespace scenes
+}  // namespace io

@@ -1,4 +1,4 @@
-#include "scenes/atomic_file.h"
+#include "io/atomic_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <iostream>
 
-namespace scenes {
+namespace io {
 
 namespace fs = std::filesystem;
 
@@ -160,4 +160,4 @@ void removeStaleTemporaries(const std::string& folder) {
   }
 }
 
-}  // namespace scenes
+}  // namespace io

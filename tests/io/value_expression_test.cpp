@@ -3,9 +3,9 @@
 #include <cmath>
 #include <string>
 
-#include "scenes/value_expression.h"
+#include "io/value_expression.h"
 
-using scenes::evaluateValueExpression;
+using io::evaluateValueExpression;
 
 namespace {
 
@@ -14,14 +14,14 @@ std::string reason(const std::string& text) {
   try {
     evaluateValueExpression(text);
     return "accepted";
-  } catch (const scenes::ExpressionError& e) {
+  } catch (const io::ExpressionError& e) {
     return e.what();
   }
 }
 
 }  // namespace
 
-TEST_CASE("value expressions read decimals exactly as strtod does", "[scenes][expression]") {
+TEST_CASE("value expressions read decimals exactly as strtod does", "[io][value]") {
   CHECK(evaluateValueExpression("0.7") == 0.7);
   CHECK(evaluateValueExpression("0.004166666666666667") == 0.004166666666666667);
   CHECK(evaluateValueExpression(".5") == 0.5);
@@ -30,7 +30,7 @@ TEST_CASE("value expressions read decimals exactly as strtod does", "[scenes][ex
   CHECK(evaluateValueExpression("  -0.3 ") == -0.3);
 }
 
-TEST_CASE("value expressions evaluate pi, sqrt, products, quotients, signs and sums", "[scenes][expression]") {
+TEST_CASE("value expressions evaluate pi, sqrt, products, quotients, signs and sums", "[io][value]") {
   CHECK(evaluateValueExpression("pi") == M_PI);
   CHECK(evaluateValueExpression("pi/4") == M_PI / 4);
   CHECK(evaluateValueExpression("0.1pi") == 0.1 * M_PI);
@@ -46,7 +46,7 @@ TEST_CASE("value expressions evaluate pi, sqrt, products, quotients, signs and s
   CHECK(evaluateValueExpression("--1") == 1.0);
 }
 
-TEST_CASE("value expressions refuse malformed text with the reason", "[scenes][expression]") {
+TEST_CASE("value expressions refuse malformed text with the reason", "[io][value]") {
   CHECK(reason("") == "no number given");
   CHECK(reason("abc") == "expected a number at 'abc'");
   CHECK(reason("1.2.3") == "malformed number '1.2.3'");
@@ -61,7 +61,7 @@ TEST_CASE("value expressions refuse malformed text with the reason", "[scenes][e
   CHECK(reason("0x10") == "unexpected 'x10'");
 }
 
-TEST_CASE("value expressions refuse nesting deeper than 64 instead of overflowing the stack", "[scenes][expression]") {
+TEST_CASE("value expressions refuse nesting deeper than 64 instead of overflowing the stack", "[io][value]") {
   CHECK(evaluateValueExpression(std::string(60, '(') + "1" + std::string(60, ')')) == 1.0);
   CHECK(reason(std::string(100000, '(') + "1") == "nested more than 64 levels deep");
   CHECK(reason(std::string(100000, '-') + "1") == "nested more than 64 levels deep");
