@@ -223,6 +223,19 @@ double Model::totalMass() const {
   return m;
 }
 
+double Model::rootBodyMass() const {
+  double m = 0;
+  std::vector<int> welded{root_};
+  while (!welded.empty()) {
+    const Link& l = links_[static_cast<std::size_t>(welded.back())];
+    welded.pop_back();
+    if (l.inertial) m += l.inertial->mass;
+    for (int ji : l.child_joints)
+      if (!joints_[static_cast<std::size_t>(ji)].movable()) welded.push_back(joints_[static_cast<std::size_t>(ji)].child_link);
+  }
+  return m;
+}
+
 void Model::checkConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) const {
   if (q.size() != dof())
     throw ModelError("expected " + std::to_string(dof()) + " joint values, got " + std::to_string(q.size()));

@@ -165,6 +165,9 @@ class Model {
   int findJoint(const std::string& name) const;
   /// The sum of all link masses, kg.
   double totalMass() const;
+  /// The mass of the root link and of the links welded to it by fixed joints, kg: what moves as the root body
+  /// of a floating base.
+  double rootBodyMass() const;
   /// Checks that q has dof() finite values within the joint limits.
   /// @throws ModelError "expected N joint values, got M" or naming the joint whose value is out of range.
   void checkConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) const;

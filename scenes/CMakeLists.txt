@@ -4,26 +4,34 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_S
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/toy_arm_fig2.yaml FIG2_SCENE_TEXT)
 configure_file(builtin_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene.cpp @ONLY)
 
-add_library(robosandbox_scenes STATIC
-  log_files.cpp
+# the scene schema: scene files read and checked against their robot, into plain definitions (scene_def.h).
+# It knows nothing of the simulation, so that the drawing module can take a scene's cameras and bodies.
+add_library(robosandbox_scene_schema STATIC
   scene_def.cpp
   yaml_fields.cpp
   scene_loader.cpp
   scene_bodies.cpp
   scene_cases.cpp
   scene_check.cpp
+  snapshots.cpp
+  trajectory.cpp
+  robot_source.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene.cpp
+)
+add_library(robosandbox::scene_schema ALIAS robosandbox_scene_schema)
+find_package(yaml-cpp REQUIRED)
+target_link_libraries(robosandbox_scene_schema PUBLIC robosandbox::io robosandbox::robot PRIVATE yaml-cpp)
+robosandbox_warnings(robosandbox_scene_schema)
+
+# the runner and the batch: scenes simulated, their logs and summaries written
+add_library(robosandbox_scenes STATIC
+  log_files.cpp
   toy_arm_job.cpp
   pose_log.cpp
-  trajectory.cpp
   scene_runner.cpp
-  robot_source.cpp
   batch_runner.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene.cpp
 )
 add_library(robosandbox::scenes ALIAS robosandbox_scenes)
 find_package(Threads REQUIRED)
-find_package(yaml-cpp REQUIRED)
-target_link_libraries(robosandbox_scenes PRIVATE yaml-cpp)
-target_link_libraries(robosandbox_scenes PRIVATE Threads::Threads)
-target_link_libraries(robosandbox_scenes PUBLIC robosandbox::io robosandbox::robot robosandbox::sim)
+target_link_libraries(robosandbox_scenes PUBLIC robosandbox::scene_schema robosandbox::sim PRIVATE Threads::Threads)
 robosandbox_warnings(robosandbox_scenes)

@@ -209,12 +209,8 @@ class Batch {
         throw SceneError(p->scene.source, p->scene.robot_mark, e.what());
       }
       r.warnings = p->scene.robot_warnings;
-      p->scene.world.mesh_vertices = options_.mesh_vertices;
-      if (p->scene.base_auto) {
-        sim::WorldConfig probe = p->scene.world;
-        probe.X_WR = p->scene.X_WR;
-        p->scene.X_WR = sim::liftOntoGround(*p->model, probe);
-      }
+      if (p->scene.base_auto)
+        p->scene.X_WR = sim::liftOntoGround(*p->model, worldConfigOf(p->scene, options_.mesh_vertices));
       checkSceneAgainstModel(p->scene, *p->model);
       char tol[32];
       std::snprintf(tol, sizeof tol, "%.17g", options_.tolerance);
@@ -264,6 +260,7 @@ class Batch {
       files.emplace(folder, p->scene.output.joint_states);
       PoseLog log(*files);
       RunControl control;
+      control.mesh_vertices = options_.mesh_vertices;
       control.stop = options_.stop;
       control.steps_done = &steps_done_;
       if (options_.snapshots) control.snapshot = options_.snapshots(p->scene, *p->model, folder);

@@ -81,7 +81,7 @@ void readBodies(const Mapping& top, SceneDef& scene) {
   std::set<std::string> names;
   for (const Field& item : yaml_fields::readSequence(*bodies)) {
     const Mapping m(item, "a body", kBodyKeys);
-    sim::RigidBodyDef body;
+    BodyDef body;
     const Field name = m.require("name");
     body.name = yaml_fields::readName(name);
     if (!names.insert(body.name).second) name.failPlain("duplicate body name '" + body.name + "'");

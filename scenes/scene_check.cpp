@@ -3,7 +3,6 @@
 
 #include "scenes/scene_loader.h"
 #include "scenes/yaml_fields.h"
-#include "sim/body_plan.h"
 
 namespace scenes {
 namespace {
@@ -123,7 +122,7 @@ struct Checker {
 
 void checkSceneAgainstModel(const SceneDef& scene, const robot::Model& model) {
   const Checker checker{scene, model};
-  if (!scene.world.fixed_base && !(sim::planMultibody(model).bodies[0].mass > 0.0))
+  if (!scene.world.fixed_base && !(model.rootBodyMass() > 0.0))
     checker.fail(scene.fixed_base_mark, "fixed_base: false needs a root with mass, and " + model.name() +
                                             "'s root link '" + model.links()[model.rootLink()].name +
                                             "' and the links fixed to it have none");

@@ -154,7 +154,7 @@ void readWorld(const Mapping& top, SceneDef& scene) {
   const std::optional<Field> world = top.get("world");
   if (!world || world->isNull()) return;
   const Mapping m(*world, "world", {"gravity", "timestep", "solver_iterations", "ground"});
-  sim::WorldConfig& w = scene.world;
+  WorldDef& w = scene.world;
   if (const auto f = m.get("gravity")) w.gravity = yaml_fields::readVector3(*f);
   if (const auto f = m.get("timestep")) w.timestep = yaml_fields::readPositive(*f);
   if (const auto f = m.get("solver_iterations"))
@@ -235,7 +235,6 @@ SceneDef loadSceneString(const std::string& yaml, const std::string& source, con
     if (const auto f = top.get("name")) scene.name = yaml_fields::readName(*f);
     readRobot(top, base_dir, scene);
     readWorld(top, scene);
-    scene.world.X_WR = scene.X_WR;
     sections::readBodies(top, scene);
     sections::readCases(top, scene);
     sections::readCameras(top, scene);

@@ -101,13 +101,12 @@ class CaseRun {
     out.target = targetOf(c_, model_);
     out.checked = c_.check && c_.mode != CaseMode::Passive;
 
-    sim::WorldConfig config = scene_.world;
-    config.X_WR = scene_.X_WR;
+    sim::WorldConfig config = worldConfigOf(scene_, control_.mesh_vertices);
     if (c_.mode == CaseMode::Passive) config.joint_motors = false;
     sim::World world(model_, config);
     out.sim_warnings = world.warnings();
     out.collision_shapes = world.collisionShapes();
-    for (const sim::RigidBodyDef& b : scene_.bodies) world.addRigidBody(b);
+    for (const BodyDef& b : scene_.bodies) world.addRigidBody(rigidBodyOf(b));
     state_.fk.X_WR = scene_.X_WR;
     start(world, out.target);
 
@@ -275,22 +274,33 @@ SceneOutcome runScene(const SceneDef& scene, const robot::Model& model, PoseLog&
   return outcome;
 }
 
-std::vector<long> snapshotSteps(const CaseDef& c, double timestep) {
-  std::vector<long> steps;
-  if (c.snapshot_every > 0)
-    for (long step = 0; step <= c.steps; step += c.snapshot_every) steps.push_back(step);
-  for (double t : c.snapshot_times) {
-    const long step = std::lround(t / timestep);
-    if (step >= 0 && step <= c.steps) steps.push_back(step);
-  }
-  if (c.snapshot_at_end) steps.push_back(c.steps);
-  std::sort(steps.begin(), steps.end());
-  steps.erase(std::unique(steps.begin(), steps.end()), steps.end());
-  return steps;
+sim::WorldConfig worldConfigOf(const SceneDef& scene, const sim::MeshVertexReader& mesh_vertices) {
+  sim::WorldConfig config;
+  config.timestep = scene.world.timestep;
+  config.gravity = scene.world.gravity;
+  config.solver_iterations = scene.world.solver_iterations;
+  config.fixed_base = scene.world.fixed_base;
+  config.link_friction = scene.world.link_friction;
+  config.ground.enabled = scene.world.ground.enabled;
+  config.ground.height = scene.world.ground.height;
+  config.ground.friction = scene.world.ground.friction;
+  config.X_WR = scene.X_WR;
+  config.mesh_vertices = mesh_vertices;
+  return config;
 }
 
-std::string snapshotFileName(const CaseDef& c, long step, const std::string& camera) {
-  return c.name + "_" + std::to_string(step) + "_" + camera + ".png";
+sim::RigidBodyDef rigidBodyOf(const BodyDef& body) {
+  sim::RigidBodyDef b;
+  b.name = body.name;
+  b.geometry = body.geometry;
+  b.mass = body.mass;
+  b.X_WB = body.X_WB;
+  b.v_WB = body.v_WB;
+  b.w_WB = body.w_WB;
+  b.friction = body.friction;
+  b.restitution = body.restitution;
+  b.rgba = body.rgba;
+  return b;
 }
 
 std::string formatFigureBlocks(const SceneDef& scene, const robot::Model& model, const SceneOutcome& outcome) {

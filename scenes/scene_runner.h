@@ -9,6 +9,8 @@
 #include "robot/model.h"
 #include "scenes/pose_log.h"
 #include "scenes/scene_def.h"
+#include "scenes/snapshots.h"
+#include "sim/world.h"
 
 namespace scenes {
 
@@ -48,23 +50,20 @@ struct SceneOutcome {
   bool passed = false;           ///< every case passed and the scene was not interrupted
 };
 
-/// The steps at which case `c` asks for a snapshot when stepped at `timestep` (s), ascending, each once: every
-/// `snapshot_every` steps from step 0, the step nearest each of `snapshot_times`, and its last step if
-/// `snapshot_at_end`. runScene calls RunControl::snapshot at exactly these steps of a case that runs to its end.
-std::vector<long> snapshotSteps(const CaseDef& c, double timestep);
+/// The simulated world of `scene`: its world section with the robot placed at scene.X_WR, collision meshes read
+/// through `mesh_vertices` (unset: left out, with a warning), and sim's defaults for the rest.
+sim::WorldConfig worldConfigOf(const SceneDef& scene, const sim::MeshVertexReader& mesh_vertices = {});
 
-/// The file name of the snapshot of case `c` at `step` from the camera `camera`: "CASE_STEP_CAMERA.png".
-std::string snapshotFileName(const CaseDef& c, long step, const std::string& camera);
-
-/// Called when a case asks for a snapshot: the case, the step, every link's X_WL and every free body's X_WB.
-using SnapshotFn = std::function<void(const CaseDef& c, long step, const std::vector<robot::Pose>& X_WL,
-                                      const std::vector<robot::Pose>& X_WB)>;
+/// A scene's free body as the simulation takes it.
+sim::RigidBodyDef rigidBodyOf(const BodyDef& body);
 
 /// What a scene run is given besides the scene: where to stop and count, and what to do with snapshots.
 struct RunControl {
   const std::atomic<bool>* stop = nullptr;  ///< checked every step: when true, the run returns interrupted
   std::atomic<long>* steps_done = nullptr;  ///< if set, increased as steps are taken, in blocks of 64 (for progress)
   SnapshotFn snapshot;                      ///< if set, called for every snapshot the cases ask for
+  /// if set, reads collision mesh vertices, each mesh simulated as its convex hull (sim::WorldConfig)
+  sim::MeshVertexReader mesh_vertices;
 };
 
 /// Runs every case of `scene` on `model` (already checked with checkSceneAgainstModel), appending the logs the

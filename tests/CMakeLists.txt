@@ -43,6 +43,30 @@ endif()
 include(${PROJECT_SOURCE_DIR}/tools/bench/find_kdl.cmake)  # PkgConfig::KDL
 robosandbox_add_test(kdl_tests kdl robosandbox::robot PkgConfig::KDL)
 
-# robot/ must not include Bullet, OpenGL or sim/ headers
-add_test(NAME "layering: robot includes nothing from Bullet, OpenGL or sim"
-  COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/robot -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+# layering: what each folder may include (the targets' links enforce the rest at build time)
+function(robosandbox_layering name dir bad)
+  add_test(NAME "layering: ${name}" COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/${dir} "-DBAD=${bad}"
+    "-DWHAT=${name}" "-DFILES=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+endfunction()
+set(bullet_or_gl "Bullet|btBullet|LinearMath|BulletDynamics|BulletCollision|GL/|osmesa")
+robosandbox_layering("io includes nothing of the project but io" io "\"(robot|sim|render|image|scenes|tools)/")
+robosandbox_layering("image includes nothing of the project but image" image
+  "\"(io|robot|sim|render|scenes|tools)/")
+robosandbox_layering("robot includes nothing from Bullet, OpenGL, sim, render, scenes or tools" robot
+  "(${bullet_or_gl}|\"(sim|render|image|scenes|tools)/)")
+robosandbox_layering("sim includes nothing from OpenGL, render, scenes or tools" sim
+  "(GL/|osmesa|\"(render|image|scenes|tools)/)")
+robosandbox_layering("render includes nothing from Bullet, sim, scenes or tools" render
+  "(Bullet|btBullet|LinearMath|\"(sim|scenes|tools)/)")
+robosandbox_layering("the scene schema includes nothing from Bullet or sim" scenes "(Bullet|btBullet|\"sim/)"
+  scene_def.h scene_def.cpp yaml_fields.h yaml_fields.cpp scene_loader.h scene_loader.cpp scene_sections.h
+  scene_bodies.cpp scene_cases.cpp scene_check.cpp snapshots.h snapshots.cpp trajectory.h trajectory.cpp
+  robot_source.h robot_source.cpp builtin_scene.h)
+robosandbox_layering("the drawing module's sources include nothing from Bullet or sim" tools "(Bullet|btBullet|\"sim/)"
+  render_module.h render_module_entry.cpp render_job.h render_job.cpp fig1.h fig1.cpp mesh_check.h mesh_check.cpp
+  scene_snapshots.h scene_snapshots.cpp workspace_plots.h workspace_plots.cpp plot/chart.h plot/chart.cpp)
+if(TARGET robosandbox_render_module)
+  add_test(NAME "layering: the built drawing module holds no Bullet or sim symbol"
+    COMMAND ${CMAKE_COMMAND} -DMODULE=$<TARGET_FILE:robosandbox_render_module>
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_module_symbols.cmake)
+endif()

@@ -11,7 +11,7 @@
 #include "render/render_error.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
-#include "tools/render_module.h"
+#include "tools/render_module_loader.h"
 
 namespace tools {
 namespace fs = std::filesystem;

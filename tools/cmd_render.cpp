@@ -16,7 +16,7 @@
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
-#include "tools/render_module.h"
+#include "tools/render_module_loader.h"
 
 namespace tools {
 namespace {

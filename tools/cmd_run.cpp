@@ -14,7 +14,7 @@
 #include "scenes/batch_runner.h"
 #include "scenes/builtin_scene.h"
 #include "scenes/scene_loader.h"
-#include "tools/render_module.h"
+#include "tools/render_module_loader.h"
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"

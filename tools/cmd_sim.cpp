@@ -11,7 +11,7 @@
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 #include "tools/pose_output.h"
-#include "tools/render_module.h"
+#include "tools/render_module_loader.h"
 
 namespace tools {
 namespace {

@@ -16,7 +16,7 @@
 #include "tools/commands.h"
 #include "tools/number_text.h"
 #include "tools/plot/chart.h"
-#include "tools/render_module.h"
+#include "tools/render_module_loader.h"
 
 namespace tools {
 namespace {

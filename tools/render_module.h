@@ -1,4 +1,4 @@
-// The drawing part of the command line (the render command's images, Fig. 1, scene snapshots, workspace plots),
+// The interface of the drawing part of the command line (the render command's images, Fig. 1, scene snapshots, workspace plots),
 // built as a module of its own, librobosandbox_render_module.so beside the executable, and loaded the first time
 // a command draws something: the commands that draw nothing then start without OSMesa, LLVM, assimp and cairo
 // (about 0.01 s instead of 0.1 s).
@@ -12,8 +12,7 @@
 #include "robot/model.h"
 #include "robot/workspace.h"
 #include "robot/workspace_closed_form.h"
-#include "scenes/scene_runner.h"
-#include "sim/convex_hull.h"
+#include "scenes/snapshots.h"
 
 namespace tools {
 
@@ -61,14 +60,6 @@ struct RenderModule {
   /// tools::readMeshVertices (mesh_check.h).
   std::vector<Eigen::Vector3d> (*mesh_vertices)(const std::string& path, const Eigen::Vector3d& scale);
 };
-
-/// The module, loaded on first use (from any thread). @throws render::RenderError naming the file when it
-/// cannot be loaded.
-const RenderModule& renderModule();
-
-/// A reader of collision mesh vertices for sim::WorldConfig::mesh_vertices, through the module (loaded on the
-/// first mesh read). @throws std::runtime_error naming the file or the module that cannot be loaded.
-sim::MeshVertexReader moduleMeshReader();
 
 }  // namespace tools
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "render/render_error.h"
-#include "tools/render_module.h"
+#include "tools/render_module_loader.h"
 
 namespace tools {
 namespace {

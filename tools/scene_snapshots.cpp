@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "io/atomic_file.h"
-#include "scenes/scene_runner.h"
+#include "scenes/snapshots.h"
 #include "scenes/robot_source.h"
 #include "image/png.h"
 #include "render/renderer.h"
@@ -13,7 +13,7 @@ namespace tools {
 
 std::vector<render::PropDef> sceneProps(const scenes::SceneDef& scene) {
   std::vector<render::PropDef> props;
-  for (const sim::RigidBodyDef& b : scene.bodies) props.push_back({b.name, b.geometry, b.rgba});
+  for (const scenes::BodyDef& b : scene.bodies) props.push_back({b.name, b.geometry, b.rgba});
   return props;
 }
 

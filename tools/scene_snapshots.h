@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "scenes/scene_runner.h"
+#include "scenes/snapshots.h"
 #include "render/prop.h"
 
 namespace tools {

@@ -9,6 +9,7 @@
 #include "robot/toy_arm.h"
 #include "scenes/robot_source.h"
 #include "scenes/scene_loader.h"
+#include "scenes/scene_runner.h"
 #include "render/camera_json.h"
 #include "image/png.h"
 #include "render/render_error.h"

@@ -6,6 +6,7 @@
 #include "robot/toy_arm.h"
 #include "scene_test_util.h"
 #include "scenes/scene_loader.h"
+#include "scenes/scene_runner.h"
 #include "render/camera.h"  // the renderer's image size limit only, which the loader must match
 
 using scene_test::loadError;
@@ -85,7 +86,7 @@ TEST_CASE("scene loader reads every key of a full scene with exact values", "[sc
   CHECK(sameMark(s.robot_mark, 3, 9));
   CHECK(s.X_WR.p == Eigen::Vector3d(0.5, -1, 0.25));
   CHECK(s.X_WR.R.isApprox(robot::rotationFromRpy(Eigen::Vector3d(0, 0, M_PI / 2)), 1e-15));
-  CHECK(s.world.X_WR.p == s.X_WR.p);
+  CHECK(scenes::worldConfigOf(s).X_WR.p == s.X_WR.p);
   CHECK(s.world.gravity == Eigen::Vector3d(0, 0, -9.81));
   CHECK(s.world.timestep == 0.004166666666666667);
   CHECK(s.world.solver_iterations == 50);
@@ -94,7 +95,7 @@ TEST_CASE("scene loader reads every key of a full scene with exact values", "[sc
   CHECK(s.world.ground.friction == 0.8);
 
   REQUIRE(s.bodies.size() == 4);
-  const sim::RigidBodyDef& box = s.bodies[0];
+  const scenes::BodyDef& box = s.bodies[0];
   CHECK(box.name == "box1");
   CHECK(box.geometry.type == robot::GeometryType::Box);
   CHECK(box.geometry.box_size == Eigen::Vector3d(0.2, 0.3, 0.4));
@@ -496,4 +497,25 @@ TEST_CASE("scene loader refuses a camera larger than the renderer draws, at its 
   CHECK(loadError(head + "{height: 99999999999999999999}\n") ==
         "scene.yaml:6:14: height: expected 1 to 8192 pixels, got '99999999999999999999'");
   CHECK(loadError(head + "{width: 640.0}\n") == "scene.yaml:6:13: width: expected a whole number, got '640.0'");
+}
+
+TEST_CASE("a scene's world and bodies default to the simulation's own defaults", "[scenes][loader]") {
+  const sim::WorldConfig from_scene = scenes::worldConfigOf(scenes::SceneDef{});
+  const sim::WorldConfig sim_default;
+  CHECK(from_scene.timestep == sim_default.timestep);
+  CHECK(from_scene.gravity == sim_default.gravity);
+  CHECK(from_scene.solver_iterations == sim_default.solver_iterations);
+  CHECK(from_scene.fixed_base == sim_default.fixed_base);
+  CHECK(from_scene.link_friction == sim_default.link_friction);
+  CHECK(from_scene.ground.enabled == sim_default.ground.enabled);
+  CHECK(from_scene.ground.height == sim_default.ground.height);
+  CHECK(from_scene.ground.friction == sim_default.ground.friction);
+  const sim::RigidBodyDef body = scenes::rigidBodyOf(scenes::BodyDef{});
+  const sim::RigidBodyDef body_default;
+  CHECK(body.geometry.type == body_default.geometry.type);
+  CHECK(body.geometry.box_size == body_default.geometry.box_size);
+  CHECK(body.mass == body_default.mass);
+  CHECK(body.friction == body_default.friction);
+  CHECK(body.restitution == body_default.restitution);
+  CHECK(body.rgba == body_default.rgba);
 }

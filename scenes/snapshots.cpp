@@ -1,0 +1,26 @@
+#include "scenes/snapshots.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace scenes {
+
+std::vector<long> snapshotSteps(const CaseDef& c, double timestep) {
+  std::vector<long> steps;
+  if (c.snapshot_every > 0)
+    for (long step = 0; step <= c.steps; step += c.snapshot_every) steps.push_back(step);
+  for (double t : c.snapshot_times) {
+    const long step = std::lround(t / timestep);
+    if (step >= 0 && step <= c.steps) steps.push_back(step);
+  }
+  if (c.snapshot_at_end) steps.push_back(c.steps);
+  std::sort(steps.begin(), steps.end());
+  steps.erase(std::unique(steps.begin(), steps.end()), steps.end());
+  return steps;
+}
+
+std::string snapshotFileName(const CaseDef& c, long step, const std::string& camera) {
+  return c.name + "_" + std::to_string(step) + "_" + camera + ".png";
+}
+
+}  // namespace scenes

@@ -1,0 +1,18 @@
+# Fails when the shared library MODULE needs a Bullet library or defines or uses a symbol of Bullet or of the
+# project's simulation (sim::).
+execute_process(COMMAND readelf -d ${MODULE} OUTPUT_VARIABLE dynamic RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "readelf -d ${MODULE} failed")
+endif()
+string(REGEX MATCHALL "NEEDED[^\n]*Bullet[^\n]*" needed "${dynamic}")
+execute_process(COMMAND nm -C ${MODULE} OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "nm -C ${MODULE} failed")
+endif()
+string(REGEX MATCHALL "[^\n]*( bt[A-Z][A-Za-z0-9_]*| sim::)[^\n]*" found "${symbols}")
+if(needed OR found)
+  list(LENGTH found count)
+  list(SUBLIST found 0 5 first)
+  string(REPLACE ";" "\n" first "${first}")
+  message(FATAL_ERROR "${MODULE} draws but holds the simulation: ${needed}\n${count} symbols, e.g.\n${first}")
+endif()
