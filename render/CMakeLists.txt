@@ -32,6 +32,6 @@ add_library(robosandbox_render STATIC
 )
 add_library(robosandbox::render ALIAS robosandbox_render)
 target_link_libraries(robosandbox_render PUBLIC robosandbox::robot robosandbox::image
-  PRIVATE PkgConfig::OSMESA PkgConfig::ASSIMP JPEG::JPEG)
+  PRIVATE PkgConfig::OSMESA PkgConfig::ASSIMP JPEG::JPEG nlohmann_json::nlohmann_json)
 target_compile_definitions(robosandbox_render PRIVATE GL_GLEXT_PROTOTYPES)
 robosandbox_warnings(robosandbox_render)

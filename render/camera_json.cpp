@@ -1,64 +1,30 @@
 #include "render/camera_json.h"
 
-#include <cstdio>
+#include <nlohmann/json.hpp>
 
 #include "render/image.h"
 
 namespace render {
-namespace {
-
-std::string number(double v) {
-  if (v == 0.0) return "0";  // also turns -0 into 0
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (const char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += ch;
-    } else if (c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += ch;
-    }
-  }
-  return out + "\"";
-}
-
-}  // namespace
 
 std::string cameraJson(const Camera& camera, const robot::Model& model, const std::vector<PropDef>& props) {
-  std::string s = "{\n";
-  s += "  \"width\": " + std::to_string(camera.width()) + ",\n";
-  s += "  \"height\": " + std::to_string(camera.height()) + ",\n";
-  s += "  \"fx\": " + number(camera.fx()) + ",\n";
-  s += "  \"fy\": " + number(camera.fy()) + ",\n";
-  s += "  \"cx\": " + number(camera.cx()) + ",\n";
-  s += "  \"cy\": " + number(camera.cy()) + ",\n";
+  nlohmann::ordered_json j;
+  j["width"] = camera.width();
+  j["height"] = camera.height();
+  j["fx"] = camera.fx();
+  j["fy"] = camera.fy();
+  j["cx"] = camera.cx();
+  j["cy"] = camera.cy();
   const Eigen::Matrix4d M = camera.X_CW().matrix();
-  s += "  \"world_to_camera\": [\n";
-  for (int r = 0; r < 4; ++r) {
-    s += "    [";
-    for (int c = 0; c < 4; ++c) s += number(M(r, c)) + (c < 3 ? ", " : "");
-    s += r < 3 ? "],\n" : "]\n";
-  }
-  s += "  ],\n";
-  s += "  \"depth_unit_m\": " + number(kDepthUnitM) + ",\n";
-  s += "  \"labels\": {";
-  std::vector<std::string> names;
-  for (const robot::Link& l : model.links()) names.push_back(l.name);
-  for (const PropDef& p : props) names.push_back(p.name);
-  for (size_t i = 0; i < names.size(); ++i)
-    s += std::string(i ? ",\n" : "\n") + "    \"" + std::to_string(i + 1) + "\": " + quoted(names[i]);
-  s += names.empty() ? "}\n" : "\n  }\n";
-  return s + "}\n";
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (int r = 0; r < 4; ++r) rows.push_back({M(r, 0) + 0.0, M(r, 1) + 0.0, M(r, 2) + 0.0, M(r, 3) + 0.0});
+  j["world_to_camera"] = rows;
+  j["depth_unit_m"] = kDepthUnitM;
+  nlohmann::ordered_json labels = nlohmann::ordered_json::object();
+  std::size_t label = 0;
+  for (const robot::Link& l : model.links()) labels[std::to_string(++label)] = l.name;
+  for (const PropDef& p : props) labels[std::to_string(++label)] = p.name;
+  j["labels"] = labels;
+  return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace render

@@ -33,5 +33,5 @@ add_library(robosandbox_scenes STATIC
 )
 add_library(robosandbox::scenes ALIAS robosandbox_scenes)
 find_package(Threads REQUIRED)
-target_link_libraries(robosandbox_scenes PUBLIC robosandbox::scene_schema robosandbox::sim PRIVATE Threads::Threads)
+target_link_libraries(robosandbox_scenes PUBLIC robosandbox::scene_schema robosandbox::sim PRIVATE Threads::Threads nlohmann_json::nlohmann_json)
 robosandbox_warnings(robosandbox_scenes)

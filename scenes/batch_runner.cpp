@@ -1,8 +1,9 @@
 #include "scenes/batch_runner.h"
 
+#include <nlohmann/json.hpp>
+
 #include <sys/stat.h>
 
-#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -71,13 +72,10 @@ bool fileExists(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
-// the value of a top-level key of a summary as summaryJson writes it (two spaces in, one key a line), or ""
-std::string summaryValue(const std::string& summary, const std::string& key) {
-  const std::string head = "\n  \"" + key + "\": ";
-  const std::size_t at = summary.find(head);
-  if (at == std::string::npos) return "";
-  const std::size_t begin = at + head.size();
-  return summary.substr(begin, summary.find_first_of(",\n", begin) - begin);
+// a summary.json read back: null when it is not JSON (a damaged file, or not one of ours)
+nlohmann::json parseSummary(const std::string& text) {
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  return j.is_discarded() || !j.is_object() ? nlohmann::json() : j;
 }
 
 // the scene passed in an earlier run made from the same inputs, and every file this run would write is there:
@@ -93,8 +91,8 @@ bool passedBefore(const std::string& folder, const SceneDef& scene, const std::s
   } catch (const std::exception&) {
     return false;
   }
-  if (summaryValue(summary, "inputs") != "\"" + inputs + "\"" || summaryValue(summary, "passed") != "true")
-    return false;
+  const nlohmann::json j = parseSummary(summary);
+  if (j.is_null() || j.value("inputs", "") != inputs || j.value("passed", false) != true) return false;
   if (!images) return true;
   std::vector<std::string> cameras;
   for (const SceneCamera& camera : scene.cameras) cameras.push_back(camera.name);
@@ -107,11 +105,10 @@ bool passedBefore(const std::string& folder, const SceneDef& scene, const std::s
 }
 
 // a number of the summary, 0 if it holds none (a summary made by an older version)
-double summaryNumber(const std::string& summary, const std::string& key) {
-  const std::string text = summaryValue(summary, key);
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  return ec == std::errc() && end == text.data() + text.size() ? v : 0.0;
+double summaryNumber(const nlohmann::json& j, const std::string& key) {
+  if (!j.is_object()) return 0.0;
+  const auto it = j.find(key);
+  return it != j.end() && it->is_number() ? it->get<double>() : 0.0;
 }
 
 std::string caseLine(const CaseOutcome& c, double tolerance) {
@@ -318,13 +315,14 @@ class Batch {
   void summariseSkipped(const Prepared& p, const std::string& summary, SceneReport& r) {
     r.status = SceneStatus::Skipped;
     r.note = "passed before with the same inputs, and its outputs are all there";
-    r.steps = static_cast<long>(summaryNumber(summary, "steps"));
-    r.position_error = summaryNumber(summary, "position_error_m");
-    r.rotation_error = summaryNumber(summary, "rotation_error_rad");
+    const nlohmann::json j = parseSummary(summary);
+    r.steps = static_cast<long>(summaryNumber(j, "steps"));
+    r.position_error = summaryNumber(j, "position_error_m");
+    r.rotation_error = summaryNumber(j, "rotation_error_rad");
     r.tolerance = sharedTolerance(p.scene);
-    const std::string checked = "\"checked\": true";
-    for (std::size_t at = summary.find(checked); at != std::string::npos; at = summary.find(checked, at + 1))
-      r.links_checked += loggedLinkCount(p);
+    if (j.contains("cases") && j["cases"].is_array())
+      for (const nlohmann::json& c : j["cases"])
+        if (c.is_object() && c.value("checked", false)) r.links_checked += loggedLinkCount(p);
   }
 
   void writeOutput(const std::string& path, const std::string& text, SceneReport& r) {

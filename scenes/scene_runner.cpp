@@ -1,5 +1,7 @@
 #include "scenes/scene_runner.h"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -317,88 +319,50 @@ std::string formatFigureBlocks(const SceneDef& scene, const robot::Model& model,
 
 namespace {
 
-// ",\n  "KEY": [...]": a top-level member holding strings, one a line
-void appendJsonTexts(std::string& j, const char* key, const std::vector<std::string>& texts) {
-  j += ",\n  \"";
-  j += key;
-  j += "\": [";
-  for (size_t i = 0; i < texts.size(); ++i) {
-    j += i ? ",\n    " : "\n    ";
-    appendJsonString(j, texts[i]);
-  }
-  j += texts.empty() ? "]" : "\n  ]";
-}
+// a number of the summary: null where it is not finite (JSON has no NaN or infinity)
+nlohmann::ordered_json jsonNumber(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; }
 
 }  // namespace
 
 std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, const std::string& inputs) {
-  std::string j = "{\n  \"scene\": ";
-  appendJsonString(j, scene.name);
-  j += ",\n  \"robot\": ";
-  appendJsonString(j, scene.robot);
-  j += ",\n  \"inputs\": ";
-  appendJsonString(j, inputs);
-  appendJsonTexts(j, "robot_warnings", scene.robot_warnings);
-  appendJsonTexts(j, "sim_warnings", outcome.sim_warnings);
+  using Json = nlohmann::ordered_json;
+  Json j;
+  j["scene"] = scene.name;
+  j["robot"] = scene.robot;
+  j["inputs"] = inputs;
+  j["robot_warnings"] = scene.robot_warnings;
+  j["sim_warnings"] = outcome.sim_warnings;
   const sim::CollisionShapes& cs = outcome.collision_shapes;
-  j += ",\n  \"collision_shapes\": {\"primitives\": ";
-  appendNumber(j, cs.primitives);
-  j += ", \"mesh_hulls\": ";
-  appendNumber(j, cs.mesh_hulls);
-  j += ", \"hull_points\": ";
-  appendNumber(j, cs.hull_points);
-  j += ", \"left_out\": ";
-  appendNumber(j, cs.left_out);
-  j += "}";
-  j += ",\n  \"cases\": [";
+  j["collision_shapes"] = {{"primitives", cs.primitives}, {"mesh_hulls", cs.mesh_hulls},
+                           {"hull_points", cs.hull_points}, {"left_out", cs.left_out}};
+  Json cases = Json::array();
   for (size_t i = 0; i < outcome.cases.size(); ++i) {
     const CaseOutcome& c = outcome.cases[i];
     const double tol = scene.cases[i].tolerance;
-    j += i ? ",\n    {\"name\": " : "\n    {\"name\": ";
-    appendJsonString(j, c.name);
-    j += ", \"mode\": ";
-    appendJsonString(j, caseModeName(c.mode));
-    j += ", \"target\": [";
-    for (Eigen::Index k = 0; k < c.target.size(); ++k) {
-      if (k) j += ", ";
-      if (std::isfinite(c.target[k]))
-        appendNumber(j, c.target[k]);
-      else
-        j += "null";  // a joint driven at a velocity or left free
-    }
-    j += "], \"steps\": ";
-    appendNumber(j, static_cast<double>(c.steps));
-    j += ", \"checked\": ";
-    j += c.checked ? "true" : "false";
-    j += ", \"settle_time_s\": ";
-    if (c.settle_time >= 0)
-      appendNumber(j, c.settle_time);
-    else
-      j += "null";
-    j += ", \"position_error_m\": ";
-    appendNumber(j, c.position_error);
-    j += ", \"rotation_error_rad\": ";
-    appendNumber(j, c.rotation_error);
-    j += ", \"consistency_error\": ";
-    appendNumber(j, c.consistency_error);
-    j += ", \"tolerance\": ";
-    appendNumber(j, tol);
-    j += ", \"diverged\": ";
-    j += c.diverged ? "true" : "false";
-    j += ", \"passed\": ";
-    j += c.passed(tol) ? "true" : "false";
-    j += "}";
+    Json target = Json::array();  // null for a joint driven at a velocity or left free
+    for (Eigen::Index k = 0; k < c.target.size(); ++k) target.push_back(jsonNumber(c.target[k]));
+    Json one;
+    one["name"] = c.name;
+    one["mode"] = caseModeName(c.mode);
+    one["target"] = target;
+    one["steps"] = c.steps;
+    one["checked"] = c.checked;
+    one["settle_time_s"] = c.settle_time >= 0 ? jsonNumber(c.settle_time) : Json(nullptr);
+    one["position_error_m"] = jsonNumber(c.position_error);
+    one["rotation_error_rad"] = jsonNumber(c.rotation_error);
+    one["consistency_error"] = jsonNumber(c.consistency_error);
+    one["tolerance"] = tol;
+    one["diverged"] = c.diverged;
+    one["passed"] = c.passed(tol);
+    cases.push_back(std::move(one));
   }
-  j += "\n  ],\n  \"steps\": ";
-  appendNumber(j, static_cast<double>(outcome.steps));
-  j += ",\n  \"position_error_m\": ";
-  appendNumber(j, outcome.position_error);
-  j += ",\n  \"rotation_error_rad\": ";
-  appendNumber(j, outcome.rotation_error);
-  j += ",\n  \"passed\": ";
-  j += outcome.passed ? "true" : "false";
-  j += "\n}\n";
-  return j;
+  j["cases"] = std::move(cases);
+  j["steps"] = outcome.steps;
+  j["position_error_m"] = jsonNumber(outcome.position_error);
+  j["rotation_error_rad"] = jsonNumber(outcome.rotation_error);
+  j["passed"] = outcome.passed;
+  // names and warnings come from user files: bytes that are not UTF-8 are replaced, not refused
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace scenes

@@ -1,5 +1,6 @@
 // Velocity cases and floating bases in scene files: what the loader reads, what the check refuses, how they run.
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 
@@ -144,5 +145,6 @@ cases:
   CHECK(X_WB.p.x() > 2.0);
   CHECK(X_WB.p.y() > 0.1);
   CHECK(X_WB.p.z() == Approx(0.41).margin(0.02));
-  CHECK(scenes::summaryJson(scene, out, "x").find("\"target\": [0.2, null, null, null, null]") != std::string::npos);
+  const nlohmann::json target = nlohmann::json::parse(scenes::summaryJson(scene, out, "x"))["cases"][0]["target"];
+  CHECK(target == nlohmann::json::parse("[0.2, null, null, null, null]"));
 }
