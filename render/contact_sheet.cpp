@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "render/caption_font.h"
+#include "render/caption_text.h"
 #include "render/render_error.h"
 
 namespace render {
@@ -13,8 +13,8 @@ RgbImage composeContactSheet(const std::vector<RgbImage>& tiles, const std::vect
   if (captions.size() != tiles.size())
     throw RenderError("contact sheet captions: expected " + std::to_string(tiles.size()) + ", got " +
                       std::to_string(captions.size()));
-  if (def.padding < 0 || def.caption_gap < 0 || def.caption_scale < 1 || def.columns < 0)
-    throw RenderError("contact sheet: expected padding, caption_gap, columns >= 0 and caption_scale >= 1");
+  if (def.padding < 0 || def.caption_gap < 0 || !(def.caption_px > 0 && def.caption_px <= 1000) || def.columns < 0)
+    throw RenderError("contact sheet: expected padding, caption_gap, columns >= 0 and caption_px in (0, 1000]");
   const int tw = tiles[0].width, th = tiles[0].height;
   for (const RgbImage& t : tiles)
     if (t.width != tw || t.height != th || t.pixels.size() != static_cast<size_t>(tw) * th * 3)
@@ -22,9 +22,9 @@ RgbImage composeContactSheet(const std::vector<RgbImage>& tiles, const std::vect
                         ", got " + std::to_string(t.width) + "x" + std::to_string(t.height));
   const int n = static_cast<int>(tiles.size());
   const int cols = def.columns == 0 ? n : std::min(def.columns, n), rows = (n + cols - 1) / cols;
-  const int s = def.caption_scale, line = textHeight(s);
-  const int title_scale = s + 1;
-  const int title_h = def.title.empty() ? 0 : textHeight(title_scale) + def.padding;
+  const double s = def.caption_px, title_px = 1.5 * def.caption_px;
+  const int line = measureText("", s).height;
+  const int title_h = def.title.empty() ? 0 : measureText("", title_px).height + def.padding;
   const int cell_h = th + def.caption_gap + line;
   RgbImage sheet;
   sheet.resize(def.padding + cols * (tw + def.padding), title_h + def.padding + rows * (cell_h + def.padding));
@@ -34,7 +34,7 @@ RgbImage composeContactSheet(const std::vector<RgbImage>& tiles, const std::vect
     sheet.pixels[i + 2] = static_cast<std::uint8_t>(def.background.z());
   }
   if (!def.title.empty())
-    drawText(sheet, (sheet.width - textWidth(def.title, title_scale)) / 2, def.padding, def.title, title_scale,
+    drawText(sheet, (sheet.width - measureText(def.title, title_px).width) / 2, def.padding, def.title, title_px,
              def.text);
   for (int i = 0; i < n; ++i) {
     const int x0 = def.padding + (i % cols) * (tw + def.padding);
@@ -42,7 +42,7 @@ RgbImage composeContactSheet(const std::vector<RgbImage>& tiles, const std::vect
     const RgbImage& t = tiles[static_cast<size_t>(i)];
     for (int y = 0; y < th; ++y) std::copy_n(t.at(0, y), static_cast<size_t>(tw) * 3, sheet.at(x0, y0 + y));
     const std::string& c = captions[static_cast<size_t>(i)];
-    drawText(sheet, x0 + (tw - textWidth(c, s)) / 2, y0 + th + def.caption_gap, c, s, def.text);
+    drawText(sheet, x0 + (tw - measureText(c, s).width) / 2, y0 + th + def.caption_gap, c, s, def.text);
   }
   return sheet;
 }

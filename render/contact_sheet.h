@@ -13,7 +13,7 @@ namespace render {
 struct ContactSheetDef {
   int columns = 0;           ///< tiles per row; 0: all in one row
   int padding = 16;          ///< margin around and between tiles, pixels
-  int caption_scale = 2;     ///< pixel size of the caption font's cells (glyphs are 5 x 7 cells)
+  double caption_px = 16.0;  ///< font size of the captions, pixels (the title's is 1.5 times as large)
   int caption_gap = 8;       ///< space between a tile and its caption, pixels
   std::string title;         ///< drawn above the tiles when not empty
   Eigen::Vector3i background{255, 255, 255};  ///< RGB, 0 to 255
@@ -22,7 +22,7 @@ struct ContactSheetDef {
 
 /// Lays out `tiles` (all the same size) left to right, top to bottom, with captions[i] centred under tile i.
 /// @throws RenderError for no tiles, tiles of different sizes, a caption count other than the tile count, or a
-/// negative padding or a caption scale below 1.
+/// negative padding or a caption size that is not positive.
 RgbImage composeContactSheet(const std::vector<RgbImage>& tiles, const std::vector<std::string>& captions,
                              const ContactSheetDef& def = {});
 

@@ -6,7 +6,7 @@
 #include "ray_cast.h"
 #include "robot/kinematics.h"
 #include "robot/toy_arm.h"
-#include "render/caption_font.h"
+#include "render/caption_text.h"
 #include "render/contact_sheet.h"
 #include "render/figure.h"
 #include "render/render_error.h"
@@ -42,7 +42,7 @@ TEST_CASE("a figure renders every configuration from one camera that keeps the w
   }
   const image::DecodedPng sheet = image::decodePng(fig.sheet_png);
   CHECK(sheet.width == def.sheet.padding + 3 * (240 + def.sheet.padding));
-  CHECK(sheet.height > 200 + render::textHeight(def.sheet.caption_scale));
+  CHECK(sheet.height > 200 + render::measureText("a", def.sheet.caption_px).height);
 }
 
 TEST_CASE("a contact sheet puts the images side by side with their captions under them", "[render]") {
@@ -54,16 +54,18 @@ TEST_CASE("a contact sheet puts the images side by side with their captions unde
   render::ContactSheetDef def;
   def.padding = 4;
   def.caption_gap = 2;
-  def.caption_scale = 1;
+  def.caption_px = 10;
+  const int line = render::measureText("q1", 10).height;
+  CHECK(line >= 10);
   const render::RgbImage sheet = render::composeContactSheet(tiles, {"q1", "-"}, def);
   CHECK(sheet.width == 4 + 2 * (30 + 4));
-  CHECK(sheet.height == 4 + 20 + 2 + 7 + 4);
+  CHECK(sheet.height == 4 + 20 + 2 + line + 4);
   CHECK(sheet.at(4, 4)[0] == 10);
   CHECK(sheet.at(4 + 34, 4)[0] == 200);
   CHECK(sheet.at(0, 0)[0] == 255);
   // some caption ink under the first tile, none beside the captions
   int ink = 0;
-  for (int y = 26; y < 33; ++y)
+  for (int y = 26; y < 26 + line; ++y)
     for (int x = 4; x < 34; ++x) ink += sheet.at(x, y)[0] < 128;
   CHECK(ink > 5);
   CHECK_THROWS_AS(render::composeContactSheet(tiles, {"only one"}, def), render::RenderError);
