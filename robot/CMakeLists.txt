@@ -10,6 +10,7 @@ add_library(robosandbox_robot STATIC
   kinematics.cpp
   joint_inertia.cpp
   toy_arm.cpp
+  builtin_robots.cpp
   urdf_writer.cpp
   xml_guard.cpp
   urdf_loader.cpp

@@ -26,7 +26,6 @@ robosandbox_warnings(robosandbox_scene_schema)
 # the runner and the batch: scenes simulated, their logs and summaries written
 add_library(robosandbox_scenes STATIC
   log_files.cpp
-  toy_arm_job.cpp
   pose_log.cpp
   scene_runner.cpp
   batch_runner.cpp

@@ -8,7 +8,7 @@
 
 namespace scenes {
 
-/// True for the names of the built-in robots ("toy_arm").
+/// True for the name of a built-in robot (robot/builtin_robots.h).
 bool isBuiltinRobot(const std::string& spec);
 /// The URDF text of a robot: the generated URDF of a built-in one, else the file's bytes.
 /// @throws robot::ModelError naming the file if it cannot be read.

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "io/bounded_read.h"
+#include "robot/builtin_robots.h"
 #include "scenes/scene_sections.h"
 
 namespace scenes {
@@ -101,11 +102,10 @@ void readRobot(const Mapping& top, const std::string& base_dir, SceneDef& scene)
   const Field urdf = m.require("urdf");
   const std::string spec = yaml_fields::readText(urdf);
   scene.robot_mark = urdf.mark;
-  const std::vector<std::string>& builtins = builtinRobotNames();
-  if (std::find(builtins.begin(), builtins.end(), spec) != builtins.end()) {
+  if (robot::findBuiltinRobot(spec)) {
     scene.robot = spec;
   } else {
-    if (spec.empty()) urdf.fail("expected a built-in robot (" + yaml_fields::joinNames(builtins) + ") or a URDF path");
+    if (spec.empty()) urdf.fail("expected a built-in robot (" + robot::builtinRobotNames() + ") or a URDF path");
     if (spec.size() > 4096 || spec.find('\0') != std::string::npos)
       urdf.fail("a URDF path must be at most 4096 characters long and hold no NUL character");
     fs::path path(spec);
@@ -114,6 +114,8 @@ void readRobot(const Mapping& top, const std::string& base_dir, SceneDef& scene)
     std::error_code ec;
     const fs::file_status status = fs::status(path, ec);
     if (!fs::exists(status)) {
+      std::vector<std::string> builtins;
+      for (const robot::BuiltinRobot& r : robot::builtinRobots()) builtins.push_back(r.name);
       const std::string hint = yaml_fields::didYouMean(spec, builtins);
       urdf.fail("robot file " + yaml_fields::quoted(spec) + " not found (looked for " + path.string() + ")" +
                 (hint.empty() ? "; built-in robots: " + yaml_fields::joinNames(builtins) : hint));
@@ -201,11 +203,6 @@ SceneError::SceneError(const std::string& source, SourceMark at, const std::stri
     : std::runtime_error(at.line > 0
                              ? source + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": " + message
                              : source + ": " + message) {}
-
-const std::vector<std::string>& builtinRobotNames() {
-  static const std::vector<std::string> names = {"toy_arm"};
-  return names;
-}
 
 SceneDef loadSceneFile(const std::string& path) {
   std::string text;

@@ -26,9 +26,6 @@ inline constexpr std::size_t kMaxSceneFileBytes = std::size_t{16} << 20;
 /// The most YAML nodes (scalars, sequences, mappings) one scene may hold; a real scene holds a few thousand.
 inline constexpr long kMaxSceneNodes = 200000;
 
-/// The robot names a scene may use without a file ("toy_arm").
-const std::vector<std::string>& builtinRobotNames();
-
 /// Parses a scene file; relative paths in it (a URDF robot) are resolved against the file's folder. The scene's
 /// name defaults to the file's stem. The path is checked before it is opened: it must be a regular file (a
 /// FIFO or device is refused, never read) of at most kMaxSceneFileBytes.

@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "robot/kinematics.h"
-#include "robot/toy_arm.h"
+#include "robot/builtin_robots.h"
 #include "scenes/trajectory.h"
 #include "sim/world.h"
 
@@ -25,16 +25,24 @@ std::vector<int> loggedLinks(const SceneDef& scene, const robot::Model& model) {
   return out;
 }
 
-// for the toy arm: model index of each link of its closed-form T(q) family, or empty if the model lacks one
-std::vector<int> closedFormLinks(const robot::Model& model) {
-  if (model.name() != "toy_arm" || model.dof() != 3) return {};
-  std::vector<int> out;
-  for (const char* name : robot::kToyArmFigureLinks) {
+// the closed-form poses a scene's robot has (a built-in robot that comes with them), and the model index of each
+// of their links; no form when the robot has none or its model lacks one of the links
+struct ClosedFormCheck {
+  const robot::ClosedFormPoses* form = nullptr;
+  std::vector<int> links;
+};
+
+ClosedFormCheck closedFormCheck(const SceneDef& scene, const robot::Model& model) {
+  const robot::BuiltinRobot* builtin = robot::findBuiltinRobot(scene.robot);
+  if (!builtin || !builtin->closed_form.poses) return {};
+  ClosedFormCheck check;
+  for (const std::string& name : builtin->closed_form.links) {
     const int i = model.findLink(name);
     if (i < 0) return {};
-    out.push_back(i);
+    check.links.push_back(i);
   }
-  return out;
+  check.form = &builtin->closed_form;
+  return check;
 }
 
 // the larger of a running maximum and a new value, where a NaN value sticks (std::max would drop it)
@@ -83,8 +91,8 @@ struct CaseState {
 class CaseRun {
  public:
   CaseRun(const SceneDef& scene, const robot::Model& model, const CaseDef& c, PoseLog& log,
-          const RunControl& control, const std::vector<int>& links, const std::vector<int>& cf_links)
-      : scene_(scene), model_(model), c_(c), log_(log), control_(control), links_(links), cf_links_(cf_links),
+          const RunControl& control, const std::vector<int>& links, const ClosedFormCheck& closed_form)
+      : scene_(scene), model_(model), c_(c), log_(log), control_(control), links_(links), closed_form_(closed_form),
         state_(model) {}
 
   CaseOutcome run() {
@@ -220,12 +228,13 @@ class CaseRun {
       out.position_error = maxOf(out.position_error, robot::translationDistance(out.final_X_WL[li], state_.fk.X_WL[li]));
       out.rotation_error = maxOf(out.rotation_error, robot::rotationDistance(out.final_X_WL[li], state_.fk.X_WL[li]));
     }
-    if (cf_links_.empty() || !scene_.world.fixed_base || !scene_.X_WR.R.isIdentity(0.0) ||
+    if (!closed_form_.form || !scene_.world.fixed_base || !scene_.X_WR.R.isIdentity(0.0) ||
         !scene_.X_WR.p.isZero(0.0))
       return;
-    const std::array<robot::Pose, 7> X_cf = robot::toyArmClosedFormPoses(q_check);
-    for (size_t k = 0; k < cf_links_.size(); ++k) {
-      const robot::Pose& X = out.final_X_WL[cf_links_[k]];
+    std::vector<robot::Pose> X_cf;
+    closed_form_.form->poses(q_check, X_cf);
+    for (size_t k = 0; k < closed_form_.links.size(); ++k) {
+      const robot::Pose& X = out.final_X_WL[closed_form_.links[k]];
       out.position_error = maxOf(out.position_error, robot::translationDistance(X, X_cf[k]));
       out.rotation_error = maxOf(out.rotation_error, robot::rotationDistance(X, X_cf[k]));
     }
@@ -237,7 +246,7 @@ class CaseRun {
   PoseLog& log_;
   const RunControl& control_;
   const std::vector<int>& links_;
-  const std::vector<int>& cf_links_;
+  const ClosedFormCheck& closed_form_;
   CaseState state_;
   std::vector<std::string> body_names_;
 };
@@ -247,10 +256,10 @@ class CaseRun {
 SceneOutcome runScene(const SceneDef& scene, const robot::Model& model, PoseLog& log, const RunControl& control) {
   SceneOutcome outcome;
   const std::vector<int> links = loggedLinks(scene, model);
-  const std::vector<int> cf_links = closedFormLinks(model);
+  const ClosedFormCheck closed_form = closedFormCheck(scene, model);
   bool all_passed = true;
   for (const CaseDef& c : scene.cases) {
-    CaseOutcome co = CaseRun(scene, model, c, log, control, links, cf_links).run();
+    CaseOutcome co = CaseRun(scene, model, c, log, control, links, closed_form).run();
     outcome.steps += co.steps;
     if (co.checked) {
       outcome.position_error = maxOf(outcome.position_error, co.position_error);

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "robot/kinematic_chain.h"
-#include "robot/toy_arm.h"
+#include "robot/builtin_robots.h"
 #include "robot/urdf_loader.h"
 #include "robot/urdf_writer.h"
 #include "io/value_expression.h"
@@ -121,7 +121,7 @@ robot::Model loadRobot(const std::string& spec) {
 }
 
 robot::Model loadRobot(const RobotSpec& spec, std::vector<robot::UrdfWarning>* warnings) {
-  if (spec.robot == "toy_arm") return robot::loadUrdfString(robot::writeUrdf(robot::toyArmModel()), "toy_arm.urdf");
+  if (const robot::BuiltinRobot* builtin = robot::findBuiltinRobot(spec.robot)) return robot::builtinRobotModel(*builtin);
   robot::UrdfLoadOptions options;
   options.strict = spec.strict;
   options.packages.package_paths = spec.package_paths;

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "robot/collision_visuals.h"
+#include "robot/builtin_robots.h"
 #include "io/atomic_file.h"
 #include "render/camera.h"
 #include "tools/cli_checks.h"
@@ -137,7 +138,7 @@ CommandAction addRenderCommand(CLI::App& app) {
     job.model = &model;
     job.q = parseQpos(o->qpos, model);
     model.checkConfiguration(job.q);
-    if (o->robot.robot != "toy_arm") job.robot_folder = fs::absolute(o->robot.robot).parent_path().string();
+    if (!robot::findBuiltinRobot(o->robot.robot)) job.robot_folder = fs::absolute(o->robot.robot).parent_path().string();
     job.width = o->width;
     job.height = o->height;
     job.fov_y_deg = o->fov;

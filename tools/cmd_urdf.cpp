@@ -2,8 +2,7 @@
 #include <iostream>
 #include <memory>
 
-#include "robot/toy_arm.h"
-#include "robot/urdf_writer.h"
+#include "robot/builtin_robots.h"
 #include "io/atomic_file.h"
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"
@@ -18,11 +17,13 @@ CommandAction addUrdfCommand(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("urdf", "Write the generated URDF of a built-in robot");
-  cmd->add_option("robot", o->robot, "Built-in robot: toy_arm")->required();
+  cmd->add_option("robot", o->robot, "Built-in robot: " + robot::builtinRobotNames())->required();
   cmd->add_option("-o,--output", o->out, "Write to FILE instead of standard output")->check(nonEmpty("a file name"));
   return [o] {
-    if (o->robot != "toy_arm") throw UsageError("urdf: unknown built-in robot '" + o->robot + "' (known: toy_arm)");
-    const std::string text = robot::writeUrdf(robot::toyArmModel());
+    const robot::BuiltinRobot* builtin = robot::findBuiltinRobot(o->robot);
+    if (!builtin)
+      throw UsageError("urdf: unknown built-in robot '" + o->robot + "' (known: " + robot::builtinRobotNames() + ")");
+    const std::string& text = robot::builtinRobotUrdf(*builtin);
     if (o->out.empty()) {
       std::cout << text;
     } else {

@@ -17,7 +17,7 @@
 #include "robot/urdf_loader.h"
 #include "scene_test_util.h"
 #include "scenes/scene_loader.h"
-#include "scenes/toy_arm_job.h"
+#include "toy_arm_job.h"
 
 using scene_test::loadError;
 using scene_test::readText;
@@ -135,7 +135,7 @@ TEST_CASE("the example scenes in scenes/ load and pass the check against their r
 
 TEST_CASE("the Fig. 2 scene holds the built-in job's configurations exactly", "[scenes][loader]") {
   const scenes::SceneDef scene = scenes::loadSceneFile(ROBOSANDBOX_SOURCE_DIR "/scenes/toy_arm_fig2.yaml");
-  const std::vector<scenes::JobCase> job = scenes::toyArmJobCases();
+  const std::vector<scene_test::JobCase> job = scene_test::toyArmJobCases();
   REQUIRE(scene.cases.size() == job.size());
   for (std::size_t i = 0; i < job.size(); ++i) {
     INFO("case " << i);

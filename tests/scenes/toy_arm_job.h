@@ -1,11 +1,11 @@
-// The configurations of the built-in default job (scenes/toy_arm_fig2.yaml), for code and tests that need them
-// without reading the scene.
+// The configurations of the built-in default job (scenes/toy_arm_fig2.yaml), for the tests that check the
+// scene against them without reading it.
 #pragma once
 
 #include <Eigen/Core>
 #include <vector>
 
-namespace scenes {
+namespace scene_test {
 
 /// One configuration of the job, q = (q1 rad, q2 rad, q3 m).
 struct JobCase {
@@ -16,4 +16,4 @@ struct JobCase {
 /// configuration in the third quadrant with link3 raised.
 std::vector<JobCase> toyArmJobCases();
 
-}  // namespace scenes
+}  // namespace scene_test

@@ -1,8 +1,8 @@
-#include "scenes/toy_arm_job.h"
+#include "toy_arm_job.h"
 
 #include <cmath>
 
-namespace scenes {
+namespace scene_test {
 
 std::vector<JobCase> toyArmJobCases() {
   return {{{0, 0, 0}},
@@ -12,4 +12,4 @@ std::vector<JobCase> toyArmJobCases() {
           {{1.25 * M_PI, -M_PI / 3, -0.6}}};
 }
 
-}  // namespace scenes
+}  // namespace scene_test
