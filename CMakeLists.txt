@@ -8,8 +8,24 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(ROBOSANDBOX_BUILD_TESTS "Build the Catch2 tests" ${PROJECT_IS_TOP_LEVEL})
-option(ROBOSANDBOX_BUILD_BENCH "Build the benchmarks in tools/bench (needs Google Benchmark and KDL)" OFF)
+# Unless given on the command line, the tests and the benchmarks are built where their libraries are installed
+# (tools/install_deps.sh --tests): Catch2 for the tests, Google Benchmark for the benchmarks. The choice is made
+# again at every configure, so that installing them later and configuring again builds them.
+find_package(Catch2 2 QUIET)
+find_package(benchmark QUIET)
+if(NOT DEFINED ROBOSANDBOX_BUILD_TESTS)
+  set(ROBOSANDBOX_BUILD_TESTS OFF)
+  if(PROJECT_IS_TOP_LEVEL AND Catch2_FOUND)
+    set(ROBOSANDBOX_BUILD_TESTS ON)
+  endif()
+endif()
+if(NOT DEFINED ROBOSANDBOX_BUILD_BENCH)
+  set(ROBOSANDBOX_BUILD_BENCH OFF)
+  if(PROJECT_IS_TOP_LEVEL AND benchmark_FOUND)
+    set(ROBOSANDBOX_BUILD_BENCH ON)
+  endif()
+endif()
+message(STATUS "robosandbox: tests ${ROBOSANDBOX_BUILD_TESTS}, benchmarks ${ROBOSANDBOX_BUILD_BENCH}")
 option(ROBOSANDBOX_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
 # math functions never report through errno here, which lets the compiler pair sin and cos into one sincos call
@@ -43,3 +59,14 @@ if(ROBOSANDBOX_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# `cmake --install build --prefix P`: P/bin/robosandbox, the drawing module it loads in P/lib/robosandbox, and
+# the robots and example scenes in P/share/robosandbox
+include(GNUInstallDirs)
+install(TARGETS robosandbox RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS robosandbox_render_module LIBRARY DESTINATION lib/robosandbox)
+install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/robosandbox/assets)
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/scenes/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/robosandbox/scenes)
+file(GLOB robosandbox_example_scenes ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.yaml)
+install(FILES ${robosandbox_example_scenes} DESTINATION ${CMAKE_INSTALL_DATADIR}/robosandbox/scenes)
+install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -70,3 +70,8 @@ if(TARGET robosandbox_render_module)
     COMMAND ${CMAKE_COMMAND} -DMODULE=$<TARGET_FILE:robosandbox_render_module>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_module_symbols.cmake)
 endif()
+
+# packaging: the installed tree works from any folder
+add_test(NAME "install: an installed robosandbox runs its default job and an example scene from any folder"
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_check
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)

@@ -1,15 +1,24 @@
 #!/usr/bin/env bash
-# Installs the Debian packages robosandbox builds, tests and benchmarks with.
+# Installs the Debian packages robosandbox builds and runs with; with --tests also those that only the tests
+# and the benchmarks need (Catch2, Google Benchmark, KDL, MuJoCo). Does nothing for packages already there.
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
-  libbullet-dev libeigen3-dev liburdfdom-dev liburdfdom-tools libtinyxml-dev libconsole-bridge-dev
+  libbullet-dev libeigen3-dev liburdfdom-dev libtinyxml-dev libconsole-bridge-dev
   libosmesa6-dev libpng-dev libdeflate-dev libjpeg-dev libassimp-dev
-  catch2 libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
-  libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev
+  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libcairo2-dev fonts-dejavu-core
-  libmujoco-dev  # benchmark only: MuJoCo's renderer beside ours (tools/bench/render_bench.cpp, loaded at run time)
 )
+case "${1:-}" in
+  --tests)
+    packages+=(
+      catch2
+      libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev  # benchmarks, and KDL as the tests' reference
+      libmujoco-dev  # benchmark only: MuJoCo's renderer beside ours (tools/bench/render_bench.cpp)
+    ) ;;
+  "") ;;
+  *) echo "install_deps.sh: unknown argument '$1' (expected nothing or --tests)" >&2; exit 2 ;;
+esac
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

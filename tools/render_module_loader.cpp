@@ -1,4 +1,5 @@
-// Loads the render module from the executable's own folder, once.
+// Loads the render module once: from the executable's own folder (the build tree) or from
+// ../lib/robosandbox beside it (an installed tree, `cmake --install`).
 #include <dlfcn.h>
 #include <limits.h>
 #include <unistd.h>
@@ -23,7 +24,15 @@ std::string executableFolder() {
 }
 
 const RenderModule& load() {
-  const std::string file = executableFolder() + "/" + kModuleFile;
+  const std::filesystem::path folder = executableFolder();
+  std::string file = (folder / kModuleFile).string();
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) {
+    const std::string installed = (folder.parent_path() / "lib" / "robosandbox" / kModuleFile).string();
+    if (!std::filesystem::exists(installed, ec))
+      throw render::RenderError("cannot find the render module: neither " + file + " nor " + installed + " exists");
+    file = installed;
+  }
   // never closed: the snapshot handlers it makes run its code until the process ends
   void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) throw render::RenderError("cannot load the render module " + file + ": " + ::dlerror());

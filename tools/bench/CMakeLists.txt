@@ -1,5 +1,6 @@
 # tools/bench: Google Benchmark measurements of the real code paths, with KDL as a reference (benchmark-only
-# dependency). Build with -DROBOSANDBOX_BUILD_BENCH=ON; run build/tools/bench/robosandbox_bench.
+# dependency). Built where Google Benchmark is installed, or with -DROBOSANDBOX_BUILD_BENCH=ON; run
+# build/tools/bench/robosandbox_bench.
 find_package(benchmark REQUIRED)
 include(${CMAKE_CURRENT_SOURCE_DIR}/find_kdl.cmake)  # PkgConfig::KDL
 
