@@ -28,6 +28,8 @@ add_library(robosandbox_scenes STATIC
   log_files.cpp
   pose_log.cpp
   scene_runner.cpp
+  batch_plan.cpp
+  batch_loading.cpp
   batch_runner.cpp
 )
 add_library(robosandbox::scenes ALIAS robosandbox_scenes)

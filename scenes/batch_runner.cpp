@@ -2,23 +2,19 @@
 
 #include <nlohmann/json.hpp>
 
-#include <sys/stat.h>
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <optional>
 #include <ostream>
-#include <sstream>
 #include <thread>
 
-#include "robot/xml_guard.h"
 #include "io/atomic_file.h"
 #include "scenes/log_files.h"
-#include "scenes/robot_source.h"
+#include "scenes/batch_loading.h"
 #include "scenes/scene_loader.h"
 
 namespace scenes {
@@ -27,88 +23,12 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-constexpr std::size_t kMaxSceneBytes = 16u << 20;
-
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// FNV-1a, 64 bit: a stable fingerprint of a scene's inputs and a stable shard key
-std::uint64_t fnv1a(const std::string& text, std::uint64_t h = 0xcbf29ce484222325ull) {
-  for (const unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
-
-std::string hex(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
 
 std::string oneLine(std::string s) {
   for (char& c : s)
     if (c == '\n' || c == '\r') c = ' ';
   return s;
-}
-
-// the bytes of a file the scene loader has already accepted (a regular file of bounded size)
-std::string readAccepted(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// a scene loaded and checked, ready to run
-struct Prepared {
-  SceneDef scene;
-  std::unique_ptr<robot::Model> model;
-  std::string inputs;  // fingerprint of the scene text, the robot and the overrides
-};
-
-bool fileExists(const std::string& path) {
-  struct stat st {};
-  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
-}
-
-// a summary.json read back: null when it is not JSON (a damaged file, or not one of ours)
-nlohmann::json parseSummary(const std::string& text) {
-  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  return j.is_discarded() || !j.is_object() ? nlohmann::json() : j;
-}
-
-// the scene passed in an earlier run made from the same inputs, and every file this run would write is there:
-// the logs, the summary and, when snapshots are written (`images`), every snapshot of every camera
-bool passedBefore(const std::string& folder, const SceneDef& scene, const std::string& inputs, bool images,
-                  std::string& summary) {
-  if (!fileExists(folder + "/summary.json") || !fileExists(folder + "/poses.csv") ||
-      !fileExists(folder + "/poses.jsonl"))
-    return false;
-  if (scene.output.joint_states && !fileExists(folder + "/joints.csv")) return false;
-  try {
-    summary = robot::readRobotFile(folder + "/summary.json", kMaxSceneBytes);
-  } catch (const std::exception&) {
-    return false;
-  }
-  const nlohmann::json j = parseSummary(summary);
-  if (j.is_null() || j.value("inputs", "") != inputs || j.value("passed", false) != true) return false;
-  if (!images) return true;
-  std::vector<std::string> cameras;
-  for (const SceneCamera& camera : scene.cameras) cameras.push_back(camera.name);
-  if (cameras.empty()) cameras.push_back(SceneCamera{}.name);  // the snapshot handler's default camera
-  for (const CaseDef& c : scene.cases)
-    for (const long step : snapshotSteps(c, scene.world.timestep))
-      for (const std::string& camera : cameras)
-        if (!fileExists(folder + "/" + snapshotFileName(c, step, camera))) return false;
-  return true;
-}
-
-// a number of the summary, 0 if it holds none (a summary made by an older version)
-double summaryNumber(const nlohmann::json& j, const std::string& key) {
-  if (!j.is_object()) return 0.0;
-  const auto it = j.find(key);
-  return it != j.end() && it->is_number() ? it->get<double>() : 0.0;
 }
 
 std::string caseLine(const CaseOutcome& c, double tolerance) {
@@ -191,27 +111,12 @@ class Batch {
     SceneReport& r = report_.scenes[i];
     r.source = sources_[i].path;
     try {
-      const SceneSource& src = sources_[i];
-      auto p = std::make_unique<Prepared>();
-      p->scene = src.text.empty() ? loadSceneFile(src.path) : loadSceneString(src.text, src.path, ".");
-      const std::string text = src.text.empty() ? readAccepted(src.path) : src.text;
-      if (p->scene.name.empty()) p->scene.name = fs::path(src.path).stem().string();
-      if (options_.tolerance >= 0)
-        for (CaseDef& c : p->scene.cases) c.tolerance = options_.tolerance;
-      r.name = p->scene.name;
-      try {
-        p->model = std::make_unique<robot::Model>(
-            loadSceneRobot(p->scene.robot, p->scene.package_paths, p->scene.strict, &p->scene.robot_warnings));
-      } catch (const robot::ModelError& e) {  // the robot's own error, placed at the scene's `urdf:` key
-        throw SceneError(p->scene.source, p->scene.robot_mark, e.what());
-      }
+      LoadOptions load;
+      load.tolerance = options_.tolerance;
+      load.mesh_vertices = options_.mesh_vertices;
+      // a scene that gets as far as its name takes part in the duplicate-name check, loaded or not
+      auto p = std::make_unique<PreparedScene>(prepareScene(sources_[i], load, &r.name));
       r.warnings = p->scene.robot_warnings;
-      if (p->scene.base_auto)
-        p->scene.X_WR = sim::liftOntoGround(*p->model, worldConfigOf(p->scene, options_.mesh_vertices));
-      checkSceneAgainstModel(p->scene, *p->model);
-      char tol[32];
-      std::snprintf(tol, sizeof tol, "%.17g", options_.tolerance);
-      p->inputs = hex(fnv1a(tol, fnv1a(robotUrdfText(p->scene.robot), fnv1a(text))));
       prepared_[i] = std::move(p);
     } catch (const std::exception& e) {
       r.status = SceneStatus::Error;
@@ -221,7 +126,7 @@ class Batch {
 
   void runOne(size_t i) {
     SceneReport& r = report_.scenes[i];
-    Prepared* p = prepared_[i].get();
+    PreparedScene* p = prepared_[i].get();
     if (!p) return;  // it did not load; the report says why
     if (stopped()) {
       r.status = SceneStatus::Interrupted;
@@ -239,13 +144,15 @@ class Batch {
     try {
       r.cases = static_cast<int>(p->scene.cases.size());
       // a scene that passed before is not run again; one that failed, or lost a file, is
-      std::string summary;
-      if (options_.resume &&
-          passedBefore(folder, p->scene, p->inputs, options_.snapshots && p->scene.output.images, summary)) {
-        summariseSkipped(*p, summary, r);
-        prepared_[i].reset();
-        announce(r);
-        return;
+      if (options_.resume) {
+        const EarlierRun earlier =
+            findEarlierRun(folder, p->scene, p->inputs, options_.snapshots && p->scene.output.images);
+        if (earlier.complete) {
+          summariseSkipped(*p, earlier.summary, r);
+          prepared_[i].reset();
+          announce(r);
+          return;
+        }
       }
       // the logs stream into temporary files as the scene runs; they are renamed into place once it is done
       // a rerun first withdraws the old summary, so the folder never looks complete with logs of two runs,
@@ -286,7 +193,7 @@ class Batch {
   }
 
   // the links each checked case compares
-  static int loggedLinkCount(const Prepared& p) {
+  static int loggedLinkCount(const PreparedScene& p) {
     return p.scene.output.links.empty() ? static_cast<int>(p.model->links().size())
                                         : static_cast<int>(p.scene.output.links.size());
   }
@@ -298,7 +205,7 @@ class Batch {
     return tolerance;
   }
 
-  void summarise(const Prepared& p, const SceneOutcome& o, SceneReport& r) {
+  void summarise(const PreparedScene& p, const SceneOutcome& o, SceneReport& r) {
     r.position_error = o.position_error;
     r.rotation_error = o.rotation_error;
     const int links = loggedLinkCount(p);
@@ -312,17 +219,14 @@ class Batch {
   }
 
   // a scene skipped because it passed before: its steps, checks and deviations as that run's summary has them
-  void summariseSkipped(const Prepared& p, const std::string& summary, SceneReport& r) {
+  void summariseSkipped(const PreparedScene& p, const nlohmann::json& summary, SceneReport& r) {
     r.status = SceneStatus::Skipped;
     r.note = "passed before with the same inputs, and its outputs are all there";
-    const nlohmann::json j = parseSummary(summary);
-    r.steps = static_cast<long>(summaryNumber(j, "steps"));
-    r.position_error = summaryNumber(j, "position_error_m");
-    r.rotation_error = summaryNumber(j, "rotation_error_rad");
+    r.steps = static_cast<long>(summaryNumber(summary, "steps"));
+    r.position_error = summaryNumber(summary, "position_error_m");
+    r.rotation_error = summaryNumber(summary, "rotation_error_rad");
     r.tolerance = sharedTolerance(p.scene);
-    if (j.contains("cases") && j["cases"].is_array())
-      for (const nlohmann::json& c : j["cases"])
-        if (c.is_object() && c.value("checked", false)) r.links_checked += loggedLinkCount(p);
+    r.links_checked = checkedCases(summary) * loggedLinkCount(p);
   }
 
   void writeOutput(const std::string& path, const std::string& text, SceneReport& r) {
@@ -370,7 +274,7 @@ class Batch {
 
   const std::vector<SceneSource>& sources_;
   const BatchOptions& options_;
-  std::vector<std::unique_ptr<Prepared>> prepared_;
+  std::vector<std::unique_ptr<PreparedScene>> prepared_;
   BatchReport report_;
   std::atomic<size_t> next_{0};
   std::atomic<int> done_{0};
@@ -404,15 +308,6 @@ int BatchReport::exitCode() const {
 
 BatchReport runBatch(const std::vector<SceneSource>& scenes, const BatchOptions& options) {
   return Batch(scenes, options).run();
-}
-
-std::vector<SceneSource> selectShard(const std::vector<SceneSource>& scenes, int k, int n) {
-  std::vector<SceneSource> out;
-  for (const SceneSource& s : scenes)
-    if (fnv1a(fs::path(s.path).filename().string()) % static_cast<std::uint64_t>(n) ==
-        static_cast<std::uint64_t>(k - 1))
-      out.push_back(s);
-  return out;
 }
 
 std::string formatSummaryTable(const BatchReport& report) {

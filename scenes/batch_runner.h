@@ -7,15 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "scenes/batch_plan.h"
 #include "scenes/scene_runner.h"
 
 namespace scenes {
-
-/// One scene to run: a file, or scene text given in memory (the built-in scene).
-struct SceneSource {
-  std::string path;  ///< the scene file; for text, the name errors use ("<built-in>")
-  std::string text;  ///< if not empty, the scene itself (then `path` only names it)
-};
 
 /// How a batch runs.
 struct BatchOptions {
@@ -73,10 +68,6 @@ struct BatchReport {
 /// Runs the scenes. Bad or failing scenes fail alone; the others complete. Outputs per scene: poses.csv,
 /// poses.jsonl, joints.csv (if asked for) and summary.json, written last, each to a temporary name and renamed.
 BatchReport runBatch(const std::vector<SceneSource>& scenes, const BatchOptions& options);
-
-/// The scenes of shard k of n (1 <= k <= n): a stable choice by a hash of each file's name, so that n machines
-/// given the same list share it without overlap, whatever the list's order.
-std::vector<SceneSource> selectShard(const std::vector<SceneSource>& scenes, int k, int n);
 
 /// The summary table: scene, cases, steps, largest sim-vs-analytic deviation, wall time, status.
 std::string formatSummaryTable(const BatchReport& report);

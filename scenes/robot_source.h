@@ -20,4 +20,10 @@ std::string robotUrdfText(const std::string& spec);
 robot::Model loadSceneRobot(const std::string& spec, const std::vector<std::string>& package_paths = {},
                             bool strict = false, std::vector<std::string>* warnings = nullptr);
 
+/// loadSceneRobot of a robot whose URDF text (robotUrdfText) is already read, so that a file is read once.
+/// @throws robot::ModelError naming the file and the problem.
+robot::Model loadSceneRobotText(const std::string& spec, const std::string& urdf_text,
+                                const std::vector<std::string>& package_paths = {}, bool strict = false,
+                                std::vector<std::string>* warnings = nullptr);
+
 }  // namespace scenes

@@ -204,7 +204,7 @@ SceneError::SceneError(const std::string& source, SourceMark at, const std::stri
                              ? source + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": " + message
                              : source + ": " + message) {}
 
-SceneDef loadSceneFile(const std::string& path) {
+SceneDef loadSceneFile(const std::string& path, std::string* text_out) {
   std::string text;
   try {
     text = io::readBoundedFile(path, kMaxSceneFileBytes, "scene file");
@@ -212,7 +212,9 @@ SceneDef loadSceneFile(const std::string& path) {
     throw SceneError(path, {}, e.what());
   }
   const std::string dir = fs::path(path).parent_path().string();
-  return loadSceneString(text, path, dir.empty() ? "." : dir);
+  SceneDef scene = loadSceneString(text, path, dir.empty() ? "." : dir);
+  if (text_out) *text_out = std::move(text);
+  return scene;
 }
 
 SceneDef loadSceneString(const std::string& yaml, const std::string& source, const std::string& base_dir) {

@@ -30,7 +30,8 @@ inline constexpr long kMaxSceneNodes = 200000;
 /// name defaults to the file's stem. The path is checked before it is opened: it must be a regular file (a
 /// FIFO or device is refused, never read) of at most kMaxSceneFileBytes.
 /// @throws SceneError naming the file, and the line and column of the value at fault.
-SceneDef loadSceneFile(const std::string& path);
+/// `text`, if given, receives the file's bytes (for a fingerprint of the inputs), so that the file is read once.
+SceneDef loadSceneFile(const std::string& path, std::string* text = nullptr);
 
 /// Parses scene text; `source` names it in errors and gives the default name (its stem; "<built-in>" for the
 /// built-in scene), `base_dir` resolves relative paths. Checks everything that does not need the robot model:

@@ -1,0 +1,99 @@
+#include "scenes/batch_plan.h"
+
+#include <sys/stat.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+
+#include "io/bounded_read.h"
+#include "scenes/snapshots.h"
+
+namespace scenes {
+namespace {
+
+namespace fs = std::filesystem;
+
+// the largest summary.json read back; a real one is a few kB
+constexpr std::size_t kMaxSummaryBytes = 16u << 20;
+
+// FNV-1a, 64 bit: a stable fingerprint of a scene's inputs and a stable shard key
+std::uint64_t fnv1a(const std::string& text, std::uint64_t h = 0xcbf29ce484222325ull) {
+  for (const unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+bool fileExists(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+// a summary.json read back: null when it is missing or not a JSON object (a damaged file, or not one of ours)
+nlohmann::json readSummary(const std::string& path) {
+  try {
+    nlohmann::json j = nlohmann::json::parse(io::readBoundedFile(path, kMaxSummaryBytes, "summary"), nullptr, false);
+    return j.is_discarded() || !j.is_object() ? nlohmann::json() : j;
+  } catch (const io::ReadError&) {
+    return nlohmann::json();
+  }
+}
+
+}  // namespace
+
+std::vector<SceneSource> selectShard(const std::vector<SceneSource>& scenes, int k, int n) {
+  std::vector<SceneSource> out;
+  for (const SceneSource& s : scenes)
+    if (fnv1a(fs::path(s.path).filename().string()) % static_cast<std::uint64_t>(n) ==
+        static_cast<std::uint64_t>(k - 1))
+      out.push_back(s);
+  return out;
+}
+
+std::string inputsFingerprint(const std::string& scene_text, const std::string& robot_text, double tolerance) {
+  char tol[32];
+  std::snprintf(tol, sizeof tol, "%.17g", tolerance);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx",
+                static_cast<unsigned long long>(fnv1a(tol, fnv1a(robot_text, fnv1a(scene_text)))));
+  return hex;
+}
+
+EarlierRun findEarlierRun(const std::string& folder, const SceneDef& scene, const std::string& inputs, bool images) {
+  EarlierRun run;
+  if (!fileExists(folder + "/summary.json")) return run;
+  run.summary = readSummary(folder + "/summary.json");
+  const nlohmann::json& j = run.summary;
+  if (j.is_null() || j.value("inputs", "") != inputs || j.value("passed", false) != true) return run;
+  if (!fileExists(folder + "/poses.csv") || !fileExists(folder + "/poses.jsonl")) return run;
+  if (scene.output.joint_states && !fileExists(folder + "/joints.csv")) return run;
+  if (images) {
+    std::vector<std::string> cameras;
+    for (const SceneCamera& camera : scene.cameras) cameras.push_back(camera.name);
+    if (cameras.empty()) cameras.push_back(SceneCamera{}.name);  // the snapshot handler's default camera
+    for (const CaseDef& c : scene.cases)
+      for (const long step : snapshotSteps(c, scene.world.timestep))
+        for (const std::string& camera : cameras)
+          if (!fileExists(folder + "/" + snapshotFileName(c, step, camera))) return run;
+  }
+  run.complete = true;
+  return run;
+}
+
+double summaryNumber(const nlohmann::json& summary, const std::string& key) {
+  if (!summary.is_object()) return 0.0;
+  const auto it = summary.find(key);
+  return it != summary.end() && it->is_number() ? it->get<double>() : 0.0;
+}
+
+int checkedCases(const nlohmann::json& summary) {
+  int n = 0;
+  if (summary.is_object() && summary.contains("cases") && summary["cases"].is_array())
+    for (const nlohmann::json& c : summary["cases"])
+      if (c.is_object() && c.value("checked", false)) ++n;
+  return n;
+}
+
+}  // namespace scenes
