@@ -124,9 +124,9 @@ void appendLibdeflateIdat(const std::uint8_t* data, int height, std::size_t row_
 // contents and keeping its capacity.
 //
 // Why libdeflate and not libpng's zlib for the image data: on a rendered 640x480 frame libdeflate's level 1
-// takes 2.0 ms of CPU where zlib's level 1 takes 4.1 ms (2.0x, BM_PngEncodeRgb640x480 against
-// BM_PngEncodeRgb640x480Zlib, medians of one run), for a smaller file; libpng offers no way to hand it a
-// compressor, so the chunk is framed here and libpng writes the header and the end.
+// takes 2.72 ms of CPU where zlib's level 1 through libpng takes 4.95 ms (1.82x; BM_PngEncodeRgb640x480 against
+// BM_PngEncodeRgb640x480Zlib, medians of one run of tools/bench), for a 17% smaller file. libpng offers no way to
+// hand it a compressor, so the IDAT chunk is framed here and libpng writes the header and the end.
 void encode(const std::uint8_t* data, int width, int height, int colour_type, int bit_depth, std::size_t row_bytes,
             const PngOptions& o, std::string& out) {
   out.clear();

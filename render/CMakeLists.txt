@@ -4,7 +4,6 @@
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 find_package(JPEG REQUIRED)  # mesh textures
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # captions
 
 add_library(robosandbox_render STATIC
   camera.cpp
@@ -26,13 +25,11 @@ add_library(robosandbox_render STATIC
   label_pass.cpp
   process_heap.cpp
   program_cache.cpp
-  label_preview.cpp
-  caption_text.cpp
-  contact_sheet.cpp
-  figure.cpp
 )
 add_library(robosandbox::render ALIAS robosandbox_render)
 target_link_libraries(robosandbox_render PUBLIC robosandbox::robot robosandbox::image
-  PRIVATE PkgConfig::OSMESA PkgConfig::ASSIMP JPEG::JPEG PkgConfig::CAIRO nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::OSMESA PkgConfig::ASSIMP JPEG::JPEG nlohmann_json::nlohmann_json)
 target_compile_definitions(robosandbox_render PRIVATE GL_GLEXT_PROTOTYPES)
 robosandbox_warnings(robosandbox_render)
+
+add_subdirectory(figures)  # robosandbox::figures: images composed from renders (Fig. 1, contact sheets, captions)

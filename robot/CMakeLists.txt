@@ -22,6 +22,7 @@ add_library(robosandbox_robot STATIC
   jacobian.cpp
   trig_polynomial.cpp
   symbolic_fk.cpp
+  joint_ranges.cpp
   point_reacher.cpp
   workspace.cpp
   workspace_closed_form.cpp

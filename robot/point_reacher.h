@@ -5,20 +5,10 @@
 #include <Eigen/Core>
 
 #include "robot/jacobian.h"
+#include "robot/joint_ranges.h"
 #include "robot/model.h"
 
 namespace robot {
-
-/// A closed box of configurations: lower[i] <= q[i] <= upper[i] (rad or m, q order).
-struct JointRanges {
-  Eigen::VectorXd lower;  ///< per degree of freedom
-  Eigen::VectorXd upper;  ///< per degree of freedom, >= lower
-};
-
-/// The model's joint limits as ranges; continuous joints get [-pi, pi].
-JointRanges jointLimitRanges(const Model& model);
-/// Checks that `ranges` has dof() finite entries with lower <= upper. @throws ModelError naming the joint.
-void checkJointRanges(const Model& model, const JointRanges& ranges);
 
 /// Moves a point P fixed on a link (p_LP, metres, in L) to target positions in W by damped least squares
 /// (Levenberg-Marquardt) on the position error, clamping q to the ranges after every step. Preallocated:

@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "robot/kinematic_chain.h"
+#include "robot/point_reacher.h"
 #include "robot/kinematics.h"
 
 namespace robot {

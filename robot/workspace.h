@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "robot/model.h"
-#include "robot/point_reacher.h"
+#include "robot/joint_ranges.h"
 
 namespace robot {
 

@@ -32,7 +32,7 @@ endif()
 
 if(TARGET robosandbox::render AND TARGET robosandbox)
   find_package(JPEG REQUIRED)  # the texture tests write a JPEG
-  robosandbox_add_test(render_tests render robosandbox::render robosandbox::scenes nlohmann_json::nlohmann_json
+  robosandbox_add_test(render_tests render robosandbox::figures robosandbox::scenes nlohmann_json::nlohmann_json
     JPEG::JPEG)
   target_sources(render_tests PRIVATE tools/cli_runner.cpp ${PROJECT_SOURCE_DIR}/tools/fig1.cpp)
   target_sources(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/scene_snapshots.cpp)
@@ -56,8 +56,12 @@ robosandbox_layering("robot includes nothing from Bullet, OpenGL, sim, render, s
   "(${bullet_or_gl}|\"(sim|render|image|scenes|tools)/)")
 robosandbox_layering("sim includes nothing from OpenGL, render, scenes or tools" sim
   "(GL/|osmesa|\"(render|image|scenes|tools)/)")
-robosandbox_layering("render includes nothing from Bullet, sim, scenes or tools" render
-  "(Bullet|btBullet|LinearMath|\"(sim|scenes|tools)/)")
+add_test(NAME "layering: the renderer core includes nothing from Bullet, sim, scenes, tools or the figures"
+  COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/render
+  "-DBAD=(Bullet|btBullet|LinearMath|\"(sim|scenes|tools|render/figures)/)" "-DWHAT=the renderer core"
+  "-DEXCLUDE=/render/figures/" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+robosandbox_layering("the figures include nothing from Bullet, OpenGL, sim, scenes or tools" render/figures
+  "(${bullet_or_gl}|\"(sim|scenes|tools)/)")
 robosandbox_layering("the scene schema includes nothing from Bullet or sim" scenes "(Bullet|btBullet|\"sim/)"
   scene_def.h scene_def.cpp yaml_fields.h yaml_fields.cpp scene_loader.h scene_loader.cpp scene_sections.h
   scene_bodies.cpp scene_cases.cpp scene_check.cpp snapshots.h snapshots.cpp trajectory.h trajectory.cpp

@@ -1,5 +1,6 @@
 # Fails when a source file under DIR (every .h and .cpp, or only those named in FILES, relative to DIR)
-# includes a header matching the regular expression BAD; WHAT names the rule in the message.
+# includes a header matching the regular expression BAD; WHAT names the rule in the message. EXCLUDE, if
+# given, is a regular expression of file paths left out.
 if(FILES)
   set(files "")
   foreach(f ${FILES})
@@ -7,6 +8,9 @@ if(FILES)
   endforeach()
 else()
   file(GLOB_RECURSE files ${DIR}/*.h ${DIR}/*.cpp)
+endif()
+if(EXCLUDE)  # files whose path matches EXCLUDE are not checked (a subfolder with rules of its own)
+  list(FILTER files EXCLUDE REGEX "${EXCLUDE}")
 endif()
 set(bad "")
 foreach(f ${files})

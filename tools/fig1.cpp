@@ -1,7 +1,7 @@
 #include "tools/fig1.h"
 
 #include "io/atomic_file.h"
-#include "render/figure.h"
+#include "render/figures/figure.h"
 
 namespace tools {
 
@@ -9,9 +9,9 @@ std::vector<std::string> writeFig1(const robot::Model& model, const std::vector<
                                    const std::string& out_dir) {
   std::vector<std::string> captions;
   for (const Eigen::VectorXd& q : qs) captions.push_back("qpos " + robot::formatQpos(q));
-  render::FigureDef def;
+  figures::FigureDef def;
   def.sheet.title = "Fig. 1: " + model.name() + " at its test configurations";
-  const render::FigureImages fig = render::renderFigure(model, qs, captions, def);
+  const figures::FigureImages fig = figures::renderFigure(model, qs, captions, def);
   const std::string dir = out_dir.empty() ? "." : out_dir;
   std::vector<std::string> written;
   for (size_t i = 0; i < fig.configuration_pngs.size(); ++i) {

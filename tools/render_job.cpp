@@ -6,7 +6,7 @@
 #include "io/atomic_file.h"
 #include "render/camera_json.h"
 #include "render/framing.h"
-#include "render/label_preview.h"
+#include "render/figures/label_preview.h"
 #include "image/png.h"
 #include "render/process_heap.h"
 #include "render/renderer.h"
@@ -69,7 +69,7 @@ std::vector<std::string> renderJob(const RenderJob& job) {
   if (outputs.depth) files.emplace_back(job.depth, image::encodePng(frame.depth));
   if (outputs.labels) {
     files.emplace_back(job.segmentation, image::encodePng(frame.labels));
-    files.emplace_back(job.preview, image::encodePng(render::colourLabels(frame.labels)));
+    files.emplace_back(job.preview, image::encodePng(figures::colourLabels(frame.labels)));
   }
   files.emplace_back(job.json, render::cameraJson(camera, model));
   std::vector<std::string> written;

@@ -6,9 +6,9 @@
 #include "ray_cast.h"
 #include "robot/kinematics.h"
 #include "robot/toy_arm.h"
-#include "render/caption_text.h"
-#include "render/contact_sheet.h"
-#include "render/figure.h"
+#include "render/figures/caption_text.h"
+#include "render/figures/contact_sheet.h"
+#include "render/figures/figure.h"
 #include "render/render_error.h"
 #include "tools/fig1.h"
 
@@ -17,11 +17,11 @@ TEST_CASE("a figure renders every configuration from one camera that keeps the w
   const robot::Model model = robot::toyArmModel();
   const std::vector<Eigen::VectorXd> qs = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(M_PI, M_PI / 2, -1),
                                            Eigen::Vector3d(4.5, -1.2, 1)};
-  render::FigureDef def;
+  figures::FigureDef def;
   def.tile_width = 240;
   def.tile_height = 200;
   def.workspace_samples = 64;
-  const render::FigureImages fig = render::renderFigure(model, qs, {"a", "b", "c"}, def);
+  const figures::FigureImages fig = figures::renderFigure(model, qs, {"a", "b", "c"}, def);
   REQUIRE(fig.configuration_pngs.size() == 3);
   std::vector<image::DecodedPng> tiles;
   for (const std::string& png : fig.configuration_pngs) {
@@ -42,7 +42,7 @@ TEST_CASE("a figure renders every configuration from one camera that keeps the w
   }
   const image::DecodedPng sheet = image::decodePng(fig.sheet_png);
   CHECK(sheet.width == def.sheet.padding + 3 * (240 + def.sheet.padding));
-  CHECK(sheet.height > 200 + render::measureText("a", def.sheet.caption_px).height);
+  CHECK(sheet.height > 200 + figures::measureText("a", def.sheet.caption_px).height);
 }
 
 TEST_CASE("a contact sheet puts the images side by side with their captions under them", "[render]") {
@@ -51,13 +51,13 @@ TEST_CASE("a contact sheet puts the images side by side with their captions unde
     tiles[i].resize(30, 20);
     std::fill(tiles[i].pixels.begin(), tiles[i].pixels.end(), static_cast<std::uint8_t>(i == 0 ? 10 : 200));
   }
-  render::ContactSheetDef def;
+  figures::ContactSheetDef def;
   def.padding = 4;
   def.caption_gap = 2;
   def.caption_px = 10;
-  const int line = render::measureText("q1", 10).height;
+  const int line = figures::measureText("q1", 10).height;
   CHECK(line >= 10);
-  const render::RgbImage sheet = render::composeContactSheet(tiles, {"q1", "-"}, def);
+  const render::RgbImage sheet = figures::composeContactSheet(tiles, {"q1", "-"}, def);
   CHECK(sheet.width == 4 + 2 * (30 + 4));
   CHECK(sheet.height == 4 + 20 + 2 + line + 4);
   CHECK(sheet.at(4, 4)[0] == 10);
@@ -68,7 +68,7 @@ TEST_CASE("a contact sheet puts the images side by side with their captions unde
   for (int y = 26; y < 26 + line; ++y)
     for (int x = 4; x < 34; ++x) ink += sheet.at(x, y)[0] < 128;
   CHECK(ink > 5);
-  CHECK_THROWS_AS(render::composeContactSheet(tiles, {"only one"}, def), render::RenderError);
+  CHECK_THROWS_AS(figures::composeContactSheet(tiles, {"only one"}, def), render::RenderError);
 }
 
 TEST_CASE("Fig. 1 writes one PNG per configuration, the contact sheet fig1.png and its camera", "[render]") {

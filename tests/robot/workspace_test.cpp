@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "robot/point_reacher.h"
 #include "robot/toy_arm.h"
 #include "robot/urdf_loader.h"
 #include "robot/workspace_closed_form.h"

@@ -1,5 +1,6 @@
 #include "tools/plot/chart.h"
 
+#include "image/png.h"
 #include "io/atomic_file.h"
 
 #include <cairo.h>
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 
 namespace tools::plot {
 namespace {
@@ -32,22 +34,34 @@ void centredText(cairo_t* cr, const std::string& s, double x, double y) {
   cairo_show_text(cr, s.c_str());
 }
 
-// encoded in memory, then written atomically: complete or absent
+// the surface's pixels as RGB over white, encoded by the image library in memory, then written atomically:
+// complete or absent
 void writeSurface(cairo_surface_t* surface, const std::string& path) {
-  std::string png;
-  const cairo_status_t status = cairo_surface_write_to_png_stream(
-      surface,
-      [](void* closure, const unsigned char* data, unsigned int length) {
-        static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-        return CAIRO_STATUS_SUCCESS;
-      },
-      &png);
-  if (status != CAIRO_STATUS_SUCCESS)
-    throw PlotError(path + ": cannot encode the PNG (" + cairo_status_to_string(status) + ")");
+  cairo_surface_flush(surface);
+  if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS)
+    throw PlotError(path + ": cannot draw the chart (" + cairo_status_to_string(cairo_surface_status(surface)) + ")");
+  const bool alpha = cairo_image_surface_get_format(surface) == CAIRO_FORMAT_ARGB32;
+  image::RgbImage rgb;
+  rgb.resize(cairo_image_surface_get_width(surface), cairo_image_surface_get_height(surface));
+  const unsigned char* data = cairo_image_surface_get_data(surface);
+  const int stride = cairo_image_surface_get_stride(surface);
+  for (int y = 0; y < rgb.height; ++y)
+    for (int x = 0; x < rgb.width; ++x) {
+      // one native-endian 32-bit word per pixel, 0xAARRGGBB with premultiplied colour (RGB24: no alpha)
+      std::uint32_t px;
+      std::memcpy(&px, data + static_cast<std::ptrdiff_t>(y) * stride + 4 * x, 4);
+      const unsigned white = alpha ? 255 - (px >> 24) : 0;
+      std::uint8_t* out = rgb.at(x, y);
+      out[0] = static_cast<std::uint8_t>(((px >> 16) & 0xff) + white);
+      out[1] = static_cast<std::uint8_t>(((px >> 8) & 0xff) + white);
+      out[2] = static_cast<std::uint8_t>((px & 0xff) + white);
+    }
   try {
-    io::writeFileAtomically(path, png);
+    io::writeFileAtomically(path, image::encodePng(rgb));
   } catch (const io::OutputError& e) {
     throw PlotError(e.what());
+  } catch (const image::ImageError& e) {
+    throw PlotError(path + ": " + e.what());
   }
 }
 

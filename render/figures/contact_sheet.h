@@ -7,7 +7,7 @@
 
 #include "render/image.h"
 
-namespace render {
+namespace figures {
 
 /// The layout of a contact sheet (pixels). Validated by composeContactSheet.
 struct ContactSheetDef {
@@ -23,7 +23,8 @@ struct ContactSheetDef {
 /// Lays out `tiles` (all the same size) left to right, top to bottom, with captions[i] centred under tile i.
 /// @throws RenderError for no tiles, tiles of different sizes, a caption count other than the tile count, or a
 /// negative padding or a caption size that is not positive.
-RgbImage composeContactSheet(const std::vector<RgbImage>& tiles, const std::vector<std::string>& captions,
-                             const ContactSheetDef& def = {});
+render::RgbImage composeContactSheet(const std::vector<render::RgbImage>& tiles,
+                                     const std::vector<std::string>& captions,
+                                     const ContactSheetDef& def = {});
 
-}  // namespace render
+}  // namespace figures

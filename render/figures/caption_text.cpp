@@ -1,4 +1,4 @@
-#include "render/caption_text.h"
+#include "render/figures/caption_text.h"
 
 #include <cairo.h>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <memory>
 
-namespace render {
+namespace figures {
 namespace {
 
 constexpr const char* kFontFamily = "DejaVu Sans";
@@ -49,7 +49,8 @@ TextExtent measureText(const std::string& text, double size_px) {
   return metrics(cr.get(), text).extent;
 }
 
-void drawText(RgbImage& image, int x, int y, const std::string& text, double size_px, const Eigen::Vector3i& colour) {
+void drawText(render::RgbImage& image, int x, int y, const std::string& text, double size_px,
+              const Eigen::Vector3i& colour) {
   if (text.empty()) return;
   Metrics m;
   {
@@ -86,4 +87,4 @@ void drawText(RgbImage& image, int x, int y, const std::string& text, double siz
   }
 }
 
-}  // namespace render
+}  // namespace figures

@@ -1,40 +1,40 @@
-#include "render/figure.h"
+#include "render/figures/figure.h"
 
 #include "robot/kinematics.h"
 #include "render/camera_json.h"
 #include "render/render_error.h"
 
-namespace render {
+namespace figures {
 
 FigureImages renderFigure(const robot::Model& model, const std::vector<Eigen::VectorXd>& qs,
                           const std::vector<std::string>& captions, const FigureDef& def) {
-  if (qs.empty()) throw RenderError("figure: expected at least one configuration, got 0");
+  if (qs.empty()) throw render::RenderError("figure: expected at least one configuration, got 0");
   if (captions.size() != qs.size())
-    throw RenderError("figure captions: expected " + std::to_string(qs.size()) + ", got " +
-                      std::to_string(captions.size()));
+    throw render::RenderError("figure captions: expected " + std::to_string(qs.size()) + ", got " +
+                              std::to_string(captions.size()));
   for (const Eigen::VectorXd& q : qs) model.checkConfiguration(q);
 
-  Renderer renderer(model, def.render);
-  FramingDef framing = def.framing;
+  render::Renderer renderer(model, def.render);
+  render::FramingDef framing = def.framing;
   framing.width = def.tile_width;
   framing.height = def.tile_height;
   framing.fov_y_deg = def.fov_y_deg;
   // the workspace plus the configurations themselves, so that every image shows the whole arm
-  std::vector<Eigen::Vector3d> points = workspacePoints(model, renderer, def.workspace_samples);
+  std::vector<Eigen::Vector3d> points = render::workspacePoints(model, renderer, def.workspace_samples);
   robot::KinematicsData data(model);
   for (const Eigen::VectorXd& q : qs) {
     robot::forwardKinematics(model, q, data);
     renderer.shapeCorners(data.X_WL, points);
   }
   FigureImages out;
-  out.camera = Camera::create(framePoints(points, framing));
-  out.camera_json = cameraJson(out.camera, model);
+  out.camera = render::Camera::create(render::framePoints(points, framing));
+  out.camera_json = render::cameraJson(out.camera, model);
 
-  std::vector<RgbImage> tiles;
-  Frame frame;
+  std::vector<render::RgbImage> tiles;
+  render::Frame frame;
   for (const Eigen::VectorXd& q : qs) {
     robot::forwardKinematics(model, q, data);
-    renderer.render(data.X_WL, out.camera, RenderOutputs{}, frame);
+    renderer.render(data.X_WL, out.camera, render::RenderOutputs{}, frame);
     out.configuration_pngs.push_back(image::encodePng(frame.colour, def.png));
     tiles.push_back(frame.colour);
   }
@@ -42,4 +42,4 @@ FigureImages renderFigure(const robot::Model& model, const std::vector<Eigen::Ve
   return out;
 }
 
-}  // namespace render
+}  // namespace figures

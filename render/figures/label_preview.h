@@ -7,12 +7,12 @@
 
 #include "render/image.h"
 
-namespace render {
+namespace figures {
 
 /// The preview colour of a label (RGB, 0 to 255): dark grey for 0, otherwise hues spread by the golden ratio
 /// so that neighbouring labels differ clearly.
 Eigen::Vector3i labelColour(std::uint16_t label);
 /// The label image with every pixel replaced by its labelColour.
-RgbImage colourLabels(const Image16& labels);
+render::RgbImage colourLabels(const render::Image16& labels);
 
-}  // namespace render
+}  // namespace figures

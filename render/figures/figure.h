@@ -8,21 +8,21 @@
 
 #include "robot/model.h"
 #include "render/camera.h"
-#include "render/contact_sheet.h"
+#include "render/figures/contact_sheet.h"
 #include "render/framing.h"
 #include "image/png.h"
 #include "render/renderer.h"
 
-namespace render {
+namespace figures {
 
 /// What a figure looks like. The tile size and field of view replace those in `framing`.
 struct FigureDef {
   int tile_width = 480;           ///< pixels per configuration image
   int tile_height = 400;          ///< pixels per configuration image
   double fov_y_deg = 40.0;        ///< vertical field of view, degrees
-  FramingDef framing;             ///< direction the camera looks from, and how much of the image to fill
+  render::FramingDef framing;             ///< direction the camera looks from, and how much of the image to fill
   int workspace_samples = 512;    ///< random configurations that outline the reachable workspace
-  RenderOptions render;           ///< shadows, samples, mesh folder
+  render::RenderOptions render;           ///< shadows, samples, mesh folder
   ContactSheetDef sheet;          ///< layout and title of the sheet
   image::PngOptions png;                 ///< compression of every PNG
 };
@@ -31,8 +31,8 @@ struct FigureDef {
 struct FigureImages {
   std::vector<std::string> configuration_pngs;  ///< one RGB PNG per configuration, in order
   std::string sheet_png;                        ///< the contact sheet
-  Camera camera;                                ///< the camera every configuration was seen from
-  std::string camera_json;                      ///< that camera as cameraJson()
+  render::Camera camera;                                ///< the camera every configuration was seen from
+  std::string camera_json;                      ///< that camera as render::cameraJson()
 };
 
 /// Renders `model` at every configuration in `qs` (one value per movable joint, rad or m) and lays them side by
@@ -42,4 +42,4 @@ struct FigureImages {
 FigureImages renderFigure(const robot::Model& model, const std::vector<Eigen::VectorXd>& qs,
                           const std::vector<std::string>& captions, const FigureDef& def = {});
 
-}  // namespace render
+}  // namespace figures

@@ -1,8 +1,8 @@
-#include "render/label_preview.h"
+#include "render/figures/label_preview.h"
 
 #include <cmath>
 
-namespace render {
+namespace figures {
 
 Eigen::Vector3i labelColour(std::uint16_t label) {
   if (label == 0) return {28, 30, 34};
@@ -23,8 +23,8 @@ Eigen::Vector3i labelColour(std::uint16_t label) {
           static_cast<int>(std::lround(b * 255))};
 }
 
-RgbImage colourLabels(const Image16& labels) {
-  RgbImage out;
+render::RgbImage colourLabels(const render::Image16& labels) {
+  render::RgbImage out;
   out.resize(labels.width, labels.height);
   // labels repeat over large areas: remember the last colour
   std::uint16_t last = 0;
@@ -41,4 +41,4 @@ RgbImage colourLabels(const Image16& labels) {
   return out;
 }
 
-}  // namespace render
+}  // namespace figures

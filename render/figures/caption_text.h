@@ -6,7 +6,7 @@
 
 #include "render/image.h"
 
-namespace render {
+namespace figures {
 
 /// The size of one line of text, pixels.
 struct TextExtent {
@@ -19,6 +19,7 @@ TextExtent measureText(const std::string& text, double size_px);
 
 /// Draws `text` (UTF-8) at a font size of `size_px` pixels with the top-left corner of its line at pixel (x, y),
 /// blended over the image in `colour` (RGB, 0 to 255) and clipped to it.
-void drawText(RgbImage& image, int x, int y, const std::string& text, double size_px, const Eigen::Vector3i& colour);
+void drawText(render::RgbImage& image, int x, int y, const std::string& text, double size_px,
+              const Eigen::Vector3i& colour);
 
-}  // namespace render
+}  // namespace figures
