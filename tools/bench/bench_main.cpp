@@ -125,6 +125,15 @@ int main(int argc, char** argv) {
                                    std::tuple{"BM_RenderCommandProcess/real_time",
                                               "robosandbox render as a process, start to PNG on disk", 250.0}})
     if (has(name)) all &= target(what, m.at(name) / 1e6, limit, " ms");
+  // the PNG image data compressed by libdeflate in a chunk framed by hand, kept while at least 1.5x faster than
+  // zlib through libpng (image/png.cpp); one thread each, so real time is CPU time
+  if (has("BM_PngEncodeRgb640x480Zlib/real_time") && has("BM_PngEncodeRgb640x480/real_time")) {
+    const double speedup = m.at("BM_PngEncodeRgb640x480Zlib/real_time") / m.at("BM_PngEncodeRgb640x480/real_time");
+    const bool ok = speedup >= 1.5;
+    std::printf("  %-64s %8.3fx (target >= 1.5x) %s\n", "PNG of a 640x480 frame: zlib through libpng / libdeflate",
+                speedup, ok ? "met" : "MISSED");
+    all &= ok;
+  }
   if (has("BM_LoadRobot50Meshes") && has("BM_Urdfdom50MeshesAssimp"))
     all &= target("robot with 50 mesh files: load + read meshes / urdfdom + assimp alone",
                   m.at("BM_LoadRobot50Meshes") / m.at("BM_Urdfdom50MeshesAssimp"), 1.5, "x");
