@@ -1,4 +1,4 @@
-// Helpers of the io tests: scratch folders and whole files as text.
+// Helpers of the tests of several folders: scratch folders and whole files as text.
 #pragma once
 
 #include <unistd.h>
@@ -24,7 +24,7 @@ class ScratchDir {
   explicit ScratchDir(const std::string& tag) {
     static int counter = 0;
     path_ = std::filesystem::temp_directory_path() /
-            ("robosandbox_io_test_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(++counter));
+            ("robosandbox_test_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(++counter));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
@@ -36,6 +36,12 @@ class ScratchDir {
   ScratchDir& operator=(const ScratchDir&) = delete;
   /// The folder.
   const std::filesystem::path& path() const { return path_; }
+  /// Writes `text` to the file `name` in the folder and returns its path.
+  std::string write(const std::string& name, const std::string& text) const {
+    const std::filesystem::path p = path_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p.string();
+  }
 
  private:
   std::filesystem::path path_;
