@@ -9,6 +9,7 @@ add_library(robosandbox_robot STATIC
   articulation_builder.cpp
   kinematics.cpp
   joint_inertia.cpp
+  dynamics.cpp
   toy_arm.cpp
   builtin_robots.cpp
   urdf_writer.cpp

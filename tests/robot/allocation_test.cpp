@@ -7,8 +7,10 @@
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 
+#include "robot/dynamics.h"
 #include "robot/jacobian.h"
 #include "robot/point_reacher.h"
 #include "robot/toy_arm.h"
@@ -116,4 +118,29 @@ TEST_CASE("the position solver allocates nothing per solve", "[robot][allocation
   const long n = allocationsOf([&] { miss = reacher.solve(target, q); });
   CHECK(n == 0);
   CHECK(miss < 1e-9);
+}
+
+TEST_CASE("inverse and forward dynamics, the mass matrix and the energies allocate nothing per call",
+          "[robot][allocation][dynamics]") {
+  for (const robot::Model& model :
+       {robot::toyArmModel(), robot::loadUrdfFile(ROBOSANDBOX_ASSETS_DIR "/seven_dof_arm.urdf"),
+        robot::loadUrdfFile(ROBOSANDBOX_ASSETS_DIR "/toy_car.urdf")}) {
+    INFO(model.name());
+    robot::DynamicsData data(model);
+    const Eigen::VectorXd q = Eigen::VectorXd::Constant(model.dof(), 0.3), qd = Eigen::VectorXd::Ones(model.dof());
+    double energy = 0;
+    const long n = allocationsOf([&] {
+      for (int k = 0; k < 10; ++k) {
+        robot::inverseDynamics(model, data, q, qd, qd);
+        robot::massMatrix(model, data, q);
+        robot::gravityTorques(model, data, q);
+        robot::coriolisTorques(model, data, q, qd);
+        robot::forwardDynamics(model, data, q, qd, data.tau);
+        energy += robot::kineticEnergy(model, data, q, qd) + robot::potentialEnergy(model, data, q);
+        energy += robot::centreOfMass(model, data, q).norm();
+      }
+    });
+    CHECK(n == 0);
+    CHECK(std::isfinite(energy));
+  }
 }

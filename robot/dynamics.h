@@ -1,0 +1,107 @@
+// Rigid-body dynamics of a fixed-base model from its inertials (URDF inertial origins and full tensors): inverse
+// dynamics (recursive Newton-Euler), the joint-space mass matrix (composite rigid bodies), gravity and Coriolis
+// torques, forward dynamics (articulated bodies), energies, mass and centre of mass. Mimic joints move with their
+// leaders: each contributes through its multiplier to its leader's value of q. Every call writes into a
+// preallocated DynamicsData and allocates nothing.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <vector>
+
+#include "robot/model.h"
+#include "robot/spatial.h"
+
+namespace robot {
+
+/// Preallocated workspace and results of the dynamics functions for one model. Build it from the model it is
+/// used with. The base is fixed at X_WR.
+class DynamicsData {
+ public:
+  /// Sizes every buffer for `model`.
+  explicit DynamicsData(const Model& model);
+
+  Pose X_WR;                                                 ///< the root link in the world
+  Eigen::Vector3d gravity_W = Eigen::Vector3d(0, 0, -9.81);  ///< m/s^2, in the world frame
+
+  Eigen::VectorXd tau;   ///< inverseDynamics: N m or N per value of q
+  Eigen::MatrixXd M;     ///< massMatrix: dof x dof, symmetric positive definite (kg m^2, kg, kg m)
+  Eigen::VectorXd g;     ///< gravityTorques: the torques that hold q still against gravity
+  Eigen::VectorXd c;     ///< coriolisTorques: C(q, qd) qd
+  Eigen::VectorXd qdd;   ///< forwardDynamics: rad/s^2 or m/s^2
+  std::vector<Pose> X_WL;  ///< every link frame in the world at the last call's q
+
+  /// External wrenches [f; n] on each link at its origin, in its frame (N, N m), indexed like Model::links();
+  /// inverseDynamics and forwardDynamics take them into account when `use_external` is true.
+  std::vector<Vector6d> F_ext;
+  bool use_external = false;
+
+ private:
+  using VectorRef = Eigen::Ref<const Eigen::VectorXd>;
+  friend struct DynamicsAccess;
+  friend const Eigen::VectorXd& gravityTorques(const Model&, DynamicsData&, const VectorRef&);
+  friend const Eigen::VectorXd& coriolisTorques(const Model&, DynamicsData&, const VectorRef&, const VectorRef&);
+  friend const Eigen::VectorXd& forwardDynamics(const Model&, DynamicsData&, const VectorRef&, const VectorRef&,
+                                                const VectorRef&);
+  friend double kineticEnergy(const Model&, DynamicsData&, const VectorRef&, const VectorRef&);
+  friend double potentialEnergy(const Model&, DynamicsData&, const VectorRef&);
+  friend Eigen::Vector3d centreOfMass(const Model&, DynamicsData&, const VectorRef&);
+  struct JointStep {
+    int joint = 0, parent = 0, child = 0;
+    bool movable = false, prismatic = false;
+    int q_index = -1;
+    double scale = 1.0, offset = 0.0;
+    Eigen::Matrix3d A, B, C;  // R_PC = A + sin B + (1 - cos) C for revolute joints; A = R_PJ
+    Eigen::Vector3d p_PJ, axis_P;
+    Vector6d S;               // the joint's motion in the child frame: [0; axis] or [axis; 0]
+  };
+  std::vector<JointStep> steps_;     // traversal order
+  std::vector<int> step_of_link_;    // the step whose child is the link, -1 for the root
+  std::vector<RigidInertia> inertia_;  // each link's, about its origin, in its frame
+  std::vector<Pose> X_PL_;           // each link in its parent
+  std::vector<Vector6d> v_, a_, f_, c_bias_, pA_, U_;
+  std::vector<RigidInertia> Ic_;
+  std::vector<Matrix6d> IA_;
+  std::vector<double> D_, u_;
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::VectorXd zero_, rhs_;
+  int root_ = 0;
+  bool has_mimic_ = false;
+};
+
+/// tau = M(q) qdd + C(q, qd) qd + g(q) (minus the external wrenches' share) into data.tau: recursive Newton-Euler.
+/// @throws ModelError "expected N joint values, got M" for vectors of the wrong size.
+const Eigen::VectorXd& inverseDynamics(const Model& model, DynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                       const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                       const Eigen::Ref<const Eigen::VectorXd>& qdd);
+
+/// The joint-space mass matrix M(q) into data.M: composite rigid bodies. @throws ModelError as inverseDynamics.
+const Eigen::MatrixXd& massMatrix(const Model& model, DynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& q);
+
+/// g(q) = inverseDynamics(q, 0, 0) without external wrenches, into data.g.
+const Eigen::VectorXd& gravityTorques(const Model& model, DynamicsData& data,
+                                      const Eigen::Ref<const Eigen::VectorXd>& q);
+
+/// C(q, qd) qd = inverseDynamics(q, qd, 0) - g(q) without external wrenches, into data.c.
+const Eigen::VectorXd& coriolisTorques(const Model& model, DynamicsData& data,
+                                       const Eigen::Ref<const Eigen::VectorXd>& q,
+                                       const Eigen::Ref<const Eigen::VectorXd>& qd);
+
+/// qdd from q, qd and tau into data.qdd: the articulated-body algorithm, or for a model with mimic joints the mass
+/// matrix and a Cholesky solve. @throws ModelError as inverseDynamics.
+const Eigen::VectorXd& forwardDynamics(const Model& model, DynamicsData& data,
+                                       const Eigen::Ref<const Eigen::VectorXd>& q,
+                                       const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                       const Eigen::Ref<const Eigen::VectorXd>& tau);
+
+/// The kinetic energy at (q, qd), J.
+double kineticEnergy(const Model& model, DynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                     const Eigen::Ref<const Eigen::VectorXd>& qd);
+
+/// The potential energy of gravity at q, J, zero with every centre of mass at the world origin.
+double potentialEnergy(const Model& model, DynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& q);
+
+/// The centre of mass of the whole robot at q, m, in the world frame (the origin for a massless robot).
+Eigen::Vector3d centreOfMass(const Model& model, DynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& q);
+
+}  // namespace robot
