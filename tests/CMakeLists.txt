@@ -26,7 +26,7 @@ endif()
 robosandbox_add_test(image_tests image robosandbox::image)
 robosandbox_add_test(scenes_tests scenes robosandbox::scenes nlohmann_json::nlohmann_json)
 if(TARGET robosandbox)
-  robosandbox_add_test(tools_tests tools nlohmann_json::nlohmann_json)
+  robosandbox_add_test(tools_tests tools nlohmann_json::nlohmann_json Eigen3::Eigen)
   add_dependencies(tools_tests robosandbox)
 endif()
 

@@ -17,6 +17,7 @@ add_executable(robosandbox
   cmd_so3.cpp
   cmd_jacobian.cpp
   cmd_velocity.cpp
+  cmd_dynamics.cpp
   cmd_workspace.cpp
   render_module_loader.cpp
 )

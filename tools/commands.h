@@ -27,6 +27,8 @@ CommandAction addSo3Command(CLI::App& app);
 CommandAction addJacobianCommand(CLI::App& app);
 /// `robosandbox velocity --link NAME [--point X,Y,Z] --qpos Q --qvel V [--json]`: a point's velocity.
 CommandAction addVelocityCommand(CLI::App& app);
+/// robosandbox dynamics: inverse or forward dynamics, mass matrix, gravity and Coriolis torques, energies.
+CommandAction addDynamicsCommand(CLI::App& app);
 /// `robosandbox workspace [--robot R] [--link NAME] [--samples N] [--out DIR] [--json]`: the reachable workspace.
 CommandAction addWorkspaceCommand(CLI::App& app);
 

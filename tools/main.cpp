@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
       {"so3", tools::addSo3Command(app)},
       {"jacobian", tools::addJacobianCommand(app)},
       {"velocity", tools::addVelocityCommand(app)},
+      {"dynamics", tools::addDynamicsCommand(app)},
       {"workspace", tools::addWorkspaceCommand(app)},
   };
   // a first word that names no command (CLI11 would only say that one is required)

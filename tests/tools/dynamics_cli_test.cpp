@@ -1,0 +1,81 @@
+// The dynamics subcommand's contract: fixed JSON keys, torques and accelerations that agree with the printed
+// mass matrix, gravity and Coriolis terms, and one-line errors for bad input.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <Eigen/Core>
+
+#include "cli_runner.h"
+
+using Catch::Matchers::Contains;
+using tools_test::runCli;
+
+namespace {
+
+const std::string kArm = std::string(ROBOSANDBOX_ASSETS_DIR) + "/seven_dof_arm.urdf";
+
+nlohmann::ordered_json runJson(const std::vector<std::string>& args) {
+  const auto r = runCli(args);
+  INFO("stderr: " << r.err);
+  REQUIRE(r.exit_code == 0);
+  return nlohmann::ordered_json::parse(r.out);
+}
+
+Eigen::VectorXd vec(const nlohmann::ordered_json& j) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(j.size()));
+  for (std::size_t i = 0; i < j.size(); ++i) v[static_cast<Eigen::Index>(i)] = j[i].get<double>();
+  return v;
+}
+
+Eigen::MatrixXd mat(const nlohmann::ordered_json& j) {
+  Eigen::MatrixXd M(static_cast<Eigen::Index>(j.size()), static_cast<Eigen::Index>(j.size()));
+  for (std::size_t r = 0; r < j.size(); ++r) M.row(static_cast<Eigen::Index>(r)) = vec(j[r]).transpose();
+  return M;
+}
+
+}  // namespace
+
+TEST_CASE("dynamics --json writes its fixed keys in order, and tau = M qacc + C qvel + g", "[tools][dynamics]") {
+  const auto j = runJson({"dynamics", "--robot", kArm, "--qpos", "0,0.3,0,-1,0,1,0", "--qvel", "0.1,0.2,0,0.3,0,0,0.1",
+                          "--qacc", "1,0,0,0,0,0,-1", "--json"});
+  std::vector<std::string> keys;
+  for (const auto& item : j.items()) keys.push_back(item.key());
+  CHECK(keys == std::vector<std::string>{"robot", "joints", "qpos", "qvel", "qacc", "tau", "mass_matrix", "gravity",
+                                         "coriolis", "kinetic_energy", "potential_energy", "mass", "com",
+                                         "outside_limits"});
+  CHECK(j["robot"] == "seven_dof_arm");
+  CHECK(j["joints"].size() == 7);
+  const Eigen::MatrixXd M = mat(j["mass_matrix"]);
+  const Eigen::VectorXd tau = vec(j["tau"]), qacc = vec(j["qacc"]), g = vec(j["gravity"]), c = vec(j["coriolis"]);
+  CHECK((M * qacc + c + g - tau).cwiseAbs().maxCoeff() <= 1e-9);
+  CHECK((M - M.transpose()).cwiseAbs().maxCoeff() == 0.0);
+  CHECK(j["mass"].get<double>() > 0);
+  CHECK(j["kinetic_energy"].get<double>() == Approx(0.5 * vec(j["qvel"]).dot(M * vec(j["qvel"]))).epsilon(1e-12));
+}
+
+TEST_CASE("dynamics --torque gives the accelerations that --qacc turns back into those torques",
+          "[tools][dynamics]") {
+  const auto fwd = runJson({"dynamics", "--robot", kArm, "--qpos", "0,0.3,0,-1,0,1,0", "--torque", "1,2,3,4,5,6,7",
+                            "--json"});
+  std::string qacc;
+  for (const auto& v : fwd["qacc"]) qacc += (qacc.empty() ? "" : ",") + nlohmann::json(v.get<double>()).dump();
+  const auto inv = runJson({"dynamics", "--robot", kArm, "--qpos", "0,0.3,0,-1,0,1,0", "--qacc", qacc, "--json"});
+  CHECK((vec(inv["tau"]) - Eigen::VectorXd::LinSpaced(7, 1, 7)).cwiseAbs().maxCoeff() <= 1e-9);
+}
+
+TEST_CASE("dynamics refuses vectors of the wrong size and --qacc with --torque, in one line with exit 2",
+          "[tools][dynamics]") {
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"dynamics", "--qpos", "0,0,0", "--qvel", "1,2"},
+           {"dynamics", "--qpos", "0,0,0", "--qacc", "1,2,3,4"},
+           {"dynamics", "--qpos", "0,0,0", "--qacc", "1,2,3", "--torque", "1,2,3"},
+           {"dynamics", "--qpos", "0,0"}}) {
+    const auto r = runCli(args);
+    INFO("stderr: " << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.empty());
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+  CHECK_THAT(runCli({"dynamics", "--qpos", "0,0,0", "--qvel", "1,2"}).err,
+             Contains("--qvel: expected 3 joint velocities, got 2"));
+}

@@ -1,0 +1,120 @@
+// robosandbox dynamics [--robot ...] --qpos ... [--qvel ...] [--qacc ... | --torque ...] [--json]
+// The rigid-body dynamics of the model at a fixed base: inverse dynamics (the torques for given accelerations) or
+// forward dynamics (the accelerations under given torques), with the mass matrix, the gravity and Coriolis
+// torques, the energies, the mass and the centre of mass.
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "robot/dynamics.h"
+#include "tools/cli_values.h"
+#include "tools/commands.h"
+#include "tools/number_text.h"
+#include "tools/pose_output.h"
+
+namespace tools {
+namespace {
+
+// a vector option with one value per value of q, zero when not given
+Eigen::VectorXd perJoint(const robot::Model& model, const std::string& text, const char* what, const char* unit) {
+  if (text.empty()) return Eigen::VectorXd::Zero(model.dof());
+  const Eigen::VectorXd v = parseValueList(text, what);
+  if (v.size() != model.dof())
+    throw UsageError(std::string(what) + ": expected " + std::to_string(model.dof()) + " " + unit + ", got " +
+                     std::to_string(v.size()));
+  return v;
+}
+
+std::vector<double> values(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+std::vector<std::vector<double>> rows(const Eigen::MatrixXd& M) {
+  std::vector<std::vector<double>> out;
+  for (Eigen::Index r = 0; r < M.rows(); ++r) out.push_back(values(M.row(r).transpose()));
+  return out;
+}
+
+}  // namespace
+
+CommandAction addDynamicsCommand(CLI::App& app) {
+  struct Options {
+    RobotSpec robot;
+    std::string qpos, qvel, qacc, torque;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "dynamics", "Inverse or forward dynamics at a fixed base: torques or accelerations, mass matrix, energies");
+  addRobotOptions(cmd, o->robot, "toy_arm or a URDF file");
+  cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)");
+  cmd->add_option("--qvel", o->qvel, "Joint velocities, same order (rad/s or m/s; default 0)");
+  CLI::Option* qacc = cmd->add_option("--qacc", o->qacc, "Joint accelerations (rad/s^2 or m/s^2): gives the torques");
+  CLI::Option* torque =
+      cmd->add_option("--torque", o->torque, "Joint torques or forces (N m or N): gives the accelerations");
+  qacc->excludes(torque);
+  cmd->add_flag("--json", o->json, "Print JSON");
+  return [o] {
+    const robot::Model model = loadRobot(o->robot);
+    const Eigen::VectorXd q = parseQpos(o->qpos, model);
+    const std::vector<std::string> notes = checkJointValues(model, q);
+    const Eigen::VectorXd qd = perJoint(model, o->qvel, "--qvel", "joint velocities");
+    robot::DynamicsData data(model);
+    const Eigen::MatrixXd M = robot::massMatrix(model, data, q);
+    const Eigen::VectorXd g = robot::gravityTorques(model, data, q);
+    const Eigen::VectorXd c = robot::coriolisTorques(model, data, q, qd);
+    const bool forward = !o->torque.empty();
+    Eigen::VectorXd qdd, tau;
+    if (forward) {
+      tau = perJoint(model, o->torque, "--torque", "joint torques");
+      if (model.dof() > 0 && Eigen::LLT<Eigen::MatrixXd>(M).info() != Eigen::Success)
+        throw UsageError("dynamics: the mass matrix of " + model.name() +
+                         " is singular (a joint moves no mass): --torque has no unique answer");
+      qdd = robot::forwardDynamics(model, data, q, qd, tau);
+    } else {
+      qdd = perJoint(model, o->qacc, "--qacc", "joint accelerations");
+      tau = robot::inverseDynamics(model, data, q, qd, qdd);
+    }
+    const double kinetic = robot::kineticEnergy(model, data, q, qd), potential = robot::potentialEnergy(model, data, q);
+    const Eigen::Vector3d com = robot::centreOfMass(model, data, q);
+    if (!(qdd.allFinite() && tau.allFinite() && M.allFinite() && std::isfinite(kinetic) && std::isfinite(potential)))
+      throw UsageError("dynamics: the result overflows for these values (it is not finite)");
+    if (o->json) {
+      nlohmann::ordered_json j;
+      j["robot"] = model.name();
+      j["joints"] = movableJointNames(model);
+      j["qpos"] = values(q);
+      j["qvel"] = values(qd);
+      j["qacc"] = values(qdd);
+      j["tau"] = values(tau);
+      j["mass_matrix"] = rows(M);
+      j["gravity"] = values(g);
+      j["coriolis"] = values(c);
+      j["kinetic_energy"] = kinetic;
+      j["potential_energy"] = potential;
+      j["mass"] = model.totalMass();
+      j["com"] = values(com);
+      j["outside_limits"] = notes;
+      std::cout << j.dump(2) << "\n";
+      return 0;
+    }
+    std::cout << (forward ? "Forward" : "Inverse") << " dynamics of " << model.name() << " at a fixed base, qpos "
+              << robot::formatQpos(q) << ", qvel " << robot::formatQpos(qd) << ", gravity (0, 0, -9.81) m/s^2.\n";
+    if (forward)
+      std::cout << "  torques                 tau = " << formatVector(tau) << " (N m or N)\n"
+                << "  accelerations           qacc = M^-1 (tau - C qvel - g) = " << formatVector(qdd)
+                << " (rad/s^2 or m/s^2)\n";
+    else
+      std::cout << "  accelerations           qacc = " << formatVector(qdd) << " (rad/s^2 or m/s^2)\n"
+                << "  torques                 tau = M qacc + C qvel + g = " << formatVector(tau) << " (N m or N)\n";
+    std::cout << "  gravity torques         g = " << formatVector(g) << " (what holds qpos still)\n"
+              << "  Coriolis, centrifugal   C qvel = " << formatVector(c) << "\n"
+              << "  mass matrix M:\n"
+              << formatMatrix(M, "    ") << "  kinetic energy " << robot::formatNumber(kinetic) << " J, potential energy "
+              << robot::formatNumber(potential) << " J\n"
+              << "  mass " << robot::formatNumber(model.totalMass()) << " kg, centre of mass " << formatVector(com)
+              << " m in the world frame\n";
+    for (const std::string& n : notes) std::cout << "note: " << n << "; evaluated there all the same\n";
+    return 0;
+  };
+}
+
+}  // namespace tools
