@@ -1,5 +1,6 @@
 // The recursive algorithms of rigid-body dynamics (Featherstone, "Rigid Body Dynamics Algorithms", 2008) in the
-// spatial conventions of robot/spatial.h: every link's quantities in its own frame, joints in traversal order.
+// spatial conventions of robot/spatial.h: every body's quantities in its own frame, movable joints in traversal
+// order. Bodies are links welded by fixed joints (DynamicsData), so fixed joints cost nothing per call.
 #include "robot/dynamics.h"
 
 #include <cmath>
@@ -15,28 +16,20 @@ struct DynamicsAccess {
       throw ModelError("expected " + std::to_string(model.dof()) + " " + what + ", got " + std::to_string(size));
   }
 
-  // the joint's value, rate and acceleration from those of its value of q
-  static double value(const Step& s, const Eigen::Ref<const Eigen::VectorXd>& q) {
-    return s.scale * q[s.q_index] + s.offset;
-  }
-
-  // every link in its parent (X_PL_) and in the world (X_WL) at q
-  static void placeLinks(DynamicsData& d, const Eigen::Ref<const Eigen::VectorXd>& q) {
-    d.X_WL[static_cast<std::size_t>(d.root_)] = d.X_WR;
+  // every body in its parent body (X_PB_) and, with `world`, in the world (X_WB_) at q
+  static void placeBodies(DynamicsData& d, const Eigen::Ref<const Eigen::VectorXd>& q, bool world = false) {
+    d.X_WB_[static_cast<std::size_t>(d.root_)] = d.X_WR;
     for (const Step& s : d.steps_) {
-      Pose& X = d.X_PL_[static_cast<std::size_t>(s.child)];
-      if (!s.movable) {
+      Pose& X = d.X_PB_[static_cast<std::size_t>(s.child)];
+      const double th = s.scale * q[s.q_index] + s.offset;
+      if (s.prismatic) {
         X.R = s.A;
-        X.p = s.p_PJ;
-      } else if (s.prismatic) {
-        X.R = s.A;
-        X.p = s.p_PJ + value(s, q) * s.axis_P;
+        X.p = s.p_PJ + th * s.axis_P;
       } else {
-        const double th = value(s, q);
         X.R = s.A + std::sin(th) * s.B + (1.0 - std::cos(th)) * s.C;
         X.p = s.p_PJ;
       }
-      d.X_WL[static_cast<std::size_t>(s.child)] = d.X_WL[static_cast<std::size_t>(s.parent)] * X;
+      if (world) d.X_WB_[static_cast<std::size_t>(s.child)] = d.X_WB_[static_cast<std::size_t>(s.parent)] * X;
     }
   }
 
@@ -47,61 +40,60 @@ struct DynamicsAccess {
     return a;
   }
 
-  // recursive Newton-Euler into `out`, the links already placed; qd and qdd may be the zero vector
+  // the external wrenches on the links gathered on their bodies (F_body_), when they are used
+  static void gatherExternal(DynamicsData& d) {
+    for (Vector6d& F : d.F_body_) F.setZero();
+    for (std::size_t l = 0; l < d.F_ext.size(); ++l)
+      d.F_body_[static_cast<std::size_t>(d.body_of_link_[l])] += forceToParent(d.X_BL_[l], d.F_ext[l]);
+  }
+
+  // recursive Newton-Euler into `out`, the bodies already placed; qd and qdd may be the zero vector
   static void rnea(DynamicsData& d, const Eigen::Ref<const Eigen::VectorXd>& qd,
                    const Eigen::Ref<const Eigen::VectorXd>& qdd, bool gravity, bool external, Eigen::VectorXd& out) {
+    if (external) gatherExternal(d);
     const auto root = static_cast<std::size_t>(d.root_);
     d.v_[root].setZero();
     d.a_[root] = rootAcceleration(d, gravity);
     d.f_[root].setZero();
     for (const Step& s : d.steps_) {
       const auto i = static_cast<std::size_t>(s.child), p = static_cast<std::size_t>(s.parent);
-      const Pose& X = d.X_PL_[i];
-      d.v_[i] = motionToChild(X, d.v_[p]);
-      d.a_[i] = motionToChild(X, d.a_[p]);
-      if (s.movable) {
-        const Vector6d vJ = s.S * (s.scale * qd[s.q_index]);
-        d.v_[i] += vJ;
-        d.a_[i] += s.S * (s.scale * qdd[s.q_index]) + crossMotion(d.v_[i], vJ);
-      }
+      const Pose& X = d.X_PB_[i];
+      const Vector6d vJ = s.S * (s.scale * qd[s.q_index]);
+      d.v_[i] = motionToChild(X, d.v_[p]) + vJ;
+      d.a_[i] = motionToChild(X, d.a_[p]) + s.S * (s.scale * qdd[s.q_index]) + crossMotion(d.v_[i], vJ);
       const RigidInertia& I = d.inertia_[i];
       d.f_[i] = I.apply(d.a_[i]) + crossForce(d.v_[i], I.apply(d.v_[i]));
-      if (external) d.f_[i] -= d.F_ext[i];
+      if (external) d.f_[i] -= d.F_body_[i];
     }
     out.setZero();
     for (auto it = d.steps_.rbegin(); it != d.steps_.rend(); ++it) {
       const auto i = static_cast<std::size_t>(it->child), p = static_cast<std::size_t>(it->parent);
-      if (it->movable) out[it->q_index] += it->scale * it->S.dot(d.f_[i]);
-      d.f_[p] += forceToParent(d.X_PL_[i], d.f_[i]);
+      out[it->q_index] += it->scale * it->dotS(d.f_[i]);
+      d.f_[p] += forceToParent(d.X_PB_[i], d.f_[i]);
     }
   }
 
-  // composite rigid bodies into d.M, the links already placed
+  // composite rigid bodies into d.M, the bodies already placed
   static void crba(DynamicsData& d) {
-    for (std::size_t l = 0; l < d.Ic_.size(); ++l) d.Ic_[l] = d.inertia_[l];
+    for (std::size_t b = 0; b < d.Ic_.size(); ++b) d.Ic_[b] = d.inertia_[b];
     for (auto it = d.steps_.rbegin(); it != d.steps_.rend(); ++it)
-      d.Ic_[static_cast<std::size_t>(it->parent)] += d.Ic_[static_cast<std::size_t>(it->child)].toParent(
-          d.X_PL_[static_cast<std::size_t>(it->child)]);
+      d.Ic_[static_cast<std::size_t>(it->parent)] +=
+          d.Ic_[static_cast<std::size_t>(it->child)].toParent(d.X_PB_[static_cast<std::size_t>(it->child)]);
     d.M.setZero();
     for (std::size_t si = 0; si < d.steps_.size(); ++si) {
       const Step& s = d.steps_[si];
-      if (!s.movable) continue;
       Vector6d F = d.Ic_[static_cast<std::size_t>(s.child)].apply(s.S);
+      d.M(s.q_index, s.q_index) += s.scale * s.scale * s.dotS(F);
+      // up the tree: the joints between this body and the root, each in its own child body's frame
       for (int k = s.child;;) {
-        const int sk = d.step_of_link_[static_cast<std::size_t>(k)];
+        F = forceToParent(d.X_PB_[static_cast<std::size_t>(k)], F);
+        k = d.steps_[static_cast<std::size_t>(d.step_of_body_[static_cast<std::size_t>(k)])].parent;
+        const int sk = d.step_of_body_[static_cast<std::size_t>(k)];
         if (sk < 0) break;
         const Step& up = d.steps_[static_cast<std::size_t>(sk)];
-        if (up.movable) {
-          const double value = s.scale * up.scale * up.S.dot(F);
-          if (static_cast<std::size_t>(sk) == si) {
-            d.M(s.q_index, s.q_index) += value;
-          } else {
-            d.M(up.q_index, s.q_index) += value;
-            d.M(s.q_index, up.q_index) += value;
-          }
-        }
-        F = forceToParent(d.X_PL_[static_cast<std::size_t>(k)], F);
-        k = up.parent;
+        const double value = s.scale * up.scale * up.dotS(F);
+        d.M(up.q_index, s.q_index) += value;
+        d.M(s.q_index, up.q_index) += value;
       }
     }
   }
@@ -109,48 +101,40 @@ struct DynamicsAccess {
   // the articulated-body algorithm into d.qdd (models without mimic joints: one joint per value of q)
   static void aba(DynamicsData& d, const Eigen::Ref<const Eigen::VectorXd>& qd,
                   const Eigen::Ref<const Eigen::VectorXd>& tau) {
+    const bool external = d.use_external;
+    if (external) gatherExternal(d);
     const auto root = static_cast<std::size_t>(d.root_);
     d.v_[root].setZero();
-    d.IA_[root] = d.inertia_[root].matrix();
+    d.IA_[root].setZero();  // the root is welded: what it gathers is not used
     d.pA_[root].setZero();
     for (const Step& s : d.steps_) {
       const auto i = static_cast<std::size_t>(s.child), p = static_cast<std::size_t>(s.parent);
-      d.v_[i] = motionToChild(d.X_PL_[i], d.v_[p]);
-      d.c_bias_[i].setZero();
-      if (s.movable) {
-        const Vector6d vJ = s.S * qd[s.q_index];
-        d.v_[i] += vJ;
-        d.c_bias_[i] = crossMotion(d.v_[i], vJ);
-      }
-      const RigidInertia& I = d.inertia_[i];
-      d.IA_[i] = I.matrix();
-      d.pA_[i] = crossForce(d.v_[i], I.apply(d.v_[i]));
-      if (d.use_external) d.pA_[i] -= d.F_ext[i];
+      const Vector6d vJ = s.S * qd[s.q_index];
+      d.v_[i] = motionToChild(d.X_PB_[i], d.v_[p]) + vJ;
+      d.c_bias_[i] = crossMotion(d.v_[i], vJ);
+      d.IA_[i] = d.I6_[i];
+      d.pA_[i] = crossForce(d.v_[i], d.inertia_[i].apply(d.v_[i]));
+      if (external) d.pA_[i] -= d.F_body_[i];
     }
     for (auto it = d.steps_.rbegin(); it != d.steps_.rend(); ++it) {
-      const auto i = static_cast<std::size_t>(it->child), p = static_cast<std::size_t>(it->parent);
-      Matrix6d Ia = d.IA_[i];
-      Vector6d pa = d.pA_[i] + d.IA_[i] * d.c_bias_[i];
-      if (it->movable) {
-        d.U_[i] = d.IA_[i] * it->S;
-        d.D_[i] = it->S.dot(d.U_[i]);
-        d.u_[i] = tau[it->q_index] - it->S.dot(d.pA_[i]);
-        Ia.noalias() -= d.U_[i] * (d.U_[i].transpose() / d.D_[i]);
-        pa = d.pA_[i] + Ia * d.c_bias_[i] + d.U_[i] * (d.u_[i] / d.D_[i]);
-      }
-      const Matrix6d X = motionToChildMatrix(d.X_PL_[i]);
-      d.IA_[p].noalias() += X.transpose() * Ia * X;
-      d.pA_[p] += forceToParent(d.X_PL_[i], pa);
+      const Step& s = *it;
+      const auto i = static_cast<std::size_t>(s.child), p = static_cast<std::size_t>(s.parent);
+      d.U_[i] = s.timesS(d.IA_[i]);
+      d.D_[i] = s.dotS(d.U_[i]);
+      d.u_[i] = tau[s.q_index] - s.dotS(d.pA_[i]);
+      const Vector6d U_over_D = d.U_[i] / d.D_[i];
+      d.IA_[i].noalias() -= d.U_[i] * U_over_D.transpose();
+      const Vector6d pa = d.pA_[i] + d.IA_[i] * d.c_bias_[i] + U_over_D * d.u_[i];
+      d.IA_[p] += inertiaToParent(d.X_PB_[i], d.IA_[i]);
+      d.pA_[p] += forceToParent(d.X_PB_[i], pa);
     }
     d.a_[root] = rootAcceleration(d, true);
     for (const Step& s : d.steps_) {
       const auto i = static_cast<std::size_t>(s.child), p = static_cast<std::size_t>(s.parent);
-      d.a_[i] = motionToChild(d.X_PL_[i], d.a_[p]) + d.c_bias_[i];
-      if (s.movable) {
-        const double qdd = (d.u_[i] - d.U_[i].dot(d.a_[i])) / d.D_[i];
-        d.qdd[s.q_index] = qdd;
-        d.a_[i] += s.S * qdd;
-      }
+      d.a_[i] = motionToChild(d.X_PB_[i], d.a_[p]) + d.c_bias_[i];
+      const double qdd = (d.u_[i] - d.U_[i].dot(d.a_[i])) / d.D_[i];
+      d.qdd[s.q_index] = qdd;
+      d.a_[i] += s.S * qdd;
     }
   }
 };
@@ -159,41 +143,61 @@ DynamicsData::DynamicsData(const Model& model) {
   const std::size_t links = model.links().size();
   const auto n = static_cast<Eigen::Index>(model.dof());
   root_ = model.rootLink();
-  step_of_link_.assign(links, -1);
+  // bodies: each link joins the body of its parent through a fixed joint, or tops a body of its own
+  body_of_link_.assign(links, root_);
+  X_BL_.assign(links, Pose{});
+  step_of_body_.assign(links, -1);
   for (int ji : model.traversal()) {
     const Joint& j = model.joints()[static_cast<std::size_t>(ji)];
+    const auto parent = static_cast<std::size_t>(j.parent_link), child = static_cast<std::size_t>(j.child_link);
+    const Pose X_BJ = X_BL_[parent] * j.X_PJ;  // the joint frame in the parent's body
+    if (!j.movable()) {
+      body_of_link_[child] = body_of_link_[parent];
+      X_BL_[child] = X_BJ;
+      continue;
+    }
+    body_of_link_[child] = j.child_link;
     JointStep s;
-    s.joint = ji;
-    s.parent = j.parent_link;
+    s.parent = body_of_link_[parent];
     s.child = j.child_link;
-    s.movable = j.movable();
     s.prismatic = j.type == JointType::Prismatic;
     s.q_index = j.q_index;
     s.scale = j.q_scale;
     s.offset = j.q_offset;
     const Eigen::Matrix3d K = skewMatrix(j.axis);
-    s.A = j.X_PJ.R;
-    s.B = j.X_PJ.R * K;
-    s.C = j.X_PJ.R * K * K;
-    s.p_PJ = j.X_PJ.p;
-    s.axis_P = j.X_PJ.R * j.axis;
+    s.A = X_BJ.R;
+    s.B = X_BJ.R * K;
+    s.C = X_BJ.R * K * K;
+    s.p_PJ = X_BJ.p;
+    s.axis_P = X_BJ.R * j.axis;
+    s.axis = j.axis;
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(std::abs(j.axis[k]) - 1.0) == 0.0) {
+        s.unit = (s.prismatic ? 0 : 3) + k;
+        s.unit_sign = j.axis[k] > 0 ? 1.0 : -1.0;
+      }
     s.S.setZero();
     if (s.prismatic)
       s.S.head<3>() = j.axis;
-    else if (s.movable)
+    else
       s.S.tail<3>() = j.axis;
-    step_of_link_[static_cast<std::size_t>(s.child)] = static_cast<int>(steps_.size());
+    step_of_body_[child] = static_cast<int>(steps_.size());
     steps_.push_back(s);
   }
   inertia_.resize(links);
   for (std::size_t l = 0; l < links; ++l)
-    if (const auto& in = model.links()[l].inertial)
-      inertia_[l] = RigidInertia::fromCentre(in->mass, in->X_LI.p, in->X_LI.R * in->I_I * in->X_LI.R.transpose());
+    if (const auto& in = model.links()[l].inertial) {
+      const RigidInertia I =
+          RigidInertia::fromCentre(in->mass, in->X_LI.p, in->X_LI.R * in->I_I * in->X_LI.R.transpose());
+      inertia_[static_cast<std::size_t>(body_of_link_[l])] += I.toParent(X_BL_[l]);
+    }
+  I6_.resize(links);
+  for (std::size_t b = 0; b < links; ++b) I6_[b] = inertia_[b].matrix();
   has_mimic_ = !model.mimicJoints().empty();
-  X_WL.resize(links);
-  X_PL_.resize(links);
+  X_PB_.resize(links);
+  X_WB_.resize(links);
   v_.assign(links, Vector6d::Zero());
-  a_ = f_ = c_bias_ = pA_ = U_ = v_;
+  a_ = f_ = c_bias_ = pA_ = U_ = F_body_ = v_;
   Ic_.resize(links);
   IA_.assign(links, Matrix6d::Zero());
   D_.assign(links, 1.0);
@@ -210,14 +214,14 @@ const Eigen::VectorXd& inverseDynamics(const Model& model, DynamicsData& data, c
   DynamicsAccess::checkSize(model, q.size(), "joint values");
   DynamicsAccess::checkSize(model, qd.size(), "joint velocities");
   DynamicsAccess::checkSize(model, qdd.size(), "joint accelerations");
-  DynamicsAccess::placeLinks(data, q);
+  DynamicsAccess::placeBodies(data, q);
   DynamicsAccess::rnea(data, qd, qdd, true, data.use_external, data.tau);
   return data.tau;
 }
 
 const Eigen::MatrixXd& massMatrix(const Model& model, DynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
   DynamicsAccess::checkSize(model, q.size(), "joint values");
-  DynamicsAccess::placeLinks(data, q);
+  DynamicsAccess::placeBodies(data, q);
   DynamicsAccess::crba(data);
   return data.M;
 }
@@ -225,7 +229,7 @@ const Eigen::MatrixXd& massMatrix(const Model& model, DynamicsData& data, const 
 const Eigen::VectorXd& gravityTorques(const Model& model, DynamicsData& data,
                                       const Eigen::Ref<const Eigen::VectorXd>& q) {
   DynamicsAccess::checkSize(model, q.size(), "joint values");
-  DynamicsAccess::placeLinks(data, q);
+  DynamicsAccess::placeBodies(data, q);
   DynamicsAccess::rnea(data, data.zero_, data.zero_, true, false, data.g);
   return data.g;
 }
@@ -235,7 +239,7 @@ const Eigen::VectorXd& coriolisTorques(const Model& model, DynamicsData& data,
                                        const Eigen::Ref<const Eigen::VectorXd>& qd) {
   DynamicsAccess::checkSize(model, q.size(), "joint values");
   DynamicsAccess::checkSize(model, qd.size(), "joint velocities");
-  DynamicsAccess::placeLinks(data, q);
+  DynamicsAccess::placeBodies(data, q);
   DynamicsAccess::rnea(data, qd, data.zero_, false, false, data.c);
   return data.c;
 }
@@ -247,7 +251,7 @@ const Eigen::VectorXd& forwardDynamics(const Model& model, DynamicsData& data,
   DynamicsAccess::checkSize(model, q.size(), "joint values");
   DynamicsAccess::checkSize(model, qd.size(), "joint velocities");
   DynamicsAccess::checkSize(model, tau.size(), "joint torques");
-  DynamicsAccess::placeLinks(data, q);
+  DynamicsAccess::placeBodies(data, q);
   if (!data.has_mimic_) {
     DynamicsAccess::aba(data, qd, tau);
     return data.qdd;
@@ -266,40 +270,48 @@ double kineticEnergy(const Model& model, DynamicsData& data, const Eigen::Ref<co
                      const Eigen::Ref<const Eigen::VectorXd>& qd) {
   DynamicsAccess::checkSize(model, q.size(), "joint values");
   DynamicsAccess::checkSize(model, qd.size(), "joint velocities");
-  DynamicsAccess::placeLinks(data, q);
-  const auto root = static_cast<std::size_t>(data.root_);
-  data.v_[root].setZero();
+  DynamicsAccess::placeBodies(data, q);
+  data.v_[static_cast<std::size_t>(data.root_)].setZero();
   double energy = 0.0;
   for (const DynamicsAccess::Step& s : data.steps_) {
     const auto i = static_cast<std::size_t>(s.child), p = static_cast<std::size_t>(s.parent);
-    data.v_[i] = motionToChild(data.X_PL_[i], data.v_[p]);
-    if (s.movable) data.v_[i] += s.S * (s.scale * qd[s.q_index]);
+    data.v_[i] = motionToChild(data.X_PB_[i], data.v_[p]) + s.S * (s.scale * qd[s.q_index]);
     energy += 0.5 * data.v_[i].dot(data.inertia_[i].apply(data.v_[i]));
   }
   return energy;
 }
 
+namespace {
+
+// the mass and the first moment (kg, kg m) of every body together, in the world frame; the bodies placed
+void massMoment(const std::vector<RigidInertia>& inertia, const std::vector<Pose>& X_WB,
+                const std::vector<int>& body_of_link, double& mass, Eigen::Vector3d& moment) {
+  mass = 0.0;
+  moment.setZero();
+  for (std::size_t b = 0; b < inertia.size(); ++b) {
+    if (body_of_link[b] != static_cast<int>(b)) continue;  // not the top of a body
+    mass += inertia[b].m;
+    moment += inertia[b].m * X_WB[b].p + X_WB[b].R * inertia[b].h;
+  }
+}
+
+}  // namespace
+
 double potentialEnergy(const Model& model, DynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
   DynamicsAccess::checkSize(model, q.size(), "joint values");
-  DynamicsAccess::placeLinks(data, q);
-  double energy = 0.0;
-  for (std::size_t l = 0; l < data.X_WL.size(); ++l) {
-    const RigidInertia& I = data.inertia_[l];
-    energy -= data.gravity_W.dot(I.m * data.X_WL[l].p + data.X_WL[l].R * I.h);
-  }
-  return energy;
+  DynamicsAccess::placeBodies(data, q, true);
+  double mass = 0.0;
+  Eigen::Vector3d moment;
+  massMoment(data.inertia_, data.X_WB_, data.body_of_link_, mass, moment);
+  return -data.gravity_W.dot(moment);
 }
 
 Eigen::Vector3d centreOfMass(const Model& model, DynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
   DynamicsAccess::checkSize(model, q.size(), "joint values");
-  DynamicsAccess::placeLinks(data, q);
+  DynamicsAccess::placeBodies(data, q, true);
   double mass = 0.0;
-  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-  for (std::size_t l = 0; l < data.X_WL.size(); ++l) {
-    const RigidInertia& I = data.inertia_[l];
-    mass += I.m;
-    moment += I.m * data.X_WL[l].p + data.X_WL[l].R * I.h;
-  }
+  Eigen::Vector3d moment;
+  massMoment(data.inertia_, data.X_WB_, data.body_of_link_, mass, moment);
   return mass > 0.0 ? Eigen::Vector3d(moment / mass) : Eigen::Vector3d::Zero();
 }
 

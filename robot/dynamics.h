@@ -29,7 +29,6 @@ class DynamicsData {
   Eigen::VectorXd g;     ///< gravityTorques: the torques that hold q still against gravity
   Eigen::VectorXd c;     ///< coriolisTorques: C(q, qd) qd
   Eigen::VectorXd qdd;   ///< forwardDynamics: rad/s^2 or m/s^2
-  std::vector<Pose> X_WL;  ///< every link frame in the world at the last call's q
 
   /// External wrenches [f; n] on each link at its origin, in its frame (N, N m), indexed like Model::links();
   /// inverseDynamics and forwardDynamics take them into account when `use_external` is true.
@@ -46,20 +45,38 @@ class DynamicsData {
   friend double kineticEnergy(const Model&, DynamicsData&, const VectorRef&, const VectorRef&);
   friend double potentialEnergy(const Model&, DynamicsData&, const VectorRef&);
   friend Eigen::Vector3d centreOfMass(const Model&, DynamicsData&, const VectorRef&);
+  // The model as bodies: links welded together by fixed joints move as one rigid body, named by its top link (the
+  // root, or the child of a movable joint), with the links' inertias folded into the top link's frame. The
+  // algorithms step over the movable joints only, each from its parent body's frame to its child's.
   struct JointStep {
-    int joint = 0, parent = 0, child = 0;
-    bool movable = false, prismatic = false;
+    int parent = 0, child = 0;  // bodies, by their top links
+    bool prismatic = false;
     int q_index = -1;
     double scale = 1.0, offset = 0.0;
-    Eigen::Matrix3d A, B, C;  // R_PC = A + sin B + (1 - cos) C for revolute joints; A = R_PJ
+    Eigen::Matrix3d A, B, C;  // R_PC = A + sin B + (1 - cos) C for revolute joints; A = R_PJ, P the parent body
     Eigen::Vector3d p_PJ, axis_P;
     Vector6d S;               // the joint's motion in the child frame: [0; axis] or [axis; 0]
+    Eigen::Vector3d axis;     // the axis in the child frame
+    int unit = -1;            // the entry of S that is +-1 when the axis is a unit vector of the frame, else -1
+    double unit_sign = 1.0;
+    // S . x, and the matrix product I S, without the zeros of S
+    double dotS(const Vector6d& x) const {
+      if (unit >= 0) return unit_sign * x[unit];
+      return prismatic ? axis.dot(x.head<3>()) : axis.dot(x.tail<3>());
+    }
+    Vector6d timesS(const Matrix6d& I) const {
+      if (unit >= 0) return unit_sign * I.col(unit);
+      return prismatic ? Vector6d(I.leftCols<3>() * axis) : Vector6d(I.rightCols<3>() * axis);
+    }
   };
-  std::vector<JointStep> steps_;     // traversal order
-  std::vector<int> step_of_link_;    // the step whose child is the link, -1 for the root
-  std::vector<RigidInertia> inertia_;  // each link's, about its origin, in its frame
-  std::vector<Pose> X_PL_;           // each link in its parent
-  std::vector<Vector6d> v_, a_, f_, c_bias_, pA_, U_;
+  std::vector<JointStep> steps_;          // traversal order
+  std::vector<int> body_of_link_;         // each link's body (its top link)
+  std::vector<int> step_of_body_;         // the movable joint above each body, -1 for the root
+  std::vector<Pose> X_BL_;                // each link in its body's frame
+  std::vector<RigidInertia> inertia_;     // each body's, about its top link's origin, in that frame
+  std::vector<Matrix6d> I6_;              // the same as 6x6 matrices
+  std::vector<Pose> X_PB_, X_WB_;         // each body in its parent body and in the world
+  std::vector<Vector6d> v_, a_, f_, c_bias_, pA_, U_, F_body_;
   std::vector<RigidInertia> Ic_;
   std::vector<Matrix6d> IA_;
   std::vector<double> D_, u_;

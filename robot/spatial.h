@@ -63,6 +63,51 @@ inline Matrix6d motionToChildMatrix(const Pose& X_PC) {
   return X;
 }
 
+/// A skew(p), in 18 products.
+inline Eigen::Matrix3d timesSkew(const Eigen::Matrix3d& A, const Eigen::Vector3d& p) {
+  Eigen::Matrix3d out;
+  out.col(0) = A.col(1) * p.z() - A.col(2) * p.y();
+  out.col(1) = A.col(2) * p.x() - A.col(0) * p.z();
+  out.col(2) = A.col(0) * p.y() - A.col(1) * p.x();
+  return out;
+}
+
+/// skew(p) A, in 18 products.
+inline Eigen::Matrix3d skewTimes(const Eigen::Vector3d& p, const Eigen::Matrix3d& A) {
+  Eigen::Matrix3d out;
+  out.row(0) = A.row(2) * p.y() - A.row(1) * p.z();
+  out.row(1) = A.row(0) * p.z() - A.row(2) * p.x();
+  out.row(2) = A.row(1) * p.x() - A.row(0) * p.y();
+  return out;
+}
+
+/// R S R^T of a symmetric S, its lower triangle computed and mirrored.
+inline Eigen::Matrix3d rotateSymmetric(const Eigen::Matrix3d& R, const Eigen::Matrix3d& S) {
+  const Eigen::Matrix3d T = R * S;
+  Eigen::Matrix3d out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j <= i; ++j) out(i, j) = out(j, i) = T.row(i).dot(R.row(j));
+  return out;
+}
+
+/// A (possibly articulated) spatial inertia I_C about C's origin in C, symmetric, seen from P: X^T I_C X with X
+/// the matrix of motionToChild(X_PC, .), in 3x3 blocks (a fraction of the 6x6 products).
+inline Matrix6d inertiaToParent(const Pose& X_PC, const Matrix6d& I_C) {
+  const Eigen::Matrix3d& R = X_PC.R;
+  const Eigen::Vector3d& p = X_PC.p;
+  const Eigen::Matrix3d A = rotateSymmetric(R, I_C.topLeftCorner<3, 3>());
+  const Eigen::Matrix3d B = R * I_C.topRightCorner<3, 3>() * R.transpose();
+  const Eigen::Matrix3d C = rotateSymmetric(R, I_C.bottomRightCorner<3, 3>());
+  // [[1, 0], [P, 1]] [[A, B], [B^T, C]] [[1, -P], [0, 1]] with P = skew(p)
+  const Eigen::Matrix3d PA_Bt = skewTimes(p, A) + B.transpose();
+  Matrix6d out;
+  out.topLeftCorner<3, 3>() = A;
+  out.topRightCorner<3, 3>() = B - timesSkew(A, p);
+  out.bottomLeftCorner<3, 3>() = PA_Bt;
+  out.bottomRightCorner<3, 3>() = C + skewTimes(p, B) - timesSkew(PA_Bt, p);
+  return out;
+}
+
 /// The inertia of a rigid body about a frame's origin, in that frame: mass m (kg), first moment h = m c (kg m,
 /// c the centre of mass), rotational inertia about the origin (kg m^2). Sums of bodies in one frame add.
 struct RigidInertia {

@@ -14,6 +14,8 @@ add_executable(robosandbox_bench
   render_bench.cpp
   mujoco_bench.cpp
   jacobian_bench.cpp
+  bench_robots.cpp
+  dynamics_bench.cpp
   load_bench.cpp
 )
 target_link_libraries(robosandbox_bench PRIVATE robosandbox::robot robosandbox::sim robosandbox::scenes benchmark::benchmark

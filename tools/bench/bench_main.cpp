@@ -110,6 +110,14 @@ int main(int argc, char** argv) {
       if (has(ours.c_str()) && has(kdl.c_str())) all &= target(what.c_str(), m.at(ours) / m.at(kdl), 0.2, "x");
     }
   }
+  // dynamics against KDL's chain solvers: inverse dynamics and the mass matrix <= 0.5x, forward dynamics <= 0.3x
+  for (const char* robot : {"ToyArm", "SevenDof"})
+    for (auto [what, limit] : {std::pair{"InverseDynamics", 0.5}, std::pair{"MassMatrix", 0.5},
+                               std::pair{"ForwardDynamics", 0.3}}) {
+      const std::string ours = std::string("BM_") + robot + what, kdl = std::string("BM_Kdl") + robot + what;
+      const std::string line = std::string(robot) + " " + what + " / KDL";
+      if (has(ours.c_str()) && has(kdl.c_str())) all &= target(line.c_str(), m.at(ours) / m.at(kdl), limit, "x");
+    }
   if (has("BM_WorldSetConfigurationAndRead") && has("BM_BulletSetJointPosAndForwardKinematics"))
     all &= target("World kinematic set + readback / Bullet setJointPos + forwardKinematics",
                   m.at("BM_WorldSetConfigurationAndRead") / m.at("BM_BulletSetJointPosAndForwardKinematics"), 1.1,

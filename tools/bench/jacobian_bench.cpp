@@ -1,61 +1,19 @@
 // Forward kinematics of every link and tip Jacobians (space and body, each with the forward kinematics it needs)
 // of the toy arm and the 7-DoF arm, against KDL on the same URDF files: ChainFkSolverPos_recursive over all
 // segments, and ChainJntToJacSolver at the tip.
-#include <fstream>
-#include <iterator>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
-#include <kdl/tree.hpp>
-#include <kdl_parser/kdl_parser.hpp>
-#include <random>
-#include <stdexcept>
 
 #include "alloc_counter.h"
 #include "bench_common.h"
+#include "bench_robots.h"
 #include "robot/jacobian.h"
-#include "robot/urdf_loader.h"
 
 namespace {
 
-// One robot as both libraries see it: the model, the KDL chain from the root to the tip, and random
-// configurations within the limits (fixed seed).
-struct BenchRobot {
-  robot::Model model;
-  int tip;
-  KDL::Chain chain;
-  std::vector<Eigen::VectorXd> qs;
-};
-
-BenchRobot makeRobot(const std::string& urdf, const std::string& tip) {
-  robot::Model model = robot::loadUrdfString(urdf, tip + ".urdf");
-  KDL::Tree tree;
-  KDL::Chain chain;
-  if (!kdl_parser::treeFromString(urdf, tree) || !tree.getChain(model.links()[model.rootLink()].name, tip, chain))
-    throw std::runtime_error("KDL could not read the chain to " + tip);
-  std::mt19937 rng(2026);
-  std::vector<Eigen::VectorXd> qs(1024, Eigen::VectorXd(model.dof()));
-  for (auto& q : qs)
-    for (int i = 0; i < model.dof(); ++i) {
-      const robot::Joint& j = model.joints()[model.movableJoints()[i]];
-      q[i] = std::uniform_real_distribution<double>(j.limited() ? j.lower : -M_PI, j.limited() ? j.upper : M_PI)(rng);
-    }
-  const int tip_index = model.findLink(tip);
-  return BenchRobot{std::move(model), tip_index, chain, std::move(qs)};
-}
-
-const BenchRobot& toyArm() {
-  static const BenchRobot r = makeRobot(bench::toyArmUrdf(), "right_pad");
-  return r;
-}
-
-const BenchRobot& sevenDof() {
-  static const BenchRobot r = [] {
-    std::ifstream in(ROBOSANDBOX_ASSETS_DIR "/seven_dof_arm.urdf");
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    return makeRobot(text, "end_effector");
-  }();
-  return r;
-}
+using bench::BenchRobot;
+using bench::sevenDof;
+using bench::toyArmRobot;
 
 void forwardKinematics(benchmark::State& state, const BenchRobot& r) {
   robot::KinematicsData data(r.model);
@@ -119,9 +77,9 @@ void kdlTipJacobian(benchmark::State& state, const BenchRobot& r) {
 
 void BM_SevenDofForwardKinematics(benchmark::State& s) { forwardKinematics(s, sevenDof()); }
 void BM_KdlSevenDofAllSegments(benchmark::State& s) { kdlAllSegments(s, sevenDof()); }
-void BM_ToyArmSpaceJacobian(benchmark::State& s) { tipJacobian(s, toyArm(), robot::TwistFrame::Space); }
-void BM_ToyArmBodyJacobian(benchmark::State& s) { tipJacobian(s, toyArm(), robot::TwistFrame::Body); }
-void BM_KdlToyArmJacobian(benchmark::State& s) { kdlTipJacobian(s, toyArm()); }
+void BM_ToyArmSpaceJacobian(benchmark::State& s) { tipJacobian(s, toyArmRobot(), robot::TwistFrame::Space); }
+void BM_ToyArmBodyJacobian(benchmark::State& s) { tipJacobian(s, toyArmRobot(), robot::TwistFrame::Body); }
+void BM_KdlToyArmJacobian(benchmark::State& s) { kdlTipJacobian(s, toyArmRobot()); }
 void BM_SevenDofSpaceJacobian(benchmark::State& s) { tipJacobian(s, sevenDof(), robot::TwistFrame::Space); }
 void BM_SevenDofBodyJacobian(benchmark::State& s) { tipJacobian(s, sevenDof(), robot::TwistFrame::Body); }
 void BM_KdlSevenDofJacobian(benchmark::State& s) { kdlTipJacobian(s, sevenDof()); }

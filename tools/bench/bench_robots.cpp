@@ -1,0 +1,50 @@
+#include "bench_robots.h"
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <kdl/tree.hpp>
+#include <kdl_parser/kdl_parser.hpp>
+#include <random>
+#include <stdexcept>
+
+#include "bench_common.h"
+#include "robot/urdf_loader.h"
+
+namespace bench {
+namespace {
+
+BenchRobot makeRobot(const std::string& urdf, const std::string& tip) {
+  robot::Model model = robot::loadUrdfString(urdf, tip + ".urdf");
+  KDL::Tree tree;
+  KDL::Chain chain;
+  if (!kdl_parser::treeFromString(urdf, tree) || !tree.getChain(model.links()[model.rootLink()].name, tip, chain))
+    throw std::runtime_error("KDL could not read the chain to " + tip);
+  std::mt19937 rng(2026);
+  std::vector<Eigen::VectorXd> qs(1024, Eigen::VectorXd(model.dof()));
+  for (auto& q : qs)
+    for (int i = 0; i < model.dof(); ++i) {
+      const robot::Joint& j = model.joints()[model.movableJoints()[i]];
+      q[i] = std::uniform_real_distribution<double>(j.limited() ? j.lower : -M_PI, j.limited() ? j.upper : M_PI)(rng);
+    }
+  const int tip_index = model.findLink(tip);
+  return BenchRobot{std::move(model), tip_index, chain, std::move(qs)};
+}
+
+}  // namespace
+
+const BenchRobot& toyArmRobot() {
+  static const BenchRobot r = makeRobot(toyArmUrdf(), "right_pad");
+  return r;
+}
+
+const BenchRobot& sevenDof() {
+  static const BenchRobot r = [] {
+    std::ifstream in(ROBOSANDBOX_ASSETS_DIR "/seven_dof_arm.urdf");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return makeRobot(text, "end_effector");
+  }();
+  return r;
+}
+
+}  // namespace bench
