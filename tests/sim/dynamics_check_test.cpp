@@ -1,0 +1,56 @@
+// Bullet against the model's dynamics: with the motors off and nothing to touch, the joint accelerations Bullet
+// applies in a step equal the forward dynamics of the URDF's inertials at the step's start.
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "robot/dynamics.h"
+#include "robot/toy_arm.h"
+#include "robot/urdf_loader.h"
+#include "sim/world.h"
+
+namespace {
+
+// the largest relative mismatch over `steps` steps of a passive motion from q0 with velocities qd0
+double worstMismatch(const robot::Model& model, const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0, int steps) {
+  sim::WorldConfig config;
+  config.joint_motors = false;
+  sim::World world(model, config);
+  world.setConfiguration(q0);
+  world.setJointVelocities(qd0);
+  robot::DynamicsData data(model);
+  data.gravity_W = config.gravity;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.dof());
+  Eigen::VectorXd q(model.dof()), qd(model.dof()), q1(model.dof()), qd1(model.dof());
+  double worst = 0;
+  for (int k = 0; k < steps; ++k) {
+    world.readJointState(q, qd);
+    const Eigen::VectorXd qdd = robot::forwardDynamics(model, data, q, qd, zero);
+    world.step();
+    world.readJointState(q1, qd1);
+    const Eigen::VectorXd applied = (qd1 - qd) / config.timestep;
+    worst = std::max(worst, (applied - qdd).cwiseAbs().maxCoeff() / std::max(1.0, qdd.cwiseAbs().maxCoeff()));
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("with the motors off, Bullet's joint accelerations equal the model's forward dynamics at every step",
+          "[sim][dynamics]") {
+  std::mt19937 rng(21);
+  for (const robot::Model& model :
+       {robot::toyArmModel(), robot::loadUrdfFile(ROBOSANDBOX_ASSETS_DIR "/seven_dof_arm.urdf")}) {
+    INFO(model.name());
+    Eigen::VectorXd q(model.dof()), qd(model.dof());
+    for (int i = 0; i < model.dof(); ++i) {
+      const robot::Joint& j = model.joints()[static_cast<std::size_t>(model.movableJoints()[static_cast<std::size_t>(i)])];
+      const double lo = j.limited() ? j.lower : -3.0, hi = j.limited() ? j.upper : 3.0;
+      q[i] = lo + (hi - lo) * std::uniform_real_distribution<double>(0.3, 0.7)(rng);
+      qd[i] = std::uniform_real_distribution<double>(-0.5, 0.5)(rng);
+    }
+    const double worst = worstMismatch(model, q, qd, 50);
+    INFO("largest relative mismatch " << worst);
+    CHECK(worst <= 1e-9);
+  }
+}
