@@ -4,6 +4,7 @@
 
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -32,10 +33,23 @@ std::string oneLine(std::string s) {
 }
 
 std::string caseLine(const CaseOutcome& c, double tolerance) {
-  char buf[256];
+  char buf[512];
   const std::string what = std::string(caseModeName(c.mode)) + " " + robot::formatQpos(c.target);
   if (c.diverged) {
     std::snprintf(buf, sizeof buf, "  case %s (%s): DIVERGED after %ld steps", c.name.c_str(), what.c_str(), c.steps);
+  } else if (c.mode == CaseMode::Passive) {
+    if (c.dynamics_error >= 0 || std::isnan(c.dynamics_error))
+      std::snprintf(buf, sizeof buf,
+                    "  case %s (%s): %ld steps, Bullet's joint accelerations against the model's dynamics: largest "
+                    "relative mismatch %.3g over %ld steps%s",
+                    c.name.c_str(), what.c_str(), c.steps, c.dynamics_error, c.dynamics_steps,
+                    c.passed(tolerance) ? "" : " (over the dynamics tolerance)");
+    else
+      std::snprintf(buf, sizeof buf, "  case %s (%s): %ld steps, dynamics not compared (%s)", c.name.c_str(),
+                    what.c_str(), c.steps,
+                    c.dynamics_steps == 0 && c.steps > 0 ? "a floating base, mimic joints, or contacts and joint limits "
+                                                           "in every step"
+                                                         : "no steps");
   } else if (!c.checked) {
     std::snprintf(buf, sizeof buf, "  case %s (%s): %ld steps, not compared", c.name.c_str(), what.c_str(), c.steps);
   } else {
@@ -212,6 +226,8 @@ class Batch {
     r.tolerance = sharedTolerance(p.scene);
     for (size_t k = 0; k < o.cases.size(); ++k) {
       if (o.cases[k].checked) r.links_checked += links;
+      const double d = o.cases[k].dynamics_error;
+      if (std::isnan(d) || d > r.dynamics_error) r.dynamics_error = d;
       r.case_lines.push_back(caseLine(o.cases[k], p.scene.cases[k].tolerance));
     }
     if (p.scene.output.print_poses) r.figure = formatFigureBlocks(p.scene, *p.model, o);
@@ -227,6 +243,10 @@ class Batch {
     r.rotation_error = summaryNumber(summary, "rotation_error_rad");
     r.tolerance = sharedTolerance(p.scene);
     r.links_checked = checkedCases(summary) * loggedLinkCount(p);
+    if (summary.contains("cases") && summary["cases"].is_array())
+      for (const nlohmann::json& c : summary["cases"])
+        if (c.is_object() && c.contains("dynamics_error") && c["dynamics_error"].is_number())
+          r.dynamics_error = std::max(r.dynamics_error, c["dynamics_error"].get<double>());
   }
 
   void writeOutput(const std::string& path, const std::string& text, SceneReport& r) {
@@ -315,13 +335,16 @@ std::string formatSummaryTable(const BatchReport& report) {
   for (const SceneReport& s : report.scenes) width = std::max(width, (s.name.empty() ? s.source : s.name).size());
   std::string t;
   char line[512];
-  std::snprintf(line, sizeof line, "%-*s %6s %9s %12s %12s %8s  %s\n", static_cast<int>(width), "scene", "cases",
-                "steps", "dev (m)", "dev (rad)", "wall (s)", "status");
+  std::snprintf(line, sizeof line, "%-*s %6s %9s %12s %12s %12s %8s  %s\n", static_cast<int>(width), "scene",
+                "cases", "steps", "dev (m)", "dev (rad)", "dynamics", "wall (s)", "status");
   t += line;
   for (const SceneReport& s : report.scenes) {
-    std::snprintf(line, sizeof line, "%-*s %6d %9ld %12.3g %12.3g %8.2f  %s\n", static_cast<int>(width),
+    char dynamics[32] = "-";  // the largest relative mismatch of the passive cases' dynamics check
+    if (s.dynamics_error >= 0 || std::isnan(s.dynamics_error))
+      std::snprintf(dynamics, sizeof dynamics, "%.3g", s.dynamics_error);
+    std::snprintf(line, sizeof line, "%-*s %6d %9ld %12.3g %12.3g %12s %8.2f  %s\n", static_cast<int>(width),
                   (s.name.empty() ? s.source : s.name).c_str(), s.cases, s.steps, s.position_error,
-                  s.rotation_error, s.wall_time, sceneStatusName(s.status));
+                  s.rotation_error, dynamics, s.wall_time, sceneStatusName(s.status));
     t += line;
     if (s.status == SceneStatus::Error) t += "  " + s.error + "\n";
   }

@@ -47,6 +47,8 @@ struct SceneReport {
   int links_checked = 0;         ///< link poses compared with the analytic model
   double position_error = 0;     ///< m
   double rotation_error = 0;     ///< rad
+  /// the largest relative mismatch of the passive cases' dynamics check (Bullet against the model), -1 if none
+  double dynamics_error = -1;
   double wall_time = 0;          ///< s
   double tolerance = -1;         ///< m and rad, the cases' tolerance if they share one, else -1
   std::string figure;            ///< the Fig. 2 print, for scenes whose output asks for it

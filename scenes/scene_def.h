@@ -68,6 +68,9 @@ struct CaseDef {
   int steps = 480;                    ///< steps simulated (duration / timestep if the file gives a duration)
   int log_every = 0;                  ///< log every N steps (0: only the final state)
   double tolerance = 1e-6;            ///< m and rad: the largest sim-vs-analytic deviation that passes
+  /// Passive: the largest relative mismatch between Bullet's joint accelerations and the model's forward
+  /// dynamics that passes (`dynamics_tolerance`)
+  double dynamics_tolerance = 1e-6;
   bool check = true;                  ///< compare the final state with the analytic model (Passive: off)
   std::vector<double> snapshot_times; ///< s, images taken at these times
   int snapshot_every = 0;             ///< images every N steps (0: none)

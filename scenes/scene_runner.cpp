@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
+#include "robot/dynamics.h"
 #include "robot/kinematics.h"
 #include "robot/builtin_robots.h"
 #include "scenes/trajectory.h"
@@ -83,10 +85,22 @@ bool snapshotDue(const CaseDef& c, long step, double dt) {
 
 // everything one case needs while it steps, sized once so that the step loop allocates nothing
 struct CaseState {
-  explicit CaseState(const robot::Model& m) : fk(m), q(m.dof()), qdot(m.dof()), q_ref(m.dof()), qdot_ref(m.dof()) {}
+  explicit CaseState(const robot::Model& m)
+      : fk(m), q(m.dof()), qdot(m.dof()), q_ref(m.dof()), qdot_ref(m.dof()), q1(m.dof()), qdot1(m.dof()),
+        zero(Eigen::VectorXd::Zero(m.dof())) {}
   robot::KinematicsData fk;
-  Eigen::VectorXd q, qdot, q_ref, qdot_ref;
+  Eigen::VectorXd q, qdot, q_ref, qdot_ref, q1, qdot1, zero;
+  std::unique_ptr<robot::DynamicsData> dynamics;  // passive cases: the model's forward dynamics, checked per step
 };
+
+// true when q is inside every limit of the model by more than `margin` (rad or m): no limit constraint acts
+bool insideLimits(const robot::Model& model, const Eigen::VectorXd& q, double margin) {
+  for (int i = 0; i < model.dof(); ++i) {
+    const robot::Joint& j = model.joints()[static_cast<std::size_t>(model.movableJoints()[static_cast<std::size_t>(i)])];
+    if (j.limited() && (q[i] <= j.lower + margin || q[i] >= j.upper - margin)) return false;
+  }
+  return true;
+}
 
 class CaseRun {
  public:
@@ -119,6 +133,13 @@ class CaseRun {
     for (const BodyDef& b : scene_.bodies) world.addRigidBody(rigidBodyOf(b));
     state_.fk.X_WR = scene_.X_WR;
     start(world, out.target);
+    out.dynamics_tolerance = c_.dynamics_tolerance;
+    // the dynamics check: a fixed base without mimic joints (Bullet holds those by constraints)
+    if (c_.mode == CaseMode::Passive && scene_.world.fixed_base && model_.mimicJoints().empty()) {
+      state_.dynamics = std::make_unique<robot::DynamicsData>(model_);
+      state_.dynamics->X_WR = scene_.X_WR;
+      state_.dynamics->gravity_W = config.gravity;
+    }
 
     const double dt = config.timestep;
     for (long step = 0;; ++step) {
@@ -137,11 +158,13 @@ class CaseRun {
         out.settle_time = step * dt;
       if (last) break;
       if (control_.stop && control_.stop->load(std::memory_order_relaxed)) return out;
+      if (state_.dynamics) world.readJointState(state_.q, state_.qdot);
       if (world.step() != sim::StepStatus::Ok) {
         out.diverged = true;
         out.steps = step + 1;
         return out;
       }
+      if (state_.dynamics) checkDynamics(world, dt, out);
       out.steps = step + 1;
       // counted in blocks: workers adding to one counter every step would pass its cache line back and forth
       if (control_.steps_done && out.steps % kStepsPerCount == 0)
@@ -150,6 +173,23 @@ class CaseRun {
     out.final_X_WL = world.readLinkPoses();
     if (out.checked) checkFinal(world, out);
     return out;
+  }
+
+  // the joint accelerations Bullet applied in the step just taken against the model's forward dynamics at its
+  // start (state_.q, state_.qdot), for a step without contacts whose joints stayed clear of their limits
+  void checkDynamics(const sim::World& world, double dt, CaseOutcome& out) {
+    world.readJointState(state_.q1, state_.qdot1);
+    const double margin = std::max(1e-6, 2.0 * dt * state_.qdot.cwiseAbs().maxCoeff());
+    if (world.contactPointCount() > 0 || !insideLimits(model_, state_.q, margin) ||
+        !insideLimits(model_, state_.q1, margin))
+      return;
+    const Eigen::VectorXd& qdd = robot::forwardDynamics(model_, *state_.dynamics, state_.q, state_.qdot, state_.zero);
+    double worst = 0;
+    for (int i = 0; i < model_.dof(); ++i)
+      worst = std::max(worst, std::abs((state_.qdot1[i] - state_.qdot[i]) / dt - qdd[i]));
+    const double error = worst / std::max(1.0, qdd.cwiseAbs().maxCoeff());
+    out.dynamics_error = std::isnan(error) ? error : std::max(out.dynamics_error, error);
+    ++out.dynamics_steps;
   }
 
   void start(sim::World& world, const Eigen::VectorXd& target) {
@@ -360,6 +400,11 @@ std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, cons
     one["position_error_m"] = jsonNumber(c.position_error);
     one["rotation_error_rad"] = jsonNumber(c.rotation_error);
     one["consistency_error"] = jsonNumber(c.consistency_error);
+    if (c.mode == CaseMode::Passive) {
+      one["dynamics_error"] = c.dynamics_error >= 0 ? jsonNumber(c.dynamics_error) : Json(nullptr);
+      one["dynamics_steps"] = c.dynamics_steps;
+      one["dynamics_tolerance"] = c.dynamics_tolerance;
+    }
     one["tolerance"] = tol;
     one["diverged"] = c.diverged;
     one["passed"] = c.passed(tol);

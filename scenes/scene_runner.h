@@ -28,12 +28,19 @@ struct CaseOutcome {
   double position_error = 0;     ///< m: largest final distance between a simulated and an analytic link frame
   double rotation_error = 0;     ///< rad: likewise for orientations
   double consistency_error = 0;  ///< m or rad: largest Bullet-vs-FK(simulated q) difference over logged steps
+  /// Passive cases: the largest relative mismatch, over the steps compared, between the joint accelerations Bullet
+  /// applied ((qd[k+1] - qd[k]) / dt) and the model's forward dynamics at (q[k], qd[k]); -1 when not compared (a
+  /// floating base, or no step free of contacts and joint limits)
+  double dynamics_error = -1;
+  long dynamics_steps = 0;       ///< the steps compared: those without contacts and with every joint inside its limits
+  double dynamics_tolerance = 1e-6;  ///< the case's dynamics_tolerance
   std::vector<robot::Pose> final_X_WL;  ///< every link's final pose, Model::links() order
   std::vector<std::string> sim_warnings;  ///< what the simulation could not take as given (sim::World::warnings)
   sim::CollisionShapes collision_shapes;  ///< what the robot's collision geometry became
   /// True if the case ran to the end without diverging and, if checked, within its tolerance.
   bool passed(double tolerance) const {
-    return !diverged && (!checked || (position_error <= tolerance && rotation_error <= tolerance));
+    return !diverged && (!checked || (position_error <= tolerance && rotation_error <= tolerance)) &&
+           dynamics_error <= dynamics_tolerance;
   }
 };
 

@@ -194,6 +194,13 @@ World::World(const robot::Model& model, const WorldConfig& config)
 
 World::~World() = default;
 
+int World::contactPointCount() const {
+  int n = 0;
+  btCollisionDispatcher& dispatcher = bt_->dispatcher;
+  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) n += dispatcher.getManifoldByIndexInternal(m)->getNumContacts();
+  return n;
+}
+
 double World::lowestCollisionPoint() const {
   double lowest = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < bt_->colliders.size(); ++i) {

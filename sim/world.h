@@ -119,6 +119,9 @@ class World {
   /// The lowest world z of the robot's collision geometry as it stands now (bounding boxes of its colliders,
   /// Bullet's margins included), metres; infinity for a robot without collision geometry.
   double lowestCollisionPoint() const;
+  /// The contact points Bullet's collision detection found in the last step, between any two colliders
+  /// (robot links, free bodies, the ground), touching or within Bullet's contact margin.
+  int contactPointCount() const;
 
   /// Sets the joints to q with zero velocity, kinematically (SAPIEN's set_qpos), and points the motors at q
   /// (every motor in position mode). A floating base keeps its pose. Allocates nothing.

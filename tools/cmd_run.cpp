@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <charconv>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -63,6 +64,14 @@ std::string verdict(const scenes::BatchReport& r, double tolerance_override) {
     // the shortest text that reads back as t (formatNumber would write 1e-20 as 0)
     *std::to_chars(t_text, t_text + sizeof t_text - 1, t).ptr = '\0';
     const std::string tol = t >= 0 ? std::string(t_text) + " m and rad" : "each case's tolerance";
+    const bool dynamics = s.dynamics_error >= 0 || std::isnan(s.dynamics_error);
+    char dyn[160] = "";
+    if (dynamics)
+      std::snprintf(dyn, sizeof dyn, "Bullet's joint accelerations %s the model's dynamics in the passive cases "
+                    "(largest relative mismatch %.3g)", ok ? "agree with" : "do NOT agree with", s.dynamics_error);
+    if (dynamics && s.links_checked == 0)
+      return std::string(ok ? "PASS: " : "FAIL: ") + dyn + "\n" +
+             (s.status == scenes::SceneStatus::Skipped ? "(not run again: " + s.note + ")\n" : "");
     if (ok && s.links_checked == 0)
       return std::string("PASS: ") +
              (s.status == scenes::SceneStatus::Skipped ? "(not run again: " + s.note + ") " : "") +
@@ -72,8 +81,10 @@ std::string verdict(const scenes::BatchReport& r, double tolerance_override) {
                   "%.3g m, %.3g rad)\n",
                   ok ? "PASS" : "FAIL", s.links_checked, s.cases, ok ? "agree with" : "do NOT agree with", tol.c_str(),
                   s.position_error, s.rotation_error);
-    if (s.status == scenes::SceneStatus::Skipped) return std::string(line) + "(not run again: " + s.note + ")\n";
-    return line;
+    std::string out = line;
+    if (dynamics) out += std::string("  and ") + dyn + "\n";
+    if (s.status == scenes::SceneStatus::Skipped) out += "(not run again: " + s.note + ")\n";
+    return out;
   }
   int passed = 0, failed = 0, errors = 0, skipped = 0;
   for (const scenes::SceneReport& s : r.scenes) {

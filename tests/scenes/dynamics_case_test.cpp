@@ -1,0 +1,58 @@
+// The dynamics check of passive cases: Bullet's joint accelerations against the model's forward dynamics, in the
+// case outcome, summary.json and the pass or fail of the case.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "robot/urdf_loader.h"
+#include "scene_test_util.h"
+#include "scenes/scene_loader.h"
+#include "scenes/scene_runner.h"
+
+namespace {
+
+const std::string kArm = std::string(ROBOSANDBOX_ASSETS_DIR) + "/seven_dof_arm.urdf";
+
+scenes::SceneOutcome runPassive(const std::string& extra, scenes::SceneDef* out_scene = nullptr) {
+  const scenes::SceneDef scene = scenes::loadSceneString(
+      "robot:\n  urdf: " + kArm + "\ncases:\n  - {name: swing, passive: {q: [0, 0.3, 0, -1.2, 0, 1, 0], qvel: "
+      "[1, 0, 0, 0.5, 0, 0, 1]}, duration: 0.5" + extra + "}\n",
+      "scene.yaml", ".");
+  const robot::Model model = robot::loadUrdfFile(kArm);
+  scenes::PoseLog log;
+  const scenes::SceneOutcome o = scenes::runScene(scene, model, log);
+  if (out_scene) *out_scene = scene;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("a passive case compares Bullet's joint accelerations with the model's forward dynamics at its steps",
+          "[scenes][dynamics]") {
+  scenes::SceneDef scene;
+  const scenes::SceneOutcome o = runPassive("", &scene);
+  REQUIRE(o.cases.size() == 1);
+  const scenes::CaseOutcome& c = o.cases[0];
+  CHECK(c.dynamics_steps > 60);  // of 120: the steps near a joint limit are left out
+  CHECK(c.dynamics_error >= 0);
+  CHECK(c.dynamics_error <= 1e-9);
+  CHECK(c.passed(c.dynamics_tolerance));
+  CHECK(o.passed);
+  const nlohmann::json j = nlohmann::json::parse(scenes::summaryJson(scene, o, "x"));
+  CHECK(j["cases"][0]["dynamics_error"].get<double>() == c.dynamics_error);
+  CHECK(j["cases"][0]["dynamics_steps"].get<long>() == c.dynamics_steps);
+  CHECK(j["cases"][0]["dynamics_tolerance"].get<double>() == 1e-6);
+}
+
+TEST_CASE("a passive case fails when the dynamics mismatch is over its dynamics_tolerance", "[scenes][dynamics]") {
+  const scenes::SceneOutcome o = runPassive(", dynamics_tolerance: 1e-300");
+  REQUIRE(o.cases.size() == 1);
+  CHECK(o.cases[0].dynamics_error > 1e-300);
+  CHECK_FALSE(o.cases[0].passed(o.cases[0].dynamics_tolerance));
+  CHECK_FALSE(o.passed);
+}
+
+TEST_CASE("scene loader refuses dynamics_tolerance on a case that is not passive, at its line and column",
+          "[scenes][dynamics][loader]") {
+  CHECK(scene_test::loadError(scene_test::withRobot("cases:\n  - {name: a, set: [0, 0, 0], dynamics_tolerance: 1e-6}\n")) ==
+        "scene.yaml:4:51: dynamics_tolerance: applies to passive cases only");
+}
