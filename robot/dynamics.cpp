@@ -208,7 +208,8 @@ DynamicsData::DynamicsData(const Model& model) {
   llt_ = Eigen::LLT<Eigen::MatrixXd>(n);
 }
 
-const Eigen::VectorXd& inverseDynamics(const Model& model, DynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+const Eigen::VectorXd& inverseDynamics(const Model& model, DynamicsData& data,
+                                       const Eigen::Ref<const Eigen::VectorXd>& q,
                                        const Eigen::Ref<const Eigen::VectorXd>& qd,
                                        const Eigen::Ref<const Eigen::VectorXd>& qdd) {
   DynamicsAccess::checkSize(model, q.size(), "joint values");
@@ -296,6 +297,24 @@ void massMoment(const std::vector<RigidInertia>& inertia, const std::vector<Pose
 }
 
 }  // namespace
+
+std::vector<BodyInertial> bodyInertials(const Model& model) {
+  const DynamicsData data(model);
+  std::vector<BodyInertial> out;
+  const auto add = [&](int link) {
+    const RigidInertia& I = data.inertia_[static_cast<std::size_t>(link)];
+    BodyInertial b;
+    b.link = link;
+    b.mass = I.m;
+    b.com = I.m > 0 ? Eigen::Vector3d(I.h / I.m) : Eigen::Vector3d::Zero();
+    const Eigen::Matrix3d C = skewMatrix(b.com);
+    b.I_com = I.I_o + I.m * C * C;
+    out.push_back(b);
+  };
+  add(data.root_);
+  for (const DynamicsAccess::Step& s : data.steps_) add(s.child);
+  return out;
+}
 
 double potentialEnergy(const Model& model, DynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
   DynamicsAccess::checkSize(model, q.size(), "joint values");

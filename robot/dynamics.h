@@ -14,6 +14,17 @@
 
 namespace robot {
 
+/// The mass properties of one rigid body of the model: links welded by fixed joints, named by its top link.
+struct BodyInertial {
+  int link = -1;                                    ///< the top link: the root or a movable joint's child
+  double mass = 0.0;                                ///< kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();    ///< centre of mass in the top link's frame, m
+  Eigen::Matrix3d I_com = Eigen::Matrix3d::Zero();  ///< inertia about the centre of mass, top link's axes, kg m^2
+};
+
+/// Every body of `model` with the inertials of its links combined, parents first (what a simulator should hold).
+std::vector<BodyInertial> bodyInertials(const Model& model);
+
 /// Preallocated workspace and results of the dynamics functions for one model. Build it from the model it is
 /// used with. The base is fixed at X_WR.
 class DynamicsData {
@@ -45,6 +56,7 @@ class DynamicsData {
   friend double kineticEnergy(const Model&, DynamicsData&, const VectorRef&, const VectorRef&);
   friend double potentialEnergy(const Model&, DynamicsData&, const VectorRef&);
   friend Eigen::Vector3d centreOfMass(const Model&, DynamicsData&, const VectorRef&);
+  friend std::vector<BodyInertial> bodyInertials(const Model&);
   // The model as bodies: links welded together by fixed joints move as one rigid body, named by its top link (the
   // root, or the child of a movable joint), with the links' inertias folded into the top link's frame. The
   // algorithms step over the movable joints only, each from its parent body's frame to its child's.
@@ -88,7 +100,8 @@ class DynamicsData {
 
 /// tau = M(q) qdd + C(q, qd) qd + g(q) (minus the external wrenches' share) into data.tau: recursive Newton-Euler.
 /// @throws ModelError "expected N joint values, got M" for vectors of the wrong size.
-const Eigen::VectorXd& inverseDynamics(const Model& model, DynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+const Eigen::VectorXd& inverseDynamics(const Model& model, DynamicsData& data,
+                                       const Eigen::Ref<const Eigen::VectorXd>& q,
                                        const Eigen::Ref<const Eigen::VectorXd>& qd,
                                        const Eigen::Ref<const Eigen::VectorXd>& qdd);
 

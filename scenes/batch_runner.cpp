@@ -38,18 +38,21 @@ std::string caseLine(const CaseOutcome& c, double tolerance) {
   if (c.diverged) {
     std::snprintf(buf, sizeof buf, "  case %s (%s): DIVERGED after %ld steps", c.name.c_str(), what.c_str(), c.steps);
   } else if (c.mode == CaseMode::Passive) {
+    std::string links;
+    for (const std::string& l : c.dynamics_links) links += (links.empty() ? "" : ", ") + ("'" + l + "'");
+    if (!links.empty()) links = "; Bullet's mass properties differ from the URDF's at " + links;
     if (c.dynamics_error >= 0 || std::isnan(c.dynamics_error))
       std::snprintf(buf, sizeof buf,
                     "  case %s (%s): %ld steps, Bullet's joint accelerations against the model's dynamics: largest "
-                    "relative mismatch %.3g over %ld steps%s",
+                    "relative mismatch %.3g over %ld steps%s%s",
                     c.name.c_str(), what.c_str(), c.steps, c.dynamics_error, c.dynamics_steps,
-                    c.passed(tolerance) ? "" : " (over the dynamics tolerance)");
+                    c.passed(tolerance) ? "" : " (over the dynamics tolerance)", links.c_str());
     else
       std::snprintf(buf, sizeof buf, "  case %s (%s): %ld steps, dynamics not compared (%s)", c.name.c_str(),
                     what.c_str(), c.steps,
-                    c.dynamics_steps == 0 && c.steps > 0 ? "a floating base, mimic joints, or contacts and joint limits "
-                                                           "in every step"
-                                                         : "no steps");
+                    c.dynamics_steps == 0 && c.steps > 0
+                        ? "a floating base, mimic joints, or contacts and joint limits in every step"
+                        : "no steps");
   } else if (!c.checked) {
     std::snprintf(buf, sizeof buf, "  case %s (%s): %ld steps, not compared", c.name.c_str(), what.c_str(), c.steps);
   } else {

@@ -96,7 +96,8 @@ struct CaseState {
 // true when q is inside every limit of the model by more than `margin` (rad or m): no limit constraint acts
 bool insideLimits(const robot::Model& model, const Eigen::VectorXd& q, double margin) {
   for (int i = 0; i < model.dof(); ++i) {
-    const robot::Joint& j = model.joints()[static_cast<std::size_t>(model.movableJoints()[static_cast<std::size_t>(i)])];
+    const int ji = model.movableJoints()[static_cast<std::size_t>(i)];
+    const robot::Joint& j = model.joints()[static_cast<std::size_t>(ji)];
     if (j.limited() && (q[i] <= j.lower + margin || q[i] >= j.upper - margin)) return false;
   }
   return true;
@@ -126,6 +127,7 @@ class CaseRun {
     out.checked = c_.check && c_.mode != CaseMode::Passive;
 
     sim::WorldConfig config = worldConfigOf(scene_, control_.mesh_vertices);
+    config.inertial_override = control_.inertial_override;
     if (c_.mode == CaseMode::Passive) config.joint_motors = false;
     sim::World world(model_, config);
     out.sim_warnings = world.warnings();
@@ -172,6 +174,7 @@ class CaseRun {
     }
     out.final_X_WL = world.readLinkPoses();
     if (out.checked) checkFinal(world, out);
+    if (state_.dynamics && !(out.dynamics_error <= out.dynamics_tolerance)) out.dynamics_links = inertiaSuspects(world);
     return out;
   }
 
@@ -190,6 +193,37 @@ class CaseRun {
     const double error = worst / std::max(1.0, qdd.cwiseAbs().maxCoeff());
     out.dynamics_error = std::isnan(error) ? error : std::max(out.dynamics_error, error);
     ++out.dynamics_steps;
+  }
+
+  // the links whose body Bullet holds with mass properties other than the URDF's combined inertials
+  std::vector<std::string> inertiaSuspects(const sim::World& world) const {
+    std::vector<std::string> out;
+    const std::vector<robot::BodyInertial> urdf = robot::bodyInertials(model_);
+    for (const sim::BodyInertia& b : world.bodyInertias())
+      for (const robot::BodyInertial& u : urdf) {
+        if (u.link != b.link) continue;
+        const double scale = std::max(1.0, u.I_com.cwiseAbs().maxCoeff());
+        if (std::abs(b.mass - u.mass) > 1e-9 * std::max(1.0, u.mass) || (b.com - u.com).norm() > 1e-9 ||
+            (b.I_com - u.I_com).cwiseAbs().maxCoeff() > 1e-9 * scale)
+          addMassiveLinks(b.link, out);
+      }
+    return out;
+  }
+
+  // the links of the body topped by `top` that have inertials (the top itself if none has)
+  void addMassiveLinks(int top, std::vector<std::string>& out) const {
+    const std::size_t before = out.size();
+    for (std::size_t l = 0; l < model_.links().size(); ++l) {
+      int k = static_cast<int>(l);  // up through fixed joints to the body's top
+      while (k != model_.rootLink()) {
+        const int ji = model_.links()[static_cast<std::size_t>(k)].parent_joint;
+        const robot::Joint& j = model_.joints()[static_cast<std::size_t>(ji)];
+        if (j.movable()) break;
+        k = j.parent_link;
+      }
+      if (k == top && model_.links()[l].inertial) out.push_back(model_.links()[l].name);
+    }
+    if (out.size() == before) out.push_back(model_.links()[static_cast<std::size_t>(top)].name);
   }
 
   void start(sim::World& world, const Eigen::VectorXd& target) {
@@ -404,6 +438,7 @@ std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, cons
       one["dynamics_error"] = c.dynamics_error >= 0 ? jsonNumber(c.dynamics_error) : Json(nullptr);
       one["dynamics_steps"] = c.dynamics_steps;
       one["dynamics_tolerance"] = c.dynamics_tolerance;
+      one["dynamics_links"] = c.dynamics_links;
     }
     one["tolerance"] = tol;
     one["diverged"] = c.diverged;

@@ -34,6 +34,9 @@ struct CaseOutcome {
   double dynamics_error = -1;
   long dynamics_steps = 0;       ///< the steps compared: those without contacts and with every joint inside its limits
   double dynamics_tolerance = 1e-6;  ///< the case's dynamics_tolerance
+  /// when the dynamics check fails: the links (with inertials) of the bodies that Bullet holds with other mass
+  /// properties than the URDF's inertials combine to
+  std::vector<std::string> dynamics_links;
   std::vector<robot::Pose> final_X_WL;  ///< every link's final pose, Model::links() order
   std::vector<std::string> sim_warnings;  ///< what the simulation could not take as given (sim::World::warnings)
   sim::CollisionShapes collision_shapes;  ///< what the robot's collision geometry became
@@ -71,6 +74,8 @@ struct RunControl {
   SnapshotFn snapshot;                      ///< if set, called for every snapshot the cases ask for
   /// if set, reads collision mesh vertices, each mesh simulated as its convex hull (sim::WorldConfig)
   sim::MeshVertexReader mesh_vertices;
+  /// for testing the dynamics check: one link's inertial handed to Bullet instead of the model's
+  sim::WorldConfig::InertialOverride inertial_override;
 };
 
 /// Runs every case of `scene` on `model` (already checked with checkSceneAgainstModel), appending the logs the

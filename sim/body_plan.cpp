@@ -1,17 +1,24 @@
 #include "sim/body_plan.h"
 
 #include <Eigen/Eigenvalues>
+#include <optional>
 
 namespace sim {
 namespace {
 
 // the inertia of `body`'s welded links, about its centre of mass, in frame B; and that centre
 void combineMass(const robot::Model& model, const MultibodyPlan& plan, int body, double& mass,
-                 Eigen::Vector3d& com_B, Eigen::Matrix3d& I_B) {
+                 Eigen::Vector3d& com_B, Eigen::Matrix3d& I_B, int override_link,
+                 const robot::Inertial* override_inertial) {
+  const auto inertialOf = [&](std::size_t li) -> const std::optional<robot::Inertial>& {
+    static thread_local std::optional<robot::Inertial> replaced;
+    if (override_inertial && static_cast<int>(li) == override_link) return replaced = *override_inertial;
+    return model.links()[li].inertial;
+  };
   mass = 0.0;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
   for (size_t li = 0; li < plan.links.size(); ++li) {
-    const auto& in = model.links()[li].inertial;
+    const auto& in = inertialOf(li);
     if (plan.links[li].body != body || !in) continue;
     mass += in->mass;
     moment += in->mass * (plan.links[li].X_BL * in->X_LI.p);
@@ -19,7 +26,7 @@ void combineMass(const robot::Model& model, const MultibodyPlan& plan, int body,
   com_B = mass > 0 ? Eigen::Vector3d(moment / mass) : Eigen::Vector3d::Zero();
   I_B.setZero();
   for (size_t li = 0; li < plan.links.size(); ++li) {
-    const auto& in = model.links()[li].inertial;
+    const auto& in = inertialOf(li);
     if (plan.links[li].body != body || !in) continue;
     // rotate the link's tensor into B, then move it from the link's COM to the body's COM
     const robot::Pose X_BI = plan.links[li].X_BL * in->X_LI;
@@ -32,7 +39,7 @@ void combineMass(const robot::Model& model, const MultibodyPlan& plan, int body,
 
 }  // namespace
 
-MultibodyPlan planMultibody(const robot::Model& model) {
+MultibodyPlan planMultibody(const robot::Model& model, int override_link, const robot::Inertial* override_inertial) {
   MultibodyPlan plan;
   plan.links.resize(model.links().size());
   plan.body_of_q.assign(model.dof(), -1);
@@ -65,7 +72,7 @@ MultibodyPlan planMultibody(const robot::Model& model) {
   std::vector<Eigen::Matrix3d> inertias(n_bodies);
   std::vector<double> carried(n_bodies, 0.0);
   for (int bi = 0; bi < n_bodies; ++bi) {
-    combineMass(model, plan, bi, plan.bodies[bi].mass, coms[bi], inertias[bi]);
+    combineMass(model, plan, bi, plan.bodies[bi].mass, coms[bi], inertias[bi], override_link, override_inertial);
     carried[bi] = plan.bodies[bi].mass;
   }
   for (int bi = n_bodies - 1; bi > 0; --bi) carried[plan.bodies[bi].parent_body] += carried[bi];

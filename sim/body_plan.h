@@ -44,7 +44,9 @@ struct MultibodyPlan {
 /// (or 1e-12 kg m^2) so the articulated inertia stays invertible.
 /// A movable body without mass whose descendants have mass gets 1e-6 of their mass, with a warning in `warnings`
 /// (it carries them; a kinematic set is unchanged and the rest of the dynamics changes by that fraction).
+/// `override_link` and `override_inertial`, if given, replace that link's inertial (WorldConfig::inertial_override).
 /// @throws robot::ModelError naming the link if a movable body and all its descendants have no mass.
-MultibodyPlan planMultibody(const robot::Model& model);
+MultibodyPlan planMultibody(const robot::Model& model, int override_link = -1,
+                            const robot::Inertial* override_inertial = nullptr);
 
 }  // namespace sim

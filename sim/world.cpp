@@ -57,7 +57,12 @@ std::unique_ptr<btCollisionShape> makeCollisionShape(const robot::Geometry& g) {
 World::World(const robot::Model& model, const WorldConfig& config)
     : model_(model), config_(config), bt_(std::make_unique<Bullet>()) {
   checkConfig(config_);
-  plan_ = planMultibody(model_);
+  if (config_.inertial_override.link >= static_cast<int>(model_.links().size()))
+    throw SimError("inertial_override.link: expected -1 or a link index below " +
+                   std::to_string(model_.links().size()) + ", got " + std::to_string(config_.inertial_override.link));
+  plan_ = config_.inertial_override.link >= 0
+              ? planMultibody(model_, config_.inertial_override.link, &config_.inertial_override.inertial)
+              : planMultibody(model_);
   warnings_.insert(warnings_.end(), plan_.warnings.begin(), plan_.warnings.end());
   const int n_links = static_cast<int>(plan_.bodies.size()) - 1;
   btMultiBodyDynamicsWorld& world = bt_->world;
@@ -194,10 +199,28 @@ World::World(const robot::Model& model, const WorldConfig& config)
 
 World::~World() = default;
 
+std::vector<BodyInertia> World::bodyInertias() const {
+  std::vector<BodyInertia> out;
+  const btMultiBody& mb = *bt_->body;
+  for (std::size_t bi = 0; bi < plan_.bodies.size(); ++bi) {
+    const BodyPlan& b = plan_.bodies[bi];
+    const int link = static_cast<int>(bi) - 1;  // Bullet's link index; -1 is the base
+    const btVector3 I = link < 0 ? mb.getBaseInertia() : mb.getLinkInertia(link);
+    BodyInertia r;
+    r.link = b.lead_link;
+    r.mass = link < 0 ? mb.getBaseMass() : mb.getLinkMass(link);
+    r.com = b.X_BC.p;
+    r.I_com = b.X_BC.R * Eigen::Vector3d(I.x(), I.y(), I.z()).asDiagonal() * b.X_BC.R.transpose();
+    out.push_back(r);
+  }
+  return out;
+}
+
 int World::contactPointCount() const {
   int n = 0;
   btCollisionDispatcher& dispatcher = bt_->dispatcher;
-  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) n += dispatcher.getManifoldByIndexInternal(m)->getNumContacts();
+  for (int m = 0; m < dispatcher.getNumManifolds(); ++m)
+    n += dispatcher.getManifoldByIndexInternal(m)->getNumContacts();
   return n;
 }
 

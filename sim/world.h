@@ -60,6 +60,20 @@ struct WorldConfig {
   /// Reads the vertices of collision meshes, each simulated as its convex hull; unset: collision meshes are left
   /// out, with a warning
   MeshVertexReader mesh_vertices;
+  /// For testing the dynamics check: an inertial handed to Bullet for one link instead of the model's (an import
+  /// mistake made on purpose); link -1 (the default) hands every link its own.
+  struct InertialOverride {
+    int link = -1;             ///< index into Model::links()
+    robot::Inertial inertial;  ///< what Bullet gets for it
+  } inertial_override;
+};
+
+/// The mass properties of one body of the simulation (links welded by fixed joints), as Bullet holds them.
+struct BodyInertia {
+  int link = -1;                                  ///< the body's top link: the root or a movable joint's child
+  double mass = 0.0;                              ///< kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< centre of mass in the top link's frame, m
+  Eigen::Matrix3d I_com = Eigen::Matrix3d::Zero();  ///< inertia about the centre of mass, top link's axes, kg m^2
 };
 
 /// What the robot's collision geometry became in the simulation.
@@ -122,6 +136,9 @@ class World {
   /// The contact points Bullet's collision detection found in the last step, between any two colliders
   /// (robot links, free bodies, the ground), touching or within Bullet's contact margin.
   int contactPointCount() const;
+  /// Each body's mass properties as handed to Bullet (its mass and principal moments read back from the
+  /// btMultiBody, its centre-of-mass frame as placed), parents first.
+  std::vector<BodyInertia> bodyInertias() const;
 
   /// Sets the joints to q with zero velocity, kinematically (SAPIEN's set_qpos), and points the motors at q
   /// (every motor in position mode). A floating base keeps its pose. Allocates nothing.

@@ -108,8 +108,8 @@ CommandAction addDynamicsCommand(CLI::App& app) {
     std::cout << "  gravity torques         g = " << formatVector(g) << " (what holds qpos still)\n"
               << "  Coriolis, centrifugal   C qvel = " << formatVector(c) << "\n"
               << "  mass matrix M:\n"
-              << formatMatrix(M, "    ") << "  kinetic energy " << robot::formatNumber(kinetic) << " J, potential energy "
-              << robot::formatNumber(potential) << " J\n"
+              << formatMatrix(M, "    ") << "  kinetic energy " << robot::formatNumber(kinetic)
+              << " J, potential energy " << robot::formatNumber(potential) << " J\n"
               << "  mass " << robot::formatNumber(model.totalMass()) << " kg, centre of mass " << formatVector(com)
               << " m in the world frame\n";
     for (const std::string& n : notes) std::cout << "note: " << n << "; evaluated there all the same\n";

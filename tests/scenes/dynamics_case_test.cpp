@@ -3,6 +3,10 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <functional>
+
+#include "robot/pose.h"
+#include "robot/toy_arm.h"
 #include "robot/urdf_loader.h"
 #include "scene_test_util.h"
 #include "scenes/scene_loader.h"
@@ -53,6 +57,61 @@ TEST_CASE("a passive case fails when the dynamics mismatch is over its dynamics_
 
 TEST_CASE("scene loader refuses dynamics_tolerance on a case that is not passive, at its line and column",
           "[scenes][dynamics][loader]") {
-  CHECK(scene_test::loadError(scene_test::withRobot("cases:\n  - {name: a, set: [0, 0, 0], dynamics_tolerance: 1e-6}\n")) ==
+  const std::string body = "cases:\n  - {name: a, set: [0, 0, 0], dynamics_tolerance: 1e-6}\n";
+  CHECK(scene_test::loadError(scene_test::withRobot(body)) ==
         "scene.yaml:4:51: dynamics_tolerance: applies to passive cases only");
+}
+
+namespace {
+
+// runs a passive and a set case of `robot_spec` with one link's inertial replaced as `mistake` says
+scenes::SceneOutcome runWithMistake(const std::string& robot_spec, const robot::Model& model, const std::string& link,
+                                    const std::string& q, const std::string& qvel,
+                                    const std::function<void(robot::Inertial&)>& mistake) {
+  scenes::RunControl control;
+  control.inertial_override.link = model.findLink(link);
+  REQUIRE(control.inertial_override.link >= 0);
+  const auto link_index = static_cast<std::size_t>(control.inertial_override.link);
+  REQUIRE(model.links()[link_index].inertial);
+  control.inertial_override.inertial = *model.links()[link_index].inertial;
+  mistake(control.inertial_override.inertial);
+  const scenes::SceneDef scene = scenes::loadSceneString(
+      "robot:\n  urdf: " + robot_spec + "\ncases:\n  - {name: swing, passive: {q: " + q + ", qvel: " + qvel +
+          "}, duration: 0.5}\n  - {name: hold, set: " + q + ", steps: 10}\n",
+      "scene.yaml", ".");
+  scenes::PoseLog log;
+  return scenes::runScene(scene, model, log, control);
+}
+
+void requireCaughtAndNamed(const scenes::SceneOutcome& o, const std::string& link) {
+  REQUIRE(o.cases.size() == 2);
+  CHECK(o.cases[1].checked);
+  CHECK(o.cases[1].position_error <= 1e-6);  // the kinematic check passes
+  CHECK(o.cases[1].rotation_error <= 1e-6);
+  const scenes::CaseOutcome& swing = o.cases[0];
+  INFO("dynamics error " << swing.dynamics_error << " over " << swing.dynamics_steps << " steps");
+  CHECK(swing.dynamics_error > swing.dynamics_tolerance);
+  CHECK_FALSE(o.passed);
+  CHECK(swing.dynamics_links == std::vector<std::string>{link});
+}
+
+}  // namespace
+
+TEST_CASE("an inertia handed to Bullet at a wrong origin passes the kinematic check, fails the dynamics check "
+          "and is named",
+          "[scenes][dynamics]") {
+  const robot::Model model = robot::loadUrdfFile(kArm);
+  requireCaughtAndNamed(runWithMistake(kArm, model, "link4", "[0, 0.3, 0, -1.2, 0, 1, 0]", "[1, 0, 0, 0.5, 0, 0, 1]",
+                                       [](robot::Inertial& in) { in.X_LI.p += Eigen::Vector3d(0.0, 0.02, 0.0); }),
+                        "link4");
+}
+
+TEST_CASE("an inertia handed to Bullet in a wrongly rotated frame fails the dynamics check and is named",
+          "[scenes][dynamics]") {
+  const robot::Model model = robot::toyArmModel();
+  requireCaughtAndNamed(runWithMistake("toy_arm", model, "link2", "[1.0, 0.5, 0.2]", "[1, -1, 0]",
+                                       [](robot::Inertial& in) {
+                                         in.X_LI.R = in.X_LI.R * robot::rotationFromRpy(Eigen::Vector3d(0.4, 0, 0.3));
+                                       }),
+                        "link2");
 }
