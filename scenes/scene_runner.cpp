@@ -6,11 +6,12 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 
-#include "robot/dynamics.h"
 #include "robot/kinematics.h"
 #include "robot/builtin_robots.h"
 #include "scenes/trajectory.h"
+#include "sim/dynamics_check.h"
 #include "sim/world.h"
 
 namespace scenes {
@@ -85,23 +86,10 @@ bool snapshotDue(const CaseDef& c, long step, double dt) {
 
 // everything one case needs while it steps, sized once so that the step loop allocates nothing
 struct CaseState {
-  explicit CaseState(const robot::Model& m)
-      : fk(m), q(m.dof()), qdot(m.dof()), q_ref(m.dof()), qdot_ref(m.dof()), q1(m.dof()), qdot1(m.dof()),
-        zero(Eigen::VectorXd::Zero(m.dof())) {}
+  explicit CaseState(const robot::Model& m) : fk(m), q(m.dof()), qdot(m.dof()), q_ref(m.dof()), qdot_ref(m.dof()) {}
   robot::KinematicsData fk;
-  Eigen::VectorXd q, qdot, q_ref, qdot_ref, q1, qdot1, zero;
-  std::unique_ptr<robot::DynamicsData> dynamics;  // passive cases: the model's forward dynamics, checked per step
+  Eigen::VectorXd q, qdot, q_ref, qdot_ref;
 };
-
-// true when q is inside every limit of the model by more than `margin` (rad or m): no limit constraint acts
-bool insideLimits(const robot::Model& model, const Eigen::VectorXd& q, double margin) {
-  for (int i = 0; i < model.dof(); ++i) {
-    const int ji = model.movableJoints()[static_cast<std::size_t>(i)];
-    const robot::Joint& j = model.joints()[static_cast<std::size_t>(ji)];
-    if (j.limited() && (q[i] <= j.lower + margin || q[i] >= j.upper - margin)) return false;
-  }
-  return true;
-}
 
 class CaseRun {
  public:
@@ -136,12 +124,9 @@ class CaseRun {
     state_.fk.X_WR = scene_.X_WR;
     start(world, out.target);
     out.dynamics_tolerance = c_.dynamics_tolerance;
-    // the dynamics check: a fixed base without mimic joints (Bullet holds those by constraints)
-    if (c_.mode == CaseMode::Passive && scene_.world.fixed_base && model_.mimicJoints().empty()) {
-      state_.dynamics = std::make_unique<robot::DynamicsData>(model_);
-      state_.dynamics->X_WR = scene_.X_WR;
-      state_.dynamics->gravity_W = config.gravity;
-    }
+    // passive cases: Bullet's joint accelerations against the model's dynamics at every step
+    std::optional<sim::DynamicsCheck> dynamics;
+    if (c_.mode == CaseMode::Passive) dynamics.emplace(model_, config);
 
     const double dt = config.timestep;
     for (long step = 0;; ++step) {
@@ -160,13 +145,13 @@ class CaseRun {
         out.settle_time = step * dt;
       if (last) break;
       if (control_.stop && control_.stop->load(std::memory_order_relaxed)) return out;
-      if (state_.dynamics) world.readJointState(state_.q, state_.qdot);
+      if (dynamics) dynamics->before(world);
       if (world.step() != sim::StepStatus::Ok) {
         out.diverged = true;
         out.steps = step + 1;
         return out;
       }
-      if (state_.dynamics) checkDynamics(world, dt, out);
+      if (dynamics) dynamics->after(world);
       out.steps = step + 1;
       // counted in blocks: workers adding to one counter every step would pass its cache line back and forth
       if (control_.steps_done && out.steps % kStepsPerCount == 0)
@@ -174,56 +159,12 @@ class CaseRun {
     }
     out.final_X_WL = world.readLinkPoses();
     if (out.checked) checkFinal(world, out);
-    if (state_.dynamics && !(out.dynamics_error <= out.dynamics_tolerance)) out.dynamics_links = inertiaSuspects(world);
-    return out;
-  }
-
-  // the joint accelerations Bullet applied in the step just taken against the model's forward dynamics at its
-  // start (state_.q, state_.qdot), for a step without contacts whose joints stayed clear of their limits
-  void checkDynamics(const sim::World& world, double dt, CaseOutcome& out) {
-    world.readJointState(state_.q1, state_.qdot1);
-    const double margin = std::max(1e-6, 2.0 * dt * state_.qdot.cwiseAbs().maxCoeff());
-    if (world.contactPointCount() > 0 || !insideLimits(model_, state_.q, margin) ||
-        !insideLimits(model_, state_.q1, margin))
-      return;
-    const Eigen::VectorXd& qdd = robot::forwardDynamics(model_, *state_.dynamics, state_.q, state_.qdot, state_.zero);
-    double worst = 0;
-    for (int i = 0; i < model_.dof(); ++i)
-      worst = std::max(worst, std::abs((state_.qdot1[i] - state_.qdot[i]) / dt - qdd[i]));
-    const double error = worst / std::max(1.0, qdd.cwiseAbs().maxCoeff());
-    out.dynamics_error = std::isnan(error) ? error : std::max(out.dynamics_error, error);
-    ++out.dynamics_steps;
-  }
-
-  // the links whose body Bullet holds with mass properties other than the URDF's combined inertials
-  std::vector<std::string> inertiaSuspects(const sim::World& world) const {
-    std::vector<std::string> out;
-    const std::vector<robot::BodyInertial> urdf = robot::bodyInertials(model_);
-    for (const sim::BodyInertia& b : world.bodyInertias())
-      for (const robot::BodyInertial& u : urdf) {
-        if (u.link != b.link) continue;
-        const double scale = std::max(1.0, u.I_com.cwiseAbs().maxCoeff());
-        if (std::abs(b.mass - u.mass) > 1e-9 * std::max(1.0, u.mass) || (b.com - u.com).norm() > 1e-9 ||
-            (b.I_com - u.I_com).cwiseAbs().maxCoeff() > 1e-9 * scale)
-          addMassiveLinks(b.link, out);
-      }
-    return out;
-  }
-
-  // the links of the body topped by `top` that have inertials (the top itself if none has)
-  void addMassiveLinks(int top, std::vector<std::string>& out) const {
-    const std::size_t before = out.size();
-    for (std::size_t l = 0; l < model_.links().size(); ++l) {
-      int k = static_cast<int>(l);  // up through fixed joints to the body's top
-      while (k != model_.rootLink()) {
-        const int ji = model_.links()[static_cast<std::size_t>(k)].parent_joint;
-        const robot::Joint& j = model_.joints()[static_cast<std::size_t>(ji)];
-        if (j.movable()) break;
-        k = j.parent_link;
-      }
-      if (k == top && model_.links()[l].inertial) out.push_back(model_.links()[l].name);
+    if (dynamics) {
+      out.dynamics_error = dynamics->error();
+      out.dynamics_steps = dynamics->steps();
+      if (!(out.dynamics_error <= out.dynamics_tolerance)) out.dynamics_links = dynamics->suspects(world);
     }
-    if (out.size() == before) out.push_back(model_.links()[static_cast<std::size_t>(top)].name);
+    return out;
   }
 
   void start(sim::World& world, const Eigen::VectorXd& target) {

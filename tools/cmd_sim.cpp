@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "robot/kinematics.h"
+#include "sim/dynamics_check.h"
 #include "sim/world.h"
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"
@@ -75,6 +76,65 @@ JointVerdict judge(const robot::Model& model, const sim::World& world, int qi, d
 
 }  // namespace
 
+namespace {
+
+// sim --passive: the motors off, the robot moving from q with qvel, each step checked against the model's
+// dynamics; exit 1 when the mismatch is over the tolerance
+template <typename Options>
+int runPassive(const robot::Model& model, const Eigen::VectorXd& q, sim::WorldConfig config, const Options& o) {
+  Eigen::VectorXd qvel = Eigen::VectorXd::Zero(model.dof());
+  if (!o.qvel.empty()) {
+    qvel = parseValueList(o.qvel, "--qvel");
+    if (qvel.size() != model.dof())
+      throw UsageError("--qvel: expected " + std::to_string(model.dof()) + " joint velocities, got " +
+                       std::to_string(qvel.size()));
+  }
+  config.joint_motors = false;
+  sim::World world(model, config);
+  for (const std::string& w : world.warnings()) std::cerr << "warning: " << w << "\n";
+  world.setConfiguration(q);
+  world.setJointVelocities(qvel);
+  sim::DynamicsCheck check(model, config);
+  if (!check.applies())
+    throw UsageError("--passive: the dynamics check takes a fixed base without mimic joints");
+  const int steps = o.steps > 0 ? o.steps : 240;
+  for (int i = 0; i < steps; ++i) {
+    check.before(world);
+    if (world.step() != sim::StepStatus::Ok) throw std::runtime_error("simulation diverged (non-finite state)");
+    check.after(world);
+  }
+  const bool ok = check.error() <= o.dynamics_tolerance;  // -1 when no step could be compared
+  const std::vector<std::string> suspects = ok ? std::vector<std::string>{} : check.suspects(world);
+  if (o.json) {
+    nlohmann::json j = posesJson(model, world.jointPositions(), world.readLinkPoses());
+    j["steps"] = steps;
+    j["passive"] = true;
+    j["dynamics_error"] = check.error() >= 0 ? nlohmann::json(check.error()) : nlohmann::json(nullptr);
+    j["dynamics_steps"] = check.steps();
+    j["dynamics_tolerance"] = o.dynamics_tolerance;
+    j["dynamics_links"] = suspects;
+    j["passed"] = ok;
+    std::cout << j.dump(2) << "\n";
+    return ok ? 0 : 1;
+  }
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "Bullet's joint accelerations against the model's forward dynamics: largest relative mismatch %.3g "
+                "over %ld of %d steps (tolerance %g): %s\n",
+                check.error(), check.steps(), steps, o.dynamics_tolerance, ok ? "PASS" : "FAIL");
+  std::cout << "Simulated " << model.name() << " passively for " << steps << " steps from qpos: "
+            << robot::formatQpos(q) << ", qvel: " << robot::formatQpos(qvel) << ".\n"
+            << line;
+  if (!suspects.empty()) {
+    std::string names;
+    for (const std::string& l : suspects) names += (names.empty() ? "'" : ", '") + l + "'";
+    std::cout << "Bullet's mass properties differ from the URDF's at " << names << "\n";
+  }
+  return ok ? 0 : 1;
+}
+
+}  // namespace
+
 CommandAction addSimCommand(CLI::App& app) {
   struct Options {
     RobotSpec robot;
@@ -84,6 +144,9 @@ CommandAction addSimCommand(CLI::App& app) {
     std::string base;
     bool floating = false;
     double tolerance = 1e-6;
+    bool passive = false;
+    std::string qvel;
+    double dynamics_tolerance = 1e-6;
     bool json = false;
   };
   auto o = std::make_shared<Options>();
@@ -108,6 +171,14 @@ CommandAction addSimCommand(CLI::App& app) {
   cmd->add_option("--tolerance", o->tolerance, "Largest deviation from FK that passes, m and rad")
       ->capture_default_str()
       ->check(positiveNumber());
+  cmd->add_flag("--passive", o->passive,
+                "Motors off: the robot moves under gravity from --qpos with --qvel, and every step's joint "
+                "accelerations are compared with the model's forward dynamics (default 240 steps)");
+  cmd->add_option("--qvel", o->qvel, "With --passive: initial joint velocities (rad/s or m/s; default 0)");
+  cmd->add_option("--dynamics-tolerance", o->dynamics_tolerance,
+                  "With --passive: the largest relative mismatch of the dynamics that passes")
+      ->capture_default_str()
+      ->check(positiveNumber());
   cmd->add_flag("--json", o->json, "Print JSON");
   return [o] {
     const BaseSpec base = parseBase(o->base, true);
@@ -121,6 +192,8 @@ CommandAction addSimCommand(CLI::App& app) {
     config.fixed_base = !o->floating;
     config.ground.enabled = o->floating;
     if (base.automatic) config.X_WR = sim::liftOntoGround(model, config);
+    if (o->passive) return runPassive(model, q, config, *o);
+    if (!o->qvel.empty()) throw UsageError("--qvel: only with --passive (a drive starts at rest)");
     sim::World world(model, config);
     for (const std::string& w : world.warnings()) std::cerr << "warning: " << w << "\n";
     const int steps = o->steps > 0 ? o->steps : defaultSteps(model, q, config.timestep);

@@ -79,3 +79,17 @@ TEST_CASE("dynamics refuses vectors of the wrong size and --qacc with --torque, 
   CHECK_THAT(runCli({"dynamics", "--qpos", "0,0,0", "--qvel", "1,2"}).err,
              Contains("--qvel: expected 3 joint velocities, got 2"));
 }
+
+TEST_CASE("sim --passive compares Bullet's joint accelerations with the model's dynamics and reports the mismatch",
+          "[tools][dynamics][sim]") {
+  const auto j = runJson({"sim", "--robot", kArm, "--qpos", "0,0.3,0,-1.2,0,1,0", "--passive", "--qvel",
+                          "1,0,0,0.5,0,0,1", "--steps", "120", "--json"});
+  CHECK(j["passive"] == true);
+  CHECK(j["passed"] == true);
+  CHECK(j["dynamics_steps"].get<long>() > 50);
+  CHECK(j["dynamics_error"].get<double>() <= 1e-9);
+  CHECK(j["dynamics_links"].empty());
+  const auto r = runCli({"sim", "--qpos", "0,0,0", "--qvel", "1,0,0"});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("--qvel: only with --passive"));
+}

@@ -1,0 +1,51 @@
+// The dynamics check: the joint accelerations Bullet applies in each step against the model's forward dynamics
+// (robot/dynamics.h) at the step's start, for a robot whose motors are off. A wrong inertia in the simulation (an
+// import mistake: a centre of mass or an inertia frame misplaced) shows here while every kinematic check passes.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "robot/dynamics.h"
+#include "robot/model.h"
+#include "sim/world.h"
+
+namespace sim {
+
+/// Compares a world's steps with the model's dynamics. Build it for the world's model and configuration; call
+/// before() ahead of each World::step and after() behind it. Allocates nothing per step.
+class DynamicsCheck {
+ public:
+  /// For a fixed base without mimic joints (Bullet holds mimic joints by constraints); otherwise applies() is
+  /// false and the calls do nothing.
+  DynamicsCheck(const robot::Model& model, const WorldConfig& config);
+
+  /// Whether the robot is one the check compares.
+  bool applies() const { return data_ != nullptr; }
+  /// Reads the joint state the coming step starts from.
+  void before(const World& world);
+  /// Compares the step just taken, unless it had contact points or a joint within reach of a limit (constraint
+  /// forces the model does not have).
+  void after(const World& world);
+
+  /// The largest relative mismatch, |(qd[k+1] - qd[k]) / dt - qdd_model| / max(1, |qdd_model|), over the steps
+  /// compared; NaN once a step was not finite; -1 before any step was compared.
+  double error() const { return error_; }
+  /// The steps compared.
+  long steps() const { return steps_; }
+  /// The links (with inertials) of the bodies whose mass properties in Bullet differ from those the URDF's
+  /// inertials combine to (robot::bodyInertials against World::bodyInertias), to name what a failed check found.
+  std::vector<std::string> suspects(const World& world) const;
+
+ private:
+  const robot::Model& model_;
+  double dt_;
+  std::unique_ptr<robot::DynamicsData> data_;
+  Eigen::VectorXd q0_, qd0_, q1_, qd1_, zero_;
+  double error_ = -1;
+  long steps_ = 0;
+};
+
+}  // namespace sim
