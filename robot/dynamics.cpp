@@ -68,7 +68,9 @@ struct DynamicsAccess {
     out.setZero();
     for (auto it = d.steps_.rbegin(); it != d.steps_.rend(); ++it) {
       const auto i = static_cast<std::size_t>(it->child), p = static_cast<std::size_t>(it->parent);
-      out[it->q_index] += it->scale * it->dotS(d.f_[i]);
+      const double tau = it->dotS(d.f_[i]);
+      d.tau_joint[it->joint] = tau;
+      out[it->q_index] += it->scale * tau;
       d.f_[p] += forceToParent(d.X_PB_[i], d.f_[i]);
     }
   }
@@ -158,6 +160,7 @@ DynamicsData::DynamicsData(const Model& model) {
     }
     body_of_link_[child] = j.child_link;
     JointStep s;
+    s.joint = ji;
     s.parent = body_of_link_[parent];
     s.child = j.child_link;
     s.prismatic = j.type == JointType::Prismatic;
@@ -204,6 +207,7 @@ DynamicsData::DynamicsData(const Model& model) {
   u_.assign(links, 0.0);
   F_ext.assign(links, Vector6d::Zero());
   tau = g = c = qdd = zero_ = rhs_ = Eigen::VectorXd::Zero(n);
+  tau_joint = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.joints().size()));
   M = Eigen::MatrixXd::Zero(n, n);
   llt_ = Eigen::LLT<Eigen::MatrixXd>(n);
 }

@@ -40,6 +40,9 @@ class DynamicsData {
   Eigen::VectorXd g;     ///< gravityTorques: the torques that hold q still against gravity
   Eigen::VectorXd c;     ///< coriolisTorques: C(q, qd) qd
   Eigen::VectorXd qdd;   ///< forwardDynamics: rad/s^2 or m/s^2
+  /// inverseDynamics: each movable joint's own torque or force, S^T f (mimic joints included, before they are
+  /// added to their leaders), indexed like Model::joints() (0 for fixed joints)
+  Eigen::VectorXd tau_joint;
 
   /// External wrenches [f; n] on each link at its origin, in its frame (N, N m), indexed like Model::links();
   /// inverseDynamics and forwardDynamics take them into account when `use_external` is true.
@@ -61,6 +64,7 @@ class DynamicsData {
   // root, or the child of a movable joint), with the links' inertias folded into the top link's frame. The
   // algorithms step over the movable joints only, each from its parent body's frame to its child's.
   struct JointStep {
+    int joint = 0;              // index into Model::joints()
     int parent = 0, child = 0;  // bodies, by their top links
     bool prismatic = false;
     int q_index = -1;

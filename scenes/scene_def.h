@@ -126,6 +126,8 @@ struct WorldDef {
   bool fixed_base = true;       ///< false: the root link is a free-floating body that collides with the ground
   double link_friction = 0.5;   ///< Coulomb friction of the robot's colliders, >= 0
   GroundDef ground;             ///< the ground plane (none by default)
+  /// `world.feed_forward`: the motors get the model's inverse-dynamics torques added (sim::WorldConfig)
+  bool feed_forward = true;
 };
 
 /// A free rigid body of a scene (`bodies:`): a primitive shape of uniform density with an initial pose and

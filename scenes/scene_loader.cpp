@@ -155,10 +155,11 @@ void readRobot(const Mapping& top, const std::string& base_dir, SceneDef& scene)
 void readWorld(const Mapping& top, SceneDef& scene) {
   const std::optional<Field> world = top.get("world");
   if (!world || world->isNull()) return;
-  const Mapping m(*world, "world", {"gravity", "timestep", "solver_iterations", "ground"});
+  const Mapping m(*world, "world", {"gravity", "timestep", "solver_iterations", "ground", "feed_forward"});
   WorldDef& w = scene.world;
   if (const auto f = m.get("gravity")) w.gravity = yaml_fields::readVector3(*f);
   if (const auto f = m.get("timestep")) w.timestep = yaml_fields::readPositive(*f);
+  if (const auto f = m.get("feed_forward")) w.feed_forward = yaml_fields::readBool(*f);
   if (const auto f = m.get("solver_iterations"))
     w.solver_iterations = static_cast<int>(yaml_fields::readInteger(*f, 1, 100000));
   if (const auto f = m.get("ground")) {

@@ -191,6 +191,15 @@ World::World(const robot::Model& model, const WorldConfig& config)
   motor_mode_.assign(model_.dof(), MotorMode::Position);
   brake_accel_ = Eigen::VectorXd::Zero(model_.dof());
   planBraking(targets_);
+  if (config_.feed_forward && config_.joint_motors && config_.fixed_base && model_.dof() > 0) {
+    // what Bullet holds for the model, so that the torques are those of the simulated bodies
+    ff_ = std::make_unique<robot::DynamicsData>(model_);
+    ff_->X_WR = config_.X_WR;
+    ff_->gravity_W = config_.gravity;
+    ff_q_ = ff_qd_ = ff_zero_ = Eigen::VectorXd::Zero(model_.dof());
+    ff_effort_.resize(model_.dof());
+    for (int qi = 0; qi < model_.dof(); ++qi) ff_effort_[qi] = effortOf(model_.joints()[model_.movableJoints()[qi]], config_);
+  }
   X_WC_.resize(plan_.bodies.size());
   X_WL_.resize(plan_.links.size());
   readLinkPoses();
@@ -408,6 +417,29 @@ void World::setConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) {
   mb.updateCollisionObjectWorldTransforms(bt_->scratch_rot, bt_->scratch_pos);
 }
 
+void World::applyFeedForward() {
+  btMultiBody& mb = *bt_->body;
+  for (int qi = 0; qi < model_.dof(); ++qi) {
+    const int link = plan_.body_of_q[qi] - 1;
+    ff_q_[qi] = mb.getJointPos(link);
+    ff_qd_[qi] = mb.getJointVel(link);
+  }
+  robot::inverseDynamics(model_, *ff_, ff_q_, ff_qd_, ff_zero_);
+  const Eigen::VectorXd& tau = ff_->tau_joint;  // per joint: a mimic joint's own share stays on its own body
+  for (int qi = 0; qi < model_.dof(); ++qi) {
+    if (motor_mode_[qi] != MotorMode::Position) continue;  // a velocity motor or a free joint gets nothing
+    const int ji = model_.movableJoints()[qi];
+    const double t = std::clamp(tau[ji], -ff_effort_[qi], ff_effort_[qi]);
+    if (std::isfinite(t)) mb.addJointTorque(plan_.body_of_q[qi] - 1, t);
+  }
+  for (int bi : plan_.mimic_bodies) {
+    const int ji = plan_.bodies[bi].joint;
+    const double effort = effortOf(model_.joints()[ji], config_);
+    const double t = std::clamp(tau[ji], -effort, effort);
+    if (std::isfinite(t)) mb.addJointTorque(bi - 1, t);
+  }
+}
+
 StepStatus World::step() {
   if (config_.joint_motors && config_.motor_speed_limits) {
     // a saturated motor that asks for the full step to the target overshoots: ask for no more speed than
@@ -423,6 +455,7 @@ StepStatus World::step() {
     }
   }
   holdMimicJoints();
+  if (ff_) applyFeedForward();
   bt_->world.stepSimulation(config_.timestep, 0, config_.timestep);
   time_ += config_.timestep;
   const btMultiBody& mb = *bt_->body;

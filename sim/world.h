@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "robot/dynamics.h"
 #include "robot/model.h"
 #include "sim/body_plan.h"
 #include "sim/convex_hull.h"
@@ -50,6 +51,10 @@ struct WorldConfig {
   /// true: each motor asks for no more speed than its joint's URDF velocity limit, nor more than it can brake
   /// from, with half its effort, before the target (so saturated motors arrive without overshoot)
   bool motor_speed_limits = true;
+  /// true: the joints held or driven to a position also get the torques of the model's inverse dynamics at the
+  /// current state (gravity, Coriolis and centrifugal terms; robot/dynamics.h) added every step, each within its
+  /// joint's effort, so that the motors need not work against gravity (fixed bases)
+  bool feed_forward = true;
   robot::Pose X_WR;                  ///< the root link in the world (for a floating base: its initial pose)
   /// false: the root link is a free-floating rigid body (six degrees of freedom besides q, Bullet's floating
   /// base) that also collides with the ground; true: it is welded to the world at X_WR
@@ -236,6 +241,10 @@ class World {
   Eigen::VectorXd targets_;      // motor position targets, q order
   Eigen::VectorXd brake_accel_;  // per joint: deceleration the motor can count on, rad/s^2 or m/s^2
   std::vector<MotorMode> motor_mode_;  // per joint
+  // feed-forward torques: the model's dynamics, the joint state and the torques, per step (none: off)
+  std::unique_ptr<robot::DynamicsData> ff_;
+  Eigen::VectorXd ff_q_, ff_qd_, ff_zero_, ff_effort_;
+  void applyFeedForward();
   double time_ = 0.0;
 };
 

@@ -221,6 +221,8 @@ CommandAction addSimCommand(CLI::App& app) {
       j["max_position_deviation_m"] = dp;
       j["max_rotation_deviation_rad"] = dr;
       j["tolerance"] = o->tolerance;
+      j["solver_iterations"] = config.solver_iterations;
+      j["feed_forward"] = config.feed_forward && config.fixed_base;  // the model's inverse dynamics added
       j["passed"] = ok;
       j["joint_report"] = nlohmann::json::array();
       for (int qi = 0; qi < model.dof(); ++qi) {

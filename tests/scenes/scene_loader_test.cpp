@@ -240,7 +240,7 @@ TEST_CASE("scene loader names the line and column of an unknown key and suggests
 
 TEST_CASE("scene loader lists the known keys when an unknown key is close to none", "[scenes][loader]") {
   CHECK(loadError(withRobot("world:\n  colour: red\n") + kOneCase) ==
-        "scene.yaml:4:3: unknown key 'colour' in world (known keys: gravity, timestep, solver_iterations, ground)");
+        "scene.yaml:4:3: unknown key 'colour' in world (known keys: gravity, timestep, solver_iterations, ground, feed_forward)");
 }
 
 TEST_CASE("scene loader reports malformed YAML at its line and column", "[scenes][loader]") {
@@ -510,6 +510,7 @@ TEST_CASE("a scene's world and bodies default to the simulation's own defaults",
   CHECK(from_scene.ground.enabled == sim_default.ground.enabled);
   CHECK(from_scene.ground.height == sim_default.ground.height);
   CHECK(from_scene.ground.friction == sim_default.ground.friction);
+  CHECK(from_scene.feed_forward == sim_default.feed_forward);
   const sim::RigidBodyDef body = scenes::rigidBodyOf(scenes::BodyDef{});
   const sim::RigidBodyDef body_default;
   CHECK(body.geometry.type == body_default.geometry.type);

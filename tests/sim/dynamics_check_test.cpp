@@ -54,3 +54,32 @@ TEST_CASE("with the motors off, Bullet's joint accelerations equal the model's f
     CHECK(worst <= 1e-9);
   }
 }
+
+TEST_CASE("with feed-forward torques the 7-DoF arm holds random targets under gravity to 1e-9 with 50 solver "
+          "iterations, and without them it does not",
+          "[sim][dynamics][motors]") {
+  const robot::Model model = robot::loadUrdfFile(ROBOSANDBOX_ASSETS_DIR "/seven_dof_arm.urdf");
+  std::mt19937 rng(5);
+  double worst_with = 0, worst_without = 0;
+  for (int k = 0; k < 10; ++k) {
+    Eigen::VectorXd q(model.dof());
+    for (int i = 0; i < model.dof(); ++i) {
+      const robot::Joint& j = model.joints()[static_cast<std::size_t>(model.movableJoints()[static_cast<std::size_t>(i)])];
+      q[i] = j.lower + (j.upper - j.lower) * std::uniform_real_distribution<double>(0.05, 0.95)(rng);
+    }
+    for (const bool ff : {true, false}) {
+      sim::WorldConfig config;
+      config.solver_iterations = 50;
+      config.feed_forward = ff;
+      sim::World world(model, config);
+      world.setConfiguration(q);
+      world.setMotorTargets(q);
+      for (int s = 0; s < 240; ++s) REQUIRE(world.step() == sim::StepStatus::Ok);
+      const double error = (world.jointPositions() - q).cwiseAbs().maxCoeff();
+      (ff ? worst_with : worst_without) = std::max(ff ? worst_with : worst_without, error);
+    }
+  }
+  INFO("largest hold error: " << worst_with << " with feed-forward, " << worst_without << " without");
+  CHECK(worst_with <= 1e-9);
+  CHECK(worst_without > 1e-8);
+}

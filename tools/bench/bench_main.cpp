@@ -122,9 +122,12 @@ int main(int argc, char** argv) {
     all &= target("World kinematic set + readback / Bullet setJointPos + forwardKinematics",
                   m.at("BM_WorldSetConfigurationAndRead") / m.at("BM_BulletSetJointPosAndForwardKinematics"), 1.1,
                   "x");
-  if (has("BM_WorldMotorStepAndRead") && has("BM_BulletBareStep"))
-    all &= target("World motor step + readback / bare Bullet step",
-                  m.at("BM_WorldMotorStepAndRead") / m.at("BM_BulletBareStep"), 1.05, "x");
+  if (has("BM_WorldMotorStepNoFeedForward") && has("BM_BulletBareStep"))
+    all &= target("World motor step + readback, no feed-forward / bare Bullet step",
+                  m.at("BM_WorldMotorStepNoFeedForward") / m.at("BM_BulletBareStep"), 1.05, "x");
+  if (has("BM_WorldMotorStepAndRead") && has("BM_WorldMotorStepNoFeedForward"))
+    all &= target("World motor step with feed-forward torques / without",
+                  m.at("BM_WorldMotorStepAndRead") / m.at("BM_WorldMotorStepNoFeedForward"), 1.1, "x");
   // rendering runs on llvmpipe's threads: real time, in milliseconds
   for (auto [name, what, limit] : {std::tuple{"BM_RenderShadowsMsaa640x480Png/real_time",
                                               "render 640x480 with shadows and 4x MSAA, PNG encoded", 12.0},

@@ -77,8 +77,11 @@ BENCHMARK(BM_BulletSetJointPosAndForwardKinematics);
 // both worlds hold the arm at the same configuration with their motors
 const Eigen::Vector3d kHold(0.7, -0.4, 0.3);
 
-void BM_WorldMotorStepAndRead(benchmark::State& state) {
-  sim::World world(bench::toyArm());
+// the motors holding with (the default) or without the model's feed-forward torques
+void motorStepAndRead(benchmark::State& state, bool feed_forward) {
+  sim::WorldConfig config;
+  config.feed_forward = feed_forward;
+  sim::World world(bench::toyArm(), config);
   world.setConfiguration(kHold);
   const auto before = bench::allocationCount();
   for (auto _ : state) {
@@ -89,7 +92,11 @@ void BM_WorldMotorStepAndRead(benchmark::State& state) {
   }
   bench::reportAllocations(state, before);
 }
+void BM_WorldMotorStepAndRead(benchmark::State& state) { motorStepAndRead(state, true); }
 BENCHMARK(BM_WorldMotorStepAndRead);
+
+void BM_WorldMotorStepNoFeedForward(benchmark::State& state) { motorStepAndRead(state, false); }
+BENCHMARK(BM_WorldMotorStepNoFeedForward);
 
 void BM_BulletBareStep(benchmark::State& state) {
   sim::World world(bench::toyArm());
