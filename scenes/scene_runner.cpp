@@ -86,9 +86,10 @@ bool snapshotDue(const CaseDef& c, long step, double dt) {
 
 // everything one case needs while it steps, sized once so that the step loop allocates nothing
 struct CaseState {
-  explicit CaseState(const robot::Model& m) : fk(m), q(m.dof()), qdot(m.dof()), q_ref(m.dof()), qdot_ref(m.dof()) {}
+  explicit CaseState(const robot::Model& m)
+      : fk(m), q(m.dof()), qdot(m.dof()), q_ref(m.dof()), qdot_ref(m.dof()), qddot_ref(m.dof()) {}
   robot::KinematicsData fk;
-  Eigen::VectorXd q, qdot, q_ref, qdot_ref;
+  Eigen::VectorXd q, qdot, q_ref, qdot_ref, qddot_ref;
 };
 
 class CaseRun {
@@ -131,8 +132,9 @@ class CaseRun {
     const double dt = config.timestep;
     for (long step = 0;; ++step) {
       if (c_.mode == CaseMode::Trajectory) {
-        sampleTrajectory(c_.waypoints, c_.interpolation, step * dt, state_.q_ref, state_.qdot_ref);
-        world.trackMotorTargets(state_.q_ref, state_.qdot_ref);
+        Eigen::Ref<Eigen::VectorXd> qddot(state_.qddot_ref);
+        sampleTrajectory(c_.waypoints, c_.interpolation, step * dt, state_.q_ref, state_.qdot_ref, &qddot);
+        world.trackMotorTargets(state_.q_ref, state_.qdot_ref, &state_.qddot_ref);
       }
       const bool last = step == c_.steps;
       if (last || (c_.log_every > 0 && step % c_.log_every == 0)) {

@@ -15,5 +15,10 @@ namespace scenes {
 /// and qdot must already have the waypoints' size.
 void sampleTrajectory(const std::vector<Waypoint>& waypoints, Interpolation interpolation, double t,
                       Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot);
+/// sampleTrajectory, and if `qddot` is given the acceleration too (rad/s^2 or m/s^2: zero on linear segments and
+/// outside the waypoints; a cubic segment's second derivative, which jumps at waypoints).
+void sampleTrajectory(const std::vector<Waypoint>& waypoints, Interpolation interpolation, double t,
+                      Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot,
+                      Eigen::Ref<Eigen::VectorXd>* qddot);
 
 }  // namespace scenes

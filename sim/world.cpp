@@ -188,6 +188,7 @@ World::World(const robot::Model& model, const WorldConfig& config)
   holdMimicJoints();
 
   targets_ = Eigen::VectorXd::Zero(model_.dof());
+  ref_speed_ = Eigen::VectorXd::Zero(model_.dof());
   motor_mode_.assign(model_.dof(), MotorMode::Position);
   brake_accel_ = Eigen::VectorXd::Zero(model_.dof());
   planBraking(targets_);
@@ -196,9 +197,10 @@ World::World(const robot::Model& model, const WorldConfig& config)
     ff_ = std::make_unique<robot::DynamicsData>(model_);
     ff_->X_WR = config_.X_WR;
     ff_->gravity_W = config_.gravity;
-    ff_q_ = ff_qd_ = ff_zero_ = Eigen::VectorXd::Zero(model_.dof());
+    ff_q_ = ff_qd_ = ff_qdd_ref_ = Eigen::VectorXd::Zero(model_.dof());
     ff_effort_.resize(model_.dof());
-    for (int qi = 0; qi < model_.dof(); ++qi) ff_effort_[qi] = effortOf(model_.joints()[model_.movableJoints()[qi]], config_);
+    for (int qi = 0; qi < model_.dof(); ++qi)
+      ff_effort_[qi] = effortOf(model_.joints()[model_.movableJoints()[qi]], config_);
   }
   X_WC_.resize(plan_.bodies.size());
   X_WL_.resize(plan_.links.size());
@@ -314,6 +316,8 @@ btMultiBodyDynamicsWorld* World::dynamicsWorld() { return &bt_->world; }
 void World::setMotorTargets(const Eigen::Ref<const Eigen::VectorXd>& q) {
   model_.checkConfiguration(q);
   targets_ = q;
+  ref_speed_.setZero();
+  if (ff_) ff_qdd_ref_.setZero();  // a hold or a drive: the feed-forward asks for no acceleration
   holdPositions();
   planBraking(q);
 }
@@ -360,15 +364,26 @@ void World::setMotorVelocity(int qi, double velocity) {
 }
 
 void World::trackMotorTargets(const Eigen::Ref<const Eigen::VectorXd>& q,
-                              const Eigen::Ref<const Eigen::VectorXd>& qdot) {
+                              const Eigen::Ref<const Eigen::VectorXd>& qdot, const Eigen::VectorXd* qddot) {
   assert(q.size() == model_.dof() && qdot.size() == model_.dof());
+  assert(!qddot || qddot->size() == model_.dof());
+  if (ff_) {
+    if (qddot)
+      ff_qdd_ref_ = *qddot;
+    else
+      ff_qdd_ref_.setZero();
+  }
   for (int qi = 0; qi < model_.dof(); ++qi) {
     const robot::Joint& j = model_.joints()[model_.movableJoints()[qi]];
     if (motor_mode_[qi] != MotorMode::Position) continue;
     targets_[qi] = j.limited() ? std::clamp(q[qi], j.lower, j.upper) : q[qi];
     if (!bt_->motors[qi]) continue;
+    // the step moves a joint by its velocity target times dt: with the reference's acceleration known, aim at
+    // its mean velocity over the step, so that the joint lands on the reference at the step's end to second order
+    const double v = qddot ? qdot[qi] + 0.5 * (*qddot)[qi] * config_.timestep : qdot[qi];
     bt_->motors[qi]->setPositionTarget(targets_[qi], config_.motor_kp);
-    bt_->motors[qi]->setVelocityTarget(qdot[qi], config_.motor_kd);
+    bt_->motors[qi]->setVelocityTarget(v, config_.motor_kd);
+    ref_speed_[qi] = v;
   }
 }
 
@@ -424,7 +439,7 @@ void World::applyFeedForward() {
     ff_q_[qi] = mb.getJointPos(link);
     ff_qd_[qi] = mb.getJointVel(link);
   }
-  robot::inverseDynamics(model_, *ff_, ff_q_, ff_qd_, ff_zero_);
+  robot::inverseDynamics(model_, *ff_, ff_q_, ff_qd_, ff_qdd_ref_);
   const Eigen::VectorXd& tau = ff_->tau_joint;  // per joint: a mimic joint's own share stays on its own body
   for (int qi = 0; qi < model_.dof(); ++qi) {
     if (motor_mode_[qi] != MotorMode::Position) continue;  // a velocity motor or a free joint gets nothing
@@ -449,7 +464,8 @@ StepStatus World::step() {
       if (motor_mode_[qi] != MotorMode::Position) continue;
       const double e = targets_[qi] - mb.getJointPos(plan_.body_of_q[qi] - 1);
       const double v_limit = model_.joints()[model_.movableJoints()[qi]].velocity;
-      double v = std::sqrt(2.0 * brake_accel_[qi] * std::abs(e));
+      // a tracked reference moves: the motor may also go at the reference's own speed
+      double v = std::sqrt(2.0 * brake_accel_[qi] * std::abs(e)) + std::abs(ref_speed_[qi]);
       if (v_limit > 0) v = std::min(v, v_limit);
       bt_->motors[qi]->setRhsClamp(std::max(v, kMinRhsClamp));
     }

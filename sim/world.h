@@ -156,8 +156,10 @@ class World {
   /// Points the motors at q with feed-forward joint velocity qdot (rad/s or m/s) along a trajectory, without
   /// re-planning their braking (see setMotorTargets, which a trajectory should be started with). Values outside
   /// a joint's limits are clamped to them; motors in velocity mode are left alone. Allocates nothing and never
-  /// throws; q and qdot must have dof() values.
-  void trackMotorTargets(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot);
+  /// throws; q and qdot must have dof() values. `qddot`, if given (dof() values, rad/s^2 or m/s^2), is the
+  /// reference's acceleration that the feed-forward torques include until the next call or setMotorTargets.
+  void trackMotorTargets(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot,
+                         const Eigen::VectorXd* qddot = nullptr);
   /// Puts the motor of joint `qi` (q index) in velocity mode: it drives the joint at `velocity` (rad/s or m/s,
   /// clamped to the URDF velocity limit when there is one) with at most its URDF effort, as a wheel motor does,
   /// until setMotorTargets or setConfiguration puts it back in position mode. Allocates nothing.
@@ -239,11 +241,12 @@ class World {
   std::vector<RigidBodyDef> body_defs_;
   std::vector<robot::Pose> X_WB_;  // per free body
   Eigen::VectorXd targets_;      // motor position targets, q order
+  Eigen::VectorXd ref_speed_;    // a tracked reference's velocity per joint (0 for a hold or a drive)
   Eigen::VectorXd brake_accel_;  // per joint: deceleration the motor can count on, rad/s^2 or m/s^2
   std::vector<MotorMode> motor_mode_;  // per joint
   // feed-forward torques: the model's dynamics, the joint state and the torques, per step (none: off)
   std::unique_ptr<robot::DynamicsData> ff_;
-  Eigen::VectorXd ff_q_, ff_qd_, ff_zero_, ff_effort_;
+  Eigen::VectorXd ff_q_, ff_qd_, ff_qdd_ref_, ff_effort_;
   void applyFeedForward();
   double time_ = 0.0;
 };

@@ -44,7 +44,8 @@ TEST_CASE("with the motors off, Bullet's joint accelerations equal the model's f
     INFO(model.name());
     Eigen::VectorXd q(model.dof()), qd(model.dof());
     for (int i = 0; i < model.dof(); ++i) {
-      const robot::Joint& j = model.joints()[static_cast<std::size_t>(model.movableJoints()[static_cast<std::size_t>(i)])];
+      const int ji = model.movableJoints()[static_cast<std::size_t>(i)];
+      const robot::Joint& j = model.joints()[static_cast<std::size_t>(ji)];
       const double lo = j.limited() ? j.lower : -3.0, hi = j.limited() ? j.upper : 3.0;
       q[i] = lo + (hi - lo) * std::uniform_real_distribution<double>(0.3, 0.7)(rng);
       qd[i] = std::uniform_real_distribution<double>(-0.5, 0.5)(rng);
@@ -64,7 +65,8 @@ TEST_CASE("with feed-forward torques the 7-DoF arm holds random targets under gr
   for (int k = 0; k < 10; ++k) {
     Eigen::VectorXd q(model.dof());
     for (int i = 0; i < model.dof(); ++i) {
-      const robot::Joint& j = model.joints()[static_cast<std::size_t>(model.movableJoints()[static_cast<std::size_t>(i)])];
+      const int ji = model.movableJoints()[static_cast<std::size_t>(i)];
+      const robot::Joint& j = model.joints()[static_cast<std::size_t>(ji)];
       q[i] = j.lower + (j.upper - j.lower) * std::uniform_real_distribution<double>(0.05, 0.95)(rng);
     }
     for (const bool ff : {true, false}) {
