@@ -12,7 +12,7 @@ namespace scenes {
 const char* const kPoseLogCsvHeader =
     "scene,case,step,time,link,x,y,z,qw,qx,qy,qz,fk_x,fk_y,fk_z,fk_qw,fk_qx,fk_qy,fk_qz,position_error_m,"
     "rotation_error_rad\n";
-const char* const kJointLogCsvHeader = "scene,case,step,time,joint,position,velocity,target\n";
+const char* const kJointLogCsvHeader = "scene,case,step,time,joint,position,velocity,target,effort\n";
 
 void appendNumber(std::string& out, double v) {
   NumberText t;
@@ -305,12 +305,13 @@ void PoseLog::addPose(const PoseRecord& r) {
 }
 
 void PoseLog::addJoint(const std::string& scene, const std::string& case_name, long step, double time,
-                       const std::string& joint, double position, double velocity, double target) {
+                       const std::string& joint, double position, double velocity, double target, double effort) {
   setStepText(step, time);
-  NumberText num[3];
+  NumberText num[4];
   num[0].set(position);
   num[1].set(velocity);
   if (!std::isnan(target)) num[2].set(target);
+  if (!std::isnan(effort)) num[3].set(effort);
   char* p = rowSpace(scene.size() + case_name.size() + joint.size());
   char* const row = p;
   p = putCsvField(p, scene);

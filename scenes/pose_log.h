@@ -76,9 +76,10 @@ class PoseLog {
   bool failed() const noexcept { return sink_ != nullptr && sink_->failed(); }
   /// Appends one link pose to the CSV and JSON Lines buffers.
   void addPose(const PoseRecord& r);
-  /// Appends one joint's state: position (rad or m), velocity (rad/s or m/s) and the motor target (NaN: none).
+  /// Appends one joint's state: position (rad or m), velocity (rad/s or m/s), the motor target (NaN: none) and
+  /// the effort applied in the step before (N m or N: motor and feed-forward; NaN: none).
   void addJoint(const std::string& scene, const std::string& case_name, long step, double time,
-                const std::string& joint, double position, double velocity, double target);
+                const std::string& joint, double position, double velocity, double target, double effort);
   /// The link pose log as CSV, header included.
   const std::string& posesCsv() const { return poses_csv_; }
   /// The link pose log as JSON Lines.

@@ -227,8 +227,10 @@ class CaseRun {
       const double target = c_.mode == CaseMode::Passive ? std::numeric_limits<double>::quiet_NaN()
                             : c_.mode == CaseMode::Trajectory ? state_.q_ref[qi]
                                                               : out.target[qi];
+      // the effort of the step that led here (none at step 0)
+      const double effort = step > 0 ? world.jointEffort(qi) : std::numeric_limits<double>::quiet_NaN();
       log_.addJoint(scene_.name, c_.name, step, time, model_.joints()[model_.movableJoints()[qi]].name,
-                    state_.q[qi], state_.qdot[qi], target);
+                    state_.q[qi], state_.qdot[qi], target, effort);
     }
   }
 

@@ -197,7 +197,7 @@ World::World(const robot::Model& model, const WorldConfig& config)
     ff_ = std::make_unique<robot::DynamicsData>(model_);
     ff_->X_WR = config_.X_WR;
     ff_->gravity_W = config_.gravity;
-    ff_q_ = ff_qd_ = ff_qdd_ref_ = Eigen::VectorXd::Zero(model_.dof());
+    ff_q_ = ff_qd_ = ff_qdd_ref_ = ff_applied_ = Eigen::VectorXd::Zero(model_.dof());
     ff_effort_.resize(model_.dof());
     for (int qi = 0; qi < model_.dof(); ++qi)
       ff_effort_[qi] = effortOf(model_.joints()[model_.movableJoints()[qi]], config_);
@@ -254,6 +254,13 @@ robot::Pose liftOntoGround(const robot::Model& model, const WorldConfig& config)
   robot::Pose X_WR = config.X_WR;
   if (std::isfinite(lowest)) X_WR.p.z() += config.ground.height - lowest;
   return X_WR;
+}
+
+double World::jointEffort(int qi) const {
+  checkedJoint(qi);
+  btMultiBodyJointMotor* motor = bt_->motors[qi];  // getAppliedImpulse is not const in Bullet
+  const double ff = ff_ ? ff_applied_[qi] : 0.0;
+  return (motor && config_.joint_motors ? motor->getAppliedImpulse(0) / config_.timestep : 0.0) + ff;
 }
 
 double World::motorLoad(int qi) const {
@@ -442,10 +449,13 @@ void World::applyFeedForward() {
   robot::inverseDynamics(model_, *ff_, ff_q_, ff_qd_, ff_qdd_ref_);
   const Eigen::VectorXd& tau = ff_->tau_joint;  // per joint: a mimic joint's own share stays on its own body
   for (int qi = 0; qi < model_.dof(); ++qi) {
+    ff_applied_[qi] = 0.0;
     if (motor_mode_[qi] != MotorMode::Position) continue;  // a velocity motor or a free joint gets nothing
     const int ji = model_.movableJoints()[qi];
     const double t = std::clamp(tau[ji], -ff_effort_[qi], ff_effort_[qi]);
-    if (std::isfinite(t)) mb.addJointTorque(plan_.body_of_q[qi] - 1, t);
+    if (!std::isfinite(t)) continue;
+    mb.addJointTorque(plan_.body_of_q[qi] - 1, t);
+    ff_applied_[qi] = t;
   }
   for (int bi : plan_.mimic_bodies) {
     const int ji = plan_.bodies[bi].joint;

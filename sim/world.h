@@ -173,6 +173,9 @@ class World {
   /// How much of its effort limit the motor of joint `qi` used in the last step: |impulse| / (effort x timestep),
   /// from 0 to 1 (0 without motors). @throws robot::ModelError for an index out of range.
   double motorLoad(int qi) const;
+  /// The torque or force on joint qi in the last step from its motor and its feed-forward term together (N m or
+  /// N; 0 with the motors off). The motor's share is its constraint impulse over the timestep.
+  double jointEffort(int qi) const;
   /// How the motor of joint `qi` is driven now.
   MotorMode motorMode(int qi) const {
     assert(qi >= 0 && qi < static_cast<int>(motor_mode_.size()));
@@ -247,6 +250,7 @@ class World {
   // feed-forward torques: the model's dynamics, the joint state and the torques, per step (none: off)
   std::unique_ptr<robot::DynamicsData> ff_;
   Eigen::VectorXd ff_q_, ff_qd_, ff_qdd_ref_, ff_effort_;
+  Eigen::VectorXd ff_applied_;  // the feed-forward torque of the last step, per joint (q order)
   void applyFeedForward();
   double time_ = 0.0;
 };

@@ -115,3 +115,22 @@ TEST_CASE("an inertia handed to Bullet in a wrongly rotated frame fails the dyna
                                        }),
                         "link2");
 }
+
+TEST_CASE("joints.csv logs the effort each joint got, a held prismatic joint carrying the weight below it",
+          "[scenes][dynamics][log]") {
+  const scenes::SceneDef scene = scenes::loadSceneString(
+      scene_test::withRobot("cases:\n  - {name: hold, set: [0.3, 0.5, 0.1], steps: 48, log_every: 24}\n"), "s.yaml",
+      ".");
+  const robot::Model model = robot::toyArmModel();
+  scenes::PoseLog log;
+  scenes::runScene(scene, model, log);
+  const std::string& csv = log.jointsCsv();
+  CHECK(csv.rfind("scene,case,step,time,joint,position,velocity,target,effort\n", 0) == 0);
+  // the last row of joint3 (prismatic along -z): it holds link3 and the end effector, 1.9 kg, against gravity
+  const std::size_t joint3 = csv.find(",hold,48,0.2,joint3,");
+  REQUIRE(joint3 != std::string::npos);
+  const std::string line = csv.substr(joint3, csv.find('\n', joint3) - joint3);
+  const double effort = std::stod(line.substr(line.rfind(',') + 1));
+  CHECK(effort == Approx(-1.9 * 9.81).epsilon(1e-6));
+  CHECK(csv.find(",hold,0,0,joint1,0.3,0,0.3,\n") != std::string::npos);  // no effort before the first step
+}
