@@ -12,6 +12,7 @@
 #include <string>
 
 #include "../robot/model_samples.h"
+#include "mimic_gripper.h"
 #include "robot/jacobian.h"
 #include "robot/urdf_loader.h"
 
@@ -172,19 +173,5 @@ TEST_CASE("forward kinematics and jacobians of quarter-turn joint origins with n
 
 TEST_CASE("forward kinematics and jacobians of mimic joints match KDL on the expanded q at 1000 configurations",
           "[kdl][kinematics][jacobian][mimic]") {
-  // a two-finger gripper on a wrist: the right finger mimics the left (-1, +0.01), a tip mimics the right (2, 0.1)
-  checkUrdf("mimic_gripper", R"(<robot name="mimic_gripper">
-  <link name="base"/><link name="arm"/><link name="left"/><link name="right"/><link name="tip"/>
-  <joint name="shoulder" type="revolute"><parent link="base"/><child link="arm"/><origin xyz="0 0 0.5" rpy="0.1 0.2 0"/>
-    <axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="10" velocity="2"/></joint>
-  <joint name="left_slide" type="prismatic"><parent link="arm"/><child link="left"/><origin xyz="0.3 0.05 0"/>
-    <axis xyz="0 1 0"/><limit lower="0" upper="0.04" effort="10" velocity="0.2"/></joint>
-  <joint name="right_slide" type="prismatic"><parent link="arm"/><child link="right"/><origin xyz="0.3 -0.05 0"/>
-    <axis xyz="0 1 0"/><limit lower="-0.04" upper="0.01" effort="10" velocity="0.2"/>
-    <mimic joint="left_slide" multiplier="-1" offset="0.01"/></joint>
-  <joint name="tip_turn" type="revolute"><parent link="right"/><child link="tip"/><origin xyz="0.05 0 0" rpy="0 0.3 0"/>
-    <axis xyz="1 0 0"/><limit lower="-3" upper="3" effort="10" velocity="2"/>
-    <mimic joint="right_slide" multiplier="2" offset="0.1"/></joint>
-</robot>
-)");
+  checkUrdf("mimic_gripper", test_models::kMimicGripperUrdf);
 }
