@@ -18,6 +18,7 @@ add_library(robosandbox_robot STATIC
   urdf_scan.cpp
   resource_path.cpp
   collision_visuals.cpp
+  lowest_point.cpp
   rotation.cpp
   kinematic_chain.cpp
   jacobian.cpp

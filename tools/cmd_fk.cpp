@@ -1,11 +1,14 @@
 // robosandbox fk [--robot toy_arm|FILE.urdf] --qpos A,B,C [--json]
 // robosandbox fk --symbolic [--link NAME] [--latex] [--qpos A,B,C] [--robot ...] [--json]
+#include <cmath>
 #include <iostream>
 #include <memory>
 
 #include "robot/kinematics.h"
+#include "robot/lowest_point.h"
 #include "robot/symbolic_fk.h"
 #include "tools/cli_values.h"
+#include "tools/render_module_loader.h"
 #include "tools/commands.h"
 #include "tools/number_text.h"
 #include "tools/pose_output.h"
@@ -102,14 +105,25 @@ CommandAction addFkCommand(CLI::App& app) {
   cmd->add_option("--link", o->link, "With --symbolic: the link (default end_effector, else the deepest link)")
       ->needs(symbolic);
   cmd->add_flag("--latex", o->latex, "With --symbolic: print LaTeX")->needs(symbolic);
-  cmd->add_option("--base", o->base, "The root link in the world: X,Y,Z[,ROLL,PITCH,YAW] (m, rad; default origin)");
+  cmd->add_option("--base", o->base,
+                  "The root link in the world: X,Y,Z[,ROLL,PITCH,YAW] (m, rad; default origin), or auto: lifted so "
+                  "that the robot's lowest visual point at q touches z = 0");
   return [o] {
-    const BaseSpec base = parseBase(o->base, false);
+    BaseSpec base = parseBase(o->base, true);
     const robot::Model model = loadRobot(o->robot);
     if (o->symbolic) return runSymbolic(model, o->link, o->qpos, o->latex, o->json);
     const Eigen::VectorXd q = parseQpos(o->qpos, model);
     model.checkConfiguration(q);
     std::vector<robot::Pose> X_WL = robot::computeLinkPoses(model, q);
+    if (base.automatic) {
+      const sim::MeshVertexReader read = moduleMeshReader();
+      const double lowest = robot::lowestVisualZ(model, X_WL, read);
+      if (std::isfinite(lowest))
+        base.X_WR.p.z() -= lowest;
+      else
+        std::cerr << "warning: --base auto: " << model.name() << " has no visual geometry to stand on; the root "
+                  << "stays at the origin\n";
+    }
     placeAtBase(base.X_WR, X_WL);
     if (o->json) {
       std::cout << posesJson(model, q, X_WL).dump(2) << "\n";

@@ -269,7 +269,16 @@ TEST_CASE("fk --base places the root link in the world and moves every link with
     CHECK(double(b[i]["position"][1]) == Approx(2 + x).margin(1e-12));
     CHECK(double(b[i]["position"][2]) == Approx(3 + z).margin(1e-12));
   }
-  const auto bad = runCli({"fk", "--qpos", "0,0,0", "--base", "auto"});
-  CHECK(bad.exit_code == 2);
-  CHECK_THAT(bad.err, Contains("--base: 'auto' is only for render"));
+}
+
+TEST_CASE("fk --base auto lifts the root so that the lowest visual point at q touches z = 0", "[tools][fk]") {
+  // the 7-DoF arm folded down: part of it would be under the ground with the root at the origin
+  const auto j = runJson({"fk", "--robot", kAssets + "/seven_dof_arm.urdf", "--qpos", "0,1.5,0,-0.5,0,0.5,0",
+                          "--base", "auto", "--json"});
+  const auto k = runJson({"fk", "--robot", kAssets + "/seven_dof_arm.urdf", "--qpos", "0,1.5,0,-0.5,0,0.5,0",
+                          "--json"});
+  const double lift = j["links"][0]["position"][2].get<double>() - k["links"][0]["position"][2].get<double>();
+  CHECK(lift >= 0.0);
+  const auto toy = runJson({"fk", "--qpos", "0,0,0", "--base", "auto", "--json"});
+  CHECK(toy["links"][0]["position"][2].get<double>() == Approx(0.0).margin(1e-12));  // its base box stands on z = 0
 }
