@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -88,12 +89,31 @@ double summaryNumber(const nlohmann::json& summary, const std::string& key) {
   return it != summary.end() && it->is_number() ? it->get<double>() : 0.0;
 }
 
-int checkedCases(const nlohmann::json& summary) {
-  int n = 0;
+namespace {
+
+// calls f on every case object of a summary
+template <typename F>
+void forEachCase(const nlohmann::json& summary, F f) {
   if (summary.is_object() && summary.contains("cases") && summary["cases"].is_array())
     for (const nlohmann::json& c : summary["cases"])
-      if (c.is_object() && c.value("checked", false)) ++n;
+      if (c.is_object()) f(c);
+}
+
+}  // namespace
+
+int checkedCases(const nlohmann::json& summary) {
+  int n = 0;
+  forEachCase(summary, [&](const nlohmann::json& c) { n += c.value("checked", false); });
   return n;
+}
+
+double largestDynamicsError(const nlohmann::json& summary) {
+  double largest = -1;
+  forEachCase(summary, [&](const nlohmann::json& c) {
+    if (c.contains("dynamics_error") && c["dynamics_error"].is_number())
+      largest = std::max(largest, c["dynamics_error"].get<double>());
+  });
+  return largest;
 }
 
 }  // namespace scenes

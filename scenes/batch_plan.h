@@ -41,4 +41,7 @@ double summaryNumber(const nlohmann::json& summary, const std::string& key);
 /// The cases a summary says were compared with the analytic model.
 int checkedCases(const nlohmann::json& summary);
 
+/// The largest dynamics_error of a summary's passive cases, -1 when it holds none.
+double largestDynamicsError(const nlohmann::json& summary);
+
 }  // namespace scenes

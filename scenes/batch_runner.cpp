@@ -246,10 +246,7 @@ class Batch {
     r.rotation_error = summaryNumber(summary, "rotation_error_rad");
     r.tolerance = sharedTolerance(p.scene);
     r.links_checked = checkedCases(summary) * loggedLinkCount(p);
-    if (summary.contains("cases") && summary["cases"].is_array())
-      for (const nlohmann::json& c : summary["cases"])
-        if (c.is_object() && c.contains("dynamics_error") && c["dynamics_error"].is_number())
-          r.dynamics_error = std::max(r.dynamics_error, c["dynamics_error"].get<double>());
+    r.dynamics_error = largestDynamicsError(summary);
   }
 
   void writeOutput(const std::string& path, const std::string& text, SceneReport& r) {

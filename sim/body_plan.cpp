@@ -1,7 +1,6 @@
 #include "sim/body_plan.h"
 
 #include <Eigen/Eigenvalues>
-#include <optional>
 
 namespace sim {
 namespace {
@@ -10,10 +9,11 @@ namespace {
 void combineMass(const robot::Model& model, const MultibodyPlan& plan, int body, double& mass,
                  Eigen::Vector3d& com_B, Eigen::Matrix3d& I_B, int override_link,
                  const robot::Inertial* override_inertial) {
-  const auto inertialOf = [&](std::size_t li) -> const std::optional<robot::Inertial>& {
-    static thread_local std::optional<robot::Inertial> replaced;
-    if (override_inertial && static_cast<int>(li) == override_link) return replaced = *override_inertial;
-    return model.links()[li].inertial;
+  // the link's inertial, or the override in its place; null for a massless link
+  const auto inertialOf = [&](std::size_t li) -> const robot::Inertial* {
+    if (override_inertial && static_cast<int>(li) == override_link) return override_inertial;
+    const auto& in = model.links()[li].inertial;
+    return in ? &*in : nullptr;
   };
   mass = 0.0;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();

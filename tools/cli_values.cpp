@@ -78,19 +78,17 @@ std::vector<std::string> checkJointValues(const robot::Model& model, const Eigen
   return notes;
 }
 
-BaseSpec parseBase(const std::string& text, bool allow_auto) {
+BaseSpec parseBase(const std::string& text) {
   BaseSpec b;
   if (text.empty()) return b;
   if (text == "auto") {
-    if (!allow_auto)
-      throw UsageError("--base: 'auto' is only for render and sim; expected X,Y,Z or X,Y,Z,ROLL,PITCH,YAW");
     b.automatic = true;
     return b;
   }
   const Eigen::VectorXd v = parseValueList(text, "--base");
   if (v.size() != 3 && v.size() != 6)
-    throw UsageError(std::string("--base: expected X,Y,Z or X,Y,Z,ROLL,PITCH,YAW") + (allow_auto ? " or auto" : "") +
-                     ", got " + std::to_string(v.size()) + " values");
+    throw UsageError("--base: expected X,Y,Z or X,Y,Z,ROLL,PITCH,YAW or auto, got " + std::to_string(v.size()) +
+                     " values");
   const Eigen::Vector3d rpy = v.size() == 6 ? Eigen::Vector3d(v.tail<3>()) : Eigen::Vector3d::Zero();
   b.X_WR = robot::Pose::fromRpy(rpy, v.head<3>());
   return b;

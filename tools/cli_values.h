@@ -36,10 +36,10 @@ struct BaseSpec {
   robot::Pose X_WR;        ///< the root link in the world (metres; roll, pitch, yaw in rad about fixed x, y, z)
   bool automatic = false;  ///< "auto": lifted so that the robot's lowest visual point touches the ground
 };
-/// Parses --base: "" (the origin), "X,Y,Z", "X,Y,Z,ROLL,PITCH,YAW" (see parseValue) or, when `allow_auto`, "auto"
-/// (the command then lifts the robot onto the ground).
+/// Parses --base: "" (the origin), "X,Y,Z", "X,Y,Z,ROLL,PITCH,YAW" (see parseValue) or "auto" (the command then
+/// lifts the robot onto the ground).
 /// @throws UsageError "--base: expected ..., got N values".
-BaseSpec parseBase(const std::string& text, bool allow_auto);
+BaseSpec parseBase(const std::string& text);
 /// Every pose of X_RL (link frames relative to the root placed at the origin) moved to the root at X_WR.
 void placeAtBase(const robot::Pose& X_WR, std::vector<robot::Pose>& X_RL);
 

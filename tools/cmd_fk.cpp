@@ -109,7 +109,7 @@ CommandAction addFkCommand(CLI::App& app) {
                   "The root link in the world: X,Y,Z[,ROLL,PITCH,YAW] (m, rad; default origin), or auto: lifted so "
                   "that the robot's lowest visual point at q touches z = 0");
   return [o] {
-    BaseSpec base = parseBase(o->base, true);
+    BaseSpec base = parseBase(o->base);
     const robot::Model model = loadRobot(o->robot);
     if (o->symbolic) return runSymbolic(model, o->link, o->qpos, o->latex, o->json);
     const Eigen::VectorXd q = parseQpos(o->qpos, model);

@@ -105,7 +105,7 @@ CommandAction addRenderCommand(CLI::App& app) {
     if (position && look_at && (*position - *look_at).norm() < 1e-9)
       throw UsageError("--look-at: expected a point other than --camera-position, got " + o->look_at);
     if (o->out.empty()) throw UsageError("--out: expected a file name");
-    const BaseSpec base = parseBase(o->base, true);
+    const BaseSpec base = parseBase(o->base);
     const bool ground = o->ground != "none";
     const double ground_height = ground ? parseValue(o->ground, "--ground") : 0.0;
     if (!std::isfinite(ground_height) || std::abs(ground_height) > 1e6)

@@ -181,7 +181,7 @@ CommandAction addSimCommand(CLI::App& app) {
       ->check(positiveNumber());
   cmd->add_flag("--json", o->json, "Print JSON");
   return [o] {
-    const BaseSpec base = parseBase(o->base, true);
+    const BaseSpec base = parseBase(o->base);
     const robot::Model model = loadRobot(o->robot);
     const Eigen::VectorXd q = parseQpos(o->qpos, model);
     model.checkConfiguration(q);
