@@ -70,6 +70,7 @@ EarlierRun findEarlierRun(const std::string& folder, const SceneDef& scene, cons
   if (j.is_null() || j.value("inputs", "") != inputs || j.value("passed", false) != true) return run;
   if (!fileExists(folder + "/poses.csv") || !fileExists(folder + "/poses.jsonl")) return run;
   if (scene.output.joint_states && !fileExists(folder + "/joints.csv")) return run;
+  if (scene.output.contacts && !fileExists(folder + "/contacts.csv")) return run;
   if (images) {
     std::vector<std::string> cameras;
     for (const SceneCamera& camera : scene.cameras) cameras.push_back(camera.name);

@@ -177,8 +177,9 @@ class Batch {
       std::error_code ec;
       fs::remove(folder + "/summary.json", ec);
       if (!p->scene.output.joint_states) fs::remove(folder + "/joints.csv", ec);
+      if (!p->scene.output.contacts) fs::remove(folder + "/contacts.csv", ec);
       io::removeStaleTemporaries(folder);
-      files.emplace(folder, p->scene.output.joint_states);
+      files.emplace(folder, p->scene.output.joint_states, p->scene.output.contacts);
       PoseLog log(*files);
       RunControl control;
       control.mesh_vertices = options_.mesh_vertices;

@@ -2,11 +2,14 @@
 
 namespace scenes {
 
-LogFiles::LogFiles(const std::string& folder, bool joint_states) {
+LogFiles::LogFiles(const std::string& folder, bool joint_states, bool contacts) {
   files_[static_cast<int>(LogStream::PosesCsv)] = std::make_unique<io::AtomicFileWriter>(folder + "/poses.csv");
   files_[static_cast<int>(LogStream::PosesJsonl)] = std::make_unique<io::AtomicFileWriter>(folder + "/poses.jsonl");
   if (joint_states)
     files_[static_cast<int>(LogStream::JointsCsv)] = std::make_unique<io::AtomicFileWriter>(folder + "/joints.csv");
+  if (contacts)
+    files_[static_cast<int>(LogStream::ContactsCsv)] =
+        std::make_unique<io::AtomicFileWriter>(folder + "/contacts.csv");
 }
 
 void LogFiles::write(LogStream stream, std::string_view text) noexcept {

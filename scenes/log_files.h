@@ -15,9 +15,10 @@ namespace scenes {
 /// the run goes, commit() puts the finished files in place; dropped before commit(), it leaves nothing.
 class LogFiles : public LogSink {
  public:
-  /// Opens the temporary files in `folder` (created if missing); joints.csv only if `joint_states`.
+  /// Opens the temporary files in `folder` (created if missing); joints.csv only if `joint_states`,
+  /// contacts.csv only if `contacts`.
   /// @throws OutputError naming the file.
-  LogFiles(const std::string& folder, bool joint_states);
+  LogFiles(const std::string& folder, bool joint_states, bool contacts = false);
 
   /// Appends a chunk; after a failed write it keeps the first error and drops the rest.
   void write(LogStream stream, std::string_view text) noexcept override;
@@ -30,7 +31,7 @@ class LogFiles : public LogSink {
   std::vector<std::string> commit();
 
  private:
-  std::unique_ptr<io::AtomicFileWriter> files_[3];  // by LogStream; joints.csv may be null
+  std::unique_ptr<io::AtomicFileWriter> files_[kLogStreams];  // by LogStream; joints and contacts may be null
   std::string error_;
 };
 

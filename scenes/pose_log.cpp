@@ -13,6 +13,8 @@ const char* const kPoseLogCsvHeader =
     "scene,case,step,time,link,x,y,z,qw,qx,qy,qz,fk_x,fk_y,fk_z,fk_qw,fk_qx,fk_qy,fk_qz,position_error_m,"
     "rotation_error_rad\n";
 const char* const kJointLogCsvHeader = "scene,case,step,time,joint,position,velocity,target,effort\n";
+const char* const kContactLogCsvHeader =
+    "scene,case,step,time,a,b,x,y,z,nx,ny,nz,normal_force,friction_force\n";
 
 void appendNumber(std::string& out, double v) {
   NumberText t;
@@ -150,7 +152,11 @@ std::size_t rowBound(std::size_t name_chars) { return 6 * name_chars + 24 * size
 
 }  // namespace
 
-PoseLog::PoseLog() : poses_csv_(kPoseLogCsvHeader), joints_csv_(kJointLogCsvHeader), row_(rowBound(64)) {}
+PoseLog::PoseLog()
+    : poses_csv_(kPoseLogCsvHeader),
+      joints_csv_(kJointLogCsvHeader),
+      contacts_csv_(kContactLogCsvHeader),
+      row_(rowBound(64)) {}
 
 namespace {
 
@@ -159,7 +165,7 @@ namespace {
 enum class SpareState : unsigned char { NotMade, Alive, Gone };
 thread_local SpareState t_spare_state = SpareState::NotMade;
 struct SpareBuffers {
-  std::string text[3];
+  std::string text[kLogStreams];
   SpareBuffers() { t_spare_state = SpareState::Alive; }
   ~SpareBuffers() { t_spare_state = SpareState::Gone; }
   SpareBuffers(const SpareBuffers&) = delete;
@@ -173,8 +179,8 @@ PoseLog::PoseLog(LogSink& sink, std::size_t chunk_bytes) : PoseLog() {
   sink_ = &sink;
   chunk_bytes_ = chunk_bytes;
   // room for a chunk and the row that passes it, so the buffers never grow
-  std::string* buffers[3] = {&poses_csv_, &poses_jsonl_, &joints_csv_};
-  for (int i = 0; i < 3; ++i) {
+  std::string* buffers[kLogStreams] = {&poses_csv_, &poses_jsonl_, &joints_csv_, &contacts_csv_};
+  for (int i = 0; i < kLogStreams; ++i) {
     std::string& spare = t_spares.text[i];
     if (spare.capacity() >= chunk_bytes + 4096) {
       spare.assign(*buffers[i]);  // the header, if any
@@ -188,8 +194,8 @@ PoseLog::PoseLog(LogSink& sink, std::size_t chunk_bytes) : PoseLog() {
 PoseLog::~PoseLog() {
   // an in-memory log's buffers are as large as the whole log: not kept
   if (!sink_ || t_spare_state != SpareState::Alive) return;
-  std::string* buffers[3] = {&poses_csv_, &poses_jsonl_, &joints_csv_};
-  for (int i = 0; i < 3; ++i)
+  std::string* buffers[kLogStreams] = {&poses_csv_, &poses_jsonl_, &joints_csv_, &contacts_csv_};
+  for (int i = 0; i < kLogStreams; ++i)
     if (buffers[i]->capacity() > t_spares.text[i].capacity()) t_spares.text[i].swap(*buffers[i]);
 }
 
@@ -197,6 +203,7 @@ PoseLog::PoseLog(PoseLog&& o) noexcept
     : poses_csv_(std::move(o.poses_csv_)),
       poses_jsonl_(std::move(o.poses_jsonl_)),
       joints_csv_(std::move(o.joints_csv_)),
+      contacts_csv_(std::move(o.contacts_csv_)),
       row_(std::move(o.row_)),
       last_time_(o.last_time_),
       last_step_(o.last_step_),
@@ -207,7 +214,8 @@ PoseLog::PoseLog(PoseLog&& o) noexcept
 
 void PoseLog::spill(std::size_t threshold) {
   for (auto [stream, text] : {std::pair{LogStream::PosesCsv, &poses_csv_}, std::pair{LogStream::PosesJsonl, &poses_jsonl_},
-                              std::pair{LogStream::JointsCsv, &joints_csv_}})
+                              std::pair{LogStream::JointsCsv, &joints_csv_},
+                              std::pair{LogStream::ContactsCsv, &contacts_csv_}})
     if (text->size() >= threshold) {
       sink_->write(stream, *text);
       text->clear();
@@ -329,6 +337,35 @@ void PoseLog::addJoint(const std::string& scene, const std::string& case_name, l
   }
   *p++ = '\n';
   joints_csv_.append(row, p);
+  if (sink_) spill(chunk_bytes_);
+}
+
+void PoseLog::addContact(const std::string& scene, const std::string& case_name, long step, double time,
+                         const std::string& a, const std::string& b, const Eigen::Vector3d& p_W,
+                         const Eigen::Vector3d& n_W, double normal_force, double friction_force) {
+  setStepText(step, time);
+  const double values[8] = {p_W.x(), p_W.y(), p_W.z(), n_W.x(), n_W.y(), n_W.z(), normal_force, friction_force};
+  char* p = rowSpace(scene.size() + case_name.size() + a.size() + b.size());
+  char* const row = p;
+  p = putCsvField(p, scene);
+  *p++ = ',';
+  p = putCsvField(p, case_name);
+  *p++ = ',';
+  p = put(p, last_step_text_);
+  *p++ = ',';
+  p = put(p, last_time_text_);
+  *p++ = ',';
+  p = putCsvField(p, a);
+  *p++ = ',';
+  p = putCsvField(p, b);
+  for (const double v : values) {
+    NumberText t;
+    t.set(v);
+    *p++ = ',';
+    p = put(p, t);
+  }
+  *p++ = '\n';
+  contacts_csv_.append(row, p);
   if (sink_) spill(chunk_bytes_);
 }
 

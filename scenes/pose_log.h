@@ -16,6 +16,8 @@ namespace scenes {
 extern const char* const kPoseLogCsvHeader;
 /// The CSV header of the joint state log.
 extern const char* const kJointLogCsvHeader;
+/// The CSV header of the contact log.
+extern const char* const kContactLogCsvHeader;
 
 /// One logged link pose: where the simulation has it and where the analytic model puts it.
 struct PoseRecord {
@@ -39,7 +41,9 @@ struct NumberText {
 };
 
 /// The three texts of a pose log.
-enum class LogStream { PosesCsv, PosesJsonl, JointsCsv };
+enum class LogStream { PosesCsv, PosesJsonl, JointsCsv, ContactsCsv };
+/// How many LogStreams there are.
+constexpr int kLogStreams = 4;
 
 /// Receives a PoseLog's text in chunks, in order within each stream, as its buffers fill. Called from the step
 /// loop, so it must not throw: a sink keeps its first error for its owner to report after the run.
@@ -80,12 +84,19 @@ class PoseLog {
   /// the effort applied in the step before (N m or N: motor and feed-forward; NaN: none).
   void addJoint(const std::string& scene, const std::string& case_name, long step, double time,
                 const std::string& joint, double position, double velocity, double target, double effort);
+  /// Appends one contact point: the two sides as poses.csv names them (a link, `body/NAME` or `ground`), the
+  /// point and the unit normal from b towards a in the world frame (m), the normal and friction forces (N).
+  void addContact(const std::string& scene, const std::string& case_name, long step, double time,
+                  const std::string& a, const std::string& b, const Eigen::Vector3d& p_W, const Eigen::Vector3d& n_W,
+                  double normal_force, double friction_force);
   /// The link pose log as CSV, header included.
   const std::string& posesCsv() const { return poses_csv_; }
   /// The link pose log as JSON Lines.
   const std::string& posesJsonl() const { return poses_jsonl_; }
   /// The joint state log as CSV, header included.
   const std::string& jointsCsv() const { return joints_csv_; }
+  /// The contact log as CSV, header included.
+  const std::string& contactsCsv() const { return contacts_csv_; }
 
  private:
   // hands every buffer holding at least `threshold` bytes to the sink
@@ -94,7 +105,7 @@ class PoseLog {
   void setStepText(long step, double time);
   // room for one row whose names have `name_chars` characters in all
   char* rowSpace(std::size_t name_chars);
-  std::string poses_csv_, poses_jsonl_, joints_csv_;
+  std::string poses_csv_, poses_jsonl_, joints_csv_, contacts_csv_;
   std::vector<char> row_;  // a row as it is put together
   // the time and step of the last row, which the other links of its step share
   double last_time_ = -1.0;

@@ -104,6 +104,7 @@ struct SceneCamera {
 struct OutputDef {
   std::vector<std::string> links;  ///< links logged (empty: every link of the model)
   bool joint_states = true;        ///< joint positions and velocities in their own file
+  bool contacts = false;           ///< every contact point of every logged step in contacts.csv
   bool analytic = true;            ///< the analytic pose and the deviation beside each simulated one
   bool images = true;              ///< snapshots, when a renderer is available and the cases ask for them
   bool print_poses = false;        ///< print each case's final poses as Fig. 2 does

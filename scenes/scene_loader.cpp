@@ -179,7 +179,7 @@ void readWorld(const Mapping& top, SceneDef& scene) {
 void readOutput(const Mapping& top, SceneDef& scene) {
   const std::optional<Field> output = top.get("output");
   if (!output || output->isNull()) return;
-  const Mapping m(*output, "output", {"links", "joint_states", "analytic", "images", "print_poses"});
+  const Mapping m(*output, "output", {"links", "joint_states", "contacts", "analytic", "images", "print_poses"});
   OutputDef& o = scene.output;
   if (const auto f = m.get("links")) {
     std::set<std::string> seen;
@@ -191,6 +191,7 @@ void readOutput(const Mapping& top, SceneDef& scene) {
     }
   }
   if (const auto f = m.get("joint_states")) o.joint_states = yaml_fields::readBool(*f);
+  if (const auto f = m.get("contacts")) o.contacts = yaml_fields::readBool(*f);
   if (const auto f = m.get("analytic")) o.analytic = yaml_fields::readBool(*f);
   if (const auto f = m.get("images")) o.images = yaml_fields::readBool(*f);
   if (const auto f = m.get("print_poses")) o.print_poses = yaml_fields::readBool(*f);

@@ -222,6 +222,7 @@ class CaseRun {
       if (body_names_[bi].empty()) body_names_[bi] = "body/" + world.rigidBodies()[bi].name;
       log_.addPose({&scene_.name, &c_.name, step, time, &body_names_[bi], &X_WB[bi], nullptr, 0, 0});
     }
+    if (scene_.output.contacts) logContacts(world, step, time);
     if (!scene_.output.joint_states) return;
     for (int qi = 0; qi < model_.dof(); ++qi) {
       const double target = c_.mode == CaseMode::Passive ? std::numeric_limits<double>::quiet_NaN()
@@ -232,6 +233,23 @@ class CaseRun {
       log_.addJoint(scene_.name, c_.name, step, time, model_.joints()[model_.movableJoints()[qi]].name,
                     state_.q[qi], state_.qdot[qi], target, effort);
     }
+  }
+
+  // every contact point of the last step, its sides named as in poses.csv
+  void logContacts(const sim::World& world, long step, double time) {
+    static const std::string kGround = "ground";
+    world.readContacts(contacts_);
+    const auto name = [&](const sim::ContactSide& s) -> const std::string& {
+      switch (s.kind) {
+        case sim::ContactSide::Kind::Link: return model_.links()[s.index].name;
+        case sim::ContactSide::Kind::Body: return body_names_[s.index];
+        case sim::ContactSide::Kind::Ground: break;
+      }
+      return kGround;
+    };
+    for (const sim::ContactPoint& k : contacts_)
+      log_.addContact(scene_.name, c_.name, step, time, name(k.a), name(k.b), k.p_W, k.n_W, k.normal_force,
+                      k.friction_force);
   }
 
   // the final poses against the analytic model at the target (a velocity case: at the simulated values of the
@@ -268,6 +286,7 @@ class CaseRun {
   const ClosedFormCheck& closed_form_;
   CaseState state_;
   std::vector<std::string> body_names_;
+  std::vector<sim::ContactPoint> contacts_;  // the contacts of a logged step
 };
 
 }  // namespace

@@ -7,6 +7,7 @@ add_library(robosandbox_sim STATIC
   rigid_bodies.cpp
   convex_hull.cpp
   dynamics_check.cpp
+  contacts.cpp
 )
 add_library(robosandbox::sim ALIAS robosandbox_sim)
 target_link_libraries(robosandbox_sim PUBLIC robosandbox::robot PkgConfig::BULLET)

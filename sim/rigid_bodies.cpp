@@ -35,6 +35,7 @@ void World::addGround() {
   bt_->ground = std::make_unique<btCollisionObject>();
   bt_->ground->setCollisionShape(bt_->ground_shape.get());
   bt_->ground->setFriction(config_.ground.friction);
+  bt_->ground->setUserIndex(kGroundUserIndex);
   // a floating-base robot stands on the ground; a fixed one passes through it
   const int mask = config_.fixed_base ? kFreeGroup : kFreeGroup | kRobotGroup;
   bt_->world.addCollisionObject(bt_->ground.get(), kStaticGroup, mask);
@@ -54,6 +55,7 @@ int World::addRigidBody(const RigidBodyDef& def) {
   body->setLinearVelocity(toBt(def.v_WB));
   body->setAngularVelocity(toBt(def.w_WB));
   body->setActivationState(DISABLE_DEACTIVATION);
+  body->setUserIndex(rigidBodyUserIndex(static_cast<int>(body_defs_.size())));
   bt_->world.addRigidBody(body.get(), kFreeGroup, btBroadphaseProxy::AllFilter);
   bt_->body_shapes.push_back(std::move(shape));
   bt_->rigid_bodies.push_back(std::move(body));

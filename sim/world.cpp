@@ -109,6 +109,7 @@ World::World(const robot::Model& model, const WorldConfig& config)
   mb.forwardKinematics(bt_->scratch_rot, bt_->scratch_pos);
   for (int bi = 0; bi <= n_links; ++bi) {
     auto compound = std::make_unique<btCompoundShape>();
+    std::vector<int> child_links;  // the link of each child shape, for naming contacts
     for (size_t li = 0; li < plan_.links.size(); ++li) {
       if (plan_.links[li].body != bi) continue;
       const std::vector<robot::Shape>& collisions = model_.links()[li].collisions;
@@ -129,6 +130,7 @@ World::World(const robot::Model& model, const WorldConfig& config)
           ++collision_shapes_.primitives;
         }
         compound->addChildShape(toBt(plan_.links[li].X_CL * s.X_LG), shape.get());
+        child_links.push_back(static_cast<int>(li));
         bt_->shapes.push_back(std::move(shape));
       }
     }
@@ -136,9 +138,11 @@ World::World(const robot::Model& model, const WorldConfig& config)
     if (placeholder) {
       auto dot = std::make_unique<btSphereShape>(1e-3);
       compound->addChildShape(btTransform::getIdentity(), dot.get());
+      child_links.push_back(plan_.bodies[bi].lead_link);
       bt_->shapes.push_back(std::move(dot));
     }
     auto col = std::make_unique<btMultiBodyLinkCollider>(&mb, bi - 1);
+    col->setUserIndex(bi);  // names the collider in contacts (world_bullet.h)
     col->setCollisionShape(compound.get());
     bt_->shapes.push_back(std::move(compound));
     const btTransform X = bi == 0 ? mb.getBaseWorldTransform() : mb.getLink(bi - 1).m_cachedWorldTransform;
@@ -155,6 +159,7 @@ World::World(const robot::Model& model, const WorldConfig& config)
       mb.getLink(bi - 1).m_collider = col.get();
     bt_->colliders.push_back(std::move(col));
     bt_->placeholder.push_back(placeholder);
+    bt_->child_links.push_back(std::move(child_links));
   }
 
   // joint limits and motors, one each per movable joint

@@ -114,6 +114,25 @@ struct DriveResult {
   double max_error = 0;     ///< largest |q - target| at the end, rad or m
 };
 
+/// One side of a contact: a robot link, a free body or the ground plane.
+struct ContactSide {
+  enum class Kind : unsigned char { Link, Body, Ground };
+  Kind kind = Kind::Ground;
+  int index = -1;  ///< into Model::links() for a link, World::rigidBodies() for a body; -1 for the ground
+};
+
+/// One contact point of the last step, as Bullet's solver resolved it. The two sides are ordered as the pose log
+/// lists them: links first (by index), then free bodies, the ground last.
+struct ContactPoint {
+  ContactSide a, b;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< m, world frame: midway between the two surfaces' points
+  Eigen::Vector3d n_W = Eigen::Vector3d::UnitZ();  ///< unit normal, world frame, from b towards a: the
+                                                   ///< direction in which the normal force pushes a
+  double normal_force = 0.0;    ///< N, >= 0: the solver's normal impulse over the timestep
+  double friction_force = 0.0;  ///< N, >= 0: the magnitude of the friction force in the tangent plane
+  double distance = 0.0;        ///< m, separation of the surfaces (negative: they overlap)
+};
+
 /// One robot in a Bullet world (float64 Bullet). Joint values are the model's configuration vector q; a floating
 /// base's pose is state besides q (read it with basePose()).
 class World {
@@ -141,6 +160,9 @@ class World {
   /// The contact points Bullet's collision detection found in the last step, between any two colliders
   /// (robot links, free bodies, the ground), touching or within Bullet's contact margin.
   int contactPointCount() const;
+  /// Every contact point of the last step (those contactPointCount() counts), with the forces the solver applied;
+  /// `out` is cleared first and allocates only when it grows.
+  void readContacts(std::vector<ContactPoint>& out) const;
   /// Each body's mass properties as handed to Bullet (its mass and principal moments read back from the
   /// btMultiBody, its centre-of-mass frame as placed), parents first.
   std::vector<BodyInertia> bodyInertias() const;

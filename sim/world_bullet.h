@@ -22,6 +22,12 @@ constexpr int kFreeGroup = btBroadphaseProxy::DefaultFilter;
 constexpr int kStaticGroup = btBroadphaseProxy::StaticFilter;
 constexpr int kRobotGroup = 1 << 6;
 
+/// The user index of a collision object names it in contacts: a robot collider holds its body index (>= 0),
+/// the ground kGroundUserIndex, free body i rigidBodyUserIndex(i).
+constexpr int kGroundUserIndex = -1;
+/// The user index of free body i (see kGroundUserIndex).
+constexpr int rigidBodyUserIndex(int i) { return -2 - i; }
+
 /// The Bullet shape of one piece of geometry, centred in its frame (cylinders and capsules along z); null for
 /// meshes, which the simulator does not collide.
 std::unique_ptr<btCollisionShape> makeCollisionShape(const robot::Geometry& g);
@@ -45,6 +51,7 @@ struct World::Bullet {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // per body, index like plan bodies
   std::vector<bool> placeholder;  // per collider: it holds only the tiny stand-in of a body without geometry
+  std::vector<std::vector<int>> child_links;  // per collider: the model link of each child of its compound
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
   std::vector<btMultiBodyJointMotor*> motors;  // per q index
   std::vector<btMultiBodyJointMotor*> couplings;  // per MultibodyPlan::mimic_bodies: holds the mimic joint

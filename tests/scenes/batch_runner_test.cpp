@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -291,4 +292,50 @@ TEST_CASE("a stop request ends the batch and leaves no partial output", "[scenes
   CHECK(r.exitCode() == 130);
   CHECK(r.scenes[0].status == scenes::SceneStatus::Interrupted);
   CHECK(fs::is_empty(out.path));
+}
+
+TEST_CASE("output.contacts writes contacts.csv, where boxes on the ground weigh what they should within 1%",
+          "[scenes][batch][contacts]") {
+  TempDir out;
+  const std::string scene = out.write("crates.yaml",
+                                      "name: crates\nrobot:\n  urdf: toy_arm\n  base: {position: [0, 0, 5]}\n"
+                                      "world:\n  ground: {height: 0}\n"
+                                      "bodies:\n"
+                                      "  - {name: small, shape: box, size: [0.2, 0.2, 0.2], mass: 2, position: [3, 0, 0.1]}\n"
+                                      "  - {name: big, shape: box, size: [0.5, 0.5, 0.5], mass: 30, position: [-3, 0, 0.25]}\n"
+                                      "output:\n  contacts: true\n"
+                                      "cases:\n  - {name: rest, set: [0, 0, 0], steps: 240, log_every: 240}\n");
+  scenes::BatchOptions options;
+  options.out_dir = out.path + "/out";
+  const scenes::BatchReport r = scenes::runBatch({{scene, ""}}, options);
+  INFO(r.scenes[0].error);
+  REQUIRE(r.exitCode() == 0);
+  std::istringstream csv(slurp(options.out_dir + "/crates/contacts.csv"));
+  std::string line;
+  std::getline(csv, line);
+  CHECK(line == "scene,case,step,time,a,b,x,y,z,nx,ny,nz,normal_force,friction_force");
+  std::map<std::string, double> weight;  // at the last step, per body
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string v; std::getline(fields, v, ',');) f.push_back(v);
+    REQUIRE(f.size() == 14);
+    CHECK(f[0] == "crates");
+    CHECK(f[1] == "rest");
+    CHECK(f[5] == "ground");
+    CHECK(std::stod(f[11]) == Approx(1.0));  // up, out of the ground
+    if (f[2] == "240") weight[f[4]] += std::stod(f[12]);
+    ++rows;
+  }
+  CHECK(rows >= 2);
+  CHECK(weight["body/small"] == Approx(2 * 9.81).epsilon(0.01));
+  CHECK(weight["body/big"] == Approx(30 * 9.81).epsilon(0.01));
+
+  // a rerun without contacts drops the file
+  std::string text = slurp(scene);
+  text.replace(text.find("contacts: true"), 14, "contacts: false");
+  std::ofstream(scene) << text;
+  REQUIRE(scenes::runBatch({{scene, ""}}, options).exitCode() == 0);
+  CHECK_FALSE(fs::exists(options.out_dir + "/crates/contacts.csv"));
 }

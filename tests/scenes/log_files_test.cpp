@@ -26,7 +26,7 @@ std::string readText(const fs::path& path) {
 
 // collects every chunk, counting them
 struct CollectingSink : scenes::LogSink {
-  std::string text[3];
+  std::string text[scenes::kLogStreams];
   int chunks = 0;
   void write(scenes::LogStream s, std::string_view t) noexcept override {
     text[static_cast<int>(s)] += t;
