@@ -10,6 +10,7 @@ add_library(robosandbox_robot STATIC
   kinematics.cpp
   joint_inertia.cpp
   dynamics.cpp
+  floating_dynamics.cpp
   toy_arm.cpp
   builtin_robots.cpp
   urdf_writer.cpp

@@ -1,145 +1,13 @@
-// The recursive algorithms of rigid-body dynamics (Featherstone, "Rigid Body Dynamics Algorithms", 2008) in the
-// spatial conventions of robot/spatial.h: every body's quantities in its own frame, movable joints in traversal
-// order. Bodies are links welded by fixed joints (DynamicsData), so fixed joints cost nothing per call.
+// The dynamics of a fixed-base model: the public entry points of robot/dynamics.h over the recursive algorithms
+// of robot/dynamics_algorithms.h, and the model's bodies as DynamicsData holds them.
 #include "robot/dynamics.h"
 
 #include <cmath>
 #include <string>
 
+#include "robot/dynamics_algorithms.h"
+
 namespace robot {
-
-struct DynamicsAccess {
-  using Step = DynamicsData::JointStep;
-
-  static void checkSize(const Model& model, Eigen::Index size, const char* what) {
-    if (size != model.dof())
-      throw ModelError("expected " + std::to_string(model.dof()) + " " + what + ", got " + std::to_string(size));
-  }
-
-  // every body in its parent body (X_PB_) and, with `world`, in the world (X_WB_) at q
-  static void placeBodies(DynamicsData& d, const Eigen::Ref<const Eigen::VectorXd>& q, bool world = false) {
-    d.X_WB_[static_cast<std::size_t>(d.root_)] = d.X_WR;
-    for (const Step& s : d.steps_) {
-      Pose& X = d.X_PB_[static_cast<std::size_t>(s.child)];
-      const double th = s.scale * q[s.q_index] + s.offset;
-      if (s.prismatic) {
-        X.R = s.A;
-        X.p = s.p_PJ + th * s.axis_P;
-      } else {
-        X.R = s.A + std::sin(th) * s.B + (1.0 - std::cos(th)) * s.C;
-        X.p = s.p_PJ;
-      }
-      if (world) d.X_WB_[static_cast<std::size_t>(s.child)] = d.X_WB_[static_cast<std::size_t>(s.parent)] * X;
-    }
-  }
-
-  // the root's spatial acceleration that stands for gravity: the world accelerating upwards
-  static Vector6d rootAcceleration(const DynamicsData& d, bool gravity) {
-    Vector6d a = Vector6d::Zero();
-    if (gravity) a.head<3>() = -(d.X_WR.R.transpose() * d.gravity_W);
-    return a;
-  }
-
-  // the external wrenches on the links gathered on their bodies (F_body_), when they are used
-  static void gatherExternal(DynamicsData& d) {
-    for (Vector6d& F : d.F_body_) F.setZero();
-    for (std::size_t l = 0; l < d.F_ext.size(); ++l)
-      d.F_body_[static_cast<std::size_t>(d.body_of_link_[l])] += forceToParent(d.X_BL_[l], d.F_ext[l]);
-  }
-
-  // recursive Newton-Euler into `out`, the bodies already placed; qd and qdd may be the zero vector
-  static void rnea(DynamicsData& d, const Eigen::Ref<const Eigen::VectorXd>& qd,
-                   const Eigen::Ref<const Eigen::VectorXd>& qdd, bool gravity, bool external, Eigen::VectorXd& out) {
-    if (external) gatherExternal(d);
-    const auto root = static_cast<std::size_t>(d.root_);
-    d.v_[root].setZero();
-    d.a_[root] = rootAcceleration(d, gravity);
-    d.f_[root].setZero();
-    for (const Step& s : d.steps_) {
-      const auto i = static_cast<std::size_t>(s.child), p = static_cast<std::size_t>(s.parent);
-      const Pose& X = d.X_PB_[i];
-      const Vector6d vJ = s.S * (s.scale * qd[s.q_index]);
-      d.v_[i] = motionToChild(X, d.v_[p]) + vJ;
-      d.a_[i] = motionToChild(X, d.a_[p]) + s.S * (s.scale * qdd[s.q_index]) + crossMotion(d.v_[i], vJ);
-      const RigidInertia& I = d.inertia_[i];
-      d.f_[i] = I.apply(d.a_[i]) + crossForce(d.v_[i], I.apply(d.v_[i]));
-      if (external) d.f_[i] -= d.F_body_[i];
-    }
-    out.setZero();
-    for (auto it = d.steps_.rbegin(); it != d.steps_.rend(); ++it) {
-      const auto i = static_cast<std::size_t>(it->child), p = static_cast<std::size_t>(it->parent);
-      const double tau = it->dotS(d.f_[i]);
-      d.tau_joint[it->joint] = tau;
-      out[it->q_index] += it->scale * tau;
-      d.f_[p] += forceToParent(d.X_PB_[i], d.f_[i]);
-    }
-  }
-
-  // composite rigid bodies into d.M, the bodies already placed
-  static void crba(DynamicsData& d) {
-    for (std::size_t b = 0; b < d.Ic_.size(); ++b) d.Ic_[b] = d.inertia_[b];
-    for (auto it = d.steps_.rbegin(); it != d.steps_.rend(); ++it)
-      d.Ic_[static_cast<std::size_t>(it->parent)] +=
-          d.Ic_[static_cast<std::size_t>(it->child)].toParent(d.X_PB_[static_cast<std::size_t>(it->child)]);
-    d.M.setZero();
-    for (std::size_t si = 0; si < d.steps_.size(); ++si) {
-      const Step& s = d.steps_[si];
-      Vector6d F = d.Ic_[static_cast<std::size_t>(s.child)].apply(s.S);
-      d.M(s.q_index, s.q_index) += s.scale * s.scale * s.dotS(F);
-      // up the tree: the joints between this body and the root, each in its own child body's frame
-      for (int k = s.child;;) {
-        F = forceToParent(d.X_PB_[static_cast<std::size_t>(k)], F);
-        k = d.steps_[static_cast<std::size_t>(d.step_of_body_[static_cast<std::size_t>(k)])].parent;
-        const int sk = d.step_of_body_[static_cast<std::size_t>(k)];
-        if (sk < 0) break;
-        const Step& up = d.steps_[static_cast<std::size_t>(sk)];
-        const double value = s.scale * up.scale * up.dotS(F);
-        d.M(up.q_index, s.q_index) += value;
-        d.M(s.q_index, up.q_index) += value;
-      }
-    }
-  }
-
-  // the articulated-body algorithm into d.qdd (models without mimic joints: one joint per value of q)
-  static void aba(DynamicsData& d, const Eigen::Ref<const Eigen::VectorXd>& qd,
-                  const Eigen::Ref<const Eigen::VectorXd>& tau) {
-    const bool external = d.use_external;
-    if (external) gatherExternal(d);
-    const auto root = static_cast<std::size_t>(d.root_);
-    d.v_[root].setZero();
-    d.IA_[root].setZero();  // the root is welded: what it gathers is not used
-    d.pA_[root].setZero();
-    for (const Step& s : d.steps_) {
-      const auto i = static_cast<std::size_t>(s.child), p = static_cast<std::size_t>(s.parent);
-      const Vector6d vJ = s.S * qd[s.q_index];
-      d.v_[i] = motionToChild(d.X_PB_[i], d.v_[p]) + vJ;
-      d.c_bias_[i] = crossMotion(d.v_[i], vJ);
-      d.IA_[i] = d.I6_[i];
-      d.pA_[i] = crossForce(d.v_[i], d.inertia_[i].apply(d.v_[i]));
-      if (external) d.pA_[i] -= d.F_body_[i];
-    }
-    for (auto it = d.steps_.rbegin(); it != d.steps_.rend(); ++it) {
-      const Step& s = *it;
-      const auto i = static_cast<std::size_t>(s.child), p = static_cast<std::size_t>(s.parent);
-      d.U_[i] = s.timesS(d.IA_[i]);
-      d.D_[i] = s.dotS(d.U_[i]);
-      d.u_[i] = tau[s.q_index] - s.dotS(d.pA_[i]);
-      const Vector6d U_over_D = d.U_[i] / d.D_[i];
-      d.IA_[i].noalias() -= d.U_[i] * U_over_D.transpose();
-      const Vector6d pa = d.pA_[i] + d.IA_[i] * d.c_bias_[i] + U_over_D * d.u_[i];
-      d.IA_[p] += inertiaToParent(d.X_PB_[i], d.IA_[i]);
-      d.pA_[p] += forceToParent(d.X_PB_[i], pa);
-    }
-    d.a_[root] = rootAcceleration(d, true);
-    for (const Step& s : d.steps_) {
-      const auto i = static_cast<std::size_t>(s.child), p = static_cast<std::size_t>(s.parent);
-      d.a_[i] = motionToChild(d.X_PB_[i], d.a_[p]) + d.c_bias_[i];
-      const double qdd = (d.u_[i] - d.U_[i].dot(d.a_[i])) / d.D_[i];
-      d.qdd[s.q_index] = qdd;
-      d.a_[i] += s.S * qdd;
-    }
-  }
-};
 
 DynamicsData::DynamicsData(const Model& model) {
   const std::size_t links = model.links().size();
@@ -210,6 +78,9 @@ DynamicsData::DynamicsData(const Model& model) {
   tau_joint = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.joints().size()));
   M = Eigen::MatrixXd::Zero(n, n);
   llt_ = Eigen::LLT<Eigen::MatrixXd>(n);
+  M_float = Eigen::MatrixXd::Zero(n + 6, n + 6);
+  tau_float = nu_dot = rhs_float_ = Eigen::VectorXd::Zero(n + 6);
+  llt_float_ = Eigen::LLT<Eigen::MatrixXd>(n + 6);
 }
 
 const Eigen::VectorXd& inverseDynamics(const Model& model, DynamicsData& data,
@@ -227,7 +98,7 @@ const Eigen::VectorXd& inverseDynamics(const Model& model, DynamicsData& data,
 const Eigen::MatrixXd& massMatrix(const Model& model, DynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
   DynamicsAccess::checkSize(model, q.size(), "joint values");
   DynamicsAccess::placeBodies(data, q);
-  DynamicsAccess::crba(data);
+  DynamicsAccess::crba(data, data.M);
   return data.M;
 }
 
@@ -258,13 +129,13 @@ const Eigen::VectorXd& forwardDynamics(const Model& model, DynamicsData& data,
   DynamicsAccess::checkSize(model, tau.size(), "joint torques");
   DynamicsAccess::placeBodies(data, q);
   if (!data.has_mimic_) {
-    DynamicsAccess::aba(data, qd, tau);
+    DynamicsAccess::aba(data, qd, tau, data.qdd);
     return data.qdd;
   }
   // a mimic joint couples two joints of the tree: M qdd = tau - (C qd + g) in the independent values
   DynamicsAccess::rnea(data, qd, data.zero_, true, data.use_external, data.rhs_);
   data.rhs_ = tau - data.rhs_;
-  DynamicsAccess::crba(data);
+  DynamicsAccess::crba(data, data.M);
   data.llt_.compute(data.M);
   data.qdd = data.rhs_;
   data.llt_.solveInPlace(data.qdd);

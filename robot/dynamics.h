@@ -1,4 +1,5 @@
-// Rigid-body dynamics of a fixed-base model from its inertials (URDF inertial origins and full tensors): inverse
+// Rigid-body dynamics of a model from its inertials (URDF inertial origins and full tensors), here with its base
+// fixed (robot/floating_dynamics.h: with a free-floating base): inverse
 // dynamics (recursive Newton-Euler), the joint-space mass matrix (composite rigid bodies), gravity and Coriolis
 // torques, forward dynamics (articulated bodies), energies, mass and centre of mass. Mimic joints move with their
 // leaders: each contributes through its multiplier to its leader's value of q. Every call writes into a
@@ -26,7 +27,7 @@ struct BodyInertial {
 std::vector<BodyInertial> bodyInertials(const Model& model);
 
 /// Preallocated workspace and results of the dynamics functions for one model. Build it from the model it is
-/// used with. The base is fixed at X_WR.
+/// used with. The base is at X_WR: fixed there, or (robot/floating_dynamics.h) where a free base is now.
 class DynamicsData {
  public:
   /// Sizes every buffer for `model`.
@@ -44,6 +45,14 @@ class DynamicsData {
   /// added to their leaders), indexed like Model::joints() (0 for fixed joints)
   Eigen::VectorXd tau_joint;
 
+  /// floatingMassMatrix: (6 + dof) square, the root's twist first, then q's values
+  Eigen::MatrixXd M_float;
+  /// floatingInverseDynamics: the wrench [f; n] on the root at its origin in its frame (N, N m), then the joints'
+  /// torques or forces
+  Eigen::VectorXd tau_float;
+  /// floatingForwardDynamics: the root's spatial acceleration A_R (root frame: m/s^2, rad/s^2), then qdd
+  Eigen::VectorXd nu_dot;
+
   /// External wrenches [f; n] on each link at its origin, in its frame (N, N m), indexed like Model::links();
   /// inverseDynamics and forwardDynamics take them into account when `use_external` is true.
   std::vector<Vector6d> F_ext;
@@ -60,6 +69,13 @@ class DynamicsData {
   friend double potentialEnergy(const Model&, DynamicsData&, const VectorRef&);
   friend Eigen::Vector3d centreOfMass(const Model&, DynamicsData&, const VectorRef&);
   friend std::vector<BodyInertial> bodyInertials(const Model&);
+  friend const Eigen::VectorXd& floatingForwardDynamics(const Model&, DynamicsData&, const VectorRef&,
+                                                        const Vector6d&, const VectorRef&, const VectorRef&);
+  friend const Eigen::VectorXd& floatingInverseDynamics(const Model&, DynamicsData&, const VectorRef&,
+                                                        const Vector6d&, const VectorRef&, const Vector6d&,
+                                                        const VectorRef&);
+  friend double floatingKineticEnergy(const Model&, DynamicsData&, const VectorRef&, const Vector6d&,
+                                      const VectorRef&);
   // The model as bodies: links welded together by fixed joints move as one rigid body, named by its top link (the
   // root, or the child of a movable joint), with the links' inertias folded into the top link's frame. The
   // algorithms step over the movable joints only, each from its parent body's frame to its child's.
@@ -96,8 +112,8 @@ class DynamicsData {
   std::vector<RigidInertia> Ic_;
   std::vector<Matrix6d> IA_;
   std::vector<double> D_, u_;
-  Eigen::LLT<Eigen::MatrixXd> llt_;
-  Eigen::VectorXd zero_, rhs_;
+  Eigen::LLT<Eigen::MatrixXd> llt_, llt_float_;
+  Eigen::VectorXd zero_, rhs_, rhs_float_;
   int root_ = 0;
   bool has_mimic_ = false;
 };

@@ -11,6 +11,7 @@
 #include <cstdlib>
 
 #include "robot/dynamics.h"
+#include "robot/floating_dynamics.h"
 #include "robot/jacobian.h"
 #include "robot/point_reacher.h"
 #include "robot/toy_arm.h"
@@ -120,7 +121,7 @@ TEST_CASE("the position solver allocates nothing per solve", "[robot][allocation
   CHECK(miss < 1e-9);
 }
 
-TEST_CASE("inverse and forward dynamics, the mass matrix and the energies allocate nothing per call",
+TEST_CASE("inverse and forward dynamics, the mass matrices and the energies allocate nothing per call",
           "[robot][allocation][dynamics]") {
   for (const robot::Model& model :
        {robot::toyArmModel(), robot::loadUrdfFile(ROBOSANDBOX_ASSETS_DIR "/seven_dof_arm.urdf"),
@@ -138,6 +139,11 @@ TEST_CASE("inverse and forward dynamics, the mass matrix and the energies alloca
         robot::forwardDynamics(model, data, q, qd, data.tau);
         energy += robot::kineticEnergy(model, data, q, qd) + robot::potentialEnergy(model, data, q);
         energy += robot::centreOfMass(model, data, q).norm();
+        const robot::Vector6d V = robot::Vector6d::Constant(0.2);
+        robot::floatingInverseDynamics(model, data, q, V, qd, V, qd);
+        robot::floatingMassMatrix(model, data, q);
+        robot::floatingForwardDynamics(model, data, q, V, qd, data.tau);
+        energy += robot::floatingKineticEnergy(model, data, q, V, qd);
       }
     });
     CHECK(n == 0);
