@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "robot/floating_dynamics.h"
+
 namespace sim {
 namespace {
 
@@ -37,14 +39,28 @@ DynamicsCheck::DynamicsCheck(const robot::Model& model, const WorldConfig& confi
       q1_(model.dof()),
       qd1_(model.dof()),
       zero_(Eigen::VectorXd::Zero(model.dof())) {
-  if (!config.fixed_base || !model.mimicJoints().empty()) return;
+  if (!model.mimicJoints().empty()) return;
   data_ = std::make_unique<robot::DynamicsData>(model);
   data_->X_WR = config.X_WR;
   data_->gravity_W = config.gravity;
+  floating_ = !config.fixed_base;
+  const std::vector<robot::BodyInertial> bodies = robot::bodyInertials(model);
+  com_R_ = bodies.front().com;
+}
+
+void DynamicsCheck::baseVelocities(const robot::Pose& X_WR, const robot::Vector6d& V_R, Eigen::Vector3d& w_W,
+                                   Eigen::Vector3d& v_com_W) const {
+  w_W = X_WR.R * V_R.tail<3>();
+  v_com_W = X_WR.R * (V_R.head<3>() + V_R.tail<3>().cross(com_R_));
 }
 
 void DynamicsCheck::before(const World& world) {
-  if (data_) world.readJointState(q0_, qd0_);
+  if (!data_) return;
+  world.readJointState(q0_, qd0_);
+  if (floating_) {
+    X_WR0_ = world.basePose();
+    V0_ = world.baseTwist();
+  }
 }
 
 void DynamicsCheck::after(const World& world) {
@@ -53,10 +69,33 @@ void DynamicsCheck::after(const World& world) {
   const double margin = std::max(1e-6, 2.0 * dt_ * qd0_.cwiseAbs().maxCoeff());
   if (world.contactPointCount() > 0 || !insideLimits(model_, q0_, margin) || !insideLimits(model_, q1_, margin))
     return;
-  const Eigen::VectorXd& qdd = robot::forwardDynamics(model_, *data_, q0_, qd0_, zero_);
-  double worst = 0;
-  for (int i = 0; i < model_.dof(); ++i) worst = std::max(worst, std::abs((qd1_[i] - qd0_[i]) / dt_ - qdd[i]));
-  const double e = worst / std::max(1.0, qdd.cwiseAbs().maxCoeff());
+  double worst = 0, scale = 1.0;
+  if (!floating_) {
+    const Eigen::VectorXd& qdd = robot::forwardDynamics(model_, *data_, q0_, qd0_, zero_);
+    for (int i = 0; i < model_.dof(); ++i) worst = std::max(worst, std::abs((qd1_[i] - qd0_[i]) / dt_ - qdd[i]));
+    scale = std::max(scale, qdd.cwiseAbs().maxCoeff());
+  } else {
+    data_->X_WR = X_WR0_;
+    const Eigen::VectorXd& nu_dot = robot::floatingForwardDynamics(model_, *data_, q0_, V0_, qd0_, zero_);
+    const Eigen::Index n = model_.dof();
+    for (Eigen::Index i = 0; i < n; ++i)
+      worst = std::max(worst, std::abs((qd1_[i] - qd0_[i]) / dt_ - nu_dot[6 + i]));
+    scale = std::max(scale, nu_dot.tail(n).cwiseAbs().maxCoeff());
+    // the base's angular acceleration and its centre of mass's, in the world frame, from the model's A_R
+    const robot::Vector6d& V = V0_;
+    const Eigen::Matrix3d& R = X_WR0_.R;
+    const Eigen::Vector3d alpha_W = R * nu_dot.segment<3>(3);
+    const Eigen::Vector3d w_W = R * V.tail<3>(), r_W = R * com_R_;
+    const Eigen::Vector3d a_origin_W = R * (nu_dot.head<3>() + V.tail<3>().cross(V.head<3>()));
+    const Eigen::Vector3d a_com_W = a_origin_W + alpha_W.cross(r_W) + w_W.cross(w_W.cross(r_W));
+    Eigen::Vector3d w0, v0, w1, v1;
+    baseVelocities(X_WR0_, V0_, w0, v0);
+    baseVelocities(world.basePose(), world.baseTwist(), w1, v1);
+    worst = std::max(worst, ((w1 - w0) / dt_ - alpha_W).cwiseAbs().maxCoeff());
+    worst = std::max(worst, ((v1 - v0) / dt_ - a_com_W).cwiseAbs().maxCoeff());
+    scale = std::max({scale, alpha_W.cwiseAbs().maxCoeff(), a_com_W.cwiseAbs().maxCoeff()});
+  }
+  const double e = worst / scale;
   error_ = std::isnan(e) || std::isnan(error_) ? std::nan("") : std::max(error_, e);
   ++steps_;
 }

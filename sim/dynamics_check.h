@@ -18,8 +18,9 @@ namespace sim {
 /// before() ahead of each World::step and after() behind it. Allocates nothing per step.
 class DynamicsCheck {
  public:
-  /// For a fixed base without mimic joints (Bullet holds mimic joints by constraints); otherwise applies() is
-  /// false and the calls do nothing.
+  /// For a robot without mimic joints (Bullet holds mimic joints by constraints), fixed or floating (then the
+  /// base's angular acceleration and its centre of mass's acceleration are compared too, with
+  /// robot/floating_dynamics.h); otherwise applies() is false and the calls do nothing.
   DynamicsCheck(const robot::Model& model, const WorldConfig& config);
 
   /// Whether the robot is one the check compares.
@@ -31,7 +32,8 @@ class DynamicsCheck {
   void after(const World& world);
 
   /// The largest relative mismatch, |(qd[k+1] - qd[k]) / dt - qdd_model| / max(1, |qdd_model|), over the steps
-  /// compared; NaN once a step was not finite; -1 before any step was compared.
+  /// compared (for a floating base qd also holds the base's angular velocity and the velocity of its centre of
+  /// mass, in the world frame); NaN once a step was not finite; -1 before any step was compared.
   double error() const { return error_; }
   /// The steps compared.
   long steps() const { return steps_; }
@@ -44,6 +46,13 @@ class DynamicsCheck {
   double dt_;
   std::unique_ptr<robot::DynamicsData> data_;
   Eigen::VectorXd q0_, qd0_, q1_, qd1_, zero_;
+  bool floating_ = false;
+  Eigen::Vector3d com_R_ = Eigen::Vector3d::Zero();  // the root body's centre of mass in the root frame, m
+  robot::Pose X_WR0_;                                // the base at the step's start
+  robot::Vector6d V0_ = robot::Vector6d::Zero();     // its twist there
+  // the world-frame angular velocity of the base and the velocity of its centre of mass
+  void baseVelocities(const robot::Pose& X_WR, const robot::Vector6d& V_R, Eigen::Vector3d& w_W,
+                      Eigen::Vector3d& v_com_W) const;
   double error_ = -1;
   long steps_ = 0;
 };

@@ -552,6 +552,19 @@ robot::Pose World::basePose() const {
   return fromBt(bt_->colliders[0]->getWorldTransform()) * plan_.links[model_.rootLink()].X_CL;
 }
 
+robot::Vector6d World::baseTwist() const {
+  robot::Vector6d V = robot::Vector6d::Zero();
+  if (config_.fixed_base) return V;
+  const btMultiBody& mb = *bt_->body;
+  const robot::Pose X_WR = basePose();
+  // Bullet keeps the velocity of the base's centre of mass and its angular velocity, in the world frame
+  const Eigen::Vector3d w_W = fromBt(mb.getBaseOmega());
+  const Eigen::Vector3d v_W = fromBt(mb.getBaseVel()) + w_W.cross(X_WR.p - fromBt(mb.getBasePos()));
+  V.head<3>() = X_WR.R.transpose() * v_W;
+  V.tail<3>() = X_WR.R.transpose() * w_W;
+  return V;
+}
+
 Eigen::VectorXd World::jointPositions() const {
   Eigen::VectorXd q(model_.dof());
   for (int qi = 0; qi < model_.dof(); ++qi) q[qi] = bt_->body->getJointPos(plan_.body_of_q[qi] - 1);

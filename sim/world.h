@@ -9,6 +9,7 @@
 
 #include "robot/dynamics.h"
 #include "robot/model.h"
+#include "robot/spatial.h"
 #include "sim/body_plan.h"
 #include "sim/convex_hull.h"
 
@@ -225,6 +226,9 @@ class World {
 
   /// The root link's pose in the world, X_WR: the base pose (constant for a fixed base).
   robot::Pose basePose() const;
+  /// The root link's twist V_R = [v; w]: the velocity of its origin and its angular velocity, both in its own
+  /// frame (m/s, rad/s; zero for a fixed base), as robot/floating_dynamics.h takes it.
+  robot::Vector6d baseTwist() const;
   /// Reads every link frame back from Bullet, X_WL indexed like Model::links(). Allocates nothing.
   const std::vector<robot::Pose>& readLinkPoses();
   /// The current joint positions, rad or m, in q order.

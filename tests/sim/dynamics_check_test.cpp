@@ -7,6 +7,7 @@
 #include "robot/dynamics.h"
 #include "robot/toy_arm.h"
 #include "robot/urdf_loader.h"
+#include "sim/dynamics_check.h"
 #include "sim/world.h"
 
 namespace {
@@ -84,4 +85,36 @@ TEST_CASE("with feed-forward torques the 7-DoF arm holds random targets under gr
   INFO("largest hold error: " << worst_with << " with feed-forward, " << worst_without << " without");
   CHECK(worst_with <= 1e-9);
   CHECK(worst_without > 1e-8);
+}
+
+TEST_CASE("a free-floating robot tumbling in the air moves in Bullet as the model's floating dynamics say",
+          "[sim][dynamics][floating]") {
+  std::mt19937 rng(23);
+  const robot::Model model = robot::loadUrdfFile(ROBOSANDBOX_ASSETS_DIR "/seven_dof_arm.urdf");
+  sim::WorldConfig config;
+  config.joint_motors = false;
+  config.fixed_base = false;
+  config.X_WR = robot::Pose::fromRpy({0.3, -0.2, 0.5}, {0, 0, 3});
+  sim::World world(model, config);
+  Eigen::VectorXd q(model.dof()), qd(model.dof());
+  for (int i = 0; i < model.dof(); ++i) {
+    const robot::Joint& j = model.joints()[static_cast<std::size_t>(model.movableJoints()[i])];
+    q[i] = j.lower + (j.upper - j.lower) * std::uniform_real_distribution<double>(0.3, 0.7)(rng);
+    qd[i] = std::uniform_real_distribution<double>(-1.5, 1.5)(rng);
+  }
+  world.setConfiguration(q);
+  world.setJointVelocities(qd);
+  sim::DynamicsCheck check(model, config);
+  REQUIRE(check.applies());
+  for (int k = 0; k < 50; ++k) {
+    check.before(world);
+    REQUIRE(world.step() == sim::StepStatus::Ok);
+    check.after(world);
+  }
+  CHECK(check.steps() == 50);
+  INFO("largest relative mismatch " << check.error());
+  CHECK(check.error() >= 0.0);
+  CHECK(check.error() <= 1e-9);
+  CHECK(world.basePose().p.z() < 3.0);  // it falls
+  CHECK(world.baseTwist().tail<3>().norm() > 1e-3);  // and turns, as the joints swing
 }
