@@ -96,7 +96,7 @@ int runPassive(const robot::Model& model, const Eigen::VectorXd& q, sim::WorldCo
   world.setJointVelocities(qvel);
   sim::DynamicsCheck check(model, config);
   if (!check.applies())
-    throw UsageError("--passive: the dynamics check takes a fixed base without mimic joints");
+    throw UsageError("--passive: the dynamics check takes a robot without mimic joints");
   const int steps = o.steps > 0 ? o.steps : 240;
   for (int i = 0; i < steps; ++i) {
     check.before(world);
@@ -118,10 +118,16 @@ int runPassive(const robot::Model& model, const Eigen::VectorXd& q, sim::WorldCo
     return ok ? 0 : 1;
   }
   char line[320];
-  std::snprintf(line, sizeof line,
-                "Bullet's joint accelerations against the model's forward dynamics: largest relative mismatch %.3g "
-                "over %ld of %d steps (tolerance %g): %s\n",
-                check.error(), check.steps(), steps, o.dynamics_tolerance, ok ? "PASS" : "FAIL");
+  if (check.steps() == 0)
+    std::snprintf(line, sizeof line,
+                  "Bullet's joint accelerations against the model's forward dynamics: no step of %d could be compared "
+                  "(each had contact points or a joint at a limit): NOT CHECKED\n",
+                  steps);
+  else
+    std::snprintf(line, sizeof line,
+                  "Bullet's joint accelerations against the model's forward dynamics: largest relative mismatch %.3g "
+                  "over %ld of %d steps (tolerance %g): %s\n",
+                  check.error(), check.steps(), steps, o.dynamics_tolerance, ok ? "PASS" : "FAIL");
   std::cout << "Simulated " << model.name() << " passively for " << steps << " steps from qpos: "
             << robot::formatQpos(q) << ", qvel: " << robot::formatQpos(qvel) << ".\n"
             << line;

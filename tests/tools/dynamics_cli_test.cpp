@@ -93,3 +93,18 @@ TEST_CASE("sim --passive compares Bullet's joint accelerations with the model's 
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Contains("--qvel: only with --passive"));
 }
+
+TEST_CASE("sim --passive --floating-base checks a robot falling freely, and says when no step could be compared",
+          "[tools][dynamics][sim]") {
+  const auto j = runJson({"sim", "--robot", kArm, "--qpos", "0,0.3,0,-1.2,0,1,0", "--passive", "--qvel",
+                          "1,0,0,0.5,0,0,1", "--floating-base", "--base", "0,0,3", "--steps", "100", "--json"});
+  CHECK(j["passed"] == true);
+  CHECK(j["dynamics_steps"].get<long>() == 100);
+  CHECK(j["dynamics_error"].get<double>() <= 1e-9);
+  // on the ground from the first step: every step has contacts
+  const auto r = runCli({"sim", "--robot", kArm, "--qpos", "0,0.3,0,-1.2,0,1,0", "--passive", "--floating-base",
+                         "--steps", "20"});
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Contains("no step of 20 could be compared (each had contact points or a joint at a limit): "
+                             "NOT CHECKED"));
+}
