@@ -129,6 +129,10 @@ struct WorldDef {
   GroundDef ground;             ///< the ground plane (none by default)
   /// `world.feed_forward`: the motors get the model's inverse-dynamics torques added (sim::WorldConfig)
   bool feed_forward = true;
+  /// `world.drive`: false (`motors`) Bullet's joint motors; true (`computed_torque`) joint torques from the
+  /// model's inverse dynamics on a PD law (sim::WorldConfig::Drive)
+  bool computed_torque = false;
+  double drive_bandwidth = 40.0;  ///< `world.drive_bandwidth`, rad/s: the computed-torque law's frequency
 };
 
 /// A free rigid body of a scene (`bodies:`): a primitive shape of uniform density with an initial pose and

@@ -155,11 +155,19 @@ void readRobot(const Mapping& top, const std::string& base_dir, SceneDef& scene)
 void readWorld(const Mapping& top, SceneDef& scene) {
   const std::optional<Field> world = top.get("world");
   if (!world || world->isNull()) return;
-  const Mapping m(*world, "world", {"gravity", "timestep", "solver_iterations", "ground", "feed_forward"});
+  const Mapping m(*world, "world", {"gravity", "timestep", "solver_iterations", "ground", "feed_forward", "drive",
+                                       "drive_bandwidth"});
   WorldDef& w = scene.world;
   if (const auto f = m.get("gravity")) w.gravity = yaml_fields::readVector3(*f);
   if (const auto f = m.get("timestep")) w.timestep = yaml_fields::readPositive(*f);
   if (const auto f = m.get("feed_forward")) w.feed_forward = yaml_fields::readBool(*f);
+  if (const auto f = m.get("drive")) w.computed_torque = yaml_fields::readChoice(*f, {"motors", "computed_torque"}) == 1;
+  if (const auto f = m.get("drive_bandwidth")) {
+    w.drive_bandwidth = yaml_fields::readPositive(*f);
+    if (w.drive_bandwidth * w.timestep > 0.5)
+      f->fail("expected at most 0.5 / timestep = " + robot::formatNumber(0.5 / w.timestep) +
+              " rad/s, got " + robot::formatNumber(w.drive_bandwidth));
+  }
   if (const auto f = m.get("solver_iterations"))
     w.solver_iterations = static_cast<int>(yaml_fields::readInteger(*f, 1, 100000));
   if (const auto f = m.get("ground")) {

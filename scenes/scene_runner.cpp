@@ -331,6 +331,8 @@ sim::WorldConfig worldConfigOf(const SceneDef& scene, const sim::MeshVertexReade
   config.fixed_base = scene.world.fixed_base;
   config.link_friction = scene.world.link_friction;
   config.feed_forward = scene.world.feed_forward;
+  config.drive = scene.world.computed_torque ? sim::WorldConfig::Drive::ComputedTorque : sim::WorldConfig::Drive::Motors;
+  config.drive_bandwidth = scene.world.drive_bandwidth;
   config.ground.enabled = scene.world.ground.enabled;
   config.ground.height = scene.world.ground.height;
   config.ground.friction = scene.world.ground.friction;
@@ -382,7 +384,8 @@ std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, cons
   j["sim_warnings"] = outcome.sim_warnings;
   const sim::CollisionShapes& cs = outcome.collision_shapes;
   // what the motors apply besides their constraints: the model's inverse-dynamics torques, or nothing
-  j["feed_forward"] = scene.world.feed_forward && scene.world.fixed_base;
+  j["feed_forward"] = scene.world.feed_forward && scene.world.fixed_base && !scene.world.computed_torque;
+  j["drive"] = scene.world.computed_torque ? "computed_torque" : "motors";
   j["collision_shapes"] = {{"primitives", cs.primitives}, {"mesh_hulls", cs.mesh_hulls},
                            {"hull_points", cs.hull_points}, {"left_out", cs.left_out}};
   Json cases = Json::array();

@@ -8,6 +8,7 @@ add_library(robosandbox_sim STATIC
   convex_hull.cpp
   dynamics_check.cpp
   contacts.cpp
+  computed_torque.cpp
 )
 add_library(robosandbox::sim ALIAS robosandbox_sim)
 target_link_libraries(robosandbox_sim PUBLIC robosandbox::robot PkgConfig::BULLET)

@@ -35,6 +35,9 @@ void checkConfig(const WorldConfig& c) {
     throw SimError("link friction must be >= 0, got " + robot::formatNumber(c.link_friction));
   if (!(c.ground.friction >= 0.0) || !std::isfinite(c.ground.friction))
     throw SimError("ground friction must be >= 0, got " + robot::formatNumber(c.ground.friction));
+  if (!(c.drive_bandwidth > 0.0 && c.drive_bandwidth * c.timestep <= 0.5))
+    throw SimError("drive bandwidth must be in (0, 0.5 / timestep] rad/s, got " +
+                   robot::formatNumber(c.drive_bandwidth));
 }
 
 // the largest force or torque of a joint's motor, N or N m
@@ -57,6 +60,9 @@ std::unique_ptr<btCollisionShape> makeCollisionShape(const robot::Geometry& g) {
 World::World(const robot::Model& model, const WorldConfig& config)
     : model_(model), config_(config), bt_(std::make_unique<Bullet>()) {
   checkConfig(config_);
+  computed_torque_ = config_.drive == WorldConfig::Drive::ComputedTorque && config_.joint_motors;
+  if (computed_torque_ && (!config_.fixed_base || !model_.mimicJoints().empty()))
+    throw SimError("the computed-torque drive takes a fixed base without mimic joints");
   if (config_.inertial_override.link >= static_cast<int>(model_.links().size()))
     throw SimError("inertial_override.link: expected -1 or a link index below " +
                    std::to_string(model_.links().size()) + ", got " + std::to_string(config_.inertial_override.link));
@@ -172,7 +178,7 @@ World::World(const robot::Model& model, const WorldConfig& config)
       world.addMultiBodyConstraint(limit.get());
       bt_->constraints.push_back(std::move(limit));
     }
-    if (!config_.joint_motors) continue;
+    if (!config_.joint_motors || computed_torque_) continue;
     const double effort = effortOf(j, config_);
     auto motor = std::make_unique<btMultiBodyJointMotor>(&mb, link, 0.0, effort * config_.timestep);
     motor->setPositionTarget(0.0, config_.motor_kp);
@@ -197,12 +203,12 @@ World::World(const robot::Model& model, const WorldConfig& config)
   motor_mode_.assign(model_.dof(), MotorMode::Position);
   brake_accel_ = Eigen::VectorXd::Zero(model_.dof());
   planBraking(targets_);
-  if (config_.feed_forward && config_.joint_motors && config_.fixed_base && model_.dof() > 0) {
+  if ((config_.feed_forward || computed_torque_) && config_.joint_motors && config_.fixed_base && model_.dof() > 0) {
     // what Bullet holds for the model, so that the torques are those of the simulated bodies
     ff_ = std::make_unique<robot::DynamicsData>(model_);
     ff_->X_WR = config_.X_WR;
     ff_->gravity_W = config_.gravity;
-    ff_q_ = ff_qd_ = ff_qdd_ref_ = ff_applied_ = Eigen::VectorXd::Zero(model_.dof());
+    ff_q_ = ff_qd_ = ff_qdd_ref_ = ff_applied_ = ct_qdd_ = Eigen::VectorXd::Zero(model_.dof());
     ff_effort_.resize(model_.dof());
     for (int qi = 0; qi < model_.dof(); ++qi)
       ff_effort_[qi] = effortOf(model_.joints()[model_.movableJoints()[qi]], config_);
@@ -364,7 +370,9 @@ void World::setMotorVelocity(int qi, double velocity) {
   const robot::Joint& j = checkedJoint(qi);
   if (!std::isfinite(velocity))
     throw robot::ModelError("joint '" + j.name + "': the motor velocity must be a finite number");
-  if (!bt_->motors[qi]) throw SimError("joint '" + j.name + "': the world has no joint motors");
+  if (!bt_->motors[qi])
+    throw SimError("joint '" + j.name + "': " +
+                   (computed_torque_ ? "the computed-torque drive has no velocity mode" : "the world has no joint motors"));
   if (j.velocity > 0) velocity = std::clamp(velocity, -j.velocity, j.velocity);
   if (motor_mode_[qi] == MotorMode::Free)
     bt_->motors[qi]->setMaxAppliedImpulse(effortOf(j, config_) * config_.timestep);
@@ -389,13 +397,13 @@ void World::trackMotorTargets(const Eigen::Ref<const Eigen::VectorXd>& q,
     const robot::Joint& j = model_.joints()[model_.movableJoints()[qi]];
     if (motor_mode_[qi] != MotorMode::Position) continue;
     targets_[qi] = j.limited() ? std::clamp(q[qi], j.lower, j.upper) : q[qi];
-    if (!bt_->motors[qi]) continue;
     // the step moves a joint by its velocity target times dt: with the reference's acceleration known, aim at
     // its mean velocity over the step, so that the joint lands on the reference at the step's end to second order
     const double v = qddot ? qdot[qi] + 0.5 * (*qddot)[qi] * config_.timestep : qdot[qi];
+    ref_speed_[qi] = computed_torque_ ? qdot[qi] : v;
+    if (!bt_->motors[qi]) continue;
     bt_->motors[qi]->setPositionTarget(targets_[qi], config_.motor_kp);
     bt_->motors[qi]->setVelocityTarget(v, config_.motor_kd);
-    ref_speed_[qi] = v;
   }
 }
 
@@ -471,7 +479,7 @@ void World::applyFeedForward() {
 }
 
 StepStatus World::step() {
-  if (config_.joint_motors && config_.motor_speed_limits) {
+  if (config_.joint_motors && config_.motor_speed_limits && !computed_torque_) {
     // a saturated motor that asks for the full step to the target overshoots: ask for no more speed than
     // sqrt(2 a |e|), from which deceleration a stops the joint at the target, nor more than the URDF limit
     const btMultiBody& mb = *bt_->body;
@@ -486,7 +494,10 @@ StepStatus World::step() {
     }
   }
   holdMimicJoints();
-  if (ff_) applyFeedForward();
+  if (computed_torque_ && ff_)
+    applyComputedTorque();
+  else if (ff_)
+    applyFeedForward();
   bt_->world.stepSimulation(config_.timestep, 0, config_.timestep);
   time_ += config_.timestep;
   const btMultiBody& mb = *bt_->body;

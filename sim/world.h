@@ -56,6 +56,16 @@ struct WorldConfig {
   /// current state (gravity, Coriolis and centrifugal terms; robot/dynamics.h) added every step, each within its
   /// joint's effort, so that the motors need not work against gravity (fixed bases)
   bool feed_forward = true;
+  /// How the joints are driven to their targets (with joint_motors on).
+  enum class Drive : unsigned char {
+    Motors,          ///< Bullet's joint motors: constraints solved with the contacts (plus feed_forward)
+    ComputedTorque,  ///< joint torques from the model's inverse dynamics on a critically damped PD law, no motor
+                     ///< constraints (fixed bases without mimic joints; no velocity mode)
+  };
+  Drive drive = Drive::Motors;
+  /// rad/s, in (0, 0.5 / timestep]: the natural frequency of the computed-torque PD law (its time constant
+  /// is 1 / drive_bandwidth)
+  double drive_bandwidth = 40.0;
   robot::Pose X_WR;                  ///< the root link in the world (for a floating base: its initial pose)
   /// false: the root link is a free-floating rigid body (six degrees of freedom besides q, Bullet's floating
   /// base) that also collides with the ground; true: it is welded to the world at X_WR
@@ -278,6 +288,9 @@ class World {
   Eigen::VectorXd ff_q_, ff_qd_, ff_qdd_ref_, ff_effort_;
   Eigen::VectorXd ff_applied_;  // the feed-forward torque of the last step, per joint (q order)
   void applyFeedForward();
+  bool computed_torque_ = false;  // config_.drive is ComputedTorque (and the motors are on)
+  Eigen::VectorXd ct_qdd_;        // the computed-torque law's joint accelerations, per step
+  void applyComputedTorque();     // sim/computed_torque.cpp
   double time_ = 0.0;
 };
 

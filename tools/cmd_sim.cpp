@@ -149,6 +149,7 @@ CommandAction addSimCommand(CLI::App& app) {
     int solver_iterations = 0;  // 0: scaled with the longest chain (defaultSolverIterations)
     std::string base;
     bool floating = false;
+    std::string drive = "motors";
     double tolerance = 1e-6;
     bool passive = false;
     std::string qvel;
@@ -172,6 +173,12 @@ CommandAction addSimCommand(CLI::App& app) {
   cmd->add_option("--base", o->base,
                   "The root link in the world: X,Y,Z[,ROLL,PITCH,YAW] (m, rad; default origin), or auto: lifted so "
                   "that the lowest collision point at q = 0 touches z = 0");
+  cmd->add_option("--drive", o->drive,
+                  "How the joints are driven: motors (Bullet's joint motors with the model's feed-forward torques) "
+                  "or computed_torque (the model's inverse dynamics on a PD law, no motor constraints; fixed bases "
+                  "without mimic joints)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"motors", "computed_torque"}));
   cmd->add_flag("--floating-base", o->floating,
                 "The root link is a free body (starting at --base) on a ground plane at z = 0, not welded");
   cmd->add_option("--tolerance", o->tolerance, "Largest deviation from FK that passes, m and rad")
@@ -196,6 +203,7 @@ CommandAction addSimCommand(CLI::App& app) {
     config.mesh_vertices = moduleMeshReader();
     config.X_WR = base.X_WR;
     config.fixed_base = !o->floating;
+    if (o->drive == "computed_torque") config.drive = sim::WorldConfig::Drive::ComputedTorque;
     config.ground.enabled = o->floating;
     if (base.automatic) config.X_WR = sim::liftOntoGround(model, config);
     if (o->passive) return runPassive(model, q, config, *o);
@@ -228,7 +236,9 @@ CommandAction addSimCommand(CLI::App& app) {
       j["max_rotation_deviation_rad"] = dr;
       j["tolerance"] = o->tolerance;
       j["solver_iterations"] = config.solver_iterations;
-      j["feed_forward"] = config.feed_forward && config.fixed_base;  // the model's inverse dynamics added
+      // the model's inverse dynamics added to the motors
+      j["feed_forward"] = config.feed_forward && config.fixed_base && o->drive == "motors";
+      j["drive"] = o->drive;
       j["passed"] = ok;
       j["joint_report"] = nlohmann::json::array();
       for (int qi = 0; qi < model.dof(); ++qi) {

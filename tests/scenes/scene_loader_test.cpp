@@ -240,7 +240,8 @@ TEST_CASE("scene loader names the line and column of an unknown key and suggests
 
 TEST_CASE("scene loader lists the known keys when an unknown key is close to none", "[scenes][loader]") {
   CHECK(loadError(withRobot("world:\n  colour: red\n") + kOneCase) ==
-        "scene.yaml:4:3: unknown key 'colour' in world (known keys: gravity, timestep, solver_iterations, ground, feed_forward)");
+        "scene.yaml:4:3: unknown key 'colour' in world (known keys: gravity, timestep, solver_iterations, ground, feed_forward, drive, "
+        "drive_bandwidth)");
 }
 
 TEST_CASE("scene loader reports malformed YAML at its line and column", "[scenes][loader]") {
@@ -511,6 +512,8 @@ TEST_CASE("a scene's world and bodies default to the simulation's own defaults",
   CHECK(from_scene.ground.height == sim_default.ground.height);
   CHECK(from_scene.ground.friction == sim_default.ground.friction);
   CHECK(from_scene.feed_forward == sim_default.feed_forward);
+  CHECK(from_scene.drive == sim_default.drive);
+  CHECK(from_scene.drive_bandwidth == sim_default.drive_bandwidth);
   const sim::RigidBodyDef body = scenes::rigidBodyOf(scenes::BodyDef{});
   const sim::RigidBodyDef body_default;
   CHECK(body.geometry.type == body_default.geometry.type);
@@ -519,4 +522,17 @@ TEST_CASE("a scene's world and bodies default to the simulation's own defaults",
   CHECK(body.friction == body_default.friction);
   CHECK(body.restitution == body_default.restitution);
   CHECK(body.rgba == body_default.rgba);
+}
+
+TEST_CASE("scene loader reads the drive and refuses an unknown one or a bandwidth too high for the timestep",
+          "[scenes][loader]") {
+  const scenes::SceneDef s = scenes::loadSceneString(
+      withRobot("world:\n  drive: computed_torque\n  drive_bandwidth: 20\n") + kOneCase, "scene.yaml", ".");
+  CHECK(s.world.computed_torque);
+  CHECK(s.world.drive_bandwidth == 20.0);
+  CHECK(scenes::worldConfigOf(s).drive == sim::WorldConfig::Drive::ComputedTorque);
+  CHECK_THAT(loadError(withRobot("world:\n  drive: torque\n") + kOneCase),
+             Catch::StartsWith("scene.yaml:4:10: "));
+  CHECK(loadError(withRobot("world:\n  drive_bandwidth: 200\n") + kOneCase) ==
+        "scene.yaml:4:20: drive_bandwidth: expected at most 0.5 / timestep = 120 rad/s, got 200");
 }

@@ -108,3 +108,16 @@ TEST_CASE("sim --passive --floating-base checks a robot falling freely, and says
   CHECK_THAT(r.out, Contains("no step of 20 could be compared (each had contact points or a joint at a limit): "
                              "NOT CHECKED"));
 }
+
+TEST_CASE("sim --drive computed_torque drives the 7-DoF arm to its target without motors and says so",
+          "[tools][dynamics][sim]") {
+  const auto j = runJson({"sim", "--robot", kArm, "--qpos", "0.4,-0.6,0.3,-1.2,0.2,0.8,-0.3", "--drive",
+                          "computed_torque", "--json"});
+  CHECK(j["passed"] == true);
+  CHECK(j["drive"] == "computed_torque");
+  CHECK(j["feed_forward"] == false);
+  CHECK(j["max_position_deviation_m"].get<double>() <= 1e-9);
+  const auto r = runCli({"sim", "--qpos", "0,0,0", "--drive", "torque"});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("--drive: torque not in {motors,computed_torque}"));
+}

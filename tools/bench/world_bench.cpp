@@ -5,6 +5,7 @@
 
 #include "alloc_counter.h"
 #include "bench_common.h"
+#include "robot/urdf_loader.h"
 #include "sim/world.h"
 
 namespace {
@@ -97,6 +98,47 @@ BENCHMARK(BM_WorldMotorStepAndRead);
 
 void BM_WorldMotorStepNoFeedForward(benchmark::State& state) { motorStepAndRead(state, false); }
 BENCHMARK(BM_WorldMotorStepNoFeedForward);
+
+// a held step + readback of `model` at q, driven by the motors with feed-forward (the default) or by computed
+// torques (no motor constraints); "hold_error" is the largest |q - target| at the end, rad or m
+void heldStep(benchmark::State& state, const robot::Model& model, const Eigen::VectorXd& q,
+              sim::WorldConfig::Drive drive) {
+  sim::WorldConfig config;
+  config.drive = drive;
+  sim::World world(model, config);
+  world.setConfiguration(q);
+  const auto before = bench::allocationCount();
+  for (auto _ : state) {
+    world.step();
+    const std::vector<robot::Pose>& X_WL = world.readLinkPoses();
+    benchmark::DoNotOptimize(X_WL.data());
+    benchmark::ClobberMemory();
+  }
+  bench::reportAllocations(state, before);
+  state.counters["hold_error"] = (world.jointPositions() - q).cwiseAbs().maxCoeff();
+}
+
+const robot::Model& sevenDofArm() {
+  static const robot::Model m = robot::loadUrdfFile(ROBOSANDBOX_ASSETS_DIR "/seven_dof_arm.urdf");
+  return m;
+}
+const Eigen::VectorXd& sevenDofHold() {
+  static const Eigen::VectorXd q = (Eigen::VectorXd(7) << 0.4, -0.6, 0.3, -1.2, 0.2, 0.8, -0.3).finished();
+  return q;
+}
+
+void BM_WorldComputedTorqueStep(benchmark::State& state) {
+  heldStep(state, bench::toyArm(), kHold, sim::WorldConfig::Drive::ComputedTorque);
+}
+BENCHMARK(BM_WorldComputedTorqueStep);
+void BM_SevenDofMotorStep(benchmark::State& state) {
+  heldStep(state, sevenDofArm(), sevenDofHold(), sim::WorldConfig::Drive::Motors);
+}
+BENCHMARK(BM_SevenDofMotorStep);
+void BM_SevenDofComputedTorqueStep(benchmark::State& state) {
+  heldStep(state, sevenDofArm(), sevenDofHold(), sim::WorldConfig::Drive::ComputedTorque);
+}
+BENCHMARK(BM_SevenDofComputedTorqueStep);
 
 void BM_BulletBareStep(benchmark::State& state) {
   sim::World world(bench::toyArm());
