@@ -13,6 +13,7 @@ add_executable(robosandbox_bench
   batch_bench.cpp
   render_bench.cpp
   mujoco_bench.cpp
+  mujoco_step_bench.cpp
   jacobian_bench.cpp
   bench_robots.cpp
   dynamics_bench.cpp
