@@ -36,7 +36,8 @@ std::string caseLine(const CaseOutcome& c, double tolerance) {
   char buf[512];
   const std::string what = std::string(caseModeName(c.mode)) + " " + robot::formatQpos(c.target);
   if (c.diverged) {
-    std::snprintf(buf, sizeof buf, "  case %s (%s): DIVERGED after %ld steps", c.name.c_str(), what.c_str(), c.steps);
+    std::snprintf(buf, sizeof buf, "  case %s (%s): DIVERGED after %ld steps: %s left the finite numbers",
+                  c.name.c_str(), what.c_str(), c.steps, c.divergence.c_str());
   } else if (c.mode == CaseMode::Passive) {
     std::string links;
     for (const std::string& l : c.dynamics_links) links += (links.empty() ? "" : ", ") + ("'" + l + "'");

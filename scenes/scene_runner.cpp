@@ -150,6 +150,7 @@ class CaseRun {
       if (dynamics) dynamics->before(world);
       if (world.step() != sim::StepStatus::Ok) {
         out.diverged = true;
+        out.divergence = world.divergence();
         out.steps = step + 1;
         return out;
       }
@@ -412,6 +413,7 @@ std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, cons
     }
     one["tolerance"] = tol;
     one["diverged"] = c.diverged;
+    one["divergence"] = c.diverged ? Json(c.divergence) : Json(nullptr);
     one["passed"] = c.passed(tol);
     cases.push_back(std::move(one));
   }

@@ -24,6 +24,7 @@ struct CaseOutcome {
   long steps = 0;                ///< steps simulated
   bool checked = false;          ///< compared with the analytic model at the end
   bool diverged = false;         ///< the simulation produced a non-finite state and stopped
+  std::string divergence;        ///< when diverged: what went non-finite first and when (sim::World::divergence)
   double settle_time = -1;       ///< s until every joint was within 1e-9 of target and at rest; -1 if never
   double position_error = 0;     ///< m: largest final distance between a simulated and an analytic link frame
   double rotation_error = 0;     ///< rad: likewise for orientations

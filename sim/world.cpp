@@ -500,17 +500,38 @@ StepStatus World::step() {
     applyFeedForward();
   bt_->world.stepSimulation(config_.timestep, 0, config_.timestep);
   time_ += config_.timestep;
+  return checkFinite();
+}
+
+StepStatus World::checkFinite() {
   const btMultiBody& mb = *bt_->body;
   for (int i = 0; i < mb.getNumLinks(); ++i)
-    if (!std::isfinite(mb.getJointPos(i)) || !std::isfinite(mb.getJointVel(i))) return StepStatus::NonFinite;
+    if (!std::isfinite(mb.getJointPos(i)) || !std::isfinite(mb.getJointVel(i))) {
+      const int link = plan_.bodies[static_cast<std::size_t>(i + 1)].lead_link;
+      return diverge("link '" + model_.links()[static_cast<std::size_t>(link)].name + "'");
+    }
+  // a NaN or infinity anywhere makes the sum one
+  const auto finite = [](const btVector3& p, const btVector3& v, const btVector3& w) {
+    return std::isfinite(p.x() + p.y() + p.z() + v.x() + v.y() + v.z() + w.x() + w.y() + w.z());
+  };
   if (!config_.fixed_base) {
-    const btVector3 &p = mb.getBasePos(), &v = mb.getBaseVel(), &w = mb.getBaseOmega();
     const btQuaternion& r = mb.getWorldToBaseRot();
-    const double sum = p.x() + p.y() + p.z() + v.x() + v.y() + v.z() + w.x() + w.y() + w.z() + r.x() + r.y() +
-                       r.z() + r.w();
-    if (!std::isfinite(sum)) return StepStatus::NonFinite;  // a NaN or infinity anywhere makes the sum one
+    if (!finite(mb.getBasePos(), mb.getBaseVel(), mb.getBaseOmega()) || !std::isfinite(r.x() + r.y() + r.z() + r.w()))
+      return diverge("the floating base ('" + model_.links()[static_cast<std::size_t>(model_.rootLink())].name + "')");
+  }
+  for (std::size_t i = 0; i < bt_->rigid_bodies.size(); ++i) {
+    const btRigidBody& b = *bt_->rigid_bodies[i];
+    const btQuaternion r = b.getWorldTransform().getRotation();
+    if (!finite(b.getWorldTransform().getOrigin(), b.getLinearVelocity(), b.getAngularVelocity()) ||
+        !std::isfinite(r.x() + r.y() + r.z() + r.w()))
+      return diverge("body '" + body_defs_[i].name + "'");
   }
   return StepStatus::Ok;
+}
+
+StepStatus World::diverge(std::string what) {
+  if (divergence_.empty()) divergence_ = std::move(what) + " at " + robot::formatNumber(time_) + " s";
+  return StepStatus::NonFinite;
 }
 
 DriveResult World::driveTo(const Eigen::Ref<const Eigen::VectorXd>& q, double max_time, double tolerance) {

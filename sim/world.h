@@ -219,8 +219,12 @@ class World {
   void setJointVelocities(const Eigen::Ref<const Eigen::VectorXd>& qdot);
   /// Writes the joint positions and velocities into q and qdot, which must have dof() entries. Allocates nothing.
   void readJointState(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const;
-  /// Advances the world by one timestep. Never throws.
+  /// Advances the world by one timestep. Never throws. NonFinite when a joint, the floating base or a free body
+  /// left the finite numbers (divergence() names it).
   StepStatus step();
+  /// What went non-finite first, and when: "body 'crate' at 0.25 s", "link 'arm' at ...", "the floating base
+  /// ('base') at ..."; empty while every state is finite.
+  const std::string& divergence() const { return divergence_; }
   /// Drives the joints to q with the motors, under gravity, stepping until every joint is within `tolerance`
   /// (rad or m) of q and slower than `tolerance` per second, or until `max_time` seconds have been simulated.
   DriveResult driveTo(const Eigen::Ref<const Eigen::VectorXd>& q, double max_time = 2.0, double tolerance = 1e-9);
@@ -288,6 +292,9 @@ class World {
   Eigen::VectorXd ff_q_, ff_qd_, ff_qdd_ref_, ff_effort_;
   Eigen::VectorXd ff_applied_;  // the feed-forward torque of the last step, per joint (q order)
   void applyFeedForward();
+  StepStatus checkFinite();            // after a step: every joint, the base and the free bodies finite
+  StepStatus diverge(std::string what);  // records the first divergence
+  std::string divergence_;
   bool computed_torque_ = false;  // config_.drive is ComputedTorque (and the motors are on)
   Eigen::VectorXd ct_qdd_;        // the computed-torque law's joint accelerations, per step
   void applyComputedTorque();     // sim/computed_torque.cpp

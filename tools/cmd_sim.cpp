@@ -78,6 +78,13 @@ JointVerdict judge(const robot::Model& model, const sim::World& world, int qi, d
 
 namespace {
 
+// a diverged run: one line naming what went non-finite, exit 1 (a failed comparison, not bad input)
+int reportDivergence(const sim::World& world, int steps) {
+  std::cerr << "robosandbox: error: the simulation diverged at step " << steps << ": " << world.divergence()
+            << " left the finite numbers\n";
+  return 1;
+}
+
 // sim --passive: the motors off, the robot moving from q with qvel, each step checked against the model's
 // dynamics; exit 1 when the mismatch is over the tolerance
 template <typename Options>
@@ -100,7 +107,7 @@ int runPassive(const robot::Model& model, const Eigen::VectorXd& q, sim::WorldCo
   const int steps = o.steps > 0 ? o.steps : 240;
   for (int i = 0; i < steps; ++i) {
     check.before(world);
-    if (world.step() != sim::StepStatus::Ok) throw std::runtime_error("simulation diverged (non-finite state)");
+    if (world.step() != sim::StepStatus::Ok) return reportDivergence(world, i + 1);
     check.after(world);
   }
   const bool ok = check.error() <= o.dynamics_tolerance;  // -1 when no step could be compared
@@ -214,7 +221,7 @@ CommandAction addSimCommand(CLI::App& app) {
     // motors carry the joints from q = 0 to the target under gravity
     world.setMotorTargets(q);
     for (int i = 0; i < steps; ++i)
-      if (world.step() != sim::StepStatus::Ok) throw std::runtime_error("simulation diverged (non-finite state)");
+      if (world.step() != sim::StepStatus::Ok) return reportDivergence(world, i + 1);
     const std::vector<robot::Pose>& X_sim = world.readLinkPoses();
     std::vector<robot::Pose> X_fk = robot::computeLinkPoses(model, q);
     placeAtBase(world.basePose(), X_fk);  // a floating base is compared where it ended up

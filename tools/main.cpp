@@ -93,8 +93,9 @@ int main(int argc, char** argv) {
     std::cerr << "robosandbox: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
+    // anything else (out of memory, a library's own error) is a failure of the run: 1, as the documented codes
     std::cerr << "robosandbox: error: " << e.what() << "\n";
-    return 3;
+    return 1;
   }
   return 2;
 }

@@ -339,3 +339,31 @@ TEST_CASE("output.contacts writes contacts.csv, where boxes on the ground weigh 
   REQUIRE(scenes::runBatch({{scene, ""}}, options).exitCode() == 0);
   CHECK_FALSE(fs::exists(options.out_dir + "/crates/contacts.csv"));
 }
+
+TEST_CASE("a scene whose free body diverges fails, names the body and writes only finite numbers",
+          "[scenes][batch][divergence]") {
+  TempDir out;
+  const std::string scene = out.write("wild.yaml",
+                                      "name: wild\nrobot:\n  urdf: toy_arm\n"
+                                      "world:\n  ground: {height: 0}\n"
+                                      "bodies:\n"
+                                      "  - {name: rocket, shape: sphere, radius: 0.1, position: [3, 0, 0.1], "
+                                      "velocity: [1e300, 0, -1e300]}\n"
+                                      "cases:\n  - {name: go, set: [0, 0, 0], steps: 20, log_every: 1}\n");
+  scenes::BatchOptions options;
+  options.out_dir = out.path + "/out";
+  const scenes::BatchReport r = scenes::runBatch({{scene, ""}}, options);
+  CHECK(r.exitCode() == 1);
+  REQUIRE(r.scenes.size() == 1);
+  REQUIRE(r.scenes[0].case_lines.size() == 1);
+  CHECK_THAT(r.scenes[0].case_lines[0], Catch::Contains("DIVERGED after"));
+  CHECK_THAT(r.scenes[0].case_lines[0], Catch::Contains("body 'rocket' at"));
+  const std::string summary = slurp(options.out_dir + "/wild/summary.json");
+  CHECK_THAT(summary, Catch::Contains("\"diverged\": true"));
+  CHECK_THAT(summary, Catch::Contains("\"divergence\": \"body 'rocket' at"));
+  for (const char* file : {"/wild/poses.jsonl", "/wild/poses.csv", "/wild/summary.json"}) {
+    const std::string text = slurp(options.out_dir + file);
+    CHECK(text.find("nan") == std::string::npos);
+    CHECK(text.find("inf") == std::string::npos);
+  }
+}

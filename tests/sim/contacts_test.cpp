@@ -132,3 +132,19 @@ TEST_CASE("a box sliding on the ground reports the friction Bullet's pyramid app
   // the deceleration along the motion is mu g: the sideways share cancels over the steps
   CHECK((v_start - v_end) / (39 * dt) == Approx(mu * 9.81).epsilon(0.03));
 }
+
+TEST_CASE("a free body whose state leaves the finite numbers makes the step report it, naming the body",
+          "[sim][divergence]") {
+  const robot::Model post = robot::loadUrdfString(kPost);
+  sim::WorldConfig c;
+  c.ground.enabled = true;
+  sim::World world(post, c);
+  world.addRigidBody(box("calm", 1.0, Eigen::Vector3d(0, 0, 0.15)));
+  sim::RigidBodyDef wild = box("wild", 1.0, Eigen::Vector3d(1, 0, 0.15));
+  wild.v_WB = Eigen::Vector3d(1e300, 0, -1e300);
+  world.addRigidBody(wild);
+  sim::StepStatus status = sim::StepStatus::Ok;
+  for (int i = 0; i < 10 && status == sim::StepStatus::Ok; ++i) status = world.step();
+  CHECK(status == sim::StepStatus::NonFinite);
+  CHECK_THAT(world.divergence(), Catch::StartsWith("body 'wild' at "));
+}
