@@ -67,7 +67,7 @@ ModelDef ArticulationBuilder::definition() const {
     def.links.push_back(l);
   }
   for (const BuilderJoint& j : joints_) {
-    JointDef jd{j.name, j.type, j.parent, j.child, j.X_PJ, j.axis, j.lower, j.upper, j.effort, j.velocity, 0.0};
+    JointDef jd{j.name, j.type, j.parent, j.child, j.X_PJ, j.axis, j.lower, j.upper, j.effort, j.velocity, 0.0, std::nullopt};
     if (isIdentity(j.X_CJ)) {
       def.joints.push_back(jd);
       continue;

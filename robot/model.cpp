@@ -68,7 +68,7 @@ void checkJoint(JointDef& j) {
       !std::isfinite(j.velocity) || !std::isfinite(j.damping))
     throw ModelError(where + ": a non-finite number in its axis, limits or dynamics");
   if (j.type == JointType::Fixed) return;
-  const double n = j.axis.norm();
+  const double n = j.axis.stableNorm();  // no overflow for components near the largest double
   if (n < 1e-12) throw ModelError(where + ": axis is zero");
   j.axis /= n;
   if (j.type == JointType::Continuous) {
@@ -248,6 +248,14 @@ void Model::checkConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) const
       throw ModelError("joint " + quoted(j.name) + ": value " + formatNumber(q[i]) + " is outside its limits [" +
                        formatNumber(j.lower) + ", " + formatNumber(j.upper) + "]");
   }
+}
+
+std::optional<Eigen::Vector3d> triangleInequalityViolation(const Eigen::Matrix3d& I) {
+  if (!I.allFinite()) return std::nullopt;
+  const Eigen::Vector3d m = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I, Eigen::EigenvaluesOnly).eigenvalues();
+  if (m[2] <= 0.0) return std::nullopt;  // a massless or point-like body
+  if (m[2] <= m[0] + m[1] + 1e-6 * m[2]) return std::nullopt;
+  return m;
 }
 
 }  // namespace robot

@@ -61,6 +61,10 @@ struct Inertial {
   Eigen::Matrix3d I_I = Eigen::Matrix3d::Zero();    ///< inertia about the COM, expressed in I, kg m^2
 };
 
+/// The principal moments of I (kg m^2, ascending) when they violate the triangle inequality that every rigid body's
+/// satisfy (the largest at most the sum of the other two, within 1e-6 of the largest), else nothing.
+std::optional<Eigen::Vector3d> triangleInequalityViolation(const Eigen::Matrix3d& I);
+
 /// A link definition. Its frame L is the frame of its parent joint (the URDF convention).
 struct LinkDef {
   std::string name;

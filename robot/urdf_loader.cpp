@@ -225,8 +225,8 @@ std::vector<Shape> shapesOf(const std::vector<std::shared_ptr<Element>>& parsed,
 }
 
 // An inertia tensor with a negative principal moment (rounding in an exporter, or a tiny part) has its negative
-// moments raised to 1e-6 of the largest, for simulation; a tensor with no positive moment at all is left for
-// Model::create to refuse.
+// moments raised to 1e-6 of the largest, and the smallest further as far as the triangle inequality needs, for
+// simulation; a tensor with no positive moment at all is left for Model::create to refuse.
 void clampInertia(Inertial& in, const std::string& where, int line, const UrdfErrors& err) {
   if (!in.I_I.allFinite() || (in.I_I - in.I_I.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + in.I_I.cwiseAbs().maxCoeff()))
     return;  // Model::create names these
@@ -234,11 +234,26 @@ void clampInertia(Inertial& in, const std::string& where, int line, const UrdfEr
   const Eigen::Vector3d moments = eig.eigenvalues();
   const double largest = moments.maxCoeff(), smallest = moments.minCoeff();
   if (smallest >= -1e-9 * (1.0 + in.I_I.cwiseAbs().maxCoeff()) || largest <= 0) return;
+  Eigen::Vector3d clamped = moments.cwiseMax(1e-6 * largest);  // ascending
+  clamped[0] = std::max(clamped[0], clamped[2] - clamped[1]);    // a rigid body's: the largest <= the others' sum
   err.warn(line, where + ": inertia tensor has a negative principal moment (" + formatNumber(smallest) + " kg m^2)",
-           "raised to " + formatShort(1e-6 * largest) + " kg m^2 (1e-6 of the largest) for simulation", true);
-  const Eigen::Vector3d clamped = moments.cwiseMax(1e-6 * largest);
+           "raised to " + formatShort(clamped[0]) + " kg m^2 (at least 1e-6 of the largest, and as the triangle " +
+               "inequality needs) for simulation",
+           true);
   in.I_I = eig.eigenvectors() * clamped.asDiagonal() * eig.eigenvectors().transpose();
   in.I_I = 0.5 * (in.I_I + in.I_I.transpose()).eval();
+}
+
+// An inertia no rigid body can have (a principal moment above the sum of the other two) is kept for what does not
+// simulate (fk, render); sim::World refuses it.
+void checkTriangleInequality(const Inertial& in, const std::string& where, int line, const UrdfErrors& err) {
+  const std::optional<Eigen::Vector3d> m = triangleInequalityViolation(in.I_I);
+  if (!m) return;
+  err.warn(line,
+           where + ": inertia tensor violates the triangle inequality (principal moments " + formatShort((*m)[0]) +
+               ", " + formatShort((*m)[1]) + ", " + formatShort((*m)[2]) + " kg m^2: the largest exceeds the sum " +
+               "of the others), which no rigid body does",
+           "kept for kinematics and drawing; the simulation refuses it", true);
 }
 
 // Resolves the mesh file names of a link's shapes; a name that resolves to no file is a warning (the robot still
@@ -275,6 +290,7 @@ LinkDef linkOf(const ScannedLink& sl, const urdf::ModelInterface& m, LinkLines& 
     in.X_LI = poseOf(u.origin);
     in.I_I << u.ixx, u.ixy, u.ixz, u.ixy, u.iyy, u.iyz, u.ixz, u.iyz, u.izz;
     clampInertia(in, where, lines.inertial, err);
+    checkTriangleInequality(in, where, lines.inertial, err);
     def.inertial = in;
   } else if (l->inertial) {
     err.fail(lines.link, where + ": urdfdom found an inertial the file does not have");
@@ -337,8 +353,8 @@ void expandPlanarJoints(ModelDef& def, const std::vector<size_t>& planar, Lines&
     const JointDef p = def.joints[*it];
     const int line = lines.joints[p.name];
     const std::string where = "joint " + robot::quoted(p.name);
-    if (!p.axis.allFinite() || p.axis.norm() < 1e-12) err.fail(line, where + ": axis is zero");
-    const Eigen::Vector3d n = p.axis.normalized();
+    if (!p.axis.allFinite() || p.axis.stableNorm() < 1e-12) err.fail(line, where + ": axis is zero");
+    const Eigen::Vector3d n = p.axis / p.axis.stableNorm();  // no overflow near the largest double
     Eigen::Vector3d e1 = Eigen::Vector3d::UnitX() - n.x() * n;
     if (e1.norm() < 0.5) e1 = Eigen::Vector3d::UnitY() - n.y() * n;
     e1.normalize();

@@ -63,6 +63,11 @@ World::World(const robot::Model& model, const WorldConfig& config)
   computed_torque_ = config_.drive == WorldConfig::Drive::ComputedTorque && config_.joint_motors;
   if (computed_torque_ && (!config_.fixed_base || !model_.mimicJoints().empty()))
     throw SimError("the computed-torque drive takes a fixed base without mimic joints");
+  for (const robot::Link& l : model_.links())
+    if (l.inertial && robot::triangleInequalityViolation(l.inertial->I_I))
+      throw SimError("link '" + l.name + "'" +
+                     ": its inertia violates the triangle inequality (a principal moment above the sum of the other "
+                     "two), which no rigid body does: it cannot be simulated");
   if (config_.inertial_override.link >= static_cast<int>(model_.links().size()))
     throw SimError("inertial_override.link: expected -1 or a link index below " +
                    std::to_string(model_.links().size()) + ", got " + std::to_string(config_.inertial_override.link));

@@ -150,8 +150,8 @@ class World {
  public:
   /// Builds the multibody of `model` (kept by reference: it must outlive the world), with joint limits, one
   /// position motor per movable joint (holding q = 0 at first), colliders and gravity.
-  /// @throws SimError for a bad config or a massless floating base; robot::ModelError for a model that cannot
-  /// be simulated.
+  /// @throws SimError for a bad config, a massless floating base or an inertia no rigid body has (the triangle
+  /// inequality); robot::ModelError for a model that cannot be simulated.
   explicit World(const robot::Model& model, const WorldConfig& config = {});
   ~World();
   World(const World&) = delete;

@@ -60,14 +60,14 @@ TEST_CASE("urdf loader draws a visual with an undefined material in the default 
 
 TEST_CASE("urdf loader takes missing inertia terms as zero, with a warning per term", "[robot][urdf]") {
   const std::string xml = urdf({"<link name=\"a\"><inertial><mass value=\"2\"/>",
-                                "<inertia ixx=\"0.1\" iyy=\"0.2\" izz=\"0.3\" ixz=\"0.01\"/></inertial></link>"});
+                                "<inertia ixx=\"0.2\" iyy=\"0.2\" izz=\"0.3\" ixz=\"0.01\"/></inertial></link>"});
   const Loaded l = loadLenient(xml);
   REQUIRE(l.warnings.size() == 2);
   CHECK(l.warnings[0].message == "link 'a' inertia has no ixy attribute; taken as 0");
   CHECK(l.warnings[1].message == "link 'a' inertia has no iyz attribute; taken as 0");
   CHECK(l.warnings[0].line == 3);
   const Eigen::Matrix3d& I = l.model.links()[0].inertial->I_I;
-  CHECK(I(0, 0) == 0.1);
+  CHECK(I(0, 0) == 0.2);
   CHECK(I(0, 1) == 0.0);
   CHECK(I(0, 2) == 0.01);
   CHECK(I(2, 2) == 0.3);
@@ -117,11 +117,12 @@ TEST_CASE("urdf loader raises a negative principal moment of inertia for simulat
   CHECK(l.warnings[0].changes_physics);
   CHECK(l.warnings[0].line == 2);
   CHECK_THAT(l.warnings[0].message, Contains("link 'antenna': inertia tensor has a negative principal moment ("));
-  CHECK_THAT(l.warnings[0].message, Contains("(1e-6 of the largest) for simulation"));
+  CHECK_THAT(l.warnings[0].message,
+             Contains("(at least 1e-6 of the largest, and as the triangle inequality needs) for simulation"));
   const Eigen::Matrix3d& I = l.model.links()[0].inertial->I_I;
   const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
-  CHECK(moments.minCoeff() > 0);
-  CHECK(std::abs(moments.minCoeff() - 1e-6 * moments.maxCoeff()) <= 1e-12 * moments.maxCoeff());
+  CHECK(moments.minCoeff() >= 1e-6 * moments.maxCoeff() * (1 - 1e-9));
+  CHECK_FALSE(robot::triangleInequalityViolation(I).has_value());  // a tensor a rigid body can have
   CHECK((I - I.transpose()).cwiseAbs().maxCoeff() == 0.0);
   CHECK_THROWS_WITH(loadStrict(xml), Contains("robot.urdf:2: link 'antenna': inertia tensor has a negative principal"));
 }
@@ -193,4 +194,28 @@ TEST_CASE("urdf loader reads a floating joint from an empty world link as a free
                                       "<joint name=\"f\" type=\"floating\"><parent link=\"a\"/><child link=\"b\"/>"
                                       "</joint>"})),
                     "robot.urdf:4: joint 'f': type 'floating' is not supported");
+}
+
+TEST_CASE("urdf loader keeps an inertia that violates the triangle inequality for kinematics, with a warning",
+          "[robot][urdf]") {
+  const std::string xml = urdf({"<link name=\"slab\"><inertial><mass value=\"1\"/>",
+                                "<inertia ixx=\"1\" iyy=\"1\" izz=\"5\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>"});
+  const Loaded l = loadLenient(xml);
+  REQUIRE(l.warnings.size() == 1);
+  CHECK(l.warnings[0].changes_physics);
+  CHECK(l.warnings[0].line == 2);
+  CHECK_THAT(l.warnings[0].message,
+             Contains("link 'slab': inertia tensor violates the triangle inequality (principal moments 1, 1, 5 kg m^2"));
+  CHECK(robot::triangleInequalityViolation(l.model.links()[0].inertial->I_I).has_value());
+  CHECK_THROWS_WITH(loadStrict(xml), Contains("robot.urdf:2: link 'slab': inertia tensor violates the triangle"));
+  // a thin rod (1, 1, 0) and a flat plate (1, 1, 2) are at the limit, and allowed
+  CHECK_FALSE(robot::triangleInequalityViolation(Eigen::Vector3d(1, 1, 0).asDiagonal()).has_value());
+  CHECK_FALSE(robot::triangleInequalityViolation(Eigen::Vector3d(1, 1, 2).asDiagonal()).has_value());
+}
+
+TEST_CASE("urdf loader normalises an axis whose components are near the largest double", "[robot][urdf]") {
+  const Loaded l = loadLenient(urdf({kTwoLinks, "<joint name=\"j\" type=\"continuous\"><parent link=\"a\"/>",
+                                     "<child link=\"b\"/><axis xyz=\"1e200 1e200 0\"/></joint>"}));
+  const Eigen::Vector3d axis = l.model.joints()[0].axis;
+  CHECK(axis.isApprox(Eigen::Vector3d(1, 1, 0).normalized(), 1e-15));
 }

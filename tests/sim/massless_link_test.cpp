@@ -53,3 +53,11 @@ TEST_CASE("a moving part with no mass anywhere is refused, naming its link", "[s
   const robot::Model model = robot::loadUrdfString(chain("0"), "chain.urdf");
   CHECK_THROWS_WITH(sim::World(model), Contains("link 'frame', the links fixed to it and everything it carries have no mass"));
 }
+
+TEST_CASE("a link whose inertia no rigid body can have is refused by name", "[sim][mass]") {
+  const robot::Model m = robot::loadUrdfString(R"(<robot name="r"><link name="a"/>
+    <link name="slab"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="5" ixy="0" ixz="0" iyz="0"/>
+    </inertial></link>
+    <joint name="j" type="continuous"><parent link="a"/><child link="slab"/><axis xyz="0 0 1"/></joint></robot>)");
+  CHECK_THROWS_WITH(sim::World(m), Catch::StartsWith("link 'slab': its inertia violates the triangle inequality"));
+}

@@ -109,7 +109,7 @@ static const char* kTiltedPendulum = R"(<?xml version="1.0"?>
     <inertial>
       <origin xyz="0.1 -0.2 -0.6" rpy="0.4 -0.3 1.1"/>
       <mass value="1.5"/>
-      <inertia ixx="0.05" ixy="0.012" ixz="-0.007" iyy="0.08" iyz="0.015" izz="0.03"/>
+      <inertia ixx="0.07" ixy="0.012" ixz="-0.007" iyy="0.08" iyz="0.015" izz="0.06"/>
     </inertial>
     <collision><origin xyz="0 0 -0.6"/><geometry><sphere radius="0.05"/></geometry></collision>
   </link>
