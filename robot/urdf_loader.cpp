@@ -244,16 +244,30 @@ void clampInertia(Inertial& in, const std::string& where, int line, const UrdfEr
   in.I_I = 0.5 * (in.I_I + in.I_I.transpose()).eval();
 }
 
-// An inertia no rigid body can have (a principal moment above the sum of the other two) is kept for what does not
-// simulate (fk, render); sim::World refuses it.
-void checkTriangleInequality(const Inertial& in, const std::string& where, int line, const UrdfErrors& err) {
+// An inertia no rigid body can have (a principal moment above the sum of the other two). Near misses, with the
+// largest at most 1.5 times the others' sum (exporters' estimates: the Allegro hand's fingers reach 1.39), and
+// token inertias of parts up to 1 g (placeholders such as HyQ's 1e-6 kg frames) are balanced for simulation as
+// MuJoCo's balanceinertia does, the smallest moment raised until the inequality holds; anything else is kept for
+// what does not simulate (fk, render), and sim::World refuses it.
+constexpr double kBalanceableExcess = 1.5;
+constexpr double kTokenMass = 1e-3;  // kg
+void checkTriangleInequality(Inertial& in, const std::string& where, int line, const UrdfErrors& err) {
   const std::optional<Eigen::Vector3d> m = triangleInequalityViolation(in.I_I);
   if (!m) return;
-  err.warn(line,
-           where + ": inertia tensor violates the triangle inequality (principal moments " + formatShort((*m)[0]) +
-               ", " + formatShort((*m)[1]) + ", " + formatShort((*m)[2]) + " kg m^2: the largest exceeds the sum " +
-               "of the others), which no rigid body does",
-           "kept for kinematics and drawing; the simulation refuses it", true);
+  const Eigen::Vector3d& v = *m;
+  const std::string finding = where + ": inertia tensor violates the triangle inequality (principal moments " +
+                              formatShort(v[0]) + ", " + formatShort(v[1]) + ", " + formatShort(v[2]) +
+                              " kg m^2: the largest exceeds the sum of the others), which no rigid body does";
+  if (v[2] > kBalanceableExcess * (v[0] + v[1]) && in.mass > kTokenMass) {
+    err.warn(line, finding, "kept for kinematics and drawing; the simulation refuses it", true);
+    return;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(in.I_I);
+  Eigen::Vector3d balanced = eig.eigenvalues();
+  balanced[0] = balanced[2] - balanced[1];
+  err.warn(line, finding, "the smallest raised to " + formatShort(balanced[0]) + " kg m^2 for simulation", true);
+  in.I_I = eig.eigenvectors() * balanced.asDiagonal() * eig.eigenvectors().transpose();
+  in.I_I = 0.5 * (in.I_I + in.I_I.transpose()).eval();
 }
 
 // Resolves the mesh file names of a link's shapes; a name that resolves to no file is a warning (the robot still

@@ -219,3 +219,20 @@ TEST_CASE("urdf loader normalises an axis whose components are near the largest 
   const Eigen::Vector3d axis = l.model.joints()[0].axis;
   CHECK(axis.isApprox(Eigen::Vector3d(1, 1, 0).normalized(), 1e-15));
 }
+
+TEST_CASE("urdf loader balances an inertia just off the triangle inequality for simulation, with a warning",
+          "[robot][urdf]") {
+  // moments 1, 2, 3.6: the largest 1.2 times the others' sum, as exporters' estimates of small parts are
+  const std::string xml = urdf({"<link name=\"finger\"><inertial><mass value=\"0.1\"/>",
+                                "<inertia ixx=\"1\" iyy=\"2\" izz=\"3.6\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>"});
+  const Loaded l = loadLenient(xml);
+  REQUIRE(l.warnings.size() == 1);
+  CHECK(l.warnings[0].changes_physics);
+  CHECK_THAT(l.warnings[0].message, Contains("violates the triangle inequality"));
+  CHECK_THAT(l.warnings[0].message, Contains("the smallest raised to 1.6 kg m^2 for simulation"));
+  const Eigen::Matrix3d& I = l.model.links()[0].inertial->I_I;
+  CHECK_FALSE(robot::triangleInequalityViolation(I).has_value());
+  CHECK(I(0, 0) == Approx(1.6));
+  CHECK(I(2, 2) == Approx(3.6));
+  CHECK_THROWS(loadStrict(xml));
+}
