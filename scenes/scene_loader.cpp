@@ -113,6 +113,9 @@ void readRobot(const Mapping& top, const std::string& base_dir, SceneDef& scene)
     path = path.lexically_normal();
     std::error_code ec;
     const fs::file_status status = fs::status(path, ec);
+    if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
+      urdf.fail("robot file " + yaml_fields::quoted(spec) + " cannot be opened (" + path.string() + ": " +
+                ec.message() + ")");  // a symlink loop, a folder without permission
     if (!fs::exists(status)) {
       std::vector<std::string> builtins;
       for (const robot::BuiltinRobot& r : robot::builtinRobots()) builtins.push_back(r.name);
@@ -122,7 +125,10 @@ void readRobot(const Mapping& top, const std::string& base_dir, SceneDef& scene)
     }
     if (fs::is_directory(status)) urdf.fail("robot file " + yaml_fields::quoted(spec) + " is a directory");
     if (!fs::is_regular_file(status)) urdf.fail("robot file " + yaml_fields::quoted(spec) + " is not a regular file");
-    scene.robot = path.string();
+    // one spelling of the file however the scene was named (relative, absolute, through links), so that
+    // identical runs write identical summaries
+    const fs::path canonical = fs::canonical(path, ec);
+    scene.robot = ec ? path.string() : canonical.string();
   }
   if (const auto base = m.get("base")) {
     if (base->node.IsScalar() && base->node.Scalar() == "auto")

@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "robot/toy_arm.h"
@@ -535,4 +537,21 @@ TEST_CASE("scene loader reads the drive and refuses an unknown one or a bandwidt
              Catch::StartsWith("scene.yaml:4:10: "));
   CHECK(loadError(withRobot("world:\n  drive_bandwidth: 200\n") + kOneCase) ==
         "scene.yaml:4:20: drive_bandwidth: expected at most 0.5 / timestep = 120 rad/s, got 200");
+}
+
+TEST_CASE("scene loader names a robot file one way however the scene's folder is spelled, and a symlink loop as such",
+          "[scenes][loader]") {
+  namespace fs = std::filesystem;
+  const scene_test::ScratchDir dir("robot_spelling");
+  const fs::path folder = dir.path();
+  std::ofstream(folder / "arm.urdf") << "<robot name=\"r\"><link name=\"a\"/></robot>\n";
+  const std::string text = "robot:\n  urdf: arm.urdf\n" + std::string(kOneCase);
+  const scenes::SceneDef absolute = scenes::loadSceneString(text, "s.yaml", folder.string());
+  const scenes::SceneDef dotted = scenes::loadSceneString(text, "s.yaml", (folder / "." / "sub" / "..").string());
+  CHECK(absolute.robot == dotted.robot);
+  CHECK(absolute.robot == fs::canonical(folder / "arm.urdf").string());
+  fs::create_symlink(folder / "loop_b.urdf", folder / "loop_a.urdf");
+  fs::create_symlink(folder / "loop_a.urdf", folder / "loop_b.urdf");
+  CHECK_THAT(scene_test::loadError("robot:\n  urdf: loop_a.urdf\n" + std::string(kOneCase), folder.string()),
+             Catch::Contains("robot file 'loop_a.urdf' cannot be opened ("));
 }
