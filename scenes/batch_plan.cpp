@@ -72,16 +72,28 @@ EarlierRun findEarlierRun(const std::string& folder, const SceneDef& scene, cons
   if (scene.output.joint_states && !fileExists(folder + "/joints.csv")) return run;
   if (scene.output.contacts && !fileExists(folder + "/contacts.csv")) return run;
   if (images) {
-    std::vector<std::string> cameras;
-    for (const SceneCamera& camera : scene.cameras) cameras.push_back(camera.name);
-    if (cameras.empty()) cameras.push_back(SceneCamera{}.name);  // the snapshot handler's default camera
-    for (const CaseDef& c : scene.cases)
-      for (const long step : snapshotSteps(c, scene.world.timestep))
-        for (const std::string& camera : cameras)
-          if (!fileExists(folder + "/" + snapshotFileName(c, step, camera))) return run;
+    for (const std::string& file : snapshotFileNames(scene))
+      if (!fileExists(folder + "/" + file)) return run;
   }
   run.complete = true;
   return run;
+}
+
+void removeEarlierSnapshots(const std::string& folder) {
+  const std::string path = folder + "/summary.json";
+  if (!fileExists(path)) return;
+  const nlohmann::json summary = readSummary(path);
+  if (!summary.is_object() || !summary.contains("snapshots") || !summary["snapshots"].is_array()) return;
+  std::error_code ec;
+  for (const nlohmann::json& name : summary["snapshots"]) {
+    if (!name.is_string()) continue;
+    const std::string file = name.get<std::string>();
+    // only a PNG in the folder itself: a summary is data, never a licence to delete elsewhere
+    if (file.empty() || file.find('/') != std::string::npos || file == "." || file == ".." ||
+        file.size() < 5 || file.compare(file.size() - 4, 4, ".png") != 0)
+      continue;
+    std::filesystem::remove(folder + "/" + file, ec);
+  }
 }
 
 double summaryNumber(const nlohmann::json& summary, const std::string& key) {

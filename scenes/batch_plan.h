@@ -35,6 +35,10 @@ struct EarlierRun {
 /// every snapshot of every camera are there.
 EarlierRun findEarlierRun(const std::string& folder, const SceneDef& scene, const std::string& inputs, bool images);
 
+/// Removes the snapshots an earlier run's summary.json in `folder` lists (its `snapshots`: plain file names only),
+/// so that a rerun leaves only its own images.
+void removeEarlierSnapshots(const std::string& folder);
+
 /// A number at the top level of a summary, 0 when it holds none.
 double summaryNumber(const nlohmann::json& summary, const std::string& key);
 

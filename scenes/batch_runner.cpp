@@ -154,9 +154,12 @@ class Batch {
     const std::string folder = options_.out_dir + "/" + p->scene.name;
     std::optional<LogFiles> files;
     // an unfinished scene leaves nothing: its temporary files go, and its folder if that is left empty
+    const bool images = options_.snapshots && p->scene.output.images;
+    const std::vector<std::string> snapshots = images ? snapshotFileNames(p->scene) : std::vector<std::string>{};
     const auto discard = [&] {
       files.reset();
       std::error_code ec;
+      for (const std::string& name : snapshots) fs::remove(folder + "/" + name, ec);  // this run's, if any
       fs::remove(folder, ec);  // removes an empty folder only
     };
     try {
@@ -176,6 +179,7 @@ class Batch {
       // a rerun first withdraws the old summary, so the folder never looks complete with logs of two runs,
       // and drops the old joint log if this run writes none
       std::error_code ec;
+      removeEarlierSnapshots(folder);
       fs::remove(folder + "/summary.json", ec);
       if (!p->scene.output.joint_states) fs::remove(folder + "/joints.csv", ec);
       if (!p->scene.output.contacts) fs::remove(folder + "/contacts.csv", ec);
@@ -199,7 +203,7 @@ class Batch {
       // the summary goes last: a folder with a summary is complete
       log.flush();
       for (const std::string& path : files->commit()) r.files.push_back(path);
-      writeOutput(folder + "/summary.json", summaryJson(p->scene, o, p->inputs), r);
+      writeOutput(folder + "/summary.json", summaryJson(p->scene, o, p->inputs, images ? &snapshots : nullptr), r);
       r.status = o.passed ? SceneStatus::Passed : SceneStatus::Failed;
     } catch (const std::exception& e) {
       r.status = SceneStatus::Error;

@@ -375,7 +375,8 @@ nlohmann::ordered_json jsonNumber(double v) { return std::isfinite(v) ? nlohmann
 
 }  // namespace
 
-std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, const std::string& inputs) {
+std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, const std::string& inputs,
+                        const std::vector<std::string>* snapshots) {
   using Json = nlohmann::ordered_json;
   Json j;
   j["scene"] = scene.name;
@@ -422,6 +423,7 @@ std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, cons
   j["position_error_m"] = jsonNumber(outcome.position_error);
   j["rotation_error_rad"] = jsonNumber(outcome.rotation_error);
   j["passed"] = outcome.passed;
+  if (snapshots) j["snapshots"] = *snapshots;
   // names and warnings come from user files: bytes that are not UTF-8 are replaced, not refused
   return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }

@@ -92,6 +92,8 @@ std::string formatFigureBlocks(const SceneDef& scene, const robot::Model& model,
 /// The scene's summary as JSON: scene, robot, a fingerprint of its inputs (`inputs`, for resuming), cases with
 /// their mode, target, steps, checks and errors, and the verdict. Holds no timings, so the same scene gives the
 /// same bytes on every run.
-std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, const std::string& inputs);
+/// `snapshots`, if given, lists the snapshot files written (key `snapshots`), which a rerun removes first.
+std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, const std::string& inputs,
+                        const std::vector<std::string>* snapshots = nullptr);
 
 }  // namespace scenes

@@ -23,4 +23,15 @@ std::string snapshotFileName(const CaseDef& c, long step, const std::string& cam
   return c.name + "_" + std::to_string(step) + "_" + camera + ".png";
 }
 
+std::vector<std::string> snapshotFileNames(const SceneDef& scene) {
+  std::vector<std::string> cameras;
+  for (const SceneCamera& camera : scene.cameras) cameras.push_back(camera.name);
+  if (cameras.empty()) cameras.push_back(SceneCamera{}.name);  // the snapshot handler's default camera
+  std::vector<std::string> files;
+  for (const CaseDef& c : scene.cases)
+    for (const long step : snapshotSteps(c, scene.world.timestep))
+      for (const std::string& camera : cameras) files.push_back(snapshotFileName(c, step, camera));
+  return files;
+}
+
 }  // namespace scenes

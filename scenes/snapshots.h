@@ -19,6 +19,10 @@ std::vector<long> snapshotSteps(const CaseDef& c, double timestep);
 /// The file name of the snapshot of case `c` at `step` from the camera `camera`: "CASE_STEP_CAMERA.png".
 std::string snapshotFileName(const CaseDef& c, long step, const std::string& camera);
 
+/// Every snapshot file the scene's cases ask for, in case, step and camera order (the scene's cameras, or the
+/// default one when it has none).
+std::vector<std::string> snapshotFileNames(const SceneDef& scene);
+
 /// Called when a case asks for a snapshot: the case, the step, every link's X_WL and every free body's X_WB.
 using SnapshotFn = std::function<void(const CaseDef& c, long step, const std::vector<robot::Pose>& X_WL,
                                       const std::vector<robot::Pose>& X_WB)>;
