@@ -101,7 +101,12 @@ void readCameras(const Mapping& top, SceneDef& scene) {
   const std::optional<Field> cameras = top.get("cameras");
   if (!cameras || cameras->isNull()) return;
   static const std::vector<std::string> keys = {"name", "position", "look_at", "up", "fov", "width", "height"};
-  for (const Field& item : yaml_fields::readSequence(*cameras)) {
+  const std::vector<Field> items = yaml_fields::readSequence(*cameras);
+  if (items.size() > static_cast<std::size_t>(kMaxSceneCameras))
+    cameras->fail("expected at most " + std::to_string(kMaxSceneCameras) + " cameras, got " +
+                  std::to_string(items.size()));
+  long pixels = 0;
+  for (const Field& item : items) {
     const Mapping m(item, "a camera", keys);
     SceneCamera camera;
     const std::size_t index = scene.cameras.size();
@@ -125,7 +130,13 @@ void readCameras(const Mapping& top, SceneDef& scene) {
       camera.width = static_cast<int>(yaml_fields::readCount(*f, 1, kMaxCameraImageSide, "pixels"));
     if (const auto f = m.get("height"))
       camera.height = static_cast<int>(yaml_fields::readCount(*f, 1, kMaxCameraImageSide, "pixels"));
+    pixels += static_cast<long>(camera.width) * camera.height;
+    if (pixels > kMaxSnapshotPixels)
+      m.self().failPlain("the cameras so far render " + std::to_string(pixels) + " pixels a snapshot step; at most " +
+                    std::to_string(kMaxSnapshotPixels) + " (a 4096 x 4096 image) over all cameras");
     const Eigen::Vector3d view = camera.look_at - camera.position;
+    if (!view.allFinite() || view.cwiseAbs().maxCoeff() > 1e12)
+      m.get("position").value_or(m.self()).fail("the camera and its target must be within 1e12 m of each other");
     if (view.norm() < 1e-9) m.get("look_at").value_or(m.self()).fail("must differ from the camera's position");
     if (camera.up.norm() < 1e-9 || view.normalized().cross(camera.up.normalized()).norm() < 1e-6)
       m.get("up").value_or(m.self()).fail("must not be zero or parallel to the view direction");

@@ -88,6 +88,11 @@ struct CaseDef {
 /// render::kMaxImageSide in render/camera.h, written again here because scenes/ does not depend on the
 /// renderer (a separate library, loaded at run time by tools/); a test in tests/scenes fails if the two differ.
 inline constexpr int kMaxCameraImageSide = 8192;
+/// The most cameras a scene may have: every snapshot step renders each of them.
+inline constexpr int kMaxSceneCameras = 32;
+/// The most pixels one snapshot step may render over all cameras (16.8 M, a 4096 x 4096 image), so that a step
+/// stays well under a second and a few hundred MB.
+inline constexpr long kMaxSnapshotPixels = 4096L * 4096L;
 
 /// A camera of a scene (pinhole, looking from `position` at `look_at`).
 struct SceneCamera {

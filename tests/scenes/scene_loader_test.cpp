@@ -490,10 +490,10 @@ TEST_CASE("scene loader refuses a camera larger than the renderer draws, at its 
   // the loader's limit is the renderer's: a size the renderer would refuse only when the scene runs fails here
   CHECK(scenes::kMaxCameraImageSide == render::kMaxImageSide);
   const std::string head = withRobot(kOneCase) + "cameras:\n  - ";
-  const scenes::SceneDef s = scenes::loadSceneString(head + "{width: 8192, height: 8192}\n", "scene.yaml", ".");
+  const scenes::SceneDef s = scenes::loadSceneString(head + "{width: 8192, height: 2048}\n", "scene.yaml", ".");
   REQUIRE(s.cameras.size() == 1);
   CHECK(s.cameras[0].width == 8192);
-  CHECK(s.cameras[0].height == 8192);
+  CHECK(s.cameras[0].height == 2048);
   CHECK(loadError(head + "{width: 8193}\n") == "scene.yaml:6:13: width: expected 1 to 8192 pixels, got 8193");
   CHECK(loadError(head + "{width: 640, height: 16384}\n") ==
         "scene.yaml:6:26: height: expected 1 to 8192 pixels, got 16384");
@@ -554,4 +554,21 @@ TEST_CASE("scene loader names a robot file one way however the scene's folder is
   fs::create_symlink(folder / "loop_a.urdf", folder / "loop_b.urdf");
   CHECK_THAT(scene_test::loadError("robot:\n  urdf: loop_a.urdf\n" + std::string(kOneCase), folder.string()),
              Catch::Contains("robot file 'loop_a.urdf' cannot be opened ("));
+}
+
+TEST_CASE("scene loader bounds the cameras: their number, their pixels per snapshot step and their distance",
+          "[scenes][loader]") {
+  std::string many = "cameras:\n";
+  for (int i = 0; i < 33; ++i) many += "  - {name: c" + std::to_string(i) + "}\n";
+  CHECK(loadError(withRobot(many) + kOneCase) == "scene.yaml:4:3: cameras: expected at most 32 cameras, got 33");
+  // aliases of one camera count as the cameras they stand for
+  std::string aliased = "cameras:\n  - &c {width: 64, height: 64}\n";
+  for (int i = 0; i < 40; ++i) aliased += "  - *c\n";
+  CHECK_THAT(loadError(withRobot(aliased) + kOneCase), Catch::Contains("expected at most 32 cameras, got 41"));
+  CHECK(loadError(withRobot("cameras:\n  - {width: 4096, height: 4096}\n  - {name: b, width: 2, height: 1}\n") +
+                  kOneCase) ==
+        "scene.yaml:5:5: the cameras so far render 16777218 pixels a snapshot step; at most 16777216 (a 4096 x 4096 "
+        "image) over all cameras");
+  CHECK(loadError(withRobot("cameras:\n  - {position: [1e300, 0, 0]}\n") + kOneCase) ==
+        "scene.yaml:4:16: position: the camera and its target must be within 1e12 m of each other");
 }
