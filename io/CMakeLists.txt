@@ -2,6 +2,7 @@
 # command line: atomic writes, bounded reads, the number grammar of joint values. Nothing of the project below it.
 add_library(robosandbox_io STATIC
   atomic_file.cpp
+  folder_lock.cpp
   bounded_read.cpp
   value_expression.cpp
 )

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "io/atomic_file.h"
+#include "io/folder_lock.h"
 #include "scenes/log_files.h"
 #include "scenes/batch_loading.h"
 #include "scenes/scene_loader.h"
@@ -152,12 +153,14 @@ class Batch {
     }
     const Clock::time_point t0 = Clock::now();
     const std::string folder = options_.out_dir + "/" + p->scene.name;
+    std::optional<io::FolderLock> lock;
     std::optional<LogFiles> files;
     // an unfinished scene leaves nothing: its temporary files go, and its folder if that is left empty
     const bool images = options_.snapshots && p->scene.output.images;
     const std::vector<std::string> snapshots = images ? snapshotFileNames(p->scene) : std::vector<std::string>{};
     const auto discard = [&] {
       files.reset();
+      if (!lock) return;  // the folder is another run's: nothing in it is this run's to remove
       std::error_code ec;
       for (const std::string& name : snapshots) fs::remove(folder + "/" + name, ec);  // this run's, if any
       fs::remove(folder, ec);  // removes an empty folder only
@@ -176,6 +179,9 @@ class Batch {
         }
       }
       // the logs stream into temporary files as the scene runs; they are renamed into place once it is done
+      // the folder is this run's alone while it writes: a second run (a requeued task overlapping its
+      // predecessor) is refused at once, so the sweep of stale temporaries below never meets a live writer's
+      lock.emplace(folder);
       // a rerun first withdraws the old summary, so the folder never looks complete with logs of two runs,
       // and drops the old joint log if this run writes none
       std::error_code ec;

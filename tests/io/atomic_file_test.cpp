@@ -11,6 +11,7 @@
 
 #include "io_test_util.h"
 #include "io/atomic_file.h"
+#include "io/folder_lock.h"
 
 namespace fs = std::filesystem;
 
@@ -96,4 +97,15 @@ TEST_CASE("an atomic write through a chain of dangling links makes the file at i
   CHECK(fs::is_symlink(d / "l1"));
   CHECK(fs::is_symlink(d / "l2"));
   CHECK(readText((d / "sub" / "target.txt").string()) == "end");
+}
+
+TEST_CASE("a folder lock is exclusive while held and free once released", "[io][lock]") {
+  const io_test::ScratchDir dir("folder_lock");
+  const std::string folder = (dir.path() / "scene").string();
+  {
+    const io::FolderLock first(folder);
+    CHECK(std::filesystem::is_directory(folder));
+    CHECK_THROWS_WITH(io::FolderLock(folder), folder + ": another run is writing this folder");
+  }
+  CHECK_NOTHROW(io::FolderLock(folder));
 }

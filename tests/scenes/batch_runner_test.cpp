@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "io/folder_lock.h"
 #include "scenes/batch_runner.h"
 #include "scenes/builtin_scene.h"
 #include "scenes/scene_loader.h"
@@ -366,4 +367,22 @@ TEST_CASE("a scene whose free body diverges fails, names the body and writes onl
     CHECK(text.find("nan") == std::string::npos);
     CHECK(text.find("inf") == std::string::npos);
   }
+}
+
+TEST_CASE("a scene whose folder another run is writing is refused at once, and that run's files are left alone",
+          "[scenes][batch][lock]") {
+  TempDir out;
+  const std::string a = out.write("a.yaml", smallScene("a", 0.1)), b = out.write("b.yaml", smallScene("b", 0.2));
+  scenes::BatchOptions options;
+  options.out_dir = out.path + "/out";
+  // another run holds b's folder and has a temporary file in it
+  const io::FolderLock other(options.out_dir + "/b");
+  std::ofstream(options.out_dir + "/b/poses.csv.tmp.ABC123") << "half written";
+  const scenes::BatchReport r = scenes::runBatch({{a, ""}, {b, ""}}, options);
+  CHECK(r.exitCode() == 2);
+  REQUIRE(r.scenes.size() == 2);
+  CHECK(r.scenes[0].status == scenes::SceneStatus::Passed);
+  CHECK(r.scenes[1].status == scenes::SceneStatus::Error);
+  CHECK_THAT(r.scenes[1].error, Catch::Contains("another run is writing this folder"));
+  CHECK(fs::exists(options.out_dir + "/b/poses.csv.tmp.ABC123"));
 }
