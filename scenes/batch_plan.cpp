@@ -79,6 +79,22 @@ EarlierRun findEarlierRun(const std::string& folder, const SceneDef& scene, cons
   return run;
 }
 
+double estimateOutputBytes(const SceneDef& scene, std::size_t links, int dof) {
+  const double logged_links =
+      static_cast<double>(scene.output.links.empty() ? links : scene.output.links.size()) + scene.bodies.size();
+  // a pose row in poses.csv and poses.jsonl together, with the analytic pose: about 900 bytes; without, 500
+  const double pose_row = scene.output.analytic ? 900.0 : 500.0, joint_row = 150.0;
+  double pixels = 0;
+  for (const SceneCamera& c : scene.cameras) pixels += static_cast<double>(c.width) * c.height;
+  double bytes = 0;
+  for (const CaseDef& c : scene.cases) {
+    const double rows = c.log_every > 0 ? static_cast<double>(c.steps) / c.log_every + 2 : 1;
+    bytes += rows * (logged_links * pose_row + (scene.output.joint_states ? dof * joint_row : 0.0));
+    if (scene.output.images) bytes += static_cast<double>(snapshotSteps(c, scene.world.timestep).size()) * pixels * 1.5;
+  }
+  return bytes;
+}
+
 void removeEarlierSnapshots(const std::string& folder) {
   const std::string path = folder + "/summary.json";
   if (!fileExists(path)) return;

@@ -35,6 +35,12 @@ struct EarlierRun {
 /// every snapshot of every camera are there.
 EarlierRun findEarlierRun(const std::string& folder, const SceneDef& scene, const std::string& inputs, bool images);
 
+/// A rough upper estimate of the bytes a run of `scene` with a model of `links` links and `dof` joints writes: its
+/// pose and joint log rows and its snapshots (about 1.5 bytes a pixel), to refuse a runaway scene before it starts.
+double estimateOutputBytes(const SceneDef& scene, std::size_t links, int dof);
+/// The most bytes estimateOutputBytes may give for a scene that runs without BatchOptions::allow_large (20 GB).
+inline constexpr double kMaxSceneOutputBytes = 20e9;
+
 /// Removes the snapshots an earlier run's summary.json in `folder` lists (its `snapshots`: plain file names only),
 /// so that a rerun leaves only its own images.
 void removeEarlierSnapshots(const std::string& folder);

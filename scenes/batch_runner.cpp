@@ -80,6 +80,9 @@ class Batch {
     int jobs = options_.jobs > 0 ? options_.jobs : static_cast<int>(std::thread::hardware_concurrency());
     jobs = std::max(1, std::min<int>(jobs, static_cast<int>(sources_.size())));
     prepareAll(jobs);
+    for (const auto& p : prepared_)
+      if (p)
+        for (const CaseDef& c : p->scene.cases) total_steps_ += c.steps;
     std::vector<std::thread> workers;
     for (int w = 0; w < jobs; ++w)
       workers.emplace_back([this] {
@@ -173,12 +176,22 @@ class Batch {
             findEarlierRun(folder, p->scene, p->inputs, options_.snapshots && p->scene.output.images);
         if (earlier.complete) {
           summariseSkipped(*p, earlier.summary, r);
+          steps_done_ += r.steps;  // done already: the time left counts only what is still to run
           prepared_[i].reset();
           announce(r);
           return;
         }
       }
       // the logs stream into temporary files as the scene runs; they are renamed into place once it is done
+      const double estimate = estimateOutputBytes(p->scene, p->model->links().size(), p->model->dof());
+      if (!options_.allow_large && estimate > kMaxSceneOutputBytes) {
+        char why[200];
+        std::snprintf(why, sizeof why,
+                      "would write about %.3g GB of logs and snapshots (more than %.0f GB); log less often "
+                      "(log_every), take fewer snapshots, or pass --allow-large",
+                      estimate / 1e9, kMaxSceneOutputBytes / 1e9);
+        throw io::OutputError(p->scene.name + ": " + why);
+      }
       // the folder is this run's alone while it writes: a second run (a requeued task overlapping its
       // predecessor) is refused at once, so the sweep of stale temporaries below never meets a live writer's
       lock.emplace(folder);
@@ -294,10 +307,13 @@ class Batch {
       last_steps = steps;
       last = Clock::now();
       const int done = done_.load();
-      const double eta = done > 0 ? elapsed / done * (static_cast<double>(sources_.size()) - done) : 0;
-      char line[160];
-      std::snprintf(line, sizeof line, "\r[%d/%zu scenes] %.0f steps/s, %.0f s left   ", done, sources_.size(), rate,
-                    eta);
+      // the time left from the steps still to take at the mean rate so far (skipped scenes count as done)
+      const double mean_rate = elapsed > 0 ? steps / elapsed : 0;
+      const double left = static_cast<double>(std::max(0L, total_steps_ - steps));
+      const double eta = mean_rate > 0 ? left / mean_rate : 0;
+      char line[200];
+      std::snprintf(line, sizeof line, "\r[%d/%zu scenes] %ld of %ld steps, %.0f steps/s, %.0f s left   ", done,
+                    sources_.size(), steps, total_steps_, rate, eta);
       std::lock_guard<std::mutex> lock(print_mutex_);
       *options_.progress << line << std::flush;
     }
@@ -311,6 +327,7 @@ class Batch {
   std::atomic<size_t> next_{0};
   std::atomic<int> done_{0};
   std::atomic<long> steps_done_{0};
+  long total_steps_ = 0;  // every case's steps in the scenes that loaded
   std::atomic<bool> finished_{false};
   std::mutex print_mutex_;
 };

@@ -27,6 +27,8 @@ struct BatchOptions {
   std::function<SnapshotFn(const SceneDef&, const robot::Model&, const std::string&)> snapshots;
   /// If set, reads collision mesh vertices for every scene's world (see sim::WorldConfig::mesh_vertices).
   sim::MeshVertexReader mesh_vertices;
+  /// run scenes whose estimated output passes kMaxSceneOutputBytes (batch_plan.h) instead of refusing them
+  bool allow_large = false;
 };
 
 /// How one scene of a batch ended.

@@ -108,6 +108,7 @@ CommandAction addRunCommand(CLI::App& app) {
     bool resume = false;
     std::string shard;
     double tolerance = -1;
+    bool allow_large = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -124,6 +125,8 @@ CommandAction addRunCommand(CLI::App& app) {
       ->check(nonEmpty("K/N"));
   cmd->add_option("--tolerance", o->tolerance, "Largest deviation that passes, m and rad (default: each case's)")
       ->check(positiveNumber());
+  cmd->add_flag("--allow-large", o->allow_large,
+                "Run scenes whose logs and snapshots are estimated above 20 GB instead of refusing them");
   return [o] {
     std::vector<scenes::SceneSource> sources;
     if (o->scenes.empty())
@@ -141,11 +144,13 @@ CommandAction addRunCommand(CLI::App& app) {
     options.jobs = o->jobs;
     options.resume = o->resume;
     options.tolerance = o->tolerance;
+    options.allow_large = o->allow_large;
     options.stop = &g_stop;
     options.snapshots = lazySnapshotWriter;
     options.mesh_vertices = moduleMeshReader();
-    options.progress = sources.size() > 1 ? &std::cerr : nullptr;
+    // a line per scene for batches; on a terminal, a live line with steps/s and the time left, also for one scene
     options.progress_bar = isatty(STDERR_FILENO) == 1;
+    options.progress = sources.size() > 1 || options.progress_bar ? &std::cerr : nullptr;
     const scenes::BatchReport r = scenes::runBatch(sources, options);
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);

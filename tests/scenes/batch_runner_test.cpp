@@ -1,6 +1,7 @@
 // The batch runner: outputs complete or absent, deterministic for any number of workers, failures isolated,
 // resumable, shardable and stoppable.
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -9,6 +10,7 @@
 #include <thread>
 
 #include "io/folder_lock.h"
+#include "scenes/batch_plan.h"
 #include "scenes/batch_runner.h"
 #include "scenes/builtin_scene.h"
 #include "scenes/scene_loader.h"
@@ -385,4 +387,25 @@ TEST_CASE("a scene whose folder another run is writing is refused at once, and t
   CHECK(r.scenes[1].status == scenes::SceneStatus::Error);
   CHECK_THAT(r.scenes[1].error, Catch::Contains("another run is writing this folder"));
   CHECK(fs::exists(options.out_dir + "/b/poses.csv.tmp.ABC123"));
+}
+
+TEST_CASE("a scene whose logs would run to a terabyte is refused before it starts, naming the cure",
+          "[scenes][batch][limits]") {
+  TempDir out;
+  const std::string scene = out.write("huge.yaml", "name: huge\nrobot: {urdf: toy_arm}\n"
+                                                   "cases:\n  - {name: long, set: [0, 0, 0], steps: 100000000, "
+                                                   "log_every: 1}\n");
+  scenes::BatchOptions options;
+  options.out_dir = out.path + "/out";
+  const auto t0 = std::chrono::steady_clock::now();
+  const scenes::BatchReport r = scenes::runBatch({{scene, ""}}, options);
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5));
+  CHECK(r.exitCode() == 2);
+  CHECK_THAT(r.scenes[0].error, Catch::Contains("huge: would write about "));
+  CHECK_THAT(r.scenes[0].error, Catch::Contains("GB of logs and snapshots (more than 20 GB); log less often "
+                                                "(log_every), take fewer snapshots, or pass --allow-large"));
+  CHECK_FALSE(fs::exists(options.out_dir + "/huge"));
+  // the estimate grows with what is logged
+  const scenes::SceneDef s = scenes::loadSceneFile(scene);
+  CHECK(scenes::estimateOutputBytes(s, 7, 3) > 5e11);  // 1e8 rows of 7 links and 3 joints
 }
