@@ -9,7 +9,7 @@
 
 namespace robot {
 
-DynamicsData::DynamicsData(const Model& model) {
+DynamicsData::DynamicsData(const Model& model, bool matrices) {
   const std::size_t links = model.links().size();
   const auto n = static_cast<Eigen::Index>(model.dof());
   root_ = model.rootLink();
@@ -76,11 +76,11 @@ DynamicsData::DynamicsData(const Model& model) {
   F_ext.assign(links, Vector6d::Zero());
   tau = g = c = qdd = zero_ = rhs_ = Eigen::VectorXd::Zero(n);
   tau_joint = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.joints().size()));
-  M = Eigen::MatrixXd::Zero(n, n);
-  llt_ = Eigen::LLT<Eigen::MatrixXd>(n);
-  M_float = Eigen::MatrixXd::Zero(n + 6, n + 6);
   tau_float = nu_dot = rhs_float_ = Eigen::VectorXd::Zero(n + 6);
-  llt_float_ = Eigen::LLT<Eigen::MatrixXd>(n + 6);
+  if (matrices) {
+    DynamicsAccess::sizeMatrices(*this, false);
+    DynamicsAccess::sizeMatrices(*this, true);
+  }
 }
 
 const Eigen::VectorXd& inverseDynamics(const Model& model, DynamicsData& data,
@@ -98,6 +98,7 @@ const Eigen::VectorXd& inverseDynamics(const Model& model, DynamicsData& data,
 const Eigen::MatrixXd& massMatrix(const Model& model, DynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
   DynamicsAccess::checkSize(model, q.size(), "joint values");
   DynamicsAccess::placeBodies(data, q);
+  DynamicsAccess::sizeMatrices(data, false);
   DynamicsAccess::crba(data, data.M);
   return data.M;
 }
@@ -135,6 +136,7 @@ const Eigen::VectorXd& forwardDynamics(const Model& model, DynamicsData& data,
   // a mimic joint couples two joints of the tree: M qdd = tau - (C qd + g) in the independent values
   DynamicsAccess::rnea(data, qd, data.zero_, true, data.use_external, data.rhs_);
   data.rhs_ = tau - data.rhs_;
+  DynamicsAccess::sizeMatrices(data, false);
   DynamicsAccess::crba(data, data.M);
   data.llt_.compute(data.M);
   data.qdd = data.rhs_;

@@ -30,8 +30,10 @@ std::vector<BodyInertial> bodyInertials(const Model& model);
 /// used with. The base is at X_WR: fixed there, or (robot/floating_dynamics.h) where a free base is now.
 class DynamicsData {
  public:
-  /// Sizes every buffer for `model`.
-  explicit DynamicsData(const Model& model);
+  /// Sizes every buffer for `model`. `matrices` false leaves out the mass matrices and their factorisations
+  /// (dof^2 numbers each: 800 MB for 10,000 joints), for users of inverseDynamics and the articulated-body
+  /// forwardDynamics only; a function that needs them then sizes them on its first call.
+  explicit DynamicsData(const Model& model, bool matrices = true);
 
   Pose X_WR;                                                 ///< the root link in the world
   Eigen::Vector3d gravity_W = Eigen::Vector3d(0, 0, -9.81);  ///< m/s^2, in the world frame

@@ -20,6 +20,15 @@ struct DynamicsAccess {
       throw ModelError("expected " + std::to_string(model.dof()) + " " + what + ", got " + std::to_string(size));
   }
 
+  // sizes the mass matrix and its factorisation (`floating`: those of the floating base) unless they are already
+  static void sizeMatrices(DynamicsData& d, bool floating) {
+    const Eigen::Index n = d.tau.size() + (floating ? 6 : 0);
+    Eigen::MatrixXd& M = floating ? d.M_float : d.M;
+    if (M.rows() == n) return;
+    M = Eigen::MatrixXd::Zero(n, n);
+    (floating ? d.llt_float_ : d.llt_) = Eigen::LLT<Eigen::MatrixXd>(n);
+  }
+
   // every body in its parent body (X_PB_) and, with `world`, in the world (X_WB_) at q
   static void placeBodies(DynamicsData& d, const Eigen::Ref<const Eigen::VectorXd>& q, bool world = false) {
     d.X_WB_[static_cast<std::size_t>(d.root_)] = d.X_WR;
@@ -89,13 +98,27 @@ struct DynamicsAccess {
     }
   }
 
-  // composite rigid bodies into M, the bodies already placed: the joints' block from row and column `offset`;
-  // with offset 6, a floating root's block and its coupling with the joints in the first six
-  static void crba(DynamicsData& d, Eigen::Ref<Eigen::MatrixXd> M, int offset = 0) {
+  // each body's composite inertia (its own and its descendants') into Ic_, the bodies already placed
+  static void composite(DynamicsData& d) {
     for (std::size_t b = 0; b < d.Ic_.size(); ++b) d.Ic_[b] = d.inertia_[b];
     for (auto it = d.steps_.rbegin(); it != d.steps_.rend(); ++it)
       d.Ic_[static_cast<std::size_t>(it->parent)] +=
           d.Ic_[static_cast<std::size_t>(it->child)].toParent(d.X_PB_[static_cast<std::size_t>(it->child)]);
+  }
+
+  // the inertia each independent joint moves with every other joint locked, S^T Ic S, into out (q order)
+  static void jointInertias(const Model& model, DynamicsData& d, Eigen::VectorXd& out) {
+    composite(d);
+    out.setZero(model.dof());
+    for (const Step& s : d.steps_)
+      if (!model.joints()[static_cast<std::size_t>(s.joint)].mimics())
+        out[s.q_index] = s.dotS(d.Ic_[static_cast<std::size_t>(s.child)].apply(s.S));
+  }
+
+  // composite rigid bodies into M, the bodies already placed: the joints' block from row and column `offset`;
+  // with offset 6, a floating root's block and its coupling with the joints in the first six
+  static void crba(DynamicsData& d, Eigen::Ref<Eigen::MatrixXd> M, int offset = 0) {
+    composite(d);
     M.setZero();
     const bool floating = offset == 6;
     if (floating) M.topLeftCorner<6, 6>() = d.Ic_[static_cast<std::size_t>(d.root_)].matrix();

@@ -10,6 +10,7 @@ const Eigen::MatrixXd& floatingMassMatrix(const Model& model, DynamicsData& data
                                           const Eigen::Ref<const Eigen::VectorXd>& q) {
   DynamicsAccess::checkSize(model, q.size(), "joint values");
   DynamicsAccess::placeBodies(data, q);
+  DynamicsAccess::sizeMatrices(data, true);
   DynamicsAccess::crba(data, data.M_float, 6);
   return data.M_float;
 }
@@ -48,6 +49,7 @@ const Eigen::VectorXd& floatingForwardDynamics(const Model& model, DynamicsData&
   data.rhs_float_.head<6>() = data.f_[static_cast<std::size_t>(data.root_)];
   data.rhs_float_.head<6>() *= -1.0;
   data.rhs_float_.tail(n) = tau - data.rhs_float_.tail(n);
+  DynamicsAccess::sizeMatrices(data, true);
   DynamicsAccess::crba(data, data.M_float, 6);
   data.llt_float_.compute(data.M_float);
   data.nu_dot = data.rhs_float_;

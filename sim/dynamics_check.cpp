@@ -40,7 +40,7 @@ DynamicsCheck::DynamicsCheck(const robot::Model& model, const WorldConfig& confi
       qd1_(model.dof()),
       zero_(Eigen::VectorXd::Zero(model.dof())) {
   if (!model.mimicJoints().empty()) return;
-  data_ = std::make_unique<robot::DynamicsData>(model);
+  data_ = std::make_unique<robot::DynamicsData>(model, false);  // the articulated-body algorithm only
   data_->X_WR = config.X_WR;
   data_->gravity_W = config.gravity;
   floating_ = !config.fixed_base;

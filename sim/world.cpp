@@ -175,14 +175,12 @@ World::World(const robot::Model& model, const WorldConfig& config)
 
   // joint limits and motors, one each per movable joint
   bt_->motors.assign(model_.dof(), nullptr);
+  bt_->limits.resize(model_.dof());
+  bt_->limit_active.assign(model_.dof(), 0);
   for (int qi = 0; qi < model_.dof(); ++qi) {
     const int link = plan_.body_of_q[qi] - 1;
     const robot::Joint& j = model_.joints()[model_.movableJoints()[qi]];
-    if (j.limited()) {
-      auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(&mb, link, j.lower, j.upper);
-      world.addMultiBodyConstraint(limit.get());
-      bt_->constraints.push_back(std::move(limit));
-    }
+    if (j.limited()) bt_->limits[qi] = std::make_unique<btMultiBodyJointLimitConstraint>(&mb, link, j.lower, j.upper);
     if (!config_.joint_motors || computed_torque_) continue;
     const double effort = effortOf(j, config_);
     auto motor = std::make_unique<btMultiBodyJointMotor>(&mb, link, 0.0, effort * config_.timestep);
@@ -210,7 +208,7 @@ World::World(const robot::Model& model, const WorldConfig& config)
   planBraking(targets_);
   if ((config_.feed_forward || computed_torque_) && config_.joint_motors && config_.fixed_base && model_.dof() > 0) {
     // what Bullet holds for the model, so that the torques are those of the simulated bodies
-    ff_ = std::make_unique<robot::DynamicsData>(model_);
+    ff_ = std::make_unique<robot::DynamicsData>(model_, false);  // inverse dynamics only
     ff_->X_WR = config_.X_WR;
     ff_->gravity_W = config_.gravity;
     ff_q_ = ff_qd_ = ff_qdd_ref_ = ff_applied_ = ct_qdd_ = Eigen::VectorXd::Zero(model_.dof());
@@ -503,9 +501,36 @@ StepStatus World::step() {
     applyComputedTorque();
   else if (ff_)
     applyFeedForward();
+  updateLimits();
+  // the motors' and couplings' rows and the limits' (two each at most), each a Jacobian over every dof, twice over:
+  // with room for one row per constraint the buffers still grew row by row (10 steps of a 1000-joint chain: 55 s,
+  // against 1.2 s with twice the room)
+  bt_->solver.reserve(static_cast<int>(2 * (bt_->constraints.size() + 2 * active_limits_) + 8) *
+                      (bt_->body->getNumDofs() + 6));
   bt_->world.stepSimulation(config_.timestep, 0, config_.timestep);
   time_ += config_.timestep;
   return checkFinite();
+}
+
+void World::updateLimits() {
+  // Bullet makes a limit's rows from the joint position at the step's start, and only where the joint is at or
+  // past the limit; a joint within this margin of it has its constraint in the world, the others not (exactly
+  // the same rows, without a dense Jacobian per limited joint)
+  constexpr double kMargin = 1e-3;  // rad or m
+  btMultiBody& mb = *bt_->body;
+  for (int qi = 0; qi < model_.dof(); ++qi) {
+    if (!bt_->limits[qi]) continue;
+    const robot::Joint& j = model_.joints()[model_.movableJoints()[qi]];
+    const double q = mb.getJointPos(plan_.body_of_q[qi] - 1);
+    const bool near = !(q - j.lower > kMargin && j.upper - q > kMargin);  // NaN counts as near
+    if (near == static_cast<bool>(bt_->limit_active[qi])) continue;
+    if (near)
+      bt_->world.addMultiBodyConstraint(bt_->limits[qi].get());
+    else
+      bt_->world.removeMultiBodyConstraint(bt_->limits[qi].get());
+    bt_->limit_active[qi] = near;
+    active_limits_ += near ? 1 : -1;
+  }
 }
 
 StepStatus World::checkFinite() {

@@ -292,6 +292,8 @@ class World {
   Eigen::VectorXd ff_q_, ff_qd_, ff_qdd_ref_, ff_effort_;
   Eigen::VectorXd ff_applied_;  // the feed-forward torque of the last step, per joint (q order)
   void applyFeedForward();
+  void updateLimits();                 // puts the limits of joints at them into the world, the others out
+  int active_limits_ = 0;              // limits in the world now
   StepStatus checkFinite();            // after a step: every joint, the base and the free bodies finite
   StepStatus diverge(std::string what);  // records the first divergence
   std::string divergence_;

@@ -32,6 +32,20 @@ constexpr int rigidBodyUserIndex(int i) { return -2 - i; }
 /// meshes, which the simulator does not collide.
 std::unique_ptr<btCollisionShape> makeCollisionShape(const robot::Geometry& g);
 
+/// Bullet's multibody constraint solver with its Jacobian buffers reserved ahead. Bullet appends every
+/// constraint row's Jacobian (one number per degree of freedom) to one buffer whose resize reallocates to the exact
+/// new size, so that filling the rows copies the buffer once per row: cubic in the joints of a chain (a
+/// 1000-joint chain took 78 s for 10 steps). Reserved once for the rows a step has, it grows no more.
+class ReservingSolver : public btMultiBodyConstraintSolver {
+ public:
+  /// Makes room for `values` Jacobian entries (rows x (degrees of freedom + 6)).
+  void reserve(int values) {
+    if (m_data.m_jacobians.capacity() >= values) return;
+    m_data.m_jacobians.reserve(values);
+    m_data.m_deltaVelocitiesUnitImpulse.reserve(values);
+  }
+};
+
 // every Bullet object of the world, owned here and freed in reverse order of creation
 struct World::Bullet {
   // small preallocated pools (Bullet's default is 4096 manifolds and algorithms, several megabytes zeroed per
@@ -45,7 +59,7 @@ struct World::Bullet {
   btDefaultCollisionConfiguration collision_config{poolSizes()};
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
+  ReservingSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
@@ -54,6 +68,10 @@ struct World::Bullet {
   std::vector<std::vector<int>> child_links;  // per collider: the model link of each child of its compound
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
   std::vector<btMultiBodyJointMotor*> motors;  // per q index
+  // per q index, null for an unlimited joint: the joint's limit, in the world only while the joint is at it (a
+  // limit constraint gives Bullet rows only then, but allocates a Jacobian over every dof once it is in the world)
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> limits;
+  std::vector<char> limit_active;
   std::vector<btMultiBodyJointMotor*> couplings;  // per MultibodyPlan::mimic_bodies: holds the mimic joint
   btAlignedObjectArray<btQuaternion> scratch_rot;
   btAlignedObjectArray<btVector3> scratch_pos;
@@ -68,6 +86,8 @@ struct World::Bullet {
     for (auto& b : rigid_bodies) world.removeRigidBody(b.get());
     if (ground) world.removeCollisionObject(ground.get());
     for (auto& c : constraints) world.removeMultiBodyConstraint(c.get());
+    for (std::size_t i = 0; i < limits.size(); ++i)
+      if (limit_active[i]) world.removeMultiBodyConstraint(limits[i].get());
     for (auto& c : colliders) world.removeCollisionObject(c.get());
     if (body) world.removeMultiBody(body.get());
   }

@@ -1,6 +1,8 @@
 // Moving links without mass: simulated when what they carry has mass (with a warning), refused when nothing does.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "robot/kinematics.h"
 #include "robot/urdf_loader.h"
 #include "sim/world.h"
@@ -60,4 +62,31 @@ TEST_CASE("a link whose inertia no rigid body can have is refused by name", "[si
     </inertial></link>
     <joint name="j" type="continuous"><parent link="a"/><child link="slab"/><axis xyz="0 0 1"/></joint></robot>)");
   CHECK_THROWS_WITH(sim::World(m), Catch::StartsWith("link 'slab': its inertia violates the triangle inequality"));
+}
+
+TEST_CASE("a pendulum is held by its joint limit when it reaches it, and swings freely short of it", "[sim][limits]") {
+  const robot::Model m = robot::loadUrdfString(R"(<robot name="r"><link name="a"/>
+    <link name="bob"><inertial><origin xyz="0 0 -1"/><mass value="1"/>
+      <inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
+    <joint name="swing" type="revolute"><parent link="a"/><child link="bob"/><axis xyz="0 1 0"/>
+      <limit lower="-0.3" upper="0.3" effort="10" velocity="10"/></joint></robot>)");
+  sim::WorldConfig c;
+  c.joint_motors = false;
+  sim::World world(m, c);
+  world.setConfiguration(Eigen::VectorXd::Constant(1, 0.25));
+  double lowest = 1, highest = -1;
+  for (int i = 0; i < 960; ++i) {
+    REQUIRE(world.step() == sim::StepStatus::Ok);
+    const double q = world.jointPositions()[0];
+    lowest = std::min(lowest, q);
+    highest = std::max(highest, q);
+  }
+  // it swings from 0.25 through 0 toward -0.25, beyond which the limit at -0.3 never comes: no contact with it
+  CHECK(lowest > -0.3 - 1e-3);
+  // pushed past the lower limit's reach it is held at the limit
+  world.setConfiguration(Eigen::VectorXd::Constant(1, -0.29));
+  world.setJointVelocities(Eigen::VectorXd::Constant(1, -3.0));
+  for (int i = 0; i < 240; ++i) REQUIRE(world.step() == sim::StepStatus::Ok);
+  CHECK(world.jointPositions()[0] > -0.3 - 0.01);
+  CHECK(highest <= 0.26);
 }
