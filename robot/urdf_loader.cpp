@@ -459,6 +459,15 @@ Model loadUrdfString(const std::string& xml, const std::string& source, const Ur
   ModelDef def;
   Lines lines;
   def.name = scan.robotName();
+  // every command prints the robot's name: a name as long as a file is cut, so that no message echoes megabytes
+  constexpr std::size_t kLongestName = 256;
+  if (def.name.size() > kLongestName) {
+    std::size_t cut = kLongestName;
+    while (cut > 0 && (static_cast<unsigned char>(def.name[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 character
+    err.warn(scan.robotLine(), "the robot's name is " + std::to_string(def.name.size()) + " bytes long",
+             "cut to its first " + std::to_string(cut) + " bytes and '...'");
+    def.name = def.name.substr(0, cut) + "...";
+  }
   for (const ScannedLink& l : scan.links()) def.links.push_back(linkOf(l, m, lines.links[l.name], scan, options, err));
   std::vector<size_t> planar;  // indices of planar joints in def.joints
   for (const ScannedJoint& j : scan.joints()) {

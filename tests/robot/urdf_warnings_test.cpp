@@ -236,3 +236,12 @@ TEST_CASE("urdf loader balances an inertia just off the triangle inequality for 
   CHECK(I(2, 2) == Approx(3.6));
   CHECK_THROWS(loadStrict(xml));
 }
+
+TEST_CASE("urdf loader cuts a robot name longer than 256 bytes, with a warning", "[robot][urdf]") {
+  const std::string name(100000, 'x');
+  const std::string robot = "<robot name=\"" + name + "\">";
+  const Loaded l = loadLenient(urdf({"<link name=\"a\"/>"}, robot.c_str()));
+  CHECK(l.model.name() == std::string(256, 'x') + "...");
+  REQUIRE(l.warnings.size() == 1);
+  CHECK(l.warnings[0].message == "the robot's name is 100000 bytes long; cut to its first 256 bytes and '...'");
+}
