@@ -10,6 +10,8 @@
 #include <dlfcn.h>
 #include <mujoco/mujoco.h>
 
+#include "mujoco_api.h"
+
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -41,51 +43,7 @@ const render::Camera& toyArmCamera() {
   return *camera;
 }
 
-struct MujocoApi {
-  decltype(&mj_loadXML) loadXML;
-  decltype(&mj_makeData) makeData;
-  decltype(&mj_kinematics) kinematics;
-  decltype(&mjv_defaultScene) defaultScene;
-  decltype(&mjv_defaultCamera) defaultCamera;
-  decltype(&mjv_defaultOption) defaultOption;
-  decltype(&mjr_defaultContext) defaultContext;
-  decltype(&mjv_makeScene) makeScene;
-  decltype(&mjr_makeContext) makeContext;
-  decltype(&mjr_setBuffer) setBuffer;
-  decltype(&mjv_updateScene) updateScene;
-  decltype(&mjr_render) renderScene;
-  decltype(&mjr_readPixels) readPixels;
-
-  // The library's functions, or nullptr when libmujoco is not installed.
-  static const MujocoApi* get() {
-    static const MujocoApi* api = [] () -> const MujocoApi* {
-      void* lib = dlopen("libmujoco.so.2.2.2", RTLD_NOW | RTLD_LOCAL);
-      if (!lib) lib = dlopen("libmujoco.so", RTLD_NOW | RTLD_LOCAL);
-      if (!lib) return nullptr;
-      auto* a = new MujocoApi;
-      bool ok = true;
-      auto load = [&](auto& f, const char* name) {
-        f = reinterpret_cast<std::remove_reference_t<decltype(f)>>(dlsym(lib, name));
-        ok &= f != nullptr;
-      };
-      load(a->loadXML, "mj_loadXML");
-      load(a->makeData, "mj_makeData");
-      load(a->kinematics, "mj_kinematics");
-      load(a->defaultScene, "mjv_defaultScene");
-      load(a->defaultCamera, "mjv_defaultCamera");
-      load(a->defaultOption, "mjv_defaultOption");
-      load(a->defaultContext, "mjr_defaultContext");
-      load(a->makeScene, "mjv_makeScene");
-      load(a->makeContext, "mjr_makeContext");
-      load(a->setBuffer, "mjr_setBuffer");
-      load(a->updateScene, "mjv_updateScene");
-      load(a->renderScene, "mjr_render");
-      load(a->readPixels, "mjr_readPixels");
-      return ok ? a : nullptr;
-    }();
-    return api;
-  }
-};
+using bench::MujocoApi;
 
 // One MuJoCo scene per look, built on first use and kept (as the renderers of render_bench.cpp).
 struct MujocoSetup {

@@ -1,51 +1,23 @@
 // MuJoCo's step beside ours, on the same URDFs (MuJoCo 2.2 reads URDF itself): the toy arm and the 7-DoF arm held
 // at a configuration under gravity by joint torques, the bias forces of the step before plus a PD term (MuJoCo's
 // way to hold an arm without actuators), at 1/240 s, with contacts off (our robot collides with nothing either).
-// libmujoco is opened at run time, as in mujoco_bench.cpp; without it the benchmarks skip. "hold_error" is the
+// libmujoco is opened at run time (mujoco_api.h); without it the benchmarks skip. "hold_error" is the
 // largest |q - target| at the end, rad or m.
 #if __has_include(<mujoco/mujoco.h>)
-#include <dlfcn.h>
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <type_traits>
 
 #include "bench_common.h"
+#include "mujoco_api.h"
 
 namespace {
 
-struct MujocoStepApi {
-  decltype(&mj_loadXML) loadXML;
-  decltype(&mj_makeData) makeData;
-  decltype(&mj_step) step;
-  decltype(&mj_forward) forward;
-
-  // the library's functions, or nullptr when libmujoco is not installed
-  static const MujocoStepApi* get() {
-    static const MujocoStepApi* api = []() -> const MujocoStepApi* {
-      void* lib = dlopen("libmujoco.so.2.2.2", RTLD_NOW | RTLD_LOCAL);
-      if (!lib) lib = dlopen("libmujoco.so", RTLD_NOW | RTLD_LOCAL);
-      if (!lib) return nullptr;
-      auto* a = new MujocoStepApi;
-      bool ok = true;
-      auto load = [&](auto& f, const char* name) {
-        f = reinterpret_cast<std::remove_reference_t<decltype(f)>>(dlsym(lib, name));
-        ok &= f != nullptr;
-      };
-      load(a->loadXML, "mj_loadXML");
-      load(a->makeData, "mj_makeData");
-      load(a->step, "mj_step");
-      load(a->forward, "mj_forward");
-      return ok ? a : nullptr;
-    }();
-    return api;
-  }
-};
 
 void mujocoHeldStep(benchmark::State& state, const char* urdf, const std::vector<double>& target) {
-  const MujocoStepApi* mj = MujocoStepApi::get();
+  const bench::MujocoApi* mj = bench::MujocoApi::get();
   if (!mj) {
     state.SkipWithError("MuJoCo is not installed (Debian: libmujoco-dev)");
     return;

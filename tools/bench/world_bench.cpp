@@ -78,33 +78,26 @@ BENCHMARK(BM_BulletSetJointPosAndForwardKinematics);
 // both worlds hold the arm at the same configuration with their motors
 const Eigen::Vector3d kHold(0.7, -0.4, 0.3);
 
+void heldStep(benchmark::State& state, const robot::Model& model, const Eigen::VectorXd& q,
+              sim::WorldConfig::Drive drive, bool feed_forward = true);
 // the motors holding with (the default) or without the model's feed-forward torques
-void motorStepAndRead(benchmark::State& state, bool feed_forward) {
-  sim::WorldConfig config;
-  config.feed_forward = feed_forward;
-  sim::World world(bench::toyArm(), config);
-  world.setConfiguration(kHold);
-  const auto before = bench::allocationCount();
-  for (auto _ : state) {
-    world.step();
-    const std::vector<robot::Pose>& X_WL = world.readLinkPoses();
-    benchmark::DoNotOptimize(X_WL.data());
-    benchmark::ClobberMemory();
-  }
-  bench::reportAllocations(state, before);
+void BM_WorldMotorStepAndRead(benchmark::State& state) {
+  heldStep(state, bench::toyArm(), kHold, sim::WorldConfig::Drive::Motors);
 }
-void BM_WorldMotorStepAndRead(benchmark::State& state) { motorStepAndRead(state, true); }
 BENCHMARK(BM_WorldMotorStepAndRead);
 
-void BM_WorldMotorStepNoFeedForward(benchmark::State& state) { motorStepAndRead(state, false); }
+void BM_WorldMotorStepNoFeedForward(benchmark::State& state) {
+  heldStep(state, bench::toyArm(), kHold, sim::WorldConfig::Drive::Motors, false);
+}
 BENCHMARK(BM_WorldMotorStepNoFeedForward);
 
-// a held step + readback of `model` at q, driven by the motors with feed-forward (the default) or by computed
+// a held step + readback of `model` at q, driven by the motors (with or without feed-forward) or by computed
 // torques (no motor constraints); "hold_error" is the largest |q - target| at the end, rad or m
 void heldStep(benchmark::State& state, const robot::Model& model, const Eigen::VectorXd& q,
-              sim::WorldConfig::Drive drive) {
+              sim::WorldConfig::Drive drive, bool feed_forward) {
   sim::WorldConfig config;
   config.drive = drive;
+  config.feed_forward = feed_forward;
   sim::World world(model, config);
   world.setConfiguration(q);
   const auto before = bench::allocationCount();
