@@ -26,7 +26,8 @@ struct DynamicsAccess {
     Eigen::MatrixXd& M = floating ? d.M_float : d.M;
     if (M.rows() == n) return;
     M = Eigen::MatrixXd::Zero(n, n);
-    (floating ? d.llt_float_ : d.llt_) = Eigen::LLT<Eigen::MatrixXd>(n);
+    // sized by a first factorisation: Eigen's LLT(n) leaves its status unset, which a copy then reads
+    (floating ? d.llt_float_ : d.llt_).compute(Eigen::MatrixXd::Identity(n, n));
   }
 
   // every body in its parent body (X_PB_) and, with `world`, in the world (X_WB_) at q
