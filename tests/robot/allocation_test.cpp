@@ -2,6 +2,9 @@
 // replaces malloc and its family in robot_tests with counting versions that forward to glibc's own
 // (__libc_malloc and friends): operator new and Eigen's dynamic matrices both allocate through malloc, so
 // every heap allocation is counted.
+// AddressSanitizer replaces malloc itself: a counter in its place would break it, so the sanitizer build leaves
+// these tests out (the normal build runs them)
+#if !defined(__SANITIZE_ADDRESS__)
 #include <malloc.h>
 
 #include <atomic>
@@ -150,3 +153,4 @@ TEST_CASE("inverse and forward dynamics, the mass matrices and the energies allo
     CHECK(std::isfinite(energy));
   }
 }
+#endif  // !defined(__SANITIZE_ADDRESS__)
