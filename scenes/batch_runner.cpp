@@ -173,7 +173,7 @@ class Batch {
       // a scene that passed before is not run again; one that failed, or lost a file, is
       if (options_.resume) {
         const EarlierRun earlier =
-            findEarlierRun(folder, p->scene, p->inputs, options_.snapshots && p->scene.output.images);
+            findEarlierRun(folder, p->scene, p->inputs, images);
         if (earlier.complete) {
           summariseSkipped(*p, earlier.summary, r);
           steps_done_ += r.steps;  // done already: the time left counts only what is still to run

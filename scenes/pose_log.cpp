@@ -236,6 +236,18 @@ void PoseLog::setStepText(long step, double time) {
   last_time_text_.set(time);
 }
 
+char* PoseLog::putCsvKey(char* p, const std::string& scene, const std::string& case_name) const {
+  p = putCsvField(p, scene);
+  *p++ = ',';
+  p = putCsvField(p, case_name);
+  *p++ = ',';
+  p = put(p, last_step_text_);
+  *p++ = ',';
+  p = put(p, last_time_text_);
+  *p++ = ',';
+  return p;
+}
+
 char* PoseLog::rowSpace(std::size_t name_chars) {
   const std::size_t need = rowBound(name_chars);
   if (row_.size() < need) row_.resize(need);  // only for names longer than any before
@@ -263,14 +275,7 @@ void PoseLog::addPose(const PoseRecord& r) {
   const NumberText* fk = num + 7;
   char* const row = rowSpace(r.scene->size() + r.case_name->size() + r.link->size());
 
-  char* p = putCsvField(row, *r.scene);
-  *p++ = ',';
-  p = putCsvField(p, *r.case_name);
-  *p++ = ',';
-  p = put(p, step);
-  *p++ = ',';
-  p = put(p, time);
-  *p++ = ',';
+  char* p = putCsvKey(row, *r.scene, *r.case_name);
   p = putCsvField(p, *r.link);
   for (int i = 0; i < 7; ++i) {
     *p++ = ',';
@@ -322,14 +327,7 @@ void PoseLog::addJoint(const std::string& scene, const std::string& case_name, l
   if (!std::isnan(effort)) num[3].set(effort);
   char* p = rowSpace(scene.size() + case_name.size() + joint.size());
   char* const row = p;
-  p = putCsvField(p, scene);
-  *p++ = ',';
-  p = putCsvField(p, case_name);
-  *p++ = ',';
-  p = put(p, last_step_text_);
-  *p++ = ',';
-  p = put(p, last_time_text_);
-  *p++ = ',';
+  p = putCsvKey(p, scene, case_name);
   p = putCsvField(p, joint);
   for (const NumberText& t : num) {
     *p++ = ',';
@@ -347,14 +345,7 @@ void PoseLog::addContact(const std::string& scene, const std::string& case_name,
   const double values[8] = {p_W.x(), p_W.y(), p_W.z(), n_W.x(), n_W.y(), n_W.z(), normal_force, friction_force};
   char* p = rowSpace(scene.size() + case_name.size() + a.size() + b.size());
   char* const row = p;
-  p = putCsvField(p, scene);
-  *p++ = ',';
-  p = putCsvField(p, case_name);
-  *p++ = ',';
-  p = put(p, last_step_text_);
-  *p++ = ',';
-  p = put(p, last_time_text_);
-  *p++ = ',';
+  p = putCsvKey(p, scene, case_name);
   p = putCsvField(p, a);
   *p++ = ',';
   p = putCsvField(p, b);

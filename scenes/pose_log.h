@@ -103,6 +103,8 @@ class PoseLog {
   void spill(std::size_t threshold);
   // the texts of the step and time of the rows to come
   void setStepText(long step, double time);
+  // writes a CSV row's first fields, "SCENE,CASE,STEP,TIME,", the step and time those of setStepText
+  char* putCsvKey(char* p, const std::string& scene, const std::string& case_name) const;
   // room for one row whose names have `name_chars` characters in all
   char* rowSpace(std::size_t name_chars);
   std::string poses_csv_, poses_jsonl_, joints_csv_, contacts_csv_;

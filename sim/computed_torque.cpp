@@ -10,11 +10,7 @@ namespace sim {
 void World::applyComputedTorque() {
   btMultiBody& mb = *bt_->body;
   const double w = config_.drive_bandwidth;
-  for (int qi = 0; qi < model_.dof(); ++qi) {
-    const int link = plan_.body_of_q[qi] - 1;
-    ff_q_[qi] = mb.getJointPos(link);
-    ff_qd_[qi] = mb.getJointVel(link);
-  }
+  readJointState(ff_q_, ff_qd_);
   for (int qi = 0; qi < model_.dof(); ++qi) {
     if (motor_mode_[qi] != MotorMode::Position) {
       ct_qdd_[qi] = 0.0;  // a released joint: taken as unaccelerated (its torque is zero)

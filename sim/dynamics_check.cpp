@@ -84,13 +84,12 @@ void DynamicsCheck::after(const World& world) {
     // the base's angular acceleration and its centre of mass's, in the world frame, from the model's A_R
     const robot::Vector6d& V = V0_;
     const Eigen::Matrix3d& R = X_WR0_.R;
-    const Eigen::Vector3d alpha_W = R * nu_dot.segment<3>(3);
-    const Eigen::Vector3d w_W = R * V.tail<3>(), r_W = R * com_R_;
-    const Eigen::Vector3d a_origin_W = R * (nu_dot.head<3>() + V.tail<3>().cross(V.head<3>()));
-    const Eigen::Vector3d a_com_W = a_origin_W + alpha_W.cross(r_W) + w_W.cross(w_W.cross(r_W));
-    Eigen::Vector3d w0, v0, w1, v1;
+    Eigen::Vector3d w0, v0, w1, v1;  // at the step's start and end
     baseVelocities(X_WR0_, V0_, w0, v0);
     baseVelocities(world.basePose(), world.baseTwist(), w1, v1);
+    const Eigen::Vector3d alpha_W = R * nu_dot.segment<3>(3), r_W = R * com_R_;
+    const Eigen::Vector3d a_origin_W = R * (nu_dot.head<3>() + V.tail<3>().cross(V.head<3>()));
+    const Eigen::Vector3d a_com_W = a_origin_W + alpha_W.cross(r_W) + w0.cross(w0.cross(r_W));
     worst = std::max(worst, ((w1 - w0) / dt_ - alpha_W).cwiseAbs().maxCoeff());
     worst = std::max(worst, ((v1 - v0) / dt_ - a_com_W).cwiseAbs().maxCoeff());
     scale = std::max({scale, alpha_W.cwiseAbs().maxCoeff(), a_com_W.cwiseAbs().maxCoeff()});

@@ -457,11 +457,7 @@ void World::setConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) {
 
 void World::applyFeedForward() {
   btMultiBody& mb = *bt_->body;
-  for (int qi = 0; qi < model_.dof(); ++qi) {
-    const int link = plan_.body_of_q[qi] - 1;
-    ff_q_[qi] = mb.getJointPos(link);
-    ff_qd_[qi] = mb.getJointVel(link);
-  }
+  readJointState(ff_q_, ff_qd_);
   robot::inverseDynamics(model_, *ff_, ff_q_, ff_qd_, ff_qdd_ref_);
   const Eigen::VectorXd& tau = ff_->tau_joint;  // per joint: a mimic joint's own share stays on its own body
   for (int qi = 0; qi < model_.dof(); ++qi) {
