@@ -54,6 +54,7 @@ add_subdirectory(image)
 add_subdirectory(render)
 add_subdirectory(scenes)
 add_subdirectory(tools)
+add_subdirectory(python)  # the Python package, where pybind11 is installed
 
 if(ROBOSANDBOX_BUILD_TESTS)
   enable_testing()

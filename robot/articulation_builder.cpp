@@ -32,6 +32,24 @@ ArticulationBuilder& ArticulationBuilder::addShape(const Geometry& geometry, con
   return *this;
 }
 
+ArticulationBuilder& ArticulationBuilder::addVisual(const Geometry& geometry, const Pose& X_LG,
+                                                    const Eigen::Vector4d& rgba) {
+  LinkDef& l = current();
+  const std::string material = l.name + "_visual" + std::to_string(l.visuals.size());
+  l.visuals.push_back(Shape{"", X_LG, geometry, rgba, material});
+  return *this;
+}
+
+ArticulationBuilder& ArticulationBuilder::addCollision(const Geometry& geometry, const Pose& X_LG) {
+  current().collisions.push_back(Shape{"", X_LG, geometry, std::nullopt, ""});
+  return *this;
+}
+
+ArticulationBuilder& ArticulationBuilder::setMassAndInertia(double mass, const Pose& X_LI, const Eigen::Matrix3d& I_I) {
+  current().inertial = Inertial{mass, X_LI, I_I};
+  return *this;
+}
+
 ArticulationBuilder& ArticulationBuilder::setSolidMass(double mass) {
   LinkDef& l = current();
   double volume = 0.0;
@@ -67,7 +85,7 @@ ModelDef ArticulationBuilder::definition() const {
     def.links.push_back(l);
   }
   for (const BuilderJoint& j : joints_) {
-    JointDef jd{j.name, j.type, j.parent, j.child, j.X_PJ, j.axis, j.lower, j.upper, j.effort, j.velocity, 0.0, std::nullopt};
+    JointDef jd{j.name, j.type, j.parent, j.child, j.X_PJ, j.axis, j.lower, j.upper, j.effort, j.velocity, j.damping, std::nullopt};
     if (isIdentity(j.X_CJ)) {
       def.joints.push_back(jd);
       continue;

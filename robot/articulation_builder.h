@@ -23,6 +23,7 @@ struct BuilderJoint {
   double upper = 0.0;                               ///< rad or m
   double effort = 0.0;                              ///< N or N m
   double velocity = 0.0;                            ///< rad/s or m/s
+  double damping = 0.0;                             ///< viscous damping, N s/m or N m s/rad
 };
 
 /// Builds a ModelDef link by link. A joint whose X_CJ is not the identity is encoded the URDF way: the joint's
@@ -37,6 +38,13 @@ class ArticulationBuilder {
   ArticulationBuilder& addLink(const std::string& name);
   /// Adds `geometry` at X_LG in the current link's frame, as a visual with colour `rgba` and as a collision.
   ArticulationBuilder& addShape(const Geometry& geometry, const Pose& X_LG, const Eigen::Vector4d& rgba);
+  /// Adds `geometry` at X_LG in the current link's frame as a visual only, with colour `rgba` (each in [0, 1]).
+  ArticulationBuilder& addVisual(const Geometry& geometry, const Pose& X_LG, const Eigen::Vector4d& rgba);
+  /// Adds `geometry` at X_LG in the current link's frame as a collision only.
+  ArticulationBuilder& addCollision(const Geometry& geometry, const Pose& X_LG);
+  /// Gives the current link `mass` kg with its centre of mass and principal frame at X_LI and the inertia I_I
+  /// about the centre of mass in that frame (kg m^2), as a URDF <inertial> states them.
+  ArticulationBuilder& setMassAndInertia(double mass, const Pose& X_LI, const Eigen::Matrix3d& I_I);
   /// Gives the current link `mass` kg spread with uniform density over its collision shapes; the inertia tensor
   /// about the common centre of mass is computed exactly (parallel-axis theorem), in the link frame.
   ArticulationBuilder& setSolidMass(double mass);

@@ -36,3 +36,7 @@ add_library(robosandbox::scenes ALIAS robosandbox_scenes)
 find_package(Threads REQUIRED)
 target_link_libraries(robosandbox_scenes PUBLIC robosandbox::scene_schema robosandbox::sim PRIVATE Threads::Threads nlohmann_json::nlohmann_json)
 robosandbox_warnings(robosandbox_scenes)
+
+# the drawing of a scene description: snapshots of its cameras, collision mesh vertices read as the renderer reads
+# them. Only the drawing module and the Python package link it, never the executable (no OSMesa at its start).
+add_subdirectory(drawing)

@@ -35,7 +35,7 @@ if(TARGET robosandbox::render AND TARGET robosandbox)
   robosandbox_add_test(render_tests render robosandbox::figures robosandbox::scenes nlohmann_json::nlohmann_json
     JPEG::JPEG)
   target_sources(render_tests PRIVATE tools/cli_runner.cpp ${PROJECT_SOURCE_DIR}/tools/fig1.cpp)
-  target_sources(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/scene_snapshots.cpp)
+  target_link_libraries(render_tests PRIVATE robosandbox::scene_drawing)
   add_dependencies(render_tests robosandbox)
 endif()
 
@@ -68,7 +68,9 @@ robosandbox_layering("the scene schema includes nothing from Bullet or sim" scen
   robot_source.h robot_source.cpp builtin_scene.h)
 robosandbox_layering("the drawing module's sources include nothing from Bullet or sim" tools "(Bullet|btBullet|\"sim/)"
   render_module.h render_module_entry.cpp render_job.h render_job.cpp fig1.h fig1.cpp mesh_check.h mesh_check.cpp
-  scene_snapshots.h scene_snapshots.cpp workspace_plots.h workspace_plots.cpp plot/chart.h plot/chart.cpp)
+  workspace_plots.h workspace_plots.cpp plot/chart.h plot/chart.cpp)
+robosandbox_layering("the drawing of scenes includes nothing from Bullet, sim or tools" scenes/drawing
+  "(Bullet|btBullet|\"(sim|tools)/)")
 if(TARGET robosandbox_render_module)
   add_test(NAME "layering: the built drawing module holds no Bullet or sim symbol"
     COMMAND ${CMAKE_COMMAND} -DMODULE=$<TARGET_FILE:robosandbox_render_module>
@@ -79,3 +81,32 @@ endif()
 add_test(NAME "install: an installed robosandbox runs its default job and an example scene from any folder"
   COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_check
   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
+
+# tests/python: the Python package, each test file a CTest test of its own (pytest), and the examples run as a
+# user runs them; the type stub checked by mypy against the examples and the tests
+if(TARGET robosandbox_python)
+  set(python_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "ROBOSANDBOX_CLI=$<TARGET_FILE:robosandbox>"
+    "PYTHONDONTWRITEBYTECODE=1")
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(t ${python_tests})
+    get_filename_component(stem ${t} NAME_WE)
+    add_test(NAME "python: ${stem}" COMMAND ${ROBOSANDBOX_PYTHON} -m pytest -q -p no:cacheprovider ${t})
+    set_tests_properties("python: ${stem}" PROPERTIES ENVIRONMENT "${python_env}")
+  endforeach()
+  file(GLOB python_examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.py)
+  foreach(e ${python_examples})
+    get_filename_component(stem ${e} NAME_WE)
+    add_test(NAME "python example: ${stem}" COMMAND ${ROBOSANDBOX_PYTHON} ${e} ${CMAKE_CURRENT_BINARY_DIR}/examples_out/${stem}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties("python example: ${stem}" PROPERTIES ENVIRONMENT "${python_env}")
+  endforeach()
+  find_program(MYPY mypy)
+  if(MYPY)
+    add_test(NAME "python: the type stub passes mypy on the examples"
+      COMMAND ${MYPY} --strict --no-incremental --cache-dir=/dev/null --python-executable ${ROBOSANDBOX_PYTHON}
+      ${python_examples})
+    set_tests_properties("python: the type stub passes mypy on the examples" PROPERTIES
+      ENVIRONMENT "MYPYPATH=${PROJECT_BINARY_DIR}/python")
+  endif()
+endif()
+robosandbox_layering("the Python module includes nothing from tools" python "\"tools/")

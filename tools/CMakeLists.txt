@@ -31,10 +31,9 @@ add_library(robosandbox_render_module MODULE
   render_job.cpp
   fig1.cpp
   mesh_check.cpp
-  scene_snapshots.cpp
   workspace_plots.cpp
 )
-target_link_libraries(robosandbox_render_module PRIVATE robosandbox::figures robosandbox::plot robosandbox::scene_schema)
+target_link_libraries(robosandbox_render_module PRIVATE robosandbox::figures robosandbox::plot robosandbox::scene_drawing)
 set_target_properties(robosandbox_render_module PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

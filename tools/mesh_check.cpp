@@ -23,12 +23,4 @@ int checkMeshFiles(const robot::Model& model, const std::string& robot_folder) {
   return read;
 }
 
-std::vector<Eigen::Vector3d> readMeshVertices(const std::string& path, const Eigen::Vector3d& scale) {
-  const render::TriangleMesh mesh = render::loadMeshFile(path, scale);
-  std::vector<Eigen::Vector3d> out;
-  out.reserve(mesh.positions.size());
-  for (const Eigen::Vector3f& p : mesh.positions) out.push_back(p.cast<double>());
-  return out;
-}
-
 }  // namespace tools

@@ -14,8 +14,4 @@ namespace tools {
 /// it read. @throws render::RenderError "link 'L' visual N: mesh ...: WHY" for the first that fails.
 int checkMeshFiles(const robot::Model& model, const std::string& robot_folder);
 
-/// The vertex positions of the mesh file at `path`, metres, multiplied per axis by `scale`, read as the renderer
-/// reads them. @throws render::RenderError naming the file.
-std::vector<Eigen::Vector3d> readMeshVertices(const std::string& path, const Eigen::Vector3d& scale);
-
 }  // namespace tools

@@ -43,7 +43,7 @@ struct RenderModule {
   /// tools::writeFig1 (fig1.h).
   std::vector<std::string> (*write_fig1)(const robot::Model& model, const std::vector<Eigen::VectorXd>& qs,
                                          const std::string& out_dir);
-  /// tools::makeSnapshotWriter (scene_snapshots.h).
+  /// drawing::makeSnapshotWriter (scenes/drawing/scene_snapshots.h).
   scenes::SnapshotFn (*snapshot_writer)(const scenes::SceneDef& scene, const robot::Model& model,
                                         const std::string& folder);
   /// tools::writeTopView (workspace_plots.h).
@@ -57,7 +57,7 @@ struct RenderModule {
                                   const Eigen::VectorXd& q, const robot::WorkspaceSamples& s);
   /// tools::checkMeshFiles (mesh_check.h).
   int (*check_meshes)(const robot::Model& model, const std::string& robot_folder);
-  /// tools::readMeshVertices (mesh_check.h).
+  /// drawing::readMeshVertices (scenes/drawing/scene_snapshots.h).
   std::vector<Eigen::Vector3d> (*mesh_vertices)(const std::string& path, const Eigen::Vector3d& scale);
 };
 

@@ -1,14 +1,14 @@
 // The render module's entry points (see render_module.h): the drawing the command-line front end loads on demand.
+#include "scenes/drawing/scene_snapshots.h"
 #include "tools/fig1.h"
 #include "tools/mesh_check.h"
 #include "tools/render_job.h"
 #include "tools/render_module.h"
-#include "tools/scene_snapshots.h"
 #include "tools/workspace_plots.h"
 
 extern "C" __attribute__((visibility("default"))) const tools::RenderModule* robosandbox_render_module() {
-  static const tools::RenderModule module{&tools::renderJob,      &tools::writeFig1,     &tools::makeSnapshotWriter,
+  static const tools::RenderModule module{&tools::renderJob,      &tools::writeFig1,     &drawing::makeSnapshotWriter,
                                           &tools::writeTopView,   &tools::writeSideView, &tools::writePerspectiveView,
-                                          &tools::checkMeshFiles, &tools::readMeshVertices};
+                                          &tools::checkMeshFiles, &drawing::readMeshVertices};
   return &module;
 }

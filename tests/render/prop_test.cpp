@@ -14,7 +14,7 @@
 #include "image/png.h"
 #include "render/render_error.h"
 #include "render/renderer.h"
-#include "tools/scene_snapshots.h"
+#include "scenes/drawing/scene_snapshots.h"
 
 using Catch::Matchers::Contains;
 
@@ -133,7 +133,7 @@ TEST_CASE("a snapshot of the playground scene shows its bodies in their colours 
   scenes::checkSceneAgainstModel(scene, model);
   scene.cases.resize(1);  // "still": the bodies fall and settle beside the arm
   tools_test::TempDir dir;
-  scenes::SnapshotFn writer = tools::makeSnapshotWriter(scene, model, dir.path());
+  scenes::SnapshotFn writer = drawing::makeSnapshotWriter(scene, model, dir.path());
   REQUIRE(writer);
   std::string last_png;
   std::vector<robot::Pose> last_X_WL, last_X_WB;
@@ -163,7 +163,7 @@ TEST_CASE("a snapshot of the playground scene shows its bodies in their colours 
   REQUIRE((png.width == camera.width() && png.height == camera.height()));
   render::RenderOptions options;
   options.ground_height = scene.world.ground.height;
-  render::Renderer labeller(model, tools::sceneProps(scene), options);
+  render::Renderer labeller(model, drawing::sceneProps(scene), options);
   render::Frame f;
   labeller.render(last_X_WL, last_X_WB, camera, {false, false, true}, f);
 

@@ -8,7 +8,7 @@
 
 #include "scenes/batch_runner.h"
 #include "../tools/cli_runner.h"
-#include "tools/scene_snapshots.h"
+#include "scenes/drawing/scene_snapshots.h"
 
 namespace fs = std::filesystem;
 
@@ -37,7 +37,7 @@ TEST_CASE("a rerun with other snapshot steps leaves only its own snapshots", "[r
   const std::string scene = dir.write("snaps.yaml", snapshotScene(30));
   scenes::BatchOptions options;
   options.out_dir = dir.path() + "/out";
-  options.snapshots = tools::makeSnapshotWriter;
+  options.snapshots = drawing::makeSnapshotWriter;
   REQUIRE(scenes::runBatch({{scene, ""}}, options).exitCode() == 0);
   CHECK(pngsIn(options.out_dir + "/snaps") == std::set<std::string>{"a_0_cam.png", "a_30_cam.png", "a_60_cam.png"});
   dir.write("snaps.yaml", snapshotScene(60));
@@ -55,7 +55,7 @@ TEST_CASE("a scene stopped while it takes snapshots leaves no snapshot behind", 
   int taken = 0;
   // the real writer, and a stop request once it has written a few images
   options.snapshots = [&](const scenes::SceneDef& s, const robot::Model& m, const std::string& folder) {
-    scenes::SnapshotFn writer = tools::makeSnapshotWriter(s, m, folder);
+    scenes::SnapshotFn writer = drawing::makeSnapshotWriter(s, m, folder);
     return scenes::SnapshotFn([&, writer](const scenes::CaseDef& c, long step, const std::vector<robot::Pose>& X_WL,
                                          const std::vector<robot::Pose>& X_WB) {
       writer(c, step, X_WL, X_WB);

@@ -1,4 +1,4 @@
-#include "tools/scene_snapshots.h"
+#include "scenes/drawing/scene_snapshots.h"
 
 #include <filesystem>
 #include <memory>
@@ -7,9 +7,10 @@
 #include "scenes/snapshots.h"
 #include "scenes/robot_source.h"
 #include "image/png.h"
+#include "render/mesh_file.h"
 #include "render/renderer.h"
 
-namespace tools {
+namespace drawing {
 
 std::vector<render::PropDef> sceneProps(const scenes::SceneDef& scene) {
   std::vector<render::PropDef> props;
@@ -55,4 +56,12 @@ scenes::SnapshotFn makeSnapshotWriter(const scenes::SceneDef& scene, const robot
   };
 }
 
-}  // namespace tools
+std::vector<Eigen::Vector3d> readMeshVertices(const std::string& path, const Eigen::Vector3d& scale) {
+  const render::TriangleMesh mesh = render::loadMeshFile(path, scale);
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(mesh.positions.size());
+  for (const Eigen::Vector3f& p : mesh.positions) out.push_back(p.cast<double>());
+  return out;
+}
+
+}  // namespace drawing

@@ -1,14 +1,16 @@
-// Snapshots of scene runs: the robot and the scene's free bodies rendered off-screen from each of the scene's
+// Snapshots of scene runs (the drawing of a scene description, used by the command line's drawing module and
+// the Python package): the robot and the scene's free bodies rendered off-screen from each of the scene's
 // cameras when a case asks.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
-#include "scenes/snapshots.h"
 #include "render/prop.h"
+#include "scenes/snapshots.h"
 
-namespace tools {
+namespace drawing {
 
 /// The scene's free bodies as the renderer's props, in the scene's order (the order of the poses the scene
 /// runner passes to a snapshot): name, shape and colour.
@@ -21,4 +23,8 @@ std::vector<render::PropDef> sceneProps(const scenes::SceneDef& scene);
 scenes::SnapshotFn makeSnapshotWriter(const scenes::SceneDef& scene, const robot::Model& model,
                                       const std::string& folder);
 
-}  // namespace tools
+/// The vertex positions of the mesh file at `path`, metres, multiplied per axis by `scale`, read as the renderer
+/// reads them: what sim::WorldConfig::mesh_vertices takes. @throws render::RenderError naming the file.
+std::vector<Eigen::Vector3d> readMeshVertices(const std::string& path, const Eigen::Vector3d& scale);
+
+}  // namespace drawing

@@ -1,0 +1,41 @@
+"""robosandbox: robots described, simulated, rendered and checked, from Python.
+
+The same libraries as the `robosandbox` command line: URDF loading (load_urdf, builtin, toy_arm), an articulation
+builder in SAPIEN's style, poses and rotations (Pose, so3), kinematics and dynamics on Model, the Bullet
+simulation (World), off-screen rendering into numpy arrays (Camera, Renderer, Image) and scene batches
+(load_scene, run_scenes, read_pose_log). Units are SI (m, rad, s, kg, N); quaternions are (w, x, y, z); poses
+X_AB give frame B in frame A.
+"""
+
+from ._robosandbox import (  # noqa: F401
+    ArticulationBuilder,
+    Camera,
+    Image,
+    LinkBuilder,
+    Model,
+    Pose,
+    Renderer,
+    RobotFileError,
+    RobotFileWarning,
+    Scene,
+    SceneError,
+    SimulationError,
+    SymbolicPose,
+    World,
+    builtin,
+    builtin_names,
+    load_scene,
+    load_urdf,
+    run_scenes,
+    so3,
+    toy_arm,
+)
+from .poselog import JointTrack, LinkTrack, PoseLog, read_pose_log  # noqa: F401
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "ArticulationBuilder", "Camera", "Image", "JointTrack", "LinkBuilder", "LinkTrack", "Model", "Pose", "PoseLog",
+    "Renderer", "RobotFileError", "RobotFileWarning", "Scene", "SceneError", "SimulationError", "SymbolicPose",
+    "World", "builtin", "builtin_names", "load_scene", "load_urdf", "read_pose_log", "run_scenes", "so3", "toy_arm",
+]

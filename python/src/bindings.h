@@ -1,0 +1,67 @@
+// The Python module's shared pieces: the model as Python holds it (with the workspaces its calls reuse), argument
+// checks that raise ValueError with the CLI's messages, and the registration function of each part.
+#pragma once
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "robot/dynamics.h"
+#include "robot/jacobian.h"
+#include "robot/model.h"
+
+namespace pyrobosandbox {
+
+namespace py = pybind11;
+
+/// A robot model as Python holds it: immutable and shared (worlds and renderers keep it alive), with the folder its
+/// relative mesh names resolve against and the loader's warnings. The workspaces of FK, Jacobians and dynamics are
+/// made on first use and reused, so repeated calls allocate only their results.
+struct PyModel {
+  std::shared_ptr<const robot::Model> model;
+  std::string folder;                 ///< the URDF's folder ("" for built-in and built robots)
+  std::string source;                 ///< the file or built-in name it came from ("" when built)
+  std::vector<std::string> warnings;  ///< "FILE:LINE: warning: ..." as the CLI prints them
+  std::unique_ptr<robot::JacobianData> jacobian;
+  std::unique_ptr<robot::DynamicsData> dynamics;
+
+  /// The Jacobian workspace (with its FK results), made on first use.
+  robot::JacobianData& jacobianData();
+  /// The dynamics workspace, made on first use.
+  robot::DynamicsData& dynamicsData();
+};
+
+/// Wraps a built model.
+std::shared_ptr<PyModel> wrapModel(robot::Model model, std::string folder = "", std::string source = "",
+                                   std::vector<std::string> warnings = {});
+
+/// Checks a vector of joint values (rad or m) or velocities: dof() finite values, else ValueError
+/// "WHAT: expected N values, got M" or naming the first non-finite one.
+void checkJointVector(const robot::Model& model, const Eigen::Ref<const Eigen::VectorXd>& v, const char* what);
+/// The index of a link given by name or index, else ValueError naming it and the links there are.
+int linkIndex(const robot::Model& model, const py::object& link);
+/// A 3-vector from any sequence of three numbers, else ValueError "WHAT: expected 3 values, got N".
+Eigen::Vector3d vector3(const py::object& v, const char* what);
+
+void bindErrors(py::module_& m);
+void bindPose(py::module_& m);
+void bindModel(py::module_& m);
+void bindBuilder(py::module_& m);
+void bindKinematics(py::module_& m);
+void bindSimulation(py::module_& m);
+void bindRendering(py::module_& m);
+void bindScenes(py::module_& m);
+
+/// Raises RobotFileError (a ValueError with path, line and column) for a loader message "PATH:LINE: message".
+[[noreturn]] void raiseRobotFileError(const std::string& message, const std::string& path);
+/// Raises SimulationError (a RuntimeError) with `message`.
+[[noreturn]] void raiseSimulationError(const std::string& message);
+/// Raises SceneError (a ValueError with path, line and column) for a message "PATH:LINE:COLUMN: message".
+[[noreturn]] void raiseSceneError(const std::string& message);
+
+}  // namespace pyrobosandbox

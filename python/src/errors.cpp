@@ -1,0 +1,105 @@
+// Errors as Python exceptions: RobotFileError and SceneError (ValueError subclasses with path, line and column),
+// SimulationError (RuntimeError) for a simulation that left the finite numbers; the project's other errors map to
+// ValueError (bad arguments and definitions), RuntimeError (rendering) and OSError (outputs), each with the CLI's
+// one-line message.
+#include <regex>
+
+#include "io/atomic_file.h"
+#include "io/bounded_read.h"
+#include "python/src/bindings.h"
+#include "render/render_error.h"
+#include "scenes/scene_loader.h"
+#include "sim/world.h"
+
+namespace pyrobosandbox {
+namespace {
+
+// owned for the life of the process: the interpreter may outlive static destructors' order
+PyObject* g_robot_file_error = nullptr;
+PyObject* g_scene_error = nullptr;
+PyObject* g_simulation_error = nullptr;
+
+// raises `type` with `message` and the attributes path, line and column (None when not known)
+[[noreturn]] void raiseLocated(PyObject* type, const std::string& message, const std::string& path, int line,
+                               int column) {
+  {
+    py::object error = py::reinterpret_borrow<py::object>(type)(message);
+    error.attr("path") = path.empty() ? py::none() : py::object(py::str(path));
+    error.attr("line") = line > 0 ? py::object(py::int_(line)) : py::none();
+    error.attr("column") = column > 0 ? py::object(py::int_(column)) : py::none();
+    PyErr_SetObject(type, error.ptr());
+  }
+  throw py::error_already_set();
+}
+
+PyObject* newError(py::module_& m, const char* name, PyObject* base, const char* doc) {
+  PyObject* type = PyErr_NewExceptionWithDoc((std::string("robosandbox.") + name).c_str(), doc, base, nullptr);
+  if (!type) throw py::error_already_set();
+  m.attr(name) = py::reinterpret_borrow<py::object>(type);
+  return type;
+}
+
+}  // namespace
+
+void raiseRobotFileError(const std::string& message, const std::string& path) {
+  // "PATH:LINE: message" or "PATH: message", PATH as given to the loader
+  int line = 0;
+  if (!path.empty() && message.rfind(path + ":", 0) == 0) {
+    const std::string rest = message.substr(path.size() + 1);
+    std::smatch m;
+    if (std::regex_search(rest, m, std::regex("^([0-9]+):"))) line = std::stoi(m[1]);
+  }
+  raiseLocated(g_robot_file_error, message, path, line, 0);
+}
+
+void raiseSceneError(const std::string& message) {
+  std::smatch m;
+  if (std::regex_search(message, m, std::regex("^(.*?):([0-9]+):([0-9]+): ")))
+    raiseLocated(g_scene_error, message, m[1], std::stoi(m[2]), std::stoi(m[3]));
+  if (std::regex_search(message, m, std::regex("^(.*?): ")))
+    raiseLocated(g_scene_error, message, m[1], 0, 0);
+  raiseLocated(g_scene_error, message, "", 0, 0);
+}
+
+void raiseSimulationError(const std::string& message) {
+  PyErr_SetString(g_simulation_error, message.c_str());
+  throw py::error_already_set();
+}
+
+void bindErrors(py::module_& m) {
+  g_robot_file_error = newError(m, "RobotFileError", PyExc_ValueError,
+                                "A robot file that cannot be read or built. The message is the CLI's one line, "
+                                "'PATH:LINE: what'; the attributes path, line and column (None when not known) "
+                                "locate it.");
+  g_scene_error = newError(m, "SceneError", PyExc_ValueError,
+                           "A scene file that cannot be loaded or does not fit its robot: 'PATH:LINE:COLUMN: what', "
+                           "with the attributes path, line and column (None when not known).");
+  g_simulation_error = newError(m, "SimulationError", PyExc_RuntimeError,
+                                        "A simulation that left the finite numbers; the message names the body or "
+                                        "link and the time.");
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const scenes::SceneError& e) {
+      try {
+        raiseSceneError(e.what());
+      } catch (py::error_already_set& set) {
+        set.restore();
+      }
+    } catch (const robot::ModelError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const sim::SimError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const render::RenderError& e) {
+      PyErr_SetString(PyExc_RuntimeError, e.what());
+    } catch (const io::OutputError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
+    } catch (const io::ReadError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
+    } catch (const std::domain_error& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+}
+
+}  // namespace pyrobosandbox

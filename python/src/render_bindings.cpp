@@ -1,0 +1,266 @@
+// Rendering into numpy arrays: a Camera (position and look-at, or intrinsics and a pose in the OpenCV convention),
+// a Renderer of a Model (and free bodies) at given joint values or link poses, and the Image it returns: rgb
+// (H, W, 3) uint8, depth (H, W) float32 in metres, labels (H, W) uint16, shown in Jupyter as a PNG.
+#include <atomic>
+#include <cmath>
+#include <map>
+#include <memory>
+
+#include "image/png.h"
+#include "io/atomic_file.h"
+#include "python/src/bindings.h"
+#include "render/camera.h"
+#include "render/framing.h"
+#include "render/renderer.h"
+#include "robot/kinematics.h"
+
+namespace pyrobosandbox {
+namespace {
+
+struct PyImage {
+  image::RgbImage colour;
+  image::Image16 depth, labels;  // empty when not asked for
+  robot::Pose X_CW;
+  Eigen::Matrix3d K;
+};
+
+struct PyRenderer {
+  std::shared_ptr<PyModel> model;
+  std::atomic<bool> busy{false};  // drawing in some thread (the GIL is released meanwhile)
+  std::unique_ptr<render::Renderer> renderer;
+  std::vector<std::string> body_names;
+  std::unique_ptr<robot::KinematicsData> kinematics;
+  render::Frame frame;
+};
+
+Eigen::Matrix3d intrinsics(const render::Camera& c) {
+  Eigen::Matrix3d K;
+  K << c.fx(), 0, c.cx(), 0, c.fy(), c.cy(), 0, 0, 1;
+  return K;
+}
+
+// the link poses to draw: given as a dict name -> Pose, or FK at q with the root at base
+std::vector<robot::Pose> linkPosesFor(PyRenderer& r, const py::object& q, const py::object& link_poses,
+                                      const py::object& base) {
+  const robot::Model& model = *r.model->model;
+  if (!link_poses.is_none()) {
+    if (!q.is_none()) throw py::value_error("render: give q or link_poses, not both");
+    const auto poses = link_poses.cast<std::map<std::string, robot::Pose>>();
+    std::vector<robot::Pose> X(model.links().size());
+    for (std::size_t i = 0; i < X.size(); ++i) {
+      const auto it = poses.find(model.links()[i].name);
+      if (it == poses.end()) throw py::value_error("link_poses: no pose for link '" + model.links()[i].name + "'");
+      X[i] = it->second;
+    }
+    return X;
+  }
+  Eigen::VectorXd qv = q.is_none() ? Eigen::VectorXd::Zero(model.dof()) : q.cast<Eigen::VectorXd>();
+  checkJointVector(model, qv, "q");
+  if (!r.kinematics) r.kinematics = std::make_unique<robot::KinematicsData>(model);
+  r.kinematics->X_WR = base.is_none() ? robot::Pose{} : base.cast<robot::Pose>();
+  robot::forwardKinematics(model, qv, *r.kinematics);
+  return r.kinematics->X_WL;
+}
+
+py::array_t<std::uint8_t> rgbArray(const image::RgbImage& im) {
+  py::array_t<std::uint8_t> a({im.height, im.width, 3});
+  std::copy(im.pixels.begin(), im.pixels.end(), a.mutable_data());
+  return a;
+}
+
+}  // namespace
+
+void bindRendering(py::module_& m) {
+  py::class_<render::Camera>(m, "Camera",
+                             "A pinhole camera in the world (metres, degrees): square pixels, principal point at the "
+                             "image centre; intrinsics and extrinsics in the OpenCV convention (x right, y down, z "
+                             "forward).")
+      .def(py::init([](const py::object& position, const py::object& look_at, double fov, int width, int height,
+                       const py::object& up, double near, double far) {
+             render::CameraDef d;
+             d.position = vector3(position, "position");
+             d.look_at = vector3(look_at, "look_at");
+             d.up = vector3(up, "up");
+             d.fov_y_deg = fov, d.width = width, d.height = height, d.near_m = near, d.far_m = far;
+             return render::Camera::create(d);
+           }),
+           py::arg("position") = std::vector<double>{7.0, -6.0, 4.5},
+           py::arg("look_at") = std::vector<double>{0.0, 0.0, 1.2}, py::arg("fov") = 45.0, py::arg("width") = 640,
+           py::arg("height") = 480, py::arg("up") = std::vector<double>{0, 0, 1}, py::arg("near") = 0.05,
+           py::arg("far") = 500.0,
+           "A camera at `position` looking at `look_at` with vertical field of view `fov` degrees and an image of "
+           "width x height pixels. RuntimeError naming the field for a bad value.")
+      .def_static(
+          "from_intrinsics",
+          [](const Eigen::Matrix3d& K, int width, int height, const robot::Pose& pose, double near, double far) {
+            const double cx = (width - 1) / 2.0, cy = (height - 1) / 2.0;
+            if (!K.allFinite() || std::abs(K(0, 0) - K(1, 1)) > 1e-9 * K(1, 1) || K(0, 1) != 0 || K(1, 0) != 0 ||
+                K(2, 0) != 0 || K(2, 1) != 0 || K(2, 2) != 1 || !(K(1, 1) > 0))
+              throw py::value_error("K: expected [[f, 0, cx], [0, f, cy], [0, 0, 1]] with square pixels (fx = fy > 0)");
+            if (std::abs(K(0, 2) - cx) > 1e-6 || std::abs(K(1, 2) - cy) > 1e-6)
+              throw py::value_error("K: the principal point must be the image centre: expected cx = " +
+                                    std::to_string(cx) + " and cy = " + std::to_string(cy) + ", got " +
+                                    std::to_string(K(0, 2)) + " and " + std::to_string(K(1, 2)));
+            render::CameraDef d;
+            d.width = width, d.height = height, d.near_m = near, d.far_m = far;
+            d.fov_y_deg = 2.0 * std::atan(height / 2.0 / K(1, 1)) * 180.0 / M_PI;
+            d.position = pose.p;
+            d.look_at = pose.p + pose.R.col(2);  // OpenCV: z forward, y down
+            d.up = -pose.R.col(1);
+            return render::Camera::create(d);
+          },
+          py::arg("K"), py::arg("width"), py::arg("height"), py::arg("pose"), py::arg("near") = 0.05,
+          py::arg("far") = 500.0,
+          "A camera from a 3x3 intrinsic matrix (square pixels, principal point at the centre) and its pose X_WC "
+          "in the world with OpenCV axes (x right, y down, z forward).")
+      .def_property_readonly("width", &render::Camera::width, "Image width, pixels.")
+      .def_property_readonly("height", &render::Camera::height, "Image height, pixels.")
+      .def_property_readonly("intrinsic_matrix", &intrinsics, "K, 3x3: [[fx, 0, cx], [0, fy, cy], [0, 0, 1]], pixels.")
+      .def_property_readonly("extrinsic_matrix", [](const render::Camera& c) { return c.X_CW().matrix(); },
+                             "X_CW, 4x4: world to camera (OpenCV axes): p_C = X_CW p_W.")
+      .def_property_readonly("pose", [](const render::Camera& c) { return c.X_CW().inverse(); },
+                             "X_WC: the camera's pose in the world (OpenCV axes).")
+      .def(
+          "project", [](const render::Camera& c, const py::object& p) { return Eigen::Vector3d(c.project(vector3(p, "point"))); },
+          py::arg("point"), "(u, v, depth): the pixel of a world point and its depth along the optical axis, m.");
+
+  py::class_<PyImage>(m, "Image", "One render: rgb, and depth and labels when asked for; shows itself in Jupyter.")
+      .def_property_readonly("rgb", [](const PyImage& i) { return rgbArray(i.colour); }, "(H, W, 3) uint8.")
+      .def_property_readonly(
+          "depth",
+          [](const PyImage& i) -> py::object {
+            if (i.depth.pixels.empty()) return py::none();
+            py::array_t<float> a({i.depth.height, i.depth.width});
+            float* out = a.mutable_data();
+            for (std::size_t k = 0; k < i.depth.pixels.size(); ++k)
+              out[k] = static_cast<float>(i.depth.pixels[k] * render::kDepthUnitM);
+            return a;
+          },
+          "(H, W) float32: depth along the optical axis, metres, in steps of 1 mm up to 65.535 m; 0 where nothing "
+          "is drawn. None unless asked for.")
+      .def_property_readonly(
+          "labels",
+          [](const PyImage& i) -> py::object {
+            if (i.labels.pixels.empty()) return py::none();
+            py::array_t<std::uint16_t> a({i.labels.height, i.labels.width});
+            std::copy(i.labels.pixels.begin(), i.labels.pixels.end(), a.mutable_data());
+            return a;
+          },
+          "(H, W) uint16: link index + 1 (link_names order), then the free bodies; 0 for ground and background. "
+          "None unless asked for.")
+      .def_property_readonly("intrinsic_matrix", [](const PyImage& i) { return i.K; }, "The camera's K, 3x3.")
+      .def_property_readonly("extrinsic_matrix", [](const PyImage& i) { return i.X_CW.matrix(); },
+                             "The camera's X_CW, 4x4.")
+      .def("to_png", [](const PyImage& i) { return py::bytes(image::encodePng(i.colour)); }, "The RGB image as PNG bytes.")
+      .def("_repr_png_", [](const PyImage& i) { return py::bytes(image::encodePng(i.colour)); })
+      .def(
+          "save", [](const PyImage& i, const std::string& path) { io::writeFileAtomically(path, image::encodePng(i.colour)); },
+          py::arg("path"), "Writes the RGB image as a PNG file, atomically.")
+      .def("__repr__", [](const PyImage& i) {
+        return "<robosandbox.Image " + std::to_string(i.colour.width) + "x" + std::to_string(i.colour.height) + ">";
+      });
+
+  py::class_<PyRenderer>(m, "Renderer",
+                         "Draws one Model (and optionally free bodies) off-screen with OSMesa. Use from one thread at "
+                         "a time.")
+      .def(py::init([](std::shared_ptr<PyModel> model, bool shadows, int samples, const py::object& ground,
+                       const py::list& bodies) {
+             render::RenderOptions o;
+             o.shadows = shadows;
+             o.samples = samples;
+             o.robot_folder = model->folder;
+             if (py::isinstance<py::bool_>(ground))
+               o.ground = ground.cast<bool>();
+             else if (!ground.is_none())
+               o.ground_height = ground.cast<double>();
+             else
+               o.ground = false;
+             std::vector<render::PropDef> props;
+             auto r = std::make_unique<PyRenderer>();
+             for (const py::handle& b : bodies) {
+               const py::dict d = b.cast<py::dict>();
+               render::PropDef p;
+               p.name = d["name"].cast<std::string>();
+               const std::string shape = d.contains("shape") ? d["shape"].cast<std::string>() : "box";
+               const double radius = d.contains("radius") ? d["radius"].cast<double>() : 0.1;
+               const double length = d.contains("length") ? d["length"].cast<double>() : 0.2;
+               if (shape == "box")
+                 p.geometry = robot::Geometry::box(d.contains("size") ? vector3(d["size"], "size") : Eigen::Vector3d(0.2, 0.2, 0.2));
+               else if (shape == "sphere")
+                 p.geometry = robot::Geometry::sphere(radius);
+               else if (shape == "cylinder")
+                 p.geometry = robot::Geometry::cylinder(radius, length);
+               else if (shape == "capsule")
+                 p.geometry = robot::Geometry::capsule(radius, length);
+               else
+                 throw py::value_error("body '" + p.name + "': shape: expected box, sphere, cylinder or capsule");
+               if (d.contains("color")) {
+                 const auto c = d["color"].cast<std::vector<double>>();
+                 if (c.size() != 3 && c.size() != 4) throw py::value_error("body '" + p.name + "': color: expected 3 or 4 values");
+                 p.rgba = Eigen::Vector4d(c[0], c[1], c[2], c.size() == 4 ? c[3] : 1.0);
+               }
+               r->body_names.push_back(p.name);
+               props.push_back(p);
+             }
+             r->model = model;
+             r->renderer = std::make_unique<render::Renderer>(*model->model, props, o);
+             return r;
+           }),
+           py::arg("model"), py::arg("shadows") = true, py::arg("samples") = 4, py::arg("ground") = true,
+           py::arg("bodies") = py::list(),
+           "A renderer of `model`: shadows, multisampling (1 or 4), ground (True: at z = 0, a height in m, or "
+           "False/None: none), and free bodies as dicts (name, shape, size or radius and length, color) drawn at "
+           "the body_poses given to render (World.body_definitions() gives a world's).")
+      .def(
+          "render",
+          [](PyRenderer& r, const std::optional<render::Camera>& camera, const py::object& q,
+             const py::object& link_poses, const py::object& base, const py::object& body_poses, bool depth,
+             bool labels) {
+            const std::vector<robot::Pose> X_WL = linkPosesFor(r, q, link_poses, base);
+            std::vector<robot::Pose> X_WB;
+            if (!body_poses.is_none()) {
+              const auto poses = body_poses.cast<std::map<std::string, robot::Pose>>();
+              for (const std::string& name : r.body_names) {
+                const auto it = poses.find(name);
+                if (it == poses.end()) throw py::value_error("body_poses: no pose for body '" + name + "'");
+                X_WB.push_back(it->second);
+              }
+            } else if (!r.body_names.empty()) {
+              throw py::value_error("body_poses: expected the poses of " + std::to_string(r.body_names.size()) +
+                                    " bodies, got none");
+            }
+            render::Camera cam = camera ? *camera : [&] {
+              render::Aabb box = r.renderer->bounds(X_WL, X_WB);
+              if (box.empty()) box.extend(Eigen::Vector3d::Zero());
+              return render::Camera::create(render::frameBox(box));
+            }();
+            render::RenderOutputs outputs;
+            outputs.depth = depth, outputs.labels = labels;
+            if (r.busy.exchange(true)) throw std::runtime_error("Renderer: it is drawing in another thread");
+            try {
+              py::gil_scoped_release release;
+              r.renderer->render(X_WL, X_WB, cam, outputs, r.frame);
+            } catch (...) {
+              r.busy.store(false);
+              throw;
+            }
+            r.busy.store(false);
+            PyImage out;
+            out.colour = r.frame.colour;
+            if (depth) out.depth = r.frame.depth;
+            if (labels) out.labels = r.frame.labels;
+            out.X_CW = cam.X_CW();
+            out.K = intrinsics(cam);
+            return out;
+          },
+          py::arg("camera") = py::none(), py::arg("q") = py::none(), py::arg("link_poses") = py::none(),
+          py::arg("base") = py::none(), py::arg("body_poses") = py::none(), py::arg("depth") = true,
+          py::arg("labels") = true,
+          "Renders the robot at q (FK with the root at `base`) or at link_poses (a dict name -> Pose, e.g. "
+          "World.get_link_poses()), with the bodies at body_poses, from `camera` (None: a camera that frames what "
+          "is drawn). Returns an Image. Releases the GIL while drawing.")
+      .def_property_readonly("gl", [](const PyRenderer& r) { return r.renderer->glDescription(); },
+                             "The GL renderer and version in use.");
+}
+
+}  // namespace pyrobosandbox

@@ -1,0 +1,292 @@
+// The simulation: a robosandbox.World holds one Model in a Bullet world (sim::World), with SAPIEN-style state
+// access (set_qpos, get_qpos, get_qvel), drive targets, free bodies, contacts and stepping with the GIL released.
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <memory>
+
+#include "python/src/bindings.h"
+#include "scenes/drawing/scene_snapshots.h"
+#include "sim/world.h"
+
+namespace pyrobosandbox {
+namespace {
+
+struct PyWorld {
+  std::shared_ptr<PyModel> model;  // the world keeps its model alive
+  std::unique_ptr<sim::World> world;
+  std::atomic<bool> stepping{false};
+
+  // marks the world as being stepped while it lives (the GIL is released meanwhile)
+  struct Stepping {
+    std::atomic<bool>& flag;
+    explicit Stepping(std::atomic<bool>& f) : flag(f) { flag.store(true); }
+    ~Stepping() { flag.store(false); }
+  };
+  // the world, unless another thread is stepping it
+  sim::World& get() {
+    if (stepping.load()) throw std::runtime_error("World: it is being stepped in another thread");
+    return *world;
+  }
+};
+
+int qIndex(const robot::Model& model, const py::object& joint) {
+  if (py::isinstance<py::str>(joint)) {
+    const std::string name = joint.cast<std::string>();
+    for (int qi = 0; qi < model.dof(); ++qi)
+      if (model.joints()[static_cast<size_t>(model.movableJoints()[static_cast<size_t>(qi)])].name == name) return qi;
+    throw py::value_error("joint '" + name + "': not a joint of q");
+  }
+  if (PyIndex_Check(joint.ptr())) {  // int, numpy integers
+    const long qi = py::int_(joint).cast<long>();
+    if (qi < 0 || qi >= model.dof())
+      throw py::value_error("joint index: expected 0 to " + std::to_string(model.dof() - 1) + ", got " +
+                            std::to_string(qi));
+    return static_cast<int>(qi);
+  }
+  throw py::type_error("joint: expected a joint name (str) or q index (int)");
+}
+
+std::string sideName(const sim::World& w, const sim::ContactSide& s) {
+  switch (s.kind) {
+    case sim::ContactSide::Kind::Link: return w.model().links()[static_cast<size_t>(s.index)].name;
+    case sim::ContactSide::Kind::Body: return "body/" + w.rigidBodies()[static_cast<size_t>(s.index)].name;
+    case sim::ContactSide::Kind::Ground: break;
+  }
+  return "ground";
+}
+
+robot::Geometry bodyGeometry(const std::string& shape, const py::object& size, double radius, double length) {
+  if (shape == "box") {
+    const Eigen::Vector3d s = vector3(size, "size");
+    return robot::Geometry::box(s);
+  }
+  if (shape == "sphere") return robot::Geometry::sphere(radius);
+  if (shape == "cylinder") return robot::Geometry::cylinder(radius, length);
+  if (shape == "capsule") return robot::Geometry::capsule(radius, length);
+  throw py::value_error("shape: expected 'box', 'sphere', 'cylinder' or 'capsule', got '" + shape + "'");
+}
+
+}  // namespace
+
+void bindSimulation(py::module_& m) {
+  py::class_<PyWorld>(m, "World",
+                      "One robot in a Bullet world (float64), stepped headlessly. q and its velocities are in the "
+                      "Model's q order (rad or m); poses are in the world frame, metres.")
+      .def(py::init([](std::shared_ptr<PyModel> model, double timestep, const py::object& gravity, bool fixed_base,
+                       const py::object& ground, int solver_iterations, const py::object& base, bool feed_forward,
+                       const std::string& drive, bool mesh_collisions) {
+             sim::WorldConfig c;
+             c.timestep = timestep;
+             c.gravity = vector3(gravity, "gravity");
+             c.fixed_base = fixed_base;
+             c.solver_iterations = solver_iterations;
+             if (!base.is_none()) c.X_WR = base.cast<robot::Pose>();
+             c.feed_forward = feed_forward;
+             if (drive == "computed_torque")
+               c.drive = sim::WorldConfig::Drive::ComputedTorque;
+             else if (drive != "motors")
+               throw py::value_error("drive: expected 'motors' or 'computed_torque', got '" + drive + "'");
+             if (py::isinstance<py::bool_>(ground)) {
+               c.ground.enabled = ground.cast<bool>();
+             } else if (!ground.is_none()) {
+               c.ground.enabled = true;
+               c.ground.height = ground.cast<double>();
+             }
+             if (mesh_collisions) c.mesh_vertices = &drawing::readMeshVertices;
+             auto w = std::make_unique<PyWorld>();
+             w->model = model;
+             w->world = std::make_unique<sim::World>(*model->model, c);
+             return w;
+           }),
+           py::arg("model"), py::arg("timestep") = 1.0 / 240.0, py::arg("gravity") = std::vector<double>{0, 0, -9.81},
+           py::arg("fixed_base") = true, py::arg("ground") = py::none(), py::arg("solver_iterations") = 50,
+           py::arg("base") = py::none(), py::arg("feed_forward") = true, py::arg("drive") = "motors",
+           py::arg("mesh_collisions") = true,
+           "A world with `model` in it. timestep in s; gravity in m/s^2 (world frame); fixed_base False makes the "
+           "root a free-floating body; ground: None or False (none), True (z = 0) or a height in m; base: the root's "
+           "Pose (a floating base's initial pose); feed_forward adds the model's gravity and Coriolis torques to the "
+           "motors; drive 'motors' or 'computed_torque'; mesh_collisions simulates collision meshes as convex hulls. "
+           "Raises ValueError for a bad setting or a model the simulator cannot take.")
+      .def_property_readonly("model", [](const PyWorld& w) { return w.model; }, "The Model simulated.")
+      .def_property_readonly("time", [](PyWorld& w) { return w.get().time(); }, "Simulated time, s.")
+      .def_property_readonly("timestep", [](PyWorld& w) { return w.get().config().timestep; }, "The timestep, s.")
+      .def_property_readonly("warnings", [](PyWorld& w) { return w.get().warnings(); },
+                             "What the simulation approximates or leaves out of the model.")
+      .def_property_readonly(
+          "collision_shapes",
+          [](PyWorld& w) {
+            const sim::CollisionShapes& s = w.get().collisionShapes();
+            py::dict d;
+            d["primitives"] = s.primitives, d["mesh_hulls"] = s.mesh_hulls, d["hull_points"] = s.hull_points;
+            d["left_out"] = s.left_out;
+            return d;
+          },
+          "What the robot's collision geometry became: primitives, mesh_hulls, hull_points, left_out.")
+      .def(
+          "set_qpos", [](PyWorld& w, const Eigen::VectorXd& q) { w.get().setConfiguration(q); }, py::arg("q"),
+          "Sets the joints to q with zero velocity and holds them there (the motors' targets become q). "
+          "ValueError for a wrong size, a non-finite value or one outside a limit.")
+      .def(
+          "get_qpos", [](PyWorld& w) { return w.get().jointPositions(); }, "The joint positions, q order.")
+      .def(
+          "get_qvel", [](PyWorld& w) { return w.get().jointVelocities(); }, "The joint velocities, rad/s or m/s.")
+      .def(
+          "set_qvel", [](PyWorld& w, const Eigen::VectorXd& qd) { w.get().setJointVelocities(qd); }, py::arg("qvel"),
+          "Sets the joint velocities, keeping the positions.")
+      .def(
+          "set_drive_target", [](PyWorld& w, const Eigen::VectorXd& q) { w.get().setMotorTargets(q); }, py::arg("q"),
+          "Points every motor at position q (position mode); the joints move there as the world steps.")
+      .def(
+          "set_drive_velocity",
+          [](PyWorld& w, const py::object& joint, double v) { w.get().setMotorVelocity(qIndex(w.get().model(), joint), v); },
+          py::arg("joint"), py::arg("velocity"),
+          "Drives one joint (name or q index) at `velocity` (rad/s or m/s) within its effort, as a wheel motor.")
+      .def(
+          "release", [](PyWorld& w, const py::object& joint) { w.get().releaseMotor(qIndex(w.get().model(), joint)); },
+          py::arg("joint"), "Releases one joint's motor: it moves freely until the next target or set_qpos.")
+      .def(
+          "get_joint_efforts",
+          [](PyWorld& w) {
+            sim::World& world = w.get();
+            Eigen::VectorXd e(world.model().dof());
+            for (int qi = 0; qi < world.model().dof(); ++qi) e[qi] = world.jointEffort(qi);
+            return e;
+          },
+          "The torque or force on each joint in the last step (motor and feed-forward), N m or N.")
+      .def(
+          "step",
+          [](PyWorld& w, long n) {
+            if (n < 0) throw py::value_error("n: expected a number of steps >= 0, got " + std::to_string(n));
+            sim::World& world = w.get();
+            bool diverged = false;
+            // in blocks, so that Ctrl-C (Python's signal handlers run with the GIL) stops a long call between them
+            constexpr long kBlock = 256;
+            for (long done = 0; done < n && !diverged;) {
+              const long block = std::min(kBlock, n - done);
+              {
+                PyWorld::Stepping busy(w.stepping);
+                py::gil_scoped_release release;
+                for (long k = 0; k < block && !diverged; ++k) diverged = world.step() != sim::StepStatus::Ok;
+              }
+              done += block;
+              if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+            }
+            if (diverged) raiseSimulationError("the simulation diverged: " + world.divergence());
+          },
+          py::arg("n") = 1,
+          "Advances the world by n timesteps, with the GIL released. Raises SimulationError when a state leaves the "
+          "finite numbers (naming the body or link and the time).")
+      .def(
+          "drive_to",
+          [](PyWorld& w, const Eigen::VectorXd& q, double max_time, double tolerance) {
+            sim::World& world = w.get();
+            world.model().checkConfiguration(q);
+            sim::DriveResult r;
+            {
+              PyWorld::Stepping busy(w.stepping);
+              py::gil_scoped_release release;
+              r = world.driveTo(q, max_time, tolerance);
+            }
+            py::dict d;
+            d["settled"] = r.settled, d["steps"] = r.steps, d["settle_time"] = r.settle_time;
+            d["max_error"] = r.max_error;
+            return d;
+          },
+          py::arg("q"), py::arg("max_time") = 2.0, py::arg("tolerance") = 1e-9,
+          "Drives the joints to q under gravity until every joint is within `tolerance` and at rest, or max_time s "
+          "pass: {settled, steps, settle_time, max_error}.")
+      .def(
+          "get_link_poses",
+          [](PyWorld& w) {
+            sim::World& world = w.get();
+            const std::vector<robot::Pose>& X = world.readLinkPoses();
+            py::dict out;
+            for (std::size_t i = 0; i < X.size(); ++i) out[py::str(world.model().links()[i].name)] = X[i];
+            return out;
+          },
+          "Every link's pose as Bullet has it, X_WL, as a dict name -> Pose.")
+      .def_property_readonly("base_pose", [](PyWorld& w) { return w.get().basePose(); },
+                             "The root link's pose in the world.")
+      .def_property_readonly("base_twist", [](PyWorld& w) { return Eigen::Matrix<double, 6, 1>(w.get().baseTwist()); },
+                             "The root's twist [v; w] in its own frame (m/s, rad/s; zero for a fixed base).")
+      .def(
+          "add_body",
+          [](PyWorld& w, const std::string& name, const std::string& shape, const py::object& size, double radius,
+             double length, double mass, const robot::Pose& pose, const py::object& velocity,
+             const py::object& angular_velocity, double friction, double restitution, const py::object& color) {
+            sim::RigidBodyDef d;
+            d.name = name;
+            d.geometry = bodyGeometry(shape, size, radius, length);
+            d.mass = mass;
+            d.X_WB = pose;
+            d.v_WB = vector3(velocity, "velocity");
+            d.w_WB = vector3(angular_velocity, "angular_velocity");
+            d.friction = friction;
+            d.restitution = restitution;
+            const auto c = py::cast<std::vector<double>>(color);
+            if (c.size() != 3 && c.size() != 4) throw py::value_error("color: expected 3 or 4 values");
+            d.rgba = Eigen::Vector4d(c[0], c[1], c[2], c.size() == 4 ? c[3] : 1.0);
+            return w.get().addRigidBody(d);
+          },
+          py::arg("name"), py::arg("shape") = "box", py::arg("size") = std::vector<double>{0.2, 0.2, 0.2},
+          py::arg("radius") = 0.1, py::arg("length") = 0.2, py::arg("mass") = 1.0, py::arg("pose") = robot::Pose{},
+          py::arg("velocity") = std::vector<double>{0, 0, 0}, py::arg("angular_velocity") = std::vector<double>{0, 0, 0},
+          py::arg("friction") = 0.5, py::arg("restitution") = 0.0, py::arg("color") = std::vector<double>{0.8, 0.8, 0.8},
+          "Adds a free rigid body of uniform density: shape 'box' (full edge lengths `size`, m), 'sphere' (radius), "
+          "'cylinder' or 'capsule' (radius and length along z); mass kg; pose of its centre; initial velocity "
+          "(m/s) and angular velocity (rad/s) in the world. Returns its index.")
+      .def(
+          "body_definitions",
+          [](PyWorld& w) {
+            py::list out;
+            for (const sim::RigidBodyDef& b : w.get().rigidBodies()) {
+              py::dict d;
+              d["name"] = b.name;
+              switch (b.geometry.type) {
+                case robot::GeometryType::Box: d["shape"] = "box", d["size"] = b.geometry.box_size; break;
+                case robot::GeometryType::Sphere: d["shape"] = "sphere"; break;
+                case robot::GeometryType::Cylinder: d["shape"] = "cylinder"; break;
+                case robot::GeometryType::Capsule: d["shape"] = "capsule"; break;
+                case robot::GeometryType::Mesh: d["shape"] = "mesh"; break;
+              }
+              d["radius"] = b.geometry.radius, d["length"] = b.geometry.length;
+              d["mass"] = b.mass, d["color"] = b.rgba;
+              out.append(d);
+            }
+            return out;
+          },
+          "The free bodies as dicts (name, shape, size, radius, length, mass, color), as Renderer(bodies=...) "
+          "takes them.")
+      .def(
+          "get_body_poses",
+          [](PyWorld& w) {
+            sim::World& world = w.get();
+            const std::vector<robot::Pose>& X = world.readBodyPoses();
+            py::dict out;
+            for (std::size_t i = 0; i < X.size(); ++i) out[py::str(world.rigidBodies()[i].name)] = X[i];
+            return out;
+          },
+          "Every free body's pose, as a dict name -> Pose.")
+      .def(
+          "get_contacts",
+          [](PyWorld& w) {
+            sim::World& world = w.get();
+            std::vector<sim::ContactPoint> points;
+            world.readContacts(points);
+            py::list out;
+            for (const sim::ContactPoint& c : points) {
+              py::dict d;
+              d["a"] = sideName(world, c.a), d["b"] = sideName(world, c.b);
+              d["position"] = c.p_W, d["normal"] = c.n_W;
+              d["normal_force"] = c.normal_force, d["friction_force"] = c.friction_force;
+              d["distance"] = c.distance;
+              out.append(d);
+            }
+            return out;
+          },
+          "The contact points of the last step as dicts: a and b (a link, 'body/NAME' or 'ground'), position and "
+          "normal (from b towards a) in the world, normal_force and friction_force (N), distance (m).");
+}
+
+}  // namespace pyrobosandbox

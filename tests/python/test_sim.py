@@ -1,0 +1,100 @@
+"""The simulation from Python: state, drives, free bodies, contacts and divergence."""
+
+import math
+import threading
+
+import numpy as np
+import pytest
+
+import robosandbox as rs
+
+
+def test_set_qpos_holds_the_arm_where_fk_puts_it():
+    arm = rs.toy_arm()
+    world = rs.World(arm)
+    q = [0.5, -0.4, 0.3]
+    world.set_qpos(q)
+    world.step(240)
+    assert np.abs(world.get_qpos() - q).max() < 1e-6
+    poses, fk = world.get_link_poses(), arm.fk(world.get_qpos())
+    for name, X in fk.items():
+        assert np.abs(poses[name].p - X.p).max() < 1e-9
+    assert world.time == pytest.approx(1.0)
+
+
+def test_a_drive_settles_on_its_target():
+    world = rs.World(rs.toy_arm())
+    result = world.drive_to([1.0, 0.5, -0.2], max_time=3.0, tolerance=1e-6)
+    assert result["settled"], result
+    assert result["max_error"] < 1e-6
+    assert np.abs(world.get_qpos() - [1.0, 0.5, -0.2]).max() < 1e-6
+
+
+def test_drive_targets_move_the_joints_and_release_lets_them_fall():
+    world = rs.World(rs.toy_arm())
+    world.set_drive_target([0.3, 0, 0])
+    world.step(480)
+    assert world.get_qpos()[0] == pytest.approx(0.3, abs=1e-5)
+    world.release("joint3")  # the prismatic joint, vertical, falls under gravity to its limit
+    world.step(240)
+    assert abs(world.get_qpos()[2]) > 0.5
+    with pytest.raises(ValueError, match="not a joint of q"):
+        world.release("nope")
+    with pytest.raises(ValueError, match="expected 0 to 2"):
+        world.set_drive_velocity(3, 1.0)
+
+
+def test_a_bad_q_raises_value_error_with_the_expected_size():
+    world = rs.World(rs.toy_arm())
+    with pytest.raises(ValueError, match="expected 3"):
+        world.set_qpos([0, 0])
+    with pytest.raises(ValueError):
+        world.set_qpos([0, 0, 7])
+    with pytest.raises(ValueError, match="timestep"):
+        rs.World(rs.toy_arm(), timestep=-1)
+
+
+def test_a_box_falls_onto_the_ground_and_rests_on_its_contacts():
+    world = rs.World(rs.toy_arm(), ground=0.0)
+    world.add_body("crate", shape="box", size=[0.4, 0.4, 0.4], mass=2.0, pose=rs.Pose([3, 3, 1.0]))
+    world.step(480)
+    p = world.get_body_poses()["crate"].p
+    assert p[2] == pytest.approx(0.2, abs=5e-3)
+    contacts = [c for c in world.get_contacts() if "body/crate" in (c["a"], c["b"])]
+    assert contacts
+    assert sum(c["normal_force"] for c in contacts) == pytest.approx(2.0 * 9.81, rel=0.02)
+    assert world.body_definitions()[0]["name"] == "crate"
+
+
+def test_a_diverging_body_raises_simulation_error_naming_it():
+    world = rs.World(rs.toy_arm(), ground=0.0)
+    world.add_body("rocket", pose=rs.Pose([5, 5, 5]), velocity=[1e300, 0, -1e300])
+    with pytest.raises(rs.SimulationError, match="rocket"):
+        world.step(10)
+
+
+def test_a_floating_base_falls_under_gravity():
+    world = rs.World(rs.toy_arm(), fixed_base=False, base=rs.Pose([0, 0, 10]))
+    world.step(240)  # one second of free fall
+    z = world.base_pose.p[2]
+    assert z == pytest.approx(10 - 0.5 * 9.81, abs=0.05)
+    assert world.base_twist.shape == (6,)
+
+
+def test_stepping_releases_the_gil_for_other_threads():
+    world = rs.World(rs.load_urdf(__import__("os").path.join(__import__("os").path.dirname(__file__), "..", "..",
+                                                             "assets", "seven_dof_arm.urdf")))
+    started, ticks = threading.Event(), []
+
+    def run():
+        started.set()
+        world.step(6000)
+
+    t = threading.Thread(target=run)
+    t.start()
+    started.wait()
+    while t.is_alive():
+        ticks.append(1)  # runs only while the stepping thread does not hold the GIL
+        threading.Event().wait(0.001)
+    t.join()
+    assert len(ticks) >= 3
