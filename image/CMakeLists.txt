@@ -8,3 +8,12 @@ add_library(robosandbox::image ALIAS robosandbox_image)
 target_include_directories(robosandbox_image PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(robosandbox_image PRIVATE PkgConfig::LIBPNG PkgConfig::LIBDEFLATE)
 robosandbox_warnings(robosandbox_image)
+
+# videos (H.264 in MP4 through libavcodec, libavformat and libswscale): a target of their own, so that only what
+# writes videos links FFmpeg
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+add_library(robosandbox_video STATIC video.cpp)
+add_library(robosandbox::video ALIAS robosandbox_video)
+target_include_directories(robosandbox_video PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(robosandbox_video PUBLIC robosandbox::image PRIVATE PkgConfig::LIBAV)
+robosandbox_warnings(robosandbox_video)

@@ -8,6 +8,7 @@ packages=(
   libosmesa6-dev libpng-dev libdeflate-dev libjpeg-dev libassimp-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libcairo2-dev fonts-dejavu-core
+  libavcodec-dev libavformat-dev libswscale-dev  # videos (H.264 in MP4)
   pybind11-dev python3-dev python3-numpy  # the Python package (python/)
 )
 case "${1:-}" in
@@ -17,6 +18,7 @@ case "${1:-}" in
       libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev  # benchmarks, and KDL as the tests' reference
       libmujoco-dev  # benchmark only: MuJoCo's renderer beside ours (tools/bench/render_bench.cpp)
       python3-pytest mypy  # the Python package's tests and its type stub's check
+      ffmpeg  # ffprobe and ffmpeg decode the videos in the tests
     ) ;;
   "") ;;
   *) echo "install_deps.sh: unknown argument '$1' (expected nothing or --tests)" >&2; exit 2 ;;
