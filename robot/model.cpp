@@ -81,6 +81,75 @@ void checkJoint(JointDef& j) {
     throw ModelError(where + ": effort, velocity and damping must not be negative");
 }
 
+const char* planarPartName(PlanarPart part) {
+  switch (part) {
+    case PlanarPart::X: return "x";
+    case PlanarPart::Y: return "y";
+    case PlanarPart::Yaw: return "yaw";
+  }
+  return "?";
+}
+
+bool sameMimic(const std::optional<Mimic>& a, const std::optional<Mimic>& b) {
+  return a.has_value() == b.has_value() &&
+         (!a || (a->joint == b->joint && a->multiplier == b->multiplier && a->offset == b->offset));
+}
+
+bool isIdentity(const Pose& X) { return X.R == Eigen::Matrix3d::Identity() && X.p.isZero(0.0); }
+
+// Joints marked as parts of planar joints (JointDef::planar): each planar joint's three parts consecutive, chained
+// parent to child through two massless, shapeless links that carry nothing else, as the URDF loader reads one.
+void checkPlanarJoints(const std::vector<Link>& links, const std::vector<Joint>& joints,
+                       const std::unordered_map<std::string, int>& joint_index) {
+  std::unordered_map<std::string, int> planar_names;
+  for (size_t ji = 0; ji < joints.size(); ++ji) {
+    const Joint& x = joints[ji];
+    if (!x.planar) continue;
+    const std::string& name = x.planar->joint;
+    const std::string where = "joint " + quoted(x.name) + ": part " + planarPartName(x.planar->part) +
+                              " of planar joint " + quoted(name);
+    if (name.empty()) throw ModelError("joint " + quoted(x.name) + ": part of a planar joint with an empty name");
+    if (x.planar->part != PlanarPart::X) throw ModelError(where + ", but not after its part x");
+    if (!planar_names.emplace(name, static_cast<int>(ji)).second)
+      throw ModelError(where + ", but joints " + quoted(joints[planar_names[name]].name) + " and " +
+                       quoted(x.name) + " are both its part x");
+    if (joint_index.count(name)) throw ModelError(where + ", but the robot has a joint of that name");
+    const PlanarPart next[2] = {PlanarPart::Y, PlanarPart::Yaw};
+    for (size_t k = 1; k <= 2; ++k) {
+      const Joint* j = ji + k < joints.size() ? &joints[ji + k] : nullptr;
+      if (!j || !j->planar || j->planar->joint != name || j->planar->part != next[k - 1])
+        throw ModelError(where + ", but its part " + planarPartName(next[k - 1]) + " does not follow it");
+    }
+    const Joint& y = joints[ji + 1];
+    const Joint& yaw = joints[ji + 2];
+    if (x.type != JointType::Prismatic || y.type != JointType::Prismatic || yaw.type != JointType::Continuous)
+      throw ModelError(where + ", but its parts are not prismatic, prismatic and continuous");
+    if (y.parent_link != x.child_link || yaw.parent_link != y.child_link)
+      throw ModelError(where + ", but its parts are not each the child of the one before");
+    if (!isIdentity(y.X_PJ) || !isIdentity(yaw.X_PJ))
+      throw ModelError(where + ", but its parts y and yaw are not at the identity origin");
+    // axes unit (checkJoint normalised them): x and y span the plane normal to yaw's, y = normal x x
+    if (std::abs(x.axis.dot(yaw.axis)) > 1e-9 || (y.axis - yaw.axis.cross(x.axis)).norm() > 1e-9)
+      throw ModelError(where + ", but its axes are not x, normal x x and the normal of a plane");
+    for (const Joint* p : {&x, &y})
+      if (p->lower != -kPlanarTravel || p->upper != kPlanarTravel)
+        throw ModelError(where + ", but its part " + planarPartName(p->planar->part) + "'s limits are not +-" +
+                         formatNumber(kPlanarTravel));
+    for (const Joint* p : {&y, &yaw})
+      if (p->effort != x.effort || p->velocity != x.velocity || p->damping != x.damping ||
+          !sameMimic(p->mimic, x.mimic))
+        throw ModelError(where + ", but its parts differ in effort, velocity, damping or mimic");
+    for (const Joint* p : {&x, &y}) {
+      const Link& l = links[static_cast<size_t>(p->child_link)];
+      const bool massless = !l.inertial || (l.inertial->mass == 0.0 && l.inertial->I_I.isZero(0.0));
+      if (!massless || !l.visuals.empty() || !l.collisions.empty() || l.child_joints.size() != 1)
+        throw ModelError(where + ", but link " + quoted(l.name) +
+                         " between its parts has mass, shapes or other joints");
+    }
+    ji += 2;
+  }
+}
+
 }  // namespace
 
 const char* jointTypeName(JointType type) {
@@ -145,6 +214,7 @@ Model Model::create(ModelDef def) {
     }
     m.joints_.push_back(std::move(j));
   }
+  checkPlanarJoints(m.links_, m.joints_, joint_index);
   // mimic joints: each follows an independent joint, through any chain of mimics
   for (int ji : m.mimic_) {
     Joint& j = m.joints_[ji];

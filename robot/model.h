@@ -86,6 +86,18 @@ struct Mimic {
   double offset = 0.0;      ///< the follower's value when the leader's is 0, rad or m
 };
 
+/// The extent of travel of each prismatic part of a planar joint, +-kPlanarTravel m: a planar joint has no limit.
+inline constexpr double kPlanarTravel = 1e6;
+
+/// Which of the three joints a planar joint is made of (see JointDef::planar).
+enum class PlanarPart { X, Y, Yaw };
+
+/// Marks a joint as one part of a planar joint: motion in the plane normal to an axis, three values in q.
+struct PlanarOf {
+  std::string joint;                ///< the planar joint's name (as a URDF writes it)
+  PlanarPart part = PlanarPart::X;  ///< which of its three joints this is
+};
+
 /// A joint definition: the child link's frame C sits at X_PJ(q) in the parent link's frame P.
 /// At q = 0 the child frame equals the joint frame J; revolute joints rotate C about `axis` by q radians,
 /// prismatic joints translate C along `axis` by q metres; `axis` is expressed in J.
@@ -102,6 +114,13 @@ struct JointDef {
   double velocity = 0.0;  ///< largest joint speed, rad/s or m/s (0: unlimited)
   double damping = 0.0;   ///< viscous damping, N s/m or N m s/rad
   std::optional<Mimic> mimic;  ///< set for a movable joint coupled to another (URDF <mimic>)
+  /// Set on the three joints a planar joint is made of, so that it can be written back as one. In declaration
+  /// order, one after the other: X, prismatic along the plane's first axis, at the planar joint's origin; Y,
+  /// prismatic along the second (the normal x the first), on X's child at the identity origin; Yaw, continuous
+  /// about the plane's normal, on Y's child at the identity origin, to the planar joint's child. X and Y travel
+  /// +-kPlanarTravel; all three have the same effort, velocity, damping and mimic; X's and Y's children are
+  /// massless links with no shapes and no other joints. Model::create checks all of this.
+  std::optional<PlanarOf> planar = std::nullopt;
 };
 
 /// A whole robot definition, links and joints in the order they were declared.
@@ -144,7 +163,8 @@ class Model {
   /// Validates a definition and builds the model.
   /// @throws ModelError naming the link or joint at fault: empty or duplicate names, a joint whose parent or
   /// child link is missing, a link with two parents, a cycle, no or several roots, a zero axis, lower > upper,
-  /// a non-finite number, a negative mass, an invalid geometry.
+  /// a non-finite number, a negative mass, an invalid geometry, joints marked as the parts of a planar joint that
+  /// do not make one (see JointDef::planar).
   static Model create(ModelDef def);
 
   /// The robot's name.

@@ -360,9 +360,9 @@ JointDef jointOf(const ScannedJoint& sj, const urdf::ModelInterface& m, const Ur
 // Each planar joint J (motion in the plane normal to its axis, 3 values: x, y, yaw) becomes three joints with
 // massless frames between them: J_x and J_y, prismatic along the plane's axes e1 and e2 (e1 the joint frame's x
 // axis made normal to the axis, else its y axis; e2 = axis x e1) within +-1e6 m, then J_yaw, continuous about
-// the axis. The links J_x_frame and J_y_frame are added.
+// the axis. The links J_x_frame and J_y_frame are added. The three joints are marked as the parts of J
+// (JointDef::planar), which the URDF writer writes back as one planar joint.
 void expandPlanarJoints(ModelDef& def, const std::vector<size_t>& planar, Lines& lines, const UrdfErrors& err) {
-  constexpr double kTravel = 1e6;  // m: the plane's extent for the prismatic joints (a planar joint has no limit)
   for (auto it = planar.rbegin(); it != planar.rend(); ++it) {
     const JointDef p = def.joints[*it];
     const int line = lines.joints[p.name];
@@ -381,22 +381,24 @@ void expandPlanarJoints(ModelDef& def, const std::vector<size_t>& planar, Lines&
       for (const JointDef& j : def.joints)
         if (j.name == name) err.fail(line, where + ": planar, but joint " + robot::quoted(name) + " exists already");
     const auto part = [&](const std::string& suffix, JointType type, const std::string& parent,
-                          const std::string& child, const Eigen::Vector3d& axis) {
+                          const std::string& child, const Eigen::Vector3d& axis, PlanarPart which) {
       JointDef j = p;
       j.name = p.name + suffix;
+      j.planar = PlanarOf{p.name, which};
       j.type = type;
       j.parent = parent;
       j.child = child;
       j.axis = axis;
-      j.lower = type == JointType::Prismatic ? -kTravel : 0.0;
-      j.upper = type == JointType::Prismatic ? kTravel : 0.0;
+      j.lower = type == JointType::Prismatic ? -kPlanarTravel : 0.0;  // the plane's extent: a planar joint has no limit
+      j.upper = type == JointType::Prismatic ? kPlanarTravel : 0.0;
       if (suffix != "_x") j.X_PJ = Pose::identity();
       lines.joints[j.name] = line;
       return j;
     };
-    def.joints[*it] = part("_x", JointType::Prismatic, p.parent, xf, e1);
+    def.joints[*it] = part("_x", JointType::Prismatic, p.parent, xf, e1, PlanarPart::X);
     def.joints.insert(def.joints.begin() + static_cast<std::ptrdiff_t>(*it) + 1,
-                      {part("_y", JointType::Prismatic, xf, yf, e2), part("_yaw", JointType::Continuous, yf, p.child, n)});
+                      {part("_y", JointType::Prismatic, xf, yf, e2, PlanarPart::Y),
+                       part("_yaw", JointType::Continuous, yf, p.child, n, PlanarPart::Yaw)});
     for (const std::string& name : {xf, yf}) {
       LinkDef l;
       l.name = name;

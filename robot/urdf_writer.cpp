@@ -111,6 +111,39 @@ std::vector<std::vector<std::string>> materialNames(const Model& model) {
   return names;
 }
 
+// The links between the parts of planar joints (JointDef::planar), which a planar joint has no need of.
+std::vector<bool> planarFrames(const Model& model) {
+  std::vector<bool> frame(model.links().size(), false);
+  for (const Joint& j : model.joints())
+    if (j.planar && j.planar->part != PlanarPart::Yaw) frame[static_cast<size_t>(j.child_link)] = true;
+  return frame;
+}
+
+// A movable joint's <limit> (when `limit`), <dynamics> and <mimic>.
+void writeLimitAndDynamics(std::ostringstream& out, const Joint& j, bool limit) {
+  if (limit) {
+    out << "    <limit";
+    if (j.limited()) out << " lower=\"" << formatShortest(j.lower) << "\" upper=\"" << formatShortest(j.upper) << "\"";
+    out << " effort=\"" << formatShortest(j.effort) << "\" velocity=\"" << formatShortest(j.velocity) << "\"/>\n";
+  }
+  if (j.damping > 0) out << "    <dynamics damping=\"" << formatShortest(j.damping) << "\"/>\n";
+  if (j.mimic)
+    out << "    <mimic joint=\"" << escaped(j.mimic->joint) << "\" multiplier=\"" << formatShortest(j.mimic->multiplier)
+        << "\" offset=\"" << formatShortest(j.mimic->offset) << "\"/>\n";
+}
+
+// A planar joint from its three parts (Model::create checked that they make one): x's parent and origin, yaw's
+// child and axis (the plane's normal), and what the three share.
+void writePlanarJoint(std::ostringstream& out, const Model& model, const Joint& x, const Joint& yaw) {
+  out << "  <joint name=\"" << escaped(x.planar->joint) << "\" type=\"planar\">\n"
+      << "    <parent link=\"" << escaped(model.links()[x.parent_link].name) << "\"/>\n"
+      << "    <child link=\"" << escaped(model.links()[yaw.child_link].name) << "\"/>\n"
+      << "    " << origin(x.X_PJ) << "\n"
+      << "    <axis xyz=\"" << triple(yaw.axis) << "\"/>\n";
+  writeLimitAndDynamics(out, yaw, yaw.effort > 0 || yaw.velocity > 0);  // a planar joint's limit: only these
+  out << "  </joint>\n";
+}
+
 }  // namespace
 
 std::string formatShortest(double v) {
@@ -128,7 +161,9 @@ std::string writeUrdf(const Model& model) {
       << "     a joint's axis, joined by a fixed <joint>_offset joint to the link whose frame is off the axis -->\n"
       << "<robot name=\"" << escaped(model.name()) << "\">\n";
   const std::vector<std::vector<std::string>> materials = materialNames(model);
+  const std::vector<bool> planar_frames = planarFrames(model);
   for (size_t li = 0; li < model.links().size(); ++li) {
+    if (planar_frames[li]) continue;
     const Link& l = model.links()[li];
     out << "  <link name=\"" << escaped(l.name) << "\">\n";
     if (l.inertial) {
@@ -145,20 +180,19 @@ std::string writeUrdf(const Model& model) {
     for (const Shape& s : l.collisions) writeShape(out, "collision", s);
     out << "  </link>\n";
   }
-  for (const Joint& j : model.joints()) {
+  for (size_t ji = 0; ji < model.joints().size(); ++ji) {
+    const Joint& j = model.joints()[ji];
+    if (j.planar) {  // parts x, y, yaw in this order
+      if (j.planar->part == PlanarPart::X) writePlanarJoint(out, model, j, model.joints()[ji + 2]);
+      continue;
+    }
     out << "  <joint name=\"" << escaped(j.name) << "\" type=\"" << jointTypeName(j.type) << "\">\n"
         << "    <parent link=\"" << escaped(model.links()[j.parent_link].name) << "\"/>\n"
         << "    <child link=\"" << escaped(model.links()[j.child_link].name) << "\"/>\n"
         << "    " << origin(j.X_PJ) << "\n";
     if (j.movable()) {
       out << "    <axis xyz=\"" << triple(j.axis) << "\"/>\n";
-      out << "    <limit";
-      if (j.limited()) out << " lower=\"" << formatShortest(j.lower) << "\" upper=\"" << formatShortest(j.upper) << "\"";
-      out << " effort=\"" << formatShortest(j.effort) << "\" velocity=\"" << formatShortest(j.velocity) << "\"/>\n";
-      if (j.damping > 0) out << "    <dynamics damping=\"" << formatShortest(j.damping) << "\"/>\n";
-      if (j.mimic)
-        out << "    <mimic joint=\"" << escaped(j.mimic->joint) << "\" multiplier=\"" << formatShortest(j.mimic->multiplier)
-            << "\" offset=\"" << formatShortest(j.mimic->offset) << "\"/>\n";
+      writeLimitAndDynamics(out, j, true);
     }
     out << "  </joint>\n";
   }
