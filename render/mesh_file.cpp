@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
+#include <map>
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <filesystem>
@@ -14,6 +16,7 @@
 
 #include "robot/resource_path.h"
 #include "render/render_error.h"
+#include "render/texture_image.h"
 
 namespace render {
 namespace fs = std::filesystem;
@@ -72,10 +75,39 @@ std::string meshFileOf(const robot::Geometry& mesh, const std::string& robot_fol
   return resolveMeshPath(mesh.mesh_filename, robot_folder);
 }
 
-std::vector<MeshPart> loadMeshParts(const std::string& path, const Eigen::Vector3d& scale) {
+namespace {
+
+// The pixels of an image the mesh file embeds (`what` names it in errors), or null when it is compressed in a
+// format other than PNG and JPEG.
+std::shared_ptr<const RgbImage> embeddedPixels(const aiTexture& t, const std::string& what) {
+  if (!t.pcData) return nullptr;
+  if (t.mHeight == 0) {  // compressed: the mWidth bytes of an image file, whose format achFormatHint names
+    const std::string bytes(reinterpret_cast<const char*>(t.pcData), t.mWidth);
+    const std::string hint(t.achFormatHint, strnlen(t.achFormatHint, sizeof t.achFormatHint));
+    if (!isPngOrJpeg(bytes) && hint != "png" && hint != "jpg" && hint != "jpeg") return nullptr;
+    return std::make_shared<const RgbImage>(decodeTextureImage(bytes, what));
+  }
+  // uncompressed: mWidth x mHeight texels (b, g, r, a), rows top to bottom as in an image file
+  if (t.mWidth == 0) return nullptr;
+  if (t.mWidth > static_cast<unsigned>(kMaxTextureSide) || t.mHeight > static_cast<unsigned>(kMaxTextureSide))
+    throw RenderError("texture " + what + ": expected 1 to " + std::to_string(kMaxTextureSide) +
+                      " pixels a side, got " + std::to_string(t.mWidth) + " x " + std::to_string(t.mHeight));
+  auto image = std::make_shared<RgbImage>();
+  image->resize(static_cast<int>(t.mWidth), static_cast<int>(t.mHeight));
+  for (std::size_t i = 0; i < static_cast<std::size_t>(t.mWidth) * t.mHeight; ++i) {
+    const aiTexel& texel = t.pcData[i];
+    image->pixels[3 * i] = texel.r;
+    image->pixels[3 * i + 1] = texel.g;
+    image->pixels[3 * i + 2] = texel.b;
+  }
+  return image;
+}
+
+// loadMeshParts; without `textures`, no part has a texture or uvs (loadMeshFile).
+std::vector<MeshPart> readMeshParts(const std::string& path, const Eigen::Vector3d& scale, bool textures) {
   const std::string ext = lowerExtension(path);
-  if (ext != "stl" && ext != "obj" && ext != "dae")
-    throw RenderError("mesh " + path + ": expected an .stl, .obj or .dae file, got \"" + ext + "\"");
+  if (ext != "stl" && ext != "obj" && ext != "dae" && ext != "gltf" && ext != "glb")
+    throw RenderError("mesh " + path + ": expected an .stl, .obj, .dae, .gltf or .glb file, got \"" + ext + "\"");
   if (!scale.allFinite() || (scale.array() == 0.0).any())
     throw RenderError("mesh " + path + ": expected a finite non-zero scale");
   std::error_code ec;
@@ -92,7 +124,8 @@ std::vector<MeshPart> loadMeshParts(const std::string& path, const Eigen::Vector
   // from memory; the side files it names through FolderIo, which keeps them inside the mesh's folder
   Assimp::Importer importer;
   std::error_code cec;
-  const fs::path folder = fs::weakly_canonical(fs::absolute(path), cec).parent_path();
+  const fs::path file = fs::weakly_canonical(fs::absolute(path), cec);
+  const fs::path folder = file.parent_path();
   auto* io = new FolderIo(folder);  // the importer owns it
   importer.SetIOHandler(io);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
@@ -118,6 +151,7 @@ std::vector<MeshPart> loadMeshParts(const std::string& path, const Eigen::Vector
   std::vector<int> part_of_material(std::max(1u, scene->mNumMaterials), -1);  // a file without any: one part
   const Eigen::Vector3d inv = scale.cwiseInverse();
   const bool mirrored = scale.prod() < 0.0;
+  std::map<int, std::shared_ptr<const RgbImage>> embedded_pixels;  // by index in scene->mTextures, decoded once
   for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
     const aiMesh* mesh = scene->mMeshes[i];
     if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || !mesh->HasNormals()) continue;
@@ -136,16 +170,26 @@ std::vector<MeshPart> loadMeshParts(const std::string& path, const Eigen::Vector
           material->Get(AI_MATKEY_COLOR_DIFFUSE, diffuse) == AI_SUCCESS)
         parts.back().diffuse = Eigen::Vector3d(diffuse.r, diffuse.g, diffuse.b).cwiseMax(0.0).cwiseMin(1.0);
       aiString texture;
-      if (material && material->GetTexture(aiTextureType_DIFFUSE, 0, &texture) == AI_SUCCESS &&
-          texture.C_Str()[0] != '*' && isImage(texture.C_Str()))  // "*N": embedded, not read
-        parts.back().texture = io->resolve(texture.C_Str());
+      if (textures && material && material->GetTexture(aiTextureType_DIFFUSE, 0, &texture) == AI_SUCCESS &&
+          texture.length > 0) {
+        // an image of the file's own: "*N" (scene->mTextures[N]), or the file name one of them carries
+        const auto [embedded, index] = scene->GetEmbeddedTextureAndIndex(texture.C_Str());
+        if (embedded) {
+          const std::string name = "*" + std::to_string(index);
+          auto [it, fresh] = embedded_pixels.try_emplace(index);
+          if (fresh) it->second = embeddedPixels(*embedded, name + " embedded in " + path);
+          if (it->second) parts.back().texture = file.string() + name, parts.back().texture_pixels = it->second;
+        } else if (texture.C_Str()[0] != '*' && isImage(texture.C_Str())) {
+          parts.back().texture = io->resolve(texture.C_Str());
+        }
+      }
     }
     MeshPart& part = parts[static_cast<size_t>(pi)];
     TriangleMesh& m = part.mesh;
     const auto base = static_cast<std::uint32_t>(m.positions.size());
     const bool uvs = !part.texture.empty() && mesh->HasTextureCoords(0);
     if (!part.texture.empty() && (!uvs || m.uvs.size() != m.positions.size()))
-      part.texture.clear(), m.uvs.clear();  // a textured part needs coordinates on every vertex
+      part.texture.clear(), part.texture_pixels.reset(), m.uvs.clear();  // a textured part needs them on every vertex
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D& p = mesh->mVertices[v];
       const aiVector3D& n = mesh->mNormals[v];
@@ -172,8 +216,14 @@ std::vector<MeshPart> loadMeshParts(const std::string& path, const Eigen::Vector
   return out;
 }
 
+}  // namespace
+
+std::vector<MeshPart> loadMeshParts(const std::string& path, const Eigen::Vector3d& scale) {
+  return readMeshParts(path, scale, true);
+}
+
 TriangleMesh loadMeshFile(const std::string& path, const Eigen::Vector3d& scale) {
-  std::vector<MeshPart> parts = loadMeshParts(path, scale);
+  std::vector<MeshPart> parts = readMeshParts(path, scale, false);
   TriangleMesh m = std::move(parts.front().mesh);
   for (size_t i = 1; i < parts.size(); ++i) {
     const TriangleMesh& p = parts[i].mesh;

@@ -1,13 +1,15 @@
 // Mesh files of URDF visuals: their names resolved as ROS resolves them (robot/resource_path.h), and their
-// triangles read through assimp (STL, OBJ, Collada).
+// triangles read through assimp (STL, OBJ, Collada, glTF).
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "robot/model.h"
+#include "render/image.h"
 #include "render/primitive_mesh.h"
 
 namespace render {
@@ -31,18 +33,26 @@ struct MeshPart {
   TriangleMesh mesh;
   std::optional<Eigen::Vector3d> diffuse;  ///< the material's diffuse colour, each channel in [0, 1]; none for
                                            ///< a file that names no material of its own (STL, OBJ without .mtl)
-  std::string texture;  ///< the material's diffuse texture image (PNG or JPEG), absolute; "" for none (the mesh
-                        ///< then has no uvs either)
+  /// The material's diffuse texture: an image file (PNG or JPEG), absolute; or, for an image the mesh file holds
+  /// itself, the mesh's path followed by "*" and the image's index in the file ("/m/quad.glb*0"), which only names
+  /// it (its pixels are in texture_pixels); "" for none (the mesh then has no uvs either).
+  std::string texture;
+  /// The pixels of an image the mesh file holds itself (8-bit RGB, rows top to bottom), shared by the parts that
+  /// use it; null for none or an image file, which is read when drawn.
+  std::shared_ptr<const RgbImage> texture_pixels;
 };
 
 /// Reads the mesh file at `path` as loadMeshFile does, one part per material, with each material's diffuse colour
-/// and texture: Collada files carry their materials, OBJ files name a .mtl; the files they name (the .mtl, the
-/// images) are read only from the mesh's own folder and below.
-/// @throws RenderError as loadMeshFile does.
+/// and texture: Collada files carry their materials, OBJ files name a .mtl, glTF files hold theirs; the files they
+/// name (the .mtl, the images, a .gltf's buffers) are read only from the mesh's own folder and below. Images the
+/// file embeds (assimp's "*N" textures, such as a .glb's images) are decoded: compressed ones as PNG or JPEG (any
+/// other format leaves the part untextured, as an image file of another format does), uncompressed texels as they
+/// are.
+/// @throws RenderError as loadMeshFile does, and naming an embedded PNG or JPEG image that does not decode.
 std::vector<MeshPart> loadMeshParts(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
 
-/// Reads the triangles of the mesh file at `path` (.stl, .obj or .dae, at most kMaxMeshFileBytes) in its own
-/// frame, coordinates multiplied per axis by `scale`; normals from the file, else generated per face.
+/// Reads the triangles of the mesh file at `path` (.stl, .obj, .dae, .gltf or .glb, at most kMaxMeshFileBytes) in
+/// its own frame, coordinates multiplied per axis by `scale`; normals from the file, else generated per face.
 /// Reads no texture; an OBJ's .mtl only from the mesh's folder and below.
 /// @throws RenderError naming the path: an unsupported extension, a file that is not a mesh or has no triangles.
 TriangleMesh loadMeshFile(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());

@@ -110,14 +110,15 @@ void Renderer::Impl::addShape(int body, const robot::Pose& X_BG, const robot::Ge
 void Renderer::Impl::addMeshParts(int body, const robot::Pose& X_BG, const robot::Geometry& mesh,
                                   const Eigen::Vector3d& fallback) {
   for (const MeshPart& part : loadMeshParts(meshFileOf(mesh, options.robot_folder), mesh.mesh_scale))
-    addTriangles(body, X_BG, part.mesh, part.diffuse.value_or(fallback),
-                 part.texture.empty() ? 0 : textureOf(part.texture));
+    addTriangles(body, X_BG, part.mesh, part.diffuse.value_or(fallback), part.texture.empty() ? 0 : textureOf(part));
 }
 
-GLuint Renderer::Impl::textureOf(const std::string& path) {
-  const auto it = textures.find(path);
+GLuint Renderer::Impl::textureOf(const MeshPart& part) {
+  const auto it = textures.find(part.texture);
   if (it != textures.end()) return it->second;
-  const RgbImage image = readTextureImage(path);
+  RgbImage read;
+  if (!part.texture_pixels) read = readTextureImage(part.texture);
+  const RgbImage& image = part.texture_pixels ? *part.texture_pixels : read;
   GLuint t = 0;
   glGenTextures(1, &t);
   glBindTexture(GL_TEXTURE_2D, t);
@@ -130,7 +131,7 @@ GLuint Renderer::Impl::textureOf(const std::string& path) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
   glBindTexture(GL_TEXTURE_2D, 0);
-  textures.emplace(path, t);
+  textures.emplace(part.texture, t);
   return t;
 }
 

@@ -18,6 +18,7 @@
 #include "render/gl_program.h"
 #include "render/gpu_mesh.h"
 #include "render/light_frame.h"
+#include "render/mesh_file.h"
 #include "render/program_cache.h"
 #include "render/renderer.h"
 #include "render/render_targets.h"
@@ -42,7 +43,7 @@ struct Renderer::Impl {
   std::vector<PropDef> props;
   std::vector<GpuMesh> meshes;
   std::vector<DrawShape> shapes;
-  std::map<std::string, GLuint> textures;  // mesh texture images by file, each uploaded once
+  std::map<std::string, GLuint> textures;  // mesh texture images by MeshPart::texture, each uploaded once
   std::size_t triangles = 0;
   RenderTargets targets;
   Backdrop backdrop;
@@ -68,8 +69,9 @@ struct Renderer::Impl {
   // uploads triangles as one shape of `body`, coloured by `texture` when it is not 0
   void addTriangles(int body, const robot::Pose& X_BG, const TriangleMesh& tm, const Eigen::Vector3d& colour,
                     GLuint texture = 0);
-  // the texture of the image file at `path`, uploaded on first use (mipmapped, repeating)
-  GLuint textureOf(const std::string& path);
+  // the texture of a mesh part (its image file, or the pixels its mesh file embeds), uploaded on first use
+  // (mipmapped, repeating)
+  GLuint textureOf(const MeshPart& part);
   /// Appends the corners of every shape's bounding box at X_WG to `out` (world, metres).
   void worldCorners(std::vector<Eigen::Vector3d>& out) const;
   /// Draws every shape with `p` bound; `labels` also sets u_label.

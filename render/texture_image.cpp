@@ -87,16 +87,27 @@ RgbImage fromJpeg(const std::string& path, const std::string& bytes) {
   return img;
 }
 
+bool isPng(const std::string& bytes) { return bytes.size() >= 8 && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0; }
+
+bool isJpeg(const std::string& bytes) {
+  return bytes.size() >= 3 && static_cast<unsigned char>(bytes[0]) == 0xFF && static_cast<unsigned char>(bytes[1]) == 0xD8;
+}
+
 }  // namespace
+
+bool isPngOrJpeg(const std::string& bytes) { return isPng(bytes) || isJpeg(bytes); }
+
+RgbImage decodeTextureImage(const std::string& bytes, const std::string& what) {
+  if (isPng(bytes)) return fromPng(what, bytes);
+  if (isJpeg(bytes)) return fromJpeg(what, bytes);
+  throw RenderError("texture " + what + ": not a PNG or JPEG image");
+}
 
 RgbImage readTextureImage(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw RenderError("texture " + path + ": cannot read");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (bytes.size() >= 8 && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) return fromPng(path, bytes);
-  if (bytes.size() >= 3 && static_cast<unsigned char>(bytes[0]) == 0xFF && static_cast<unsigned char>(bytes[1]) == 0xD8)
-    return fromJpeg(path, bytes);
-  throw RenderError("texture " + path + ": not a PNG or JPEG image");
+  return decodeTextureImage(bytes, path);
 }
 
 }  // namespace render

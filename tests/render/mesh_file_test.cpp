@@ -337,3 +337,122 @@ TEST_CASE("render draws a textured mesh in its texture's colours", "[render][cli
   CHECK(g[1] > 50000);
   CHECK(g[0] == 0);
 }
+
+namespace {
+
+// A 2 x 2 image: red, green on top; blue, white below.
+render::RgbImage fourColours() {
+  render::RgbImage img;
+  img.resize(2, 2);
+  img.pixels = {230, 20, 20, 20, 230, 20, 20, 20, 230, 240, 240, 240};
+  return img;
+}
+
+// A binary glTF (.glb) of writeTexturedQuad's square (2 m x 2 m in z = 0, normal +z, the image's left edge at
+// x = -1 and its top at y = 1), whose material's base colour texture is the image `bytes` of type `mime`, held
+// in the file's own buffer as a bufferView.
+std::string texturedQuadGlb(const std::string& bytes, const std::string& mime = "image/png") {
+  std::string bin;
+  const auto put = [&bin](const auto& value) { bin.append(reinterpret_cast<const char*>(&value), sizeof value); };
+  for (float f : {-1.f, -1.f, 0.f, 1.f, -1.f, 0.f, 1.f, 1.f, 0.f, -1.f, 1.f, 0.f}) put(f);  // positions: 0 to 48
+  for (int v = 0; v < 4; ++v)
+    for (float f : {0.f, 0.f, 1.f}) put(f);  // normals: 48 to 96
+  for (float f : {0.f, 1.f, 1.f, 1.f, 1.f, 0.f, 0.f, 0.f}) put(f);  // uvs, v down the image: 96 to 128
+  for (std::uint16_t i : {0, 1, 2, 0, 2, 3}) put(i);                 // indices: 128 to 140
+  const std::size_t image_at = bin.size();
+  bin += bytes;
+  while (bin.size() % 4) bin += '\0';
+  std::string json =
+      R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
+      R"("meshes":[{"primitives":[{"attributes":{"POSITION":0,"NORMAL":1,"TEXCOORD_0":2},"indices":3,"material":0}]}],)"
+      R"("materials":[{"name":"skin","pbrMetallicRoughness":{"baseColorTexture":{"index":0}}}],)"
+      R"("textures":[{"source":0}],"images":[{"bufferView":4,"mimeType":")" + mime + R"("}],)"
+      R"("accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[-1,-1,0],"max":[1,1,0]},)"
+      R"({"bufferView":1,"componentType":5126,"count":4,"type":"VEC3"},)"
+      R"({"bufferView":2,"componentType":5126,"count":4,"type":"VEC2"},)"
+      R"({"bufferView":3,"componentType":5123,"count":6,"type":"SCALAR"}],)"
+      R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":48},)"
+      R"({"buffer":0,"byteOffset":96,"byteLength":32},{"buffer":0,"byteOffset":128,"byteLength":12},)"
+      R"({"buffer":0,"byteOffset":)" + std::to_string(image_at) + R"(,"byteLength":)" + std::to_string(bytes.size()) +
+      R"(}],"buffers":[{"byteLength":)" + std::to_string(bin.size()) + "}]}";
+  while (json.size() % 4) json += ' ';
+  std::string glb = "glTF";
+  const auto word = [&glb](std::uint32_t w) { glb.append(reinterpret_cast<const char*>(&w), 4); };
+  word(2);
+  word(static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+  word(static_cast<std::uint32_t>(json.size()));
+  glb += "JSON" + json;
+  word(static_cast<std::uint32_t>(bin.size()));
+  glb += std::string("BIN\0", 4) + bin;
+  return glb;
+}
+
+}  // namespace
+
+TEST_CASE("a glTF binary's embedded PNG texture is read with its mesh, decoded to its pixels", "[render]") {
+  RobotFolder r;
+  const std::string dir = r.urdf_dir + "/meshes";
+  std::ofstream(dir + "/quad.glb", std::ios::binary) << texturedQuadGlb(image::encodePng(fourColours()));
+  const auto parts = render::loadMeshParts(dir + "/quad.glb");
+  REQUIRE(parts.size() == 1);
+  const render::MeshPart& part = parts[0];
+  CHECK(part.texture == fs::canonical(dir + "/quad.glb").string() + "*0");
+  REQUIRE(part.texture_pixels);
+  CHECK(part.texture_pixels->width == 2);
+  CHECK(part.texture_pixels->height == 2);
+  CHECK(part.texture_pixels->pixels == fourColours().pixels);
+  CHECK(part.mesh.triangleCount() == 2);
+  // coordinates as an OBJ's: (0, 0) at the image's bottom left
+  REQUIRE(part.mesh.uvs.size() == part.mesh.positions.size());
+  for (size_t v = 0; v < part.mesh.positions.size(); ++v) {
+    const Eigen::Vector3f& p = part.mesh.positions[v];
+    CHECK(part.mesh.uvs[v].isApprox(Eigen::Vector2f((p.x() + 1) / 2, (p.y() + 1) / 2)));
+  }
+  CHECK(render::loadMeshFile(dir + "/quad.glb").triangleCount() == 2);
+  // an embedded image of another format leaves the part untextured, as an image file of another format does
+  std::ofstream(dir + "/other.glb", std::ios::binary) << texturedQuadGlb("GIF89a and more", "image/gif");
+  const auto other = render::loadMeshParts(dir + "/other.glb");
+  REQUIRE(other.size() == 1);
+  CHECK(other[0].texture.empty());
+  CHECK_FALSE(other[0].texture_pixels);
+  CHECK(other[0].mesh.uvs.empty());
+  // a PNG that does not decode is an error naming it
+  std::string broken = image::encodePng(fourColours());
+  broken.resize(20);
+  std::ofstream(dir + "/broken.glb", std::ios::binary) << texturedQuadGlb(broken);
+  CHECK_THROWS_WITH(render::loadMeshParts(dir + "/broken.glb"), Contains("texture *0 embedded in " + dir + "/broken.glb"));
+  CHECK(render::loadMeshFile(dir + "/broken.glb").triangleCount() == 2);  // which reads no texture
+}
+
+TEST_CASE("render draws a glTF binary's embedded texture as it draws the same image from a file", "[render][cli]") {
+  RobotFolder r;
+  const std::string dir = r.urdf_dir + "/meshes";
+  const auto draw = [&](const std::string& mesh) {
+    const std::string urdf = r.urdf_dir + "/quad.urdf";
+    std::ofstream(urdf) << "<robot name=\"quad\"><link name=\"a\"><visual><origin xyz=\"0 0 0.5\"/><geometry>"
+                           "<mesh filename=\"meshes/" + mesh + "\"/></geometry></visual></link></robot>\n";
+    const std::string out = r.tmp.path() + "/quad.png";
+    const auto res = tools_test::runCli({"render", "--robot", urdf, "--out", out, "--camera-position", "0,0,4",
+                                         "--look-at", "0,0.01,0.5", "--no-shadows"});
+    INFO(res.err);
+    REQUIRE(res.exit_code == 0);
+    return image::decodePng(tools_test::readFile(out));
+  };
+  std::ofstream(dir + "/quad.glb", std::ios::binary) << texturedQuadGlb(redBluePng());
+  const image::DecodedPng glb = draw("quad.glb");
+  const auto rb = dominant(glb);
+  CHECK(rb[0] > 20000);
+  CHECK(rb[2] > 20000);
+  CHECK(rb[1] == 0);
+  // the OBJ square with the image as a file: the same picture, red and blue on the same sides
+  std::ofstream(dir + "/skin.png", std::ios::binary) << redBluePng();
+  writeTexturedQuad(dir, "skin.png");
+  const image::DecodedPng obj = draw("quad.obj");
+  REQUIRE(obj.width == glb.width);
+  REQUIRE(obj.height == glb.height);
+  int differ = 0;
+  for (int y = 0; y < obj.height; ++y)
+    for (int x = 0; x < obj.width; ++x)
+      for (int c = 0; c < 3; ++c) differ += std::abs(int(obj.at(x, y, c)) - int(glb.at(x, y, c))) > 8;
+  CHECK(differ < obj.width * obj.height / 200);
+}
