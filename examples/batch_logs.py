@@ -21,6 +21,9 @@ def main(out_dir: str) -> None:
     reports = rs.run_scenes(SCENES, out=out_dir, jobs=2)
     for r in reports:
         print(f"{r['name']}: {r['status']}, {r['steps']} steps, largest deviation {r['position_error']:.3g} m")
+        if r["folder"] is None:  # the scene did not load: its error says why
+            print(f"  {r['error']}")
+            continue
         log = rs.read_pose_log(r["folder"])
         for case in log.cases:
             tracks = log.links[case]

@@ -64,7 +64,7 @@ def create_robot() -> rs.Model:
     return b.build()
 
 
-def test_fk(robot: rs.Model, qpos) -> None:
+def test_fk(robot: rs.Model, qpos: list[float]) -> None:
     """Prints the link poses at qpos as the homework's test_FK does."""
     print(f"Test with qpos: [{', '.join(f'{v:g}' for v in qpos)}].")
     poses = robot.fk(qpos)
@@ -74,8 +74,8 @@ def test_fk(robot: rs.Model, qpos) -> None:
 
 def main() -> None:
     robot = create_robot()
-    tests = [[0, 0, 0], [0, 0, 0.7], [0, math.pi / 4, 0.7], [0.1 * math.pi, 0.2 * math.pi, -0.3],
-             [1.25 * math.pi, -math.pi / 3, -0.6]]
+    tests: list[list[float]] = [[0, 0, 0], [0, 0, 0.7], [0, math.pi / 4, 0.7], [0.1 * math.pi, 0.2 * math.pi, -0.3],
+                                [1.25 * math.pi, -math.pi / 3, -0.6]]
     for q in tests:
         test_fk(robot, q)
         # the built robot is the project's toy arm, link for link
@@ -89,6 +89,7 @@ def main() -> None:
 
     ws = robot.workspace("end_effector", samples=20000, volume_probes=4000)
     cf = ws["closed_form"]
+    assert cf is not None, "the toy arm's workspace has a closed form"
     print(f"\nReachable workspace: an annular cylinder about joint 1's axis, radius {cf['radius_min']:.4f} to "
           f"{cf['radius_max']:.4f} m, height {cf['height_min']:.4f} to {cf['height_max']:.4f} m, volume "
           f"{cf['volume']:.4f} m^3 (Monte Carlo: {ws['volume']:.3f} +- {ws['volume_std']:.3f} m^3)")

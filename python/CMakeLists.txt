@@ -39,10 +39,12 @@ target_link_options(robosandbox_python PRIVATE -Wl,--exclude-libs,ALL)
 robosandbox_warnings(robosandbox_python)
 
 # the package's Python files beside the module
-foreach(f __init__.py __init__.pyi py.typed poselog.py)
+foreach(f __init__.py __init__.pyi py.typed poselog.py poselog.pyi _robosandbox/__init__.pyi _robosandbox/so3.pyi)
   configure_file(robosandbox/${f} ${ROBOSANDBOX_PYTHON_DIR}/${f} COPYONLY)
 endforeach()
 
 install(TARGETS robosandbox_python LIBRARY DESTINATION lib/python3/dist-packages/robosandbox)
 install(FILES robosandbox/__init__.py robosandbox/__init__.pyi robosandbox/py.typed robosandbox/poselog.py
-  DESTINATION lib/python3/dist-packages/robosandbox)
+  robosandbox/poselog.pyi DESTINATION lib/python3/dist-packages/robosandbox)
+install(FILES robosandbox/_robosandbox/__init__.pyi robosandbox/_robosandbox/so3.pyi
+  DESTINATION lib/python3/dist-packages/robosandbox/_robosandbox)
