@@ -62,7 +62,8 @@ std::string inputsFingerprint(const std::string& scene_text, const std::string& 
   return hex;
 }
 
-EarlierRun findEarlierRun(const std::string& folder, const SceneDef& scene, const std::string& inputs, bool images) {
+EarlierRun findEarlierRun(const std::string& folder, const SceneDef& scene, const std::string& inputs, bool images,
+                          bool videos) {
   EarlierRun run;
   if (!fileExists(folder + "/summary.json")) return run;
   run.summary = readSummary(folder + "/summary.json");
@@ -73,6 +74,10 @@ EarlierRun findEarlierRun(const std::string& folder, const SceneDef& scene, cons
   if (scene.output.contacts && !fileExists(folder + "/contacts.csv")) return run;
   if (images) {
     for (const std::string& file : snapshotFileNames(scene))
+      if (!fileExists(folder + "/" + file)) return run;
+  }
+  if (videos) {
+    for (const std::string& file : videoFileNames(scene))
       if (!fileExists(folder + "/" + file)) return run;
   }
   run.complete = true;
@@ -99,16 +104,19 @@ void removeEarlierSnapshots(const std::string& folder) {
   const std::string path = folder + "/summary.json";
   if (!fileExists(path)) return;
   const nlohmann::json summary = readSummary(path);
-  if (!summary.is_object() || !summary.contains("snapshots") || !summary["snapshots"].is_array()) return;
+  if (!summary.is_object()) return;
   std::error_code ec;
-  for (const nlohmann::json& name : summary["snapshots"]) {
-    if (!name.is_string()) continue;
-    const std::string file = name.get<std::string>();
-    // only a PNG in the folder itself: a summary is data, never a licence to delete elsewhere
-    if (file.empty() || file.find('/') != std::string::npos || file == "." || file == ".." ||
-        file.size() < 5 || file.compare(file.size() - 4, 4, ".png") != 0)
-      continue;
-    std::filesystem::remove(folder + "/" + file, ec);
+  for (const auto& [key, extension] : {std::pair{"snapshots", ".png"}, std::pair{"videos", ".mp4"}}) {
+    if (!summary.contains(key) || !summary[key].is_array()) continue;
+    for (const nlohmann::json& name : summary[key]) {
+      if (!name.is_string()) continue;
+      const std::string file = name.get<std::string>();
+      // only a PNG or MP4 in the folder itself: a summary is data, never a licence to delete elsewhere
+      if (file.empty() || file.find('/') != std::string::npos || file == "." || file == ".." || file.size() < 5 ||
+          file.compare(file.size() - 4, 4, extension) != 0)
+        continue;
+      std::filesystem::remove(folder + "/" + file, ec);
+    }
   }
 }
 

@@ -32,8 +32,9 @@ struct EarlierRun {
 
 /// Looks at `folder` for an earlier run of `scene` with fingerprint `inputs`: complete when its summary names
 /// the same inputs and says it passed, and the logs (joints.csv only if the scene writes it) and, when `images`,
-/// every snapshot of every camera are there.
-EarlierRun findEarlierRun(const std::string& folder, const SceneDef& scene, const std::string& inputs, bool images);
+/// every snapshot of every camera are there, and when `videos` every video.
+EarlierRun findEarlierRun(const std::string& folder, const SceneDef& scene, const std::string& inputs, bool images,
+                          bool videos = false);
 
 /// A rough upper estimate of the bytes a run of `scene` with a model of `links` links and `dof` joints writes: its
 /// pose and joint log rows and its snapshots (about 1.5 bytes a pixel), to refuse a runaway scene before it starts.
@@ -41,8 +42,8 @@ double estimateOutputBytes(const SceneDef& scene, std::size_t links, int dof);
 /// The most bytes estimateOutputBytes may give for a scene that runs without BatchOptions::allow_large (20 GB).
 inline constexpr double kMaxSceneOutputBytes = 20e9;
 
-/// Removes the snapshots an earlier run's summary.json in `folder` lists (its `snapshots`: plain file names only),
-/// so that a rerun leaves only its own images.
+/// Removes the snapshots and videos an earlier run's summary.json in `folder` lists (its `snapshots` and `videos`:
+/// plain file names only), so that a rerun leaves only its own images.
 void removeEarlierSnapshots(const std::string& folder);
 
 /// A number at the top level of a summary, 0 when it holds none.

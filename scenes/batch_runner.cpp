@@ -161,19 +161,25 @@ class Batch {
     // an unfinished scene leaves nothing: its temporary files go, and its folder if that is left empty
     const bool images = options_.snapshots && p->scene.output.images;
     const std::vector<std::string> snapshots = images ? snapshotFileNames(p->scene) : std::vector<std::string>{};
+    std::vector<std::string> videos;
     const auto discard = [&] {
       files.reset();
       if (!lock) return;  // the folder is another run's: nothing in it is this run's to remove
       std::error_code ec;
       for (const std::string& name : snapshots) fs::remove(folder + "/" + name, ec);  // this run's, if any
+      for (const std::string& name : videos) fs::remove(folder + "/" + name, ec);
       fs::remove(folder, ec);  // removes an empty folder only
     };
     try {
       r.cases = static_cast<int>(p->scene.cases.size());
+      if (options_.videos) {
+        checkVideos(p->scene, options_.video_every_case);
+        videos = videoFileNames(p->scene);
+      }
       // a scene that passed before is not run again; one that failed, or lost a file, is
       if (options_.resume) {
         const EarlierRun earlier =
-            findEarlierRun(folder, p->scene, p->inputs, images);
+            findEarlierRun(folder, p->scene, p->inputs, images, !videos.empty());
         if (earlier.complete) {
           summariseSkipped(*p, earlier.summary, r);
           steps_done_ += r.steps;  // done already: the time left counts only what is still to run
@@ -210,11 +216,13 @@ class Batch {
       control.stop = options_.stop;
       control.steps_done = &steps_done_;
       if (options_.snapshots) control.snapshot = options_.snapshots(p->scene, *p->model, folder);
+      if (!videos.empty()) control.video = options_.videos(p->scene, *p->model, folder);
       const SceneOutcome o = runScene(p->scene, *p->model, log, control);
       r.steps = o.steps;
       files->checkWrites();  // a failed write ends the scene as an error, the moment it happened
       if (o.interrupted) {
         r.status = SceneStatus::Interrupted;
+        control = RunControl{};  // an unfinished video's temporary file goes with its writer
         discard();
         return;
       }
@@ -222,7 +230,11 @@ class Batch {
       // the summary goes last: a folder with a summary is complete
       log.flush();
       for (const std::string& path : files->commit()) r.files.push_back(path);
-      writeOutput(folder + "/summary.json", summaryJson(p->scene, o, p->inputs, images ? &snapshots : nullptr), r);
+      for (const std::string& name : videos) r.files.push_back(folder + "/" + name);
+      control = RunControl{};  // the video writer finishes its files before the summary declares them
+      writeOutput(folder + "/summary.json",
+                  summaryJson(p->scene, o, p->inputs, images ? &snapshots : nullptr, videos.empty() ? nullptr : &videos),
+                  r);
       r.status = o.passed ? SceneStatus::Passed : SceneStatus::Failed;
     } catch (const std::exception& e) {
       r.status = SceneStatus::Error;

@@ -25,6 +25,11 @@ struct BatchOptions {
   bool progress_bar = false;                ///< a live progress line (a terminal) instead of a line per scene
   /// If set, makes the snapshot handler of a scene, given the scene, its model and its output folder.
   std::function<SnapshotFn(const SceneDef&, const robot::Model&, const std::string&)> snapshots;
+  /// If set, makes the video writer of a scene (given the scene, its model and its output folder) for the cases
+  /// that ask for a video (`video:`)
+  std::function<VideoFn(const SceneDef&, const robot::Model&, const std::string&)> videos;
+  /// true: every case without a video of its own gets one with the defaults (`run --video`)
+  bool video_every_case = false;
   /// If set, reads collision mesh vertices for every scene's world (see sim::WorldConfig::mesh_vertices).
   sim::MeshVertexReader mesh_vertices;
   /// run scenes whose estimated output passes kMaxSceneOutputBytes (batch_plan.h) instead of refusing them

@@ -14,7 +14,8 @@ using yaml_fields::Mapping;
 
 const std::vector<std::string> kCaseKeys = {"name",     "set",       "drive",     "trajectory", "passive",
                                             "velocity", "start",     "steps",     "duration",   "log_every",
-                                            "snapshots", "check",    "tolerance", "dynamics_tolerance"};
+                                            "snapshots", "check",    "tolerance", "dynamics_tolerance",
+                                            "video"};
 const std::vector<std::string> kModes = {"set", "drive", "trajectory", "passive", "velocity"};
 
 bool before(SourceMark a, SourceMark b) { return a.line != b.line ? a.line < b.line : a.column < b.column; }
@@ -147,6 +148,25 @@ void readSnapshots(const Field& f, CaseDef& c, double timestep) {
   if (const auto at_end = m.get("at_end")) c.snapshot_at_end = yaml_fields::readBool(*at_end);
 }
 
+// `video: true`, `video: false` or `video: {camera: NAME, fps: N}` (the camera is checked once the cameras are read)
+void readVideo(const Field& f, CaseDef& c, double timestep) {
+  if (f.node.IsScalar()) {
+    if (yaml_fields::readBool(f)) c.video = VideoRequest{"", 30, f.mark};
+    return;
+  }
+  const Mapping m(f, "video", {"camera", "fps"});
+  VideoRequest v;
+  v.mark = f.mark;
+  if (const auto camera = m.get("camera")) v.camera = yaml_fields::readName(*camera);
+  if (const auto fps = m.get("fps")) {
+    v.fps = static_cast<int>(yaml_fields::readInteger(*fps, 1, 240));
+    if (v.fps * timestep > 1.0 + 1e-9)
+      fps->fail("fps: " + std::to_string(v.fps) + " frames per second is more than the " +
+                robot::formatNumber(1.0 / timestep) + " steps per second of the timestep: at most one frame a step");
+  }
+  c.video = v;
+}
+
 // `first_lines`: the line of each case name read so far
 CaseDef readCase(const Field& item, const SceneDef& scene, std::map<std::string, int>& first_lines) {
   const Mapping m(item, "a case", kCaseKeys);
@@ -186,6 +206,7 @@ CaseDef readCase(const Field& item, const SceneDef& scene, std::map<std::string,
   if (c.mode == CaseMode::Trajectory) checkWaypointsWithin(m, c, timestep);
   if (const auto f = m.get("log_every")) c.log_every = static_cast<int>(yaml_fields::readInteger(*f, 0, kMaxSteps));
   if (const auto f = m.get("snapshots")) readSnapshots(*f, c, timestep);
+  if (const auto f = m.get("video")) readVideo(*f, c, timestep);
   c.check = c.mode != CaseMode::Passive;
   if (const auto f = m.get("check")) c.check = yaml_fields::readBool(*f);
   if (const auto f = m.get("tolerance")) c.tolerance = yaml_fields::readPositive(*f);

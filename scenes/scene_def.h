@@ -54,6 +54,13 @@ struct JointCommand {
 };
 
 /// One experiment of a scene, run in a fresh world.
+/// A case's video: one frame per 1/fps s of simulated time, from one camera of the scene.
+struct VideoRequest {
+  std::string camera;  ///< the scene camera's name; empty: the scene's first camera (or the default one)
+  int fps = 30;        ///< frames per second of simulated time, 1 to 240 and at most one per step
+  SourceMark mark;     ///< where `video` was written (none for `run --video`)
+};
+
 struct CaseDef {
   std::string name;
   CaseMode mode = CaseMode::Drive;
@@ -75,6 +82,7 @@ struct CaseDef {
   std::vector<double> snapshot_times; ///< s, images taken at these times
   int snapshot_every = 0;             ///< images every N steps (0: none)
   bool snapshot_at_end = false;       ///< an image of the final state
+  std::optional<VideoRequest> video;  ///< a video of the case (`video:`), CASE_CAMERA.mp4
   SourceMark mark;                    ///< the case's entry in the file
   SourceMark q_mark;                  ///< where q (or the waypoints) was written
   std::vector<SourceMark> q_value_marks;      ///< Set, Drive, Passive: where each value of q was written

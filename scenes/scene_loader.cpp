@@ -1,6 +1,7 @@
 // Reading a scene file: the file checked before it is read, the YAML checked for size before it becomes a
 // tree, then the top-level sections (robot, world, output here; bodies, cameras and cases in their own files).
 #include "scenes/scene_loader.h"
+#include "scenes/snapshots.h"
 
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
@@ -257,6 +258,7 @@ SceneDef loadSceneString(const std::string& yaml, const std::string& source, con
     bool snapshots = false;
     for (const CaseDef& c : scene.cases) snapshots = snapshots || wantsSnapshots(c);
     if (snapshots && scene.cameras.empty()) scene.cameras.push_back(SceneCamera{});
+    checkVideos(scene);
     return scene;
   } catch (const YAML::Exception& e) {
     throw SceneError(source, toMark(e.mark), "malformed YAML: " + e.msg);

@@ -130,6 +130,15 @@ class CaseRun {
     if (c_.mode == CaseMode::Passive) dynamics.emplace(model_, config);
 
     const double dt = config.timestep;
+    // the video's frames: frame k at the step nearest k / fps s
+    const bool video = control_.video && c_.video;
+    long frame = 0;
+    const auto frameStep = [&](long k) {
+      return k / double(c_.video->fps) <= c_.steps * dt + 0.5 * dt
+                 ? std::min<long>(c_.steps, std::lround(k / double(c_.video->fps) / dt))
+                 : -1;
+    };
+    long next_frame_step = video ? frameStep(0) : -1;
     for (long step = 0;; ++step) {
       if (c_.mode == CaseMode::Trajectory) {
         Eigen::Ref<Eigen::VectorXd> qddot(state_.qddot_ref);
@@ -143,6 +152,8 @@ class CaseRun {
       }
       if (control_.snapshot && (snapshotDue(c_, step, dt) || (last && c_.snapshot_at_end)))
         control_.snapshot(c_, step, world.readLinkPoses(), world.readBodyPoses());
+      for (; next_frame_step == step; next_frame_step = frameStep(++frame))
+        control_.video(c_, frame, world.readLinkPoses(), world.readBodyPoses());
       if (c_.mode == CaseMode::Drive && out.settle_time < 0 && settled(world, out.target))
         out.settle_time = step * dt;
       if (last) break;
@@ -152,6 +163,7 @@ class CaseRun {
         out.diverged = true;
         out.divergence = world.divergence();
         out.steps = step + 1;
+        if (video) control_.video(c_, -1, world.readLinkPoses(), world.readBodyPoses());  // up to the divergence
         return out;
       }
       if (dynamics) dynamics->after(world);
@@ -161,6 +173,7 @@ class CaseRun {
         control_.steps_done->fetch_add(kStepsPerCount, std::memory_order_relaxed);
     }
     out.final_X_WL = world.readLinkPoses();
+    if (video) control_.video(c_, -1, out.final_X_WL, world.readBodyPoses());
     if (out.checked) checkFinal(world, out);
     if (dynamics) {
       out.dynamics_error = dynamics->error();
@@ -376,7 +389,7 @@ nlohmann::ordered_json jsonNumber(double v) { return std::isfinite(v) ? nlohmann
 }  // namespace
 
 std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, const std::string& inputs,
-                        const std::vector<std::string>* snapshots) {
+                        const std::vector<std::string>* snapshots, const std::vector<std::string>* videos) {
   using Json = nlohmann::ordered_json;
   Json j;
   j["scene"] = scene.name;
@@ -424,6 +437,7 @@ std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, cons
   j["rotation_error_rad"] = jsonNumber(outcome.rotation_error);
   j["passed"] = outcome.passed;
   if (snapshots) j["snapshots"] = *snapshots;
+  if (videos) j["videos"] = *videos;
   // names and warnings come from user files: bytes that are not UTF-8 are replaced, not refused
   return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }

@@ -73,6 +73,7 @@ struct RunControl {
   const std::atomic<bool>* stop = nullptr;  ///< checked every step: when true, the run returns interrupted
   std::atomic<long>* steps_done = nullptr;  ///< if set, increased as steps are taken, in blocks of 64 (for progress)
   SnapshotFn snapshot;                      ///< if set, called for every snapshot the cases ask for
+  VideoFn video;                            ///< if set, called for every video frame the cases ask for
   /// if set, reads collision mesh vertices, each mesh simulated as its convex hull (sim::WorldConfig)
   sim::MeshVertexReader mesh_vertices;
   /// for testing the dynamics check: one link's inertial handed to Bullet instead of the model's
@@ -92,8 +93,10 @@ std::string formatFigureBlocks(const SceneDef& scene, const robot::Model& model,
 /// The scene's summary as JSON: scene, robot, a fingerprint of its inputs (`inputs`, for resuming), cases with
 /// their mode, target, steps, checks and errors, and the verdict. Holds no timings, so the same scene gives the
 /// same bytes on every run.
-/// `snapshots`, if given, lists the snapshot files written (key `snapshots`), which a rerun removes first.
+/// `snapshots`, if given, lists the snapshot files written (key `snapshots`), `videos` the videos (key `videos`),
+/// which a rerun removes first.
 std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, const std::string& inputs,
-                        const std::vector<std::string>* snapshots = nullptr);
+                        const std::vector<std::string>* snapshots = nullptr,
+                        const std::vector<std::string>* videos = nullptr);
 
 }  // namespace scenes

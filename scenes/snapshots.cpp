@@ -1,7 +1,12 @@
 #include "scenes/snapshots.h"
 
+#include <stdexcept>
+
 #include <algorithm>
 #include <cmath>
+
+#include "scenes/scene_loader.h"
+#include "scenes/yaml_fields.h"
 
 namespace scenes {
 
@@ -32,6 +37,51 @@ std::vector<std::string> snapshotFileNames(const SceneDef& scene) {
     for (const long step : snapshotSteps(c, scene.world.timestep))
       for (const std::string& camera : cameras) files.push_back(snapshotFileName(c, step, camera));
   return files;
+}
+
+SceneCamera videoCamera(const SceneDef& scene, const CaseDef& c) {
+  if (!c.video || c.video->camera.empty()) return scene.cameras.empty() ? SceneCamera{} : scene.cameras.front();
+  for (const SceneCamera& camera : scene.cameras)
+    if (camera.name == c.video->camera) return camera;
+  throw std::out_of_range("case '" + c.name + "': no camera '" + c.video->camera + "'");
+}
+
+std::string videoFileName(const CaseDef& c, const std::string& camera) { return c.name + "_" + camera + ".mp4"; }
+
+std::vector<std::string> videoFileNames(const SceneDef& scene) {
+  std::vector<std::string> files;
+  for (const CaseDef& c : scene.cases)
+    if (c.video) files.push_back(videoFileName(c, videoCamera(scene, c).name));
+  return files;
+}
+
+std::vector<long> videoFrameSteps(const CaseDef& c, double timestep) {
+  std::vector<long> steps;
+  if (!c.video) return steps;
+  const double end = c.steps * timestep;
+  for (long k = 0; k / double(c.video->fps) <= end + 0.5 * timestep; ++k)
+    steps.push_back(std::min<long>(c.steps, std::lround(k / double(c.video->fps) / timestep)));
+  return steps;
+}
+
+void checkVideos(SceneDef& scene, bool every_case) {
+  for (CaseDef& c : scene.cases) {
+    if (!c.video && every_case) c.video = VideoRequest{"", 30, {}};
+    if (!c.video) continue;
+    const SourceMark at = c.video->mark.line > 0 ? c.video->mark : c.mark;
+    std::vector<std::string> names;
+    for (const SceneCamera& camera : scene.cameras) names.push_back(camera.name);
+    if (!c.video->camera.empty() && std::find(names.begin(), names.end(), c.video->camera) == names.end())
+      throw SceneError(scene.source, at,
+                       "case '" + c.name + "': video: no camera '" + c.video->camera + "'" +
+                           (names.empty() ? std::string(" (the scene has no cameras)")
+                                          : " (the cameras are " + yaml_fields::joinNames(names) + ")"));
+    const SceneCamera camera = videoCamera(scene, c);
+    if (camera.width % 2 || camera.height % 2)
+      throw SceneError(scene.source, at,
+                       "case '" + c.name + "': video: camera '" + camera.name + "' is " + std::to_string(camera.width) +
+                           "x" + std::to_string(camera.height) + " pixels; a video needs an even width and height");
+  }
 }
 
 }  // namespace scenes

@@ -35,6 +35,16 @@ scenes::SnapshotFn lazySnapshotWriter(const scenes::SceneDef& scene, const robot
   };
 }
 
+// A scene's video writer that loads the render module only when a case's first frame comes.
+scenes::VideoFn lazyVideoWriter(const scenes::SceneDef& scene, const robot::Model& model, const std::string& folder) {
+  auto made = std::make_shared<std::optional<scenes::VideoFn>>();
+  return [made, &scene, &model, folder](const scenes::CaseDef& c, long frame, const std::vector<robot::Pose>& X_WL,
+                                        const std::vector<robot::Pose>& X_WB) {
+    if (!*made) *made = renderModule().video_writer(scene, model, folder);
+    (**made)(c, frame, X_WL, X_WB);
+  };
+}
+
 std::atomic<bool> g_stop{false};
 volatile std::sig_atomic_t g_signal = 0;
 
@@ -109,6 +119,7 @@ CommandAction addRunCommand(CLI::App& app) {
     std::string shard;
     double tolerance = -1;
     bool allow_large = false;
+    bool video = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -125,6 +136,9 @@ CommandAction addRunCommand(CLI::App& app) {
       ->check(nonEmpty("K/N"));
   cmd->add_option("--tolerance", o->tolerance, "Largest deviation that passes, m and rad (default: each case's)")
       ->check(positiveNumber());
+  cmd->add_flag("--video", o->video,
+                "A video of every case (CASE_CAMERA.mp4, H.264): the scene's first camera at 30 fps unless the case "
+                "gives its own `video:`");
   cmd->add_flag("--allow-large", o->allow_large,
                 "Run scenes whose logs and snapshots are estimated above 20 GB instead of refusing them");
   return [o] {
@@ -147,6 +161,8 @@ CommandAction addRunCommand(CLI::App& app) {
     options.allow_large = o->allow_large;
     options.stop = &g_stop;
     options.snapshots = lazySnapshotWriter;
+    options.videos = lazyVideoWriter;
+    options.video_every_case = o->video;
     options.mesh_vertices = moduleMeshReader();
     // a line per scene for batches; on a terminal, a live line with steps/s and the time left, also for one scene
     options.progress_bar = isatty(STDERR_FILENO) == 1;

@@ -59,6 +59,8 @@ struct RenderModule {
   int (*check_meshes)(const robot::Model& model, const std::string& robot_folder);
   /// drawing::readMeshVertices (scenes/drawing/scene_snapshots.h).
   std::vector<Eigen::Vector3d> (*mesh_vertices)(const std::string& path, const Eigen::Vector3d& scale);
+  /// drawing::makeVideoWriter (scenes/drawing/scene_video.h).
+  scenes::VideoFn (*video_writer)(const scenes::SceneDef& scene, const robot::Model& model, const std::string& folder);
 };
 
 }  // namespace tools

@@ -1,5 +1,6 @@
 // The render module's entry points (see render_module.h): the drawing the command-line front end loads on demand.
 #include "scenes/drawing/scene_snapshots.h"
+#include "scenes/drawing/scene_video.h"
 #include "tools/fig1.h"
 #include "tools/mesh_check.h"
 #include "tools/render_job.h"
@@ -9,6 +10,6 @@
 extern "C" __attribute__((visibility("default"))) const tools::RenderModule* robosandbox_render_module() {
   static const tools::RenderModule module{&tools::renderJob,      &tools::writeFig1,     &drawing::makeSnapshotWriter,
                                           &tools::writeTopView,   &tools::writeSideView, &tools::writePerspectiveView,
-                                          &tools::checkMeshFiles, &drawing::readMeshVertices};
+                                          &tools::checkMeshFiles, &drawing::readMeshVertices, &drawing::makeVideoWriter};
   return &module;
 }

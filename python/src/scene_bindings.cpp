@@ -10,6 +10,7 @@
 #include "scenes/batch_loading.h"
 #include "scenes/batch_runner.h"
 #include "scenes/drawing/scene_snapshots.h"
+#include "scenes/drawing/scene_video.h"
 #include "scenes/robot_source.h"
 #include "scenes/scene_loader.h"
 
@@ -77,7 +78,7 @@ py::dict reportDict(const scenes::SceneReport& r, const std::string& out_dir) {
 }
 
 py::list runScenes(const std::vector<std::string>& paths, const std::string& out, int jobs, bool resume,
-                   const std::optional<double>& tolerance, bool allow_large) {
+                   const std::optional<double>& tolerance, bool allow_large, bool video) {
   if (jobs < 0) throw py::value_error("jobs: expected 0 (one per core) or more, got " + std::to_string(jobs));
   if (tolerance && !(*tolerance > 0)) throw py::value_error("tolerance: expected a positive number");
   if (out.empty()) throw py::value_error("out: expected a folder name");
@@ -92,6 +93,8 @@ py::list runScenes(const std::vector<std::string>& paths, const std::string& out
   options.allow_large = allow_large;
   options.stop = &stop;
   options.snapshots = &drawing::makeSnapshotWriter;
+  options.videos = &drawing::makeVideoWriter;
+  options.video_every_case = video;
   options.mesh_vertices = &drawing::readMeshVertices;
   scenes::BatchReport report;
   std::exception_ptr failure;
@@ -166,9 +169,10 @@ void bindScenes(py::module_& m) {
         "('FILE:LINE:COLUMN: what', with path, line and column).");
   m.def("run_scenes", &runScenes, py::arg("paths"), py::arg("out") = "out", py::arg("jobs") = 0,
         py::arg("resume") = false, py::arg("tolerance") = py::none(), py::arg("allow_large") = false,
+        py::arg("video") = false,
         "Runs scene files as `robosandbox run` does: outputs in out/<scene>/ (poses.csv, poses.jsonl, "
         "joints.csv, summary.json, snapshots), `jobs` scenes at once (0: one per core), `resume` skipping scenes "
-        "complete from before. Returns one dict per scene: source, name, status ('PASS', 'FAIL', 'ERROR', "
+        "complete from before, `video` a video of every case (CASE_CAMERA.mp4). Returns one dict per scene: source, name, status ('PASS', 'FAIL', 'ERROR', "
         "'SKIPPED', 'STOPPED'), error, cases, steps, position_error, rotation_error, dynamics_error, files, "
         "folder and summary (summary.json parsed). A bad scene is reported, not raised. Ctrl-C stops the batch "
         "and raises KeyboardInterrupt.");
