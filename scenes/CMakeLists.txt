@@ -4,7 +4,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_S
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/toy_arm_fig2.yaml FIG2_SCENE_TEXT)
 configure_file(builtin_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene.cpp @ONLY)
 
-# the scene schema: scene files read and checked against their robot, into plain definitions (scene_def.h).
+# the scene schema: scene files read and checked against their robot, into plain definitions (scene_def.h), and
+# the pose log's format, written and read back.
 # It knows nothing of the simulation, so that the drawing module can take a scene's cameras and bodies.
 add_library(robosandbox_scene_schema STATIC
   scene_def.cpp
@@ -16,6 +17,8 @@ add_library(robosandbox_scene_schema STATIC
   snapshots.cpp
   trajectory.cpp
   robot_source.cpp
+  pose_log.cpp
+  pose_log_reader.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene.cpp
 )
 add_library(robosandbox::scene_schema ALIAS robosandbox_scene_schema)
@@ -26,7 +29,6 @@ robosandbox_warnings(robosandbox_scene_schema)
 # the runner and the batch: scenes simulated, their logs and summaries written
 add_library(robosandbox_scenes STATIC
   log_files.cpp
-  pose_log.cpp
   scene_runner.cpp
   batch_plan.cpp
   batch_loading.cpp

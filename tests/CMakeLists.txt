@@ -65,10 +65,10 @@ robosandbox_layering("the figures include nothing from Bullet, OpenGL, sim, scen
 robosandbox_layering("the scene schema includes nothing from Bullet or sim" scenes "(Bullet|btBullet|\"sim/)"
   scene_def.h scene_def.cpp yaml_fields.h yaml_fields.cpp scene_loader.h scene_loader.cpp scene_sections.h
   scene_bodies.cpp scene_cases.cpp scene_check.cpp snapshots.h snapshots.cpp trajectory.h trajectory.cpp
-  robot_source.h robot_source.cpp builtin_scene.h)
+  robot_source.h robot_source.cpp builtin_scene.h pose_log.h pose_log.cpp pose_log_reader.h pose_log_reader.cpp)
 robosandbox_layering("the drawing module's sources include nothing from Bullet or sim" tools "(Bullet|btBullet|\"sim/)"
   render_module.h render_module_entry.cpp render_job.h render_job.cpp fig1.h fig1.cpp mesh_check.h mesh_check.cpp
-  workspace_plots.h workspace_plots.cpp plot/chart.h plot/chart.cpp)
+  workspace_plots.h workspace_plots.cpp plot/chart.h plot/chart.cpp replay_video.h replay_video.cpp)
 robosandbox_layering("the drawing of scenes includes nothing from Bullet, sim or tools" scenes/drawing
   "(Bullet|btBullet|\"(sim|tools)/)")
 if(TARGET robosandbox_render_module)

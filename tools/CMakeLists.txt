@@ -19,6 +19,7 @@ add_executable(robosandbox
   cmd_velocity.cpp
   cmd_dynamics.cpp
   cmd_workspace.cpp
+  cmd_replay.cpp
   render_module_loader.cpp
 )
 target_link_libraries(robosandbox PRIVATE robosandbox::robot robosandbox::sim robosandbox::scenes
@@ -32,8 +33,10 @@ add_library(robosandbox_render_module MODULE
   fig1.cpp
   mesh_check.cpp
   workspace_plots.cpp
+  replay_video.cpp
 )
-target_link_libraries(robosandbox_render_module PRIVATE robosandbox::figures robosandbox::plot robosandbox::scene_drawing)
+target_link_libraries(robosandbox_render_module PRIVATE robosandbox::figures robosandbox::plot robosandbox::scene_drawing
+  robosandbox::video)
 set_target_properties(robosandbox_render_module PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

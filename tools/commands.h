@@ -32,4 +32,7 @@ CommandAction addDynamicsCommand(CLI::App& app);
 /// `robosandbox workspace [--robot R] [--link NAME] [--samples N] [--out DIR] [--json]`: the reachable workspace.
 CommandAction addWorkspaceCommand(CLI::App& app);
 
+/// `robosandbox replay OUT/SCENE [--case C] [--camera NAME] --video FILE.mp4`: a logged case drawn again.
+CommandAction addReplayCommand(CLI::App& app);
+
 }  // namespace tools

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
       {"velocity", tools::addVelocityCommand(app)},
       {"dynamics", tools::addDynamicsCommand(app)},
       {"workspace", tools::addWorkspaceCommand(app)},
+      {"replay", tools::addReplayCommand(app)},
   };
   // a first word that names no command (CLI11 would only say that one is required)
   if (argc > 1 && argv[1][0] != '-') {

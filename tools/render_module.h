@@ -13,6 +13,7 @@
 #include "robot/workspace.h"
 #include "robot/workspace_closed_form.h"
 #include "scenes/snapshots.h"
+#include "tools/replay_video.h"
 
 namespace tools {
 
@@ -61,6 +62,8 @@ struct RenderModule {
   std::vector<Eigen::Vector3d> (*mesh_vertices)(const std::string& path, const Eigen::Vector3d& scale);
   /// drawing::makeVideoWriter (scenes/drawing/scene_video.h).
   scenes::VideoFn (*video_writer)(const scenes::SceneDef& scene, const robot::Model& model, const std::string& folder);
+  /// tools::replayVideo (replay_video.h).
+  long (*replay_video)(const ReplayJob& job);
 };
 
 }  // namespace tools

@@ -5,11 +5,13 @@
 #include "tools/mesh_check.h"
 #include "tools/render_job.h"
 #include "tools/render_module.h"
+#include "tools/replay_video.h"
 #include "tools/workspace_plots.h"
 
 extern "C" __attribute__((visibility("default"))) const tools::RenderModule* robosandbox_render_module() {
   static const tools::RenderModule module{&tools::renderJob,      &tools::writeFig1,     &drawing::makeSnapshotWriter,
                                           &tools::writeTopView,   &tools::writeSideView, &tools::writePerspectiveView,
-                                          &tools::checkMeshFiles, &drawing::readMeshVertices, &drawing::makeVideoWriter};
+                                          &tools::checkMeshFiles, &drawing::readMeshVertices, &drawing::makeVideoWriter,
+                                          &tools::replayVideo};
   return &module;
 }

@@ -142,3 +142,52 @@ TEST_CASE("a video asking for a missing camera, an odd image or more frames than
                               "s.yaml", "."),
       Catch::Contains("s.yaml:4:") && Catch::Contains("100 steps per second"));
 }
+
+TEST_CASE("replay draws a logged case again: each frame the still render of the logged poses at its time",
+          "[render][scenes][video][cli]") {
+  tools_test::TempDir dir;
+  const std::string scene_path = dir.write("film.yaml", kScene);
+  REQUIRE(tools_test::runCli({"run", scene_path, "--out", dir.path() + "/out"}).exit_code == 0);
+  const std::string folder = dir.path() + "/out/film", video = dir.path() + "/replay.mp4";
+  const tools_test::CliResult r =
+      tools_test::runCli({"replay", folder, "--case", "reach", "--camera", "side", "--fps", "10", "--video", video});
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("wrote " + video + " (11 frames at 10 fps") != std::string::npos);
+  CHECK(video_test::probe(video).at("nb_read_frames") == "11");
+  const scenes::SceneDef scene = scenes::loadSceneFile(scene_path);
+  const robot::Model& model = robot::builtinRobotModel(*robot::findBuiltinRobot("toy_arm"));
+  const auto poses = loggedPoses(folder + "/poses.csv", "reach", 120);
+  std::vector<robot::Pose> X_WL, X_WB;
+  for (const robot::Link& l : model.links()) X_WL.push_back(poses.at(l.name));
+  X_WB.push_back(poses.at("body/crate"));
+  render::RenderOptions options;
+  options.ground_height = 0;
+  render::Renderer renderer(model, drawing::sceneProps(scene), options);
+  render::CameraDef def;
+  def.position = {8, -7, 5}, def.look_at = {0, 0, 1.2}, def.width = 160, def.height = 120;
+  render::Frame still;
+  renderer.render(X_WL, X_WB, render::Camera::create(def), render::RenderOutputs{}, still);
+  CHECK(video_test::meanAbsDifference(video_test::decodeFrame(video, 5, 160, 120), still.colour) < 3.0);
+}
+
+TEST_CASE("replay names what it lacks: the folder's summary, the case, the camera, a link's poses",
+          "[render][scenes][video][cli]") {
+  tools_test::TempDir dir;
+  const std::string scene_path = dir.write(
+      "part.yaml", "name: part\nrobot: {urdf: toy_arm}\ncases:\n  - {name: a, set: [0, 0, 0], steps: 10}\n"
+                   "  - {name: b, set: [0, 0, 0], steps: 10}\noutput: {links: [base]}\n");
+  REQUIRE(tools_test::runCli({"run", scene_path, "--out", dir.path() + "/out"}).exit_code == 0);
+  const std::string folder = dir.path() + "/out/part";
+  tools_test::CliResult r = tools_test::runCli({"replay", dir.path() + "/nowhere", "--video", "v.mp4"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("no summary.json") != std::string::npos);
+  r = tools_test::runCli({"replay", folder, "--video", dir.path() + "/v.mp4"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("--case is required: the log holds 2 cases (a, b)") != std::string::npos);
+  r = tools_test::runCli({"replay", folder, "--case", "a", "--camera", "top", "--video", dir.path() + "/v.mp4"});
+  CHECK(r.err.find("no camera 'top'") != std::string::npos);
+  r = tools_test::runCli({"replay", folder, "--case", "a", "--video", dir.path() + "/v.mp4"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("logs no pose of link 'joint1_frame'") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir.path() + "/v.mp4"));
+}

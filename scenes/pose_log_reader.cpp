@@ -1,0 +1,154 @@
+#include "scenes/pose_log_reader.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cstdlib>
+#include <fstream>
+
+#include "robot/rotation.h"
+#include "scenes/pose_log.h"
+
+namespace scenes {
+namespace {
+
+// the fields of one CSV row: quoted fields may hold commas and doubled quotes (appendCsvField writes them)
+bool splitRow(const std::string& line, std::vector<std::string>& out) {
+  out.clear();
+  std::string field;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') field += '"', ++i;
+      else if (c == '"') quoted = false;
+      else field += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.push_back(std::move(field));
+      field.clear();
+    } else {
+      field += c;
+    }
+  }
+  out.push_back(std::move(field));
+  return !quoted;
+}
+
+double number(const std::string& text, const std::string& where) {
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size())
+    throw PoseLogError(where + ": expected a number, got '" + text + "'");
+  return v;
+}
+
+// calls row(fields, where) for every row after the header of a poses.csv, until it returns false
+template <class Row>
+void readRows(const std::string& path, Row row) {
+  std::ifstream in(path);
+  if (!in) throw PoseLogError(path + ": cannot be read (is it a scene's output folder with its poses.csv?)");
+  std::string line;
+  const std::string header(kPoseLogCsvHeader);
+  if (!std::getline(in, line) || line + "\n" != header)
+    throw PoseLogError(path + ":1: not a pose log (expected the header " + header.substr(0, header.size() - 1) + ")");
+  std::vector<std::string> fields;
+  for (long n = 2; std::getline(in, line); ++n) {
+    const std::string where = path + ":" + std::to_string(n);
+    if (!splitRow(line, fields) || fields.size() != 21)
+      throw PoseLogError(where + ": expected 21 fields, got " + std::to_string(fields.size()));
+    if (!row(fields, where)) return;
+  }
+}
+
+}  // namespace
+
+int CaseTrack::find(const std::string& name) const {
+  const auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
+void CaseTrack::posesAt(double t, std::vector<robot::Pose>& out) const {
+  out.resize(names.size());
+  if (times.empty()) return;
+  const auto after = std::upper_bound(times.begin(), times.end(), t);
+  if (after == times.begin() || after == times.end()) {
+    out = poses[after == times.begin() ? 0 : times.size() - 1];
+    return;
+  }
+  const std::size_t b = static_cast<std::size_t>(after - times.begin()), a = b - 1;
+  const double s = (t - times[a]) / (times[b] - times[a]);
+  if (s <= 0.0) {
+    out = poses[a];
+    return;
+  }
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const robot::Pose &A = poses[a][i], &B = poses[b][i];
+    Eigen::Quaterniond qa = A.quaternion(), qb = B.quaternion();
+    if (qa.dot(qb) < 0) qb.coeffs() = -qb.coeffs();  // the shorter arc
+    out[i] = robot::Pose{robot::matrixOf(robot::slerp(qa, qb, s)), (1 - s) * A.p + s * B.p};
+  }
+}
+
+std::vector<std::string> loggedCases(const std::string& csv_path) {
+  std::vector<std::string> cases;
+  readRows(csv_path, [&](const std::vector<std::string>& f, const std::string&) {
+    if (cases.empty() || cases.back() != f[1])
+      if (std::find(cases.begin(), cases.end(), f[1]) == cases.end()) cases.push_back(f[1]);
+    return true;
+  });
+  return cases;
+}
+
+CaseTrack readCaseTrack(const std::string& csv_path, const std::string& case_name) {
+  CaseTrack track;
+  std::vector<std::string> cases;
+  std::size_t at = 0;  // the next name expected in the current step
+  readRows(csv_path, [&](const std::vector<std::string>& f, const std::string& where) {
+    if (f[1] != case_name) {
+      if (std::find(cases.begin(), cases.end(), f[1]) == cases.end()) cases.push_back(f[1]);
+      return true;
+    }
+    const long step = std::strtol(f[2].c_str(), nullptr, 10);
+    if (track.steps.empty() || step != track.steps.back()) {
+      if (!track.steps.empty() && at != track.names.size())
+        throw PoseLogError(where + ": step " + std::to_string(track.steps.back()) + " logs " + std::to_string(at) +
+                           " poses where the first step logged " + std::to_string(track.names.size()));
+      if (!track.steps.empty() && step < track.steps.back())
+        throw PoseLogError(where + ": step " + std::to_string(step) + " comes after step " +
+                           std::to_string(track.steps.back()));
+      track.steps.push_back(step);
+      track.times.push_back(number(f[3], where));
+      track.poses.emplace_back();
+      track.poses.back().reserve(track.names.size());
+      at = 0;
+    }
+    if (track.steps.size() == 1) {
+      track.names.push_back(f[4]);
+    } else if (at >= track.names.size() || track.names[at] != f[4]) {
+      throw PoseLogError(where + ": step " + std::to_string(step) + " logs '" + f[4] + "' where the first step logged " +
+                         (at < track.names.size() ? "'" + track.names[at] + "'" : "nothing more"));
+    }
+    const Eigen::Quaterniond q(number(f[8], where), number(f[9], where), number(f[10], where), number(f[11], where));
+    if (!(q.norm() > 0.5))
+      throw PoseLogError(where + ": the quaternion of '" + f[4] + "' is not a rotation");
+    track.poses.back().push_back(robot::Pose::fromQuaternion(
+        q.normalized(), Eigen::Vector3d(number(f[5], where), number(f[6], where), number(f[7], where))));
+    ++at;
+    return true;
+  });
+  if (!track.steps.empty() && at != track.names.size())
+    throw PoseLogError(csv_path + ": the last step of case '" + case_name + "' logs " + std::to_string(at) +
+                       " poses where the first logged " + std::to_string(track.names.size()));
+  if (track.steps.empty()) {
+    std::string names;
+    for (const std::string& c : cases) names += (names.empty() ? "" : ", ") + c;
+    throw PoseLogError(csv_path + ": no case '" + case_name + "' in the log" +
+                       (names.empty() ? std::string(" (it logs no case)") : " (it logs " + names + ")"));
+  }
+  return track;
+}
+
+}  // namespace scenes

@@ -1,0 +1,43 @@
+// Reading a scene run's pose log back: one case's logged link and body poses from poses.csv, with the poses at any
+// time in between (for replays that draw a case again without simulating it).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "robot/pose.h"
+
+namespace scenes {
+
+/// A pose log that cannot be read: "PATH:LINE: what" (or "PATH: what").
+class PoseLogError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// One case's logged poses: every name the log gives (links, then `body/NAME`), and at each logged step the time
+/// and the simulated pose of each name (X_WL or X_WB, metres, world frame).
+struct CaseTrack {
+  std::vector<std::string> names;                ///< in the order of the case's first logged step
+  std::vector<long> steps;                       ///< the logged steps, ascending
+  std::vector<double> times;                     ///< s, per logged step
+  std::vector<std::vector<robot::Pose>> poses;   ///< [logged step][name]
+
+  /// The index of `name` in names, or -1.
+  int find(const std::string& name) const;
+  /// The poses at time t (s), one per name: between two logged times the positions interpolated linearly and the
+  /// rotations by slerp, exact at a logged time, the first or last logged poses outside the logged span.
+  /// `out` is resized to names.size().
+  void posesAt(double t, std::vector<robot::Pose>& out) const;
+};
+
+/// The cases of a poses.csv, in the order they first appear. @throws PoseLogError naming the file and line.
+std::vector<std::string> loggedCases(const std::string& csv_path);
+
+/// Reads case `case_name` of a poses.csv (the file `robosandbox run` writes). @throws PoseLogError naming the file
+/// and line for a missing file, a wrong header, a malformed row, a step logged with other names than the first,
+/// or a case it does not hold (listing those it holds).
+CaseTrack readCaseTrack(const std::string& csv_path, const std::string& case_name);
+
+}  // namespace scenes

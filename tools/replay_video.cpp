@@ -1,0 +1,52 @@
+#include "tools/replay_video.h"
+
+#include <cmath>
+
+#include "image/video.h"
+#include "render/render_error.h"
+#include "render/renderer.h"
+#include "scenes/drawing/scene_snapshots.h"
+
+namespace tools {
+
+long replayVideo(const ReplayJob& job) {
+  const scenes::CaseTrack& track = *job.track;
+  render::RenderOptions options;
+  options.robot_folder = job.robot_folder;
+  options.shadows = job.shadows;
+  if (job.ground_height) options.ground_height = *job.ground_height;
+  scenes::SceneDef scene;  // only its bodies, for their props
+  scene.bodies = job.bodies;
+  render::Renderer renderer(*job.model, drawing::sceneProps(scene), options);
+  render::CameraDef def;
+  def.position = job.camera.position;
+  def.look_at = job.camera.look_at;
+  def.up = job.camera.up;
+  def.fov_y_deg = job.camera.fov_deg;
+  def.width = job.camera.width;
+  def.height = job.camera.height;
+  const render::Camera camera = render::Camera::create(def);
+  try {
+    image::VideoDef video;
+    video.width = def.width;
+    video.height = def.height;
+    video.fps = job.fps;
+    image::VideoWriter writer(job.out, video);
+    std::vector<robot::Pose> logged, X_WL(job.link_names.size()), X_WB(job.body_names.size());
+    render::Frame frame;
+    const double end = track.times.back();
+    for (long k = 0; k / double(job.fps) <= end + 1e-9; ++k) {
+      track.posesAt(k / double(job.fps), logged);
+      for (std::size_t i = 0; i < X_WL.size(); ++i) X_WL[i] = logged[static_cast<std::size_t>(job.link_names[i])];
+      for (std::size_t i = 0; i < X_WB.size(); ++i) X_WB[i] = logged[static_cast<std::size_t>(job.body_names[i])];
+      renderer.render(X_WL, X_WB, camera, render::RenderOutputs{}, frame);
+      writer.addFrame(frame.colour);
+    }
+    writer.finish();
+    return writer.frames();
+  } catch (const image::VideoError& e) {
+    throw render::RenderError(e.what());
+  }
+}
+
+}  // namespace tools
