@@ -18,10 +18,12 @@ add_executable(robosandbox_bench
   bench_robots.cpp
   dynamics_bench.cpp
   load_bench.cpp
+  video_bench.cpp
+  ${PROJECT_SOURCE_DIR}/tools/replay_video.cpp
 )
 target_link_libraries(robosandbox_bench PRIVATE robosandbox::robot robosandbox::sim robosandbox::scenes benchmark::benchmark
   PkgConfig::KDL)
-target_link_libraries(robosandbox_bench PRIVATE robosandbox::render)
+target_link_libraries(robosandbox_bench PRIVATE robosandbox::render robosandbox::scene_drawing robosandbox::video)
 # the load benchmark's floor: urdfdom and assimp called directly
 pkg_check_modules(BENCH_URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(BENCH_ASSIMP REQUIRED IMPORTED_TARGET assimp)

@@ -145,6 +145,19 @@ int main(int argc, char** argv) {
                 speedup, ok ? "met" : "MISSED");
     all &= ok;
   }
+  if (has("BM_FilmCaseVideo640x480/iterations:1/real_time") && has("BM_FilmCasePngSnapshots640x480/iterations:1/real_time"))
+    all &= target("10 s case filmed at 30 fps, 640x480: video / the same frames as PNG snapshots",
+                  m.at("BM_FilmCaseVideo640x480/iterations:1/real_time") /
+                      m.at("BM_FilmCasePngSnapshots640x480/iterations:1/real_time"),
+                  1.5, "x");
+  // 301 frames per replay; the target is a rate, so its inverse is checked: seconds per 1000 frames
+  if (has("BM_ReplayFrame320x240/iterations:1/real_time")) {
+    const double fps = 301.0 / (m.at("BM_ReplayFrame320x240/iterations:1/real_time") / 1e9);
+    const bool ok = fps >= 150.0;
+    std::printf("  %-64s %8.1f frames/s (target >= 150 frames/s) %s\n",
+                "replay of a logged case, 320x240, no shadows, H.264", fps, ok ? "met" : "MISSED");
+    all &= ok;
+  }
   if (has("BM_LoadRobot50Meshes") && has("BM_Urdfdom50MeshesAssimp"))
     all &= target("robot with 50 mesh files: load + read meshes / urdfdom + assimp alone",
                   m.at("BM_LoadRobot50Meshes") / m.at("BM_Urdfdom50MeshesAssimp"), 1.5, "x");
