@@ -51,6 +51,7 @@ add_subdirectory(io)
 add_subdirectory(robot)
 add_subdirectory(sim)
 add_subdirectory(image)
+add_subdirectory(plot)  # charts (cairo): the workspace plots and the scenes' plots
 add_subdirectory(render)
 add_subdirectory(scenes)
 add_subdirectory(tools)

@@ -80,6 +80,9 @@ EarlierRun findEarlierRun(const std::string& folder, const SceneDef& scene, cons
     for (const std::string& file : videoFileNames(scene))
       if (!fileExists(folder + "/" + file)) return run;
   }
+  if (j.contains("plots") && j["plots"].is_array())  // the plots it drew
+    for (const nlohmann::json& file : j["plots"])
+      if (!file.is_string() || !fileExists(folder + "/" + file.get<std::string>())) return run;
   run.complete = true;
   return run;
 }
@@ -106,7 +109,8 @@ void removeEarlierSnapshots(const std::string& folder) {
   const nlohmann::json summary = readSummary(path);
   if (!summary.is_object()) return;
   std::error_code ec;
-  for (const auto& [key, extension] : {std::pair{"snapshots", ".png"}, std::pair{"videos", ".mp4"}}) {
+  for (const auto& [key, extension] :
+       {std::pair{"snapshots", ".png"}, std::pair{"videos", ".mp4"}, std::pair{"plots", ".png"}}) {
     if (!summary.contains(key) || !summary[key].is_array()) continue;
     for (const nlohmann::json& name : summary[key]) {
       if (!name.is_string()) continue;

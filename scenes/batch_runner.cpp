@@ -161,13 +161,14 @@ class Batch {
     // an unfinished scene leaves nothing: its temporary files go, and its folder if that is left empty
     const bool images = options_.snapshots && p->scene.output.images;
     const std::vector<std::string> snapshots = images ? snapshotFileNames(p->scene) : std::vector<std::string>{};
-    std::vector<std::string> videos;
+    std::vector<std::string> videos, plots;
     const auto discard = [&] {
       files.reset();
       if (!lock) return;  // the folder is another run's: nothing in it is this run's to remove
       std::error_code ec;
       for (const std::string& name : snapshots) fs::remove(folder + "/" + name, ec);  // this run's, if any
       for (const std::string& name : videos) fs::remove(folder + "/" + name, ec);
+      for (const std::string& name : plots) fs::remove(folder + "/" + name, ec);
       fs::remove(folder, ec);  // removes an empty folder only
     };
     try {
@@ -231,9 +232,15 @@ class Batch {
       log.flush();
       for (const std::string& path : files->commit()) r.files.push_back(path);
       for (const std::string& name : videos) r.files.push_back(folder + "/" + name);
+      // the plots are drawn from the logs as written; a plot that cannot be drawn fails the scene like a log
+      if (options_.plots && p->scene.output.plots) {
+        plots = options_.plots(p->scene, folder);
+        for (const std::string& name : plots) r.files.push_back(folder + "/" + name);
+      }
       control = RunControl{};  // the video writer finishes its files before the summary declares them
       writeOutput(folder + "/summary.json",
-                  summaryJson(p->scene, o, p->inputs, images ? &snapshots : nullptr, videos.empty() ? nullptr : &videos),
+                  summaryJson(p->scene, o, p->inputs, images ? &snapshots : nullptr, videos.empty() ? nullptr : &videos,
+                              plots.empty() ? nullptr : &plots),
                   r);
       r.status = o.passed ? SceneStatus::Passed : SceneStatus::Failed;
     } catch (const std::exception& e) {

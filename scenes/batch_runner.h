@@ -28,6 +28,9 @@ struct BatchOptions {
   /// If set, makes the video writer of a scene (given the scene, its model and its output folder) for the cases
   /// that ask for a video (`video:`)
   std::function<VideoFn(const SceneDef&, const robot::Model&, const std::string&)> videos;
+  /// If set, draws the plots of a finished scene (given the scene and its output folder) from its logs and returns
+  /// the file names written (drawing::writeScenePlots), for scenes whose output.plots is on
+  std::function<std::vector<std::string>(const SceneDef&, const std::string&)> plots;
   /// true: every case without a video of its own gets one with the defaults (`run --video`)
   bool video_every_case = false;
   /// If set, reads collision mesh vertices for every scene's world (see sim::WorldConfig::mesh_vertices).

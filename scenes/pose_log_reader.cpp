@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 
 #include "robot/rotation.h"
 #include "scenes/pose_log.h"
@@ -45,20 +46,29 @@ double number(const std::string& text, const std::string& where) {
   return v;
 }
 
-// calls row(fields, where) for every row after the header of a poses.csv, until it returns false
+// a number of a log that may be empty (none: NaN)
+double optionalNumber(const std::string& text, const std::string& where) {
+  return text.empty() ? std::numeric_limits<double>::quiet_NaN() : number(text, where);
+}
+
+// calls row(fields, where) for every row after the header (`header`, with its line break) of a log, until it
+// returns false
 template <class Row>
-void readRows(const std::string& path, Row row) {
+void readRows(const std::string& path, Row row, const char* header_text = kPoseLogCsvHeader) {
   std::ifstream in(path);
-  if (!in) throw PoseLogError(path + ": cannot be read (is it a scene's output folder with its poses.csv?)");
+  if (!in) throw PoseLogError(path + ": cannot be read (is it a scene's output folder with its logs?)");
   std::string line;
-  const std::string header(kPoseLogCsvHeader);
+  const std::string header(header_text);
+  const std::size_t columns = static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
   if (!std::getline(in, line) || line + "\n" != header)
-    throw PoseLogError(path + ":1: not a pose log (expected the header " + header.substr(0, header.size() - 1) + ")");
+    throw PoseLogError(path + ":1: not a " + (columns == 21 ? "pose" : "joint") + " log (expected the header " +
+                       header.substr(0, header.size() - 1) + ")");
   std::vector<std::string> fields;
   for (long n = 2; std::getline(in, line); ++n) {
     const std::string where = path + ":" + std::to_string(n);
-    if (!splitRow(line, fields) || fields.size() != 21)
-      throw PoseLogError(where + ": expected 21 fields, got " + std::to_string(fields.size()));
+    if (!splitRow(line, fields) || fields.size() != columns)
+      throw PoseLogError(where + ": expected " + std::to_string(columns) + " fields, got " +
+                         std::to_string(fields.size()));
     if (!row(fields, where)) return;
   }
 }
@@ -123,6 +133,8 @@ CaseTrack readCaseTrack(const std::string& csv_path, const std::string& case_nam
       track.times.push_back(number(f[3], where));
       track.poses.emplace_back();
       track.poses.back().reserve(track.names.size());
+      track.max_position_error.push_back(0.0);
+      track.max_rotation_error.push_back(0.0);
       at = 0;
     }
     if (track.steps.size() == 1) {
@@ -136,12 +148,58 @@ CaseTrack readCaseTrack(const std::string& csv_path, const std::string& case_nam
       throw PoseLogError(where + ": the quaternion of '" + f[4] + "' is not a rotation");
     track.poses.back().push_back(robot::Pose::fromQuaternion(
         q.normalized(), Eigen::Vector3d(number(f[5], where), number(f[6], where), number(f[7], where))));
+    const double dp = optionalNumber(f[19], where), dr = optionalNumber(f[20], where);
+    if (dp > track.max_position_error.back()) track.max_position_error.back() = dp;
+    if (dr > track.max_rotation_error.back()) track.max_rotation_error.back() = dr;
     ++at;
     return true;
   });
   if (!track.steps.empty() && at != track.names.size())
     throw PoseLogError(csv_path + ": the last step of case '" + case_name + "' logs " + std::to_string(at) +
                        " poses where the first logged " + std::to_string(track.names.size()));
+  if (track.steps.empty()) {
+    std::string names;
+    for (const std::string& c : cases) names += (names.empty() ? "" : ", ") + c;
+    throw PoseLogError(csv_path + ": no case '" + case_name + "' in the log" +
+                       (names.empty() ? std::string(" (it logs no case)") : " (it logs " + names + ")"));
+  }
+  return track;
+}
+
+JointTrack readJointTrack(const std::string& csv_path, const std::string& case_name) {
+  JointTrack track;
+  std::vector<std::string> cases;
+  std::size_t at = 0;
+  readRows(
+      csv_path,
+      [&](const std::vector<std::string>& f, const std::string& where) {
+        if (f[1] != case_name) {
+          if (std::find(cases.begin(), cases.end(), f[1]) == cases.end()) cases.push_back(f[1]);
+          return true;
+        }
+        const long step = std::strtol(f[2].c_str(), nullptr, 10);
+        if (track.steps.empty() || step != track.steps.back()) {
+          if (!track.steps.empty() && (at != track.joints.size() || step < track.steps.back()))
+            throw PoseLogError(where + ": step " + std::to_string(step) + " does not follow step " +
+                               std::to_string(track.steps.back()) + " with every joint of the first step");
+          track.steps.push_back(step);
+          track.times.push_back(number(f[3], where));
+          for (auto* v : {&track.position, &track.velocity, &track.target, &track.effort}) v->emplace_back();
+          at = 0;
+        }
+        if (track.steps.size() == 1)
+          track.joints.push_back(f[4]);
+        else if (at >= track.joints.size() || track.joints[at] != f[4])
+          throw PoseLogError(where + ": step " + std::to_string(step) + " logs joint '" + f[4] +
+                             "' out of the first step's order");
+        track.position.back().push_back(number(f[5], where));
+        track.velocity.back().push_back(number(f[6], where));
+        track.target.back().push_back(optionalNumber(f[7], where));
+        track.effort.back().push_back(optionalNumber(f[8], where));
+        ++at;
+        return true;
+      },
+      kJointLogCsvHeader);
   if (track.steps.empty()) {
     std::string names;
     for (const std::string& c : cases) names += (names.empty() ? "" : ", ") + c;

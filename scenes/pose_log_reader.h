@@ -23,6 +23,9 @@ struct CaseTrack {
   std::vector<long> steps;                       ///< the logged steps, ascending
   std::vector<double> times;                     ///< s, per logged step
   std::vector<std::vector<robot::Pose>> poses;   ///< [logged step][name]
+  /// per logged step, the largest deviation from the analytic model over its rows, m and rad (0 where none
+  /// was compared)
+  std::vector<double> max_position_error, max_rotation_error;
 
   /// The index of `name` in names, or -1.
   int find(const std::string& name) const;
@@ -31,6 +34,19 @@ struct CaseTrack {
   /// `out` is resized to names.size().
   void posesAt(double t, std::vector<robot::Pose>& out) const;
 };
+
+/// One case's logged joint states (joints.csv): every joint named, and at each logged step their values.
+struct JointTrack {
+  std::vector<std::string> joints;              ///< in the order of the case's first logged step
+  std::vector<long> steps;                      ///< the logged steps, ascending
+  std::vector<double> times;                    ///< s, per logged step
+  /// [logged step][joint]: position (rad or m), velocity (rad/s or m/s), the motor's target (NaN: none) and the
+  /// effort applied in the step before (N m or N; NaN: none)
+  std::vector<std::vector<double>> position, velocity, target, effort;
+};
+
+/// Reads case `case_name` of a joints.csv. @throws PoseLogError as readCaseTrack.
+JointTrack readJointTrack(const std::string& csv_path, const std::string& case_name);
 
 /// The cases of a poses.csv, in the order they first appear. @throws PoseLogError naming the file and line.
 std::vector<std::string> loggedCases(const std::string& csv_path);

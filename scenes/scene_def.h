@@ -121,6 +121,7 @@ struct OutputDef {
   bool analytic = true;            ///< the analytic pose and the deviation beside each simulated one
   bool images = true;              ///< snapshots, when a renderer is available and the cases ask for them
   bool print_poses = false;        ///< print each case's final poses as Fig. 2 does
+  bool plots = true;               ///< CASE_deviation.png and CASE_joints.png per case, when a plotter is available
   std::vector<SourceMark> link_marks;  ///< where each name of `links` was written
 };
 

@@ -194,7 +194,7 @@ void readWorld(const Mapping& top, SceneDef& scene) {
 void readOutput(const Mapping& top, SceneDef& scene) {
   const std::optional<Field> output = top.get("output");
   if (!output || output->isNull()) return;
-  const Mapping m(*output, "output", {"links", "joint_states", "contacts", "analytic", "images", "print_poses"});
+  const Mapping m(*output, "output", {"links", "joint_states", "contacts", "analytic", "images", "print_poses", "plots"});
   OutputDef& o = scene.output;
   if (const auto f = m.get("links")) {
     std::set<std::string> seen;
@@ -210,6 +210,7 @@ void readOutput(const Mapping& top, SceneDef& scene) {
   if (const auto f = m.get("analytic")) o.analytic = yaml_fields::readBool(*f);
   if (const auto f = m.get("images")) o.images = yaml_fields::readBool(*f);
   if (const auto f = m.get("print_poses")) o.print_poses = yaml_fields::readBool(*f);
+  if (const auto f = m.get("plots")) o.plots = yaml_fields::readBool(*f);
 }
 
 bool wantsSnapshots(const CaseDef& c) { return !c.snapshot_times.empty() || c.snapshot_every > 0 || c.snapshot_at_end; }

@@ -389,7 +389,8 @@ nlohmann::ordered_json jsonNumber(double v) { return std::isfinite(v) ? nlohmann
 }  // namespace
 
 std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, const std::string& inputs,
-                        const std::vector<std::string>* snapshots, const std::vector<std::string>* videos) {
+                        const std::vector<std::string>* snapshots, const std::vector<std::string>* videos,
+                        const std::vector<std::string>* plots) {
   using Json = nlohmann::ordered_json;
   Json j;
   j["scene"] = scene.name;
@@ -438,6 +439,7 @@ std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, cons
   j["passed"] = outcome.passed;
   if (snapshots) j["snapshots"] = *snapshots;
   if (videos) j["videos"] = *videos;
+  if (plots) j["plots"] = *plots;
   // what a replay of the logs draws besides the robot: the cameras, the free bodies and the ground
   const auto vec = [](const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); };
   Json cameras = Json::array();

@@ -94,9 +94,10 @@ std::string formatFigureBlocks(const SceneDef& scene, const robot::Model& model,
 /// their mode, target, steps, checks and errors, and the verdict. Holds no timings, so the same scene gives the
 /// same bytes on every run.
 /// `snapshots`, if given, lists the snapshot files written (key `snapshots`), `videos` the videos (key `videos`),
-/// which a rerun removes first.
+/// `plots` the plots (key `plots`), which a rerun removes first.
 std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, const std::string& inputs,
                         const std::vector<std::string>* snapshots = nullptr,
-                        const std::vector<std::string>* videos = nullptr);
+                        const std::vector<std::string>* videos = nullptr,
+                        const std::vector<std::string>* plots = nullptr);
 
 }  // namespace scenes

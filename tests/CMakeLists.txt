@@ -68,7 +68,9 @@ robosandbox_layering("the scene schema includes nothing from Bullet or sim" scen
   robot_source.h robot_source.cpp builtin_scene.h pose_log.h pose_log.cpp pose_log_reader.h pose_log_reader.cpp)
 robosandbox_layering("the drawing module's sources include nothing from Bullet or sim" tools "(Bullet|btBullet|\"sim/)"
   render_module.h render_module_entry.cpp render_job.h render_job.cpp fig1.h fig1.cpp mesh_check.h mesh_check.cpp
-  workspace_plots.h workspace_plots.cpp plot/chart.h plot/chart.cpp replay_video.h replay_video.cpp)
+  workspace_plots.h workspace_plots.cpp replay_video.h replay_video.cpp)
+robosandbox_layering("plot includes nothing of the project but io and image" plot
+  "\"(robot|sim|render|scenes|tools)/")
 robosandbox_layering("the drawing of scenes includes nothing from Bullet, sim or tools" scenes/drawing
   "(Bullet|btBullet|\"(sim|tools)/)")
 if(TARGET robosandbox_render_module)

@@ -1,6 +1,5 @@
 # tools: thin command-line front ends.
 find_package(CLI11 REQUIRED)
-add_subdirectory(plot)  # robosandbox::plot, the workspace command's PNG charts (cairo)
 
 add_executable(robosandbox
   main.cpp

@@ -162,6 +162,9 @@ CommandAction addRunCommand(CLI::App& app) {
     options.stop = &g_stop;
     options.snapshots = lazySnapshotWriter;
     options.videos = lazyVideoWriter;
+    options.plots = [](const scenes::SceneDef& scene, const std::string& folder) {
+      return renderModule().scene_plots(scene, folder);
+    };
     options.video_every_case = o->video;
     options.mesh_vertices = moduleMeshReader();
     // a line per scene for batches; on a terminal, a live line with steps/s and the time left, also for one scene

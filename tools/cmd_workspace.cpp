@@ -15,7 +15,7 @@
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 #include "tools/number_text.h"
-#include "tools/plot/chart.h"
+#include "plot/chart.h"
 #include "tools/render_module_loader.h"
 
 namespace tools {

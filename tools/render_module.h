@@ -64,6 +64,8 @@ struct RenderModule {
   scenes::VideoFn (*video_writer)(const scenes::SceneDef& scene, const robot::Model& model, const std::string& folder);
   /// tools::replayVideo (replay_video.h).
   long (*replay_video)(const ReplayJob& job);
+  /// drawing::writeScenePlots (scenes/drawing/scene_plots.h).
+  std::vector<std::string> (*scene_plots)(const scenes::SceneDef& scene, const std::string& folder);
 };
 
 }  // namespace tools

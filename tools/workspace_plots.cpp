@@ -7,7 +7,7 @@
 #include "robot/pose.h"
 #include "render/framing.h"
 #include "render/renderer.h"
-#include "tools/plot/chart.h"
+#include "plot/chart.h"
 
 namespace tools {
 namespace {

@@ -9,6 +9,7 @@
 #include "python/src/bindings.h"
 #include "scenes/batch_loading.h"
 #include "scenes/batch_runner.h"
+#include "scenes/drawing/scene_plots.h"
 #include "scenes/drawing/scene_snapshots.h"
 #include "scenes/drawing/scene_video.h"
 #include "scenes/robot_source.h"
@@ -94,6 +95,7 @@ py::list runScenes(const std::vector<std::string>& paths, const std::string& out
   options.stop = &stop;
   options.snapshots = &drawing::makeSnapshotWriter;
   options.videos = &drawing::makeVideoWriter;
+  options.plots = &drawing::writeScenePlots;
   options.video_every_case = video;
   options.mesh_vertices = &drawing::readMeshVertices;
   scenes::BatchReport report;

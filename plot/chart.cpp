@@ -1,4 +1,4 @@
-#include "tools/plot/chart.h"
+#include "plot/chart.h"
 
 #include "image/png.h"
 #include "io/atomic_file.h"
@@ -11,7 +11,7 @@
 #include <cstdio>
 #include <cstring>
 
-namespace tools::plot {
+namespace plot {
 namespace {
 
 constexpr double kLeft = 95, kRight = 30, kTop = 60, kBottom = 80;  // margins around the plot area, pixels
@@ -34,12 +34,11 @@ void centredText(cairo_t* cr, const std::string& s, double x, double y) {
   cairo_show_text(cr, s.c_str());
 }
 
-// the surface's pixels as RGB over white, encoded by the image library in memory, then written atomically:
-// complete or absent
-void writeSurface(cairo_surface_t* surface, const std::string& path) {
+// the surface's pixels as RGB over white
+image::RgbImage surfaceImage(cairo_surface_t* surface, const std::string& what) {
   cairo_surface_flush(surface);
   if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS)
-    throw PlotError(path + ": cannot draw the chart (" + cairo_status_to_string(cairo_surface_status(surface)) + ")");
+    throw PlotError(what + ": cannot draw the chart (" + cairo_status_to_string(cairo_surface_status(surface)) + ")");
   const bool alpha = cairo_image_surface_get_format(surface) == CAIRO_FORMAT_ARGB32;
   image::RgbImage rgb;
   rgb.resize(cairo_image_surface_get_width(surface), cairo_image_surface_get_height(surface));
@@ -56,6 +55,11 @@ void writeSurface(cairo_surface_t* surface, const std::string& path) {
       out[1] = static_cast<std::uint8_t>(((px >> 8) & 0xff) + white);
       out[2] = static_cast<std::uint8_t>((px & 0xff) + white);
     }
+  return rgb;
+}
+
+// an image encoded by the image library in memory, then written atomically: complete or absent
+void writeImage(const image::RgbImage& rgb, const std::string& path) {
   try {
     io::writeFileAtomically(path, image::encodePng(rgb));
   } catch (const io::OutputError& e) {
@@ -63,6 +67,15 @@ void writeSurface(cairo_surface_t* surface, const std::string& path) {
   } catch (const image::ImageError& e) {
     throw PlotError(path + ": " + e.what());
   }
+}
+
+void writeSurface(cairo_surface_t* surface, const std::string& path) { writeImage(surfaceImage(surface, path), path); }
+
+// "1e-06" for 10^-6
+std::string powerText(int exponent) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "1e%d", exponent);
+  return exponent == 0 ? "1" : exponent == 1 ? "10" : buf;
 }
 
 }  // namespace
@@ -103,6 +116,8 @@ Chart::Chart(const ChartDef& def) : impl_(std::make_unique<Impl>()) {
   for (double v : {def.x_min, def.x_max, def.y_min, def.y_max})
     if (!std::isfinite(v)) throw PlotError("chart range has a non-finite bound");
   if (!(def.x_max > def.x_min) || !(def.y_max > def.y_min)) throw PlotError("chart range is empty");
+  if (def.y_log && !(def.y_min > 0)) throw PlotError("a logarithmic y axis needs y_min > 0");
+  if (def.y_log && def.equal_aspect) throw PlotError("a logarithmic y axis cannot keep an equal aspect");
   m.plot_w = def.width - kLeft - kRight;
   m.plot_h = def.height - kTop - kBottom;
   if (def.equal_aspect) {
@@ -129,6 +144,12 @@ Chart::~Chart() {
 
 Eigen::Vector2d Chart::toPixel(const Eigen::Vector2d& p) const {
   const Impl& m = *impl_;
+  if (m.def.y_log) {
+    const double lo = std::log10(m.def.y_min), hi = std::log10(m.def.y_max);
+    const double y = std::log10(std::max(p.y(), m.def.y_min));
+    return {kLeft + (p.x() - m.def.x_min) / (m.def.x_max - m.def.x_min) * m.plot_w,
+            kTop + m.plot_h - (y - lo) / (hi - lo) * m.plot_h};
+  }
   return {kLeft + (p.x() - m.def.x_min) / (m.def.x_max - m.def.x_min) * m.plot_w,
           kTop + m.plot_h - (p.y() - m.def.y_min) / (m.def.y_max - m.def.y_min) * m.plot_h};
 }
@@ -199,7 +220,9 @@ void Chart::legend(const std::vector<std::pair<std::string, Rgba>>& entries) {
   }
 }
 
-void Chart::writePng(const std::string& path) {
+void Chart::writePng(const std::string& path) { writeImage(finishImage(), path); }
+
+image::RgbImage Chart::finishImage() {
   Impl& m = *impl_;
   cairo_t* cr = m.cr;
   // frame
@@ -218,12 +241,20 @@ void Chart::writePng(const std::string& path) {
     cairo_stroke(cr);
     centredText(cr, tickText(t, xstep), x, kTop + m.plot_h + 22);
   }
-  for (double t : yt) {
+  std::vector<std::pair<double, std::string>> yticks;  // value and label
+  if (m.def.y_log) {
+    const int lo = static_cast<int>(std::ceil(std::log10(m.def.y_min) - 1e-9));
+    const int hi = static_cast<int>(std::floor(std::log10(m.def.y_max) + 1e-9));
+    const int every = std::max(1, (hi - lo + 1) / 9);  // at most about nine labelled decades
+    for (int k = lo; k <= hi; k += every) yticks.emplace_back(std::pow(10.0, k), powerText(k));
+  } else {
+    for (double t : yt) yticks.emplace_back(t, tickText(t, ystep));
+  }
+  for (const auto& [t, s] : yticks) {
     const double y = toPixel({m.def.x_min, t}).y();
     cairo_move_to(cr, kLeft, y);
     cairo_line_to(cr, kLeft + 7, y);
     cairo_stroke(cr);
-    const std::string s = tickText(t, ystep);
     cairo_text_extents_t e;
     cairo_text_extents(cr, s.c_str(), &e);
     cairo_move_to(cr, kLeft - 10 - e.x_advance, y + e.height / 2);
@@ -239,8 +270,24 @@ void Chart::writePng(const std::string& path) {
   cairo_restore(cr);
   cairo_set_font_size(cr, 19);
   centredText(cr, m.def.title, kLeft + m.plot_w / 2, 35);
-  cairo_surface_flush(m.surface);
-  writeSurface(m.surface, path);
+  return surfaceImage(m.surface, "chart '" + m.def.title + "'");
+}
+
+void writeStackedPng(const std::vector<image::RgbImage>& images, const std::string& path) {
+  if (images.empty()) throw PlotError(path + ": no charts to write");
+  image::RgbImage out;
+  int height = 0;
+  for (const image::RgbImage& im : images) {
+    if (im.width != images.front().width) throw PlotError(path + ": charts of different widths");
+    height += im.height;
+  }
+  out.resize(images.front().width, height);
+  std::size_t at = 0;
+  for (const image::RgbImage& im : images) {
+    std::copy(im.pixels.begin(), im.pixels.end(), out.pixels.begin() + static_cast<std::ptrdiff_t>(at));
+    at += im.pixels.size();
+  }
+  writeImage(out, path);
 }
 
 void overlayPointsPng(int width, int height, const std::vector<unsigned char>& rgb,
@@ -284,4 +331,4 @@ void overlayPointsPng(int width, int height, const std::vector<unsigned char>& r
   cairo_surface_destroy(surface);
 }
 
-}  // namespace tools::plot
+}  // namespace plot

@@ -3,13 +3,15 @@
 #pragma once
 
 #include <Eigen/Core>
+
+#include "image/image.h"
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
-namespace tools::plot {
+namespace plot {
 
 /// A chart that could not be drawn or written; the message names the file.
 class PlotError : public std::runtime_error {
@@ -28,6 +30,8 @@ struct ChartDef {
   std::string title, x_label, y_label;
   double x_min = 0, x_max = 1, y_min = 0, y_max = 1;  ///< the data ranges shown, before equal_aspect widens one
   bool equal_aspect = false;  ///< one data unit is as long on both axes (a top view keeps circles round)
+  /// a logarithmic y axis (y_min > 0; ticks at powers of ten): values at or below y_min are drawn at y_min
+  bool y_log = false;
 };
 
 /// "Nice" tick positions (1, 2 or 5 times a power of ten apart) covering [lo, hi], about `target` of them.
@@ -52,6 +56,9 @@ class Chart {
   void legend(const std::vector<std::pair<std::string, Rgba>>& entries);
   /// Draws the frame, ticks and labels over the data and writes the PNG. @throws PlotError naming `path`.
   void writePng(const std::string& path);
+  /// Draws the frame, ticks and labels over the data and returns the chart as an RGB image (for a figure of
+  /// several charts, see writeStackedPng). @throws PlotError when cairo fails.
+  image::RgbImage finishImage();
 
   /// The pixel position of a data point.
   Eigen::Vector2d toPixel(const Eigen::Vector2d& p) const;
@@ -61,10 +68,14 @@ class Chart {
   std::unique_ptr<Impl> impl_;
 };
 
+/// Writes images of one width one above the other as one PNG, atomically. @throws PlotError naming `path` for
+/// images of different widths or a failed write.
+void writeStackedPng(const std::vector<image::RgbImage>& images, const std::string& path);
+
 /// Draws points (pixel coordinates: x right, y down) as translucent dots over an 8-bit RGB image (rows top first)
 /// with a title line, and writes it as a PNG. @throws PlotError naming `path`.
 void overlayPointsPng(int width, int height, const std::vector<unsigned char>& rgb,
                       const std::vector<Eigen::Vector2d>& points, const Rgba& colour, double radius_px,
                       const std::string& title, const std::string& path);
 
-}  // namespace tools::plot
+}  // namespace plot

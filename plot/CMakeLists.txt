@@ -1,5 +1,5 @@
-# tools/plot: PNG charts drawn with cairo (axes, ticks, labels, scatter, lines) for the workspace plots.
-# Only the command-line tools link it; robot/ knows nothing of it.
+# plot: PNG charts drawn with cairo (axes, ticks, labels, scatter, lines, log scales) for the workspace plots and
+# the scenes' plots. A leaf: images and files only, nothing of the robot or the simulation.
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_library(robosandbox_plot STATIC chart.cpp)
