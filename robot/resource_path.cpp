@@ -154,12 +154,25 @@ ResolvedResource resolveResource(const std::string& name, const std::string& urd
                                  const PackageSearch& search) {
   ResolvedResource r;
   const fs::path folder = urdf_folder.empty() ? fs::path() : normalised(urdf_folder);
-  const auto tryFile = [&r](const fs::path& p) {
+  std::string not_a_file;  // the first place looked in that holds something other than a file, and what
+  const auto tryFile = [&r, &not_a_file](const fs::path& p) {
     const fs::path n = normalised(p);
     r.looked.push_back(n.string());
-    if (!isFile(n)) return false;
+    if (!isFile(n)) {
+      std::error_code ec;
+      const fs::file_status st = fs::status(n, ec);
+      if (not_a_file.empty() && !ec && fs::exists(st))
+        not_a_file = n.string() + (fs::is_directory(st) ? " is a folder, not a file"
+                                                        : " is not a regular file (a FIFO, socket or device)");
+      return false;
+    }
     r.path = n.string();
     return true;
+  };
+  // a name that found something other than a file says so instead of "no such file"
+  const auto finish = [&r, &not_a_file]() -> ResolvedResource& {
+    if (r.path.empty() && !not_a_file.empty()) r.problem = not_a_file;
+    return r;
   };
   // a path relative to the URDF's folder, then (for package names) to its parent, as PyBullet reads them
   const auto tryRelative = [&](const std::string& rel, bool also_parent) {
@@ -177,7 +190,7 @@ ResolvedResource resolveResource(const std::string& name, const std::string& urd
         return r;
       }
       if (!tryRelative(rest, true)) r.problem = "no such file";
-      return r;
+      return finish();
     }
     const size_t slash = rest.find('/');
     if (slash == std::string::npos || slash == 0 || slash + 1 == rest.size()) {
@@ -186,11 +199,11 @@ ResolvedResource resolveResource(const std::string& name, const std::string& urd
     }
     const std::string pkg = rest.substr(0, slash), inner = rest.substr(slash + 1);
     const auto dir = findPackage(pkg, folder, search, r.looked);
-    if (dir && tryFile(*dir / inner)) return r;
+    if (dir && tryFile(*dir / inner)) return finish();
     if (!tryRelative(inner, true))
       r.problem = dir ? "no such file in package '" + pkg + "' at " + dir->string()
                       : "package '" + pkg + "' found nowhere, nor the file beside the URDF";
-    return r;
+    return finish();
   }
   const std::string path = startsWith(name, "file://") ? name.substr(7) : name;
   if (path.empty()) {
@@ -204,7 +217,7 @@ ResolvedResource resolveResource(const std::string& name, const std::string& urd
   } else if (!tryRelative(path, false)) {
     r.problem = "no such file";
   }
-  return r;
+  return finish();
 }
 
 std::string describeMissing(const ResolvedResource& r) {

@@ -23,6 +23,18 @@ namespace scenes {
 namespace {
 
 namespace fs = std::filesystem;
+
+// removes an earlier run's output file; anything else of that name (a folder, a FIFO) is the user's: refused
+void removeOldOutput(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(path, ec);
+  if (ec || !fs::exists(st)) return;
+  if (!fs::is_regular_file(st) && !fs::is_symlink(st))
+    throw io::OutputError(path + ": is " + (fs::is_directory(st) ? "a folder" : "not a regular file") +
+                          ", where the scene writes a file of that name; move it or choose another --out");
+  fs::remove(path, ec);
+}
+
 using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -204,11 +216,10 @@ class Batch {
       lock.emplace(folder);
       // a rerun first withdraws the old summary, so the folder never looks complete with logs of two runs,
       // and drops the old joint log if this run writes none
-      std::error_code ec;
       removeEarlierSnapshots(folder);
-      fs::remove(folder + "/summary.json", ec);
-      if (!p->scene.output.joint_states) fs::remove(folder + "/joints.csv", ec);
-      if (!p->scene.output.contacts) fs::remove(folder + "/contacts.csv", ec);
+      removeOldOutput(folder + "/summary.json");
+      if (!p->scene.output.joint_states) removeOldOutput(folder + "/joints.csv");
+      if (!p->scene.output.contacts) removeOldOutput(folder + "/contacts.csv");
       io::removeStaleTemporaries(folder);
       files.emplace(folder, p->scene.output.joint_states, p->scene.output.contacts);
       PoseLog log(*files);

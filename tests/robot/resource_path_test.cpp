@@ -1,5 +1,6 @@
 // Resource names resolved as ROS resolves them: package folders through the search path, the environment and the
 // URDF's ancestors; relative, absolute and file:// names; and a missing file naming every place looked in.
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -138,4 +139,18 @@ TEST_CASE("a resource found nowhere names every place looked in", "[robot][resou
         "expected package://PACKAGE/PATH");
   CHECK(robot::describeMissing(robot::resolveResource("meshes/x.stl", "", noEnvironment())) ==
         "a relative file name, and no folder to resolve it against");
+}
+
+TEST_CASE("a mesh name that finds a folder or a FIFO says so instead of no such file", "[robot][resource]") {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("robosandbox_resource_odd_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "mesh.stl");
+  REQUIRE(::mkfifo((dir / "pipe.stl").c_str(), 0600) == 0);
+  const robot::ResolvedResource folder = robot::resolveResource("mesh.stl", dir.string());
+  CHECK(folder.path.empty());
+  CHECK(folder.problem == (dir / "mesh.stl").string() + " is a folder, not a file");
+  const robot::ResolvedResource fifo = robot::resolveResource("pipe.stl", dir.string());
+  CHECK(fifo.problem == (dir / "pipe.stl").string() + " is not a regular file (a FIFO, socket or device)");
+  CHECK(robot::resolveResource("none.stl", dir.string()).problem == "no such file");
+  std::filesystem::remove_all(dir);
 }

@@ -409,3 +409,17 @@ TEST_CASE("a scene whose logs would run to a terabyte is refused before it start
   const scenes::SceneDef s = scenes::loadSceneFile(scene);
   CHECK(scenes::estimateOutputBytes(s, 7, 3) > 5e11);  // 1e8 rows of 7 links and 3 joints
 }
+
+TEST_CASE("a folder where a scene writes its summary is the user's: the scene is refused and the folder kept",
+          "[scenes][batch]") {
+  TempDir in, out;
+  const std::string scene = in.write("s.yaml", smallScene("s", 0.2));
+  fs::create_directories(out.path + "/s/summary.json");
+  scenes::BatchOptions options;
+  options.out_dir = out.path;
+  const scenes::BatchReport r = scenes::runBatch({{scene, ""}}, options);
+  CHECK(r.scenes[0].status == scenes::SceneStatus::Error);
+  CHECK_THAT(r.scenes[0].error, Catch::Matchers::Contains("/s/summary.json: is a folder"));
+  CHECK(fs::is_directory(out.path + "/s/summary.json"));
+  CHECK(r.exitCode() == 2);
+}
