@@ -19,6 +19,8 @@ add_executable(robosandbox
   cmd_dynamics.cpp
   cmd_workspace.cpp
   cmd_replay.cpp
+  cmd_gltf.cpp
+  scene_summary.cpp
   render_module_loader.cpp
 )
 target_link_libraries(robosandbox PRIVATE robosandbox::robot robosandbox::sim robosandbox::scenes

@@ -34,5 +34,8 @@ CommandAction addWorkspaceCommand(CLI::App& app);
 
 /// `robosandbox replay OUT/SCENE [--case C] [--camera NAME] --video FILE.mp4`: a logged case drawn again.
 CommandAction addReplayCommand(CLI::App& app);
+/// `robosandbox gltf [--robot R] [--qpos Q] -o FILE.glb` or `robosandbox gltf OUT/SCENE [--case C] -o FILE.glb`: the
+/// robot's visuals as binary glTF 2.0, at q or with a logged case as an animation.
+CommandAction addGltfCommand(CLI::App& app);
 
 }  // namespace tools

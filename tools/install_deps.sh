@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian packages robosandbox builds and runs with; with --tests also those that only the tests
-# and the benchmarks need (Catch2, Google Benchmark, KDL, MuJoCo). Does nothing for packages already there.
+# and the benchmarks need (Catch2, Google Benchmark, KDL, MuJoCo, Node.js with the npm package gltf-validator in
+# tools/npm). Does nothing for packages already there.
 set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+GLTF_VALIDATOR=gltf-validator@2.0.0-dev.3.10  # the Khronos glTF validator; npm has only 2.0.0 pre-releases
+tests=false
 packages=(
   build-essential cmake pkg-config
   libbullet-dev libeigen3-dev liburdfdom-dev libtinyxml-dev libconsole-bridge-dev
@@ -19,7 +23,9 @@ case "${1:-}" in
       libmujoco-dev  # benchmark only: MuJoCo's renderer beside ours (tools/bench/render_bench.cpp)
       python3-pytest mypy  # the Python package's tests and its type stub's check
       ffmpeg  # ffprobe and ffmpeg decode the videos in the tests
-    ) ;;
+      nodejs  # runs the glTF validator (tests/render/validate_gltf.js)
+    )
+    tests=true ;;
   "") ;;
   *) echo "install_deps.sh: unknown argument '$1' (expected nothing or --tests)" >&2; exit 2 ;;
 esac
@@ -32,4 +38,16 @@ if ((${#missing[@]})); then
   [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
   "${sudo_cmd[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+if $tests; then
+  # Debian's nodejs comes without npm (NodeSource's has it)
+  if ! command -v npm >/dev/null; then
+    sudo_cmd=()
+    [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+    "${sudo_cmd[@]}" apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends npm
+  fi
+  # the validator into tools/npm (git-ignored), where the tests look for it
+  [[ -f "$ROOT/tools/npm/node_modules/gltf-validator/package.json" ]] ||
+    npm install --prefix "$ROOT/tools/npm" --no-audit --no-fund --loglevel=error "$GLTF_VALIDATOR"
 fi

@@ -12,6 +12,7 @@
 #include "robot/model.h"
 #include "robot/workspace.h"
 #include "robot/workspace_closed_form.h"
+#include "scenes/drawing/gltf_export.h"
 #include "scenes/snapshots.h"
 #include "tools/replay_video.h"
 
@@ -66,6 +67,8 @@ struct RenderModule {
   long (*replay_video)(const ReplayJob& job);
   /// drawing::writeScenePlots (scenes/drawing/scene_plots.h).
   std::vector<std::string> (*scene_plots)(const scenes::SceneDef& scene, const std::string& folder);
+  /// drawing::writeGltf (scenes/drawing/gltf_export.h).
+  std::size_t (*write_gltf)(const drawing::GltfJob& job, const std::string& path);
 };
 
 }  // namespace tools

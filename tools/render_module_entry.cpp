@@ -1,4 +1,5 @@
 // The render module's entry points (see render_module.h): the drawing the command-line front end loads on demand.
+#include "scenes/drawing/gltf_export.h"
 #include "scenes/drawing/scene_plots.h"
 #include "scenes/drawing/scene_snapshots.h"
 #include "scenes/drawing/scene_video.h"
@@ -13,6 +14,7 @@ extern "C" __attribute__((visibility("default"))) const tools::RenderModule* rob
   static const tools::RenderModule module{&tools::renderJob,      &tools::writeFig1,     &drawing::makeSnapshotWriter,
                                           &tools::writeTopView,   &tools::writeSideView, &tools::writePerspectiveView,
                                           &tools::checkMeshFiles, &drawing::readMeshVertices, &drawing::makeVideoWriter,
-                                          &tools::replayVideo, &drawing::writeScenePlots};
+                                          &tools::replayVideo, &drawing::writeScenePlots,
+                                          &drawing::writeGltf};
   return &module;
 }
