@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "io/bounded_read.h"
+#include "io/checksum.h"
 #include "scenes/snapshots.h"
 
 namespace scenes {
@@ -17,15 +18,6 @@ namespace fs = std::filesystem;
 
 // the largest summary.json read back; a real one is a few kB
 constexpr std::size_t kMaxSummaryBytes = 16u << 20;
-
-// FNV-1a, 64 bit: a stable fingerprint of a scene's inputs and a stable shard key
-std::uint64_t fnv1a(const std::string& text, std::uint64_t h = 0xcbf29ce484222325ull) {
-  for (const unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
 
 bool fileExists(const std::string& path) {
   struct stat st {};
@@ -47,7 +39,7 @@ nlohmann::json readSummary(const std::string& path) {
 std::vector<SceneSource> selectShard(const std::vector<SceneSource>& scenes, int k, int n) {
   std::vector<SceneSource> out;
   for (const SceneSource& s : scenes)
-    if (fnv1a(fs::path(s.path).filename().string()) % static_cast<std::uint64_t>(n) ==
+    if (io::fnv1a64(fs::path(s.path).filename().string()) % static_cast<std::uint64_t>(n) ==
         static_cast<std::uint64_t>(k - 1))
       out.push_back(s);
   return out;
@@ -56,10 +48,8 @@ std::vector<SceneSource> selectShard(const std::vector<SceneSource>& scenes, int
 std::string inputsFingerprint(const std::string& scene_text, const std::string& robot_text, double tolerance) {
   char tol[32];
   std::snprintf(tol, sizeof tol, "%.17g", tolerance);
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx",
-                static_cast<unsigned long long>(fnv1a(tol, fnv1a(robot_text, fnv1a(scene_text)))));
-  return hex;
+  // a stable fingerprint of the scene's inputs
+  return io::hexDigest(io::fnv1a64(tol, io::fnv1a64(robot_text, io::fnv1a64(scene_text))));
 }
 
 EarlierRun findEarlierRun(const std::string& folder, const SceneDef& scene, const std::string& inputs, bool images,
@@ -80,6 +70,20 @@ EarlierRun findEarlierRun(const std::string& folder, const SceneDef& scene, cons
     for (const std::string& file : videoFileNames(scene))
       if (!fileExists(folder + "/" + file)) return run;
   }
+  // every file is intact: the size and checksum the summary gives (a summary of an older run gives none)
+  // (images only when this run draws them: without a renderer a missing snapshot is no reason to run again)
+  const auto listed = [&j](const char* key, const std::string& name) {
+    return j.contains(key) && j[key].is_array() && std::find(j[key].begin(), j[key].end(), name) != j[key].end();
+  };
+  if (j.contains("outputs") && j["outputs"].is_object())
+    for (const auto& [name, d] : j["outputs"].items()) {
+      if (name.empty() || name.find('/') != std::string::npos || !d.is_object()) return run;
+      if ((!images && listed("snapshots", name)) || (!videos && listed("videos", name))) continue;
+      const std::optional<io::FileDigest> now = io::digestFile(folder + "/" + name);
+      if (!now || !d.contains("bytes") || !d["bytes"].is_number_unsigned() || d["bytes"].get<std::uint64_t>() != now->bytes ||
+          d.value("fnv1a64", "") != io::hexDigest(now->fnv1a))
+        return run;
+    }
   if (j.contains("plots") && j["plots"].is_array())  // the plots it drew
     for (const nlohmann::json& file : j["plots"])
       if (!file.is_string() || !fileExists(folder + "/" + file.get<std::string>())) return run;

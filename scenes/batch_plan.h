@@ -32,7 +32,8 @@ struct EarlierRun {
 
 /// Looks at `folder` for an earlier run of `scene` with fingerprint `inputs`: complete when its summary names
 /// the same inputs and says it passed, and the logs (joints.csv only if the scene writes it) and, when `images`,
-/// every snapshot of every camera are there, and when `videos` every video.
+/// every snapshot of every camera are there, and when `videos` every video, each file with the size and checksum
+/// the summary gives (`outputs`).
 EarlierRun findEarlierRun(const std::string& folder, const SceneDef& scene, const std::string& inputs, bool images,
                           bool videos = false);
 

@@ -249,9 +249,15 @@ class Batch {
         for (const std::string& name : plots) r.files.push_back(folder + "/" + name);
       }
       control = RunControl{};  // the video writer finishes its files before the summary declares them
+      // the size and checksum of every file the summary vouches for: the logs as streamed, the images read back
+      std::vector<std::pair<std::string, io::FileDigest>> outputs = files->digests();
+      using Names = const std::vector<std::string>*;
+      for (Names names : {Names{&snapshots}, Names{&videos}, Names{&plots}})
+        for (const std::string& name : *names)
+          if (const auto d = io::digestFile(folder + "/" + name)) outputs.emplace_back(name, *d);
       writeOutput(folder + "/summary.json",
                   summaryJson(p->scene, o, p->inputs, images ? &snapshots : nullptr, videos.empty() ? nullptr : &videos,
-                              plots.empty() ? nullptr : &plots),
+                              plots.empty() ? nullptr : &plots, &outputs),
                   r);
       r.status = o.passed ? SceneStatus::Passed : SceneStatus::Failed;
     } catch (const std::exception& e) {

@@ -1,5 +1,7 @@
 #include "scenes/log_files.h"
 
+#include <filesystem>
+
 namespace scenes {
 
 LogFiles::LogFiles(const std::string& folder, bool joint_states, bool contacts) {
@@ -17,6 +19,7 @@ void LogFiles::write(LogStream stream, std::string_view text) noexcept {
   if (!f || !error_.empty() || text.empty()) return;
   try {
     f->append(text);
+    digests_[static_cast<int>(stream)].add(text);
   } catch (const std::exception& e) {
     error_ = e.what();
   }
@@ -24,6 +27,13 @@ void LogFiles::write(LogStream stream, std::string_view text) noexcept {
 
 void LogFiles::checkWrites() const {
   if (!error_.empty()) throw io::OutputError(error_);
+}
+
+std::vector<std::pair<std::string, io::FileDigest>> LogFiles::digests() const {
+  std::vector<std::pair<std::string, io::FileDigest>> out;
+  for (int i = 0; i < kLogStreams; ++i)
+    if (files_[i]) out.emplace_back(std::filesystem::path(files_[i]->path()).filename().string(), digests_[i]);
+  return out;
 }
 
 std::vector<std::string> LogFiles::commit() {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "io/atomic_file.h"
+#include "io/checksum.h"
 #include "scenes/pose_log.h"
 
 namespace scenes {
@@ -29,9 +30,12 @@ class LogFiles : public LogSink {
   /// Renames the finished files into place, in stream order, and returns their paths.
   /// @throws OutputError with the first write error, or naming the file that cannot be committed.
   std::vector<std::string> commit();
+  /// Each file's name (in the folder) with the size and checksum of what was written to it, in stream order.
+  std::vector<std::pair<std::string, io::FileDigest>> digests() const;
 
  private:
   std::unique_ptr<io::AtomicFileWriter> files_[kLogStreams];  // by LogStream; joints and contacts may be null
+  io::FileDigest digests_[kLogStreams];  // of what each stream wrote
   std::string error_;
 };
 

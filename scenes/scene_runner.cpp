@@ -390,7 +390,8 @@ nlohmann::ordered_json jsonNumber(double v) { return std::isfinite(v) ? nlohmann
 
 std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, const std::string& inputs,
                         const std::vector<std::string>* snapshots, const std::vector<std::string>* videos,
-                        const std::vector<std::string>* plots) {
+                        const std::vector<std::string>* plots,
+                        const std::vector<std::pair<std::string, io::FileDigest>>* outputs) {
   using Json = nlohmann::ordered_json;
   Json j;
   j["scene"] = scene.name;
@@ -440,6 +441,11 @@ std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, cons
   if (snapshots) j["snapshots"] = *snapshots;
   if (videos) j["videos"] = *videos;
   if (plots) j["plots"] = *plots;
+  if (outputs) {
+    Json files = Json::object();
+    for (const auto& [name, d] : *outputs) files[name] = {{"bytes", d.bytes}, {"fnv1a64", io::hexDigest(d.fnv1a)}};
+    j["outputs"] = std::move(files);
+  }
   // what a replay of the logs draws besides the robot: the cameras, the free bodies and the ground
   const auto vec = [](const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); };
   Json cameras = Json::array();

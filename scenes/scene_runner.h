@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "io/checksum.h"
 #include "robot/model.h"
 #include "scenes/pose_log.h"
 #include "scenes/scene_def.h"
@@ -94,10 +95,12 @@ std::string formatFigureBlocks(const SceneDef& scene, const robot::Model& model,
 /// their mode, target, steps, checks and errors, and the verdict. Holds no timings, so the same scene gives the
 /// same bytes on every run.
 /// `snapshots`, if given, lists the snapshot files written (key `snapshots`), `videos` the videos (key `videos`),
-/// `plots` the plots (key `plots`), which a rerun removes first.
+/// `plots` the plots (key `plots`), which a rerun removes first; `outputs` the size and checksum of every file
+/// written before the summary (key `outputs`: name -> {bytes, fnv1a64}), which --resume checks.
 std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, const std::string& inputs,
                         const std::vector<std::string>* snapshots = nullptr,
                         const std::vector<std::string>* videos = nullptr,
-                        const std::vector<std::string>* plots = nullptr);
+                        const std::vector<std::string>* plots = nullptr,
+                        const std::vector<std::pair<std::string, io::FileDigest>>* outputs = nullptr);
 
 }  // namespace scenes

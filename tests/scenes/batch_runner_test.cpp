@@ -423,3 +423,26 @@ TEST_CASE("a folder where a scene writes its summary is the user's: the scene is
   CHECK(fs::is_directory(out.path + "/s/summary.json"));
   CHECK(r.exitCode() == 2);
 }
+
+TEST_CASE("resume runs a scene again when a file is damaged, even at the same size", "[scenes][batch]") {
+  TempDir in, out;
+  const std::string a = in.write("a.yaml", smallScene("a", 0.1));
+  scenes::BatchOptions options;
+  options.out_dir = out.path;
+  REQUIRE(scenes::runBatch({{a, ""}}, options).exitCode() == 0);
+  const std::string summary = slurp(out.path + "/a/summary.json");
+  CHECK_THAT(summary, Catch::Matchers::Contains("\"outputs\"") && Catch::Matchers::Contains("\"fnv1a64\""));
+  options.resume = true;
+  REQUIRE(scenes::runBatch({{a, ""}}, options).scenes[0].status == scenes::SceneStatus::Skipped);
+  // one digit of the log changed in place: same size, other bytes
+  std::string poses = slurp(out.path + "/a/poses.csv");
+  const std::size_t digit = poses.find_last_of("123456789");
+  poses[digit] = poses[digit] == '1' ? '2' : '1';
+  std::ofstream(out.path + "/a/poses.csv", std::ios::binary) << poses;
+  CHECK(scenes::runBatch({{a, ""}}, options).scenes[0].status == scenes::SceneStatus::Passed);  // run again
+  CHECK(scenes::runBatch({{a, ""}}, options).scenes[0].status == scenes::SceneStatus::Skipped);
+  // a truncated joint log
+  fs::resize_file(out.path + "/a/joints.csv", 10);
+  CHECK(scenes::runBatch({{a, ""}}, options).scenes[0].status == scenes::SceneStatus::Passed);
+  CHECK(slurp(out.path + "/a/summary.json") == summary);  // the rerun writes the same files
+}
