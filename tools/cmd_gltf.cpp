@@ -56,9 +56,9 @@ CommandAction addGltfCommand(CLI::App& app) {
     if (o->folder.empty()) {
       if (!o->case_name.empty()) throw UsageError("--case: only with a scene's output folder");
       const robot::Model model = withVisuals(loadRobot(o->robot));
-      const Eigen::VectorXd q =
-          o->qpos.empty() ? Eigen::VectorXd::Zero(model.dof()) : parseQpos(o->qpos, model);
+      Eigen::VectorXd q = Eigen::VectorXd::Zero(model.dof());
       try {
+        if (!o->qpos.empty()) q = parseQpos(o->qpos, model);
         model.checkConfiguration(q);
       } catch (const robot::ModelError& e) {
         throw UsageError(std::string("--qpos: ") + e.what());
