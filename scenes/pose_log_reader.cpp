@@ -73,6 +73,15 @@ void readRows(const std::string& path, Row row, const char* header_text = kPoseL
   }
 }
 
+// the error of a case the log does not hold, listing those it holds
+[[noreturn]] void throwNoCase(const std::string& path, const std::string& case_name,
+                              const std::vector<std::string>& cases) {
+  std::string names;
+  for (const std::string& c : cases) names += (names.empty() ? "" : ", ") + c;
+  throw PoseLogError(path + ": no case '" + case_name + "' in the log" +
+                     (names.empty() ? std::string(" (it logs no case)") : " (it logs " + names + ")"));
+}
+
 }  // namespace
 
 int CaseTrack::find(const std::string& name) const {
@@ -157,12 +166,7 @@ CaseTrack readCaseTrack(const std::string& csv_path, const std::string& case_nam
   if (!track.steps.empty() && at != track.names.size())
     throw PoseLogError(csv_path + ": the last step of case '" + case_name + "' logs " + std::to_string(at) +
                        " poses where the first logged " + std::to_string(track.names.size()));
-  if (track.steps.empty()) {
-    std::string names;
-    for (const std::string& c : cases) names += (names.empty() ? "" : ", ") + c;
-    throw PoseLogError(csv_path + ": no case '" + case_name + "' in the log" +
-                       (names.empty() ? std::string(" (it logs no case)") : " (it logs " + names + ")"));
-  }
+  if (track.steps.empty()) throwNoCase(csv_path, case_name, cases);
   return track;
 }
 
@@ -200,12 +204,7 @@ JointTrack readJointTrack(const std::string& csv_path, const std::string& case_n
         return true;
       },
       kJointLogCsvHeader);
-  if (track.steps.empty()) {
-    std::string names;
-    for (const std::string& c : cases) names += (names.empty() ? "" : ", ") + c;
-    throw PoseLogError(csv_path + ": no case '" + case_name + "' in the log" +
-                       (names.empty() ? std::string(" (it logs no case)") : " (it logs " + names + ")"));
-  }
+  if (track.steps.empty()) throwNoCase(csv_path, case_name, cases);
   return track;
 }
 

@@ -18,13 +18,7 @@ long replayVideo(const ReplayJob& job) {
   scenes::SceneDef scene;  // only its bodies, for their props
   scene.bodies = job.bodies;
   render::Renderer renderer(*job.model, drawing::sceneProps(scene), options);
-  render::CameraDef def;
-  def.position = job.camera.position;
-  def.look_at = job.camera.look_at;
-  def.up = job.camera.up;
-  def.fov_y_deg = job.camera.fov_deg;
-  def.width = job.camera.width;
-  def.height = job.camera.height;
+  const render::CameraDef def = drawing::cameraDefOf(job.camera);
   const render::Camera camera = render::Camera::create(def);
   try {
     image::VideoDef video;

@@ -12,6 +12,17 @@
 
 namespace drawing {
 
+render::CameraDef cameraDefOf(const scenes::SceneCamera& camera) {
+  render::CameraDef def;
+  def.position = camera.position;
+  def.look_at = camera.look_at;
+  def.up = camera.up;
+  def.fov_y_deg = camera.fov_deg;
+  def.width = camera.width;
+  def.height = camera.height;
+  return def;
+}
+
 std::vector<render::PropDef> sceneProps(const scenes::SceneDef& scene) {
   std::vector<render::PropDef> props;
   for (const scenes::BodyDef& b : scene.bodies) props.push_back({b.name, b.geometry, b.rgba});
@@ -25,16 +36,7 @@ scenes::SnapshotFn makeSnapshotWriter(const scenes::SceneDef& scene, const robot
   if (cameras.empty()) cameras.push_back(scenes::SceneCamera{});
   // the cameras are checked now, so that a bad one fails the scene before it runs
   auto checked = std::make_shared<std::vector<std::pair<std::string, render::Camera>>>();
-  for (const scenes::SceneCamera& c : cameras) {
-    render::CameraDef def;
-    def.position = c.position;
-    def.look_at = c.look_at;
-    def.up = c.up;
-    def.fov_y_deg = c.fov_deg;
-    def.width = c.width;
-    def.height = c.height;
-    checked->emplace_back(c.name, render::Camera::create(def));
-  }
+  for (const scenes::SceneCamera& c : cameras) checked->emplace_back(c.name, render::Camera::create(cameraDefOf(c)));
   auto renderer = std::make_shared<std::unique_ptr<render::Renderer>>();
   const robot::Model* m = &model;
   render::RenderOptions options;

@@ -7,10 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "render/camera.h"
 #include "render/prop.h"
 #include "scenes/snapshots.h"
 
 namespace drawing {
+
+/// The renderer's camera definition of a scene camera (the same position, look-at, up, field of view and size).
+render::CameraDef cameraDefOf(const scenes::SceneCamera& camera);
 
 /// The scene's free bodies as the renderer's props, in the scene's order (the order of the poses the scene
 /// runner passes to a snapshot): name, shape and colour.

@@ -42,14 +42,7 @@ scenes::VideoFn makeVideoWriter(const scenes::SceneDef& scene, const robot::Mode
     }
     if (frame == 0) {
       const scenes::SceneCamera camera = scenes::videoCamera(*s, c);
-      render::CameraDef def;
-      def.position = camera.position;
-      def.look_at = camera.look_at;
-      def.up = camera.up;
-      def.fov_y_deg = camera.fov_deg;
-      def.width = camera.width;
-      def.height = camera.height;
-      v.camera = render::Camera::create(def);
+      v.camera = render::Camera::create(cameraDefOf(camera));
       image::VideoDef video;
       video.width = camera.width;
       video.height = camera.height;
