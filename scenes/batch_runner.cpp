@@ -94,7 +94,12 @@ class Batch {
     prepareAll(jobs);
     for (const auto& p : prepared_)
       if (p)
-        for (const CaseDef& c : p->scene.cases) total_steps_ += c.steps;
+        for (const CaseDef& c : p->scene.cases) {
+          total_steps_ += c.steps;
+          // the video frames to take, for the progress line
+          const int fps = !options_.videos ? 0 : c.video ? c.video->fps : options_.video_every_case ? 30 : 0;
+          if (fps > 0) total_frames_ += static_cast<long>(c.steps * p->scene.world.timestep * fps + 1e-9) + 1;
+        }
     std::vector<std::thread> workers;
     for (int w = 0; w < jobs; ++w)
       workers.emplace_back([this] {
@@ -227,6 +232,7 @@ class Batch {
       control.mesh_vertices = options_.mesh_vertices;
       control.stop = options_.stop;
       control.steps_done = &steps_done_;
+      control.frames_done = &frames_done_;
       if (options_.snapshots) control.snapshot = options_.snapshots(p->scene, *p->model, folder);
       if (!videos.empty()) control.video = options_.videos(p->scene, *p->model, folder);
       const SceneOutcome o = runScene(p->scene, *p->model, log, control);
@@ -347,9 +353,11 @@ class Batch {
       const double mean_rate = elapsed > 0 ? steps / elapsed : 0;
       const double left = static_cast<double>(std::max(0L, total_steps_ - steps));
       const double eta = mean_rate > 0 ? left / mean_rate : 0;
-      char line[200];
-      std::snprintf(line, sizeof line, "\r[%d/%zu scenes] %ld of %ld steps, %.0f steps/s, %.0f s left   ", done,
-                    sources_.size(), steps, total_steps_, rate, eta);
+      char line[240], frames[64] = "";
+      if (total_frames_ > 0)
+        std::snprintf(frames, sizeof frames, ", %ld of %ld video frames", frames_done_.load(), total_frames_);
+      std::snprintf(line, sizeof line, "\r[%d/%zu scenes] %ld of %ld steps%s, %.0f steps/s, %.0f s left   ", done,
+                    sources_.size(), steps, total_steps_, frames, rate, eta);
       std::lock_guard<std::mutex> lock(print_mutex_);
       *options_.progress << line << std::flush;
     }
@@ -364,6 +372,8 @@ class Batch {
   std::atomic<int> done_{0};
   std::atomic<long> steps_done_{0};
   long total_steps_ = 0;  // every case's steps in the scenes that loaded
+  std::atomic<long> frames_done_{0};
+  long total_frames_ = 0;  // the video frames those cases take
   std::atomic<bool> finished_{false};
   std::mutex print_mutex_;
 };

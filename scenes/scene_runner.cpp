@@ -152,8 +152,10 @@ class CaseRun {
       }
       if (control_.snapshot && (snapshotDue(c_, step, dt) || (last && c_.snapshot_at_end)))
         control_.snapshot(c_, step, world.readLinkPoses(), world.readBodyPoses());
-      for (; next_frame_step == step; next_frame_step = frameStep(++frame))
+      for (; next_frame_step == step; next_frame_step = frameStep(++frame)) {
         control_.video(c_, frame, world.readLinkPoses(), world.readBodyPoses());
+        if (control_.frames_done) control_.frames_done->fetch_add(1, std::memory_order_relaxed);
+      }
       if (c_.mode == CaseMode::Drive && out.settle_time < 0 && settled(world, out.target))
         out.settle_time = step * dt;
       if (last) break;

@@ -73,6 +73,7 @@ sim::RigidBodyDef rigidBodyOf(const BodyDef& body);
 struct RunControl {
   const std::atomic<bool>* stop = nullptr;  ///< checked every step: when true, the run returns interrupted
   std::atomic<long>* steps_done = nullptr;  ///< if set, increased as steps are taken, in blocks of 64 (for progress)
+  std::atomic<long>* frames_done = nullptr;  ///< if set, increased by one for every video frame taken
   SnapshotFn snapshot;                      ///< if set, called for every snapshot the cases ask for
   VideoFn video;                            ///< if set, called for every video frame the cases ask for
   /// if set, reads collision mesh vertices, each mesh simulated as its convex hull (sim::WorldConfig)
