@@ -20,6 +20,8 @@ add_executable(robosandbox
   cmd_workspace.cpp
   cmd_replay.cpp
   cmd_gltf.cpp
+  cmd_view.cpp
+  case_gltf.cpp
   scene_summary.cpp
   render_module_loader.cpp
 )
@@ -45,6 +47,22 @@ target_link_options(robosandbox_render_module PRIVATE -Wl,--no-undefined -Wl,-Bs
 robosandbox_warnings(robosandbox_render_module)
 add_dependencies(robosandbox robosandbox_render_module)
 robosandbox_warnings(robosandbox)
+
+# the viewer of `robosandbox view`, read at run time from viewer/ beside the executable: its player page and the
+# three.js modules it embeds, copied from tools/npm (tools/install_deps.sh installs the npm package three there)
+# when they are there; the command says what to run when they are not
+set(robosandbox_three ${PROJECT_SOURCE_DIR}/tools/npm/node_modules/three)
+set(robosandbox_viewer ${CMAKE_CURRENT_BINARY_DIR}/viewer)
+configure_file(viewer/player.html ${robosandbox_viewer}/player.html COPYONLY)
+foreach(f build/three.module.js build/three.core.js examples/jsm/loaders/GLTFLoader.js
+    examples/jsm/controls/OrbitControls.js examples/jsm/utils/BufferGeometryUtils.js
+    examples/jsm/utils/SkeletonUtils.js LICENSE package.json)
+  if(EXISTS ${robosandbox_three}/${f})
+    configure_file(${robosandbox_three}/${f} ${robosandbox_viewer}/three/${f} COPYONLY)
+  endif()
+endforeach()
+include(GNUInstallDirs)
+install(DIRECTORY ${robosandbox_viewer}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/robosandbox/viewer)
 
 if(ROBOSANDBOX_BUILD_BENCH)
   add_subdirectory(bench)

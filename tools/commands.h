@@ -37,5 +37,8 @@ CommandAction addReplayCommand(CLI::App& app);
 /// `robosandbox gltf [--robot R] [--qpos Q] -o FILE.glb` or `robosandbox gltf OUT/SCENE [--case C] -o FILE.glb`: the
 /// robot's visuals as binary glTF 2.0, at q or with a logged case as an animation.
 CommandAction addGltfCommand(CLI::App& app);
+/// `robosandbox view OUT/SCENE [--case C] [-o FILE.html]`: one self-contained HTML file that plays a logged case
+/// (its glTF, its deviation plot and a three.js player, all embedded).
+CommandAction addViewCommand(CLI::App& app);
 
 }  // namespace tools

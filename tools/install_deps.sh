@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Installs the Debian packages robosandbox builds and runs with; with --tests also those that only the tests
-# and the benchmarks need (Catch2, Google Benchmark, KDL, MuJoCo, Node.js with the npm package gltf-validator in
-# tools/npm). Does nothing for packages already there.
+# Installs the Debian packages robosandbox builds and runs with, and npm with three.js (the player `robosandbox
+# view` embeds) in tools/npm; with --tests also those that only the tests and the benchmarks need (Catch2, Google
+# Benchmark, KDL, MuJoCo, Chromium, the npm package gltf-validator in tools/npm). Does nothing for packages
+# already there.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 GLTF_VALIDATOR=gltf-validator@2.0.0-dev.3.10  # the Khronos glTF validator; npm has only 2.0.0 pre-releases
+THREE=three@0.187.0  # three.js, the player of `robosandbox view` (CMake copies its modules into the build tree)
 tests=false
 packages=(
   build-essential cmake pkg-config
@@ -24,6 +26,7 @@ case "${1:-}" in
       python3-pytest mypy  # the Python package's tests and its type stub's check
       ffmpeg  # ffprobe and ffmpeg decode the videos in the tests
       nodejs  # runs the glTF validator (tests/render/validate_gltf.js)
+      chromium  # loads the pages of `robosandbox view` headless (tests/render/view_test.cpp)
     )
     tests=true ;;
   "") ;;
@@ -39,15 +42,18 @@ if ((${#missing[@]})); then
   "${sudo_cmd[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+# Debian's nodejs comes without npm (NodeSource's has it)
+if ! command -v npm >/dev/null; then
+  sudo_cmd=()
+  [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends npm
+fi
+# the npm packages into tools/npm (git-ignored): three.js, which CMake copies into the build tree, and with
+# --tests the validator, where the tests look for it
+[[ -f "$ROOT/tools/npm/node_modules/three/package.json" ]] ||
+  npm install --prefix "$ROOT/tools/npm" --no-audit --no-fund --loglevel=error "$THREE"
 if $tests; then
-  # Debian's nodejs comes without npm (NodeSource's has it)
-  if ! command -v npm >/dev/null; then
-    sudo_cmd=()
-    [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
-    "${sudo_cmd[@]}" apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends npm
-  fi
-  # the validator into tools/npm (git-ignored), where the tests look for it
   [[ -f "$ROOT/tools/npm/node_modules/gltf-validator/package.json" ]] ||
     npm install --prefix "$ROOT/tools/npm" --no-audit --no-fund --loglevel=error "$GLTF_VALIDATOR"
 fi

@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
       {"workspace", tools::addWorkspaceCommand(app)},
       {"replay", tools::addReplayCommand(app)},
       {"gltf", tools::addGltfCommand(app)},
+      {"view", tools::addViewCommand(app)},
   };
   // a first word that names no command (CLI11 would only say that one is required)
   if (argc > 1 && argv[1][0] != '-') {

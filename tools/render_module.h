@@ -69,6 +69,8 @@ struct RenderModule {
   std::vector<std::string> (*scene_plots)(const scenes::SceneDef& scene, const std::string& folder);
   /// drawing::writeGltf (scenes/drawing/gltf_export.h).
   std::size_t (*write_gltf)(const drawing::GltfJob& job, const std::string& path);
+  /// drawing::gltfBytes (scenes/drawing/gltf_export.h).
+  std::string (*gltf_bytes)(const drawing::GltfJob& job);
 };
 
 }  // namespace tools

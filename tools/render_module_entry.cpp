@@ -15,6 +15,6 @@ extern "C" __attribute__((visibility("default"))) const tools::RenderModule* rob
                                           &tools::writeTopView,   &tools::writeSideView, &tools::writePerspectiveView,
                                           &tools::checkMeshFiles, &drawing::readMeshVertices, &drawing::makeVideoWriter,
                                           &tools::replayVideo, &drawing::writeScenePlots,
-                                          &drawing::writeGltf};
+                                          &drawing::writeGltf, &drawing::gltfBytes};
   return &module;
 }
