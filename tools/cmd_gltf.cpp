@@ -2,6 +2,7 @@
 // robosandbox gltf OUT/SCENE [--case C] -o FILE.glb
 // The robot's visuals as one binary glTF 2.0 file, at q or animated along a logged case with the scene's free
 // bodies (the drawing module writes it: drawing::writeGltf).
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -38,7 +39,13 @@ CommandAction addGltfCommand(CLI::App& app) {
     if (o->folder.empty()) {
       if (!o->case_name.empty()) throw UsageError("--case: only with a scene's output folder");
       const robot::Model model = withVisuals(loadRobot(o->robot));
+      // without --qpos: every joint at 0, or at the limit nearest 0 when 0 is outside its limits
       Eigen::VectorXd q = Eigen::VectorXd::Zero(model.dof());
+      for (int qi = 0; qi < model.dof(); ++qi) {
+        const int ji = model.movableJoints()[static_cast<std::size_t>(qi)];
+        const robot::Joint& j = model.joints()[static_cast<std::size_t>(ji)];
+        if (j.limited()) q[qi] = std::clamp(0.0, j.lower, j.upper);
+      }
       try {
         if (!o->qpos.empty()) q = parseQpos(o->qpos, model);
         model.checkConfiguration(q);
