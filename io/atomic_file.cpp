@@ -30,6 +30,11 @@ mode_t processUmask() {
 
 AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
   if (path_.empty()) throw OutputError("output path: expected a file name, got an empty one");
+  // "dir/", "dir/." or "..": a folder's name, not a file's (before any parent folder is made for it)
+  const std::string last = fs::path(path_).filename().string();
+  if (last.empty() || last == "." || last == "..")
+    throw OutputError(path_ + ": names a folder; expected a file name (such as " +
+                      (fs::path(path_) / "out.png").lexically_normal().string() + ")");
   std::error_code ec;
   // where the bytes go: the process's own standard output or error, by whatever name, through that descriptor;
   // a character device or a FIFO straight into (not renamed over: /dev/null stays a device); a regular file,

@@ -105,8 +105,17 @@ class XmlScanner {
   // encode (1..U+10FFFF, no surrogates)
   void reference() {
     const int line = line_;
-    step();                             // '&'
-    if (eof() || cur() != '#') return;  // named entities TinyXML does not know stay literal text
+    step();  // '&'
+    if (eof() || cur() != '#') {
+      // "&name;": XML's named entities (ones TinyXML does not know stay literal text); a bare '&' is no entity,
+      // and TinyXML would drop it: "a & b" would read as "a  b"
+      size_t j = i_;
+      if (j < t_.size() && isNameStart(static_cast<unsigned char>(t_[j])))
+        while (++j < t_.size() && isNameChar(static_cast<unsigned char>(t_[j]))) {
+        }
+      if (j > i_ && j < t_.size() && t_[j] == ';') return;
+      fail(line, "'&' that starts no entity (write &amp; for an '&', or &lt; &gt; &quot; &apos;)");
+    }
     step();
     const bool hex = !eof() && cur() == 'x';
     if (hex) step();
@@ -156,6 +165,11 @@ class XmlScanner {
     } else if (startsWith("<![CDATA[")) {
       skip(9);
       skipPast("]]>", line, "unterminated CDATA section");
+    } else if ((startsWith("<?xml ") || startsWith("<?xml?") || startsWith("<?xml\t") || startsWith("<?xml\n") ||
+                startsWith("<?xml\r")) &&
+               i_ != 0 && !(i_ == 3 && t_.compare(0, 3, "\xEF\xBB\xBF") == 0)) {
+      // TinyXML reads a second declaration as a processing instruction: two files pasted into one would load
+      fail(line, "an XML declaration (<?xml ...?>) may only open the file");
     } else if (startsWith("<!") || startsWith("<?")) {
       // TinyXML ends declarations, processing instructions and <!DOCTYPE ...> at the first '>', so a DOCTYPE
       // internal subset holding markup would let it parse that markup as elements the scan never saw

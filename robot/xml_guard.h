@@ -19,7 +19,8 @@ std::string readRobotFile(const std::string& path, std::size_t max_bytes);
 /// @throws ModelError "SOURCE:LINE: XML elements nested deeper than N levels" when an element sits more than
 /// `max_depth` levels deep (the root element is level 1), and "SOURCE:LINE: XML error: ..." for a NUL byte,
 /// a truncated or malformed UTF-8 sequence, an unterminated comment, CDATA section, declaration or tag,
-/// a malformed tag or character reference, or an element with more than 1000 attributes.
+/// a malformed tag or character reference, an '&' that starts no entity, an XML declaration after the file's
+/// start, or an element with more than 1000 attributes.
 void checkXmlNesting(const std::string& text, const std::string& source, int max_depth);
 
 }  // namespace robot

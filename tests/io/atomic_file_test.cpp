@@ -109,3 +109,12 @@ TEST_CASE("a folder lock is exclusive while held and free once released", "[io][
   }
   CHECK_NOTHROW(io::FolderLock(folder));
 }
+
+TEST_CASE("an output path that names a folder is refused before anything is made", "[io][atomic]") {
+  io_test::ScratchDir dir("atomic_folder_name");
+  for (const std::string name : {"nodir/", "nodir/.", "nodir/.."}) {
+    const std::string path = (dir.path() / name).string();
+    CHECK_THROWS_WITH(io::writeFileAtomically(path, "x"), Catch::Contains(path + ": names a folder"));
+  }
+  CHECK(std::filesystem::is_empty(dir.path()));  // no folder made for it
+}

@@ -153,3 +153,19 @@ TEST_CASE("robot file reader refuses a file larger than the size limit", "[robot
                       "s: text is " + size + " bytes, larger than the limit of 10 bytes");
   REQUIRE(robot::loadUrdfFile(path).links().size() == 1);
 }
+
+TEST_CASE("xml guard refuses an '&' that starts no entity, which TinyXML would drop", "[robot][xml]") {
+  CHECK_THROWS_WITH(scan("<robot name=\"r & co\">\n<link name=\"a\"/>\n</robot>\n"),
+                    Contains("t.xml:1:") && Contains("'&' that starts no entity"));
+  CHECK_THROWS_WITH(scan("<robot name=\"r\">\n<link name=\"a\"/>\nfish & chips\n</robot>\n"), Contains("t.xml:3:"));
+  CHECK_NOTHROW(scan("<robot name=\"r &amp; co &lt;1&gt; &quot;q&quot; &apos;a&apos; &#38; &#x26;\"><link name=\"a\"/></robot>"));
+  CHECK_NOTHROW(scan("<robot name=\"r\"><!-- fish & chips --><link name=\"a\"/><![CDATA[ & ]]></robot>"));
+}
+
+TEST_CASE("xml guard refuses an XML declaration anywhere but at the start of the file", "[robot][xml]") {
+  CHECK_NOTHROW(scan("<?xml version=\"1.0\"?>\n" + kOneLink));
+  CHECK_NOTHROW(scan("\xEF\xBB\xBF<?xml version=\"1.0\"?>\n" + kOneLink));
+  CHECK_THROWS_WITH(scan("<?xml version=\"1.0\"?>\n<?xml version=\"1.0\"?>\n" + kOneLink),
+                    Contains("t.xml:2:") && Contains("may only open the file"));
+  CHECK_NOTHROW(scan("<?xml-stylesheet href=\"a\"?>\n" + kOneLink));  // another processing instruction
+}
