@@ -31,35 +31,42 @@ SourceMark toMark(const YAML::Mark& m) {
 }
 
 // counts the nodes of the text without building them, so an oversized scene is refused before yaml-cpp spends
-// hundreds of bytes per node on it; also refuses a second document
+// hundreds of bytes per node on it; also refuses a second document and tags other than YAML's own (yaml-cpp would
+// ignore them, so `!weird {urdf: x}` would read as if the tag were not there)
 class NodeCounter : public YAML::EventHandler {
  public:
-  struct TooLarge {
+  struct Refused {
     SourceMark at;
     std::string message;
   };
   void OnDocumentStart(const YAML::Mark& mark) override {
     if (++documents_ > 1)
-      throw TooLarge{toMark(mark), "a scene file holds one YAML document; a second one starts here"};
+      throw Refused{toMark(mark), "a scene file holds one YAML document; a second one starts here"};
   }
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { add(mark); }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { add(mark); }
-  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override { add(mark); }
-  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
-    add(mark);
+  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t, const std::string&) override {
+    add(mark, tag);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    add(mark, tag);
   }
   void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
-    add(mark);
+  void OnMapStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    add(mark, tag);
   }
   void OnMapEnd() override {}
   int documents() const { return documents_; }
 
  private:
-  void add(const YAML::Mark& mark) {
+  void add(const YAML::Mark& mark, const std::string& tag = "") {
+    // "?" and "!": no tag written (plain and quoted values); "tag:yaml.org,2002:...": YAML's own (!!str, ...)
+    if (!tag.empty() && tag != "?" && tag != "!" && tag.rfind("tag:yaml.org,2002:", 0) != 0)
+      throw Refused{toMark(mark), "unknown YAML tag '" + tag + "': scene files hold plain YAML values, without tags"};
     if (++nodes_ > kMaxSceneNodes)
-      throw TooLarge{toMark(mark), "the scene holds more than " + std::to_string(kMaxSceneNodes) + " YAML nodes"};
+      throw Refused{toMark(mark), "the scene holds more than " + std::to_string(kMaxSceneNodes) + " YAML nodes"};
   }
   long nodes_ = 0;
   int documents_ = 0;
@@ -75,7 +82,7 @@ YAML::Node parseDocument(const std::string& yaml, const std::string& source) {
     }
     if (counter.documents() == 0) return YAML::Node();
     return YAML::Load(yaml);
-  } catch (const NodeCounter::TooLarge& e) {
+  } catch (const NodeCounter::Refused& e) {
     throw SceneError(source, e.at, e.message);
   } catch (const YAML::DeepRecursion& e) {
     throw SceneError(source, toMark(e.mark),

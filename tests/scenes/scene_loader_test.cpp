@@ -462,6 +462,15 @@ TEST_CASE("scene loader refuses an empty scene, a scene that is not a mapping an
         "scene.yaml:5:1: a scene file holds one YAML document; a second one starts here");
 }
 
+TEST_CASE("scene loader refuses YAML tags of its own and takes YAML's standard ones", "[scenes][loader]") {
+  CHECK(loadError("robot: !weird {urdf: toy_arm}\ncases: [{name: a, set: [0, 0, 0]}]\n") ==
+        "scene.yaml:1:8: unknown YAML tag '!weird': scene files hold plain YAML values, without tags");
+  CHECK(loadError(withRobot("cases:\n  - {name: !x a, set: [0, 0, 0]}\n")).find("unknown YAML tag '!x'") !=
+        std::string::npos);
+  CHECK(loadError(withRobot("cases:\n  - {name: !!str a, set: [0, 0, 0]}\n")) == "loaded");
+  CHECK(loadError(withRobot("cases:\n  - {name: 'a', set: [0, 0, 0]}\n")) == "loaded");
+}
+
 TEST_CASE("scene loader refuses snapshot times outside the case and adds a default camera when snapshots need one",
           "[scenes][loader]") {
   const std::string head = withRobot("cases:\n  - {name: a, set: [0, 0, 0], duration: 2, snapshots: ");
