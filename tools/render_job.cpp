@@ -9,6 +9,7 @@
 #include "render/figures/label_preview.h"
 #include "image/png.h"
 #include "render/process_heap.h"
+#include "render/render_error.h"
 #include "render/renderer.h"
 #include "tools/render_job.h"
 
@@ -49,6 +50,17 @@ std::vector<std::string> renderJob(const RenderJob& job) {
     framing.fov_y_deg = job.fov_y_deg;
     render::Aabb box = renderer.bounds(X_WL);
     if (box.empty()) box.extend(Eigen::Vector3d::Zero());
+    // a link placed absurdly far (a URDF origin at 1e308 m) is the robot's problem, not the camera's
+    constexpr double kFarthest = 1e12;  // m, as far as a scene camera may stand
+    if (!(box.min.cwiseAbs().maxCoeff() <= kFarthest) || !(box.max.cwiseAbs().maxCoeff() <= kFarthest)) {
+      std::size_t far = 0;
+      for (std::size_t i = 1; i < X_WL.size(); ++i)
+        if (!(X_WL[i].p.cwiseAbs().maxCoeff() <= X_WL[far].p.cwiseAbs().maxCoeff())) far = i;
+      throw render::RenderError("link '" + model.links()[far].name + "' is at " +
+                                robot::formatNumber(X_WL[far].p.stableNorm()) +
+                                " m from the origin, beyond the 1e+12 m a camera can frame: the robot's file places it "
+                                "there");
+    }
     def = render::frameBox(box, framing);
     if (job.look_at) def.position = *job.look_at + (def.position - def.look_at), def.look_at = *job.look_at;
     if (job.position) def.position = *job.position;

@@ -223,3 +223,17 @@ TEST_CASE("render --base auto lifts a legged robot onto the ground so that its f
   CHECK(bad.exit_code == 2);
   CHECK_THAT(bad.err, Contains("--base: expected X,Y,Z or X,Y,Z,ROLL,PITCH,YAW or auto, got 2 values"));
 }
+
+TEST_CASE("render names the link a robot file places beyond any camera, instead of a camera error", "[render][cli]") {
+  TempDir dir;
+  const std::string urdf = dir.write(
+      "far.urdf", "<robot name=\"far\"><link name=\"a\"><visual><geometry><box size=\"1 1 1\"/></geometry></visual>"
+                  "</link><link name=\"b\"><visual><geometry><box size=\"1 1 1\"/></geometry></visual></link>"
+                  "<joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/>"
+                  "<origin xyz=\"1e308 0 0\"/></joint></robot>");
+  const tools_test::CliResult r = runCli({"render", "--robot", urdf, "--out", dir.path() + "/far.png"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == "robosandbox: error: link 'b' is at 1e+308 m from the origin, beyond the 1e+12 m a camera can "
+                 "frame: the robot's file places it there\n");
+  CHECK_FALSE(std::filesystem::exists(dir.path() + "/far.png"));
+}
