@@ -1,12 +1,15 @@
-// robosandbox dynamics [--robot ...] --qpos ... [--qvel ...] [--qacc ... | --torque ...] [--json]
+// robosandbox dynamics [--robot ...] --qpos ... [--qvel ...] [--qacc ... | --torque ...] [--floating-base
+// [--base-twist V] [--base-acc A]] [--json]
 // The rigid-body dynamics of the model at a fixed base: inverse dynamics (the torques for given accelerations) or
 // forward dynamics (the accelerations under given torques), with the mass matrix, the gravity and Coriolis
-// torques, the energies, the mass and the centre of mass.
+// torques, the energies, the mass and the centre of mass. With --floating-base the root is free: inverse dynamics
+// also gives the wrench on the root, forward dynamics the root's acceleration, with the (6 + dof) mass matrix.
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "robot/dynamics.h"
+#include "robot/floating_dynamics.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 #include "tools/number_text.h"
@@ -38,8 +41,8 @@ std::vector<std::vector<double>> rows(const Eigen::MatrixXd& M) {
 CommandAction addDynamicsCommand(CLI::App& app) {
   struct Options {
     RobotSpec robot;
-    std::string qpos, qvel, qacc, torque;
-    bool json = false;
+    std::string qpos, qvel, qacc, torque, base_twist, base_acc;
+    bool json = false, floating = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -51,6 +54,15 @@ CommandAction addDynamicsCommand(CLI::App& app) {
   CLI::Option* torque =
       cmd->add_option("--torque", o->torque, "Joint torques or forces (N m or N): gives the accelerations");
   qacc->excludes(torque);
+  cmd->add_flag("--floating-base", o->floating,
+                "A free-floating root: the wrench on it (inverse) or its acceleration (forward) besides the joints'");
+  CLI::Option* twist = cmd->add_option("--base-twist", o->base_twist,
+                                       "With --floating-base: the root's twist VX,VY,VZ,WX,WY,WZ in its frame (m/s, "
+                                       "rad/s; default 0)");
+  CLI::Option* base_acc = cmd->add_option(
+      "--base-acc", o->base_acc,
+      "With --floating-base and --qacc: the root's spatial acceleration in its frame (m/s^2, rad/s^2; default 0)");
+  base_acc->excludes(torque);
   cmd->add_flag("--json", o->json, "Print JSON");
   return [o] {
     const robot::Model model = loadRobot(o->robot);
@@ -77,6 +89,78 @@ CommandAction addDynamicsCommand(CLI::App& app) {
     const Eigen::Vector3d com = robot::centreOfMass(model, data, q);
     if (!(qdd.allFinite() && tau.allFinite() && M.allFinite() && std::isfinite(kinetic) && std::isfinite(potential)))
       throw UsageError("dynamics: the result overflows for these values (it is not finite)");
+    if (!o->floating && (!o->base_twist.empty() || !o->base_acc.empty()))
+      throw UsageError(std::string(o->base_twist.empty() ? "--base-acc" : "--base-twist") +
+                       ": only with --floating-base");
+    if (o->floating) {
+      const auto six = [](const std::string& text, const char* what) {
+        if (text.empty()) return robot::Vector6d::Zero().eval();
+        const Eigen::VectorXd v = parseValueList(text, what);
+        if (v.size() != 6) throw UsageError(std::string(what) + ": expected 6 values [v; w], got " + std::to_string(v.size()));
+        return robot::Vector6d(v);
+      };
+      const robot::Vector6d V_R = six(o->base_twist, "--base-twist");
+      robot::Vector6d A_R = six(o->base_acc, "--base-acc");
+      robot::Vector6d wrench = robot::Vector6d::Zero();
+      const Eigen::MatrixXd Mf = robot::floatingMassMatrix(model, data, q);
+      if (forward) {
+        const Eigen::VectorXd nu_dot = robot::floatingForwardDynamics(model, data, q, V_R, qd, tau);
+        A_R = nu_dot.head<6>();
+        qdd = nu_dot.tail(model.dof());
+      } else {
+        const Eigen::VectorXd tf = robot::floatingInverseDynamics(model, data, q, V_R, qd, A_R, qdd);
+        wrench = tf.head<6>();
+        tau = tf.tail(model.dof());
+      }
+      const double kinetic_f = robot::floatingKineticEnergy(model, data, q, V_R, qd);
+      if (!(qdd.allFinite() && tau.allFinite() && A_R.allFinite() && wrench.allFinite() && std::isfinite(kinetic_f)))
+        throw UsageError("dynamics: the result overflows for these values (it is not finite)");
+      if (o->json) {
+        nlohmann::ordered_json j;
+        j["robot"] = model.name();
+        j["joints"] = movableJointNames(model);
+        j["qpos"] = values(q);
+        j["qvel"] = values(qd);
+        j["qacc"] = values(qdd);
+        j["tau"] = values(tau);
+        j["floating_base"] = true;
+        j["base_twist"] = values(V_R);
+        j["base_acc"] = values(A_R);
+        j["base_wrench"] = values(wrench);
+        j["mass_matrix"] = rows(M);
+        j["floating_mass_matrix"] = rows(Mf);
+        j["gravity"] = values(g);
+        j["coriolis"] = values(c);
+        j["kinetic_energy"] = kinetic_f;
+        j["potential_energy"] = potential;
+        j["mass"] = model.totalMass();
+        j["com"] = values(com);
+        j["outside_limits"] = notes;
+        std::cout << j.dump(2) << "\n";
+        return 0;
+      }
+      std::cout << (forward ? "Forward" : "Inverse") << " dynamics of " << model.name()
+                << " with a free-floating root at the origin, qpos " << robot::formatQpos(q) << ", qvel "
+                << robot::formatQpos(qd) << ", root twist [v; w] " << formatVector(V_R)
+                << " (root frame), gravity (0, 0, -9.81) m/s^2.\n";
+      if (forward)
+        std::cout << "  torques                 tau = " << formatVector(tau) << " (N m or N)\n"
+                  << "  root acceleration       A_R = " << formatVector(A_R) << " (m/s^2, rad/s^2, root frame)\n"
+                  << "  accelerations           qacc = " << formatVector(qdd) << " (rad/s^2 or m/s^2)\n";
+      else
+        std::cout << "  root acceleration       A_R = " << formatVector(A_R) << " (m/s^2, rad/s^2, root frame)\n"
+                  << "  accelerations           qacc = " << formatVector(qdd) << " (rad/s^2 or m/s^2)\n"
+                  << "  wrench on the root      [f; n] = " << formatVector(wrench)
+                  << " (N, N m, root frame: 0 for a motion the free robot makes by itself)\n"
+                  << "  torques                 tau = " << formatVector(tau) << " (N m or N)\n";
+      std::cout << "  mass matrix of the free robot (root twist first, then q):\n"
+                << formatMatrix(Mf, "    ") << "  kinetic energy " << robot::formatNumber(kinetic_f)
+                << " J, potential energy " << robot::formatNumber(potential) << " J\n"
+                << "  mass " << robot::formatNumber(model.totalMass()) << " kg, centre of mass " << formatVector(com)
+                << " m in the world frame\n";
+      for (const std::string& n : notes) std::cout << "note: " << n << "; evaluated there all the same\n";
+      return 0;
+    }
     if (o->json) {
       nlohmann::ordered_json j;
       j["robot"] = model.name();

@@ -121,3 +121,35 @@ TEST_CASE("sim --drive computed_torque drives the 7-DoF arm to its target withou
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Contains("--drive: torque not in {motors,computed_torque}"));
 }
+
+TEST_CASE("dynamics --floating-base: a free robot falls at g, holding it takes its weight, and the round trip holds",
+          "[tools][dynamics]") {
+  const std::string q = "0.3,-0.2,0.4,-1.0,0.2,0.5,0.1";
+  // no torques, no twist: the whole robot falls freely, the joints stay
+  const auto fall = runJson({"dynamics", "--robot", kArm, "--qpos", q, "--floating-base", "--torque", "0,0,0,0,0,0,0",
+                             "--json"});
+  CHECK(fall["floating_base"] == true);
+  CHECK((vec(fall["base_acc"]) - (Eigen::VectorXd(6) << 0, 0, -9.81, 0, 0, 0).finished()).norm() < 1e-9);
+  CHECK(vec(fall["qacc"]).norm() < 1e-9);
+  // held still: the wrench on the root carries the weight, the mass matrix is (6 + dof) square
+  const auto held = runJson({"dynamics", "--robot", kArm, "--qpos", q, "--floating-base", "--json"});
+  CHECK(std::abs(held["base_wrench"][2].get<double>() - held["mass"].get<double>() * 9.81) < 1e-9);
+  CHECK(held["floating_mass_matrix"].size() == 13);
+  // forward then inverse with a twist gives back the torques, with no wrench on the free root
+  const std::vector<std::string> common = {"dynamics", "--robot", kArm, "--qpos", q, "--qvel", "0.5,-0.3,0.2,0,0.1,0,0.4",
+                                           "--floating-base", "--base-twist", "0.1,0,-0.2,0.3,-0.1,0.2", "--json"};
+  std::vector<std::string> fwd = common;
+  fwd.insert(fwd.end(), {"--torque", "1,-2,0.5,0.3,0,0.1,-0.2"});
+  const auto f = runJson(fwd);
+  std::string qacc, acc;
+  for (const auto& v : f["qacc"]) qacc += (qacc.empty() ? "" : ",") + nlohmann::json(v.get<double>()).dump();
+  for (const auto& v : f["base_acc"]) acc += (acc.empty() ? "" : ",") + nlohmann::json(v.get<double>()).dump();
+  std::vector<std::string> inv = common;
+  inv.insert(inv.end(), {"--qacc", qacc, "--base-acc", acc});
+  const auto i = runJson(inv);
+  CHECK((vec(i["tau"]) - vec(f["tau"])).norm() < 1e-8);
+  CHECK(vec(i["base_wrench"]).norm() < 1e-8);
+  const auto r = runCli({"dynamics", "--robot", kArm, "--qpos", q, "--base-twist", "0,0,0,0,0,1"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == "robosandbox: error: --base-twist: only with --floating-base\n");
+}
