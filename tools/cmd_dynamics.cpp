@@ -36,6 +36,14 @@ std::vector<std::vector<double>> rows(const Eigen::MatrixXd& M) {
   return out;
 }
 
+// six values [v; w] of a root twist or acceleration, zero when not given
+robot::Vector6d sixValues(const std::string& text, const char* what) {
+  if (text.empty()) return robot::Vector6d::Zero();
+  const Eigen::VectorXd v = parseValueList(text, what);
+  if (v.size() != 6) throw UsageError(std::string(what) + ": expected 6 values [v; w], got " + std::to_string(v.size()));
+  return robot::Vector6d(v);
+}
+
 }  // namespace
 
 CommandAction addDynamicsCommand(CLI::App& app) {
@@ -69,98 +77,49 @@ CommandAction addDynamicsCommand(CLI::App& app) {
     const Eigen::VectorXd q = parseQpos(o->qpos, model);
     const std::vector<std::string> notes = checkJointValues(model, q);
     const Eigen::VectorXd qd = perJoint(model, o->qvel, "--qvel", "joint velocities");
+    if (!o->floating && (!o->base_twist.empty() || !o->base_acc.empty()))
+      throw UsageError(std::string(o->base_twist.empty() ? "--base-acc" : "--base-twist") +
+                       ": only with --floating-base");
+    const robot::Vector6d V_R = sixValues(o->base_twist, "--base-twist");
+    robot::Vector6d A_R = sixValues(o->base_acc, "--base-acc"), wrench = robot::Vector6d::Zero();
     robot::DynamicsData data(model);
     const Eigen::MatrixXd M = robot::massMatrix(model, data, q);
     const Eigen::VectorXd g = robot::gravityTorques(model, data, q);
     const Eigen::VectorXd c = robot::coriolisTorques(model, data, q, qd);
     const bool forward = !o->torque.empty();
     Eigen::VectorXd qdd, tau;
+    Eigen::MatrixXd M_free;  // the free robot's, with --floating-base
     if (forward) {
       tau = perJoint(model, o->torque, "--torque", "joint torques");
       if (model.dof() > 0 && Eigen::LLT<Eigen::MatrixXd>(M).info() != Eigen::Success)
         throw UsageError("dynamics: the mass matrix of " + model.name() +
                          " is singular (a joint moves no mass): --torque has no unique answer");
-      qdd = robot::forwardDynamics(model, data, q, qd, tau);
     } else {
       qdd = perJoint(model, o->qacc, "--qacc", "joint accelerations");
-      tau = robot::inverseDynamics(model, data, q, qd, qdd);
     }
-    const double kinetic = robot::kineticEnergy(model, data, q, qd), potential = robot::potentialEnergy(model, data, q);
-    const Eigen::Vector3d com = robot::centreOfMass(model, data, q);
-    if (!(qdd.allFinite() && tau.allFinite() && M.allFinite() && std::isfinite(kinetic) && std::isfinite(potential)))
-      throw UsageError("dynamics: the result overflows for these values (it is not finite)");
-    if (!o->floating && (!o->base_twist.empty() || !o->base_acc.empty()))
-      throw UsageError(std::string(o->base_twist.empty() ? "--base-acc" : "--base-twist") +
-                       ": only with --floating-base");
     if (o->floating) {
-      const auto six = [](const std::string& text, const char* what) {
-        if (text.empty()) return robot::Vector6d::Zero().eval();
-        const Eigen::VectorXd v = parseValueList(text, what);
-        if (v.size() != 6) throw UsageError(std::string(what) + ": expected 6 values [v; w], got " + std::to_string(v.size()));
-        return robot::Vector6d(v);
-      };
-      const robot::Vector6d V_R = six(o->base_twist, "--base-twist");
-      robot::Vector6d A_R = six(o->base_acc, "--base-acc");
-      robot::Vector6d wrench = robot::Vector6d::Zero();
-      const Eigen::MatrixXd Mf = robot::floatingMassMatrix(model, data, q);
+      M_free = robot::floatingMassMatrix(model, data, q);
       if (forward) {
         const Eigen::VectorXd nu_dot = robot::floatingForwardDynamics(model, data, q, V_R, qd, tau);
         A_R = nu_dot.head<6>();
         qdd = nu_dot.tail(model.dof());
       } else {
-        const Eigen::VectorXd tf = robot::floatingInverseDynamics(model, data, q, V_R, qd, A_R, qdd);
-        wrench = tf.head<6>();
-        tau = tf.tail(model.dof());
+        const Eigen::VectorXd tau_free = robot::floatingInverseDynamics(model, data, q, V_R, qd, A_R, qdd);
+        wrench = tau_free.head<6>();
+        tau = tau_free.tail(model.dof());
       }
-      const double kinetic_f = robot::floatingKineticEnergy(model, data, q, V_R, qd);
-      if (!(qdd.allFinite() && tau.allFinite() && A_R.allFinite() && wrench.allFinite() && std::isfinite(kinetic_f)))
-        throw UsageError("dynamics: the result overflows for these values (it is not finite)");
-      if (o->json) {
-        nlohmann::ordered_json j;
-        j["robot"] = model.name();
-        j["joints"] = movableJointNames(model);
-        j["qpos"] = values(q);
-        j["qvel"] = values(qd);
-        j["qacc"] = values(qdd);
-        j["tau"] = values(tau);
-        j["floating_base"] = true;
-        j["base_twist"] = values(V_R);
-        j["base_acc"] = values(A_R);
-        j["base_wrench"] = values(wrench);
-        j["mass_matrix"] = rows(M);
-        j["floating_mass_matrix"] = rows(Mf);
-        j["gravity"] = values(g);
-        j["coriolis"] = values(c);
-        j["kinetic_energy"] = kinetic_f;
-        j["potential_energy"] = potential;
-        j["mass"] = model.totalMass();
-        j["com"] = values(com);
-        j["outside_limits"] = notes;
-        std::cout << j.dump(2) << "\n";
-        return 0;
-      }
-      std::cout << (forward ? "Forward" : "Inverse") << " dynamics of " << model.name()
-                << " with a free-floating root at the origin, qpos " << robot::formatQpos(q) << ", qvel "
-                << robot::formatQpos(qd) << ", root twist [v; w] " << formatVector(V_R)
-                << " (root frame), gravity (0, 0, -9.81) m/s^2.\n";
-      if (forward)
-        std::cout << "  torques                 tau = " << formatVector(tau) << " (N m or N)\n"
-                  << "  root acceleration       A_R = " << formatVector(A_R) << " (m/s^2, rad/s^2, root frame)\n"
-                  << "  accelerations           qacc = " << formatVector(qdd) << " (rad/s^2 or m/s^2)\n";
-      else
-        std::cout << "  root acceleration       A_R = " << formatVector(A_R) << " (m/s^2, rad/s^2, root frame)\n"
-                  << "  accelerations           qacc = " << formatVector(qdd) << " (rad/s^2 or m/s^2)\n"
-                  << "  wrench on the root      [f; n] = " << formatVector(wrench)
-                  << " (N, N m, root frame: 0 for a motion the free robot makes by itself)\n"
-                  << "  torques                 tau = " << formatVector(tau) << " (N m or N)\n";
-      std::cout << "  mass matrix of the free robot (root twist first, then q):\n"
-                << formatMatrix(Mf, "    ") << "  kinetic energy " << robot::formatNumber(kinetic_f)
-                << " J, potential energy " << robot::formatNumber(potential) << " J\n"
-                << "  mass " << robot::formatNumber(model.totalMass()) << " kg, centre of mass " << formatVector(com)
-                << " m in the world frame\n";
-      for (const std::string& n : notes) std::cout << "note: " << n << "; evaluated there all the same\n";
-      return 0;
+    } else if (forward) {
+      qdd = robot::forwardDynamics(model, data, q, qd, tau);
+    } else {
+      tau = robot::inverseDynamics(model, data, q, qd, qdd);
     }
+    const double kinetic = o->floating ? robot::floatingKineticEnergy(model, data, q, V_R, qd)
+                                       : robot::kineticEnergy(model, data, q, qd);
+    const double potential = robot::potentialEnergy(model, data, q);
+    const Eigen::Vector3d com = robot::centreOfMass(model, data, q);
+    if (!(qdd.allFinite() && tau.allFinite() && M.allFinite() && A_R.allFinite() && wrench.allFinite() &&
+          std::isfinite(kinetic) && std::isfinite(potential)))
+      throw UsageError("dynamics: the result overflows for these values (it is not finite)");
     if (o->json) {
       nlohmann::ordered_json j;
       j["robot"] = model.name();
@@ -169,7 +128,14 @@ CommandAction addDynamicsCommand(CLI::App& app) {
       j["qvel"] = values(qd);
       j["qacc"] = values(qdd);
       j["tau"] = values(tau);
+      if (o->floating) {
+        j["floating_base"] = true;
+        j["base_twist"] = values(V_R);
+        j["base_acc"] = values(A_R);
+        j["base_wrench"] = values(wrench);
+      }
       j["mass_matrix"] = rows(M);
+      if (o->floating) j["floating_mass_matrix"] = rows(M_free);
       j["gravity"] = values(g);
       j["coriolis"] = values(c);
       j["kinetic_energy"] = kinetic;
@@ -180,20 +146,33 @@ CommandAction addDynamicsCommand(CLI::App& app) {
       std::cout << j.dump(2) << "\n";
       return 0;
     }
-    std::cout << (forward ? "Forward" : "Inverse") << " dynamics of " << model.name() << " at a fixed base, qpos "
-              << robot::formatQpos(q) << ", qvel " << robot::formatQpos(qd) << ", gravity (0, 0, -9.81) m/s^2.\n";
+    std::cout << (forward ? "Forward" : "Inverse") << " dynamics of " << model.name()
+              << (o->floating ? " with a free-floating root at the origin" : " at a fixed base") << ", qpos "
+              << robot::formatQpos(q) << ", qvel " << robot::formatQpos(qd);
+    if (o->floating) std::cout << ", root twist [v; w] " << formatVector(V_R) << " (root frame)";
+    std::cout << ", gravity (0, 0, -9.81) m/s^2.\n";
+    const std::string root_acc = "  root acceleration       A_R = " + formatVector(A_R) + " (m/s^2, rad/s^2, root frame)\n";
     if (forward)
       std::cout << "  torques                 tau = " << formatVector(tau) << " (N m or N)\n"
-                << "  accelerations           qacc = M^-1 (tau - C qvel - g) = " << formatVector(qdd)
-                << " (rad/s^2 or m/s^2)\n";
+                << (o->floating ? root_acc : "") << "  accelerations           qacc = "
+                << (o->floating ? "" : "M^-1 (tau - C qvel - g) = ") << formatVector(qdd) << " (rad/s^2 or m/s^2)\n";
     else
-      std::cout << "  accelerations           qacc = " << formatVector(qdd) << " (rad/s^2 or m/s^2)\n"
-                << "  torques                 tau = M qacc + C qvel + g = " << formatVector(tau) << " (N m or N)\n";
-    std::cout << "  gravity torques         g = " << formatVector(g) << " (what holds qpos still)\n"
-              << "  Coriolis, centrifugal   C qvel = " << formatVector(c) << "\n"
-              << "  mass matrix M:\n"
-              << formatMatrix(M, "    ") << "  kinetic energy " << robot::formatNumber(kinetic)
-              << " J, potential energy " << robot::formatNumber(potential) << " J\n"
+      std::cout << (o->floating ? root_acc : "") << "  accelerations           qacc = " << formatVector(qdd)
+                << " (rad/s^2 or m/s^2)\n"
+                << (o->floating ? "  wrench on the root      [f; n] = " + formatVector(wrench) +
+                                      " (N, N m, root frame: 0 for a motion the free robot makes by itself)\n"
+                                : std::string())
+                << "  torques                 tau = " << (o->floating ? "" : "M qacc + C qvel + g = ")
+                << formatVector(tau) << " (N m or N)\n";
+    if (o->floating)
+      std::cout << "  mass matrix of the free robot (root twist first, then q):\n" << formatMatrix(M_free, "    ");
+    else
+      std::cout << "  gravity torques         g = " << formatVector(g) << " (what holds qpos still)\n"
+                << "  Coriolis, centrifugal   C qvel = " << formatVector(c) << "\n"
+                << "  mass matrix M:\n"
+                << formatMatrix(M, "    ");
+    std::cout << "  kinetic energy " << robot::formatNumber(kinetic) << " J, potential energy "
+              << robot::formatNumber(potential) << " J\n"
               << "  mass " << robot::formatNumber(model.totalMass()) << " kg, centre of mass " << formatVector(com)
               << " m in the world frame\n";
     for (const std::string& n : notes) std::cout << "note: " << n << "; evaluated there all the same\n";
