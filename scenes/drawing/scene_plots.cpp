@@ -116,6 +116,7 @@ std::vector<std::string> writeScenePlots(const scenes::SceneDef& scene, const st
                                                               std::char_traits<char>::length(scenes::kJointLogCsvHeader);
   for (const scenes::CaseDef& c : scene.cases) {
     const scenes::CaseTrack poses = scenes::readCaseTrack(folder + "/poses.csv", c.name);
+    if (poses.times.size() < 2) continue;  // only the final state logged (log_every: 0): nothing over time to draw
     const std::string deviation = c.name + "_deviation.png";
     plot::writeStackedPng({drawChart(deviationSeries(poses), c.name + ": largest deviation from the analytic model",
                                      "deviation (m, rad)", true, 520)},

@@ -33,7 +33,7 @@ std::vector<PlotSeries> jointSeries(const scenes::JointTrack& track, int quantit
 
 /// Draws the plots of every case of `scene` from the logs in `folder` (poses.csv; joints.csv when the scene writes
 /// it) and writes them there atomically: CASE_deviation.png, and CASE_joints.png when joints are logged (a robot
-/// without movable joints has none). Returns the
+/// without movable joints has none), for every case logged at two steps or more (log_every > 0). Returns the
 /// file names written. @throws plot::PlotError or scenes::PoseLogError naming the file.
 std::vector<std::string> writeScenePlots(const scenes::SceneDef& scene, const std::string& folder);
 
