@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <map>
 
 #include "robot/rotation.h"
 #include "scenes/pose_log.h"
@@ -121,91 +122,125 @@ std::vector<std::string> loggedCases(const std::string& csv_path) {
   return cases;
 }
 
+namespace {
+
+// the tracks of a log's cases, read in one pass (only `only`'s when given), in the order they first appear; `cases`
+// receives every case the log holds
+template <class Track, class AddRow>
+std::vector<std::pair<std::string, Track>> readTracks(const std::string& path, const char* header,
+                                                      const std::string* only, std::vector<std::string>& cases,
+                                                      AddRow add_row) {
+  std::vector<std::pair<std::string, Track>> tracks;
+  std::vector<std::size_t> at;  // per track: the next name expected in its current step
+  std::map<std::string, std::size_t> index;
+  readRows(
+      path,
+      [&](const std::vector<std::string>& f, const std::string& where) {
+        const auto [it, fresh] = index.emplace(f[1], tracks.size());
+        if (fresh) cases.push_back(f[1]);
+        if (only && f[1] != *only) return true;
+        if (fresh) tracks.emplace_back(f[1], Track{}), at.push_back(0);
+        add_row(tracks[it->second].second, at[it->second], f, where);
+        return true;
+      },
+      header);
+  return tracks;
+}
+
+// one row of poses.csv into its case's track
+void addPoseRow(CaseTrack& track, std::size_t& at, const std::vector<std::string>& f, const std::string& where) {
+  const long step = std::strtol(f[2].c_str(), nullptr, 10);
+  if (track.steps.empty() || step != track.steps.back()) {
+    if (!track.steps.empty() && at != track.names.size())
+      throw PoseLogError(where + ": step " + std::to_string(track.steps.back()) + " logs " + std::to_string(at) +
+                         " poses where the first step logged " + std::to_string(track.names.size()));
+    if (!track.steps.empty() && step < track.steps.back())
+      throw PoseLogError(where + ": step " + std::to_string(step) + " comes after step " +
+                         std::to_string(track.steps.back()));
+    track.steps.push_back(step);
+    track.times.push_back(number(f[3], where));
+    track.poses.emplace_back();
+    track.poses.back().reserve(track.names.size());
+    track.max_position_error.push_back(0.0);
+    track.max_rotation_error.push_back(0.0);
+    at = 0;
+  }
+  if (track.steps.size() == 1) {
+    track.names.push_back(f[4]);
+  } else if (at >= track.names.size() || track.names[at] != f[4]) {
+    throw PoseLogError(where + ": step " + std::to_string(step) + " logs '" + f[4] + "' where the first step logged " +
+                       (at < track.names.size() ? "'" + track.names[at] + "'" : "nothing more"));
+  }
+  const Eigen::Quaterniond q(number(f[8], where), number(f[9], where), number(f[10], where), number(f[11], where));
+  if (!(q.norm() > 0.5)) throw PoseLogError(where + ": the quaternion of '" + f[4] + "' is not a rotation");
+  track.poses.back().push_back(robot::Pose::fromQuaternion(
+      q.normalized(), Eigen::Vector3d(number(f[5], where), number(f[6], where), number(f[7], where))));
+  const double dp = optionalNumber(f[19], where), dr = optionalNumber(f[20], where);
+  if (dp > track.max_position_error.back()) track.max_position_error.back() = dp;
+  if (dr > track.max_rotation_error.back()) track.max_rotation_error.back() = dr;
+  ++at;
+}
+
+// one row of joints.csv into its case's track
+void addJointRow(JointTrack& track, std::size_t& at, const std::vector<std::string>& f, const std::string& where) {
+  const long step = std::strtol(f[2].c_str(), nullptr, 10);
+  if (track.steps.empty() || step != track.steps.back()) {
+    if (!track.steps.empty() && (at != track.joints.size() || step < track.steps.back()))
+      throw PoseLogError(where + ": step " + std::to_string(step) + " does not follow step " +
+                         std::to_string(track.steps.back()) + " with every joint of the first step");
+    track.steps.push_back(step);
+    track.times.push_back(number(f[3], where));
+    for (auto* v : {&track.position, &track.velocity, &track.target, &track.effort}) v->emplace_back();
+    at = 0;
+  }
+  if (track.steps.size() == 1)
+    track.joints.push_back(f[4]);
+  else if (at >= track.joints.size() || track.joints[at] != f[4])
+    throw PoseLogError(where + ": step " + std::to_string(step) + " logs joint '" + f[4] +
+                       "' out of the first step's order");
+  track.position.back().push_back(number(f[5], where));
+  track.velocity.back().push_back(number(f[6], where));
+  track.target.back().push_back(optionalNumber(f[7], where));
+  track.effort.back().push_back(optionalNumber(f[8], where));
+  ++at;
+}
+
+// every case's poses, each case's last step checked complete
+std::vector<std::pair<std::string, CaseTrack>> poseTracks(const std::string& path, const std::string* only,
+                                                          std::vector<std::string>& cases) {
+  auto tracks = readTracks<CaseTrack>(path, kPoseLogCsvHeader, only, cases, addPoseRow);
+  for (const auto& [name, track] : tracks)
+    if (track.poses.back().size() != track.names.size())
+      throw PoseLogError(path + ": the last step of case '" + name + "' logs " +
+                         std::to_string(track.poses.back().size()) + " poses where the first logged " +
+                         std::to_string(track.names.size()));
+  return tracks;
+}
+
+}  // namespace
+
 CaseTrack readCaseTrack(const std::string& csv_path, const std::string& case_name) {
-  CaseTrack track;
   std::vector<std::string> cases;
-  std::size_t at = 0;  // the next name expected in the current step
-  readRows(csv_path, [&](const std::vector<std::string>& f, const std::string& where) {
-    if (f[1] != case_name) {
-      if (std::find(cases.begin(), cases.end(), f[1]) == cases.end()) cases.push_back(f[1]);
-      return true;
-    }
-    const long step = std::strtol(f[2].c_str(), nullptr, 10);
-    if (track.steps.empty() || step != track.steps.back()) {
-      if (!track.steps.empty() && at != track.names.size())
-        throw PoseLogError(where + ": step " + std::to_string(track.steps.back()) + " logs " + std::to_string(at) +
-                           " poses where the first step logged " + std::to_string(track.names.size()));
-      if (!track.steps.empty() && step < track.steps.back())
-        throw PoseLogError(where + ": step " + std::to_string(step) + " comes after step " +
-                           std::to_string(track.steps.back()));
-      track.steps.push_back(step);
-      track.times.push_back(number(f[3], where));
-      track.poses.emplace_back();
-      track.poses.back().reserve(track.names.size());
-      track.max_position_error.push_back(0.0);
-      track.max_rotation_error.push_back(0.0);
-      at = 0;
-    }
-    if (track.steps.size() == 1) {
-      track.names.push_back(f[4]);
-    } else if (at >= track.names.size() || track.names[at] != f[4]) {
-      throw PoseLogError(where + ": step " + std::to_string(step) + " logs '" + f[4] + "' where the first step logged " +
-                         (at < track.names.size() ? "'" + track.names[at] + "'" : "nothing more"));
-    }
-    const Eigen::Quaterniond q(number(f[8], where), number(f[9], where), number(f[10], where), number(f[11], where));
-    if (!(q.norm() > 0.5))
-      throw PoseLogError(where + ": the quaternion of '" + f[4] + "' is not a rotation");
-    track.poses.back().push_back(robot::Pose::fromQuaternion(
-        q.normalized(), Eigen::Vector3d(number(f[5], where), number(f[6], where), number(f[7], where))));
-    const double dp = optionalNumber(f[19], where), dr = optionalNumber(f[20], where);
-    if (dp > track.max_position_error.back()) track.max_position_error.back() = dp;
-    if (dr > track.max_rotation_error.back()) track.max_rotation_error.back() = dr;
-    ++at;
-    return true;
-  });
-  if (!track.steps.empty() && at != track.names.size())
-    throw PoseLogError(csv_path + ": the last step of case '" + case_name + "' logs " + std::to_string(at) +
-                       " poses where the first logged " + std::to_string(track.names.size()));
-  if (track.steps.empty()) throwNoCase(csv_path, case_name, cases);
-  return track;
+  auto tracks = poseTracks(csv_path, &case_name, cases);
+  if (tracks.empty()) throwNoCase(csv_path, case_name, cases);
+  return std::move(tracks.front().second);
+}
+
+std::vector<std::pair<std::string, CaseTrack>> readCaseTracks(const std::string& csv_path) {
+  std::vector<std::string> cases;
+  return poseTracks(csv_path, nullptr, cases);
 }
 
 JointTrack readJointTrack(const std::string& csv_path, const std::string& case_name) {
-  JointTrack track;
   std::vector<std::string> cases;
-  std::size_t at = 0;
-  readRows(
-      csv_path,
-      [&](const std::vector<std::string>& f, const std::string& where) {
-        if (f[1] != case_name) {
-          if (std::find(cases.begin(), cases.end(), f[1]) == cases.end()) cases.push_back(f[1]);
-          return true;
-        }
-        const long step = std::strtol(f[2].c_str(), nullptr, 10);
-        if (track.steps.empty() || step != track.steps.back()) {
-          if (!track.steps.empty() && (at != track.joints.size() || step < track.steps.back()))
-            throw PoseLogError(where + ": step " + std::to_string(step) + " does not follow step " +
-                               std::to_string(track.steps.back()) + " with every joint of the first step");
-          track.steps.push_back(step);
-          track.times.push_back(number(f[3], where));
-          for (auto* v : {&track.position, &track.velocity, &track.target, &track.effort}) v->emplace_back();
-          at = 0;
-        }
-        if (track.steps.size() == 1)
-          track.joints.push_back(f[4]);
-        else if (at >= track.joints.size() || track.joints[at] != f[4])
-          throw PoseLogError(where + ": step " + std::to_string(step) + " logs joint '" + f[4] +
-                             "' out of the first step's order");
-        track.position.back().push_back(number(f[5], where));
-        track.velocity.back().push_back(number(f[6], where));
-        track.target.back().push_back(optionalNumber(f[7], where));
-        track.effort.back().push_back(optionalNumber(f[8], where));
-        ++at;
-        return true;
-      },
-      kJointLogCsvHeader);
-  if (track.steps.empty()) throwNoCase(csv_path, case_name, cases);
-  return track;
+  auto tracks = readTracks<JointTrack>(csv_path, kJointLogCsvHeader, &case_name, cases, addJointRow);
+  if (tracks.empty()) throwNoCase(csv_path, case_name, cases);
+  return std::move(tracks.front().second);
+}
+
+std::vector<std::pair<std::string, JointTrack>> readJointTracks(const std::string& csv_path) {
+  std::vector<std::string> cases;
+  return readTracks<JointTrack>(csv_path, kJointLogCsvHeader, nullptr, cases, addJointRow);
 }
 
 }  // namespace scenes

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "robot/pose.h"
@@ -47,6 +48,8 @@ struct JointTrack {
 
 /// Reads case `case_name` of a joints.csv. @throws PoseLogError as readCaseTrack.
 JointTrack readJointTrack(const std::string& csv_path, const std::string& case_name);
+/// Every case of a joints.csv, in one pass, in the order they first appear. @throws PoseLogError as readCaseTrack.
+std::vector<std::pair<std::string, JointTrack>> readJointTracks(const std::string& csv_path);
 
 /// The cases of a poses.csv, in the order they first appear. @throws PoseLogError naming the file and line.
 std::vector<std::string> loggedCases(const std::string& csv_path);
@@ -55,5 +58,7 @@ std::vector<std::string> loggedCases(const std::string& csv_path);
 /// and line for a missing file, a wrong header, a malformed row, a step logged with other names than the first,
 /// or a case it does not hold (listing those it holds).
 CaseTrack readCaseTrack(const std::string& csv_path, const std::string& case_name);
+/// Every case of a poses.csv, in one pass, in the order they first appear. @throws PoseLogError as readCaseTrack.
+std::vector<std::pair<std::string, CaseTrack>> readCaseTracks(const std::string& csv_path);
 
 }  // namespace scenes

@@ -130,15 +130,10 @@ class CaseRun {
     if (c_.mode == CaseMode::Passive) dynamics.emplace(model_, config);
 
     const double dt = config.timestep;
-    // the video's frames: frame k at the step nearest k / fps s
+    // the video's frames, frame k at frame_steps[k] (made once, before the step loop)
     const bool video = control_.video && c_.video;
-    long frame = 0;
-    const auto frameStep = [&](long k) {
-      return k / double(c_.video->fps) <= c_.steps * dt + 0.5 * dt
-                 ? std::min<long>(c_.steps, std::lround(k / double(c_.video->fps) / dt))
-                 : -1;
-    };
-    long next_frame_step = video ? frameStep(0) : -1;
+    const std::vector<long> frame_steps = video ? videoFrameSteps(c_, dt) : std::vector<long>{};
+    std::size_t frame = 0;
     for (long step = 0;; ++step) {
       if (c_.mode == CaseMode::Trajectory) {
         Eigen::Ref<Eigen::VectorXd> qddot(state_.qddot_ref);
@@ -152,8 +147,8 @@ class CaseRun {
       }
       if (control_.snapshot && (snapshotDue(c_, step, dt) || (last && c_.snapshot_at_end)))
         control_.snapshot(c_, step, world.readLinkPoses(), world.readBodyPoses());
-      for (; next_frame_step == step; next_frame_step = frameStep(++frame)) {
-        control_.video(c_, frame, world.readLinkPoses(), world.readBodyPoses());
+      for (; frame < frame_steps.size() && frame_steps[frame] == step; ++frame) {
+        control_.video(c_, static_cast<long>(frame), world.readLinkPoses(), world.readBodyPoses());
         if (control_.frames_done) control_.frames_done->fetch_add(1, std::memory_order_relaxed);
       }
       if (c_.mode == CaseMode::Drive && out.settle_time < 0 && settled(world, out.target))

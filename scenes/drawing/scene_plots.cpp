@@ -2,11 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <limits>
 
 #include "plot/chart.h"
-#include "scenes/pose_log.h"
 
 namespace drawing {
 namespace {
@@ -109,25 +107,29 @@ std::vector<PlotSeries> jointSeries(const scenes::JointTrack& track, int quantit
 }
 
 std::vector<std::string> writeScenePlots(const scenes::SceneDef& scene, const std::string& folder) {
+  // each log read once for all cases; a robot without movable joints logs none, and its cases get no joint plot
+  const auto poses = scenes::readCaseTracks(folder + "/poses.csv");
+  const auto joints = scene.output.joint_states ? scenes::readJointTracks(folder + "/joints.csv")
+                                                : std::vector<std::pair<std::string, scenes::JointTrack>>{};
+  const auto find = [](const auto& tracks, const std::string& name) {
+    const auto it = std::find_if(tracks.begin(), tracks.end(), [&](const auto& t) { return t.first == name; });
+    return it == tracks.end() ? nullptr : &it->second;
+  };
   std::vector<std::string> written;
-  // a robot without movable joints logs none: its joints.csv is the header alone
-  std::error_code ec;
-  const bool joints_logged = scene.output.joint_states && std::filesystem::file_size(folder + "/joints.csv", ec) >
-                                                              std::char_traits<char>::length(scenes::kJointLogCsvHeader);
   for (const scenes::CaseDef& c : scene.cases) {
-    const scenes::CaseTrack poses = scenes::readCaseTrack(folder + "/poses.csv", c.name);
-    if (poses.times.size() < 2) continue;  // only the final state logged (log_every: 0): nothing over time to draw
+    const scenes::CaseTrack* track = find(poses, c.name);
+    if (!track || track->times.size() < 2) continue;  // only the final state logged (log_every: 0): nothing to draw
     const std::string deviation = c.name + "_deviation.png";
-    plot::writeStackedPng({drawChart(deviationSeries(poses), c.name + ": largest deviation from the analytic model",
+    plot::writeStackedPng({drawChart(deviationSeries(*track), c.name + ": largest deviation from the analytic model",
                                      "deviation (m, rad)", true, 520)},
                           folder + "/" + deviation);
     written.push_back(deviation);
-    if (!joints_logged) continue;
-    const scenes::JointTrack joints = scenes::readJointTrack(folder + "/joints.csv", c.name);
+    const scenes::JointTrack* joint = find(joints, c.name);
+    if (!joint) continue;
     std::vector<image::RgbImage> charts = {
-        drawChart(jointSeries(joints, 0), c.name + ": joint positions (targets dashed)", "position (rad, m)", false, 420),
-        drawChart(jointSeries(joints, 1), c.name + ": joint velocities", "velocity (rad/s, m/s)", false, 420)};
-    const std::vector<PlotSeries> efforts = jointSeries(joints, 2);
+        drawChart(jointSeries(*joint, 0), c.name + ": joint positions (targets dashed)", "position (rad, m)", false, 420),
+        drawChart(jointSeries(*joint, 1), c.name + ": joint velocities", "velocity (rad/s, m/s)", false, 420)};
+    const std::vector<PlotSeries> efforts = jointSeries(*joint, 2);
     if (!efforts.empty())
       charts.push_back(drawChart(efforts, c.name + ": joint efforts (motor and feed-forward)", "effort (N m, N)", false, 420));
     const std::string name = c.name + "_joints.png";
