@@ -112,3 +112,20 @@ if(TARGET robosandbox_python)
   endif()
 endif()
 robosandbox_layering("the Python module includes nothing from tools" python "\"tools/")
+
+# tests/tools/test_*.py: the command line driven as whole processes (kill -9 mid-batch, a Slurm array), one CTest
+# test per file (pytest); a file named *slurm* carries the label `slurm`
+if(ROBOSANDBOX_PYTHON)
+  file(GLOB process_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_*.py)
+  foreach(t ${process_tests})
+    get_filename_component(stem ${t} NAME_WE)
+    add_test(NAME "tools: ${stem}" COMMAND ${ROBOSANDBOX_PYTHON} -m pytest -q -p no:cacheprovider ${t}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties("tools: ${stem}" PROPERTIES TIMEOUT 900 ENVIRONMENT
+      "ROBOSANDBOX_CLI=$<TARGET_FILE:robosandbox>;ROBOSANDBOX_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+    if(stem MATCHES "slurm")
+      set_tests_properties("tools: ${stem}" PROPERTIES LABELS slurm)
+    endif()
+  endforeach()
+endif()
+
