@@ -27,6 +27,21 @@ if(NOT DEFINED ROBOSANDBOX_BUILD_BENCH)
 endif()
 message(STATUS "robosandbox: tests ${ROBOSANDBOX_BUILD_TESTS}, benchmarks ${ROBOSANDBOX_BUILD_BENCH}")
 option(ROBOSANDBOX_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+# a sanitizer build (docs/sanitizers.md): -DROBOSANDBOX_SANITIZE=address,undefined instruments every target and
+# links the sanitizers' runtimes; with clang, -DROBOSANDBOX_FUZZ=ON also instruments the code for libFuzzer's
+# coverage and builds the fuzz targets of tools/fuzz
+set(ROBOSANDBOX_SANITIZE "" CACHE STRING "sanitizers to build with (-fsanitize=...), e.g. address,undefined")
+option(ROBOSANDBOX_FUZZ "Build the libFuzzer targets in tools/fuzz (clang)" OFF)
+if(ROBOSANDBOX_SANITIZE)
+  add_compile_options(-fsanitize=${ROBOSANDBOX_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${ROBOSANDBOX_SANITIZE})
+endif()
+if(ROBOSANDBOX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ROBOSANDBOX_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # math functions never report through errno here, which lets the compiler pair sin and cos into one sincos call
 add_compile_options(-fno-math-errno)
@@ -55,7 +70,10 @@ add_subdirectory(plot)  # charts (cairo): the workspace plots and the scenes' pl
 add_subdirectory(render)
 add_subdirectory(scenes)
 add_subdirectory(tools)
-add_subdirectory(python)  # the Python package, where pybind11 is installed
+option(ROBOSANDBOX_BUILD_PYTHON "Build the Python package where pybind11 and Python's headers are installed" ON)
+if(ROBOSANDBOX_BUILD_PYTHON)
+  add_subdirectory(python)  # the Python package, where pybind11 is installed
+endif()
 
 if(ROBOSANDBOX_BUILD_TESTS)
   enable_testing()

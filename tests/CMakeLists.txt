@@ -129,3 +129,13 @@ if(ROBOSANDBOX_PYTHON)
   endforeach()
 endif()
 
+
+# the fuzz targets (tools/fuzz) run once on each seed of their corpus and on every input that once failed
+set(fuzz_seeds_urdf ${PROJECT_SOURCE_DIR}/assets/*.urdf ${PROJECT_SOURCE_DIR}/tools/fuzz/corpus/urdf/*)
+set(fuzz_seeds_scene ${PROJECT_SOURCE_DIR}/scenes/*.yaml)
+set(fuzz_seeds_value ${PROJECT_SOURCE_DIR}/tools/fuzz/corpus/value/*)
+foreach(target urdf scene value)
+  file(GLOB inputs CONFIGURE_DEPENDS ${fuzz_seeds_${target}} ${PROJECT_SOURCE_DIR}/tools/fuzz/regressions/${target}/*)
+  add_test(NAME "fuzz: the ${target} target passes its seeds and every input that once failed"
+    COMMAND fuzz_${target} ${inputs})
+endforeach()

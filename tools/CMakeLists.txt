@@ -67,3 +67,6 @@ install(DIRECTORY ${robosandbox_viewer}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ro
 if(ROBOSANDBOX_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+if(ROBOSANDBOX_BUILD_TESTS OR ROBOSANDBOX_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -4,6 +4,11 @@
 // every heap allocation is counted.
 // AddressSanitizer replaces malloc itself: a counter in its place would break it, so the sanitizer build leaves
 // these tests out (the normal build runs them)
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)  // clang's spelling; GCC defines __SANITIZE_ADDRESS__
+#define __SANITIZE_ADDRESS__ 1
+#endif
+#endif
 #if !defined(__SANITIZE_ADDRESS__)
 #include <malloc.h>
 
