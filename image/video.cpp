@@ -1,6 +1,7 @@
 #include "image/video.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -75,6 +76,13 @@ VideoWriter::VideoWriter(std::string path, const VideoDef& def) : path_(std::mov
   name.push_back('\0');
   const int fd = ::mkstemp(name.data());
   if (fd < 0) fail(std::string("cannot create a temporary file beside it: ") + std::strerror(errno));
+  // mkstemp makes the file 0600: give it a new file's permissions, 0666 less the umask, as every other output
+  static const mode_t umask_now = [] {
+    const mode_t m = ::umask(022);
+    ::umask(m);
+    return m;
+  }();
+  ::fchmod(fd, 0666 & ~umask_now);
   ::close(fd);
   tmp_ = name.data();
 
@@ -102,6 +110,10 @@ VideoWriter::VideoWriter(std::string path, const VideoDef& def) : path_(std::mov
     if (c.format->oformat->flags & AVFMT_GLOBALHEADER) c.context->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
     av_opt_set(c.context->priv_data, "preset", def.preset.c_str(), 0);
     av_opt_set(c.context->priv_data, "crf", std::to_string(def.crf).c_str(), 0);
+    // libx264's macroblock-tree rate control (on in every preset from veryfast up) reads memory it has not
+    // written, so the same frames gave different bytes from run to run; without it the file is a function of the
+    // frames (about 18% larger at the same crf)
+    av_opt_set(c.context->priv_data, "x264-params", "mbtree=0", 0);
     if ((rc = avcodec_open2(c.context, encoder, nullptr)) < 0) fail("cannot open the H.264 encoder: " + averror(rc));
     avcodec_parameters_from_context(c.stream->codecpar, c.context);
     c.stream->time_base = c.context->time_base;
