@@ -176,7 +176,7 @@ void massMoment(const std::vector<RigidInertia>& inertia, const std::vector<Pose
 }  // namespace
 
 std::vector<BodyInertial> bodyInertials(const Model& model) {
-  const DynamicsData data(model);
+  const DynamicsData data(model, false);  // the bodies' inertias only
   std::vector<BodyInertial> out;
   const auto add = [&](int link) {
     const RigidInertia& I = data.inertia_[static_cast<std::size_t>(link)];

@@ -1,13 +1,14 @@
 #include "sim/body_plan.h"
 
 #include <Eigen/Eigenvalues>
+#include <vector>
 
 namespace sim {
 namespace {
 
-// the inertia of `body`'s welded links, about its centre of mass, in frame B; and that centre
-void combineMass(const robot::Model& model, const MultibodyPlan& plan, int body, double& mass,
-                 Eigen::Vector3d& com_B, Eigen::Matrix3d& I_B, int override_link,
+// the inertia of a body's welded links (`body_links`), about its centre of mass, in frame B; and that centre
+void combineMass(const robot::Model& model, const MultibodyPlan& plan, const std::vector<int>& body_links,
+                 double& mass, Eigen::Vector3d& com_B, Eigen::Matrix3d& I_B, int override_link,
                  const robot::Inertial* override_inertial) {
   // the link's inertial, or the override in its place; null for a massless link
   const auto inertialOf = [&](std::size_t li) -> const robot::Inertial* {
@@ -17,17 +18,19 @@ void combineMass(const robot::Model& model, const MultibodyPlan& plan, int body,
   };
   mass = 0.0;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-  for (size_t li = 0; li < plan.links.size(); ++li) {
+  for (const int l : body_links) {
+    const auto li = static_cast<std::size_t>(l);
     const auto& in = inertialOf(li);
-    if (plan.links[li].body != body || !in) continue;
+    if (!in) continue;
     mass += in->mass;
     moment += in->mass * (plan.links[li].X_BL * in->X_LI.p);
   }
   com_B = mass > 0 ? Eigen::Vector3d(moment / mass) : Eigen::Vector3d::Zero();
   I_B.setZero();
-  for (size_t li = 0; li < plan.links.size(); ++li) {
+  for (const int l : body_links) {
+    const auto li = static_cast<std::size_t>(l);
     const auto& in = inertialOf(li);
-    if (plan.links[li].body != body || !in) continue;
+    if (!in) continue;
     // rotate the link's tensor into B, then move it from the link's COM to the body's COM
     const robot::Pose X_BI = plan.links[li].X_BL * in->X_LI;
     const Eigen::Vector3d d = X_BI.p - com_B;
@@ -71,8 +74,11 @@ MultibodyPlan planMultibody(const robot::Model& model, int override_link, const 
   std::vector<Eigen::Vector3d> coms(n_bodies);
   std::vector<Eigen::Matrix3d> inertias(n_bodies);
   std::vector<double> carried(n_bodies, 0.0);
+  std::vector<std::vector<int>> links_of_body(static_cast<std::size_t>(n_bodies));  // grouped once: linear in size
+  for (std::size_t li = 0; li < plan.links.size(); ++li)
+    links_of_body[static_cast<std::size_t>(plan.links[li].body)].push_back(static_cast<int>(li));
   for (int bi = 0; bi < n_bodies; ++bi) {
-    combineMass(model, plan, bi, plan.bodies[bi].mass, coms[bi], inertias[bi], override_link, override_inertial);
+    combineMass(model, plan, links_of_body[static_cast<std::size_t>(bi)], plan.bodies[bi].mass, coms[bi], inertias[bi], override_link, override_inertial);
     carried[bi] = plan.bodies[bi].mass;
   }
   for (int bi = n_bodies - 1; bi > 0; --bi) carried[plan.bodies[bi].parent_body] += carried[bi];
