@@ -43,7 +43,12 @@ target_link_libraries(robosandbox_render_module PRIVATE robosandbox::figures rob
 set_target_properties(robosandbox_render_module PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-target_link_options(robosandbox_render_module PRIVATE -Wl,--no-undefined -Wl,-Bsymbolic -Wl,--exclude-libs,ALL)
+target_link_options(robosandbox_render_module PRIVATE -Wl,-Bsymbolic -Wl,--exclude-libs,ALL)
+# every symbol resolved at link time; not in a sanitizer build, where clang leaves the sanitizers' runtime to the
+# executable that loads the module
+if(NOT ROBOSANDBOX_SANITIZE AND NOT ROBOSANDBOX_FUZZ)
+  target_link_options(robosandbox_render_module PRIVATE -Wl,--no-undefined)
+endif()
 robosandbox_warnings(robosandbox_render_module)
 add_dependencies(robosandbox robosandbox_render_module)
 robosandbox_warnings(robosandbox)

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The sanitizer check (docs/sanitizers.md): builds the project and its tests with clang under AddressSanitizer and
+# UndefinedBehaviorSanitizer, instrumented for libFuzzer, in a folder of its own (RelWithDebInfo); runs every test
+# there with leak detection on; then runs each fuzz target for FUZZ_SECONDS (default 60). Needs the packages of
+# tools/install_deps.sh --tests. Exits non-zero on the first failure.
+#   bash tools/check_sanitizers.sh [BUILD_DIR] [FUZZ_SECONDS]
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD="${1:-$ROOT/build-asan}"
+FUZZ_SECONDS="${2:-60}"
+command -v clang++ >/dev/null || { echo "check_sanitizers.sh: clang++ not found (tools/install_deps.sh --tests)" >&2; exit 2; }
+# the benchmarks and the Python package are left out: the one measures time, the other would need the sanitizers'
+# runtime preloaded into the interpreter
+CC=clang CXX=clang++ cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DROBOSANDBOX_SANITIZE=address,undefined -DROBOSANDBOX_FUZZ=ON \
+  -DROBOSANDBOX_BUILD_BENCH=OFF -DROBOSANDBOX_BUILD_PYTHON=OFF
+cmake --build "$BUILD" -j"$(nproc)"
+# leaks the libraries keep to the end of the process by design are suppressed (tools/lsan.supp); any report of
+# the sanitizers fails the test that made it
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0
+export LSAN_OPTIONS="suppressions=$ROOT/tools/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest --test-dir "$BUILD" --output-on-failure -j"$(nproc)"
+bash "$ROOT/tools/fuzz/run_fuzzers.sh" "$BUILD" "$FUZZ_SECONDS"
