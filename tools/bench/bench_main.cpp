@@ -161,6 +161,12 @@ int main(int argc, char** argv) {
   if (has("BM_LoadRobot50Meshes") && has("BM_Urdfdom50MeshesAssimp"))
     all &= target("robot with 50 mesh files: load + read meshes / urdfdom + assimp alone",
                   m.at("BM_LoadRobot50Meshes") / m.at("BM_Urdfdom50MeshesAssimp"), 1.5, "x");
+  if (has("BM_LoadChain/10000") && has("BM_UrdfdomChain/10000"))
+    std::printf("  %-64s %8.3fx (for comparison: urdfdom is the floor)\n",
+                "10000-link chain: load / urdfdom alone", m.at("BM_LoadChain/10000") / m.at("BM_UrdfdomChain/10000"));
+  if (has("BM_LoadChain/10000") && has("BM_LoadChain/1000"))
+    all &= target("load of a chain, cost per link: 10000 links / 1000 links",
+                  m.at("BM_LoadChain/10000") / (10 * m.at("BM_LoadChain/1000")), 1.2, "x");
   if (has("BM_SceneRunnerPerStep") && has("BM_WorldDriveSteps"))
     all &= target("scene runner per step (logs at 10 Hz) / bare World steps of the same drives",
                   m.at("BM_SceneRunnerPerStep") / m.at("BM_WorldDriveSteps"), 1.1, "x");

@@ -1,5 +1,6 @@
 // Loading a robot with 50 mesh files as check and render do (the URDF loader, then every mesh read once) against
-// the floor of the same work: urdfdom parsing the URDF and assimp reading each mesh file.
+// the floor of the same work: urdfdom parsing the URDF and assimp reading each mesh file. And loading chains of
+// 1000 and 10000 revolute links (the cost per link should not grow with the chain) against urdfdom alone.
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <unistd.h>
@@ -110,5 +111,40 @@ void BM_Urdfdom50MeshesAssimp(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Urdfdom50MeshesAssimp)->Unit(benchmark::kMillisecond);
+
+// A chain of n boxes joined by revolute joints about y, each link with its inertia, as URDF text.
+std::string chainUrdf(int n) {
+  std::ostringstream u;
+  u << "<robot name=\"chain\">\n";
+  for (int k = 0; k <= n; ++k)
+    u << "<link name=\"l" << k << "\"><inertial><mass value=\"0.1\"/><inertia ixx=\"1e-4\" ixy=\"0\" ixz=\"0\" "
+      << "iyy=\"1e-4\" iyz=\"0\" izz=\"1e-4\"/></inertial><visual><geometry><box size=\"0.01 0.01 0.01\"/>"
+      << "</geometry></visual></link>\n";
+  for (int k = 0; k < n; ++k)
+    u << "<joint name=\"j" << k << "\" type=\"revolute\"><parent link=\"l" << k << "\"/><child link=\"l" << k + 1
+      << "\"/><origin xyz=\"0 0 0.01\"/><axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"10\" "
+      << "velocity=\"1\"/></joint>\n";
+  u << "</robot>\n";
+  return u.str();
+}
+
+// the loader as check uses it (urdfdom and the project's scan, checks and model), on a chain of range(0) links
+void BM_LoadChain(benchmark::State& state) {
+  const std::string text = chainUrdf(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    const robot::Model m = robot::loadUrdfString(text, "chain.urdf");
+    benchmark::DoNotOptimize(m.dof());
+  }
+}
+BENCHMARK(BM_LoadChain)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+void BM_UrdfdomChain(benchmark::State& state) {
+  const std::string text = chainUrdf(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
+    benchmark::DoNotOptimize(model.get());
+  }
+}
+BENCHMARK(BM_UrdfdomChain)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
