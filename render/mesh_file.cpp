@@ -130,8 +130,12 @@ std::vector<MeshPart> readMeshParts(const std::string& path, const Eigen::Vector
   importer.SetIOHandler(io);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenNormals |
-                         aiProcess_PreTransformVertices | aiProcess_SortByPType;
+  // STL and OBJ give every corner of every face a vertex of its own: joined, they share them. COLLADA and glTF
+  // files are indexed already, and joining them is most of their reading: the panda's ten visual DAE files,
+  // 402,912 vertices, read in 206 ms with the join and 50 ms without, which leaves 1.2% more vertices.
+  const bool unindexed = ext == "stl" || ext == "obj";
+  const unsigned flags = aiProcess_Triangulate | (unindexed ? unsigned{aiProcess_JoinIdenticalVertices} : 0u) |
+                         aiProcess_GenNormals | aiProcess_PreTransformVertices | aiProcess_SortByPType;
   const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags, ext.c_str());
   if (!scene) {
     // assimp names a file read from memory by a placeholder of its own: say the file's name instead

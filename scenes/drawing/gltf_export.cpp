@@ -154,7 +154,9 @@ class GlbBuilder {
     return static_cast<int>(doc["nodes"].size()) - 1;
   }
 
-  std::string glb() {
+  // the file but for the binary chunk's bytes (`bin`, which follow it): the header, the JSON chunk and the
+  // binary chunk's header, so that the buffer is never copied into a second string
+  std::string glbHead() {
     if (!bin.empty()) {
       while (bin.size() % 4) bin.push_back('\0');
       doc["buffers"] = json::array({{{"byteLength", bin.size()}}});
@@ -175,7 +177,7 @@ class GlbBuilder {
     const std::size_t total = 12 + 8 + text.size() + (bin.empty() ? 0 : 8 + bin.size());
     if (total > std::numeric_limits<std::uint32_t>::max())
       throw render::RenderError("glTF: the file would be " + std::to_string(total) + " bytes, over the 4 GiB of .glb");
-    out.reserve(total);
+    out.reserve(12 + 8 + text.size() + 8);
     u32(kGlbMagic);
     u32(2);
     u32(static_cast<std::uint32_t>(total));
@@ -185,7 +187,6 @@ class GlbBuilder {
     if (!bin.empty()) {
       u32(static_cast<std::uint32_t>(bin.size()));
       u32(kChunkBin);
-      out += bin;
     }
     return out;
   }
@@ -249,9 +250,8 @@ void animate(GlbBuilder& b, json& samplers, json& channels, int input, int node,
   }
 }
 
-}  // namespace
-
-std::string gltfBytes(const GltfJob& job) {
+// fills `b` with the job's glTF
+void buildGltf(const GltfJob& job, GlbBuilder& b) {
   const robot::Model& model = *job.model;
   const std::size_t links = model.links().size();
   if (job.X_WL.size() != links)
@@ -270,7 +270,6 @@ std::string gltfBytes(const GltfJob& job) {
     if (bad(job.link_names, links) || bad(job.body_names, job.bodies.size()) || job.track->times.empty())
       throw render::RenderError("glTF: the track's names do not match the model's links and the bodies");
   }
-  GlbBuilder b;
   // the root: glTF is y up, the robot's world z up; a rotation of -90 degrees about x takes W's z to glTF's y
   // (and W's y to glTF's -z), so every node below keeps its pose in W
   const int root = b.node({{"name", "Z-up world"}, {"rotation", {-std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5)}}});
@@ -322,13 +321,27 @@ std::string gltfBytes(const GltfJob& job) {
       b.doc["animations"] =
           json::array({{{"name", job.animation_name}, {"samplers", samplers}, {"channels", channels}}});
   }
-  return b.glb();
+}
+
+}  // namespace
+
+std::string gltfBytes(const GltfJob& job) {
+  GlbBuilder b;
+  buildGltf(job, b);
+  std::string out = b.glbHead();
+  out += b.bin;
+  return out;
 }
 
 std::size_t writeGltf(const GltfJob& job, const std::string& path) {
-  const std::string bytes = gltfBytes(job);
-  io::writeFileAtomically(path, bytes);
-  return bytes.size();
+  GlbBuilder b;
+  buildGltf(job, b);
+  const std::string head = b.glbHead();
+  io::AtomicFileWriter file(path);  // the head, then the buffer as it is: complete or absent
+  file.append(head);
+  file.append(b.bin);
+  file.commit();
+  return head.size() + b.bin.size();
 }
 
 }  // namespace drawing
