@@ -139,3 +139,14 @@ foreach(target urdf scene value)
   add_test(NAME "fuzz: the ${target} target passes its seeds and every input that once failed"
     COMMAND fuzz_${target} ${inputs})
 endforeach()
+
+# the viewer's frame report in headless Chromium, through the frame-rate benchmark's own driver (the rate itself
+# is the benchmark's: tools/bench/viewer_fps.py)
+find_program(CHROMIUM chromium)
+if(ROBOSANDBOX_PYTHON AND CHROMIUM)
+  foreach(aa on off)
+    add_test(NAME "render: the viewer in headless Chromium reports the timing of 60 frames it plays, multisampling ${aa}"
+      COMMAND ${ROBOSANDBOX_PYTHON} ${PROJECT_SOURCE_DIR}/tools/bench/viewer_fps.py --cli $<TARGET_FILE:robosandbox>
+      --chromium ${CHROMIUM} --frames 60 --target-fps 0 --aa ${aa})
+  endforeach()
+endif()
