@@ -84,7 +84,6 @@ endif()
 # the robots and example scenes in P/share/robosandbox
 include(GNUInstallDirs)
 install(TARGETS robosandbox RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS robosandbox_render_module LIBRARY DESTINATION lib/robosandbox)
 install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/robosandbox/assets)
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/scenes/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/robosandbox/scenes)
 file(GLOB robosandbox_example_scenes ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.yaml)

@@ -122,6 +122,8 @@ struct OutputDef {
   bool images = true;              ///< snapshots, when a renderer is available and the cases ask for them
   bool print_poses = false;        ///< print each case's final poses as Fig. 2 does
   bool plots = true;               ///< CASE_deviation.png and CASE_joints.png per case, when a plotter is available
+  /// the GL snapshots and videos are drawn through: "auto" (the command's --gl), "osmesa" or "egl"
+  std::string gl = "auto";
   std::vector<SourceMark> link_marks;  ///< where each name of `links` was written
 };
 

@@ -201,7 +201,8 @@ void readWorld(const Mapping& top, SceneDef& scene) {
 void readOutput(const Mapping& top, SceneDef& scene) {
   const std::optional<Field> output = top.get("output");
   if (!output || output->isNull()) return;
-  const Mapping m(*output, "output", {"links", "joint_states", "contacts", "analytic", "images", "print_poses", "plots"});
+  const Mapping m(*output, "output",
+                  {"links", "joint_states", "contacts", "analytic", "images", "print_poses", "plots", "gl"});
   OutputDef& o = scene.output;
   if (const auto f = m.get("links")) {
     std::set<std::string> seen;
@@ -218,6 +219,10 @@ void readOutput(const Mapping& top, SceneDef& scene) {
   if (const auto f = m.get("images")) o.images = yaml_fields::readBool(*f);
   if (const auto f = m.get("print_poses")) o.print_poses = yaml_fields::readBool(*f);
   if (const auto f = m.get("plots")) o.plots = yaml_fields::readBool(*f);
+  if (const auto f = m.get("gl")) {
+    o.gl = yaml_fields::readText(*f);
+    if (o.gl != "auto" && o.gl != "osmesa" && o.gl != "egl") f->fail("expected auto, osmesa or egl, got '" + o.gl + "'");
+  }
 }
 
 bool wantsSnapshots(const CaseDef& c) { return !c.snapshot_times.empty() || c.snapshot_every > 0 || c.snapshot_at_end; }

@@ -68,9 +68,10 @@ CommandAction addRenderCommand(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
-      "render", "Render a robot off-screen (OSMesa): RGB, depth and segmentation PNGs plus the camera as JSON");
+      "render", "Render a robot off-screen (OSMesa or EGL): RGB, depth and segmentation PNGs plus the camera as JSON");
   addRobotOptions(cmd, o->robot, "toy_arm or a URDF file (meshes resolved against its folder)");
   cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)");
+  addGlOption(cmd);
   cmd->add_option("--out", o->out, "RGB PNG to write; the camera JSON goes beside it as .json")
       ->capture_default_str()
       ->check(nonEmpty("a file name"));

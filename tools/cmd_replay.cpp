@@ -34,6 +34,7 @@ CommandAction addReplayCommand(CLI::App& app) {
   cmd->add_option("--video", o->video, "The MP4 file to write (H.264)")->required()->check(nonEmpty("a file name"));
   cmd->add_option("--fps", o->fps, "Frames per second of simulated time")->capture_default_str()->transform(wholeNumber(1, 240));
   cmd->add_flag("--no-shadows", o->no_shadows, "Draw without the shadow map");
+  addGlOption(cmd);
   addLoadOptions(cmd, o->robot);
   return [o] {
     const std::string summary_path = o->folder + "/summary.json";

@@ -30,7 +30,7 @@ scenes::SnapshotFn lazySnapshotWriter(const scenes::SceneDef& scene, const robot
   auto made = std::make_shared<std::optional<scenes::SnapshotFn>>();
   return [made, &scene, &model, folder](const scenes::CaseDef& c, long step, const std::vector<robot::Pose>& X_WL,
                                         const std::vector<robot::Pose>& X_WB) {
-    if (!*made) *made = renderModule().snapshot_writer(scene, model, folder);
+    if (!*made) *made = renderModule(parseGlApi(scene.output.gl, "output.gl")).snapshot_writer(scene, model, folder);
     if (**made) (**made)(c, step, X_WL, X_WB);
   };
 }
@@ -40,7 +40,7 @@ scenes::VideoFn lazyVideoWriter(const scenes::SceneDef& scene, const robot::Mode
   auto made = std::make_shared<std::optional<scenes::VideoFn>>();
   return [made, &scene, &model, folder](const scenes::CaseDef& c, long frame, const std::vector<robot::Pose>& X_WL,
                                         const std::vector<robot::Pose>& X_WB) {
-    if (!*made) *made = renderModule().video_writer(scene, model, folder);
+    if (!*made) *made = renderModule(parseGlApi(scene.output.gl, "output.gl")).video_writer(scene, model, folder);
     (**made)(c, frame, X_WL, X_WB);
   };
 }
@@ -125,6 +125,7 @@ CommandAction addRunCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "run", "Run scene files (without any: the built-in job, the toy arm's Fig. 2 simulated and checked)");
   cmd->add_option("scenes", o->scenes, "Scene files (YAML, see scenes/README.md)");
+  addGlOption(cmd);
   cmd->add_option("--out", o->out, "Folder for the outputs, one subfolder per scene")
       ->capture_default_str()
       ->check(nonEmpty("a folder name"));
@@ -163,7 +164,7 @@ CommandAction addRunCommand(CLI::App& app) {
     options.snapshots = lazySnapshotWriter;
     options.videos = lazyVideoWriter;
     options.plots = [](const scenes::SceneDef& scene, const std::string& folder) {
-      return renderModule().scene_plots(scene, folder);
+      return renderModule(parseGlApi(scene.output.gl, "output.gl")).scene_plots(scene, folder);
     };
     options.video_every_case = o->video;
     options.mesh_vertices = moduleMeshReader();

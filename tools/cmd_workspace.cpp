@@ -117,6 +117,7 @@ CommandAction addWorkspaceCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "Write workspace_top.png, workspace_side.png and workspace_3d.png here")
       ->check(nonEmpty("a folder name"));
   cmd->add_flag("--json", o->json, "Print JSON");
+  addGlOption(cmd);
   return [o] {
     const robot::Model model = loadRobot(o->robot);
     robot::WorkspaceDef def;

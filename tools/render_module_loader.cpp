@@ -1,19 +1,23 @@
-// Loads the render module once: from the executable's own folder (the build tree) or from
-// ../lib/robosandbox beside it (an installed tree, `cmake --install`).
+// Loads a drawing module once: from the executable's own folder (the build tree) or from ../lib/robosandbox
+// beside it (an installed tree, `cmake --install`); librobosandbox_render_module.so draws through OSMesa,
+// librobosandbox_render_module_egl.so through EGL.
 #include <dlfcn.h>
 #include <limits.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
+#include <atomic>
 #include <filesystem>
+#include <mutex>
 #include <string>
 
 #include "render/render_error.h"
+#include "tools/cli_values.h"
 #include "tools/render_module_loader.h"
 
 namespace tools {
 namespace {
 
-constexpr const char* kModuleFile = "librobosandbox_render_module.so";
 
 std::string executableFolder() {
   char path[PATH_MAX];
@@ -23,30 +27,89 @@ std::string executableFolder() {
   return std::filesystem::path(path).parent_path().string();
 }
 
-const RenderModule& load() {
+// the module in `file_name`, or null with the reason in `why`
+const RenderModule* load(const char* file_name, std::string& why) {
   const std::filesystem::path folder = executableFolder();
-  std::string file = (folder / kModuleFile).string();
+  std::string file = (folder / file_name).string();
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) {
-    const std::string installed = (folder.parent_path() / "lib" / "robosandbox" / kModuleFile).string();
-    if (!std::filesystem::exists(installed, ec))
-      throw render::RenderError("cannot find the render module: neither " + file + " nor " + installed + " exists");
+    const std::string installed = (folder.parent_path() / "lib" / "robosandbox" / file_name).string();
+    if (!std::filesystem::exists(installed, ec)) {
+      why = "cannot find the render module: neither " + file + " nor " + installed + " exists";
+      return nullptr;
+    }
     file = installed;
   }
   // never closed: the snapshot handlers it makes run its code until the process ends
   void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle) throw render::RenderError("cannot load the render module " + file + ": " + ::dlerror());
+  if (!handle) {
+    why = "cannot load the render module " + file + ": " + ::dlerror();
+    return nullptr;
+  }
   using Entry = const RenderModule* (*)();
   const auto entry = reinterpret_cast<Entry>(::dlsym(handle, "robosandbox_render_module"));
-  if (!entry) throw render::RenderError(file + ": not a render module (no robosandbox_render_module)");
-  return *entry();
+  if (!entry) {
+    why = file + ": not a render module (no robosandbox_render_module)";
+    return nullptr;
+  }
+  return entry();
+}
+
+constexpr const char* kModuleFiles[] = {"librobosandbox_render_module.so", "librobosandbox_render_module_egl.so"};
+std::atomic<GlApi> default_api{GlApi::Auto};
+std::mutex loading;
+const RenderModule* loaded[2] = {nullptr, nullptr};  // OSMesa's, EGL's; under `loading`
+
+// the module of OSMesa (0) or EGL (1); a failed load throws, and the next call tries again
+const RenderModule& moduleOf(int which) {
+  std::lock_guard<std::mutex> lock(loading);
+  if (!loaded[which]) {
+    std::string why;
+    loaded[which] = load(kModuleFiles[which], why);
+    if (!loaded[which]) throw render::RenderError(why);
+  }
+  return *loaded[which];
 }
 
 }  // namespace
 
-const RenderModule& renderModule() {
-  static const RenderModule& module = load();  // a failed load throws, and the next call tries again
-  return module;
+GlApi parseGlApi(const std::string& text, const std::string& what) {
+  if (text == "auto") return GlApi::Auto;
+  if (text == "osmesa") return GlApi::OsMesa;
+  if (text == "egl") return GlApi::Egl;
+  throw UsageError(what + ": expected auto, osmesa or egl, got '" + text + "'");
+}
+
+void setDefaultGlApi(GlApi api) { default_api = api; }
+
+void addGlOption(CLI::App* cmd) {
+  cmd->add_option_function<std::string>(
+         "--gl", [](const std::string& text) { setDefaultGlApi(parseGlApi(text, "--gl")); },
+         "The GL to draw through: osmesa, egl (Mesa's surfaceless platform or an EGL device), or auto (default: "
+         "OSMesa where it is installed, else EGL)")
+      ->type_name("auto|osmesa|egl")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            return text == "auto" || text == "osmesa" || text == "egl"
+                       ? std::string()
+                       : "expected auto, osmesa or egl, got '" + text + "'";
+          },
+          ""));
+}
+
+const RenderModule& renderModule(GlApi api) {
+  if (api == GlApi::Auto) api = default_api;
+  if (api == GlApi::OsMesa) return moduleOf(0);
+  if (api == GlApi::Egl) return moduleOf(1);
+  try {
+    return moduleOf(0);
+  } catch (const render::RenderError& osmesa) {
+    try {
+      return moduleOf(1);
+    } catch (const render::RenderError& egl) {
+      throw render::RenderError(std::string(osmesa.what()) + "; and EGL's: " + egl.what());
+    }
+  }
 }
 
 sim::MeshVertexReader moduleMeshReader() {
