@@ -78,6 +78,11 @@ if(TARGET robosandbox_render_module)
     COMMAND ${CMAKE_COMMAND} -DMODULE=$<TARGET_FILE:robosandbox_render_module>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_module_symbols.cmake)
 endif()
+if(TARGET robosandbox_render_module_egl)
+  add_test(NAME "layering: the built EGL drawing module holds no Bullet or sim symbol"
+    COMMAND ${CMAKE_COMMAND} -DMODULE=$<TARGET_FILE:robosandbox_render_module_egl>
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_module_symbols.cmake)
+endif()
 
 # packaging: the installed tree works from any folder
 add_test(NAME "install: an installed robosandbox runs its default job and an example scene from any folder"

@@ -12,6 +12,7 @@ packages=(
   build-essential cmake pkg-config
   libbullet-dev libeigen3-dev liburdfdom-dev libtinyxml-dev libconsole-bridge-dev
   libosmesa6-dev libpng-dev libdeflate-dev libjpeg-dev libassimp-dev
+  libegl-dev libopengl-dev libegl-mesa0  # the EGL drawing path (--gl egl): EGL, glvnd's libOpenGL, Mesa's EGL
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libcairo2-dev fonts-dejavu-core
   libavcodec-dev libavformat-dev libswscale-dev  # videos (H.264 in MP4)
