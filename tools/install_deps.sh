@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages robosandbox builds and runs with, and npm with three.js (the player `robosandbox
 # view` embeds) in tools/npm; with --tests also those that only the tests and the benchmarks need (Catch2, Google
-# Benchmark, KDL, MuJoCo, Chromium, clang, Slurm, the npm package gltf-validator in tools/npm). Does nothing for packages
+# Benchmark, KDL, MuJoCo, Chromium, clang, Slurm, Blender, the npm package gltf-validator in tools/npm). Does nothing for packages
 # already there.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -30,6 +30,7 @@ case "${1:-}" in
       chromium  # loads the pages of `robosandbox view` headless (tests/render/view_test.cpp)
       clang libclang-rt-14-dev  # the sanitizer build and the libFuzzer targets (tools/fuzz) in .ci/run
       slurm-wlm munge  # a single-node Slurm cluster for the job-array test (tests/tools/test_slurm_array.py)
+      blender  # imports the .glb files with its own glTF importer (tests/tools/test_gltf_blender.py)
     )
     tests=true ;;
   "") ;;
