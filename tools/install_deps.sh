@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages robosandbox builds and runs with, and npm with three.js (the player `robosandbox
 # view` embeds) in tools/npm; with --tests also those that only the tests and the benchmarks need (Catch2, Google
-# Benchmark, KDL, MuJoCo, Chromium, clang, Slurm, Blender, the npm package gltf-validator in tools/npm). Does nothing for packages
-# already there.
+# Benchmark, KDL, MuJoCo, Chromium, clang, Slurm, Blender, the npm package gltf-validator in tools/npm). Does
+# nothing for packages already there.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 GLTF_VALIDATOR=gltf-validator@2.0.0-dev.3.10  # the Khronos glTF validator; npm has only 2.0.0 pre-releases
