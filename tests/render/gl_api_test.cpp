@@ -91,3 +91,26 @@ TEST_CASE("a GL other than auto, osmesa or egl is refused by --gl and by output.
   CHECK_THAT(s.err, Contains("bad.yaml:4:14: gl: expected auto, osmesa or egl, got 'vulkan'"));
   CHECK(!fs::exists(dir.path() + "/out/bad"));
 }
+
+TEST_CASE("with OSMesa's module missing, --gl auto draws through EGL and --gl osmesa names the file not found",
+          "[render][gl]") {
+  if (!haveEglModule()) return;
+  TempDir dir;
+  // the executable beside the EGL module alone, as on a machine whose Mesa has no OSMesa
+  const fs::path cli = fs::path(ROBOSANDBOX_CLI), bin = dir.path() + "/bin";
+  fs::create_directories(bin);
+  fs::copy_file(cli, bin / "robosandbox");
+  fs::copy_file(cli.parent_path() / "librobosandbox_render_module_egl.so", bin / "librobosandbox_render_module_egl.so");
+  const std::string exe = (bin / "robosandbox").string();
+  const auto a = tools_test::runProgram(exe, {"render", "--qpos", "0.3,0.4,0.1", "--out", dir.path() + "/auto.png"});
+  INFO(a.err);
+  REQUIRE(a.exit_code == 0);
+  const auto e = runCli({"render", "--gl", "egl", "--qpos", "0.3,0.4,0.1", "--out", dir.path() + "/egl.png"});
+  REQUIRE(e.exit_code == 0);
+  CHECK(readFile(dir.path() + "/auto.png") == readFile(dir.path() + "/egl.png"));
+  const auto o =
+      tools_test::runProgram(exe, {"render", "--gl", "osmesa", "--qpos", "0,0,0", "--out", dir.path() + "/o.png"});
+  CHECK(o.exit_code == 2);
+  CHECK_THAT(o.err, Contains("cannot find the render module") && Contains("librobosandbox_render_module.so"));
+  CHECK(!fs::exists(dir.path() + "/o.png"));
+}
