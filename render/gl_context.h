@@ -21,8 +21,6 @@ class GlContext {
   /// Makes this context current on the calling thread (cheap when it already is).
   /// @throws RenderError when OSMesa or EGL refuses.
   void makeCurrent();
-  /// The API this build of the renderer makes its contexts with: "osmesa" or "egl".
-  static const char* api();
   /// The GL_RENDERER and GL_VERSION strings, e.g. "llvmpipe (LLVM 15.0.6, 256 bits), 4.5 (Core Profile) Mesa".
   const std::string& description() const { return description_; }
 

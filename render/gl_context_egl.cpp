@@ -49,14 +49,12 @@ GlContext::GlContext() : impl_(std::make_unique<Impl>()) {
         m.ctx = coreContext(m.display);
       }
   }
-  if (m.ctx == EGL_NO_CONTEXT)
-    throw RenderError("EGL: no surfaceless platform or device gives an OpenGL 3.3 core context (error 0x" +
-                      [] {
-                        char b[8];
-                        std::snprintf(b, sizeof b, "%04x", static_cast<unsigned>(eglGetError()));
-                        return std::string(b);
-                      }() +
-                      ")");
+  if (m.ctx == EGL_NO_CONTEXT) {
+    char error[16];
+    std::snprintf(error, sizeof error, "0x%04x", static_cast<unsigned>(eglGetError()));
+    throw RenderError(std::string("EGL: no surfaceless platform or device gives an OpenGL 3.3 core context (error ") +
+                      error + ")");
+  }
   try {
     makeCurrent();
     description_ = describeCurrentContext("EGL");
@@ -80,7 +78,5 @@ void GlContext::makeCurrent() {
   if (!eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, impl_->ctx))
     throw RenderError("EGL: cannot make the context current");
 }
-
-const char* GlContext::api() { return "egl"; }
 
 }  // namespace render

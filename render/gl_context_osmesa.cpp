@@ -43,6 +43,4 @@ void GlContext::makeCurrent() {
     throw RenderError("OSMesa: cannot make the context current");
 }
 
-const char* GlContext::api() { return "osmesa"; }
-
 }  // namespace render

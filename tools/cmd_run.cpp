@@ -23,6 +23,11 @@
 namespace tools {
 namespace {
 
+// The drawing module of a scene's output.gl (auto: the one --gl chose), loaded on first use.
+const RenderModule& sceneModule(const scenes::SceneDef& scene) {
+  return renderModule(parseGlApi(scene.output.gl, "output.gl"));
+}
+
 // A scene's snapshot handler that loads the render module, and has it make the real handler, only when a case
 // first asks for a snapshot: a batch that takes none never loads the renderer.
 scenes::SnapshotFn lazySnapshotWriter(const scenes::SceneDef& scene, const robot::Model& model,
@@ -30,7 +35,7 @@ scenes::SnapshotFn lazySnapshotWriter(const scenes::SceneDef& scene, const robot
   auto made = std::make_shared<std::optional<scenes::SnapshotFn>>();
   return [made, &scene, &model, folder](const scenes::CaseDef& c, long step, const std::vector<robot::Pose>& X_WL,
                                         const std::vector<robot::Pose>& X_WB) {
-    if (!*made) *made = renderModule(parseGlApi(scene.output.gl, "output.gl")).snapshot_writer(scene, model, folder);
+    if (!*made) *made = sceneModule(scene).snapshot_writer(scene, model, folder);
     if (**made) (**made)(c, step, X_WL, X_WB);
   };
 }
@@ -40,7 +45,7 @@ scenes::VideoFn lazyVideoWriter(const scenes::SceneDef& scene, const robot::Mode
   auto made = std::make_shared<std::optional<scenes::VideoFn>>();
   return [made, &scene, &model, folder](const scenes::CaseDef& c, long frame, const std::vector<robot::Pose>& X_WL,
                                         const std::vector<robot::Pose>& X_WB) {
-    if (!*made) *made = renderModule(parseGlApi(scene.output.gl, "output.gl")).video_writer(scene, model, folder);
+    if (!*made) *made = sceneModule(scene).video_writer(scene, model, folder);
     (**made)(c, frame, X_WL, X_WB);
   };
 }
@@ -164,7 +169,7 @@ CommandAction addRunCommand(CLI::App& app) {
     options.snapshots = lazySnapshotWriter;
     options.videos = lazyVideoWriter;
     options.plots = [](const scenes::SceneDef& scene, const std::string& folder) {
-      return renderModule(parseGlApi(scene.output.gl, "output.gl")).scene_plots(scene, folder);
+      return sceneModule(scene).scene_plots(scene, folder);
     };
     options.video_every_case = o->video;
     options.mesh_vertices = moduleMeshReader();

@@ -18,7 +18,6 @@
 namespace tools {
 namespace {
 
-
 std::string executableFolder() {
   char path[PATH_MAX];
   const ssize_t n = ::readlink("/proc/self/exe", path, sizeof path - 1);
@@ -27,32 +26,24 @@ std::string executableFolder() {
   return std::filesystem::path(path).parent_path().string();
 }
 
-// the module in `file_name`, or null with the reason in `why`
-const RenderModule* load(const char* file_name, std::string& why) {
+// the module in `file_name`. @throws render::RenderError naming the file when it cannot be found or loaded
+const RenderModule& load(const char* file_name) {
   const std::filesystem::path folder = executableFolder();
   std::string file = (folder / file_name).string();
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) {
     const std::string installed = (folder.parent_path() / "lib" / "robosandbox" / file_name).string();
-    if (!std::filesystem::exists(installed, ec)) {
-      why = "cannot find the render module: neither " + file + " nor " + installed + " exists";
-      return nullptr;
-    }
+    if (!std::filesystem::exists(installed, ec))
+      throw render::RenderError("cannot find the render module: neither " + file + " nor " + installed + " exists");
     file = installed;
   }
   // never closed: the snapshot handlers it makes run its code until the process ends
   void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle) {
-    why = "cannot load the render module " + file + ": " + ::dlerror();
-    return nullptr;
-  }
+  if (!handle) throw render::RenderError("cannot load the render module " + file + ": " + ::dlerror());
   using Entry = const RenderModule* (*)();
   const auto entry = reinterpret_cast<Entry>(::dlsym(handle, "robosandbox_render_module"));
-  if (!entry) {
-    why = file + ": not a render module (no robosandbox_render_module)";
-    return nullptr;
-  }
-  return entry();
+  if (!entry) throw render::RenderError(file + ": not a render module (no robosandbox_render_module)");
+  return *entry();
 }
 
 constexpr const char* kModuleFiles[] = {"librobosandbox_render_module.so", "librobosandbox_render_module_egl.so"};
@@ -63,21 +54,21 @@ const RenderModule* loaded[2] = {nullptr, nullptr};  // OSMesa's, EGL's; under `
 // the module of OSMesa (0) or EGL (1); a failed load throws, and the next call tries again
 const RenderModule& moduleOf(int which) {
   std::lock_guard<std::mutex> lock(loading);
-  if (!loaded[which]) {
-    std::string why;
-    loaded[which] = load(kModuleFiles[which], why);
-    if (!loaded[which]) throw render::RenderError(why);
-  }
+  if (!loaded[which]) loaded[which] = &load(kModuleFiles[which]);
   return *loaded[which];
+}
+
+// why `text` names no GL, or "" when it names one
+std::string glApiProblem(const std::string& text) {
+  return text == "auto" || text == "osmesa" || text == "egl" ? std::string()
+                                                              : "expected auto, osmesa or egl, got '" + text + "'";
 }
 
 }  // namespace
 
 GlApi parseGlApi(const std::string& text, const std::string& what) {
-  if (text == "auto") return GlApi::Auto;
-  if (text == "osmesa") return GlApi::OsMesa;
-  if (text == "egl") return GlApi::Egl;
-  throw UsageError(what + ": expected auto, osmesa or egl, got '" + text + "'");
+  if (const std::string problem = glApiProblem(text); !problem.empty()) throw UsageError(what + ": " + problem);
+  return text == "osmesa" ? GlApi::OsMesa : text == "egl" ? GlApi::Egl : GlApi::Auto;
 }
 
 void setDefaultGlApi(GlApi api) { default_api = api; }
@@ -88,13 +79,7 @@ void addGlOption(CLI::App* cmd) {
          "The GL to draw through: osmesa, egl (Mesa's surfaceless platform or an EGL device), or auto (default: "
          "OSMesa where it is installed, else EGL)")
       ->type_name("auto|osmesa|egl")
-      ->check(CLI::Validator(
-          [](std::string& text) -> std::string {
-            return text == "auto" || text == "osmesa" || text == "egl"
-                       ? std::string()
-                       : "expected auto, osmesa or egl, got '" + text + "'";
-          },
-          ""));
+      ->check(CLI::Validator([](std::string& text) { return glApiProblem(text); }, ""));
 }
 
 const RenderModule& renderModule(GlApi api) {

@@ -12,7 +12,7 @@ CLI = os.environ.get("ROBOSANDBOX_CLI", "")
 ROOT = os.environ.get("ROBOSANDBOX_SOURCE_DIR", "")
 CHROMIUM = "/usr/bin/chromium"
 sys.path.insert(0, os.path.join(ROOT, "tools", "bench"))
-from viewer_fps import DevTools, place_fds  # noqa: E402
+from viewer_fps import chromium_page  # noqa: E402
 
 SCENE = """name: hovered
 robot: {urdf: toy_arm}
@@ -34,33 +34,12 @@ def page(tmp_path_factory):
                    stdout=subprocess.DEVNULL, cwd=work)
     subprocess.run([CLI, "view", str(work / "out" / "hovered"), "--case", "reach", "-o", str(work / "p.html")],
                    check=True, stdout=subprocess.DEVNULL, cwd=work)
-    to_r, to_w = os.pipe()
-    from_r, from_w = os.pipe()
-    browser = subprocess.Popen(
-        [CHROMIUM, "--headless=new", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
-         "--window-size=800,600", "--remote-debugging-pipe", f"--user-data-dir={work}/profile", "about:blank"],
-        pass_fds=(3, 4), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-        preexec_fn=lambda: place_fds(to_r, from_w))
-    os.close(to_r)
-    os.close(from_w)
-    dt = DevTools(to_w, from_r)
-    try:
-        target = dt.call("Target.createTarget", {"url": f"file://{work}/p.html?t=0.5"})["targetId"]
-        session = dt.call("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
+    with chromium_page(CHROMIUM, f"file://{work}/p.html?t=0.5", 800, 600, str(work / "profile")) as (dt, session):
         deadline = time.monotonic() + 60
         while not evaluate(dt, session, "document.getElementById('poses').textContent"):
             assert time.monotonic() < deadline, "the page did not load in 60 s"
             time.sleep(0.2)
         yield dt, session
-    finally:
-        try:
-            dt.call("Browser.close", timeout=10)
-        except Exception:
-            pass
-        try:
-            browser.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            browser.kill()
 
 
 def evaluate(dt, session, expression):

@@ -10,6 +10,7 @@ the median frame rate is below the target (60 fps: the display rate headless Chr
     python3 tools/bench/viewer_fps.py [--cli build/tools/robosandbox] [--frames 600] [--size 1280x720]
 """
 import argparse
+import contextlib
 import json
 import os
 import subprocess
@@ -61,6 +62,36 @@ def place_fds(read_end, write_end):
     os.dup2(high_w, 4)
 
 
+@contextlib.contextmanager
+def chromium_page(chromium, url, width, height, profile):
+    """Debian's Chromium, headless with software WebGL, at `url` in a window of width x height pixels: yields the
+    DevTools connection and the page's session; closes the browser (kills it if it hangs) on the way out."""
+    to_r, to_w = os.pipe()
+    from_r, from_w = os.pipe()
+    browser = subprocess.Popen(
+        [chromium, "--headless=new", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
+         f"--window-size={width},{height}", "--remote-debugging-pipe", f"--user-data-dir={profile}", "about:blank"],
+        pass_fds=(3, 4), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+        preexec_fn=lambda: place_fds(to_r, from_w))
+    os.close(to_r)
+    os.close(from_w)
+    dt = DevTools(to_w, from_r)
+    try:
+        target = dt.call("Target.createTarget", {"url": url})["targetId"]
+        yield dt, dt.call("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
+    finally:
+        try:
+            dt.call("Browser.close", timeout=10)
+        except (OSError, RuntimeError, TimeoutError):
+            pass
+        try:
+            browser.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            browser.kill()
+        os.close(to_w)
+        os.close(from_r)
+
+
 def percentile(values, p):
     s = sorted(values)
     return s[min(len(s) - 1, int(p / 100 * len(s)))]
@@ -92,20 +123,8 @@ def main():
         subprocess.run([args.cli, "view", os.path.join(out, "play"), "--case", "sweep", "-o", page], check=True,
                        stdout=subprocess.DEVNULL, cwd=work)
 
-        to_chromium_r, to_chromium_w = os.pipe()
-        from_chromium_r, from_chromium_w = os.pipe()
-        browser = subprocess.Popen(
-            [args.chromium, "--headless=new", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
-             f"--window-size={width},{height}", "--remote-debugging-pipe", f"--user-data-dir={work}/profile",
-             "about:blank"],
-            pass_fds=(3, 4), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-            preexec_fn=lambda: place_fds(to_chromium_r, from_chromium_w))
-        os.close(to_chromium_r)
-        os.close(from_chromium_w)
-        try:
-            dt = DevTools(to_chromium_w, from_chromium_r)
-            target = dt.call("Target.createTarget", {"url": f"file://{page}?frames={args.frames}" + ("" if args.aa == "auto" else f"&aa={int(args.aa == 'on')}")})["targetId"]
-            session = dt.call("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
+        url = f"file://{page}?frames={args.frames}" + ("" if args.aa == "auto" else f"&aa={int(args.aa == 'on')}")
+        with chromium_page(args.chromium, url, width, height, os.path.join(work, "profile")) as (dt, session):
             deadline = time.monotonic() + 60 + args.frames / 10
             report = ""
             while not report:
@@ -116,12 +135,6 @@ def main():
                     "expression": "(document.getElementById('frames') || {}).textContent || ''",
                     "returnByValue": True}, session=session)
                 report = result.get("result", {}).get("value", "")
-            dt.call("Browser.close")
-        finally:
-            try:
-                browser.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                browser.kill()
 
     frames = json.loads(report)
     intervals, costs = frames["intervals_ms"], frames["costs_ms"]
