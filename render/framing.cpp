@@ -68,12 +68,13 @@ std::vector<Eigen::Vector3d> workspacePoints(const robot::Model& model, const Re
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   robot::KinematicsData data(model);
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.dof());
+  Eigen::VectorXd q = model.neutralConfiguration();  // a floating joint stays at its origin
   std::vector<Eigen::Vector3d> points;
   for (int s = 0; s <= samples; ++s) {
     if (s > 0)
       for (int j : model.movableJoints()) {
         const robot::Joint& joint = model.joints()[static_cast<size_t>(j)];
+        if (joint.type == robot::JointType::Floating) continue;
         const bool bounded = joint.limited() && joint.upper > joint.lower;
         const double lo = bounded ? joint.lower : (joint.limited() ? joint.lower : -M_PI);
         const double hi = bounded ? joint.upper : (joint.limited() ? joint.lower : M_PI);

@@ -10,6 +10,7 @@
 namespace robot {
 
 DynamicsData::DynamicsData(const Model& model, bool matrices) {
+  model.requireOneValuePerJoint("the dynamics");
   const std::size_t links = model.links().size();
   const auto n = static_cast<Eigen::Index>(model.dof());
   root_ = model.rootLink();

@@ -14,9 +14,9 @@ void checkLink(const Model& model, int link) {
 }
 
 void checkColumns(const Model& model, Eigen::Index cols, const char* what) {
-  if (cols != model.dof())
+  if (cols != model.nv())
     throw ModelError(std::string(what) + " has " + std::to_string(cols) + " columns, expected " +
-                     std::to_string(model.dof()));
+                     std::to_string(model.nv()));
 }
 
 }  // namespace
@@ -28,10 +28,16 @@ JacobianData::JacobianData(const Model& model) : kinematics(model) {
     const std::vector<int> joints = movableChainToLink(model, l);
     bool any_mimic = false;
     for (int ji : joints) any_mimic = any_mimic || model.joints()[ji].mimics();
-    every_.push_back(!any_mimic && static_cast<int>(joints.size()) == model.dof());
+    const int first = static_cast<int>(chain_.size());
     for (int ji : joints) {
       const Joint& j = model.joints()[ji];
-      ChainJoint c{j.child_link, j.q_index, j.q_scale, j.type == JointType::Prismatic, j.axis.normalized(), -1, 1.0};
+      if (j.type == JointType::Floating) {  // three prismatic then three revolute joints along the child's axes
+        for (int k = 0; k < 6; ++k)
+          chain_.push_back(ChainJoint{j.child_link, j.v_index + k, 1.0, k < 3, Eigen::Vector3d::Unit(k % 3), k % 3,
+                                      1.0});
+        continue;
+      }
+      ChainJoint c{j.child_link, j.v_index, j.q_scale, j.type == JointType::Prismatic, j.axis.normalized(), -1, 1.0};
       for (int k = 0; k < 3; ++k)
         if (std::abs(c.axis_C[k]) == 1.0) {
           c.axis_index = k;
@@ -39,6 +45,7 @@ JacobianData::JacobianData(const Model& model) : kinematics(model) {
         }
       chain_.push_back(c);
     }
+    every_.push_back(!any_mimic && static_cast<int>(chain_.size()) - first == model.nv());
   }
   begin_.push_back(static_cast<int>(chain_.size()));
 }
@@ -76,11 +83,11 @@ void linkJacobian(const Model& model, const JacobianData& data, int link, TwistF
       w.noalias() = X_WT.R.transpose() * a_W;
     }
     if (once) {
-      J.col(c->q_index).head<3>() = v;
-      J.col(c->q_index).tail<3>() = w;
+      J.col(c->column).head<3>() = v;
+      J.col(c->column).tail<3>() = w;
     } else {
-      J.col(c->q_index).head<3>() += c->scale * v;
-      J.col(c->q_index).tail<3>() += c->scale * w;
+      J.col(c->column).head<3>() += c->scale * v;
+      J.col(c->column).tail<3>() += c->scale * w;
     }
   }
 }
@@ -96,17 +103,17 @@ void pointJacobian(const Model& model, const JacobianData& data, int link, const
     const Pose& X_WC = X_WL[c->child_link];
     const Eigen::Vector3d a_W = c->axisInWorld(X_WC.R);
     if (c->prismatic)
-      Jv_WP.col(c->q_index) += c->scale * a_W;
+      Jv_WP.col(c->column) += c->scale * a_W;
     else
-      Jv_WP.col(c->q_index) += c->scale * a_W.cross(p_WP - X_WC.p);
+      Jv_WP.col(c->column) += c->scale * a_W.cross(p_WP - X_WC.p);
   }
 }
 
 Eigen::Vector3d pointVelocity(const Model& model, const JacobianData& data, int link, const Eigen::Vector3d& p_LP,
                               const Eigen::Ref<const Eigen::VectorXd>& qdot) {
   checkLink(model, link);
-  if (qdot.size() != model.dof())
-    throw ModelError("expected " + std::to_string(model.dof()) + " joint velocities, got " +
+  if (qdot.size() != model.nv())
+    throw ModelError("expected " + std::to_string(model.nv()) + " joint velocities, got " +
                      std::to_string(qdot.size()));
   const std::vector<Pose>& X_WL = data.kinematics.X_WL;
   const Eigen::Vector3d p_WP = X_WL[link] * p_LP;
@@ -114,7 +121,7 @@ Eigen::Vector3d pointVelocity(const Model& model, const JacobianData& data, int 
   for (const JacobianData::ChainJoint* c = data.chainBegin(link); c != data.chainEnd(link); ++c) {
     const Pose& X_WC = X_WL[c->child_link];
     const Eigen::Vector3d a_W = c->axisInWorld(X_WC.R);
-    const double qd = c->scale * qdot[c->q_index];
+    const double qd = c->scale * qdot[c->column];
     v_WP += c->prismatic ? Eigen::Vector3d(qd * a_W) : Eigen::Vector3d(qd * a_W.cross(p_WP - X_WC.p));
   }
   return v_WP;

@@ -5,6 +5,7 @@
 namespace robot {
 
 JointRanges jointLimitRanges(const Model& model) {
+  model.requireOneValuePerJoint("joint ranges");
   JointRanges r{Eigen::VectorXd(model.dof()), Eigen::VectorXd(model.dof())};
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& j = model.joints()[model.movableJoints()[i]];
@@ -15,6 +16,7 @@ JointRanges jointLimitRanges(const Model& model) {
 }
 
 void checkJointRanges(const Model& model, const JointRanges& ranges) {
+  model.requireOneValuePerJoint("joint ranges");
   if (ranges.lower.size() != model.dof() || ranges.upper.size() != model.dof())
     throw ModelError("expected " + std::to_string(model.dof()) + " joint ranges, got " +
                      std::to_string(ranges.lower.size()));

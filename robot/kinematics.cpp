@@ -2,6 +2,7 @@
 
 #include "robot/sin_cos.h"
 
+#include <Eigen/Geometry>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -56,6 +57,15 @@ KinematicsData::KinematicsData(const Model& model) : X_WL(model.links().size()),
     const bool unrotated = (R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= kExact;
     double axis_sign = 1.0;
     int k = -1, m = -1;
+    if (j.type == JointType::Floating) {
+      s.kind = Kind::Free;
+      s.rotation = static_cast<int>(rotations_.size());
+      rotations_.push_back(Rotation{R, R, Eigen::Matrix3d::Zero()});
+      motions_.push_back(Motion{static_cast<int>(steps_.size()), j.q_index, 1.0, 0.0, MotionKind::Floating, j.X_PJ.p,
+                                Eigen::Vector3d::Zero()});
+      steps_.push_back(s);
+      continue;
+    }
     if (revolute) {
       k = unitIndex(j.axis, axis_sign);
       if (k >= 0) m = unitIndex(R.col(k), s.sigma);
@@ -86,7 +96,8 @@ KinematicsData::KinematicsData(const Model& model) : X_WL(model.links().size()),
     }
     if (j.movable())
       motions_.push_back(Motion{static_cast<int>(steps_.size()), j.q_index, j.q_scale, j.q_offset,
-                                j.type == JointType::Prismatic, j.X_PJ.p, R * j.axis});
+                                j.type == JointType::Prismatic ? MotionKind::Prismatic : MotionKind::Revolute,
+                                j.X_PJ.p, R * j.axis});
     steps_.push_back(s);
   }
 }
@@ -100,8 +111,15 @@ void forwardKinematics(const Model& model, const Eigen::Ref<const Eigen::VectorX
   // the joint values first, so that the chain below is arithmetic only
   for (const KinematicsData::Motion& mo : data.motions_) {
     KinematicsData::Step& s = data.steps_[mo.step];
+    if (mo.kind == KinematicsData::MotionKind::Floating) {
+      KinematicsData::Rotation& r = data.rotations_[s.rotation];
+      const Eigen::Quaterniond quat(q[mo.q_index + 3], q[mo.q_index + 4], q[mo.q_index + 5], q[mo.q_index + 6]);
+      s.t = mo.p_PJ + r.A * q.segment<3>(mo.q_index);
+      r.B.noalias() = r.A * quat.normalized().toRotationMatrix();
+      continue;
+    }
     const double qi = mo.scale * q[mo.q_index] + mo.offset;
-    if (mo.prismatic)
+    if (mo.kind == KinematicsData::MotionKind::Prismatic)
       s.t = mo.p_PJ + qi * mo.axis_P;
     else
       sinCos(qi, s.sin_q, s.cos_q);
@@ -136,6 +154,11 @@ void forwardKinematics(const Model& model, const Eigen::Ref<const Eigen::VectorX
         const KinematicsData::Rotation& r = data.rotations_[s.rotation];
         const Eigen::Matrix3d R_PC = r.A + s.sin_q * r.B + (1.0 - s.cos_q) * r.C;
         setPose(X_WC, p, X_WP.R * R_PC.col(0), X_WP.R * R_PC.col(1), X_WP.R * R_PC.col(2));
+        break;
+      }
+      case Kind::Free: {
+        const Eigen::Matrix3d& B = data.rotations_[s.rotation].B;
+        setPose(X_WC, p, X_WP.R * B.col(0), X_WP.R * B.col(1), X_WP.R * B.col(2));
         break;
       }
     }

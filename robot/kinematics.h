@@ -28,7 +28,8 @@ class KinematicsData {
   // and fixed or prismatic joints whose frame is rotated about a parent axis (entries within 4 eps of 0 or +-1
   // count as exact, as rpy quarter turns give them). Rotated: R_WC = R_WP R_PJ. Revolute, any other revolute
   // joint: R_WC = R_WP (A + sin(q) B + (1 - cos(q)) C) with A = R_PJ, B = R_PJ [axis], C = R_PJ [axis]^2.
-  enum class Kind : unsigned char { Same, Planar, Rotated, Revolute };
+  // Free, a floating joint: R_WC = R_WP B with B = R_PJ R(quaternion), written per call.
+  enum class Kind : unsigned char { Same, Planar, Rotated, Revolute, Free };
   // one entry per joint in traversal order; every step moves the child's origin to p_WP + R_WP t
   struct Step {
     Kind kind = Kind::Same;
@@ -37,20 +38,22 @@ class KinematicsData {
     // R_PC(i,b), R_PC(j,b)); for fixed and prismatic joints cos_q, sin_q stay 1, 0, so g = G
     unsigned char k = 0, a = 0, b = 0, m = 0, i = 0, j = 0;
     int parent = 0, child = 0;
-    int rotation = -1;          // Rotated, Revolute: index into rotations_
+    int rotation = -1;          // Rotated, Revolute, Free: index into rotations_
     double sigma = 1.0;         // Planar: +1 or -1
     double cos_q = 1.0, sin_q = 0.0;  // revolute joints: cos q and sin q, written by forwardKinematics
     Eigen::Vector3d t;          // the child's origin in the parent frame: p_PJ, plus q axis_P for prismatic joints
     Eigen::Vector4d G = Eigen::Vector4d::Zero(), H = Eigen::Vector4d::Zero();  // Planar: see above
   };
-  // the joint values a step reads: a revolute joint's sine and cosine, a prismatic joint's offset
+  // the joint values a step reads: a revolute joint's sine and cosine, a prismatic joint's offset, a floating
+  // joint's translation and quaternion
+  enum class MotionKind : unsigned char { Revolute, Prismatic, Floating };
   struct Motion {
     int step = 0, q_index = 0;
     double scale = 1.0, offset = 0.0;  // the joint value is scale * q[q_index] + offset (a mimic joint's coupling)
-    bool prismatic = false;
+    MotionKind kind = MotionKind::Revolute;
     Eigen::Vector3d p_PJ, axis_P;  // prismatic: the joint origin and the axis in the parent frame
   };
-  struct Rotation {  // the matrices of a Rotated (A = R_PJ only) or Revolute step
+  struct Rotation {  // the matrices of a Rotated (A = R_PJ only), Revolute or Free (A = R_PJ, B) step
     Eigen::Matrix3d A, B, C;
   };
   std::vector<Step> steps_;
@@ -59,7 +62,8 @@ class KinematicsData {
   int root_ = 0;
 };
 
-/// Computes X_WL of every link for configuration q (one value per movable joint, rad or m, in Model order).
+/// Computes X_WL of every link for configuration q (Model order: one value per movable joint, rad or m, seven per
+/// floating joint, whose quaternion is normalised here).
 /// Allocates nothing. @throws ModelError "expected N joint values, got M" if q has the wrong size; limits are
 /// not checked here (see Model::checkConfiguration).
 void forwardKinematics(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q, KinematicsData& data);

@@ -68,6 +68,14 @@ void checkJoint(JointDef& j) {
       !std::isfinite(j.velocity) || !std::isfinite(j.damping))
     throw ModelError(where + ": a non-finite number in its axis, limits or dynamics");
   if (j.type == JointType::Fixed) return;
+  if (j.type == JointType::Floating) {  // no axis and no limits: it moves its child freely
+    j.axis = Eigen::Vector3d::UnitX();
+    j.lower = j.upper = 0.0;
+    if (j.mimic) throw ModelError(where + ": a floating joint cannot mimic another");
+    if (j.effort < 0 || j.velocity < 0 || j.damping < 0)
+      throw ModelError(where + ": effort, velocity and damping must not be negative");
+    return;
+  }
   const double n = j.axis.stableNorm();  // no overflow for components near the largest double
   if (n < 1e-12) throw ModelError(where + ": axis is zero");
   j.axis /= n;
@@ -158,6 +166,7 @@ const char* jointTypeName(JointType type) {
     case JointType::Continuous: return "continuous";
     case JointType::Prismatic: return "prismatic";
     case JointType::Fixed: return "fixed";
+    case JointType::Floating: return "floating";
   }
   return "?";
 }
@@ -204,7 +213,11 @@ Model Model::create(ModelDef def) {
     j.parent_link = parent->second;
     j.child_link = child->second;
     if (j.movable() && !j.mimic) {
-      j.q_index = static_cast<int>(m.movable_.size());
+      j.q_index = m.nq_;
+      j.v_index = m.nv_;
+      m.nq_ += j.nq();
+      m.nv_ += j.nv();
+      m.q_joint_.insert(m.q_joint_.end(), static_cast<std::size_t>(j.nq()), ji);
       m.movable_.push_back(ji);
     } else if (j.mimic) {
       if (!j.movable()) throw ModelError(where + ": a fixed joint cannot mimic another");
@@ -231,9 +244,12 @@ Model Model::create(ModelDef def) {
       scale *= mi.multiplier;
       at = leader->second;
       if (!m.joints_[at].movable()) throw ModelError(where + ": mimics fixed joint " + quoted(mi.joint));
+      if (m.joints_[at].type == JointType::Floating)
+        throw ModelError(where + ": mimics floating joint " + quoted(mi.joint) + ", which has no single value");
     }
     j.leader = at;
     j.q_index = m.joints_[at].q_index;
+    j.v_index = m.joints_[at].v_index;
     j.q_scale = scale;
     j.q_offset = offset;
   }
@@ -241,7 +257,7 @@ Model Model::create(ModelDef def) {
   m.q_lower_.resize(m.dof());
   m.q_upper_.resize(m.dof());
   for (int qi = 0; qi < m.dof(); ++qi) {
-    const Joint& j = m.joints_[m.movable_[qi]];
+    const Joint& j = m.joints_[static_cast<std::size_t>(m.qJoint(qi))];
     m.q_lower_[qi] = j.limited() ? j.lower : -std::numeric_limits<double>::max();
     m.q_upper_[qi] = j.limited() ? j.upper : std::numeric_limits<double>::max();
   }
@@ -310,14 +326,68 @@ void Model::checkConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) const
   if (q.size() != dof())
     throw ModelError("expected " + std::to_string(dof()) + " joint values, got " + std::to_string(q.size()));
   // the common case in one vectorised pass (a NaN fails both comparisons); the loop below finds the culprit
-  if (((q.array() >= q_lower_.array()) && (q.array() <= q_upper_.array())).all()) return;
+  if (((q.array() >= q_lower_.array()) && (q.array() <= q_upper_.array())).all()) {
+    if (hasFloatingJoints()) checkQuaternions(q);
+    return;
+  }
   for (int i = 0; i < dof(); ++i) {
-    const Joint& j = joints_[movable_[i]];
+    const Joint& j = joints_[static_cast<std::size_t>(qJoint(i))];
     if (!std::isfinite(q[i])) throw ModelError("joint " + quoted(j.name) + ": value is not a finite number");
     if (j.limited() && (q[i] < j.lower || q[i] > j.upper))
       throw ModelError("joint " + quoted(j.name) + ": value " + formatNumber(q[i]) + " is outside its limits [" +
                        formatNumber(j.lower) + ", " + formatNumber(j.upper) + "]");
   }
+}
+
+void Model::checkQuaternions(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  if (q.size() != dof())
+    throw ModelError("expected " + std::to_string(dof()) + " joint values, got " + std::to_string(q.size()));
+  for (int ji : movable_) {
+    const Joint& j = joints_[static_cast<std::size_t>(ji)];
+    if (j.type != JointType::Floating) continue;
+    const double n = q.segment<4>(j.q_index + 3).norm();
+    if (!(std::abs(n - 1.0) <= 1e-6))
+      throw ModelError("joint " + quoted(j.name) + ": quaternion (qw, qx, qy, qz) has norm " + formatNumber(n) +
+                       ", expected 1");
+  }
+}
+
+std::string Model::qName(int qi) const {
+  const Joint& j = joints_[static_cast<std::size_t>(qJoint(qi))];
+  if (j.type != JointType::Floating) return j.name;
+  static const char* const parts[7] = {"x", "y", "z", "qw", "qx", "qy", "qz"};
+  return j.name + "/" + parts[qi - j.q_index];
+}
+
+std::string Model::vName(int vi) const {
+  for (int ji : movable_) {
+    const Joint& j = joints_[static_cast<std::size_t>(ji)];
+    if (vi < j.v_index || vi >= j.v_index + j.nv()) continue;
+    if (j.type != JointType::Floating) return j.name;
+    static const char* const parts[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+    return j.name + "/" + parts[vi - j.v_index];
+  }
+  throw ModelError("velocity index " + std::to_string(vi) + " out of range: expected 0 to " +
+                   std::to_string(nv_ - 1));
+}
+
+void Model::requireOneValuePerJoint(const std::string& what) const {
+  for (int ji : movable_) {
+    const Joint& j = joints_[static_cast<std::size_t>(ji)];
+    if (j.type == JointType::Floating)
+      throw ModelError(what + " does not support joint " + quoted(j.name) +
+                       ", which is floating inside the tree (7 values of q, 6 velocities); only a floating joint "
+                       "from an empty root link (a free base) is");
+  }
+}
+
+Eigen::VectorXd Model::neutralConfiguration() const {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(nq_);
+  for (int ji : movable_) {
+    const Joint& j = joints_[static_cast<std::size_t>(ji)];
+    if (j.type == JointType::Floating) q[j.q_index + 3] = 1.0;
+  }
+  return q;
 }
 
 std::optional<Eigen::Vector3d> triangleInequalityViolation(const Eigen::Matrix3d& I) {

@@ -73,8 +73,10 @@ struct LinkDef {
   std::vector<Shape> collisions;
 };
 
-/// The kinds of joints.
-enum class JointType { Revolute, Continuous, Prismatic, Fixed };
+/// The kinds of joints. A floating joint moves its child freely: 7 values of q (x, y, z in metres, then the unit
+/// quaternion qw, qx, qy, qz of the rotation), 6 of velocity (the child's body twist relative to the parent,
+/// [v; w] in the child frame: m/s, rad/s).
+enum class JointType { Revolute, Continuous, Prismatic, Fixed, Floating };
 
 /// The URDF spelling of a joint type ("revolute", ...).
 const char* jointTypeName(JointType type);
@@ -140,24 +142,33 @@ struct Link : LinkDef {
 struct Joint : JointDef {
   int parent_link = -1;  ///< index into Model::links()
   int child_link = -1;   ///< index into Model::links()
-  /// index into the configuration vector q; -1 for fixed joints; a mimic joint's is its leader's
+  /// index into the configuration vector q (a floating joint's first of 7); -1 for fixed joints; a mimic joint's
+  /// is its leader's
   int q_index = -1;
+  /// index into the velocity vector and the Jacobians' columns (a floating joint's first of 6); -1 for fixed
+  /// joints; a mimic joint's is its leader's. Equal to q_index in a model without floating joints.
+  int v_index = -1;
   int leader = -1;        ///< for a mimic joint, the independent joint it follows (chains of mimics resolved)
   double q_scale = 1.0;   ///< the joint's value is q_scale * q[q_index] + q_offset (1 and 0 unless it mimics)
   double q_offset = 0.0;  ///< rad or m
   /// True for a mimic joint: moved through its leader's value of q, not a value of q itself.
   bool mimics() const { return leader >= 0; }
-  /// The joint's value (rad or m) at the configuration q.
+  /// The joint's value (rad or m) at the configuration q; for joints with one value (not floating).
   double valueAt(const Eigen::Ref<const Eigen::VectorXd>& q) const { return q_scale * q[q_index] + q_offset; }
-  /// True for joints that have a degree of freedom (revolute, continuous, prismatic).
+  /// True for joints that have a degree of freedom (revolute, continuous, prismatic, floating).
   bool movable() const { return type != JointType::Fixed; }
+  /// The number of values the joint has in q: 7 for floating joints, 1 for the other movable ones, 0 if fixed.
+  int nq() const { return type == JointType::Floating ? 7 : movable() ? 1 : 0; }
+  /// The number of values the joint has in the velocity: 6 for floating joints, else as nq().
+  int nv() const { return type == JointType::Floating ? 6 : movable() ? 1 : 0; }
   /// True for joints with a position limit (revolute, prismatic).
   bool limited() const { return type == JointType::Revolute || type == JointType::Prismatic; }
 };
 
 /// An immutable robot: a tree of links rooted at one link, joints in declaration order.
-/// The configuration vector q holds one value per movable joint that mimics no other, in declaration order; a
-/// mimic joint's value follows its leader's.
+/// The configuration vector q holds the values of every movable joint that mimics no other, in declaration order
+/// (one each, seven for a floating joint); a mimic joint's value follows its leader's. The velocity vector holds
+/// one value per degree of freedom (six for a floating joint); without floating joints it is ordered like q.
 class Model {
  public:
   /// Validates a definition and builds the model.
@@ -177,12 +188,34 @@ class Model {
   int rootLink() const { return root_; }
   /// Joint indices ordered so that every joint comes after the joint of its parent link.
   const std::vector<int>& traversal() const { return traversal_; }
-  /// The independent movable joints' indices, in q order (mimic joints are not among them).
+  /// The independent movable joints' indices, in q order (mimic joints are not among them). Joint
+  /// movableJoints()[i] owns q[i] unless the model has floating joints (see qJoint).
   const std::vector<int>& movableJoints() const { return movable_; }
+  /// The joint that owns q[qi] (several entries of q belong to a floating joint).
+  int qJoint(int qi) const { return q_joint_[static_cast<std::size_t>(qi)]; }
+  /// The name of q[qi]: its joint's name, or for a floating joint's values NAME/x, NAME/y, NAME/z, NAME/qw, ...
+  std::string qName(int qi) const;
+  /// The names of the velocity entries: a joint's name, or NAME/vx, NAME/vy, NAME/vz, NAME/wx, ... when floating.
+  std::string vName(int vi) const;
+  /// True if some joint is floating (q then has more values than the velocity).
+  bool hasFloatingJoints() const { return nq_ != nv_; }
+  /// For the parts of the sandbox that take one value per joint (the simulation, dynamics, workspace, scenes):
+  /// @throws ModelError "WHAT does not support joint 'J', which is floating inside the tree ..." if some joint is
+  /// floating.
+  void requireOneValuePerJoint(const std::string& what) const;
+  /// Checks that every floating joint's quaternion in q (dof() values) has a norm within 1e-6 of 1.
+  /// @throws ModelError "joint 'J': quaternion (qw, qx, qy, qz) has norm N, expected 1".
+  void checkQuaternions(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+  /// The configuration with every joint value 0 and every floating joint at the identity (qw = 1).
+  Eigen::VectorXd neutralConfiguration() const;
   /// The mimic joints' indices, in declaration order.
   const std::vector<int>& mimicJoints() const { return mimic_; }
-  /// The number of degrees of freedom (the size of q).
-  int dof() const { return static_cast<int>(movable_.size()); }
+  /// The size of q (the number of degrees of freedom when no joint is floating).
+  int dof() const { return nq_; }
+  /// The size of q.
+  int nq() const { return nq_; }
+  /// The size of the velocity vector: the number of degrees of freedom, and the Jacobians' columns.
+  int nv() const { return nv_; }
   /// The index of the link with this name, or -1.
   int findLink(const std::string& name) const;
   /// The index of the joint with this name, or -1.
@@ -192,7 +225,8 @@ class Model {
   /// The mass of the root link and of the links welded to it by fixed joints, kg: what moves as the root body
   /// of a floating base.
   double rootBodyMass() const;
-  /// Checks that q has dof() finite values within the joint limits.
+  /// Checks that q has dof() finite values within the joint limits, and every floating joint a unit quaternion
+  /// (norm within 1e-6 of 1; forward kinematics normalises it).
   /// @throws ModelError "expected N joint values, got M" or naming the joint whose value is out of range.
   void checkConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) const;
 
@@ -203,6 +237,8 @@ class Model {
   std::vector<int> traversal_;
   std::vector<int> movable_;
   std::vector<int> mimic_;
+  std::vector<int> q_joint_;  // per q index: the joint owning it
+  int nq_ = 0, nv_ = 0;
   Eigen::VectorXd q_lower_, q_upper_;  // per q index: the limits, or the largest finite range if unlimited
   int root_ = -1;
 };

@@ -63,6 +63,7 @@ int decimalsOf(double x) {
 }  // namespace
 
 SymbolicPose symbolicForwardKinematics(const Model& model, int link) {
+  model.requireOneValuePerJoint("symbolic forward kinematics");
   const std::vector<int> chain = chainToLink(model, link);
   const int dof = model.dof();
   SymbolicPose X;
@@ -99,6 +100,7 @@ SymbolicPose symbolicForwardKinematics(const Model& model, int link) {
         break;
       }
       case JointType::Fixed: break;
+      case JointType::Floating: break;  // refused above (requireOneValuePerJoint)
     }
     for (auto& row : R)
       for (Poly& e : row) e.simplify();

@@ -337,6 +337,7 @@ JointDef jointOf(const ScannedJoint& sj, const urdf::ModelInterface& m, const Ur
     case urdf::Joint::PRISMATIC: def.type = JointType::Prismatic; break;
     case urdf::Joint::FIXED: def.type = JointType::Fixed; break;
     case urdf::Joint::PLANAR: def.type = JointType::Fixed, planar = true; break;
+    case urdf::Joint::FLOATING: def.type = JointType::Floating; break;
     default: err.fail(line, where + ": type is not supported");
   }
   def.parent = sj.parent;

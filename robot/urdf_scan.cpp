@@ -368,8 +368,7 @@ class Scanner {
     const char* type = e->Attribute("type");
     if (!type) err_.fail(e->Row(), where + " has no type attribute");
     const std::string t = type;
-    if (t == "floating") err_.fail(e->Row(), where + ": type " + robot::quoted(t) + " is not supported");
-    if (t != "revolute" && t != "continuous" && t != "prismatic" && t != "fixed" && t != "planar")
+    if (t != "revolute" && t != "continuous" && t != "prismatic" && t != "fixed" && t != "planar" && t != "floating")
       err_.fail(e->Row(), where + ": unknown type " + robot::quoted(t));
     for (const char* tag : {"parent", "child", "origin", "axis", "limit", "dynamics"}) atMostOne(e, tag, where, err_);
     if (t == "revolute") unlimitReversed(e, where);

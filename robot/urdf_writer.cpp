@@ -190,7 +190,7 @@ std::string writeUrdf(const Model& model) {
         << "    <parent link=\"" << escaped(model.links()[j.parent_link].name) << "\"/>\n"
         << "    <child link=\"" << escaped(model.links()[j.child_link].name) << "\"/>\n"
         << "    " << origin(j.X_PJ) << "\n";
-    if (j.movable()) {
+    if (j.movable() && j.type != JointType::Floating) {  // a floating joint has neither axis nor limits
       out << "    <axis xyz=\"" << triple(j.axis) << "\"/>\n";
       writeLimitAndDynamics(out, j, true);
     }

@@ -76,6 +76,7 @@ WorkspaceAxis firstJointAxis(const Model& model, int link) {
 }
 
 WorkspaceSamples sampleWorkspace(const Model& model, const WorkspaceDef& def) {
+  model.requireOneValuePerJoint("the workspace");
   if (def.link < 0 || def.link >= static_cast<int>(model.links().size()))
     throw ModelError("link index " + std::to_string(def.link) + " out of range");
   if (def.samples < 1) throw ModelError("the number of samples must be at least 1");

@@ -32,6 +32,7 @@ bool AnnularWorkspace::contains(const Eigen::Vector3d& p_W, double tolerance) co
 }
 
 std::optional<AnnularWorkspace> annularWorkspace(const Model& model, const WorkspaceDef& def) {
+  model.requireOneValuePerJoint("the workspace");
   if (def.link < 0 || def.link >= static_cast<int>(model.links().size()))
     throw ModelError("link index " + std::to_string(def.link) + " out of range");
   const JointRanges ranges = def.ranges.lower.size() == 0 ? jointLimitRanges(model) : def.ranges;

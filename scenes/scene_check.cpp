@@ -122,6 +122,11 @@ struct Checker {
 
 void checkSceneAgainstModel(const SceneDef& scene, const robot::Model& model) {
   const Checker checker{scene, model};
+  try {
+    model.requireOneValuePerJoint("a scene");
+  } catch (const robot::ModelError& e) {
+    checker.fail(scene.robot_mark, e.what());
+  }
   if (!scene.world.fixed_base && !(model.rootBodyMass() > 0.0))
     checker.fail(scene.fixed_base_mark, "fixed_base: false needs a root with mass, and " + model.name() +
                                             "'s root link '" + model.links()[model.rootLink()].name +

@@ -60,6 +60,13 @@ std::unique_ptr<btCollisionShape> makeCollisionShape(const robot::Geometry& g) {
 World::World(const robot::Model& model, const WorldConfig& config)
     : model_(model), config_(config), bt_(std::make_unique<Bullet>()) {
   checkConfig(config_);
+  if (model_.hasFloatingJoints()) {
+    try {
+      model_.requireOneValuePerJoint("the simulation");
+    } catch (const robot::ModelError& e) {
+      throw SimError(e.what());
+    }
+  }
   computed_torque_ = config_.drive == WorldConfig::Drive::ComputedTorque && config_.joint_motors;
   if (computed_torque_ && (!config_.fixed_base || !model_.mimicJoints().empty()))
     throw SimError("the computed-torque drive takes a fixed base without mimic joints");

@@ -36,7 +36,7 @@ Eigen::VectorXd parseQpos(const std::string& text, const robot::Model& model) {
   if (!text.empty()) return parseValueList(text, "--qpos");
   if (model.dof() == 0) return Eigen::VectorXd(0);
   std::string names;
-  for (int j : model.movableJoints()) names += (names.empty() ? "" : ", ") + model.joints()[j].name;
+  for (int qi = 0; qi < model.dof(); ++qi) names += (names.empty() ? "" : ", ") + model.qName(qi);
   throw UsageError("--qpos is required: expected " + std::to_string(model.dof()) + " joint values (" + names + ")");
 }
 
@@ -61,13 +61,17 @@ std::vector<std::string> checkJointValues(const robot::Model& model, const Eigen
     model.checkConfiguration(q);
   } catch (const robot::ModelError& e) {
     if (q.size() != model.dof() || !q.allFinite()) throw;
+    model.checkQuaternions(q);  // a floating joint's quaternion must be a unit one anywhere
     // every value is finite: only limits were broken; name each joint out of its range
-    for (int i = 0; i < model.dof(); ++i) {
-      Eigen::VectorXd one = q;
-      for (int k = 0; k < model.dof(); ++k) {
-        const robot::Joint& j = model.joints()[model.movableJoints()[k]];
-        if (k != i) one[k] = j.limited() ? j.lower : 0.0;
-      }
+    Eigen::VectorXd others = model.neutralConfiguration();
+    for (int ji : model.movableJoints()) {
+      const robot::Joint& j = model.joints()[static_cast<std::size_t>(ji)];
+      if (j.limited()) others[j.q_index] = j.lower;
+    }
+    for (int ji : model.movableJoints()) {
+      const robot::Joint& j = model.joints()[static_cast<std::size_t>(ji)];
+      Eigen::VectorXd one = others;
+      one.segment(j.q_index, j.nq()) = q.segment(j.q_index, j.nq());
       try {
         model.checkConfiguration(one);
       } catch (const robot::ModelError& bad) {

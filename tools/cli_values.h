@@ -53,7 +53,7 @@ int parseLink(const robot::Model& model, const std::string& name, const std::str
 /// For commands whose kinematics holds anywhere (jacobian, velocity): checks that q has one finite value per
 /// degree of freedom like robot::Model::checkConfiguration, but returns a note for each value outside its joint's
 /// limits instead of refusing it ("joint 'joint1': value -0.523599 is outside its limits [0, 6.28319]").
-/// @throws robot::ModelError for a wrong size or a non-finite value.
+/// @throws robot::ModelError for a wrong size, a non-finite value or a floating joint's quaternion not of norm 1.
 std::vector<std::string> checkJointValues(const robot::Model& model, const Eigen::VectorXd& q);
 
 /// The robot a command works on, as its options name it.

@@ -86,13 +86,17 @@ void printDetails(const FileCheck& c) {
   std::cout << c.path << ": valid" << (c.warnings.empty() ? "" : " with warnings") << "\n"
             << "robot: " << m.name() << "\n"
             << "links: " << m.links().size() << " (root " << m.links()[m.rootLink()].name << ")\n"
-            << "joints: " << m.joints().size() << " (" << m.dof() << " movable"
+            << "joints: " << m.joints().size() << " (" << m.movableJoints().size() << " movable"
             << (m.mimicJoints().empty() ? "" : ", " + std::to_string(m.mimicJoints().size()) + " mimic") << ")\n"
-            << "degrees of freedom: " << m.dof() << "\n";
-  for (int qi = 0; qi < m.dof(); ++qi) {
-    const robot::Joint& j = m.joints()[m.movableJoints()[qi]];
-    std::cout << "  q" << qi + 1 << ": " << j.name << " (" << robot::jointTypeName(j.type);
+            << "degrees of freedom: " << m.nv()
+            << (m.hasFloatingJoints() ? " (" + std::to_string(m.nq()) + " values of q)" : "") << "\n";
+  for (int ji : m.movableJoints()) {
+    const robot::Joint& j = m.joints()[static_cast<std::size_t>(ji)];
+    std::cout << "  q" << j.q_index + 1;
+    if (j.nq() > 1) std::cout << "-q" << j.q_index + j.nq();
+    std::cout << ": " << j.name << " (" << robot::jointTypeName(j.type);
     if (j.limited()) std::cout << ", [" << robot::formatNumber(j.lower) << ", " << robot::formatNumber(j.upper) << "]";
+    if (j.type == robot::JointType::Floating) std::cout << ": x, y, z, qw, qx, qy, qz";
     std::cout << ")\n";
   }
   for (int ji : m.mimicJoints()) {
@@ -118,7 +122,8 @@ nlohmann::json toJson(const FileCheck& c) {
     j["robot"] = c.model->name();
     j["links"] = c.model->links().size();
     j["joints"] = c.model->joints().size();
-    j["dof"] = c.model->dof();
+    j["dof"] = c.model->nv();
+    j["nq"] = c.model->nq();
     j["mimic_joints"] = nlohmann::json::array();
     for (int ji : c.model->mimicJoints()) {
       const robot::Joint& mj = c.model->joints()[ji];

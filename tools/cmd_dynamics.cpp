@@ -64,9 +64,9 @@ CommandAction addDynamicsCommand(CLI::App& app) {
   qacc->excludes(torque);
   cmd->add_flag("--floating-base", o->floating,
                 "A free-floating root: the wrench on it (inverse) or its acceleration (forward) besides the joints'");
-  CLI::Option* twist = cmd->add_option("--base-twist", o->base_twist,
-                                       "With --floating-base: the root's twist VX,VY,VZ,WX,WY,WZ in its frame (m/s, "
-                                       "rad/s; default 0)");
+  cmd->add_option("--base-twist", o->base_twist,
+                  "With --floating-base: the root's twist VX,VY,VZ,WX,WY,WZ in its frame (m/s, "
+                  "rad/s; default 0)");
   CLI::Option* base_acc = cmd->add_option(
       "--base-acc", o->base_acc,
       "With --floating-base and --qacc: the root's spatial acceleration in its frame (m/s^2, rad/s^2; default 0)");
@@ -74,6 +74,7 @@ CommandAction addDynamicsCommand(CLI::App& app) {
   cmd->add_flag("--json", o->json, "Print JSON");
   return [o] {
     const robot::Model model = loadRobot(o->robot);
+    model.requireOneValuePerJoint("dynamics");
     const Eigen::VectorXd q = parseQpos(o->qpos, model);
     const std::vector<std::string> notes = checkJointValues(model, q);
     const Eigen::VectorXd qd = perJoint(model, o->qvel, "--qvel", "joint velocities");

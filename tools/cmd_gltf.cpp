@@ -40,11 +40,10 @@ CommandAction addGltfCommand(CLI::App& app) {
       if (!o->case_name.empty()) throw UsageError("--case: only with a scene's output folder");
       const robot::Model model = withVisuals(loadRobot(o->robot));
       // without --qpos: every joint at 0, or at the limit nearest 0 when 0 is outside its limits
-      Eigen::VectorXd q = Eigen::VectorXd::Zero(model.dof());
-      for (int qi = 0; qi < model.dof(); ++qi) {
-        const int ji = model.movableJoints()[static_cast<std::size_t>(qi)];
+      Eigen::VectorXd q = model.neutralConfiguration();
+      for (int ji : model.movableJoints()) {
         const robot::Joint& j = model.joints()[static_cast<std::size_t>(ji)];
-        if (j.limited()) q[qi] = std::clamp(0.0, j.lower, j.upper);
+        if (j.limited()) q[j.q_index] = std::clamp(0.0, j.lower, j.upper);
       }
       try {
         if (!o->qpos.empty()) q = parseQpos(o->qpos, model);

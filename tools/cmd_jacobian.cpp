@@ -69,9 +69,9 @@ CommandAction addJacobianCommand(CLI::App& app) {
     const bool space = o->frame == "space";
     robot::JacobianData data(model);
     robot::updateKinematics(model, q, data);
-    robot::Matrix6Xd J(6, model.dof());
+    robot::Matrix6Xd J(6, model.nv());
     robot::linkJacobian(model, data, link, space ? robot::TwistFrame::Space : robot::TwistFrame::Body, J);
-    const std::vector<std::string> joints = movableJointNames(model);
+    const std::vector<std::string> joints = velocityNames(model);  // the columns
     const std::string& name = model.links()[link].name;
     if (o->json) {
       std::cout << nlohmann::json{{"robot", model.name()},     {"link", name},

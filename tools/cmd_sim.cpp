@@ -203,6 +203,7 @@ CommandAction addSimCommand(CLI::App& app) {
   return [o] {
     const BaseSpec base = parseBase(o->base);
     const robot::Model model = loadRobot(o->robot);
+    model.requireOneValuePerJoint("sim");
     const Eigen::VectorXd q = parseQpos(o->qpos, model);
     model.checkConfiguration(q);
     sim::WorldConfig config;

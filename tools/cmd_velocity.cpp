@@ -27,7 +27,7 @@ CommandAction addVelocityCommand(CLI::App& app) {
   cmd->add_option("--link", o->link, "The link the point is fixed on")->required();
   cmd->add_option("--point", o->point, "The point's coordinates in the link frame, metres")->capture_default_str();
   cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)");
-  cmd->add_option("--qvel", o->qvel, "Joint velocities, same order (rad/s or m/s)")->required();
+  cmd->add_option("--qvel", o->qvel, "Joint velocities, same order (rad/s or m/s; a floating joint's 6: VX,VY,VZ,WX,WY,WZ in its child frame)")->required();
   cmd->add_flag("--json", o->json, "Print JSON");
   return [o] {
     const robot::Model model = loadRobot(o->robot);
@@ -36,8 +36,8 @@ CommandAction addVelocityCommand(CLI::App& app) {
     const Eigen::VectorXd q = parseQpos(o->qpos, model);
     const std::vector<std::string> notes = checkJointValues(model, q);
     const Eigen::VectorXd qdot = parseValueList(o->qvel, "--qvel");
-    if (qdot.size() != model.dof())
-      throw UsageError("--qvel: expected " + std::to_string(model.dof()) + " joint velocities, got " +
+    if (qdot.size() != model.nv())
+      throw UsageError("--qvel: expected " + std::to_string(model.nv()) + " joint velocities, got " +
                        std::to_string(qdot.size()));
     robot::JacobianData data(model);
     robot::updateKinematics(model, q, data);
@@ -52,6 +52,7 @@ CommandAction addVelocityCommand(CLI::App& app) {
       std::cout << nlohmann::json{{"robot", model.name()},
                                   {"link", name},
                                   {"joints", movableJointNames(model)},
+                                  {"velocities", velocityNames(model)},
                                   {"qpos", jsonVector(q)},
                                   {"qvel", jsonVector(qdot)},
                                   {"point_link", jsonVector(p_L)},

@@ -120,6 +120,7 @@ CommandAction addWorkspaceCommand(CLI::App& app) {
   addGlOption(cmd);
   return [o] {
     const robot::Model model = loadRobot(o->robot);
+    model.requireOneValuePerJoint("workspace");
     robot::WorkspaceDef def;
     def.link = parseLink(model, o->link, "--link");
     def.p_LP = parseVector3(o->point, "--point");

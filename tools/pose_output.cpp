@@ -4,7 +4,13 @@ namespace tools {
 
 std::vector<std::string> movableJointNames(const robot::Model& model) {
   std::vector<std::string> names;
-  for (int ji : model.movableJoints()) names.push_back(model.joints()[ji].name);
+  for (int qi = 0; qi < model.dof(); ++qi) names.push_back(model.qName(qi));
+  return names;
+}
+
+std::vector<std::string> velocityNames(const robot::Model& model) {
+  std::vector<std::string> names;
+  for (int vi = 0; vi < model.nv(); ++vi) names.push_back(model.vName(vi));
   return names;
 }
 

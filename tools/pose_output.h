@@ -14,7 +14,11 @@ namespace tools {
 nlohmann::json posesJson(const robot::Model& model, const Eigen::VectorXd& q, const std::vector<robot::Pose>& X_WL);
 /// One "Link NAME's pose is: Pose([..], [..])." line per link, in model order.
 std::string posesText(const robot::Model& model, const std::vector<robot::Pose>& X_WL);
-/// The names of the movable joints in q order.
+/// The names of the values of q in order: the movable joints' names, and NAME/x ... NAME/qz for a floating joint
+/// (robot::Model::qName).
 std::vector<std::string> movableJointNames(const robot::Model& model);
+/// The names of the velocity values, the Jacobians' columns: as movableJointNames, and NAME/vx ... NAME/wz for a
+/// floating joint (robot::Model::vName).
+std::vector<std::string> velocityNames(const robot::Model& model);
 
 }  // namespace tools

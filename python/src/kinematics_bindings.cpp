@@ -88,6 +88,13 @@ void bindKinematics(py::module_& m) {
               throw py::value_error("q batch: expected (N, " + std::to_string(model.dof()) + ") values, got (" +
                                     std::to_string(Q.rows()) + ", " + std::to_string(Q.cols()) + ")");
             if (!Q.allFinite()) throw py::value_error("q batch: expected finite values");
+            for (Eigen::Index k = 0; k < Q.rows() && model.hasFloatingJoints(); ++k) {
+              try {
+                model.checkQuaternions(Q.row(k).transpose());
+              } catch (const robot::ModelError& e) {
+                throw py::value_error("q batch row " + std::to_string(k) + ": " + e.what());
+              }
+            }
             const py::ssize_t n = static_cast<py::ssize_t>(model.links().size());
             py::array_t<double> out({static_cast<py::ssize_t>(Q.rows()), n, py::ssize_t{4}, py::ssize_t{4}});
             double* data = out.mutable_data();
@@ -114,12 +121,12 @@ void bindKinematics(py::module_& m) {
             if (frame != "space" && frame != "body")
               throw py::value_error("frame: expected 'space' or 'body', got '" + frame + "'");
             linkPoses(p, q, py::none());
-            robot::Matrix6Xd J(6, p.model->dof());
+            robot::Matrix6Xd J(6, p.model->nv());
             robot::linkJacobian(*p.model, p.jacobianData(), li, frame == "space" ? robot::TwistFrame::Space : robot::TwistFrame::Body, J);
             return Eigen::MatrixXd(J);
           },
           py::arg("link"), py::arg("q"), py::arg("frame") = "space",
-          "The (6, dof) twist Jacobian of a link, rows [v; w]: 'space' (J_s, twist in the world about its "
+          "The (6, nv) twist Jacobian of a link, rows [v; w]: 'space' (J_s, twist in the world about its "
           "origin) or 'body' (J_b, in the link frame about the link's origin). A mimic joint adds to its leader's "
           "column.")
       .def(
@@ -128,18 +135,21 @@ void bindKinematics(py::module_& m) {
             const int li = linkIndex(*p.model, link);
             const Eigen::Vector3d p_LP = vector3(point, "point");
             linkPoses(p, q, py::none());
-            robot::Matrix3Xd J(3, p.model->dof());
+            robot::Matrix3Xd J(3, p.model->nv());
             robot::pointJacobian(*p.model, p.jacobianData(), li, p_LP, J);
             return Eigen::MatrixXd(J);
           },
           py::arg("link"), py::arg("point"), py::arg("q"),
-          "The (3, dof) linear Jacobian, in the world, of the point fixed on `link` at `point` (metres, link frame).")
+          "The (3, nv) linear Jacobian, in the world, of the point fixed on `link` at `point` (metres, link frame).")
       .def(
           "point_velocity",
           [](PyModel& p, const py::object& link, const py::object& point, const Vec& q, const Vec& qdot) {
             const int li = linkIndex(*p.model, link);
             const Eigen::Vector3d p_LP = vector3(point, "point");
-            checkJointVector(*p.model, qdot, "qdot");
+            if (qdot.size() != p.model->nv())
+              throw py::value_error("qdot: expected " + std::to_string(p.model->nv()) + " values, got " +
+                                    std::to_string(qdot.size()));
+            if (!qdot.allFinite()) throw py::value_error("qdot: expected finite values");
             linkPoses(p, q, py::none());
             return Eigen::Vector3d(robot::pointVelocity(*p.model, p.jacobianData(), li, p_LP, qdot));
           },

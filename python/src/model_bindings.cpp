@@ -38,8 +38,15 @@ void checkJointVector(const robot::Model& model, const Eigen::Ref<const Eigen::V
   for (Eigen::Index i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i]))
       throw py::value_error(std::string(what) + "[" + std::to_string(i) + "] (joint '" +
-                            model.joints()[static_cast<size_t>(model.movableJoints()[static_cast<size_t>(i)])].name +
+                            model.qName(static_cast<int>(i)) +
                             "'): expected a finite value");
+  if (model.hasFloatingJoints() && std::string(what) == "q") {
+    try {
+      model.checkQuaternions(v);
+    } catch (const robot::ModelError& e) {
+      throw py::value_error(std::string("q: ") + e.what());
+    }
+  }
 }
 
 int linkIndex(const robot::Model& model, const py::object& link) {
@@ -99,7 +106,7 @@ std::shared_ptr<PyModel> builtin(const std::string& name) {
 }
 
 const robot::Joint& joint(const robot::Model& model, int qi) {
-  return model.joints()[static_cast<size_t>(model.movableJoints()[static_cast<size_t>(qi)])];
+  return model.joints()[static_cast<size_t>(model.qJoint(qi))];
 }
 
 }  // namespace
@@ -120,6 +127,9 @@ void bindModel(py::module_& m) {
       "order of joint_names (rad or m); a mimic joint follows its leader.");
   model.def_property_readonly("name", [](const PyModel& p) { return p.model->name(); }, "The robot's name.")
       .def_property_readonly("dof", [](const PyModel& p) { return p.model->dof(); }, "The size of q.")
+      .def_property_readonly("nv", [](const PyModel& p) { return p.model->nv(); },
+                             "The number of joint velocities, the Jacobians' columns: dof less one per floating "
+                             "joint (whose 7 values of q have 6 velocities).")
       .def_property_readonly(
           "link_names",
           [](const PyModel& p) {
@@ -132,10 +142,11 @@ void bindModel(py::module_& m) {
           "joint_names",
           [](const PyModel& p) {
             std::vector<std::string> names;
-            for (int qi = 0; qi < p.model->dof(); ++qi) names.push_back(joint(*p.model, qi).name);
+            for (int qi = 0; qi < p.model->dof(); ++qi) names.push_back(p.model->qName(qi));
             return names;
           },
-          "The joints of q, in q order (the CLI's order).")
+          "The joints of q, in q order (the CLI's order); a floating joint's seven values are NAME/x, NAME/y, "
+          "NAME/z, NAME/qw, NAME/qx, NAME/qy, NAME/qz.")
       .def_property_readonly(
           "joint_types",
           [](const PyModel& p) {
@@ -143,7 +154,7 @@ void bindModel(py::module_& m) {
             for (int qi = 0; qi < p.model->dof(); ++qi) types.push_back(robot::jointTypeName(joint(*p.model, qi).type));
             return types;
           },
-          "Each q joint's URDF type: 'revolute', 'continuous' or 'prismatic'.")
+          "Each q value's joint's URDF type: 'revolute', 'continuous', 'prismatic' or 'floating'.")
       .def_property_readonly(
           "joint_limits",
           [](const PyModel& p) {

@@ -54,7 +54,7 @@ std::vector<robot::Pose> linkPosesFor(PyRenderer& r, const py::object& q, const 
     }
     return X;
   }
-  Eigen::VectorXd qv = q.is_none() ? Eigen::VectorXd::Zero(model.dof()) : q.cast<Eigen::VectorXd>();
+  Eigen::VectorXd qv = q.is_none() ? model.neutralConfiguration() : q.cast<Eigen::VectorXd>();
   checkJointVector(model, qv, "q");
   if (!r.kinematics) r.kinematics = std::make_unique<robot::KinematicsData>(model);
   r.kinematics->X_WR = base.is_none() ? robot::Pose{} : base.cast<robot::Pose>();

@@ -161,3 +161,29 @@ def test_the_workspace_of_the_toy_arm_has_its_closed_form():
     assert closed["radius_max"] == pytest.approx(3.6)
     assert closed["radius_min"] == pytest.approx(math.sqrt(1.6 ** 2 + 2.0 ** 2), rel=1e-9)
     assert ws["radius_max"] <= closed["radius_max"] + 1e-9
+
+
+def test_a_floating_joint_has_seven_values_of_q_and_six_jacobian_columns(tmp_path):
+    path = tmp_path / "held.urdf"
+    path.write_text(
+        '<robot name="held"><link name="hand"><visual><geometry><box size="0.1 0.1 0.1"/></geometry></visual>'
+        '</link><link name="ball"/><link name="pin"/>'
+        '<joint name="loose" type="floating"><parent link="hand"/><child link="ball"/><origin xyz="0 0 1"/></joint>'
+        '<joint name="spin" type="continuous"><parent link="ball"/><child link="pin"/><origin xyz="0.1 0 0"/>'
+        '<axis xyz="0 0 1"/></joint></robot>')
+    model = rs.load_urdf(str(path))
+    assert model.dof == 8 and model.nv == 7
+    assert model.joint_names == ["loose/x", "loose/y", "loose/z", "loose/qw", "loose/qx", "loose/qy", "loose/qz",
+                                 "spin"]
+    s = 1 / math.sqrt(2)
+    q = np.array([0.2, 0.0, 0.0, s, 0.0, 0.0, s, 0.0])  # a quarter turn about z
+    pin = model.fk(q)["pin"]
+    assert np.abs(pin.p - np.array([0.2, 0.1, 1.0])).max() < 1e-15
+    J = model.jacobian("pin", q, "body")
+    assert J.shape == (6, 7)
+    # turning the ball about its own z moves the pin, 0.1 m out along the ball's x, along the pin's y
+    assert np.abs(J[:, 5] - np.array([0, 0.1, 0, 0, 0, 1])).max() < 1e-15
+    with pytest.raises(ValueError, match=r"quaternion \(qw, qx, qy, qz\) has norm 0.5, expected 1"):
+        model.fk(np.array([0, 0, 0, 0.5, 0, 0, 0, 0.0]))
+    with pytest.raises(ValueError, match="floating inside the tree"):
+        rs.World(model)

@@ -39,7 +39,9 @@ TEST_CASE("the lowest point of a box, sphere, cylinder and capsule in any orient
     CHECK(exact <= sampled(g) + 1e-12);
     CHECK(sampled(g) - exact <= 2e-3);
   }
-  CHECK(std::isinf(robot::lowestPointZ(robot::Geometry{robot::GeometryType::Mesh}, X)));  // no reader
+  robot::Geometry mesh;
+  mesh.type = robot::GeometryType::Mesh;
+  CHECK(std::isinf(robot::lowestPointZ(mesh, X)));  // no reader
 }
 
 TEST_CASE("the toy arm at q = 0 stands with its base box on z = 0", "[robot][geometry]") {

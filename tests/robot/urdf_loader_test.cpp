@@ -495,15 +495,8 @@ TEST_CASE("urdf loader rejects a joint whose parent link is missing", "[robot][u
                       "robot.urdf:4: joint 'j': parent link 'x' does not exist");
 }
 
-TEST_CASE("urdf loader rejects an unsupported joint type", "[robot][urdf]") {
-  // (a floating joint from an empty root link is read as a free root: see urdf_warnings_test.cpp; planar joints
-  // are read as three joints: planar_joint_test.cpp)
-  for (const char* type : {"floating"}) {
-    const std::string xml = "<robot name=\"r\"><link name=\"a\"><inertial><mass value=\"1\"/>" + std::string(kInertia) +
-                            "</inertial></link><link name=\"b\"/>\n<joint name=\"x\" type=\"" +
-                            std::string(type) + "\"><parent link=\"a\"/><child link=\"b\"/></joint></robot>";
-    REQUIRE_THROWS_WITH(load(xml), "robot.urdf:2: joint 'x': type '" + std::string(type) + "' is not supported");
-  }
+TEST_CASE("urdf loader rejects an unknown joint type", "[robot][urdf]") {
+  // (floating joints: floating_joint_test.cpp; planar joints are read as three joints: planar_joint_test.cpp)
   REQUIRE_THROWS_WITH(load(urdf({"<link name=\"a\"/>", "<link name=\"b\"/>",
                                  "<joint name=\"x\" type=\"hinge\"><parent link=\"a\"/><child link=\"b\"/></joint>"})),
                       "robot.urdf:4: joint 'x': unknown type 'hinge'");

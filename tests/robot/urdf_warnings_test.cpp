@@ -187,13 +187,15 @@ TEST_CASE("urdf loader reads a floating joint from an empty world link as a free
   CHECK(l.warnings[0].line == 5);
   CHECK_THAT(l.warnings[0].message, Contains("joint 'float' is floating from the empty link 'world'; both left out"));
   CHECK_THROWS_WITH(loadStrict(xml), "robot.urdf:5: joint 'float' is floating from the empty link 'world'");
-  // a floating joint anywhere else is still refused
-  CHECK_THROWS_WITH(loadLenient(urdf({"<link name=\"a\"><visual><geometry><box size=\"1 1 1\"/></geometry></visual>"
-                                      "</link>",
-                                      "<link name=\"b\"/>",
-                                      "<joint name=\"f\" type=\"floating\"><parent link=\"a\"/><child link=\"b\"/>"
-                                      "</joint>"})),
-                    "robot.urdf:4: joint 'f': type 'floating' is not supported");
+  // a floating joint anywhere else stays in the tree, with no warning: seven values of q
+  const Loaded inner = loadLenient(urdf({"<link name=\"a\"><visual><geometry><box size=\"1 1 1\"/></geometry></visual>"
+                                         "</link>",
+                                         "<link name=\"b\"/>",
+                                         "<joint name=\"f\" type=\"floating\"><parent link=\"a\"/><child link=\"b\"/>"
+                                         "</joint>"}));
+  CHECK(inner.warnings.empty());
+  CHECK(inner.model.links().size() == 2);
+  CHECK(inner.model.nq() == 7);
 }
 
 TEST_CASE("urdf loader keeps an inertia that violates the triangle inequality for kinematics, with a warning",

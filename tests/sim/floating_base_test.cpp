@@ -72,6 +72,20 @@ TEST_CASE("a floating base without mass is refused by name", "[sim][floating]") 
   CHECK_THROWS_WITH(sim::World(ghost, c), Catch::Contains("floating base needs mass") && Catch::Contains("'ghost'"));
 }
 
+TEST_CASE("a floating joint inside the tree is refused by name, with what is supported", "[sim][floating]") {
+  const robot::Model m = robot::loadUrdfString(
+      R"(<robot name="held"><link name="hand"><visual><geometry><box size="0.1 0.1 0.1"/></geometry></visual></link>
+    <link name="ball">
+    <inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+    <joint name="loose" type="floating"><parent link="hand"/><child link="ball"/></joint></robot>)",
+      "held.urdf");
+  REQUIRE(m.nq() == 7);
+  REQUIRE_THROWS_AS(sim::World(m, sim::WorldConfig{}), sim::SimError);
+  REQUIRE_THROWS_WITH(sim::World(m, sim::WorldConfig{}),
+                      "the simulation does not support joint 'loose', which is floating inside the tree (7 values of "
+                      "q, 6 velocities); only a floating joint from an empty root link (a free base) is");
+}
+
 TEST_CASE("a velocity motor spins a lifted wheel at its target speed, clamped to the URDF limit", "[sim][motors]") {
   const robot::Model& car = toyCar();
   sim::WorldConfig c;  // fixed base in the air: the wheels spin freely

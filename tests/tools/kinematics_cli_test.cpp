@@ -282,3 +282,34 @@ TEST_CASE("fk --base auto lifts the root so that the lowest visual point at q to
   const auto toy = runJson({"fk", "--qpos", "0,0,0", "--base", "auto", "--json"});
   CHECK(toy["links"][0]["position"][2].get<double>() == Approx(0.0).margin(1e-12));  // its base box stands on z = 0
 }
+
+TEST_CASE("fk, jacobian and check take a floating joint's seven values and name its six velocities",
+          "[tools][floating]") {
+  tools_test::TempDir dir;
+  const std::string file = dir.write(
+      "held.urdf",
+      "<robot name=\"held\"><link name=\"hand\"><visual><geometry><box size=\"0.1 0.1 0.1\"/></geometry></visual>"
+      "</link><link name=\"ball\"/>\n"
+      "<joint name=\"loose\" type=\"floating\"><parent link=\"hand\"/><child link=\"ball\"/>"
+      "<origin xyz=\"0 0 1\"/></joint></robot>\n");
+  const auto check = runCli({"check", file});
+  INFO(check.err);
+  REQUIRE(check.exit_code == 0);
+  CHECK_THAT(check.out, Contains("degrees of freedom: 6 (7 values of q)\n"
+                                 "  q1-q7: loose (floating: x, y, z, qw, qx, qy, qz)\n"));
+  // 0.5 m along the joint frame's y, turned a quarter about z
+  const nlohmann::json fk = runJson({"fk", "--robot", file, "--qpos", "0,0.5,0,1/sqrt2,0,0,1/sqrt2", "--json"});
+  CHECK(fk.at("joints") == nlohmann::json({"loose/x", "loose/y", "loose/z", "loose/qw", "loose/qx", "loose/qy",
+                                           "loose/qz"}));
+  const std::vector<double> p = vec(fk.at("links").at(1).at("position"));
+  CHECK(std::abs(p[0]) <= 1e-15);
+  CHECK(std::abs(p[1] - 0.5) <= 1e-15);
+  CHECK(std::abs(p[2] - 1.0) <= 1e-15);
+  const nlohmann::json J = runJson({"jacobian", "--robot", file, "--qpos", "0,0,0,1,0,0,0", "--link", "ball", "--json"});
+  CHECK(J.at("joints") == nlohmann::json({"loose/vx", "loose/vy", "loose/vz", "loose/wx", "loose/wy", "loose/wz"}));
+  requireBadInput(runCli({"fk", "--robot", file, "--qpos", "0,0,0,0.5,0,0,0"}),
+                  "joint 'loose': quaternion (qw, qx, qy, qz) has norm 0.5, expected 1");
+  requireBadInput(runCli({"fk", "--robot", file, "--qpos", "0,0,0,1,0,0"}), "expected 7 joint values, got 6");
+  requireBadInput(runCli({"sim", "--robot", file, "--qpos", "0,0,0,1,0,0,0"}),
+                  "sim does not support joint 'loose', which is floating inside the tree");
+}
