@@ -128,6 +128,16 @@ int main(int argc, char** argv) {
   if (has("BM_WorldMotorStepAndRead") && has("BM_WorldMotorStepNoFeedForward"))
     all &= target("World motor step with feed-forward torques / without",
                   m.at("BM_WorldMotorStepAndRead") / m.at("BM_WorldMotorStepNoFeedForward"), 1.1, "x");
+  for (auto [ct, motors, what] :
+       {std::tuple{"BM_WorldComputedTorqueStep", "BM_WorldMotorStepAndRead", "toy arm"},
+        std::tuple{"BM_SevenDofComputedTorqueStep", "BM_SevenDofMotorStep", "7-DoF arm"}})
+    if (has(ct) && has(motors))
+      all &= target((std::string("computed-torque step / motor step with feed-forward, ") + what).c_str(),
+                    m.at(ct) / m.at(motors), 0.6, "x");
+  // what Bullet's own step costs without motors: the least a computed-torque step can cost
+  if (has("BM_WorldPassiveStep") && has("BM_WorldMotorStepAndRead"))
+    std::printf("  %-64s %8.3fx (the floor of the line above)\n", "toy arm: Bullet step without motors / motor step",
+                m.at("BM_WorldPassiveStep") / m.at("BM_WorldMotorStepAndRead"));
   // rendering runs on llvmpipe's threads: real time, in milliseconds
   for (auto [name, what, limit] : {std::tuple{"BM_RenderShadowsMsaa640x480Png/real_time",
                                               "render 640x480 with shadows and 4x MSAA, PNG encoded", 12.0},

@@ -124,6 +124,24 @@ void BM_WorldComputedTorqueStep(benchmark::State& state) {
   heldStep(state, bench::toyArm(), kHold, sim::WorldConfig::Drive::ComputedTorque);
 }
 BENCHMARK(BM_WorldComputedTorqueStep);
+// the floor of the computed-torque step: Bullet's step + readback of the toy arm with no motors and no torques
+// of ours (gravity off, so that it stays where it is set and its limits stay out of the solve)
+void BM_WorldPassiveStep(benchmark::State& state) {
+  sim::WorldConfig config;
+  config.joint_motors = false;
+  config.gravity = Eigen::Vector3d::Zero();
+  sim::World world(bench::toyArm(), config);
+  world.setConfiguration(kHold);
+  const auto before = bench::allocationCount();
+  for (auto _ : state) {
+    world.step();
+    const std::vector<robot::Pose>& X_WL = world.readLinkPoses();
+    benchmark::DoNotOptimize(X_WL.data());
+    benchmark::ClobberMemory();
+  }
+  bench::reportAllocations(state, before);
+}
+BENCHMARK(BM_WorldPassiveStep);
 void BM_SevenDofMotorStep(benchmark::State& state) {
   heldStep(state, sevenDofArm(), sevenDofHold(), sim::WorldConfig::Drive::Motors);
 }
