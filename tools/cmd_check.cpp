@@ -180,7 +180,7 @@ CommandAction addCheckCommand(CLI::App& app) {
         std::cout << "error     " << c.error << "\n";
       } else {
         std::cout << (c.warnings.empty() ? "ok        " : "warnings  ") << c.path << " (" << c.model->name() << ", "
-                  << c.model->links().size() << " links, " << c.model->dof() << " dof"
+                  << c.model->links().size() << " links, " << c.model->nv() << " dof"
                   << (c.warnings.empty() ? "" : ", " + std::to_string(c.warnings.size()) + " warnings") << ")\n";
         for (const robot::UrdfWarning& w : c.warnings) std::cout << "          " << robot::formatWarning(c.path, w) << "\n";
       }
