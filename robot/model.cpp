@@ -3,6 +3,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <unordered_map>
 
@@ -346,9 +347,12 @@ void Model::checkQuaternions(const Eigen::Ref<const Eigen::VectorXd>& q) const {
     const Joint& j = joints_[static_cast<std::size_t>(ji)];
     if (j.type != JointType::Floating) continue;
     const double n = q.segment<4>(j.q_index + 3).norm();
-    if (!(std::abs(n - 1.0) <= 1e-6))
-      throw ModelError("joint " + quoted(j.name) + ": quaternion (qw, qx, qy, qz) has norm " + formatNumber(n) +
-                       ", expected 1");
+    if (!(std::abs(n - 1.0) <= 1e-6)) {
+      char text[32];  // enough digits to tell a norm just off 1 from 1
+      std::snprintf(text, sizeof text, "%.9g", n);
+      throw ModelError("joint " + quoted(j.name) + ": quaternion (qw, qx, qy, qz) has norm " + text +
+                       ", expected 1 (within 1e-6)");
+    }
   }
 }
 

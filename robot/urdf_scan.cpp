@@ -210,6 +210,20 @@ class Scanner {
   }
 
  private:
+  // True for a link that the model gets with no inertial and no shapes: other elements are not read, and a
+  // PyBullet <plane> is left out (scanShape). The URDF writer writes such a link with no children, so that a
+  // floating joint from it is read back the same way.
+  static bool emptyLink(const TiXmlElement* link) {
+    for (const TiXmlElement* c = link->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      if (c->ValueStr() == "inertial") return false;
+      if (c->ValueStr() != "visual" && c->ValueStr() != "collision") continue;
+      const TiXmlElement* g = c->FirstChildElement("geometry");
+      const TiXmlElement* shape = g ? g->FirstChildElement() : nullptr;
+      if (!shape || shape->ValueStr() != "plane" || shape->NextSiblingElement()) return false;
+    }
+    return true;
+  }
+
   // A `floating` joint from an empty root link (a "world" frame with no mass or shapes and no other joint) makes
   // its child a free-floating root: both are left out, with a warning, and the child is the robot's root.
   void dropFloatingRoot(TiXmlElement* robot) {
@@ -230,7 +244,7 @@ class Scanner {
           const TiXmlElement* x = o->FirstChildElement(tag);
           joints_touching += x && x->Attribute("link") && root == x->Attribute("link");
         }
-      if (links_named != 1 || joints_touching != 1 || root_link->FirstChildElement()) continue;
+      if (links_named != 1 || joints_touching != 1 || !emptyLink(root_link)) continue;
       err_.warn(j->Row(), "joint " + robot::quoted(j->Attribute("name") ? j->Attribute("name") : "") +
                               " is floating from the empty link " + robot::quoted(root),
                 "both left out: link " + robot::quoted(child->Attribute("link")) +

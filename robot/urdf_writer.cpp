@@ -190,7 +190,9 @@ std::string writeUrdf(const Model& model) {
         << "    <parent link=\"" << escaped(model.links()[j.parent_link].name) << "\"/>\n"
         << "    <child link=\"" << escaped(model.links()[j.child_link].name) << "\"/>\n"
         << "    " << origin(j.X_PJ) << "\n";
-    if (j.movable() && j.type != JointType::Floating) {  // a floating joint has neither axis nor limits
+    if (j.type == JointType::Floating) {  // no axis and no position limits: effort and velocity only, if given
+      writeLimitAndDynamics(out, j, j.effort > 0 || j.velocity > 0);
+    } else if (j.movable()) {
       out << "    <axis xyz=\"" << triple(j.axis) << "\"/>\n";
       writeLimitAndDynamics(out, j, true);
     }

@@ -187,3 +187,5 @@ def test_a_floating_joint_has_seven_values_of_q_and_six_jacobian_columns(tmp_pat
         model.fk(np.array([0, 0, 0, 0.5, 0, 0, 0, 0.0]))
     with pytest.raises(ValueError, match="floating inside the tree"):
         rs.World(model)
+    with pytest.raises(ValueError, match="the dynamics does not support joint 'loose'"):
+        model.inverse_dynamics(q, np.zeros(7), np.zeros(7))

@@ -159,19 +159,29 @@ TEST_CASE("a floating joint's quaternion must have norm 1 within 1e-6", "[robot]
   q[4] = 1.0 + 5e-7;
   REQUIRE_NOTHROW(m.checkConfiguration(q));
   q[4] = 0.5;
-  REQUIRE_THROWS_WITH(m.checkConfiguration(q), "joint 'free': quaternion (qw, qx, qy, qz) has norm 0.5, expected 1");
+  REQUIRE_THROWS_WITH(m.checkConfiguration(q),
+                      "joint 'free': quaternion (qw, qx, qy, qz) has norm 0.5, expected 1 (within 1e-6)");
   REQUIRE_THROWS_WITH(m.checkQuaternions(Eigen::VectorXd::Zero(9)),
-                      "joint 'free': quaternion (qw, qx, qy, qz) has norm 0, expected 1");
+                      "joint 'free': quaternion (qw, qx, qy, qz) has norm 0, expected 1 (within 1e-6)");
+  // a hand-typed quarter turn just outside the tolerance says by how much
+  q.segment<4>(4) << 0.70711, 0, 0, 0.70711;
+  REQUIRE_THROWS_WITH(m.checkConfiguration(q),
+                      "joint 'free': quaternion (qw, qx, qy, qz) has norm 1.00000455, expected 1 (within 1e-6)");
   REQUIRE_THROWS_WITH(m.checkConfiguration(Eigen::VectorXd::Zero(8)), "expected 9 joint values, got 8");
 }
 
 TEST_CASE("urdf writer writes a floating joint back as one that loads to the same poses", "[robot][floating][urdf]") {
-  const robot::Model m = robot::loadUrdfString(carrier(), "carrier.urdf");
+  std::string xml = carrier();
+  xml.insert(xml.find("</joint>", xml.find("name=\"free\"")),
+             "<limit effort=\"3\" velocity=\"4\"/><dynamics damping=\"0.5\"/>");
+  const robot::Model m = robot::loadUrdfString(xml, "carrier.urdf");
   const std::string written = robot::writeUrdf(m);
   CHECK_THAT(written, Contains("type=\"floating\""));
   const robot::Model back = robot::loadUrdfString(written, "back.urdf");
   REQUIRE(back.nq() == m.nq());
   REQUIRE(back.nv() == m.nv());
+  const robot::Joint& free = back.joints()[static_cast<std::size_t>(back.findJoint("free"))];
+  CHECK((free.effort == 3.0 && free.velocity == 4.0 && free.damping == 0.5));
   const Eigen::VectorXd q = carrierQ(0.4, Eigen::Vector3d(1, 2, 3), Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5), 1.0);
   const std::vector<robot::Pose> a = robot::computeLinkPoses(m, q), b = robot::computeLinkPoses(back, q);
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -200,4 +210,29 @@ TEST_CASE("the parts that take one value per joint name the floating joint they 
   const robot::Model plain = robot::loadUrdfString("<robot name=\"p\"><link name=\"a\"/></robot>", "p.urdf");
   REQUIRE_NOTHROW(plain.requireOneValuePerJoint("the workspace"));
   CHECK_FALSE(plain.hasFloatingJoints());
+}
+
+TEST_CASE("a floating joint from a root link that only looks filled is read as a free base, before and after writing",
+          "[robot][floating][urdf]") {
+  // an element the loader does not read, and PyBullet's <plane>, which it leaves out: the root is empty either way
+  for (const char* inside : {"<foo/>", "<visual><geometry><plane normal=\"0 0 1\"/></geometry></visual>"}) {
+    const std::string xml = std::string("<robot name=\"r\"><link name=\"world\">") + inside +
+                            "</link><link name=\"ball\"><inertial><mass value=\"1\"/>" + kInertia +
+                            "</inertial></link><joint name=\"j\" type=\"floating\"><parent link=\"world\"/>"
+                            "<child link=\"ball\"/></joint></robot>";
+    INFO(inside);
+    const robot::Model m = robot::loadUrdfString(xml, "r.urdf");
+    CHECK(m.links().size() == 1);
+    CHECK(m.nq() == 0);
+    const robot::Model back = robot::loadUrdfString(robot::writeUrdf(m), "back.urdf");
+    CHECK(back.links().size() == 1);
+    CHECK(back.nq() == 0);
+  }
+  // a root with an inertial, even a massless one, is a link of its own: the floating joint stays
+  const std::string kept = std::string("<robot name=\"r\"><link name=\"world\"><inertial><mass value=\"0\"/>") +
+                           "<inertia ixx=\"0\" iyy=\"0\" izz=\"0\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link><link name=\"ball\"/><joint name=\"j\" type=\"floating\">"
+                           "<parent link=\"world\"/><child link=\"ball\"/></joint></robot>";
+  const robot::Model m = robot::loadUrdfString(kept, "r.urdf");
+  REQUIRE(m.nq() == 7);
+  CHECK(robot::loadUrdfString(robot::writeUrdf(m), "back.urdf").nq() == 7);
 }

@@ -16,6 +16,7 @@
 #include "robot/toy_arm.h"
 #include "robot/urdf_loader.h"
 #include "scene_test_util.h"
+#include "scenes/batch_loading.h"
 #include "scenes/scene_loader.h"
 #include "toy_arm_job.h"
 
@@ -295,4 +296,27 @@ TEST_CASE("the full example of scenes/README.md loads and passes the check again
   CHECK(scene.cases.size() == 4);
   CHECK(scene.cameras.size() == 1);
   CHECK_NOTHROW(scenes::checkSceneAgainstModel(scene, toyArmUrdf()));
+}
+
+TEST_CASE("a scene refuses a robot with a floating joint inside the tree at its urdf key, with base auto too",
+          "[scenes][loader]") {
+  ScratchDir dir("floating");
+  dir.write("held.urdf",
+            "<robot name=\"held\"><link name=\"hand\"><collision><geometry><box size=\"0.1 0.1 0.1\"/></geometry>"
+            "</collision></link><link name=\"ball\"><inertial><mass value=\"1\"/><inertia ixx=\"0.1\" iyy=\"0.1\" "
+            "izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link><joint name=\"loose\" type=\"floating\">"
+            "<parent link=\"hand\"/><child link=\"ball\"/></joint></robot>\n");
+  for (const char* base : {"", "\n  base: auto"}) {
+    const std::string path = dir.write("s.yaml", std::string("robot:\n  urdf: held.urdf") + base +
+                                                     "\ncases:\n  - {name: a, set: [0, 0, 0, 1, 0, 0, 0]}\n");
+    INFO(base);
+    try {
+      scenes::prepareScene({path, ""}, {});
+      FAIL("prepared");
+    } catch (const scenes::SceneError& e) {
+      CHECK(std::string(e.what()) == path + ":2:9: a scene does not support joint 'loose', which is floating inside "
+                                            "the tree (7 values of q, 6 velocities); only a floating joint from an "
+                                            "empty root link (a free base) is");
+    }
+  }
 }

@@ -308,7 +308,7 @@ TEST_CASE("fk, jacobian and check take a floating joint's seven values and name 
   const nlohmann::json J = runJson({"jacobian", "--robot", file, "--qpos", "0,0,0,1,0,0,0", "--link", "ball", "--json"});
   CHECK(J.at("joints") == nlohmann::json({"loose/vx", "loose/vy", "loose/vz", "loose/wx", "loose/wy", "loose/wz"}));
   requireBadInput(runCli({"fk", "--robot", file, "--qpos", "0,0,0,0.5,0,0,0"}),
-                  "joint 'loose': quaternion (qw, qx, qy, qz) has norm 0.5, expected 1");
+                  "joint 'loose': quaternion (qw, qx, qy, qz) has norm 0.5, expected 1 (within 1e-6)");
   requireBadInput(runCli({"fk", "--robot", file, "--qpos", "0,0,0,1,0,0"}), "expected 7 joint values, got 6");
   requireBadInput(runCli({"sim", "--robot", file, "--qpos", "0,0,0,1,0,0,0"}),
                   "sim does not support joint 'loose', which is floating inside the tree");
