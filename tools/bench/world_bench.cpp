@@ -93,11 +93,9 @@ BENCHMARK(BM_WorldMotorStepNoFeedForward);
 
 // a held step + readback of `model` at q, driven by the motors (with or without feed-forward) or by computed
 // torques (no motor constraints); "hold_error" is the largest |q - target| at the end, rad or m
-void heldStep(benchmark::State& state, const robot::Model& model, const Eigen::VectorXd& q,
-              sim::WorldConfig::Drive drive, bool feed_forward) {
-  sim::WorldConfig config;
-  config.drive = drive;
-  config.feed_forward = feed_forward;
+// steps a world of `model` set to q and reads its links back, as the held steps below do
+void stepAndRead(benchmark::State& state, const robot::Model& model, const Eigen::VectorXd& q,
+                 const sim::WorldConfig& config) {
   sim::World world(model, config);
   world.setConfiguration(q);
   const auto before = bench::allocationCount();
@@ -109,6 +107,14 @@ void heldStep(benchmark::State& state, const robot::Model& model, const Eigen::V
   }
   bench::reportAllocations(state, before);
   state.counters["hold_error"] = (world.jointPositions() - q).cwiseAbs().maxCoeff();
+}
+
+void heldStep(benchmark::State& state, const robot::Model& model, const Eigen::VectorXd& q,
+              sim::WorldConfig::Drive drive, bool feed_forward) {
+  sim::WorldConfig config;
+  config.drive = drive;
+  config.feed_forward = feed_forward;
+  stepAndRead(state, model, q, config);
 }
 
 const robot::Model& sevenDofArm() {
@@ -130,16 +136,7 @@ void BM_WorldPassiveStep(benchmark::State& state) {
   sim::WorldConfig config;
   config.joint_motors = false;
   config.gravity = Eigen::Vector3d::Zero();
-  sim::World world(bench::toyArm(), config);
-  world.setConfiguration(kHold);
-  const auto before = bench::allocationCount();
-  for (auto _ : state) {
-    world.step();
-    const std::vector<robot::Pose>& X_WL = world.readLinkPoses();
-    benchmark::DoNotOptimize(X_WL.data());
-    benchmark::ClobberMemory();
-  }
-  bench::reportAllocations(state, before);
+  stepAndRead(state, bench::toyArm(), kHold, config);
 }
 BENCHMARK(BM_WorldPassiveStep);
 void BM_SevenDofMotorStep(benchmark::State& state) {
