@@ -156,6 +156,9 @@ void bindModel(py::module_& m) {
           },
           "Each q value's joint's URDF type: 'revolute', 'continuous', 'prismatic' or 'floating'.")
       .def_property_readonly(
+          "neutral_qpos", [](const PyModel& p) { return Eigen::VectorXd(p.model->neutralConfiguration()); },
+          "q with every joint value 0 and every floating joint at its origin, unturned (qw = 1).")
+      .def_property_readonly(
           "joint_limits",
           [](const PyModel& p) {
             Eigen::MatrixX2d limits(p.model->dof(), 2);

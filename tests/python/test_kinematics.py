@@ -175,6 +175,8 @@ def test_a_floating_joint_has_seven_values_of_q_and_six_jacobian_columns(tmp_pat
     assert model.dof == 8 and model.nv == 7
     assert model.joint_names == ["loose/x", "loose/y", "loose/z", "loose/qw", "loose/qx", "loose/qy", "loose/qz",
                                  "spin"]
+    assert list(model.neutral_qpos) == [0, 0, 0, 1, 0, 0, 0, 0]
+    assert np.abs(model.fk(model.neutral_qpos)["ball"].p - np.array([0, 0, 1])).max() == 0
     s = 1 / math.sqrt(2)
     q = np.array([0.2, 0.0, 0.0, s, 0.0, 0.0, s, 0.0])  # a quarter turn about z
     pin = model.fk(q)["pin"]
