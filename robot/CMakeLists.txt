@@ -17,6 +17,7 @@ add_library(robosandbox_robot STATIC
   xml_guard.cpp
   urdf_loader.cpp
   urdf_scan.cpp
+  urdf_xml.cpp
   resource_path.cpp
   collision_visuals.cpp
   lowest_point.cpp

@@ -14,135 +14,10 @@
 
 #include "robot/model.h"
 #include "robot/urdf_loader.h"
+#include "robot/urdf_xml.h"
 
 namespace robot {
 namespace {
-
-// Replaces every '%' by a placeholder character the document does not contain, and back (see UrdfScan::hide).
-struct Percent {
-  std::string placeholder;  // empty: the document has no '%', nothing is replaced
-
-  static std::string replaced(std::string s, const std::string& from, const std::string& to) {
-    if (from.empty()) return s;
-    for (size_t i = s.find(from); i != std::string::npos; i = s.find(from, i + to.size()))
-      s.replace(i, from.size(), to);
-    return s;
-  }
-  std::string hide(const std::string& s) const { return placeholder.empty() ? s : replaced(s, "%", placeholder); }
-  std::string restore(const std::string& s) const { return placeholder.empty() ? s : replaced(s, placeholder, "%"); }
-
-  // calls f on every attribute value and text of the tree at `root`, iteratively
-  template <class F>
-  static void forEachString(TiXmlNode* root, F f) {
-    std::vector<TiXmlNode*> stack{root};
-    while (!stack.empty()) {
-      TiXmlNode* n = stack.back();
-      stack.pop_back();
-      for (TiXmlNode* c = n->FirstChild(); c; c = c->NextSibling()) stack.push_back(c);
-      if (TiXmlElement* e = n->ToElement())
-        for (TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next()) f(*a);
-      if (TiXmlText* t = n->ToText()) f(*t);
-    }
-  }
-
-  Percent() = default;
-
-  // a placeholder for the document (when it needs one): a private-use character it does not contain
-  explicit Percent(TiXmlDocument& doc) {
-    bool any = false;
-    forEachString(&doc, [&](auto& node) { any = any || node.ValueStr().find('%') != std::string::npos; });
-    if (!any) return;
-    std::string all;
-    forEachString(&doc, [&](auto& node) { all += node.ValueStr() + '\n'; });
-    for (unsigned cp = 0xE000; placeholder.empty() || all.find(placeholder) != std::string::npos; ++cp)
-      placeholder = {static_cast<char>(0xE0 | (cp >> 12)), static_cast<char>(0x80 | ((cp >> 6) & 0x3F)),
-                     static_cast<char>(0x80 | (cp & 0x3F))};
-  }
-
-  // the text urdfdom is given for a tree: printed, '%' hidden
-  std::string text(const TiXmlDocument& doc) const {
-    TiXmlDocument copy(doc);
-    if (!placeholder.empty()) forEachString(&copy, [&](auto& node) { node.SetValue(hide(node.ValueStr())); });
-    TiXmlPrinter printer;
-    copy.Accept(&printer);
-    return printer.Str();
-  }
-};
-
-// The numbers of a whitespace-separated attribute value, or nothing if it is not such a list.
-std::optional<std::vector<double>> numbers(const std::string& text) {
-  std::vector<double> v;
-  const char* p = text.data();
-  const char* const end = p + text.size();
-  for (;;) {
-    while (p != end && std::isspace(static_cast<unsigned char>(*p))) ++p;
-    if (p == end) return v;
-    if (*p == '+') ++p;
-    double x = 0;
-    const auto res = std::from_chars(p, end, x);
-    if (res.ec != std::errc() || (res.ptr != end && !std::isspace(static_cast<unsigned char>(*res.ptr))))
-      return std::nullopt;
-    v.push_back(x);
-    p = res.ptr;
-  }
-}
-
-// Refuses "nan" and "inf" in any numeric attribute of the subtree at `root` (urdfdom 3.0 happens to reject them
-// with a vague message; a later version may not reject them at all).
-void checkFinite(const TiXmlElement* root, const std::string& label, const UrdfErrors& err) {
-  static const std::set<std::string> numeric = {"origin",      "axis",   "limit", "dynamics", "safety_controller",
-                                                "calibration", "mimic",  "mass",  "inertia",  "box",
-                                                "cylinder",    "sphere", "mesh",  "color"};
-  static const std::set<std::string> text_attributes = {"name", "link", "joint", "filename", "type"};
-  std::vector<const TiXmlElement*> stack{root};
-  while (!stack.empty()) {
-    const TiXmlElement* e = stack.back();
-    stack.pop_back();
-    for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) stack.push_back(c);
-    if (!numeric.count(e->ValueStr())) continue;
-    for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
-      if (text_attributes.count(a->Name())) continue;
-      const auto v = numbers(a->ValueStr());
-      if (!v) continue;  // not numbers at all: urdfdom explains that
-      for (double x : *v)
-        if (!std::isfinite(x))
-          err.fail(e->Row(), label + ": " + e->ValueStr() + " " + a->Name() + " " + robot::quoted(a->ValueStr()) +
-                                 " has a non-finite number");
-    }
-  }
-}
-
-// The name attribute of a link or joint, which must be present and not empty.
-std::string requireName(const TiXmlElement* e, const char* what, const UrdfErrors& err) {
-  const char* name = e->Attribute("name");
-  if (!name) err.fail(e->Row(), std::string("a ") + what + " has no name attribute");
-  if (!*name) err.fail(e->Row(), std::string("a ") + what + " has an empty name");
-  return name;
-}
-
-// Refuses a second `tag` child, which urdfdom would silently ignore.
-void atMostOne(const TiXmlElement* e, const char* tag, const std::string& label, const UrdfErrors& err) {
-  const TiXmlElement* first = e->FirstChildElement(tag);
-  if (first && first->NextSiblingElement(tag))
-    err.fail(first->NextSiblingElement(tag)->Row(), label + " has more than one <" + tag + ">");
-}
-
-// The rgba of a <material> element's <color>, if it has one.
-std::optional<Eigen::Vector4d> colorOf(const TiXmlElement* material, const std::string& label,
-                                       const UrdfErrors& err) {
-  const TiXmlElement* color = material->FirstChildElement("color");
-  if (!color || !color->Attribute("rgba")) return std::nullopt;
-  const auto v = numbers(color->Attribute("rgba"));
-  if (!v || v->size() != 4)
-    err.fail(color->Row(), label + ": color rgba " + robot::quoted(color->Attribute("rgba")) + " is not four numbers");
-  return Eigen::Vector4d((*v)[0], (*v)[1], (*v)[2], (*v)[3]);
-}
-
-// Whether a <material> element defines a material (a colour or a texture file) rather than naming one.
-bool definesMaterial(const TiXmlElement* material) {
-  const TiXmlElement* texture = material->FirstChildElement("texture");
-  return material->FirstChildElement("color") || (texture && texture->Attribute("filename"));
-}
 
 // The elements behind a ScannedLink, copied into the robots urdfdom is given to parse one part alone.
 struct LinkXml {
@@ -196,8 +71,9 @@ class Scanner {
       scan_.material_xml.push_back(m);
       if (!name) continue;  // urdfdom reports it
       const std::string label = "material " + robot::quoted(name);
-      checkFinite(m, label, err_);
-      if (!top_colors_.emplace(name, colorOf(m, label, err_)).second) err_.fail(m->Row(), label + " is declared twice");
+      checkFiniteNumbers(m, label, err_);
+      if (!top_colors_.emplace(name, materialColor(m, label, err_)).second)
+        err_.fail(m->Row(), label + " is declared twice");
     }
     dropFloatingRoot(robot);
     for (TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
@@ -258,19 +134,19 @@ class Scanner {
   }
 
   void scanLink(TiXmlElement* e) {
-    ScannedLink link{requireName(e, "link", err_), e->Row(), std::nullopt, {}, {}};
+    ScannedLink link{requireElementName(e, "link", err_), e->Row(), std::nullopt, {}, {}};
     LinkXml xml{e, nullptr, {}, {}};
     const std::string where = "link " + robot::quoted(link.name);
     const auto dup = link_index_.find(link.name);
     if (dup != link_index_.end())
       err_.fail(e->Row(), where + " is declared twice (first at line " +
                               std::to_string(scan_.links[dup->second].line) + ")");
-    atMostOne(e, "inertial", where, err_);
+    requireAtMostOne(e, "inertial", where, err_);
     xml.inertial = e->FirstChildElement("inertial");
     if (xml.inertial) {
       link.inertial_line = xml.inertial->Row();
-      atMostOne(xml.inertial, "origin", where + " inertial", err_);
-      checkFinite(xml.inertial, where + " inertial", err_);
+      requireAtMostOne(xml.inertial, "origin", where + " inertial", err_);
+      checkFiniteNumbers(xml.inertial, where + " inertial", err_);
       completeInertia(e->FirstChildElement("inertial"), where);
     }
     for (const char* tag : {"visual", "collision"}) {
@@ -316,8 +192,8 @@ class Scanner {
   // The shape of a visual or collision, checked; nothing for a shape left out with a warning (PyBullet's <plane>).
   std::optional<ScannedShape> scanShape(TiXmlElement* e, const std::string& label) {
     ScannedShape s{e->Row(), label, std::nullopt};
-    atMostOne(e, "origin", label, err_);
-    atMostOne(e, "geometry", label, err_);
+    requireAtMostOne(e, "origin", label, err_);
+    requireAtMostOne(e, "geometry", label, err_);
     TiXmlElement* g = e->FirstChildElement("geometry");
     if (!g) err_.fail(e->Row(), label + " has no <geometry>");
     // a <material> written inside <geometry> is the visual's material (urdfdom would see two shapes)
@@ -347,13 +223,13 @@ class Scanner {
       s.capsule = true;
       repaired_ = true;
     }
-    checkFinite(e, label, err_);
+    checkFiniteNumbers(e, label, err_);
     TiXmlElement* m = e->FirstChildElement("material");
     if (e->ValueStr() != "visual" || !m || !m->Attribute("name")) return s;
-    atMostOne(e, "material", label, err_);
+    requireAtMostOne(e, "material", label, err_);
     // the visual's own colour first, then a top-level material of that name, then an earlier in-place one
     const std::string name = m->Attribute("name");
-    const auto own = colorOf(m, label, err_);
+    const auto own = materialColor(m, label, err_);
     const auto top = top_colors_.find(name);
     const auto earlier = inline_colors_.find(name);
     if (own) {
@@ -373,7 +249,7 @@ class Scanner {
   }
 
   void scanJoint(TiXmlElement* e) {
-    ScannedJoint j{requireName(e, "joint", err_), e->Row(), {}, {}};
+    ScannedJoint j{requireElementName(e, "joint", err_), e->Row(), {}, {}};
     const std::string where = "joint " + robot::quoted(j.name);
     const auto dup = joint_index_.find(j.name);
     if (dup != joint_index_.end())
@@ -382,9 +258,11 @@ class Scanner {
     const char* type = e->Attribute("type");
     if (!type) err_.fail(e->Row(), where + " has no type attribute");
     const std::string t = type;
-    if (t != "revolute" && t != "continuous" && t != "prismatic" && t != "fixed" && t != "planar" && t != "floating")
+    if (t != "revolute" && t != "continuous" && t != "prismatic" && t != "fixed" && t != "planar" &&
+        t != "floating")
       err_.fail(e->Row(), where + ": unknown type " + robot::quoted(t));
-    for (const char* tag : {"parent", "child", "origin", "axis", "limit", "dynamics"}) atMostOne(e, tag, where, err_);
+    for (const char* tag : {"parent", "child", "origin", "axis", "limit", "dynamics"})
+      requireAtMostOne(e, tag, where, err_);
     if (t == "revolute") unlimitReversed(e, where);
     for (const char* tag : {"parent", "child"}) {
       const TiXmlElement* x = e->FirstChildElement(tag);
@@ -392,7 +270,7 @@ class Scanner {
       if (!link || !*link) err_.fail(x ? x->Row() : e->Row(), where + " has no <" + tag + " link=\"...\">");
       (std::string(tag) == "parent" ? j.parent : j.child) = link;
     }
-    checkFinite(e, where, err_);
+    checkFiniteNumbers(e, where, err_);
     joint_index_.emplace(j.name, scan_.joints.size());
     scan_.joints.push_back(std::move(j));
     scan_.joint_xml.push_back(e);
@@ -404,7 +282,7 @@ class Scanner {
     if (!limit) return;
     const auto value = [&](const char* name) {
       const char* text = limit->Attribute(name);
-      const auto v = text ? numbers(text) : std::optional<std::vector<double>>(std::vector<double>{0.0});
+      const auto v = text ? attributeNumbers(text) : std::optional<std::vector<double>>(std::vector<double>{0.0});
       return v && v->size() == 1 ? (*v)[0] : 0.0;
     };
     const double lower = value("lower"), upper = value("upper");
@@ -509,7 +387,7 @@ std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
 struct UrdfScan::Impl {
   TiXmlDocument doc;
-  Percent percent;
+  UrdfPercent percent;
   Scanned scanned;
   bool repaired = false;
 };
@@ -521,7 +399,7 @@ UrdfScan::UrdfScan(const std::string& xml, const UrdfErrors& err) : impl_(std::m
   Scanner scanner(err);
   impl_->scanned = scanner.scan(doc);
   impl_->repaired = scanner.repaired();
-  impl_->percent = Percent(doc);
+  impl_->percent = UrdfPercent(doc);
 }
 
 UrdfScan::~UrdfScan() = default;

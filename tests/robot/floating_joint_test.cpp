@@ -33,7 +33,8 @@ std::string carrier() {
          "<joint name=\"free\" type=\"floating\"><parent link=\"arm\"/><child link=\"object\"/>"
          "<origin xyz=\"0.1 0 0.3\" rpy=\"0.2 0 0.5\"/></joint>\n"
          "<joint name=\"wrist_joint\" type=\"revolute\"><parent link=\"object\"/><child link=\"wrist\"/>"
-         "<origin xyz=\"0 0.05 0.1\"/><axis xyz=\"1 0 0\"/><limit lower=\"-2\" upper=\"2\" effort=\"1\" velocity=\"1\"/>"
+         "<origin xyz=\"0 0.05 0.1\"/><axis xyz=\"1 0 0\"/>"
+         "<limit lower=\"-2\" upper=\"2\" effort=\"1\" velocity=\"1\"/>"
          "</joint>\n"
          "<joint name=\"tip_joint\" type=\"fixed\"><parent link=\"wrist\"/><child link=\"tip\"/>"
          "<origin xyz=\"0.2 0 0\"/></joint>\n"
@@ -230,7 +231,8 @@ TEST_CASE("a floating joint from a root link that only looks filled is read as a
   }
   // a root with an inertial, even a massless one, is a link of its own: the floating joint stays
   const std::string kept = std::string("<robot name=\"r\"><link name=\"world\"><inertial><mass value=\"0\"/>") +
-                           "<inertia ixx=\"0\" iyy=\"0\" izz=\"0\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link><link name=\"ball\"/><joint name=\"j\" type=\"floating\">"
+                           "<inertia ixx=\"0\" iyy=\"0\" izz=\"0\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>"
+                           "</link><link name=\"ball\"/><joint name=\"j\" type=\"floating\">"
                            "<parent link=\"world\"/><child link=\"ball\"/></joint></robot>";
   const robot::Model m = robot::loadUrdfString(kept, "r.urdf");
   REQUIRE(m.nq() == 7);
