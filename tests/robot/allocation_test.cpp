@@ -92,14 +92,27 @@ TEST_CASE("the allocation counter sees operator new and Eigen's dynamic vectors"
 }
 
 TEST_CASE("forward kinematics, jacobians and point velocities allocate nothing per call", "[robot][allocation]") {
+  // an arm carrying a free object on a floating joint, and a wrist on it
+  const std::string carrier =
+      "<robot name=\"carrier\"><link name=\"base\"/><link name=\"arm\"/><link name=\"object\"/><link name=\"wrist\"/>"
+      "<joint name=\"shoulder\" type=\"continuous\"><parent link=\"base\"/><child link=\"arm\"/><axis xyz=\"0 1 0\"/>"
+      "</joint><joint name=\"free\" type=\"floating\"><parent link=\"arm\"/><child link=\"object\"/>"
+      "<origin xyz=\"0 0 0.3\"/></joint><joint name=\"wrist_joint\" type=\"continuous\"><parent link=\"object\"/>"
+      "<child link=\"wrist\"/><axis xyz=\"1 0 0\"/></joint></robot>";
   for (const robot::Model& model :
        {robot::toyArmModel(), robot::loadUrdfFile(ROBOSANDBOX_ASSETS_DIR "/seven_dof_arm.urdf"),
-        robot::loadUrdfFile(ROBOSANDBOX_ASSETS_DIR "/toy_car.urdf")}) {
+        robot::loadUrdfFile(ROBOSANDBOX_ASSETS_DIR "/toy_car.urdf"), robot::loadUrdfString(carrier, "carrier.urdf")}) {
     INFO(model.name());
     robot::JacobianData data(model);
-    robot::Matrix6Xd J(6, model.dof());
-    robot::Matrix3Xd Jv(3, model.dof());
-    const Eigen::VectorXd q = Eigen::VectorXd::Constant(model.dof(), 0.3), qdot = Eigen::VectorXd::Ones(model.dof());
+    robot::Matrix6Xd J(6, model.nv());
+    robot::Matrix3Xd Jv(3, model.nv());
+    Eigen::VectorXd q = Eigen::VectorXd::Constant(model.dof(), 0.3);
+    const Eigen::VectorXd qdot = Eigen::VectorXd::Ones(model.nv());
+    for (int ji : model.movableJoints()) {
+      const robot::Joint& j = model.joints()[static_cast<std::size_t>(ji)];
+      if (j.type == robot::JointType::Floating) q.segment<4>(j.q_index + 3).setConstant(0.5);  // a unit quaternion
+    }
+    REQUIRE_NOTHROW(model.checkQuaternions(q));
     const int tip = static_cast<int>(model.links().size()) - 1;
     const Eigen::Vector3d p_LP(0.1, 0.2, 0.3);
     Eigen::Vector3d v;
