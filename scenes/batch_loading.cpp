@@ -24,13 +24,8 @@ PreparedScene prepareScene(const SceneSource& source, const LoadOptions& options
   } catch (const robot::ModelError& e) {  // the robot's own error, placed at the scene's `urdf:` key
     throw SceneError(p.scene.source, p.scene.robot_mark, e.what());
   }
-  try {  // before the lift, which builds a world
-    p.model->requireOneValuePerJoint("a scene");
-  } catch (const robot::ModelError& e) {
-    throw SceneError(p.scene.source, p.scene.robot_mark, e.what());
-  }
+  checkSceneAgainstModel(p.scene, *p.model);  // before the lift, which builds a world the robot must fit
   if (p.scene.base_auto) p.scene.X_WR = sim::liftOntoGround(*p.model, worldConfigOf(p.scene, options.mesh_vertices));
-  checkSceneAgainstModel(p.scene, *p.model);
   p.inputs = inputsFingerprint(text, robot_text, options.tolerance);
   return p;
 }

@@ -40,9 +40,12 @@ struct PyModel {
 std::shared_ptr<PyModel> wrapModel(robot::Model model, std::string folder = "", std::string source = "",
                                    std::vector<std::string> warnings = {});
 
-/// Checks a vector of joint values (rad or m) or velocities: dof() finite values, else ValueError
-/// "WHAT: expected N values, got M" or naming the first non-finite one.
+/// Checks a vector of joint values q (rad or m; a floating joint's quaternion of norm 1): dof() finite values,
+/// else ValueError "WHAT: expected N values, got M", naming the first non-finite one or the bad quaternion.
 void checkJointVector(const robot::Model& model, const Eigen::Ref<const Eigen::VectorXd>& v, const char* what);
+/// Checks a vector of joint velocities, accelerations or torques: nv finite values (one per degree of freedom,
+/// six per floating joint). @throws py::value_error "WHAT: expected N values, got M" or naming the value.
+void checkVelocityVector(const robot::Model& model, const Eigen::Ref<const Eigen::VectorXd>& v, const char* what);
 /// The index of a link given by name or index, else ValueError naming it and the links there are.
 int linkIndex(const robot::Model& model, const py::object& link);
 /// A 3-vector from any sequence of three numbers, else ValueError "WHAT: expected 3 values, got N".

@@ -146,10 +146,7 @@ void bindKinematics(py::module_& m) {
           [](PyModel& p, const py::object& link, const py::object& point, const Vec& q, const Vec& qdot) {
             const int li = linkIndex(*p.model, link);
             const Eigen::Vector3d p_LP = vector3(point, "point");
-            if (qdot.size() != p.model->nv())
-              throw py::value_error("qdot: expected " + std::to_string(p.model->nv()) + " values, got " +
-                                    std::to_string(qdot.size()));
-            if (!qdot.allFinite()) throw py::value_error("qdot: expected finite values");
+            checkVelocityVector(*p.model, qdot, "qdot");
             linkPoses(p, q, py::none());
             return Eigen::Vector3d(robot::pointVelocity(*p.model, p.jacobianData(), li, p_LP, qdot));
           },
@@ -222,7 +219,7 @@ void bindKinematics(py::module_& m) {
           "inverse_dynamics",
           [](PyModel& p, const Vec& q, const Vec& qd, const Vec& qdd, const py::object& base,
              const py::object& gravity) {
-            p.model->requireOneValuePerJoint("the dynamics"), checkJointVector(*p.model, q, "q"), checkJointVector(*p.model, qd, "qd"), checkJointVector(*p.model, qdd, "qdd");
+            checkJointVector(*p.model, q, "q"), checkVelocityVector(*p.model, qd, "qd"), checkVelocityVector(*p.model, qdd, "qdd");
             return Vec(robot::inverseDynamics(*p.model, dynamics(p, base, gravity), q, qd, qdd));
           },
           py::arg("q"), py::arg("qd"), py::arg("qdd"), base_arg, gravity_arg,
@@ -231,21 +228,21 @@ void bindKinematics(py::module_& m) {
       .def(
           "mass_matrix",
           [](PyModel& p, const Vec& q) {
-            p.model->requireOneValuePerJoint("the dynamics"), checkJointVector(*p.model, q, "q");
+            checkJointVector(*p.model, q, "q");
             return Eigen::MatrixXd(robot::massMatrix(*p.model, dynamics(p, py::none(), py::none()), q));
           },
           py::arg("q"), "The joint-space mass matrix M(q), (dof, dof), symmetric positive definite.")
       .def(
           "gravity_torques",
           [](PyModel& p, const Vec& q, const py::object& base, const py::object& gravity) {
-            p.model->requireOneValuePerJoint("the dynamics"), checkJointVector(*p.model, q, "q");
+            checkJointVector(*p.model, q, "q");
             return Vec(robot::gravityTorques(*p.model, dynamics(p, base, gravity), q));
           },
           py::arg("q"), base_arg, gravity_arg, "g(q): the joint torques that hold q still against gravity.")
       .def(
           "coriolis_torques",
           [](PyModel& p, const Vec& q, const Vec& qd) {
-            p.model->requireOneValuePerJoint("the dynamics"), checkJointVector(*p.model, q, "q"), checkJointVector(*p.model, qd, "qd");
+            checkJointVector(*p.model, q, "q"), checkVelocityVector(*p.model, qd, "qd");
             return Vec(robot::coriolisTorques(*p.model, dynamics(p, py::none(), py::none()), q, qd));
           },
           py::arg("q"), py::arg("qd"), "C(q, qd) qd: the Coriolis and centrifugal torques.")
@@ -253,7 +250,7 @@ void bindKinematics(py::module_& m) {
           "forward_dynamics",
           [](PyModel& p, const Vec& q, const Vec& qd, const Vec& tau, const py::object& base,
              const py::object& gravity) {
-            p.model->requireOneValuePerJoint("the dynamics"), checkJointVector(*p.model, q, "q"), checkJointVector(*p.model, qd, "qd"), checkJointVector(*p.model, tau, "tau");
+            checkJointVector(*p.model, q, "q"), checkVelocityVector(*p.model, qd, "qd"), checkVelocityVector(*p.model, tau, "tau");
             return Vec(robot::forwardDynamics(*p.model, dynamics(p, base, gravity), q, qd, tau));
           },
           py::arg("q"), py::arg("qd"), py::arg("tau"), base_arg, gravity_arg,
@@ -261,28 +258,28 @@ void bindKinematics(py::module_& m) {
       .def(
           "kinetic_energy",
           [](PyModel& p, const Vec& q, const Vec& qd) {
-            p.model->requireOneValuePerJoint("the dynamics"), checkJointVector(*p.model, q, "q"), checkJointVector(*p.model, qd, "qd");
+            checkJointVector(*p.model, q, "q"), checkVelocityVector(*p.model, qd, "qd");
             return robot::kineticEnergy(*p.model, dynamics(p, py::none(), py::none()), q, qd);
           },
           py::arg("q"), py::arg("qd"), "The kinetic energy at (q, qd), J.")
       .def(
           "potential_energy",
           [](PyModel& p, const Vec& q, const py::object& base, const py::object& gravity) {
-            p.model->requireOneValuePerJoint("the dynamics"), checkJointVector(*p.model, q, "q");
+            checkJointVector(*p.model, q, "q");
             return robot::potentialEnergy(*p.model, dynamics(p, base, gravity), q);
           },
           py::arg("q"), base_arg, gravity_arg, "The potential energy of gravity at q, J (0 with every mass at the origin).")
       .def(
           "center_of_mass",
           [](PyModel& p, const Vec& q, const py::object& base) {
-            p.model->requireOneValuePerJoint("the dynamics"), checkJointVector(*p.model, q, "q");
+            checkJointVector(*p.model, q, "q");
             return Eigen::Vector3d(robot::centreOfMass(*p.model, dynamics(p, base, py::none()), q));
           },
           py::arg("q"), base_arg, "The robot's centre of mass at q in the world, m.")
       .def(
           "floating_mass_matrix",
           [](PyModel& p, const Vec& q) {
-            p.model->requireOneValuePerJoint("the dynamics"), checkJointVector(*p.model, q, "q");
+            checkJointVector(*p.model, q, "q");
             return Eigen::MatrixXd(robot::floatingMassMatrix(*p.model, dynamics(p, py::none(), py::none()), q));
           },
           py::arg("q"),
@@ -292,7 +289,7 @@ void bindKinematics(py::module_& m) {
           "floating_forward_dynamics",
           [](PyModel& p, const Vec& q, const Vec& V_R, const Vec& qd, const Vec& tau, const py::object& base,
              const py::object& gravity) {
-            p.model->requireOneValuePerJoint("the dynamics"), checkJointVector(*p.model, q, "q"), checkJointVector(*p.model, qd, "qd"), checkJointVector(*p.model, tau, "tau");
+            checkJointVector(*p.model, q, "q"), checkVelocityVector(*p.model, qd, "qd"), checkVelocityVector(*p.model, tau, "tau");
             return Vec(robot::floatingForwardDynamics(*p.model, dynamics(p, base, gravity), q, twist(V_R, "V_R"), qd, tau));
           },
           py::arg("q"), py::arg("V_R"), py::arg("qd"), py::arg("tau"), base_arg, gravity_arg,
@@ -302,7 +299,7 @@ void bindKinematics(py::module_& m) {
           "floating_inverse_dynamics",
           [](PyModel& p, const Vec& q, const Vec& V_R, const Vec& qd, const Vec& A_R, const Vec& qdd,
              const py::object& base, const py::object& gravity) {
-            p.model->requireOneValuePerJoint("the dynamics"), checkJointVector(*p.model, q, "q"), checkJointVector(*p.model, qd, "qd"), checkJointVector(*p.model, qdd, "qdd");
+            checkJointVector(*p.model, q, "q"), checkVelocityVector(*p.model, qd, "qd"), checkVelocityVector(*p.model, qdd, "qdd");
             return Vec(robot::floatingInverseDynamics(*p.model, dynamics(p, base, gravity), q, twist(V_R, "V_R"), qd,
                                                       twist(A_R, "A_R"), qdd));
           },

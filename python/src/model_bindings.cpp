@@ -40,13 +40,23 @@ void checkJointVector(const robot::Model& model, const Eigen::Ref<const Eigen::V
       throw py::value_error(std::string(what) + "[" + std::to_string(i) + "] (joint '" +
                             model.qName(static_cast<int>(i)) +
                             "'): expected a finite value");
-  if (model.hasFloatingJoints() && std::string(what) == "q") {
+  if (model.hasFloatingJoints()) {
     try {
       model.checkQuaternions(v);
     } catch (const robot::ModelError& e) {
-      throw py::value_error(std::string("q: ") + e.what());
+      throw py::value_error(std::string(what) + ": " + e.what());
     }
   }
+}
+
+void checkVelocityVector(const robot::Model& model, const Eigen::Ref<const Eigen::VectorXd>& v, const char* what) {
+  if (v.size() != model.nv())
+    throw py::value_error(std::string(what) + ": expected " + std::to_string(model.nv()) + " values, got " +
+                          std::to_string(v.size()));
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw py::value_error(std::string(what) + "[" + std::to_string(i) + "] (joint '" +
+                            model.vName(static_cast<int>(i)) + "'): expected a finite value");
 }
 
 int linkIndex(const robot::Model& model, const py::object& link) {
