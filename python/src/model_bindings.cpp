@@ -31,15 +31,24 @@ std::shared_ptr<PyModel> wrapModel(robot::Model model, std::string folder, std::
   return m;
 }
 
-void checkJointVector(const robot::Model& model, const Eigen::Ref<const Eigen::VectorXd>& v, const char* what) {
-  if (v.size() != model.dof())
-    throw py::value_error(std::string(what) + ": expected " + std::to_string(model.dof()) + " values, got " +
+namespace {
+
+// n finite values in v, else ValueError naming WHAT and, for a non-finite one, name(i)
+template <class Name>
+void checkSizeAndFinite(const Eigen::Ref<const Eigen::VectorXd>& v, int n, const char* what, Name name) {
+  if (v.size() != n)
+    throw py::value_error(std::string(what) + ": expected " + std::to_string(n) + " values, got " +
                           std::to_string(v.size()));
   for (Eigen::Index i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i]))
-      throw py::value_error(std::string(what) + "[" + std::to_string(i) + "] (joint '" +
-                            model.qName(static_cast<int>(i)) +
+      throw py::value_error(std::string(what) + "[" + std::to_string(i) + "] (joint '" + name(static_cast<int>(i)) +
                             "'): expected a finite value");
+}
+
+}  // namespace
+
+void checkJointVector(const robot::Model& model, const Eigen::Ref<const Eigen::VectorXd>& v, const char* what) {
+  checkSizeAndFinite(v, model.dof(), what, [&](int i) { return model.qName(i); });
   if (model.hasFloatingJoints()) {
     try {
       model.checkQuaternions(v);
@@ -50,13 +59,7 @@ void checkJointVector(const robot::Model& model, const Eigen::Ref<const Eigen::V
 }
 
 void checkVelocityVector(const robot::Model& model, const Eigen::Ref<const Eigen::VectorXd>& v, const char* what) {
-  if (v.size() != model.nv())
-    throw py::value_error(std::string(what) + ": expected " + std::to_string(model.nv()) + " values, got " +
-                          std::to_string(v.size()));
-  for (Eigen::Index i = 0; i < v.size(); ++i)
-    if (!std::isfinite(v[i]))
-      throw py::value_error(std::string(what) + "[" + std::to_string(i) + "] (joint '" +
-                            model.vName(static_cast<int>(i)) + "'): expected a finite value");
+  checkSizeAndFinite(v, model.nv(), what, [&](int i) { return model.vName(i); });
 }
 
 int linkIndex(const robot::Model& model, const py::object& link) {
