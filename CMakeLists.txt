@@ -8,24 +8,6 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# Unless given on the command line, the tests and the benchmarks are built where their libraries are installed
-# (tools/install_deps.sh --tests): Catch2 for the tests, Google Benchmark for the benchmarks. The choice is made
-# again at every configure, so that installing them later and configuring again builds them.
-find_package(Catch2 2 QUIET)
-find_package(benchmark QUIET)
-if(NOT DEFINED ROBOSANDBOX_BUILD_TESTS)
-  set(ROBOSANDBOX_BUILD_TESTS OFF)
-  if(PROJECT_IS_TOP_LEVEL AND Catch2_FOUND)
-    set(ROBOSANDBOX_BUILD_TESTS ON)
-  endif()
-endif()
-if(NOT DEFINED ROBOSANDBOX_BUILD_BENCH)
-  set(ROBOSANDBOX_BUILD_BENCH OFF)
-  if(PROJECT_IS_TOP_LEVEL AND benchmark_FOUND)
-    set(ROBOSANDBOX_BUILD_BENCH ON)
-  endif()
-endif()
-message(STATUS "robosandbox: tests ${ROBOSANDBOX_BUILD_TESTS}, benchmarks ${ROBOSANDBOX_BUILD_BENCH}")
 option(ROBOSANDBOX_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 # a sanitizer build (docs/sanitizers.md): -DROBOSANDBOX_SANITIZE=address,undefined instruments every target and
 # links the sanitizers' runtimes; with clang, -DROBOSANDBOX_FUZZ=ON also instruments the code for libFuzzer's
@@ -54,6 +36,13 @@ find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 
+# What the tests and the benchmarks need beyond the build itself (tools/install_deps.sh --tests): Catch2 2 and KDL
+# for the tests (and pytest where the Python package is built), Google Benchmark and KDL for the benchmarks.
+# Looked for quietly: where something is missing, the build goes on without them (see the end of this file).
+find_package(Catch2 2 QUIET)
+find_package(benchmark QUIET)
+include(${CMAKE_CURRENT_SOURCE_DIR}/tools/bench/find_kdl.cmake)  # PkgConfig::KDL, where KDL is installed
+
 # warnings for the project's own targets
 function(robosandbox_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -pedantic)
@@ -75,6 +64,56 @@ if(ROBOSANDBOX_BUILD_PYTHON)
   add_subdirectory(python)  # the Python package, where pybind11 is installed
 endif()
 
+# Unless given on the command line, the tests and the benchmarks are built where every package they need is
+# installed; otherwise one line names what is missing. The choice is made again at every configure, so that
+# installing the packages later and configuring again builds them.
+set(robosandbox_tests_missing "")
+if(NOT Catch2_FOUND)
+  list(APPEND robosandbox_tests_missing "Catch2 2")
+endif()
+if(NOT TARGET PkgConfig::KDL)
+  list(APPEND robosandbox_tests_missing "KDL (orocos-kdl, kdl_parser)")
+endif()
+if(ROBOSANDBOX_PYTHON)
+  execute_process(COMMAND ${ROBOSANDBOX_PYTHON} -c "import pytest" RESULT_VARIABLE robosandbox_pytest_status
+    OUTPUT_QUIET ERROR_QUIET)
+  if(NOT robosandbox_pytest_status EQUAL 0)
+    list(APPEND robosandbox_tests_missing "pytest for ${ROBOSANDBOX_PYTHON}")
+  endif()
+endif()
+set(robosandbox_bench_missing "")
+if(NOT benchmark_FOUND)
+  list(APPEND robosandbox_bench_missing "Google Benchmark")
+endif()
+if(NOT TARGET PkgConfig::KDL)
+  list(APPEND robosandbox_bench_missing "KDL (orocos-kdl, kdl_parser)")
+endif()
+foreach(part TESTS BENCH)
+  string(TOLOWER ${part} part_lower)
+  if(NOT DEFINED ROBOSANDBOX_BUILD_${part})
+    set(ROBOSANDBOX_BUILD_${part} OFF)
+    if(PROJECT_IS_TOP_LEVEL AND NOT robosandbox_${part_lower}_missing)
+      set(ROBOSANDBOX_BUILD_${part} ON)
+    endif()
+  endif()
+endforeach()
+set(robosandbox_summary "robosandbox: tests ${ROBOSANDBOX_BUILD_TESTS}, benchmarks ${ROBOSANDBOX_BUILD_BENCH}")
+list(REMOVE_DUPLICATES robosandbox_tests_missing)
+set(robosandbox_missing ${robosandbox_tests_missing} ${robosandbox_bench_missing})
+list(REMOVE_DUPLICATES robosandbox_missing)
+if(robosandbox_missing AND PROJECT_IS_TOP_LEVEL AND NOT (ROBOSANDBOX_BUILD_TESTS AND ROBOSANDBOX_BUILD_BENCH))
+  string(REPLACE ";" ", " robosandbox_missing_text "${robosandbox_missing}")
+  string(APPEND robosandbox_summary
+    " (missing: ${robosandbox_missing_text}; `bash tools/install_deps.sh --tests` installs them)")
+endif()
+message(STATUS "${robosandbox_summary}")
+
+if(ROBOSANDBOX_BUILD_BENCH)
+  add_subdirectory(tools/bench)
+endif()
+if(ROBOSANDBOX_BUILD_TESTS OR ROBOSANDBOX_FUZZ)
+  add_subdirectory(tools/fuzz)
+endif()
 if(ROBOSANDBOX_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -89,6 +89,16 @@ add_test(NAME "install: an installed robosandbox runs its default job and an exa
   COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_check
   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
 
+# a machine with only what `bash tools/install_deps.sh` installs: configure goes on without the tests' packages
+# and the default job builds and passes (not in the sanitizer build, whose compiler and flags it would not share)
+if(NOT ROBOSANDBOX_SANITIZE)
+  add_test(NAME "install: without the tests' packages, configure reports tests and benchmarks off and the default job passes"
+    COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${CMAKE_CURRENT_BINARY_DIR}/configure_without
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_configure_without.cmake)
+  set_tests_properties("install: without the tests' packages, configure reports tests and benchmarks off and the default job passes"
+    PROPERTIES TIMEOUT 2400)
+endif()
+
 # tests/python: the Python package, each test file a CTest test of its own (pytest), and the examples run as a
 # user runs them; the type stub checked by mypy against the examples and the tests
 if(TARGET robosandbox_python)

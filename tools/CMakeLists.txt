@@ -24,6 +24,7 @@ add_executable(robosandbox
   case_gltf.cpp
   scene_summary.cpp
   render_module_loader.cpp
+  executable_folder.cpp
 )
 target_link_libraries(robosandbox PRIVATE robosandbox::robot robosandbox::sim robosandbox::scenes
   CLI11::CLI11 nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
@@ -80,9 +81,3 @@ endforeach()
 include(GNUInstallDirs)
 install(DIRECTORY ${robosandbox_viewer}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/robosandbox/viewer)
 
-if(ROBOSANDBOX_BUILD_BENCH)
-  add_subdirectory(bench)
-endif()
-if(ROBOSANDBOX_BUILD_TESTS OR ROBOSANDBOX_FUZZ)
-  add_subdirectory(fuzz)
-endif()

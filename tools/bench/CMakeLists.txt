@@ -1,5 +1,5 @@
 # tools/bench: Google Benchmark measurements of the real code paths, with KDL as a reference (benchmark-only
-# dependency). Built where Google Benchmark is installed, or with -DROBOSANDBOX_BUILD_BENCH=ON; run
+# dependency). Built where Google Benchmark and KDL are installed (the top-level CMakeLists.txt), or with -DROBOSANDBOX_BUILD_BENCH=ON; run
 # build/tools/bench/robosandbox_bench.
 find_package(benchmark REQUIRED)
 include(${CMAKE_CURRENT_SOURCE_DIR}/find_kdl.cmake)  # PkgConfig::KDL
@@ -32,3 +32,9 @@ target_compile_definitions(robosandbox_bench PRIVATE ROBOSANDBOX_CLI="$<TARGET_F
 add_dependencies(robosandbox_bench robosandbox)
 target_compile_definitions(robosandbox_bench PRIVATE ROBOSANDBOX_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 robosandbox_warnings(robosandbox_bench)
+# MuJoCo, a reference for the renderer and the step (mujoco_bench.cpp, mujoco_step_bench.cpp), where installed:
+# only its header is compiled in, the library is opened at run time
+find_package(mujoco QUIET)
+if(mujoco_FOUND)
+  target_compile_definitions(robosandbox_bench PRIVATE ROBOSANDBOX_BENCH_MUJOCO=1)
+endif()

@@ -5,7 +5,7 @@
 // is not installed; without its header they are not built at all. Measured as MuJoCo is used: render and read RGB
 // back (mjr_render + mjr_readPixels), and the same plus our PNG encoder for a like-for-like frame. Each reports
 // "cpu_ms": the CPU time of every thread of the process per frame.
-#if __has_include(<mujoco/mujoco.h>)
+#if defined(ROBOSANDBOX_BENCH_MUJOCO)  // tools/bench/CMakeLists.txt: where MuJoCo is installed
 #include <GL/osmesa.h>
 #include <dlfcn.h>
 #include <mujoco/mujoco.h>

@@ -3,7 +3,7 @@
 // way to hold an arm without actuators), at 1/240 s, with contacts off (our robot collides with nothing either).
 // libmujoco is opened at run time (mujoco_api.h); without it the benchmarks skip. "hold_error" is the
 // largest |q - target| at the end, rad or m.
-#if __has_include(<mujoco/mujoco.h>)
+#if defined(ROBOSANDBOX_BENCH_MUJOCO)  // tools/bench/CMakeLists.txt: where MuJoCo is installed
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
