@@ -211,7 +211,8 @@ class CaseRun {
 
   bool settled(const sim::World& world, const Eigen::VectorXd& target) {
     world.readJointState(state_.q, state_.qdot);
-    return (state_.q - target).cwiseAbs().maxCoeff() <= 1e-9 && state_.qdot.cwiseAbs().maxCoeff() <= 1e-9;
+    // the infinity norm is 0 for a robot with no joints, where maxCoeff is undefined
+    return (state_.q - target).lpNorm<Eigen::Infinity>() <= 1e-9 && state_.qdot.lpNorm<Eigen::Infinity>() <= 1e-9;
   }
 
   void logState(sim::World& world, long step, double time, CaseOutcome& out) {

@@ -66,21 +66,22 @@ void DynamicsCheck::before(const World& world) {
 void DynamicsCheck::after(const World& world) {
   if (!data_) return;
   world.readJointState(q1_, qd1_);
-  const double margin = std::max(1e-6, 2.0 * dt_ * qd0_.cwiseAbs().maxCoeff());
+  // infinity norms: 0 for a robot with no joints, where maxCoeff is undefined
+  const double margin = std::max(1e-6, 2.0 * dt_ * qd0_.lpNorm<Eigen::Infinity>());
   if (world.contactPointCount() > 0 || !insideLimits(model_, q0_, margin) || !insideLimits(model_, q1_, margin))
     return;
   double worst = 0, scale = 1.0;
   if (!floating_) {
     const Eigen::VectorXd& qdd = robot::forwardDynamics(model_, *data_, q0_, qd0_, zero_);
     for (int i = 0; i < model_.dof(); ++i) worst = std::max(worst, std::abs((qd1_[i] - qd0_[i]) / dt_ - qdd[i]));
-    scale = std::max(scale, qdd.cwiseAbs().maxCoeff());
+    scale = std::max(scale, qdd.lpNorm<Eigen::Infinity>());
   } else {
     data_->X_WR = X_WR0_;
     const Eigen::VectorXd& nu_dot = robot::floatingForwardDynamics(model_, *data_, q0_, V0_, qd0_, zero_);
     const Eigen::Index n = model_.dof();
     for (Eigen::Index i = 0; i < n; ++i)
       worst = std::max(worst, std::abs((qd1_[i] - qd0_[i]) / dt_ - nu_dot[6 + i]));
-    scale = std::max(scale, nu_dot.tail(n).cwiseAbs().maxCoeff());
+    scale = std::max(scale, nu_dot.tail(n).lpNorm<Eigen::Infinity>());
     // the base's angular acceleration and its centre of mass's, in the world frame, from the model's A_R
     const robot::Vector6d& V = V0_;
     const Eigen::Matrix3d& R = X_WR0_.R;

@@ -281,13 +281,13 @@ double World::jointEffort(int qi) const {
   checkedJoint(qi);
   btMultiBodyJointMotor* motor = bt_->motors[qi];  // getAppliedImpulse is not const in Bullet
   const double ff = ff_ ? ff_applied_[qi] : 0.0;
-  return (motor && config_.joint_motors ? motor->getAppliedImpulse(0) / config_.timestep : 0.0) + ff;
+  return (motor && config_.joint_motors && stepped_ ? motor->getAppliedImpulse(0) / config_.timestep : 0.0) + ff;
 }
 
 double World::motorLoad(int qi) const {
   const robot::Joint& j = checkedJoint(qi);
   btMultiBodyJointMotor* motor = bt_->motors[qi];
-  if (!motor) return 0.0;
+  if (!motor || !stepped_) return 0.0;
   return std::min(1.0, std::abs(motor->getAppliedImpulse(0)) / (effortOf(j, config_) * config_.timestep));
 }
 
@@ -511,6 +511,7 @@ StepStatus World::step() {
   bt_->solver.reserve(static_cast<int>(2 * (bt_->constraints.size() + 2 * active_limits_) + 8) *
                       (bt_->body->getNumDofs() + 6));
   bt_->world.stepSimulation(config_.timestep, 0, config_.timestep);
+  stepped_ = true;
   time_ += config_.timestep;
   return checkFinite();
 }

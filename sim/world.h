@@ -301,6 +301,7 @@ class World {
   Eigen::VectorXd ct_qdd_;        // the computed-torque law's joint accelerations, per step
   void applyComputedTorque();     // sim/computed_torque.cpp
   double time_ = 0.0;
+  bool stepped_ = false;  // Bullet sizes a motor's applied impulses in the first step: none to read before it
 };
 
 }  // namespace sim
