@@ -4,6 +4,7 @@
 
 #include <tinyxml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -378,6 +379,12 @@ void UrdfErrors::fail(int line, std::string message) const {
                    oneLine(std::move(message)));
 }
 
+void UrdfErrors::fail(int line, int column, std::string message) const {
+  if (line <= 0 || column <= 0) fail(line, std::move(message));
+  throw ModelError(source + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
+                   oneLine(std::move(message)));
+}
+
 void UrdfErrors::warn(int line, const std::string& finding, const std::string& fallback, bool changes_physics) const {
   if (strict) fail(line, finding);
   if (warnings) warnings->push_back({line, oneLine(finding + "; " + fallback), changes_physics});
@@ -395,7 +402,16 @@ struct UrdfScan::Impl {
 UrdfScan::UrdfScan(const std::string& xml, const UrdfErrors& err) : impl_(std::make_unique<Impl>()) {
   TiXmlDocument& doc = impl_->doc;
   doc.Parse(xml.c_str());  // as urdfdom parses it
-  if (doc.Error()) err.fail(doc.ErrorRow(), std::string("XML error: ") + doc.ErrorDesc());
+  if (doc.Error()) {
+    // TinyXML's row and column count from 1, and are 0 for an error at the end of the text: there, the place is
+    // the end (its last line, the column after its last byte)
+    int row = doc.ErrorRow(), column = doc.ErrorCol();
+    if (row <= 0 || column <= 0) {
+      row = 1 + static_cast<int>(std::count(xml.begin(), xml.end(), '\n'));
+      column = static_cast<int>(xml.size() - (xml.rfind('\n') == std::string::npos ? 0 : xml.rfind('\n') + 1)) + 1;
+    }
+    err.fail(row, column, std::string("XML error: ") + doc.ErrorDesc());
+  }
   Scanner scanner(err);
   impl_->scanned = scanner.scan(doc);
   impl_->repaired = scanner.repaired();

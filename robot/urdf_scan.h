@@ -23,6 +23,8 @@ struct UrdfErrors {
 
   /// Throws "SOURCE:LINE: message" (line > 0) or "SOURCE: message", with line breaks and tabs made spaces.
   [[noreturn]] void fail(int line, std::string message) const;
+  /// Throws "SOURCE:LINE:COLUMN: message" (line and column > 0; else as fail(line, message)).
+  [[noreturn]] void fail(int line, int column, std::string message) const;
   /// Records the warning "FINDING; FALLBACK" once the fallback has been taken, or throws "FINDING" when strict.
   void warn(int line, const std::string& finding, const std::string& fallback, bool changes_physics = false) const;
 };

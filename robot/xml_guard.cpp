@@ -37,8 +37,14 @@ class XmlScanner {
   }
 
  private:
-  [[noreturn]] void fail(int line, const std::string& what) const {
-    throw ModelError(source_ + ":" + std::to_string(line) + ": XML error: " + what);
+  // a place in the text: its line and its column (1-based, in bytes from the line's start)
+  struct Where {
+    int line, column;
+  };
+  Where here() const { return {line_, static_cast<int>(i_ - line_start_) + 1}; }
+
+  [[noreturn]] void fail(Where at, const std::string& what) const {
+    throw ModelError(source_ + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": XML error: " + what);
   }
 
   bool eof() const { return i_ >= t_.size(); }
@@ -47,11 +53,12 @@ class XmlScanner {
 
   void step() {
     const unsigned char c = cur();
-    if (c == 0) fail(line_, "NUL byte in the text");
+    if (c == 0) fail(here(), "NUL byte in the text");
     if (c == '\n' || c == '\r') {
       ++line_;
       ++i_;
       if (!eof() && (cur() == '\n' || cur() == '\r') && cur() != c) ++i_;
+      line_start_ = i_;
       return;
     }
     if (c < 0x80) {
@@ -73,12 +80,12 @@ class XmlScanner {
       if (c == 0xF0) lo = 0x90;
       if (c == 0xF4) hi = 0x8F;
     } else {
-      fail(line_, "malformed UTF-8 sequence");
+      fail(here(), "malformed UTF-8 sequence");
     }
-    if (i_ + n > t_.size()) fail(line_, "truncated UTF-8 sequence at the end of the text");
+    if (i_ + n > t_.size()) fail(here(), "truncated UTF-8 sequence at the end of the text");
     for (size_t k = 1; k < n; ++k) {
       const unsigned char b = static_cast<unsigned char>(t_[i_ + k]);
-      if (b < (k == 1 ? lo : 0x80) || b > (k == 1 ? hi : 0xBF)) fail(line_, "malformed UTF-8 sequence");
+      if (b < (k == 1 ? lo : 0x80) || b > (k == 1 ? hi : 0xBF)) fail(here(), "malformed UTF-8 sequence");
     }
     i_ += n;
   }
@@ -89,10 +96,10 @@ class XmlScanner {
   void skip(size_t n) {
     for (size_t k = 0; k < n && !eof(); ++k) step();
   }
-  // consumes up to and including `end`; fails with `what` at `line` if the text ends first
-  void skipPast(const char* end, int line, const char* what) {
+  // consumes up to and including `end`; fails with `what` at `at` if the text ends first
+  void skipPast(const char* end, Where at, const char* what) {
     while (!eof() && !startsWith(end)) step();
-    if (eof()) fail(line, what);
+    if (eof()) fail(at, what);
     skip(std::strlen(end));
   }
   std::string name() {
@@ -104,7 +111,7 @@ class XmlScanner {
   // "&#" must start a well-formed character reference: "&#ddd;" or "&#xhhh;" naming a code point TinyXML can
   // encode (1..U+10FFFF, no surrogates)
   void reference() {
-    const int line = line_;
+    const Where at = here();
     step();  // '&'
     if (eof() || cur() != '#') {
       // "&name;": XML's named entities (ones TinyXML does not know stay literal text); a bare '&' is no entity,
@@ -114,7 +121,7 @@ class XmlScanner {
         while (++j < t_.size() && isNameChar(static_cast<unsigned char>(t_[j]))) {
         }
       if (j > i_ && j < t_.size() && t_[j] == ';') return;
-      fail(line, "'&' that starts no entity (write &amp; for an '&', or &lt; &gt; &quot; &apos;)");
+      fail(at, "'&' that starts no entity (write &amp; for an '&', or &lt; &gt; &quot; &apos;)");
     }
     step();
     const bool hex = !eof() && cur() == 'x';
@@ -132,12 +139,12 @@ class XmlScanner {
         d = c - 'A' + 10;
       if (d < 0) break;
       value = value * (hex ? 16 : 10) + static_cast<unsigned long>(d);
-      if (value > 0x10FFFF) fail(line, "malformed character reference");
+      if (value > 0x10FFFF) fail(at, "malformed character reference");
       ++digits;
       step();
     }
     if (digits == 0 || eof() || cur() != ';' || value == 0 || (value >= 0xD800 && value <= 0xDFFF))
-      fail(line, "malformed character reference");
+      fail(at, "malformed character reference");
     step();
   }
 
@@ -145,7 +152,7 @@ class XmlScanner {
     // outside the root element TinyXML stops at the first non-space text and silently ignores the rest
     if (depth_ == 0) {
       skipSpace();
-      if (!eof() && cur() != '<') fail(line_, "text outside the root element");
+      if (!eof() && cur() != '<') fail(here(), "text outside the root element");
       return;
     }
     while (!eof() && cur() != '<') {
@@ -158,18 +165,18 @@ class XmlScanner {
   }
 
   void markup() {
-    const int line = line_;
+    const Where at = here();
     if (startsWith("<!--")) {
       skip(4);
-      skipPast("-->", line, "unterminated comment");
+      skipPast("-->", at, "unterminated comment");
     } else if (startsWith("<![CDATA[")) {
       skip(9);
-      skipPast("]]>", line, "unterminated CDATA section");
+      skipPast("]]>", at, "unterminated CDATA section");
     } else if ((startsWith("<?xml ") || startsWith("<?xml?") || startsWith("<?xml\t") || startsWith("<?xml\n") ||
                 startsWith("<?xml\r")) &&
                i_ != 0 && !(i_ == 3 && t_.compare(0, 3, "\xEF\xBB\xBF") == 0)) {
       // TinyXML reads a second declaration as a processing instruction: two files pasted into one would load
-      fail(line, "an XML declaration (<?xml ...?>) may only open the file");
+      fail(at, "an XML declaration (<?xml ...?>) may only open the file");
     } else if (startsWith("<!") || startsWith("<?")) {
       // TinyXML ends declarations, processing instructions and <!DOCTYPE ...> at the first '>', so a DOCTYPE
       // internal subset holding markup would let it parse that markup as elements the scan never saw
@@ -181,34 +188,34 @@ class XmlScanner {
         if (doctype && cur() == ']') in_subset = false;
         step();
       }
-      if (eof()) fail(line, "unterminated declaration");
-      if (in_subset) fail(line, "<!DOCTYPE> internal subsets with markup declarations are not supported");
+      if (eof()) fail(at, "unterminated declaration");
+      if (in_subset) fail(at, "<!DOCTYPE> internal subsets with markup declarations are not supported");
       step();
     } else if (startsWith("</")) {
       skip(2);
       const std::string tag = name();
       skipSpace();
-      if (tag.empty() || eof() || cur() != '>') fail(line, "malformed end tag </" + tag);
+      if (tag.empty() || eof() || cur() != '>') fail(at, "malformed end tag </" + tag);
       step();
-      if (depth_ == 0) fail(line, "end tag </" + tag + "> without a start tag");
+      if (depth_ == 0) fail(at, "end tag </" + tag + "> without a start tag");
       --depth_;
     } else {
-      startTag(line);
+      startTag(at);
     }
   }
 
-  void startTag(int line) {
+  void startTag(Where at) {
     step();  // '<'
-    if (eof() || !isNameStart(cur())) fail(line, "malformed tag");
+    if (eof() || !isNameStart(cur())) fail(at, "malformed tag");
     const std::string tag = name();
     if (depth_ + 1 > max_depth_)
-      throw ModelError(source_ + ":" + std::to_string(line) + ": XML elements nested deeper than " +
+      throw ModelError(source_ + ":" + std::to_string(at.line) + ": XML elements nested deeper than " +
                        std::to_string(max_depth_) + " levels");
     int attributes = 0;
     for (;;) {
       const bool spaced = !eof() && isSpace(cur());
       skipSpace();
-      if (eof()) fail(line, "unterminated tag <" + tag);
+      if (eof()) fail(at, "unterminated tag <" + tag);
       if (cur() == '>') {
         step();
         ++depth_;
@@ -216,21 +223,21 @@ class XmlScanner {
       }
       if (cur() == '/') {
         step();
-        if (eof() || cur() != '>') fail(line, "malformed tag <" + tag);
+        if (eof() || cur() != '>') fail(at, "malformed tag <" + tag);
         step();
         return;
       }
       // an attribute: name = "value" or name = 'value', separated from what precedes it by white space
-      if (!spaced || !isNameStart(cur())) fail(line_, "malformed tag <" + tag);
-      if (++attributes > 1000) fail(line, "element <" + tag + "> has more than 1000 attributes");
+      if (!spaced || !isNameStart(cur())) fail(here(), "malformed tag <" + tag);
+      if (++attributes > 1000) fail(at, "element <" + tag + "> has more than 1000 attributes");
       name();
       skipSpace();
-      if (eof() || cur() != '=') fail(line_, "malformed attribute in tag <" + tag);
+      if (eof() || cur() != '=') fail(here(), "malformed attribute in tag <" + tag);
       step();
       skipSpace();
-      if (eof() || (cur() != '"' && cur() != '\'')) fail(line_, "attribute value in tag <" + tag + "> is not quoted");
+      if (eof() || (cur() != '"' && cur() != '\'')) fail(here(), "attribute value in tag <" + tag + "> is not quoted");
       const unsigned char quote = cur();
-      const int value_line = line_;
+      const Where value_at = here();
       step();
       while (!eof() && cur() != quote) {
         if (cur() == '&') {
@@ -239,7 +246,7 @@ class XmlScanner {
           step();
         }
       }
-      if (eof()) fail(value_line, "unterminated attribute value in tag <" + tag);
+      if (eof()) fail(value_at, "unterminated attribute value in tag <" + tag);
       step();
     }
   }
@@ -249,6 +256,7 @@ class XmlScanner {
   const int max_depth_;
   size_t i_ = 0;
   int line_ = 1;
+  size_t line_start_ = 0;  // where line_ starts in t_
   int depth_ = 0;
 };
 

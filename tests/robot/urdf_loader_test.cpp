@@ -523,10 +523,13 @@ TEST_CASE("urdf loader names the top-level material urdfdom refuses", "[robot][u
                       Contains("robot.urdf:2: a material failed to parse ("));
 }
 
-TEST_CASE("urdf loader rejects malformed XML with TinyXML's reason and line", "[robot][urdf]") {
+TEST_CASE("urdf loader rejects malformed XML with TinyXML's reason, line and column", "[robot][urdf]") {
   REQUIRE_THROWS_WITH(load("<robot name=\"r\">\n<link name=\"a\">\n</robot>\n"),
-                      Contains("robot.urdf:3: XML error: Error reading end tag"));
-  REQUIRE_THROWS_WITH(load(""), Contains("robot.urdf: XML error: "));
+                      Contains("robot.urdf:3:1: XML error: Error reading end tag"));
+  REQUIRE_THROWS_WITH(load(""), Contains("robot.urdf:1:1: XML error: "));
+  // TinyXML gives no place for an error at the end of the text: the end is named
+  REQUIRE_THROWS_WITH(load("<robot name=\"r\">\n<link name=\"a\">"),
+                      Contains("robot.urdf:2:16: XML error: Error reading Element value"));
   REQUIRE_THROWS_WITH(load("<robt name=\"r\"/>"), "robot.urdf:1: the root element is <robt>, not <robot>");
 }
 

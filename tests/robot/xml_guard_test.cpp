@@ -70,29 +70,29 @@ TEST_CASE("xml guard skips comments, CDATA, declarations, a DOCTYPE and quoted a
 }
 
 TEST_CASE("xml guard refuses NUL bytes and malformed UTF-8", "[robot][xml]") {
-  REQUIRE_THROWS_WITH(scan(std::string("<a>\nx\0y</a>", 10)), "t.xml:2: XML error: NUL byte in the text");
-  REQUIRE_THROWS_WITH(scan("<a>caf\xC3"), "t.xml:1: XML error: truncated UTF-8 sequence at the end of the text");
-  REQUIRE_THROWS_WITH(scan("<a>\xC0\xAF</a>"), "t.xml:1: XML error: malformed UTF-8 sequence");
-  REQUIRE_THROWS_WITH(scan("<a>\xED\xA0\x80</a>"), "t.xml:1: XML error: malformed UTF-8 sequence");
-  REQUIRE_THROWS_WITH(scan("<a>\xFF</a>"), "t.xml:1: XML error: malformed UTF-8 sequence");
+  REQUIRE_THROWS_WITH(scan(std::string("<a>\nx\0y</a>", 10)), "t.xml:2:2: XML error: NUL byte in the text");
+  REQUIRE_THROWS_WITH(scan("<a>caf\xC3"), "t.xml:1:7: XML error: truncated UTF-8 sequence at the end of the text");
+  REQUIRE_THROWS_WITH(scan("<a>\xC0\xAF</a>"), "t.xml:1:4: XML error: malformed UTF-8 sequence");
+  REQUIRE_THROWS_WITH(scan("<a>\xED\xA0\x80</a>"), "t.xml:1:4: XML error: malformed UTF-8 sequence");
+  REQUIRE_THROWS_WITH(scan("<a>\xFF</a>"), "t.xml:1:4: XML error: malformed UTF-8 sequence");
   REQUIRE_NOTHROW(scan("<a n=\"\xC3\xA9\">\xE2\x82\xAC \xF0\x9F\x98\x80</a>"));
 }
 
 TEST_CASE("xml guard refuses unterminated comments, CDATA sections, declarations and tags", "[robot][xml]") {
-  REQUIRE_THROWS_WITH(scan("<a>\n<!-- never closed </a>"), "t.xml:2: XML error: unterminated comment");
-  REQUIRE_THROWS_WITH(scan("<a><![CDATA[ x </a>"), "t.xml:1: XML error: unterminated CDATA section");
-  REQUIRE_THROWS_WITH(scan("<?xml version=\"1.0\""), "t.xml:1: XML error: unterminated declaration");
+  REQUIRE_THROWS_WITH(scan("<a>\n<!-- never closed </a>"), "t.xml:2:1: XML error: unterminated comment");
+  REQUIRE_THROWS_WITH(scan("<a><![CDATA[ x </a>"), "t.xml:1:4: XML error: unterminated CDATA section");
+  REQUIRE_THROWS_WITH(scan("<?xml version=\"1.0\""), "t.xml:1:1: XML error: unterminated declaration");
   REQUIRE_THROWS_WITH(scan("<a b=\"1\""), Contains("unterminated tag <a"));
   REQUIRE_THROWS_WITH(scan("<a b=\"1>"), Contains("unterminated attribute value in tag <a"));
 }
 
 TEST_CASE("xml guard refuses malformed tags and attributes", "[robot][xml]") {
-  REQUIRE_THROWS_WITH(scan("<a>< b/></a>"), "t.xml:1: XML error: malformed tag");
+  REQUIRE_THROWS_WITH(scan("<a>< b/></a>"), "t.xml:1:4: XML error: malformed tag");
   REQUIRE_THROWS_WITH(scan("<a b=1/>"), Contains("attribute value in tag <a> is not quoted"));
   REQUIRE_THROWS_WITH(scan("<a b/>"), Contains("malformed attribute in tag <a"));
   REQUIRE_THROWS_WITH(scan("<a b=\"1\"c=\"2\"/>"), Contains("malformed tag <a"));
   REQUIRE_THROWS_WITH(scan("<a/ >"), Contains("malformed tag <a"));
-  REQUIRE_THROWS_WITH(scan("<a></a></b>"), "t.xml:1: XML error: end tag </b> without a start tag");
+  REQUIRE_THROWS_WITH(scan("<a></a></b>"), "t.xml:1:8: XML error: end tag </b> without a start tag");
   REQUIRE_THROWS_WITH(scan("<a></ a>"), Contains("malformed end tag"));
 }
 
@@ -100,7 +100,7 @@ TEST_CASE("xml guard refuses malformed character references", "[robot][xml]") {
   for (const char* bad : {"&#;", "&#x;", "&#65", "&#x41 ;", "&#xZZ;", "&#0;", "&#x110000;", "&#xD800;",
                           "&#99999999999999999999;", "&#X41;"}) {
     CAPTURE(bad);
-    REQUIRE_THROWS_WITH(scan(std::string("<a>") + bad + "</a>"), "t.xml:1: XML error: malformed character reference");
+    REQUIRE_THROWS_WITH(scan(std::string("<a>") + bad + "</a>"), "t.xml:1:4: XML error: malformed character reference");
     REQUIRE_THROWS_WITH(scan(std::string("<a b=\"") + bad + "\"/>"), Contains("malformed character reference"));
   }
   REQUIRE_NOTHROW(scan("<a b=\"&#x10FFFF;&#9;\">&#1114111;</a>"));
@@ -109,22 +109,22 @@ TEST_CASE("xml guard refuses malformed character references", "[robot][xml]") {
 TEST_CASE("xml guard refuses an element with more than 1000 attributes", "[robot][xml]") {
   std::string many = "<a";
   for (int i = 0; i < 1001; ++i) many += " a" + std::to_string(i) + "=\"1\"";
-  REQUIRE_THROWS_WITH(scan(many + "/>"), "t.xml:1: XML error: element <a> has more than 1000 attributes");
+  REQUIRE_THROWS_WITH(scan(many + "/>"), "t.xml:1:1: XML error: element <a> has more than 1000 attributes");
   many.resize(many.rfind(' '));
   REQUIRE_NOTHROW(scan(many + "/>"));
 }
 
 TEST_CASE("xml guard refuses text outside the root element", "[robot][xml]") {
   // TinyXML would silently stop parsing at such text
-  REQUIRE_THROWS_WITH(scan("<a/>\ntrailing"), "t.xml:2: XML error: text outside the root element");
-  REQUIRE_THROWS_WITH(scan("junk<a/>"), "t.xml:1: XML error: text outside the root element");
+  REQUIRE_THROWS_WITH(scan("<a/>\ntrailing"), "t.xml:2:1: XML error: text outside the root element");
+  REQUIRE_THROWS_WITH(scan("junk<a/>"), "t.xml:1:1: XML error: text outside the root element");
   REQUIRE_NOTHROW(scan("  \n<a/>\n  <!-- after -->\n"));
 }
 
 TEST_CASE("xml guard refuses a DOCTYPE internal subset that TinyXML would cut short", "[robot][xml]") {
   // TinyXML ends <!DOCTYPE at the first '>' and would parse the rest of the subset as elements
   REQUIRE_THROWS_WITH(scan("<!DOCTYPE r [ <!ENTITY x \"y\"> " + nested(500) + " ]>\n<r/>"),
-                      Contains("t.xml:1: XML error: <!DOCTYPE> internal subsets with markup declarations"));
+                      Contains("t.xml:1:1: XML error: <!DOCTYPE> internal subsets with markup declarations"));
 }
 
 TEST_CASE("robot file reader refuses a device without opening it for reading", "[robot][xml]") {
