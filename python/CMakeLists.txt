@@ -39,12 +39,24 @@ target_link_options(robosandbox_python PRIVATE -Wl,--exclude-libs,ALL)
 robosandbox_warnings(robosandbox_python)
 
 # the package's Python files beside the module
-foreach(f __init__.py __init__.pyi py.typed poselog.py poselog.pyi _robosandbox/__init__.pyi _robosandbox/so3.pyi)
+foreach(f __init__.py __init__.pyi py.typed _arguments.py poselog.py poselog.pyi _robosandbox/__init__.pyi
+    _robosandbox/so3.pyi)
   configure_file(robosandbox/${f} ${ROBOSANDBOX_PYTHON_DIR}/${f} COPYONLY)
 endforeach()
+# the interpreter the module is built for (robosandbox/_build.py: an import from another one fails with one line
+# naming it) and build/robosandbox-python, that interpreter with the package on its path, whatever `python3` is
+# first on PATH
+execute_process(COMMAND ${Python_EXECUTABLE} -c "import sys; print(sys.prefix)"
+  OUTPUT_VARIABLE ROBOSANDBOX_PYTHON_PREFIX OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(ROBOSANDBOX_PYTHON_LAUNCHER ${PROJECT_BINARY_DIR}/robosandbox-python CACHE INTERNAL
+  "the build tree's Python launcher")
+configure_file(robosandbox/_build.py.in ${ROBOSANDBOX_PYTHON_DIR}/_build.py @ONLY)
+configure_file(robosandbox-python.in ${ROBOSANDBOX_PYTHON_LAUNCHER} @ONLY
+  FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 
 install(TARGETS robosandbox_python LIBRARY DESTINATION lib/python3/dist-packages/robosandbox)
-install(FILES robosandbox/__init__.py robosandbox/__init__.pyi robosandbox/py.typed robosandbox/poselog.py
-  robosandbox/poselog.pyi DESTINATION lib/python3/dist-packages/robosandbox)
+install(FILES robosandbox/__init__.py robosandbox/__init__.pyi robosandbox/py.typed robosandbox/_arguments.py
+  robosandbox/poselog.py robosandbox/poselog.pyi ${ROBOSANDBOX_PYTHON_DIR}/_build.py
+  DESTINATION lib/python3/dist-packages/robosandbox)
 install(FILES robosandbox/_robosandbox/__init__.pyi robosandbox/_robosandbox/so3.pyi
   DESTINATION lib/python3/dist-packages/robosandbox/_robosandbox)

@@ -7,6 +7,24 @@ simulation (World), off-screen rendering into numpy arrays (Camera, Renderer, Im
 X_AB give frame B in frame A.
 """
 
+try:
+    import numpy as _numpy  # noqa: F401 - the compiled module needs the numpy of the Python it was built for
+
+    from . import _robosandbox as _compiled
+except ImportError as _error:
+    from ._build import explain_import_error as _explain
+
+    _message = _explain(_error)
+    if _message is None:
+        raise
+    raise ImportError(_message) from None
+
+from ._arguments import wrap_module as _wrap_module
+
+# one-line TypeErrors naming the argument, for every function, method and constructor (robosandbox._arguments)
+_wrap_module(_compiled)
+_wrap_module(_compiled.so3)
+
 from ._robosandbox import (  # noqa: F401
     ArticulationBuilder,
     Camera,
@@ -26,6 +44,7 @@ from ._robosandbox import (  # noqa: F401
     builtin_names,
     load_scene,
     load_urdf,
+    render,
     run_scenes,
     so3,
     toy_arm,
@@ -37,5 +56,6 @@ __version__ = "0.1.0"
 __all__ = [
     "ArticulationBuilder", "Camera", "Image", "JointTrack", "LinkBuilder", "LinkTrack", "Model", "Pose", "PoseLog",
     "Renderer", "RobotFileError", "RobotFileWarning", "Scene", "SceneError", "SimulationError", "SymbolicPose",
-    "World", "builtin", "builtin_names", "load_scene", "load_urdf", "read_pose_log", "run_scenes", "so3", "toy_arm",
+    "World", "builtin", "builtin_names", "load_scene", "load_urdf", "read_pose_log", "render", "run_scenes", "so3",
+    "toy_arm",
 ]

@@ -27,6 +27,7 @@ struct PyModel {
   std::string folder;                 ///< the URDF's folder ("" for built-in and built robots)
   std::string source;                 ///< the file or built-in name it came from ("" when built)
   std::vector<std::string> warnings;  ///< "FILE:LINE: warning: ..." as the CLI prints them
+  std::vector<std::string> package_paths;  ///< the absolute folders package:// names were looked up in
   std::unique_ptr<robot::JacobianData> jacobian;
   std::unique_ptr<robot::DynamicsData> dynamics;
 
@@ -38,7 +39,8 @@ struct PyModel {
 
 /// Wraps a built model.
 std::shared_ptr<PyModel> wrapModel(robot::Model model, std::string folder = "", std::string source = "",
-                                   std::vector<std::string> warnings = {});
+                                   std::vector<std::string> warnings = {},
+                                   std::vector<std::string> package_paths = {});
 
 /// Checks a vector of joint values q (rad or m; a floating joint's quaternion of norm 1): dof() finite values,
 /// else ValueError "WHAT: expected N values, got M", naming the first non-finite one or the bad quaternion.
@@ -50,6 +52,21 @@ void checkVelocityVector(const robot::Model& model, const Eigen::Ref<const Eigen
 int linkIndex(const robot::Model& model, const py::object& link);
 /// A 3-vector from any sequence of three numbers, else ValueError "WHAT: expected 3 values, got N".
 Eigen::Vector3d vector3(const py::object& v, const char* what);
+/// The type of `obj` as a message names it: "None", "str", "list", "numpy.ndarray".
+std::string typeName(const py::handle& obj);
+/// `obj` as a T, else TypeError "WHAT: expected EXPECTED, got TYPE" (one line, naming the argument).
+template <class T>
+T castArg(const py::handle& obj, const char* what, const char* expected) {
+  try {
+    return obj.cast<T>();
+  } catch (const py::cast_error&) {
+    throw py::type_error(std::string(what) + ": expected " + expected + ", got " + typeName(obj));
+  }
+}
+/// A pose argument: None is the identity, else a Pose, else TypeError "WHAT: expected a robosandbox.Pose or None".
+robot::Pose poseArg(const py::handle& obj, const char* what);
+/// The model a world or renderer is made of, else TypeError "WHAT: expected a robosandbox.Model, got None".
+const std::shared_ptr<PyModel>& modelArg(const std::shared_ptr<PyModel>& model, const char* what);
 
 void bindErrors(py::module_& m);
 void bindPose(py::module_& m);

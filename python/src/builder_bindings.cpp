@@ -53,7 +53,7 @@ robot::Pose alongX(const robot::Pose& X) {
 }
 
 Eigen::Vector4d colour(const py::object& c) {
-  const auto v = py::cast<std::vector<double>>(c);
+  const auto v = castArg<std::vector<double>>(c, "color", "3 or 4 numbers (r, g, b[, a])");
   if (v.size() != 3 && v.size() != 4)
     throw py::value_error("color: expected 3 or 4 values (r, g, b[, a]) in [0, 1], got " + std::to_string(v.size()));
   Eigen::Vector4d rgba(v[0], v[1], v[2], v.size() == 4 ? v[3] : 1.0);
@@ -141,8 +141,9 @@ void bindBuilder(py::module_& m) {
             if (l.parent < 0) throw py::value_error("link '" + l.name + "': the root link has no joint");
             const robot::JointType t = jointType(type, limits);
             if (t == robot::JointType::Fixed ? !limits.empty() : limits.size() != 1 || limits[0].size() != 2)
-              throw py::value_error("joint of link '" + l.name + "': limits: expected [[lower, upper]] for a " + type +
-                                    " joint, [] for a fixed one");
+              throw py::value_error("joint of link '" + l.name + "': limits: expected " +
+                                    (t == robot::JointType::Fixed ? std::string("[] for a fixed joint")
+                                                                  : "[[lower, upper]] for a " + type + " joint"));
             if (friction != 0) throw py::value_error("joint friction: not supported (expected 0)");
             if (!(damping >= 0) || !std::isfinite(damping)) throw py::value_error("damping: expected a number >= 0");
             robot::BuilderJoint& j = l.joint;

@@ -42,14 +42,17 @@ PyObject* newError(py::module_& m, const char* name, PyObject* base, const char*
 }  // namespace
 
 void raiseRobotFileError(const std::string& message, const std::string& path) {
-  // "PATH:LINE: message" or "PATH: message", PATH as given to the loader
-  int line = 0;
+  // "PATH:LINE:COLUMN: message" (XML syntax errors), "PATH:LINE: message" or "PATH: message", PATH as given
+  int line = 0, column = 0;
   if (!path.empty() && message.rfind(path + ":", 0) == 0) {
     const std::string rest = message.substr(path.size() + 1);
     std::smatch m;
-    if (std::regex_search(rest, m, std::regex("^([0-9]+):"))) line = std::stoi(m[1]);
+    if (std::regex_search(rest, m, std::regex("^([0-9]+):(?:([0-9]+):)?"))) {
+      line = std::stoi(m[1]);
+      if (m[2].matched) column = std::stoi(m[2]);
+    }
   }
-  raiseLocated(g_robot_file_error, message, path, line, 0);
+  raiseLocated(g_robot_file_error, message, path, line, column);
 }
 
 void raiseSceneError(const std::string& message) {
@@ -80,6 +83,12 @@ void bindErrors(py::module_& m) {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
+    } catch (const py::cast_error& e) {
+      // a conversion that no argument check of the module's own caught: pybind11's text, less its build hint
+      std::string text = e.what();
+      const std::size_t hint = text.find(" (#define");
+      if (hint != std::string::npos) text.erase(hint);
+      PyErr_SetString(PyExc_TypeError, text.c_str());
     } catch (const scenes::SceneError& e) {
       try {
         raiseSceneError(e.what());

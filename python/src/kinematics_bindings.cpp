@@ -15,7 +15,7 @@ namespace {
 using Vec = Eigen::VectorXd;
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-robot::Pose basePose(const py::object& base) { return base.is_none() ? robot::Pose::identity() : base.cast<robot::Pose>(); }
+robot::Pose basePose(const py::object& base) { return poseArg(base, "base"); }
 
 // FK at q into the model's own workspace
 const std::vector<robot::Pose>& linkPoses(PyModel& p, const Vec& q, const py::object& base) {

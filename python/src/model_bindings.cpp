@@ -6,6 +6,7 @@
 
 #include "python/src/bindings.h"
 #include "robot/builtin_robots.h"
+#include "robot/urdf_loader.h"
 #include "robot/urdf_writer.h"
 #include "scenes/robot_source.h"
 
@@ -22,12 +23,13 @@ robot::DynamicsData& PyModel::dynamicsData() {
 }
 
 std::shared_ptr<PyModel> wrapModel(robot::Model model, std::string folder, std::string source,
-                                   std::vector<std::string> warnings) {
+                                   std::vector<std::string> warnings, std::vector<std::string> package_paths) {
   auto m = std::make_shared<PyModel>();
   m->model = std::make_shared<const robot::Model>(std::move(model));
   m->folder = std::move(folder);
   m->source = std::move(source);
   m->warnings = std::move(warnings);
+  m->package_paths = std::move(package_paths);
   return m;
 }
 
@@ -104,7 +106,8 @@ std::shared_ptr<PyModel> loadUrdf(const std::string& path, const std::vector<std
   for (const std::string& p : package_paths) packages.push_back(std::filesystem::absolute(p).string());
   try {
     robot::Model model = scenes::loadSceneRobot(path, packages, strict, &warnings);
-    auto m = wrapModel(std::move(model), std::filesystem::absolute(path).parent_path().string(), path, warnings);
+    auto m = wrapModel(std::move(model), std::filesystem::absolute(path).parent_path().string(), path, warnings,
+                       packages);
     warnAll(warnings);
     return m;
   } catch (const robot::ModelError& e) {
@@ -116,6 +119,26 @@ std::shared_ptr<PyModel> builtin(const std::string& name) {
   const robot::BuiltinRobot* b = robot::findBuiltinRobot(name);
   if (!b) throw py::value_error("builtin: no built-in robot '" + name + "' (there are " + robot::builtinRobotNames() + ")");
   return wrapModel(robot::builtinRobotModel(*b), "", name);
+}
+
+// a Model as pickle keeps it: its URDF (robot/urdf_writer.h round-trips it exactly) and where its mesh names resolve
+py::tuple modelState(const PyModel& p) {
+  return py::make_tuple(1, robot::writeUrdf(*p.model), p.folder, p.source, p.warnings, p.package_paths);
+}
+
+std::shared_ptr<PyModel> modelFromState(const py::tuple& t) {
+  if (t.size() != 6 || !py::isinstance<py::int_>(t[0]) || t[0].cast<int>() != 1)
+    throw py::value_error("Model: not a pickled robosandbox.Model of this version");
+  const auto urdf = castArg<std::string>(t[1], "Model state: urdf", "a string");
+  const auto folder = castArg<std::string>(t[2], "Model state: folder", "a string");
+  const auto source = castArg<std::string>(t[3], "Model state: source", "a string");
+  auto warnings = castArg<std::vector<std::string>>(t[4], "Model state: warnings", "a list of strings");
+  auto packages = castArg<std::vector<std::string>>(t[5], "Model state: package_paths", "a list of strings");
+  robot::UrdfLoadOptions options;
+  options.folder = folder;
+  options.packages.package_paths = packages;
+  robot::Model model = robot::loadUrdfString(urdf, source.empty() ? "<pickled model>" : source, options);
+  return wrapModel(std::move(model), folder, source, std::move(warnings), std::move(packages));
 }
 
 const robot::Joint& joint(const robot::Model& model, int qi) {
@@ -210,6 +233,11 @@ void bindModel(py::module_& m) {
                              "The file or built-in name the model came from ('' for a built one).")
       .def("to_urdf", [](const PyModel& p) { return robot::writeUrdf(*p.model); },
            "The model's URDF text, as `robosandbox urdf` writes it (reads back to the same model).")
+      .def(py::pickle(&modelState, &modelFromState))
+      .def("__copy__", [](const std::shared_ptr<PyModel>& p) { return p; }, "The same Model: a Model is immutable.")
+      .def(
+          "__deepcopy__", [](const std::shared_ptr<PyModel>& p, const py::object&) { return p; }, py::arg("memo"),
+          "The same Model: a Model is immutable, so a deep copy shares it.")
       .def(
           "check_qpos",
           [](const PyModel& p, const Eigen::VectorXd& q) {

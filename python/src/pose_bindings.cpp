@@ -25,7 +25,7 @@ Eigen::Matrix3d rotationMatrix(const Eigen::Matrix3d& R, const char* what) {
 }
 
 Vec4 vec4(const py::object& v, const char* what) {
-  const auto a = py::cast<std::vector<double>>(v);
+  const auto a = castArg<std::vector<double>>(v, what, "4 numbers (w, x, y, z)");
   if (a.size() != 4)
     throw py::value_error(std::string(what) + ": expected 4 values (w, x, y, z), got " + std::to_string(a.size()));
   return Vec4(a[0], a[1], a[2], a[3]);
@@ -35,15 +35,35 @@ Vec4 vec4(const py::object& v, const char* what) {
 
 Eigen::Vector3d vector3(const py::object& v, const char* what) {
   std::vector<double> a;
+  if (v.is_none()) throw py::type_error(std::string(what) + ": expected 3 numbers, got None");
   try {
     a = py::cast<std::vector<double>>(v);
   } catch (const py::cast_error&) {
-    throw py::value_error(std::string(what) + ": expected 3 numbers");
+    throw py::value_error(std::string(what) + ": expected 3 numbers, got " + typeName(v));
   }
   if (a.size() != 3) throw py::value_error(std::string(what) + ": expected 3 values, got " + std::to_string(a.size()));
   const Eigen::Vector3d out(a[0], a[1], a[2]);
   if (!out.allFinite()) throw py::value_error(std::string(what) + ": expected finite values");
   return out;
+}
+
+std::string typeName(const py::handle& obj) {
+  if (obj.is_none()) return "None";
+  const py::handle type = py::type::handle_of(obj);
+  const std::string module = py::str(type.attr("__module__"));
+  const std::string name = py::str(type.attr("__qualname__"));
+  if (module == "builtins") return name;
+  return (module == "robosandbox._robosandbox" ? std::string("robosandbox") : module) + "." + name;
+}
+
+robot::Pose poseArg(const py::handle& obj, const char* what) {
+  if (obj.is_none()) return robot::Pose::identity();
+  return castArg<robot::Pose>(obj, what, "a robosandbox.Pose or None");
+}
+
+const std::shared_ptr<PyModel>& modelArg(const std::shared_ptr<PyModel>& model, const char* what) {
+  if (!model) throw py::type_error(std::string(what) + ": expected a robosandbox.Model, got None");
+  return model;
 }
 
 void bindPose(py::module_& m) {
@@ -88,6 +108,30 @@ void bindPose(py::module_& m) {
       .def(
           "__mul__", [](const robot::Pose& a, const Eigen::Vector3d& p) { return Eigen::Vector3d(a * p); },
           py::is_operator())
+      .def("to_transformation_matrix", &robot::Pose::matrix, "The homogeneous 4x4 matrix [R p; 0 1] (SAPIEN's name).")
+      .def(
+          "__eq__",
+          [](const robot::Pose& a, const py::object& b) -> py::object {
+            if (!py::isinstance<robot::Pose>(b)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+            const robot::Pose& o = b.cast<const robot::Pose&>();
+            return py::bool_(a.p == o.p && a.R == o.R);
+          },
+          py::arg("other"), "Exact equality of position and rotation; is_close compares within a tolerance.")
+      .def("__hash__",
+           [](const robot::Pose& X) {
+             py::tuple t(12);
+             for (int i = 0; i < 3; ++i) t[static_cast<std::size_t>(i)] = X.p[i] + 0.0;  // -0.0 == 0.0 hashes alike
+             for (int i = 0; i < 9; ++i) t[static_cast<std::size_t>(3 + i)] = X.R(i / 3, i % 3) + 0.0;
+             return py::hash(t);
+           })
+      .def(
+          "is_close",
+          [](const robot::Pose& a, const robot::Pose& b, double tol) {
+            if (!(tol >= 0)) throw py::value_error("tol: expected a number >= 0 (m and rad)");
+            return robot::translationDistance(a, b) <= tol && robot::rotationDistance(a, b) <= tol;
+          },
+          py::arg("other"), py::arg("tol") = 1e-9,
+          "True when the positions are within `tol` metres and the rotations within `tol` radians of each other.")
       .def("__repr__", &robot::formatPose)
       .def(py::pickle([](const robot::Pose& X) { return py::make_tuple(Eigen::Vector3d(X.p), wxyz(X.quaternion())); },
                       [](const py::tuple& t) {

@@ -3,6 +3,7 @@
 // (H, W, 3) uint8, depth (H, W) float32 in metres, labels (H, W) uint16, shown in Jupyter as a PNG.
 #include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <memory>
 
@@ -10,6 +11,7 @@
 #include "io/atomic_file.h"
 #include "python/src/bindings.h"
 #include "render/camera.h"
+#include "render/camera_json.h"
 #include "render/framing.h"
 #include "render/renderer.h"
 #include "robot/kinematics.h"
@@ -22,6 +24,7 @@ struct PyImage {
   image::Image16 depth, labels;  // empty when not asked for
   robot::Pose X_CW;
   Eigen::Matrix3d K;
+  std::string camera_json;  // the camera JSON the CLI writes beside its images (render/camera_json.h)
 };
 
 struct PyRenderer {
@@ -29,6 +32,7 @@ struct PyRenderer {
   std::atomic<bool> busy{false};  // drawing in some thread (the GIL is released meanwhile)
   std::unique_ptr<render::Renderer> renderer;
   std::vector<std::string> body_names;
+  std::vector<render::PropDef> props;
   std::unique_ptr<robot::KinematicsData> kinematics;
   render::Frame frame;
 };
@@ -45,7 +49,8 @@ std::vector<robot::Pose> linkPosesFor(PyRenderer& r, const py::object& q, const 
   const robot::Model& model = *r.model->model;
   if (!link_poses.is_none()) {
     if (!q.is_none()) throw py::value_error("render: give q or link_poses, not both");
-    const auto poses = link_poses.cast<std::map<std::string, robot::Pose>>();
+    const auto poses = castArg<std::map<std::string, robot::Pose>>(link_poses, "link_poses",
+                                                                    "a dict of link name to robosandbox.Pose");
     std::vector<robot::Pose> X(model.links().size());
     for (std::size_t i = 0; i < X.size(); ++i) {
       const auto it = poses.find(model.links()[i].name);
@@ -54,10 +59,11 @@ std::vector<robot::Pose> linkPosesFor(PyRenderer& r, const py::object& q, const 
     }
     return X;
   }
-  Eigen::VectorXd qv = q.is_none() ? model.neutralConfiguration() : q.cast<Eigen::VectorXd>();
+  Eigen::VectorXd qv =
+      q.is_none() ? model.neutralConfiguration() : castArg<Eigen::VectorXd>(q, "q", "a 1-D array of joint values");
   checkJointVector(model, qv, "q");
   if (!r.kinematics) r.kinematics = std::make_unique<robot::KinematicsData>(model);
-  r.kinematics->X_WR = base.is_none() ? robot::Pose{} : base.cast<robot::Pose>();
+  r.kinematics->X_WR = poseArg(base, "base");
   robot::forwardKinematics(model, qv, *r.kinematics);
   return r.kinematics->X_WL;
 }
@@ -66,6 +72,102 @@ py::array_t<std::uint8_t> rgbArray(const image::RgbImage& im) {
   py::array_t<std::uint8_t> a({im.height, im.width, 3});
   std::copy(im.pixels.begin(), im.pixels.end(), a.mutable_data());
   return a;
+}
+
+// a renderer of `model` with the options of the Renderer constructor
+std::unique_ptr<PyRenderer> makeRenderer(const std::shared_ptr<PyModel>& model, bool shadows, int samples,
+                                         const py::object& ground, const py::list& bodies) {
+  render::RenderOptions o;
+  o.shadows = shadows;
+  o.samples = samples;
+  o.robot_folder = modelArg(model, "Renderer: model")->folder;
+  if (py::isinstance<py::bool_>(ground))
+    o.ground = ground.cast<bool>();
+  else if (!ground.is_none())
+    o.ground_height = castArg<double>(ground, "ground", "True, False, None or a height in m");
+  else
+    o.ground = false;
+  std::vector<render::PropDef> props;
+  auto r = std::make_unique<PyRenderer>();
+  for (const py::handle& b : bodies) {
+    if (!py::isinstance<py::dict>(b))
+      throw py::type_error("bodies: expected a list of dicts, got a " + typeName(b) + " in it");
+    const py::dict d = b.cast<py::dict>();
+    render::PropDef p;
+    if (!d.contains("name")) throw py::value_error("bodies: every body needs a 'name'");
+    p.name = castArg<std::string>(d["name"], "bodies: name", "a string");
+    const std::string shape = d.contains("shape") ? castArg<std::string>(d["shape"], "bodies: shape", "a string") : "box";
+    const double radius = d.contains("radius") ? castArg<double>(d["radius"], "bodies: radius", "a number") : 0.1;
+    const double length = d.contains("length") ? castArg<double>(d["length"], "bodies: length", "a number") : 0.2;
+    if (shape == "box")
+      p.geometry = robot::Geometry::box(d.contains("size") ? vector3(d["size"], "size") : Eigen::Vector3d(0.2, 0.2, 0.2));
+    else if (shape == "sphere")
+      p.geometry = robot::Geometry::sphere(radius);
+    else if (shape == "cylinder")
+      p.geometry = robot::Geometry::cylinder(radius, length);
+    else if (shape == "capsule")
+      p.geometry = robot::Geometry::capsule(radius, length);
+    else
+      throw py::value_error("body '" + p.name + "': shape: expected box, sphere, cylinder or capsule");
+    if (d.contains("color")) {
+      const auto c = castArg<std::vector<double>>(d["color"], "bodies: color", "3 or 4 numbers");
+      if (c.size() != 3 && c.size() != 4) throw py::value_error("body '" + p.name + "': color: expected 3 or 4 values");
+      p.rgba = Eigen::Vector4d(c[0], c[1], c[2], c.size() == 4 ? c[3] : 1.0);
+    }
+    r->body_names.push_back(p.name);
+    props.push_back(p);
+  }
+  r->model = model;
+  r->renderer = std::make_unique<render::Renderer>(*model->model, props, o);
+  r->props = std::move(props);
+  return r;
+}
+
+// draws the robot at q or link_poses and the bodies at body_poses from `camera`, or from a camera of width x height
+// pixels that frames what is drawn
+PyImage renderImage(PyRenderer& r, const std::optional<render::Camera>& camera, const py::object& q,
+                  const py::object& link_poses, const py::object& base, const py::object& body_poses, bool depth,
+                  bool labels, int width, int height) {
+  const std::vector<robot::Pose> X_WL = linkPosesFor(r, q, link_poses, base);
+  std::vector<robot::Pose> X_WB;
+  if (!body_poses.is_none()) {
+    const auto poses = castArg<std::map<std::string, robot::Pose>>(body_poses, "body_poses",
+                                                                  "a dict of body name to robosandbox.Pose");
+    for (const std::string& name : r.body_names) {
+      const auto it = poses.find(name);
+      if (it == poses.end()) throw py::value_error("body_poses: no pose for body '" + name + "'");
+      X_WB.push_back(it->second);
+    }
+  } else if (!r.body_names.empty()) {
+    throw py::value_error("body_poses: expected the poses of " + std::to_string(r.body_names.size()) +
+                          " bodies, got none");
+  }
+  render::Camera cam = camera ? *camera : [&] {
+    render::Aabb box = r.renderer->bounds(X_WL, X_WB);
+    if (box.empty()) box.extend(Eigen::Vector3d::Zero());
+    render::FramingDef framing;
+    framing.width = width, framing.height = height;
+    return render::Camera::create(render::frameBox(box, framing));
+  }();
+  render::RenderOutputs outputs;
+  outputs.depth = depth, outputs.labels = labels;
+  if (r.busy.exchange(true)) throw std::runtime_error("Renderer: it is drawing in another thread");
+  try {
+    py::gil_scoped_release release;
+    r.renderer->render(X_WL, X_WB, cam, outputs, r.frame);
+  } catch (...) {
+    r.busy.store(false);
+    throw;
+  }
+  r.busy.store(false);
+  PyImage out;
+  out.colour = r.frame.colour;
+  if (depth) out.depth = r.frame.depth;
+  if (labels) out.labels = r.frame.labels;
+  out.X_CW = cam.X_CW();
+  out.K = intrinsics(cam);
+  out.camera_json = render::cameraJson(cam, *r.model->model, r.props);
+  return out;
 }
 
 }  // namespace
@@ -151,11 +253,28 @@ void bindRendering(py::module_& m) {
       .def_property_readonly("intrinsic_matrix", [](const PyImage& i) { return i.K; }, "The camera's K, 3x3.")
       .def_property_readonly("extrinsic_matrix", [](const PyImage& i) { return i.X_CW.matrix(); },
                              "The camera's X_CW, 4x4.")
+      .def_property_readonly(
+          "camera", [](const PyImage& i) { return py::module_::import("json").attr("loads")(i.camera_json); },
+          "The camera as the JSON the CLI writes beside its images, as a dict: width, height, fx, fy, cx, cy "
+          "(pixels), world_to_camera (X_CW, 4x4 rows, metres), depth_unit_m and labels (segmentation value -> name).")
       .def("to_png", [](const PyImage& i) { return py::bytes(image::encodePng(i.colour)); }, "The RGB image as PNG bytes.")
       .def("_repr_png_", [](const PyImage& i) { return py::bytes(image::encodePng(i.colour)); })
       .def(
-          "save", [](const PyImage& i, const std::string& path) { io::writeFileAtomically(path, image::encodePng(i.colour)); },
-          py::arg("path"), "Writes the RGB image as a PNG file, atomically.")
+          "save",
+          [](const PyImage& i, const std::string& path) {
+            // as Python's own open(path, "w"): the folder must be there (pathlib's mkdir makes one)
+            const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+            std::error_code ec;
+            if (path.empty() || (!folder.empty() && !std::filesystem::is_directory(folder, ec))) {
+              py::object error = py::module_::import("builtins").attr("FileNotFoundError")(
+                  2, "cannot write the image: no such folder", path);
+              PyErr_SetObject(PyExc_FileNotFoundError, error.ptr());
+              throw py::error_already_set();
+            }
+            io::writeFileAtomically(path, image::encodePng(i.colour));
+          },
+          py::arg("path"), "Writes the RGB image as a PNG file, atomically, into a folder that exists "
+          "(FileNotFoundError where it does not).")
       .def("__repr__", [](const PyImage& i) {
         return "<robosandbox.Image " + std::to_string(i.colour.width) + "x" + std::to_string(i.colour.height) + ">";
       });
@@ -163,50 +282,8 @@ void bindRendering(py::module_& m) {
   py::class_<PyRenderer>(m, "Renderer",
                          "Draws one Model (and optionally free bodies) off-screen with OSMesa. Use from one thread at "
                          "a time.")
-      .def(py::init([](std::shared_ptr<PyModel> model, bool shadows, int samples, const py::object& ground,
-                       const py::list& bodies) {
-             render::RenderOptions o;
-             o.shadows = shadows;
-             o.samples = samples;
-             o.robot_folder = model->folder;
-             if (py::isinstance<py::bool_>(ground))
-               o.ground = ground.cast<bool>();
-             else if (!ground.is_none())
-               o.ground_height = ground.cast<double>();
-             else
-               o.ground = false;
-             std::vector<render::PropDef> props;
-             auto r = std::make_unique<PyRenderer>();
-             for (const py::handle& b : bodies) {
-               const py::dict d = b.cast<py::dict>();
-               render::PropDef p;
-               p.name = d["name"].cast<std::string>();
-               const std::string shape = d.contains("shape") ? d["shape"].cast<std::string>() : "box";
-               const double radius = d.contains("radius") ? d["radius"].cast<double>() : 0.1;
-               const double length = d.contains("length") ? d["length"].cast<double>() : 0.2;
-               if (shape == "box")
-                 p.geometry = robot::Geometry::box(d.contains("size") ? vector3(d["size"], "size") : Eigen::Vector3d(0.2, 0.2, 0.2));
-               else if (shape == "sphere")
-                 p.geometry = robot::Geometry::sphere(radius);
-               else if (shape == "cylinder")
-                 p.geometry = robot::Geometry::cylinder(radius, length);
-               else if (shape == "capsule")
-                 p.geometry = robot::Geometry::capsule(radius, length);
-               else
-                 throw py::value_error("body '" + p.name + "': shape: expected box, sphere, cylinder or capsule");
-               if (d.contains("color")) {
-                 const auto c = d["color"].cast<std::vector<double>>();
-                 if (c.size() != 3 && c.size() != 4) throw py::value_error("body '" + p.name + "': color: expected 3 or 4 values");
-                 p.rgba = Eigen::Vector4d(c[0], c[1], c[2], c.size() == 4 ? c[3] : 1.0);
-               }
-               r->body_names.push_back(p.name);
-               props.push_back(p);
-             }
-             r->model = model;
-             r->renderer = std::make_unique<render::Renderer>(*model->model, props, o);
-             return r;
-           }),
-           py::arg("model"), py::arg("shadows") = true, py::arg("samples") = 4, py::arg("ground") = true,
+      .def(py::init(&makeRenderer),
+           py::arg("model").none(false), py::arg("shadows") = true, py::arg("samples") = 4, py::arg("ground") = true,
            py::arg("bodies") = py::list(),
            "A renderer of `model`: shadows, multisampling (1 or 4), ground (True: at z = 0, a height in m, or "
            "False/None: none), and free bodies as dicts (name, shape, size or radius and length, color) drawn at "
@@ -215,52 +292,33 @@ void bindRendering(py::module_& m) {
           "render",
           [](PyRenderer& r, const std::optional<render::Camera>& camera, const py::object& q,
              const py::object& link_poses, const py::object& base, const py::object& body_poses, bool depth,
-             bool labels) {
-            const std::vector<robot::Pose> X_WL = linkPosesFor(r, q, link_poses, base);
-            std::vector<robot::Pose> X_WB;
-            if (!body_poses.is_none()) {
-              const auto poses = body_poses.cast<std::map<std::string, robot::Pose>>();
-              for (const std::string& name : r.body_names) {
-                const auto it = poses.find(name);
-                if (it == poses.end()) throw py::value_error("body_poses: no pose for body '" + name + "'");
-                X_WB.push_back(it->second);
-              }
-            } else if (!r.body_names.empty()) {
-              throw py::value_error("body_poses: expected the poses of " + std::to_string(r.body_names.size()) +
-                                    " bodies, got none");
-            }
-            render::Camera cam = camera ? *camera : [&] {
-              render::Aabb box = r.renderer->bounds(X_WL, X_WB);
-              if (box.empty()) box.extend(Eigen::Vector3d::Zero());
-              return render::Camera::create(render::frameBox(box));
-            }();
-            render::RenderOutputs outputs;
-            outputs.depth = depth, outputs.labels = labels;
-            if (r.busy.exchange(true)) throw std::runtime_error("Renderer: it is drawing in another thread");
-            try {
-              py::gil_scoped_release release;
-              r.renderer->render(X_WL, X_WB, cam, outputs, r.frame);
-            } catch (...) {
-              r.busy.store(false);
-              throw;
-            }
-            r.busy.store(false);
-            PyImage out;
-            out.colour = r.frame.colour;
-            if (depth) out.depth = r.frame.depth;
-            if (labels) out.labels = r.frame.labels;
-            out.X_CW = cam.X_CW();
-            out.K = intrinsics(cam);
-            return out;
+             bool labels, int width, int height) {
+            return renderImage(r, camera, q, link_poses, base, body_poses, depth, labels, width, height);
           },
           py::arg("camera") = py::none(), py::arg("q") = py::none(), py::arg("link_poses") = py::none(),
           py::arg("base") = py::none(), py::arg("body_poses") = py::none(), py::arg("depth") = true,
-          py::arg("labels") = true,
+          py::arg("labels") = true, py::arg("width") = 640, py::arg("height") = 480,
           "Renders the robot at q (FK with the root at `base`) or at link_poses (a dict name -> Pose, e.g. "
-          "World.get_link_poses()), with the bodies at body_poses, from `camera` (None: a camera that frames what "
-          "is drawn). Returns an Image. Releases the GIL while drawing.")
+          "World.link_poses()), with the bodies at body_poses, from `camera` (None: a camera of width x height "
+          "pixels that frames what is drawn). Returns an Image. Releases the GIL while drawing.")
       .def_property_readonly("gl", [](const PyRenderer& r) { return r.renderer->glDescription(); },
                              "The GL renderer and version in use.");
+
+  m.def(
+      "render",
+      [](const std::shared_ptr<PyModel>& model, const py::object& q, int width, int height,
+         const std::optional<render::Camera>& camera, const py::object& link_poses, const py::object& base,
+         bool depth, bool labels, bool shadows, int samples, const py::object& ground) {
+        const std::unique_ptr<PyRenderer> r = makeRenderer(model, shadows, samples, ground, py::list());
+        return renderImage(*r, camera, q, link_poses, base, py::none(), depth, labels, width, height);
+      },
+      py::arg("model").none(false), py::arg("q") = py::none(), py::arg("width") = 640, py::arg("height") = 480,
+      py::arg("camera") = py::none(), py::arg("link_poses") = py::none(), py::arg("base") = py::none(),
+      py::arg("depth") = true, py::arg("labels") = true, py::arg("shadows") = true, py::arg("samples") = 4,
+      py::arg("ground") = true,
+      "Renders `model` once at q (None: the neutral configuration; FK with the root at `base`) or at link_poses, "
+      "into an Image of width x height pixels from a camera that frames the robot, or from `camera` (which brings "
+      "its own size). The Image has rgb, depth, labels and camera. For many frames, keep a Renderer.");
 }
 
 }  // namespace pyrobosandbox

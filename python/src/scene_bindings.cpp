@@ -75,6 +75,11 @@ py::dict reportDict(const scenes::SceneReport& r, const std::string& out_dir) {
   } else {
     d["summary"] = py::none();
   }
+  // summary.json's contents at the top level, over the report's own keys of the same name ("cases", "steps");
+  // a scene that wrote none has not passed
+  if (py::isinstance<py::dict>(d["summary"]))
+    for (const auto& item : d["summary"].cast<py::dict>()) d[item.first] = item.second;
+  if (!d.contains("passed")) d["passed"] = false;
   return d;
 }
 
@@ -174,9 +179,11 @@ void bindScenes(py::module_& m) {
         py::arg("video") = false,
         "Runs scene files as `robosandbox run` does: outputs in out/<scene>/ (poses.csv, poses.jsonl, "
         "joints.csv, summary.json, snapshots), `jobs` scenes at once (0: one per core), `resume` skipping scenes "
-        "complete from before, `video` a video of every case (CASE_CAMERA.mp4). Returns one dict per scene: source, name, status ('PASS', 'FAIL', 'ERROR', "
-        "'SKIPPED', 'STOPPED'), error, cases, steps, position_error, rotation_error, dynamics_error, files, "
-        "folder and summary (summary.json parsed). A bad scene is reported, not raised. Ctrl-C stops the batch "
+        "complete from before, `video` a video of every case (CASE_CAMERA.mp4). Returns one dict per scene: "
+        "summary.json's contents at the top level (passed, scene, cases, ...; passed is False for a scene that "
+        "wrote none), beside the report's source, name, status ('PASS', 'FAIL', 'ERROR', 'SKIPPED', 'STOPPED'), "
+        "error, position_error, rotation_error, dynamics_error, files, folder and summary (summary.json "
+        "parsed). A bad scene is reported, not raised. Ctrl-C stops the batch "
         "and raises KeyboardInterrupt.");
 }
 

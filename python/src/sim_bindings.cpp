@@ -67,6 +67,15 @@ robot::Geometry bodyGeometry(const std::string& shape, const py::object& size, d
   throw py::value_error("shape: expected 'box', 'sphere', 'cylinder' or 'capsule', got '" + shape + "'");
 }
 
+// every link's pose as Bullet has it, X_WL, by name
+py::dict linkPoses(PyWorld& w) {
+  sim::World& world = w.get();
+  const std::vector<robot::Pose>& X = world.readLinkPoses();
+  py::dict out;
+  for (std::size_t i = 0; i < X.size(); ++i) out[py::str(world.model().links()[i].name)] = X[i];
+  return out;
+}
+
 }  // namespace
 
 void bindSimulation(py::module_& m) {
@@ -81,7 +90,7 @@ void bindSimulation(py::module_& m) {
              c.gravity = vector3(gravity, "gravity");
              c.fixed_base = fixed_base;
              c.solver_iterations = solver_iterations;
-             if (!base.is_none()) c.X_WR = base.cast<robot::Pose>();
+             c.X_WR = poseArg(base, "base");
              c.feed_forward = feed_forward;
              if (drive == "computed_torque")
                c.drive = sim::WorldConfig::Drive::ComputedTorque;
@@ -91,15 +100,15 @@ void bindSimulation(py::module_& m) {
                c.ground.enabled = ground.cast<bool>();
              } else if (!ground.is_none()) {
                c.ground.enabled = true;
-               c.ground.height = ground.cast<double>();
+               c.ground.height = castArg<double>(ground, "ground", "True, False, None or a height in m");
              }
              if (mesh_collisions) c.mesh_vertices = &drawing::readMeshVertices;
              auto w = std::make_unique<PyWorld>();
-             w->model = model;
+             w->model = modelArg(model, "World: model");
              w->world = std::make_unique<sim::World>(*model->model, c);
              return w;
            }),
-           py::arg("model"), py::arg("timestep") = 1.0 / 240.0, py::arg("gravity") = std::vector<double>{0, 0, -9.81},
+           py::arg("model").none(false), py::arg("timestep") = 1.0 / 240.0, py::arg("gravity") = std::vector<double>{0, 0, -9.81},
            py::arg("fixed_base") = true, py::arg("ground") = py::none(), py::arg("solver_iterations") = 50,
            py::arg("base") = py::none(), py::arg("feed_forward") = true, py::arg("drive") = "motors",
            py::arg("mesh_collisions") = true,
@@ -196,16 +205,8 @@ void bindSimulation(py::module_& m) {
           py::arg("q"), py::arg("max_time") = 2.0, py::arg("tolerance") = 1e-9,
           "Drives the joints to q under gravity until every joint is within `tolerance` and at rest, or max_time s "
           "pass: {settled, steps, settle_time, max_error}.")
-      .def(
-          "get_link_poses",
-          [](PyWorld& w) {
-            sim::World& world = w.get();
-            const std::vector<robot::Pose>& X = world.readLinkPoses();
-            py::dict out;
-            for (std::size_t i = 0; i < X.size(); ++i) out[py::str(world.model().links()[i].name)] = X[i];
-            return out;
-          },
-          "Every link's pose as Bullet has it, X_WL, as a dict name -> Pose.")
+      .def("link_poses", &linkPoses, "Every link's pose as Bullet has it, X_WL, as a dict name -> Pose.")
+      .def("get_link_poses", &linkPoses, "The same as link_poses (SAPIEN's name).")
       .def_property_readonly("base_pose", [](PyWorld& w) { return w.get().basePose(); },
                              "The root link's pose in the world.")
       .def_property_readonly("base_twist", [](PyWorld& w) { return Eigen::Matrix<double, 6, 1>(w.get().baseTwist()); },
@@ -224,7 +225,7 @@ void bindSimulation(py::module_& m) {
             d.w_WB = vector3(angular_velocity, "angular_velocity");
             d.friction = friction;
             d.restitution = restitution;
-            const auto c = py::cast<std::vector<double>>(color);
+            const auto c = castArg<std::vector<double>>(color, "color", "3 or 4 numbers");
             if (c.size() != 3 && c.size() != 4) throw py::value_error("color: expected 3 or 4 values");
             d.rgba = Eigen::Vector4d(c[0], c[1], c[2], c.size() == 4 ? c[3] : 1.0);
             return w.get().addRigidBody(d);

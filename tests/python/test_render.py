@@ -1,5 +1,6 @@
 """Rendering into numpy arrays: images, depth in metres, labels, cameras and their matrices."""
 
+import json
 import math
 import os
 
@@ -86,3 +87,37 @@ def test_a_world_renders_with_its_bodies_at_their_poses():
     assert (image.labels == ball_label).sum() > 0
     with pytest.raises(ValueError, match="body_poses"):
         renderer.render(q=[0, 0, 0])
+
+
+def test_render_draws_a_model_at_q_into_an_image_of_the_size_asked_for():
+    arm = rs.toy_arm()
+    image = rs.render(arm, [0.3, 0.2, 0.1], width=160, height=120, samples=1)
+    assert image.rgb.shape == (120, 160, 3) and image.rgb.dtype == np.uint8
+    assert image.depth.shape == (120, 160) and image.labels.shape == (120, 160)
+    assert image.labels.max() >= 1  # the arm is in view
+    camera = image.camera
+    assert camera["width"] == 160 and camera["height"] == 120 and camera["depth_unit_m"] == 0.001
+    assert np.allclose(np.array(camera["world_to_camera"]), image.extrinsic_matrix)
+    assert camera["fx"] == image.intrinsic_matrix[0, 0] and camera["cx"] == image.intrinsic_matrix[0, 2]
+    assert camera["labels"]["1"] == arm.link_names[0]
+
+
+def test_the_camera_of_an_image_is_the_json_the_cli_writes_beside_its_images(cli, tmp_path):
+    arm = rs.toy_arm()
+    cam = rs.Camera(width=96, height=64)
+    image = rs.Renderer(arm, samples=1).render(cam, q=[0, 0, 0])
+    r = cli("render", "--qpos", "0,0,0", "--width", "96", "--height", "64", "--camera-position", "7,-6,4.5", "--look-at", "0,0,1.2",
+            "--fov", "45", "--out", str(tmp_path / "r.png"))
+    assert r.returncode == 0, r.stderr
+    with open(tmp_path / "r.json") as f:
+        written = json.load(f)
+    assert image.camera == written
+
+
+def test_saving_an_image_into_a_missing_folder_raises_and_creates_nothing(tmp_path):
+    image = rs.render(rs.toy_arm(), width=32, height=24, samples=1)
+    with pytest.raises(FileNotFoundError):
+        image.save(str(tmp_path / "missing" / "x.png"))
+    assert not (tmp_path / "missing").exists()
+    image.save(str(tmp_path / "x.png"))
+    assert (tmp_path / "x.png").read_bytes()[:4] == b"\x89PNG"

@@ -177,3 +177,42 @@ def test_the_builder_refuses_bad_shapes_and_joints_with_value_errors():
         child.set_joint_properties("revolute", [])
     with pytest.raises(ValueError, match="color"):
         root.add_sphere_visual(rs.Pose(), 0.1, color=[2, 0, 0])
+
+
+def test_an_xml_syntax_error_carries_its_line_and_column(tmp_path):
+    path = tmp_path / "broken.urdf"
+    path.write_text('<robot name="r">\n  <link name="a">\n  </lnk>\n</robot>\n')
+    with pytest.raises(rs.RobotFileError) as e:
+        rs.load_urdf(str(path))
+    assert (e.value.path, e.value.line) == (str(path), 3) and e.value.column is not None and e.value.column >= 1
+    assert str(e.value).startswith(f"{path}:3:{e.value.column}: XML error: ")
+    path.write_text('<robot name="r">\n<link name="a">')
+    with pytest.raises(rs.RobotFileError) as e:
+        rs.load_urdf(str(path))
+    assert e.value.line == 2 and e.value.column is not None
+
+
+def test_a_model_pickles_and_deep_copies_to_the_same_kinematics(asset):
+    import copy
+    import pickle
+
+    for model in (rs.toy_arm(), rs.load_urdf(asset("seven_dof_arm.urdf"))):
+        back = pickle.loads(pickle.dumps(model))
+        assert back.name == model.name and back.link_names == model.link_names
+        assert back.joint_names == model.joint_names and back.source == model.source
+        q = np.linspace(-0.3, 0.4, model.dof)
+        a, b = model.fk(q), back.fk(q)
+        assert all(a[n] == b[n] for n in model.link_names)
+        assert copy.deepcopy(model) is model and copy.copy(model) is model  # immutable: shared
+
+
+def test_poses_compare_exactly_or_within_a_tolerance_and_pickle():
+    import pickle
+
+    a = rs.Pose([1, 2, 3], [0.5, 0.5, 0.5, 0.5])
+    assert a == rs.Pose([1, 2, 3], [0.5, 0.5, 0.5, 0.5]) and rs.Pose() == rs.Pose()
+    assert a != rs.Pose([1, 2, 3.0000001], [0.5, 0.5, 0.5, 0.5])
+    assert a.is_close(rs.Pose([1, 2, 3.0000001], [0.5, 0.5, 0.5, 0.5]), tol=1e-6)
+    assert not a.is_close(rs.Pose([1, 2, 3.001], [0.5, 0.5, 0.5, 0.5]), tol=1e-6)
+    assert a != "a pose" and len({a, pickle.loads(pickle.dumps(a))}) == 1
+    assert np.array_equal(a.to_transformation_matrix(), a.to_matrix())

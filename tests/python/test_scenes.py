@@ -86,3 +86,19 @@ def test_a_bad_scene_in_a_batch_is_reported_not_raised(tmp_path):
 def test_read_pose_log_names_a_folder_without_logs(tmp_path):
     with pytest.raises(FileNotFoundError, match="poses.csv"):
         rs.read_pose_log(str(tmp_path))
+
+
+def test_run_scenes_gives_each_scenes_summary_json_at_the_top_level(tmp_path):
+    path = tmp_path / "py_scene.yaml"
+    path.write_text(SCENE)
+    (report,) = rs.run_scenes([str(path)], out=str(tmp_path / "out"), jobs=1)
+    with open(tmp_path / "out" / "py_scene" / "summary.json") as f:
+        summary = json.load(f)
+    assert report["passed"] is True
+    for key, value in summary.items():
+        assert report[key] == value, key
+    assert report["status"] == "PASS" and report["summary"] == summary  # the report's own keys stay beside them
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("robot: {urdf: toy_arm}\ncases: []\n")
+    (failed,) = rs.run_scenes([str(bad)], out=str(tmp_path / "out"), jobs=1)
+    assert failed["passed"] is False and failed["status"] == "ERROR"

@@ -98,3 +98,32 @@ def test_stepping_releases_the_gil_for_other_threads():
         threading.Event().wait(0.001)
     t.join()
     assert len(ticks) >= 3
+
+
+def test_link_poses_is_every_links_pose_as_get_link_poses_gives_it():
+    arm = rs.toy_arm()
+    world = rs.World(arm)
+    world.set_qpos([0.3, -0.2, 0.1])
+    poses = world.link_poses()
+    assert list(poses) == arm.link_names
+    assert all(poses[name] == pose for name, pose in world.get_link_poses().items())
+    fk = arm.fk([0.3, -0.2, 0.1])
+    assert all(poses[name].is_close(fk[name], 1e-6) for name in arm.link_names)
+
+
+def test_a_robot_without_movable_joints_steps_as_one_rigid_body(tmp_path):
+    inertial = ('<inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/>'
+                '</inertial>')
+    path = tmp_path / "welded.urdf"
+    path.write_text(f'<robot name="welded"><link name="a">{inertial}</link><link name="b">{inertial}</link>'
+                    '<joint name="weld" type="fixed"><parent link="a"/><child link="b"/>'
+                    '<origin xyz="0 0 0.2"/></joint></robot>')
+    model = rs.load_urdf(str(path))
+    assert model.dof == 0
+    world = rs.World(model)
+    assert world.get_joint_efforts().shape == (0,)
+    world.step(10)
+    assert world.get_qpos().shape == (0,)
+    floating = rs.World(model, fixed_base=False, base=rs.Pose([0, 0, 1]))
+    floating.step(24)
+    assert floating.base_pose.p[2] < 1.0  # it falls

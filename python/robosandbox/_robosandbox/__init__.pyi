@@ -48,6 +48,10 @@ class Pose(_Pybind11Object):
     @property
     def R(self) -> _Array: ...
     def to_matrix(self) -> _Array: ...
+    def to_transformation_matrix(self) -> _Array: ...
+    def is_close(self, other: Pose, tol: float = 1e-9) -> bool: ...
+    def __eq__(self, other: object) -> bool: ...
+    def __hash__(self) -> int: ...
     def inv(self) -> Pose: ...
     def inverse(self) -> Pose: ...
     @overload
@@ -113,6 +117,8 @@ class Model(_Pybind11Object):
     @property
     def source(self) -> str: ...
     def to_urdf(self) -> str: ...
+    def __copy__(self) -> Model: ...
+    def __deepcopy__(self, memo: Any) -> Model: ...
     def check_qpos(self, q: _Vector) -> None: ...
     def fk(self, q: _Vector, base: Pose | None = None) -> dict[str, Pose]: ...
     def fk_matrices(self, q: _Vector, base: Pose | None = None) -> _Array: ...
@@ -283,6 +289,7 @@ class World(_Pybind11Object):
     def get_joint_efforts(self) -> _Array: ...
     def step(self, n: int = 1) -> None: ...
     def drive_to(self, q: _Vector, max_time: float = 2.0, tolerance: float = 1e-9) -> _DriveResult: ...
+    def link_poses(self) -> dict[str, Pose]: ...
     def get_link_poses(self) -> dict[str, Pose]: ...
     @property
     def base_pose(self) -> Pose: ...
@@ -335,6 +342,17 @@ class Camera(_Pybind11Object):
     def pose(self) -> Pose: ...
     def project(self, point: _Vector) -> _Array: ...
 
+class _CameraJson(TypedDict):
+    width: int
+    height: int
+    fx: float
+    fy: float
+    cx: float
+    cy: float
+    world_to_camera: list[list[float]]
+    depth_unit_m: float
+    labels: dict[str, str]
+
 class Image(_Pybind11Object):
     def __init__(self, *args: Never, **kwargs: Never) -> None: ...  # no constructor: TypeError
     @property
@@ -347,6 +365,8 @@ class Image(_Pybind11Object):
     def intrinsic_matrix(self) -> _Array: ...
     @property
     def extrinsic_matrix(self) -> _Array: ...
+    @property
+    def camera(self) -> _CameraJson: ...
     def to_png(self) -> bytes: ...
     def _repr_png_(self) -> bytes: ...
     def save(self, path: str) -> None: ...
@@ -377,6 +397,8 @@ class Renderer(_Pybind11Object):
         body_poses: dict[str, Pose] | None = None,
         depth: Literal[True] = True,
         labels: Literal[True] = True,
+        width: int = 640,
+        height: int = 480,
     ) -> _ImageWithDepthAndLabels: ...
     @overload
     def render(
@@ -388,6 +410,8 @@ class Renderer(_Pybind11Object):
         body_poses: dict[str, Pose] | None = None,
         depth: bool = True,
         labels: bool = True,
+        width: int = 640,
+        height: int = 480,
     ) -> Image: ...
     @property
     def gl(self) -> str: ...
@@ -419,13 +443,18 @@ class Scene(_Pybind11Object):
     @property
     def warnings(self) -> list[str]: ...
 
-class _SceneReport(TypedDict):
+class _SceneReport(TypedDict, total=False):
+    # summary.json's contents at the top level (the keys every summary has; scenes/README.md lists the rest)
+    passed: bool  # False for a scene that wrote no summary
+    scene: str
+    robot: str
+    # the report's own keys
     source: str
     name: str
     status: Literal["PASS", "FAIL", "ERROR", "SKIPPED", "STOPPED"]
     error: str
     note: str
-    cases: int
+    cases: list[dict[str, Any]] | int  # summary.json's cases; the number of cases for a scene without a summary
     steps: int
     links_checked: int
     position_error: float
@@ -438,6 +467,36 @@ class _SceneReport(TypedDict):
     folder: str | None  # None for a scene that did not load
     summary: dict[str, Any] | None  # summary.json parsed; None when the scene wrote none
 
+@overload
+def render(
+    model: Model,
+    q: _Vector | None = None,
+    width: int = 640,
+    height: int = 480,
+    camera: Camera | None = None,
+    link_poses: dict[str, Pose] | None = None,
+    base: Pose | None = None,
+    depth: Literal[True] = True,
+    labels: Literal[True] = True,
+    shadows: bool = True,
+    samples: int = 4,
+    ground: _Ground = True,
+) -> _ImageWithDepthAndLabels: ...
+@overload
+def render(
+    model: Model,
+    q: _Vector | None = None,
+    width: int = 640,
+    height: int = 480,
+    camera: Camera | None = None,
+    link_poses: dict[str, Pose] | None = None,
+    base: Pose | None = None,
+    depth: bool = True,
+    labels: bool = True,
+    shadows: bool = True,
+    samples: int = 4,
+    ground: _Ground = True,
+) -> Image: ...
 def load_scene(path: str) -> Scene: ...
 def run_scenes(
     paths: Sequence[str],
