@@ -7,6 +7,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -19,6 +20,7 @@
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
+#include "tools/executable_folder.h"
 
 namespace tools {
 namespace {
@@ -111,6 +113,22 @@ std::string verdict(const scenes::BatchReport& r, double tolerance_override) {
   std::snprintf(line, sizeof line, "%s: %d of %zu scenes passed, %d failed, %d could not run, %d already complete\n",
                 failed + errors == 0 ? "PASS" : "FAIL", passed, r.scenes.size(), failed, errors, skipped);
   return line;
+}
+
+// in a build tree with the Python package, the line that says how to start Python with it (build/robosandbox-python
+// beside build/tools/robosandbox), else ""
+std::string pythonHint() {
+  const std::filesystem::path folder = executableFolder();
+  if (folder.empty()) return "";
+  const std::filesystem::path launcher = folder.parent_path() / "robosandbox-python";
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(launcher, ec)) return "";
+  std::filesystem::path shown = std::filesystem::proximate(launcher, ec);
+  if (ec || shown.empty()) shown = launcher;
+  const std::string text = shown.is_absolute() || shown.string().rfind("../", 0) == 0 ? shown.string()
+                                                                                      : "./" + shown.string();
+  return "Python with this build's robosandbox module: " + text + " (e.g. " + text +
+         " -c 'import robosandbox'; examples/ has scripts)\n";
 }
 
 }  // namespace
@@ -213,6 +231,8 @@ CommandAction addRunCommand(CLI::App& app) {
     for (const scenes::SceneReport& s : r.scenes)
       if (s.status == scenes::SceneStatus::Error) std::cerr << "robosandbox: error: " << s.error << "\n";
     std::cout << verdict(r, o->tolerance);
+    // the built-in job is a new user's first command: its last line says how to go on in Python
+    if (o->scenes.empty() && !r.interrupted) std::cout << pythonHint();
     if (r.interrupted) return 128 + static_cast<int>(g_signal);
     return r.exitCode();
   };

@@ -3,7 +3,6 @@
 // command makes it), its deviation plot and a player on three.js, all embedded, nothing fetched when viewed. The
 // player (player.html) and the three.js modules are read at run time from the viewer folder: viewer/ beside the
 // executable (the build tree) or ../share/robosandbox/viewer (an installed tree).
-#include <limits.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -22,6 +21,7 @@
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
+#include "tools/executable_folder.h"
 #include "tools/render_module_loader.h"
 
 namespace tools {
@@ -58,11 +58,8 @@ std::string base64(const std::string& bytes) {
 
 // the viewer folder that holds the player and every module, or "" (none of the two has them all)
 std::string viewerFolder() {
-  char path[PATH_MAX];
-  const ssize_t n = ::readlink("/proc/self/exe", path, sizeof path - 1);
-  if (n <= 0) return "";
-  path[n] = '\0';
-  const fs::path exe_dir = fs::path(path).parent_path();
+  const fs::path exe_dir = executableFolder();
+  if (exe_dir.empty()) return "";
   for (const fs::path& dir : {exe_dir / "viewer", exe_dir.parent_path() / "share" / "robosandbox" / "viewer"}) {
     std::error_code ec;
     bool complete = fs::is_regular_file(dir / kTemplate, ec);

@@ -13,22 +13,16 @@
 
 #include "render/render_error.h"
 #include "tools/cli_values.h"
+#include "tools/executable_folder.h"
 #include "tools/render_module_loader.h"
 
 namespace tools {
 namespace {
 
-std::string executableFolder() {
-  char path[PATH_MAX];
-  const ssize_t n = ::readlink("/proc/self/exe", path, sizeof path - 1);
-  if (n <= 0) throw render::RenderError("cannot find the render module: /proc/self/exe is not readable");
-  path[n] = '\0';
-  return std::filesystem::path(path).parent_path().string();
-}
-
 // the module in `file_name`. @throws render::RenderError naming the file when it cannot be found or loaded
 const RenderModule& load(const char* file_name) {
   const std::filesystem::path folder = executableFolder();
+  if (folder.empty()) throw render::RenderError("cannot find the render module: /proc/self/exe is not readable");
   std::string file = (folder / file_name).string();
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) {
