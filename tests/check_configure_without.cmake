@@ -4,11 +4,12 @@
 #   2. Google Benchmark as this Debian image ships it, but neither KDL nor MuJoCo.
 # In each state configure must succeed, report the tests and the benchmarks OFF on one line that names what is
 # missing and the command that installs it, build the `robosandbox` target and run the default job to PASS.
-# KDL is hidden from pkg-config (a search path without orocos-kdl.pc and kdl_parser.pc), the CMake-config
+# KDL is hidden from pkg-config (a search path of copies of its .pc files, less orocos-kdl.pc and kdl_parser.pc), the CMake-config
 # packages with CMAKE_DISABLE_FIND_PACKAGE_<name>, pytest with a package of that name on PYTHONPATH that fails
 # to import. The second state reconfigures the same folder from a fresh cache, so its build reuses the first's
 # objects.
 #   cmake -DSOURCE=DIR -DBUILD=DIR -P check_configure_without.cmake
+cmake_minimum_required(VERSION 3.22)  # the policies of the project itself (IN_LIST, --fresh)
 foreach(var SOURCE BUILD)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "check_configure_without.cmake: -D${var}=... is required")
@@ -28,7 +29,10 @@ foreach(dir ${pc_dirs})
   foreach(pc ${pcs})
     get_filename_component(name ${pc} NAME)
     if(NOT name IN_LIST hidden_pc AND NOT EXISTS ${BUILD}/pkgconfig/${name})
-      file(CREATE_LINK ${pc} ${BUILD}/pkgconfig/${name} SYMBOLIC)
+      # a copy, with the folder it came from written in where it names its own (prefix=${pcfiledir}/../..)
+      file(READ ${pc} text)
+      string(REPLACE "\${pcfiledir}" "${dir}" text "${text}")
+      file(WRITE ${BUILD}/pkgconfig/${name} "${text}")
     endif()
   endforeach()
 endforeach()
