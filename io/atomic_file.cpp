@@ -28,7 +28,7 @@ mode_t processUmask() {
 
 }  // namespace
 
-AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
+AtomicFileWriter::AtomicFileWriter(std::string path, ExistingPath existing) : path_(std::move(path)) {
   if (path_.empty()) throw OutputError("output path: expected a file name, got an empty one");
   // "dir/", "dir/." or "..": a folder's name, not a file's (before any parent folder is made for it)
   const std::string last = fs::path(path_).filename().string();
@@ -36,6 +36,10 @@ AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
     throw OutputError(path_ + ": names a folder; expected a file name (such as " +
                       (fs::path(path_) / "out.png").lexically_normal().string() + ")");
   std::error_code ec;
+  if (existing == ExistingPath::Replace) {
+    openReplacing();
+    return;
+  }
   // where the bytes go: the process's own standard output or error, by whatever name, through that descriptor;
   // a character device or a FIFO straight into (not renamed over: /dev/null stays a device); a regular file,
   // through any symbolic links to it, by a temporary file renamed over it (the links stay)
@@ -93,6 +97,28 @@ AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
   if (fd_ < 0) throw OutputError(path_ + ": cannot write: " + std::strerror(errno));
 }
 
+void AtomicFileWriter::openReplacing() {
+  const fs::path target(path_);
+  struct stat st {};
+  if (::lstat(path_.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw OutputError(path_ + ": is a directory");
+  const fs::path folder = target.parent_path();
+  if (!folder.empty()) {
+    struct stat fst {};
+    if (::lstat(folder.c_str(), &fst) == 0 && !S_ISDIR(fst.st_mode))
+      throw OutputError(path_ + ": " + folder.string() + " is " +
+                        (S_ISLNK(fst.st_mode) ? "a symbolic link" : "not a folder") +
+                        "; files inside an output folder are written only into real folders");
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    if (ec) throw OutputError(path_ + ": cannot create folder " + folder.string() + ": " + ec.message());
+  }
+  mode_ = 0666 & ~processUmask();
+  target_ = path_;  // the rename replaces a link, FIFO or device there, never what it points to
+  tmp_ = target_ + ".tmp.XXXXXX";
+  fd_ = mkstemp(tmp_.data());
+  if (fd_ < 0) throw OutputError(path_ + ": cannot write: " + std::strerror(errno));
+}
+
 AtomicFileWriter::~AtomicFileWriter() {
   if (fd_ < 0) return;
   ::close(fd_);
@@ -143,8 +169,8 @@ void AtomicFileWriter::commit() {
   }
 }
 
-void writeFileAtomically(const std::string& path, const std::string& contents) {
-  AtomicFileWriter w(path);
+void writeFileAtomically(const std::string& path, const std::string& contents, ExistingPath existing) {
+  AtomicFileWriter w(path, existing);
   w.append(contents);
   w.commit();
 }

@@ -13,6 +13,17 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// What an output path that is already there is taken for.
+enum class ExistingPath {
+  /// A file the user named (`-o FILE`): symbolic links are followed and the file, device or FIFO at the end is
+  /// written (see AtomicFileWriter).
+  FollowLinks,
+  /// A file inside an output folder (`--out DIR`): whatever non-folder entry is at the path, a symbolic link, FIFO
+  /// or device included, is replaced, never written through, and the file's folder must be a real folder, not a
+  /// symbolic link, so that nothing is written outside the output folder.
+  Replace,
+};
+
 /// A file written in pieces that is complete or absent: the pieces go to a temporary file beside `path`
 /// ("PATH.tmp.XXXXXX"), which commit() flushes to disk and renames into place; a writer destroyed before its
 /// commit (an error, an interruption) removes the temporary file. A symbolic link is written through: its target
@@ -24,7 +35,7 @@ class AtomicFileWriter {
  public:
   /// Creates missing parent folders and the temporary file (opens the device or FIFO).
   /// @throws OutputError naming the path: an empty path, a folder, a FIFO nobody reads, a block device or socket.
-  explicit AtomicFileWriter(std::string path);
+  explicit AtomicFileWriter(std::string path, ExistingPath existing = ExistingPath::FollowLinks);
   ~AtomicFileWriter();
   AtomicFileWriter(const AtomicFileWriter&) = delete;
   AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
@@ -37,6 +48,8 @@ class AtomicFileWriter {
   const std::string& path() const { return path_; }
 
  private:
+  // ExistingPath::Replace: checks the folder and opens the temporary file beside the path itself
+  void openReplacing();
   // closes and removes the temporary file, then throws OutputError "PATH: WHAT: strerror(err)"
   [[noreturn]] void fail(const char* what, int err);
   std::string path_, target_, tmp_;  // as given; where the file lands (the link's target); the temporary file
@@ -47,7 +60,8 @@ class AtomicFileWriter {
 
 /// Writes `contents` to `path` atomically: a temporary file beside it, fsync, rename. On failure nothing is left
 /// behind and OutputError names the path. Creates missing parent folders.
-void writeFileAtomically(const std::string& path, const std::string& contents);
+void writeFileAtomically(const std::string& path, const std::string& contents,
+                         ExistingPath existing = ExistingPath::FollowLinks);
 
 /// Takes back a file that writeFileAtomically wrote, as when a later one of a set fails: removes `path` if it is a
 /// regular file; a device, a FIFO or a symbolic link (written through, not made) is left as it is.

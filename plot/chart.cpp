@@ -59,9 +59,10 @@ image::RgbImage surfaceImage(cairo_surface_t* surface, const std::string& what) 
 }
 
 // an image encoded by the image library in memory, then written atomically: complete or absent
-void writeImage(const image::RgbImage& rgb, const std::string& path) {
+void writeImage(const image::RgbImage& rgb, const std::string& path,
+                io::ExistingPath existing = io::ExistingPath::FollowLinks) {
   try {
-    io::writeFileAtomically(path, image::encodePng(rgb));
+    io::writeFileAtomically(path, image::encodePng(rgb), existing);
   } catch (const io::OutputError& e) {
     throw PlotError(e.what());
   } catch (const image::ImageError& e) {
@@ -273,7 +274,8 @@ image::RgbImage Chart::finishImage() {
   return surfaceImage(m.surface, "chart '" + m.def.title + "'");
 }
 
-void writeStackedPng(const std::vector<image::RgbImage>& images, const std::string& path) {
+void writeStackedPng(const std::vector<image::RgbImage>& images, const std::string& path,
+                     io::ExistingPath existing) {
   if (images.empty()) throw PlotError(path + ": no charts to write");
   image::RgbImage out;
   int height = 0;
@@ -287,7 +289,7 @@ void writeStackedPng(const std::vector<image::RgbImage>& images, const std::stri
     std::copy(im.pixels.begin(), im.pixels.end(), out.pixels.begin() + static_cast<std::ptrdiff_t>(at));
     at += im.pixels.size();
   }
-  writeImage(out, path);
+  writeImage(out, path, existing);
 }
 
 void overlayPointsPng(int width, int height, const std::vector<unsigned char>& rgb,

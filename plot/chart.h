@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "image/image.h"
+#include "io/atomic_file.h"
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -68,9 +69,10 @@ class Chart {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Writes images of one width one above the other as one PNG, atomically. @throws PlotError naming `path` for
-/// images of different widths or a failed write.
-void writeStackedPng(const std::vector<image::RgbImage>& images, const std::string& path);
+/// Writes images of one width one above the other as one PNG, atomically (`existing`: what a path already there is
+/// taken for, io/atomic_file.h). @throws PlotError naming `path` for images of different widths or a failed write.
+void writeStackedPng(const std::vector<image::RgbImage>& images, const std::string& path,
+                     io::ExistingPath existing = io::ExistingPath::FollowLinks);
 
 /// Draws points (pixel coordinates: x right, y down) as translucent dots over an 8-bit RGB image (rows top first)
 /// with a title line, and writes it as a PNG. @throws PlotError naming `path`.

@@ -198,6 +198,12 @@ ResolvedResource resolveResource(const std::string& name, const std::string& urd
       return r;
     }
     const std::string pkg = rest.substr(0, slash), inner = rest.substr(slash + 1);
+    // a name inside a package stays inside it: package://pkg/../../etc/passwd names no file of the package
+    const fs::path normal = fs::path(inner).lexically_normal();
+    if (normal.is_absolute() || (!normal.empty() && *normal.begin() == "..")) {
+      r.problem = "the path climbs out of package '" + pkg + "' ('..'); a package's files are inside it";
+      return r;
+    }
     const auto dir = findPackage(pkg, folder, search, r.looked);
     if (dir && tryFile(*dir / inner)) return finish();
     if (!tryRelative(inner, true))

@@ -17,7 +17,6 @@ namespace {
 namespace fs = std::filesystem;
 
 // the largest summary.json read back; a real one is a few kB
-constexpr std::size_t kMaxSummaryBytes = 16u << 20;
 
 bool fileExists(const std::string& path) {
   struct stat st {};

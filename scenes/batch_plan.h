@@ -10,6 +10,9 @@
 
 namespace scenes {
 
+/// The largest summary.json read back, bytes: far above any scene's (a few kB per case).
+constexpr std::size_t kMaxSummaryBytes = 16u << 20;
+
 /// One scene to run: a file, or scene text given in memory (the built-in scene).
 struct SceneSource {
   std::string path;  ///< the scene file; for text, the name errors use ("<built-in>")

@@ -35,6 +35,17 @@ void removeOldOutput(const std::string& path) {
   fs::remove(path, ec);
 }
 
+// a scene's folder is a real folder inside --out (or not there yet): a symbolic link there would take every output
+// of the scene somewhere else
+void checkSceneFolder(const std::string& folder) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(folder, ec);
+  if (ec || !fs::exists(st) || fs::is_directory(st)) return;
+  throw io::OutputError(folder + ": is " + (fs::is_symlink(st) ? "a symbolic link" : "not a folder") +
+                        "; a scene's outputs go only into a real folder inside --out: remove it or choose another "
+                        "--out");
+}
+
 using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -190,6 +201,7 @@ class Batch {
     };
     try {
       r.cases = static_cast<int>(p->scene.cases.size());
+      checkSceneFolder(folder);
       if (options_.videos) {
         checkVideos(p->scene, options_.video_every_case);
         videos = videoFileNames(p->scene);
@@ -317,7 +329,7 @@ class Batch {
   }
 
   void writeOutput(const std::string& path, const std::string& text, SceneReport& r) {
-    io::writeFileAtomically(path, text);
+    io::writeFileAtomically(path, text, io::ExistingPath::Replace);
     r.files.push_back(path);
   }
 

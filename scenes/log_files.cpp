@@ -3,15 +3,19 @@
 #include <filesystem>
 
 namespace scenes {
+namespace {
+// the logs are inside the scene's folder: a link or FIFO planted there is replaced, never written through
+constexpr io::ExistingPath kInside = io::ExistingPath::Replace;
+}  // namespace
 
 LogFiles::LogFiles(const std::string& folder, bool joint_states, bool contacts) {
-  files_[static_cast<int>(LogStream::PosesCsv)] = std::make_unique<io::AtomicFileWriter>(folder + "/poses.csv");
-  files_[static_cast<int>(LogStream::PosesJsonl)] = std::make_unique<io::AtomicFileWriter>(folder + "/poses.jsonl");
+  files_[static_cast<int>(LogStream::PosesCsv)] = std::make_unique<io::AtomicFileWriter>(folder + "/poses.csv", kInside);
+  files_[static_cast<int>(LogStream::PosesJsonl)] = std::make_unique<io::AtomicFileWriter>(folder + "/poses.jsonl", kInside);
   if (joint_states)
-    files_[static_cast<int>(LogStream::JointsCsv)] = std::make_unique<io::AtomicFileWriter>(folder + "/joints.csv");
+    files_[static_cast<int>(LogStream::JointsCsv)] = std::make_unique<io::AtomicFileWriter>(folder + "/joints.csv", kInside);
   if (contacts)
     files_[static_cast<int>(LogStream::ContactsCsv)] =
-        std::make_unique<io::AtomicFileWriter>(folder + "/contacts.csv");
+        std::make_unique<io::AtomicFileWriter>(folder + "/contacts.csv", kInside);
 }
 
 void LogFiles::write(LogStream stream, std::string_view text) noexcept {

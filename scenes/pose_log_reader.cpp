@@ -3,13 +3,17 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <filesystem>
 #include <map>
+#include <tuple>
 
 #include "robot/rotation.h"
 #include "scenes/pose_log.h"
+#include "scenes/yaml_fields.h"
 
 namespace scenes {
 namespace {
@@ -44,6 +48,7 @@ double number(const std::string& text, const std::string& where) {
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size())
     throw PoseLogError(where + ": expected a number, got '" + text + "'");
+  if (!std::isfinite(v)) throw PoseLogError(where + ": expected a finite number, got '" + text + "'");
   return v;
 }
 
@@ -56,6 +61,10 @@ double optionalNumber(const std::string& text, const std::string& where) {
 // returns false
 template <class Row>
 void readRows(const std::string& path, Row row, const char* header_text = kPoseLogCsvHeader) {
+  // a FIFO or device planted where a log goes is refused, never opened (a read of /dev/zero would not end)
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw PoseLogError(path + ": is not a regular file (a scene's log is one)");
   std::ifstream in(path);
   if (!in) throw PoseLogError(path + ": cannot be read (is it a scene's output folder with its logs?)");
   std::string line;
@@ -65,11 +74,19 @@ void readRows(const std::string& path, Row row, const char* header_text = kPoseL
     throw PoseLogError(path + ":1: not a " + (columns == 21 ? "pose" : "joint") + " log (expected the header " +
                        header.substr(0, header.size() - 1) + ")");
   std::vector<std::string> fields;
+  std::string checked_scene, checked_case;  // the names last checked, so each is checked once per run of rows
   for (long n = 2; std::getline(in, line); ++n) {
     const std::string where = path + ":" + std::to_string(n);
     if (!splitRow(line, fields) || fields.size() != columns)
       throw PoseLogError(where + ": expected " + std::to_string(columns) + " fields, got " +
                          std::to_string(fields.size()));
+    // scene and case names become file names (CASE.html, CASE_deviation.png): the scene file's rules hold here too
+    for (auto [field, last, what] : {std::tuple{0, &checked_scene, "scene"}, std::tuple{1, &checked_case, "case"}}) {
+      if (fields[static_cast<std::size_t>(field)] == *last) continue;
+      const std::string problem = yaml_fields::nameProblem(fields[static_cast<std::size_t>(field)]);
+      if (!problem.empty()) throw PoseLogError(where + ": " + what + " name: " + problem);
+      *last = fields[static_cast<std::size_t>(field)];
+    }
     if (!row(fields, where)) return;
   }
 }

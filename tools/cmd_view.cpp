@@ -179,7 +179,8 @@ CommandAction addViewCommand(CLI::App& app) {
     at = fill(html, at, "@IMPORT_MAP@", scriptSafe(nlohmann::json{{"imports", imports}}.dump()));
     fill(html, at, "@CASE_DATA@", scriptSafe(data.dump()));
     const std::string out = o->out.empty() ? o->folder + "/" + c->case_name + ".html" : o->out;
-    io::writeFileAtomically(out, html);
+    // into the scene's folder a planted link is replaced; a file named with --out is written as named
+    io::writeFileAtomically(out, html, o->out.empty() ? io::ExistingPath::Replace : io::ExistingPath::FollowLinks);
     std::cout << "wrote " << out << " (" << html.size() << " bytes, case '" << c->case_name << "': "
               << c->model.links().size() << " links and " << c->job.bodies.size()
               << (c->job.bodies.size() == 1 ? " body" : " bodies") << " over " << c->track.times.back() << " s"

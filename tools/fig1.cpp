@@ -16,12 +16,12 @@ std::vector<std::string> writeFig1(const robot::Model& model, const std::vector<
   std::vector<std::string> written;
   for (size_t i = 0; i < fig.configuration_pngs.size(); ++i) {
     const std::string path = dir + "/fig1_" + std::to_string(i + 1) + ".png";
-    io::writeFileAtomically(path, fig.configuration_pngs[i]);
+    io::writeFileAtomically(path, fig.configuration_pngs[i], io::ExistingPath::Replace);
     written.push_back(path);
   }
-  io::writeFileAtomically(dir + "/fig1.png", fig.sheet_png);
+  io::writeFileAtomically(dir + "/fig1.png", fig.sheet_png, io::ExistingPath::Replace);
   written.push_back(dir + "/fig1.png");
-  io::writeFileAtomically(dir + "/fig1.json", fig.camera_json);
+  io::writeFileAtomically(dir + "/fig1.json", fig.camera_json, io::ExistingPath::Replace);
   written.push_back(dir + "/fig1.json");
   return written;
 }

@@ -1,7 +1,9 @@
 #include "tools/scene_summary.h"
 
-#include <fstream>
+#include <filesystem>
 
+#include "io/bounded_read.h"
+#include "scenes/batch_plan.h"
 #include "scenes/pose_log_reader.h"
 #include "tools/cli_values.h"
 
@@ -18,11 +20,19 @@ Eigen::Vector3d vector3(const nlohmann::json& j, const std::string& what) {
 
 nlohmann::json readSceneSummary(const std::string& folder) {
   const std::string summary_path = folder + "/summary.json";
-  std::ifstream in(summary_path);
-  if (!in) throw UsageError(folder + ": no summary.json (not the output folder of a finished scene)");
+  std::string text;
+  std::error_code ec;
+  if (!std::filesystem::exists(summary_path, ec))
+    throw UsageError(folder + ": no summary.json (not the output folder of a finished scene)");
+  try {
+    // a FIFO or a device planted there is refused, never read (a read of /dev/zero would not end)
+    text = io::readBoundedFile(summary_path, scenes::kMaxSummaryBytes, "scene summary");
+  } catch (const io::ReadError& e) {
+    throw UsageError(summary_path + ": " + e.what());
+  }
   nlohmann::json summary;
   try {
-    summary = nlohmann::json::parse(in);
+    summary = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception&) {
     throw UsageError(summary_path + ": not JSON");
   }

@@ -122,7 +122,7 @@ std::vector<std::string> writeScenePlots(const scenes::SceneDef& scene, const st
     const std::string deviation = c.name + "_deviation.png";
     plot::writeStackedPng({drawChart(deviationSeries(*track), c.name + ": largest deviation from the analytic model",
                                      "deviation (m, rad)", true, 520)},
-                          folder + "/" + deviation);
+                          folder + "/" + deviation, io::ExistingPath::Replace);
     written.push_back(deviation);
     const scenes::JointTrack* joint = find(joints, c.name);
     if (!joint) continue;
@@ -133,7 +133,7 @@ std::vector<std::string> writeScenePlots(const scenes::SceneDef& scene, const st
     if (!efforts.empty())
       charts.push_back(drawChart(efforts, c.name + ": joint efforts (motor and feed-forward)", "effort (N m, N)", false, 420));
     const std::string name = c.name + "_joints.png";
-    plot::writeStackedPng(charts, folder + "/" + name);
+    plot::writeStackedPng(charts, folder + "/" + name, io::ExistingPath::Replace);
     written.push_back(name);
   }
   return written;

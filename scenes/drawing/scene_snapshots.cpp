@@ -53,7 +53,8 @@ scenes::SnapshotFn makeSnapshotWriter(const scenes::SceneDef& scene, const robot
     for (const auto& [name, camera] : *checked) {
       (*renderer)->render(X_WL, X_WB, camera, render::RenderOutputs{}, *frame);
       image::encodePng(frame->colour, *png);
-      io::writeFileAtomically(folder + "/" + scenes::snapshotFileName(c, step, name), *png);
+      io::writeFileAtomically(folder + "/" + scenes::snapshotFileName(c, step, name), *png,
+                              io::ExistingPath::Replace);
     }
   };
 }

@@ -98,7 +98,9 @@ TEST_CASE("mesh paths outside the robot's folder are read as ROS reads them, and
   const std::string outside = fs::canonical(r.tmp.path() + "/outside.stl").string();
   CHECK(render::resolveMeshPath("../../outside.stl", r.urdf_dir) == outside);
   CHECK(render::resolveMeshPath(r.tmp.path() + "/outside.stl", r.urdf_dir) == outside);
-  CHECK(render::resolveMeshPath("package://my_robot/../outside.stl", r.urdf_dir) == outside);
+  // but a package's name stays inside it
+  CHECK_THROWS_WITH(render::resolveMeshPath("package://my_robot/../outside.stl", r.urdf_dir),
+                    Contains("climbs out of package 'my_robot'"));
   fs::create_symlink(r.tmp.path() + "/outside.stl", r.urdf_dir + "/meshes/link.stl");
   CHECK(render::resolveMeshPath("meshes/link.stl", r.urdf_dir) == outside);
   const std::string missing = fs::weakly_canonical(r.urdf_dir + "/meshes/missing.stl").string();
