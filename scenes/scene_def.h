@@ -137,7 +137,10 @@ struct GroundDef {
 /// The world of a scene (`world:` and the robot's `fixed_base` and `friction`); the runner makes a
 /// sim::WorldConfig of it, whose defaults these are (a test in tests/scenes checks that they agree).
 struct WorldDef {
-  double timestep = 1.0 / 240.0;                            ///< s, > 0
+  /// The timesteps a scene may give, s: the simulation's (sim::kMinTimestep, sim::kMaxTimestep; a test in
+  /// tests/scenes checks that they agree).
+  static constexpr double kMinTimestep = 1e-6, kMaxTimestep = 1.0;
+  double timestep = 1.0 / 240.0;                            ///< s, in [kMinTimestep, kMaxTimestep]
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  ///< m/s^2, in the world frame
   int solver_iterations = 50;                               ///< constraint solver iterations, >= 1
   bool fixed_base = true;       ///< false: the root link is a free-floating body that collides with the ground

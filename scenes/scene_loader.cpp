@@ -16,6 +16,7 @@
 
 #include "io/bounded_read.h"
 #include "robot/builtin_robots.h"
+#include "robot/urdf_writer.h"
 #include "scenes/scene_sections.h"
 
 namespace scenes {
@@ -173,12 +174,23 @@ void readWorld(const Mapping& top, SceneDef& scene) {
                                        "drive_bandwidth"});
   WorldDef& w = scene.world;
   if (const auto f = m.get("gravity")) w.gravity = yaml_fields::readVector3(*f);
-  if (const auto f = m.get("timestep")) w.timestep = yaml_fields::readPositive(*f);
+  if (const auto f = m.get("timestep")) {
+    w.timestep = yaml_fields::readPositive(*f);
+    if (!(w.timestep >= WorldDef::kMinTimestep && w.timestep <= WorldDef::kMaxTimestep))
+      f->fail("expected a timestep in [" + robot::formatNumber(WorldDef::kMinTimestep) + ", " +
+              robot::formatNumber(WorldDef::kMaxTimestep) + "] s, got " + robot::formatShortest(w.timestep));
+  }
   if (const auto f = m.get("feed_forward")) w.feed_forward = yaml_fields::readBool(*f);
-  if (const auto f = m.get("drive")) w.computed_torque = yaml_fields::readChoice(*f, {"motors", "computed_torque"}) == 1;
+  if (const auto f = m.get("drive")) {
+    w.computed_torque = yaml_fields::readChoice(*f, {"motors", "computed_torque"}) == 1;
+    if (w.computed_torque && !m.get("drive_bandwidth") && w.drive_bandwidth * w.timestep > 0.5)
+      f->fail("the computed-torque drive's default bandwidth, " + robot::formatNumber(w.drive_bandwidth) +
+              " rad/s, is above 0.5 / timestep = " + robot::formatNumber(0.5 / w.timestep) +
+              " rad/s: give a drive_bandwidth of at most that, or a shorter timestep");
+  }
   if (const auto f = m.get("drive_bandwidth")) {
     w.drive_bandwidth = yaml_fields::readPositive(*f);
-    if (w.drive_bandwidth * w.timestep > 0.5)
+    if (w.computed_torque && w.drive_bandwidth * w.timestep > 0.5)
       f->fail("expected at most 0.5 / timestep = " + robot::formatNumber(0.5 / w.timestep) +
               " rad/s, got " + robot::formatNumber(w.drive_bandwidth));
   }

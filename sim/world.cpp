@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "robot/joint_inertia.h"
+#include "robot/urdf_writer.h"
 #include "sim/bullet_convert.h"
 #include "sim/world_bullet.h"
 
@@ -21,8 +22,9 @@ constexpr double kBrakeShare = 0.5;
 constexpr double kMinRhsClamp = 1e-12;
 
 void checkConfig(const WorldConfig& c) {
-  if (!(c.timestep > 0.0) || !std::isfinite(c.timestep))
-    throw SimError("timestep must be a positive number of seconds, got " + robot::formatNumber(c.timestep));
+  if (!(c.timestep >= kMinTimestep && c.timestep <= kMaxTimestep))
+    throw SimError("timestep must be in [" + robot::formatNumber(kMinTimestep) + ", " +
+                   robot::formatNumber(kMaxTimestep) + "] s, got " + robot::formatShortest(c.timestep));
   if (!c.gravity.allFinite()) throw SimError("gravity must be three finite numbers");
   if (c.solver_iterations < 1)
     throw SimError("solver iterations must be at least 1, got " + std::to_string(c.solver_iterations));
@@ -35,7 +37,8 @@ void checkConfig(const WorldConfig& c) {
     throw SimError("link friction must be >= 0, got " + robot::formatNumber(c.link_friction));
   if (!(c.ground.friction >= 0.0) || !std::isfinite(c.ground.friction))
     throw SimError("ground friction must be >= 0, got " + robot::formatNumber(c.ground.friction));
-  if (!(c.drive_bandwidth > 0.0 && c.drive_bandwidth * c.timestep <= 0.5))
+  if (!(c.drive_bandwidth > 0.0) ||
+      (c.drive == WorldConfig::Drive::ComputedTorque && !(c.drive_bandwidth * c.timestep <= 0.5)))
     throw SimError("drive bandwidth must be in (0, 0.5 / timestep] rad/s, got " +
                    robot::formatNumber(c.drive_bandwidth));
 }

@@ -40,9 +40,13 @@ struct RigidBodyDef {
   Eigen::Vector4d rgba = Eigen::Vector4d(0.8, 0.8, 0.8, 1.0);  ///< colour for rendering, each in [0, 1]
 };
 
+/// The shortest and longest timestep a world takes, s: below 1e-6 s Bullet's step rounds to none at all (it skips
+/// steps shorter than its epsilon) and a long run's step count overflows; above 1 s no contact or motor is resolved.
+constexpr double kMinTimestep = 1e-6, kMaxTimestep = 1.0;
+
 /// Settings of a world, with defaults; checked once when the world is created.
 struct WorldConfig {
-  double timestep = 1.0 / 240.0;                            ///< s, > 0
+  double timestep = 1.0 / 240.0;                            ///< s, in [kMinTimestep, kMaxTimestep]
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  ///< m/s^2, in the world frame
   int solver_iterations = 50;                               ///< constraint solver iterations, >= 1
   double motor_kp = 1.0;             ///< position gain of the joint motors (Bullet's, dimensionless, (0, 1])
@@ -63,8 +67,8 @@ struct WorldConfig {
                      ///< constraints (fixed bases without mimic joints; no velocity mode)
   };
   Drive drive = Drive::Motors;
-  /// rad/s, in (0, 0.5 / timestep]: the natural frequency of the computed-torque PD law (its time constant
-  /// is 1 / drive_bandwidth)
+  /// rad/s, > 0, and at most 0.5 / timestep with the computed-torque drive: the natural frequency of its PD law
+  /// (its time constant is 1 / drive_bandwidth); unused by the motors
   double drive_bandwidth = 40.0;
   robot::Pose X_WR;                  ///< the root link in the world (for a floating base: its initial pose)
   /// false: the root link is a free-floating rigid body (six degrees of freedom besides q, Bullet's floating

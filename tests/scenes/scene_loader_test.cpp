@@ -544,8 +544,24 @@ TEST_CASE("scene loader reads the drive and refuses an unknown one or a bandwidt
   CHECK(scenes::worldConfigOf(s).drive == sim::WorldConfig::Drive::ComputedTorque);
   CHECK_THAT(loadError(withRobot("world:\n  drive: torque\n") + kOneCase),
              Catch::StartsWith("scene.yaml:4:10: "));
-  CHECK(loadError(withRobot("world:\n  drive_bandwidth: 200\n") + kOneCase) ==
-        "scene.yaml:4:20: drive_bandwidth: expected at most 0.5 / timestep = 120 rad/s, got 200");
+  CHECK(loadError(withRobot("world:\n  drive: computed_torque\n  drive_bandwidth: 200\n") + kOneCase) ==
+        "scene.yaml:5:20: drive_bandwidth: expected at most 0.5 / timestep = 120 rad/s, got 200");
+  // the motors take no bandwidth: a long timestep with the default one is no error of an option never set
+  CHECK(scenes::loadSceneString(withRobot("world:\n  timestep: 0.05\n") + kOneCase, "scene.yaml", ".")
+            .world.timestep == 0.05);
+  CHECK(loadError(withRobot("world:\n  timestep: 0.05\n  drive: computed_torque\n") + kOneCase) ==
+        "scene.yaml:5:10: drive: the computed-torque drive's default bandwidth, 40 rad/s, is above 0.5 / timestep = "
+        "10 rad/s: give a drive_bandwidth of at most that, or a shorter timestep");
+}
+
+TEST_CASE("scene loader refuses a timestep outside the simulation's limits where the file gives it",
+          "[scenes][loader]") {
+  CHECK(scenes::WorldDef::kMinTimestep == sim::kMinTimestep);
+  CHECK(scenes::WorldDef::kMaxTimestep == sim::kMaxTimestep);
+  CHECK(loadError(withRobot("world:\n  timestep: 1e-16\n") + kOneCase) ==
+        "scene.yaml:4:13: timestep: expected a timestep in [1e-06, 1] s, got 1e-16");
+  CHECK(loadError(withRobot("world:\n  timestep: 2\n") + kOneCase) ==
+        "scene.yaml:4:13: timestep: expected a timestep in [1e-06, 1] s, got 2");
 }
 
 TEST_CASE("scene loader names a robot file one way however the scene's folder is spelled, and a symlink loop as such",

@@ -1,6 +1,7 @@
 // Bullet against the analytic model: kinematic set, motor drive under gravity, inertia conversions.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "robot/kinematics.h"
@@ -91,11 +92,17 @@ TEST_CASE("motors drive the arm under gravity to 1000 random configurations with
   REQUIRE(dr <= 1e-6);
 }
 
-TEST_CASE("world rejects a non-positive timestep and a configuration of the wrong size", "[sim][world]") {
+TEST_CASE("world rejects a timestep outside [1e-6, 1] s and a configuration of the wrong size", "[sim][world]") {
   const robot::Model m = loadedToyArm();
   sim::WorldConfig bad;
-  bad.timestep = 0;
-  REQUIRE_THROWS_WITH(sim::World(m, bad), Catch::Contains("timestep must be a positive"));
+  for (const double dt : {0.0, -1.0, 1e-16, 9.9e-7, 1.5, std::numeric_limits<double>::infinity()}) {
+    bad.timestep = dt;
+    REQUIRE_THROWS_WITH(sim::World(m, bad), Catch::StartsWith("timestep must be in [1e-06, 1] s, got "));
+  }
+  bad.timestep = sim::kMinTimestep;  // the shortest one steps and reads its efforts
+  sim::World shortest(m, bad);
+  CHECK(shortest.step() == sim::StepStatus::Ok);
+  CHECK(std::isfinite(shortest.jointEffort(0)));
   sim::World world(m);
   REQUIRE_THROWS_WITH(world.setConfiguration(Eigen::Vector2d(0, 0)), "expected 3 joint values, got 2");
   REQUIRE_THROWS_WITH(world.setConfiguration(Eigen::Vector3d(0, 0, 1.5)), Catch::Contains("joint 'joint3'"));
