@@ -1,10 +1,15 @@
 // robosandbox: the command-line front end. Parses arguments, runs one subcommand, maps errors to exit codes:
 // 0 success, 1 a failed comparison, 2 bad input (arguments, robot files, configurations) or an I/O error.
+#include <poll.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <new>
 #include <string>
 
 #include "robot/model.h"
@@ -16,13 +21,28 @@
 
 namespace {
 
+// true when the standard output is a pipe or FIFO whose reader has gone: the stream may have failed at any earlier
+// write (errno long since overwritten), but poll() still reports the closed pipe as an error
+bool readerGone() {
+  struct stat st {};
+  if (::fstat(STDOUT_FILENO, &st) != 0 || !S_ISFIFO(st.st_mode)) return false;
+  pollfd p{STDOUT_FILENO, POLLOUT, 0};
+  return ::poll(&p, 1, 0) == 1 && (p.revents & POLLERR) != 0;
+}
+
+// the subcommand given, for messages
+std::string commandName(const CLI::App& app) {
+  for (const CLI::App* sub : app.get_subcommands()) return sub->get_name();
+  return "robosandbox";
+}
+
 // `code`, unless what was printed could not all be written: a reader that went away (`| head`) ends the run
 // quietly with 141, as SIGPIPE would have; anything else (a full disk) is an error, 2
 int checkedStdout(int code) {
   errno = 0;
   std::cout.flush();
   if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
-    if (errno == EPIPE) return 141;
+    if (errno == EPIPE || readerGone()) return 141;
     std::cerr << "robosandbox: error: cannot write the standard output" << (errno ? ": " : "")
               << (errno ? std::strerror(errno) : "") << "\n";
     return 2;
@@ -68,11 +88,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return checkedStdout(app.exit(e));
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return checkedStdout(app.exit(e));
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return checkedStdout(app.exit(e));
   } catch (const CLI::ParseError& e) {
     std::cerr << "robosandbox: error: " << e.what() << " (see robosandbox --help)\n";
     return 2;
@@ -94,6 +114,11 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const render::RenderError& e) {
     std::cerr << "robosandbox: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    // out of memory is a limit of the machine met by this input: bad input, named, as the issue of any other
+    std::cerr << "robosandbox: error: out of memory while running '" << commandName(app) << "' (a smaller input, "
+              << "fewer bodies or a shorter log needs less)\n";
     return 2;
   } catch (const std::exception& e) {
     // anything else (out of memory, a library's own error) is a failure of the run: 1, as the documented codes
