@@ -87,8 +87,8 @@ Eigen::Quaterniond quaternionOf(const Eigen::Matrix3d& R) {
 }
 
 Eigen::Quaterniond normalizedQuaternion(const Eigen::Quaterniond& q) {
-  const double n = q.norm();
-  if (!(n > 0.0) || !std::isfinite(n)) throw std::domain_error("a zero quaternion is no rotation");
+  const double n = q.coeffs().stableNorm();  // without overflow: (1e308, 1e308, 0, 0) is a rotation too
+  if (!(n > 0.0) || !std::isfinite(n)) throw std::domain_error("a zero or non-finite quaternion is no rotation");
   return Eigen::Quaterniond(q.coeffs() / n);
 }
 

@@ -25,6 +25,7 @@ add_executable(robosandbox
   scene_summary.cpp
   render_module_loader.cpp
   executable_folder.cpp
+  stop_signals.cpp
 )
 target_link_libraries(robosandbox PRIVATE robosandbox::robot robosandbox::sim robosandbox::scenes
   CLI11::CLI11 nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})

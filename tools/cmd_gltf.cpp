@@ -11,6 +11,7 @@
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
+#include "tools/pose_output.h"
 #include "tools/render_module_loader.h"
 
 namespace tools {
@@ -54,6 +55,7 @@ CommandAction addGltfCommand(CLI::App& app) {
       job.model = &model;
       job.robot_folder = robotFolder(o->robot.robot);
       job.X_WL = robot::computeLinkPoses(model, q);
+      checkFinitePoses(model, job.X_WL);  // glTF has no inf: a pose that overflowed would be written as null
       const std::size_t bytes = renderModule().write_gltf(job, o->out);
       std::cout << "wrote " << o->out << " (" << bytes << " bytes, " << model.links().size() << " links at q = "
                 << robot::formatQpos(q) << ")\n";

@@ -11,6 +11,7 @@
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
+#include "tools/stop_signals.h"
 #include "tools/render_module_loader.h"
 #include "tools/scene_summary.h"
 
@@ -85,7 +86,10 @@ CommandAction addReplayCommand(CLI::App& app) {
       job.fps = o->fps;
       job.shadows = !o->no_shadows;
       job.out = o->video;
+      StopSignals signals;  // SIGINT or SIGTERM abandons the video: nothing is left of it
+      job.stop = &StopSignals::stopRequested();
       const long frames = renderModule().replay_video(job);
+      if (frames < 0) return StopSignals::exitCode();
       std::cout << "wrote " << o->video << " (" << frames << " frames at " << o->fps << " fps, case '" << case_name
                 << "' from camera '" << camera.name << "')\n";
     } catch (const scenes::PoseLogError& e) {

@@ -5,7 +5,6 @@
 #include <atomic>
 #include <charconv>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -21,6 +20,7 @@
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 #include "tools/executable_folder.h"
+#include "tools/stop_signals.h"
 
 namespace tools {
 namespace {
@@ -50,14 +50,6 @@ scenes::VideoFn lazyVideoWriter(const scenes::SceneDef& scene, const robot::Mode
     if (!*made) *made = sceneModule(scene).video_writer(scene, model, folder);
     (**made)(c, frame, X_WL, X_WB);
   };
-}
-
-std::atomic<bool> g_stop{false};
-volatile std::sig_atomic_t g_signal = 0;
-
-extern "C" void onStopSignal(int sig) {
-  g_signal = sig;
-  g_stop.store(true);
 }
 
 // "K/N" with 1 <= K <= N
@@ -175,15 +167,14 @@ CommandAction addRunCommand(CLI::App& app) {
       sources = scenes::selectShard(sources, k, n);
     }
 
-    std::signal(SIGINT, onStopSignal);
-    std::signal(SIGTERM, onStopSignal);
+    std::optional<StopSignals> signals(std::in_place);  // until the batch ends
     scenes::BatchOptions options;
     options.out_dir = o->out;
     options.jobs = o->jobs;
     options.resume = o->resume;
     options.tolerance = o->tolerance;
     options.allow_large = o->allow_large;
-    options.stop = &g_stop;
+    options.stop = &StopSignals::stopRequested();
     options.snapshots = lazySnapshotWriter;
     options.videos = lazyVideoWriter;
     options.plots = [](const scenes::SceneDef& scene, const std::string& folder) {
@@ -195,8 +186,7 @@ CommandAction addRunCommand(CLI::App& app) {
     options.progress_bar = isatty(STDERR_FILENO) == 1;
     options.progress = sources.size() > 1 || options.progress_bar ? &std::cerr : nullptr;
     const scenes::BatchReport r = scenes::runBatch(sources, options);
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
+    signals.reset();
 
     // the robot loader's warnings, once per robot file
     std::set<std::string> warned;
@@ -233,7 +223,7 @@ CommandAction addRunCommand(CLI::App& app) {
     std::cout << verdict(r, o->tolerance);
     // the built-in job is a new user's first command: its last line says how to go on in Python
     if (o->scenes.empty() && !r.interrupted) std::cout << pythonHint();
-    if (r.interrupted) return 128 + static_cast<int>(g_signal);
+    if (r.interrupted) return StopSignals::exitCode();
     return r.exitCode();
   };
 }

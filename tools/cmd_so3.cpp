@@ -28,7 +28,7 @@ QuaternionInput parseQuaternion(const std::string& text, const std::string& what
   const Eigen::VectorXd v = parseValueList(text, what);
   if (v.size() != 4) throw UsageError(what + ": expected 4 values (w, x, y, z), got " + std::to_string(v.size()));
   const Eigen::Quaterniond q(v[0], v[1], v[2], v[3]);
-  if (!(q.norm() > 0.0)) throw UsageError(what + ": the zero quaternion is no rotation");
+  if (!(q.coeffs().stableNorm() > 0.0)) throw UsageError(what + ": the zero quaternion is no rotation");
   return {q, robot::normalizedQuaternion(q)};
 }
 

@@ -115,6 +115,10 @@ int main(int argc, char** argv) {
   } catch (const render::RenderError& e) {
     std::cerr << "robosandbox: error: " << e.what() << "\n";
     return 2;
+  } catch (const std::domain_error& e) {
+    // the math's refusal of a value it was given (a zero quaternion): bad input
+    std::cerr << "robosandbox: error: " << e.what() << "\n";
+    return 2;
   } catch (const std::bad_alloc&) {
     // out of memory is a limit of the machine met by this input: bad input, named, as the issue of any other
     std::cerr << "robosandbox: error: out of memory while running '" << commandName(app) << "' (a smaller input, "

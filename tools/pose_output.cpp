@@ -1,5 +1,7 @@
 #include "tools/pose_output.h"
 
+#include "tools/cli_values.h"
+
 namespace tools {
 
 std::vector<std::string> movableJointNames(const robot::Model& model) {
@@ -14,7 +16,15 @@ std::vector<std::string> velocityNames(const robot::Model& model) {
   return names;
 }
 
+void checkFinitePoses(const robot::Model& model, const std::vector<robot::Pose>& X_WL) {
+  for (size_t i = 0; i < X_WL.size(); ++i)
+    if (!X_WL[i].p.allFinite() || !X_WL[i].R.allFinite())
+      throw UsageError("link '" + model.links()[i].name + "': its pose is not finite (" +
+                       robot::formatPose(X_WL[i]) + "): the joint origins and values of its chain overflow");
+}
+
 nlohmann::json posesJson(const robot::Model& model, const Eigen::VectorXd& q, const std::vector<robot::Pose>& X_WL) {
+  checkFinitePoses(model, X_WL);
   nlohmann::json links = nlohmann::json::array();
   for (size_t i = 0; i < X_WL.size(); ++i) {
     const Eigen::Quaterniond r = X_WL[i].quaternion();
@@ -29,6 +39,7 @@ nlohmann::json posesJson(const robot::Model& model, const Eigen::VectorXd& q, co
 }
 
 std::string posesText(const robot::Model& model, const std::vector<robot::Pose>& X_WL) {
+  checkFinitePoses(model, X_WL);
   std::string s;
   for (size_t i = 0; i < X_WL.size(); ++i)
     s += "Link " + model.links()[i].name + "'s pose is: " + robot::formatPose(X_WL[i]) + ".\n";

@@ -9,10 +9,14 @@
 
 namespace tools {
 
+/// Refuses poses that left the finite numbers (joint origins whose sums overflow, 1e308 + 1e308), naming the first
+/// such link. @throws UsageError.
+void checkFinitePoses(const robot::Model& model, const std::vector<robot::Pose>& X_WL);
 /// `{"robot": NAME, "joints": [...], "qpos": [...], "links": [{"name", "position", "quaternion"}...]}`, links in
-/// model order, quaternions (w, x, y, z), full double precision.
+/// model order, quaternions (w, x, y, z), full double precision. @throws UsageError for a non-finite pose.
 nlohmann::json posesJson(const robot::Model& model, const Eigen::VectorXd& q, const std::vector<robot::Pose>& X_WL);
-/// One "Link NAME's pose is: Pose([..], [..])." line per link, in model order.
+/// One "Link NAME's pose is: Pose([..], [..])." line per link, in model order. @throws UsageError for a non-finite
+/// pose.
 std::string posesText(const robot::Model& model, const std::vector<robot::Pose>& X_WL);
 /// The names of the values of q in order: the movable joints' names, and NAME/x ... NAME/qz for a floating joint
 /// (robot::Model::qName).

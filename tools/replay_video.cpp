@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "image/video.h"
+#include "robot/pose.h"
 #include "render/render_error.h"
 #include "render/renderer.h"
 #include "scenes/drawing/scene_snapshots.h"
@@ -17,6 +18,12 @@ long replayVideo(const ReplayJob& job) {
   if (job.ground_height) options.ground_height = *job.ground_height;
   scenes::SceneDef scene;  // only its bodies, for their props
   scene.bodies = job.bodies;
+  const double end = track.times.back();
+  const double frames = std::floor(end * job.fps + 1e-9) + 1;
+  if (!(frames <= kMaxReplayFrames))
+    throw render::RenderError("the log's last time, " + robot::formatNumber(end) + " s, makes " +
+                              robot::formatNumber(frames) + " frames at " + std::to_string(job.fps) +
+                              " fps; a replay draws at most " + std::to_string(kMaxReplayFrames));
   render::Renderer renderer(*job.model, drawing::sceneProps(scene), options);
   const render::CameraDef def = drawing::cameraDefOf(job.camera);
   const render::Camera camera = render::Camera::create(def);
@@ -28,8 +35,8 @@ long replayVideo(const ReplayJob& job) {
     image::VideoWriter writer(job.out, video);
     std::vector<robot::Pose> logged, X_WL(job.link_names.size()), X_WB(job.body_names.size());
     render::Frame frame;
-    const double end = track.times.back();
     for (long k = 0; k / double(job.fps) <= end + 1e-9; ++k) {
+      if (job.stop && job.stop->load()) return -1;  // the writer's destructor removes the temporary file
       track.posesAt(k / double(job.fps), logged);
       for (std::size_t i = 0; i < X_WL.size(); ++i) X_WL[i] = logged[static_cast<std::size_t>(job.link_names[i])];
       for (std::size_t i = 0; i < X_WB.size(); ++i) X_WB[i] = logged[static_cast<std::size_t>(job.body_names[i])];

@@ -1,6 +1,7 @@
 // The video of a logged case drawn again from its pose log, without simulating (`robosandbox replay`).
 #pragma once
 
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,11 +25,16 @@ struct ReplayJob {
   int fps = 30;                           ///< frames per second of simulated time
   bool shadows = true;
   std::string out;                        ///< the MP4 file
+  /// Polled before each frame: when set, the video is abandoned (its temporary file removed) and -1 returned.
+  const std::atomic<bool>* stop = nullptr;
 };
 
+/// The most frames a replay draws (two hours at 30 fps): a log whose times run to 1e300 s is refused, not drawn.
+constexpr long kMaxReplayFrames = 216000;
+
 /// Renders frame k at time k / fps from 0 to the last logged time, each from the log's poses at that time
-/// (CaseTrack::posesAt), and writes the video atomically; returns the frames written.
-/// @throws render::RenderError naming the camera, a mesh or the file.
+/// (CaseTrack::posesAt), and writes the video atomically; returns the frames written, or -1 when `stop` was set.
+/// @throws render::RenderError naming the camera, a mesh or the file, or for more than kMaxReplayFrames frames.
 long replayVideo(const ReplayJob& job);
 
 }  // namespace tools
