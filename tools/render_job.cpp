@@ -1,6 +1,7 @@
 // The render command's drawing, in the render module: the robot at q from the job's camera (or one that frames
 // it), the images it asks for, written atomically, and the camera as JSON.
 #include <filesystem>
+#include <memory>
 
 #include "robot/kinematics.h"
 #include "io/atomic_file.h"
@@ -76,7 +77,8 @@ std::vector<std::string> renderJob(const RenderJob& job) {
   render::Frame frame;
   renderer.render(X_WL, camera, outputs, frame);
 
-  // everything encoded first, then written; a failed write takes back the files written before it
+  // everything encoded, then written to temporary files, then renamed into place: a write that fails (a full disk,
+  // /dev/full) leaves every earlier file of the set as it was
   std::vector<std::pair<std::string, std::string>> files = {{job.out, image::encodePng(frame.colour)}};
   if (outputs.depth) files.emplace_back(job.depth, image::encodePng(frame.depth));
   if (outputs.labels) {
@@ -84,15 +86,15 @@ std::vector<std::string> renderJob(const RenderJob& job) {
     files.emplace_back(job.preview, image::encodePng(figures::colourLabels(frame.labels)));
   }
   files.emplace_back(job.json, render::cameraJson(camera, model));
+  std::vector<std::unique_ptr<io::AtomicFileWriter>> writers;
+  for (const auto& [path, bytes] : files) {
+    writers.push_back(std::make_unique<io::AtomicFileWriter>(path));
+    writers.back()->append(bytes);
+  }
   std::vector<std::string> written;
-  try {
-    for (const auto& [path, bytes] : files) {
-      io::writeFileAtomically(path, bytes);
-      written.push_back(path);
-    }
-  } catch (const io::OutputError&) {
-    for (const std::string& p : written) io::removeWrittenFile(p);
-    throw;
+  for (const auto& w : writers) {
+    w->commit();
+    written.push_back(w->path());
   }
   return written;
 }

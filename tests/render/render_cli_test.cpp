@@ -237,3 +237,17 @@ TEST_CASE("render names the link a robot file places beyond any camera, instead 
                  "frame: the robot's file places it there\n");
   CHECK_FALSE(std::filesystem::exists(dir.path() + "/far.png"));
 }
+
+TEST_CASE("render whose depth image cannot be written keeps the earlier render and camera JSON as they were",
+          "[render][cli]") {
+  TempDir dir;
+  const std::string png = dir.path() + "/r.png", json = dir.path() + "/r.json";
+  REQUIRE(runCli({"render", "--qpos", "0,0,0", "--out", png, "--width", "64", "--height", "48"}).exit_code == 0);
+  const std::string old_png = readFile(png), old_json = readFile(json);
+  const auto r = runCli({"render", "--qpos", "0.5,0.2,0.1", "--out", png, "--depth", "/dev/full", "--width", "64",
+                         "--height", "48"});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("/dev/full: write failed"));
+  CHECK(readFile(png) == old_png);
+  CHECK(readFile(json) == old_json);
+}
