@@ -79,7 +79,11 @@ void readBodies(const Mapping& top, SceneDef& scene) {
   const std::optional<Field> bodies = top.get("bodies");
   if (!bodies || bodies->isNull()) return;
   std::set<std::string> names;
-  for (const Field& item : yaml_fields::readSequence(*bodies)) {
+  const std::vector<Field> items = yaml_fields::readSequence(*bodies);
+  if (items.size() > static_cast<std::size_t>(WorldDef::kMaxBodies))
+    bodies->fail("expected at most " + std::to_string(WorldDef::kMaxBodies) + " bodies, got " +
+                 std::to_string(items.size()) + " (a step's cost grows with the square of the bodies in contact)");
+  for (const Field& item : items) {
     const Mapping m(item, "a body", kBodyKeys);
     BodyDef body;
     const Field name = m.require("name");

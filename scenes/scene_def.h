@@ -140,6 +140,8 @@ struct WorldDef {
   /// The timesteps a scene may give, s: the simulation's (sim::kMinTimestep, sim::kMaxTimestep; a test in
   /// tests/scenes checks that they agree).
   static constexpr double kMinTimestep = 1e-6, kMaxTimestep = 1.0;
+  /// The most free bodies a scene may have: the simulation's (sim::kMaxRigidBodies).
+  static constexpr int kMaxBodies = 1000;
   double timestep = 1.0 / 240.0;                            ///< s, in [kMinTimestep, kMaxTimestep]
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  ///< m/s^2, in the world frame
   int solver_iterations = 50;                               ///< constraint solver iterations, >= 1

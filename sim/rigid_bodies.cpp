@@ -10,6 +10,8 @@ namespace {
 void checkBody(const RigidBodyDef& d, const std::vector<RigidBodyDef>& existing) {
   const std::string where = "body '" + d.name + "'";
   if (d.name.empty()) throw SimError("a free body needs a name");
+  if (existing.size() >= static_cast<std::size_t>(kMaxRigidBodies))
+    throw SimError(where + ": a world holds at most " + std::to_string(kMaxRigidBodies) + " free bodies");
   for (const RigidBodyDef& e : existing)
     if (e.name == d.name) throw SimError(where + ": the name is used twice");
   if (!(d.mass > 0.0) || !std::isfinite(d.mass))

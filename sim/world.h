@@ -43,6 +43,9 @@ struct RigidBodyDef {
 /// The shortest and longest timestep a world takes, s: below 1e-6 s Bullet's step rounds to none at all (it skips
 /// steps shorter than its epsilon) and a long run's step count overflows; above 1 s no contact or motor is resolved.
 constexpr double kMinTimestep = 1e-6, kMaxTimestep = 1.0;
+/// The most free rigid bodies a world holds: the cost of a step grows with the square of the bodies in contact
+/// (1,000 spheres at one point: seconds a step), and a step cannot be interrupted.
+constexpr int kMaxRigidBodies = 1000;
 
 /// Settings of a world, with defaults; checked once when the world is created.
 struct WorldConfig {
@@ -234,8 +237,8 @@ class World {
   DriveResult driveTo(const Eigen::Ref<const Eigen::VectorXd>& q, double max_time = 2.0, double tolerance = 1e-9);
 
   /// Adds a free rigid body and returns its index (0, 1, ... in the order added).
-  /// @throws SimError naming the body for a non-positive mass or size, a mesh, a non-finite number or a
-  /// duplicate name.
+  /// @throws SimError naming the body for a non-positive mass or size, a mesh, a non-finite number, a
+  /// duplicate name, or one body more than kMaxRigidBodies.
   int addRigidBody(const RigidBodyDef& def);
   /// The free bodies' definitions, in the order added.
   const std::vector<RigidBodyDef>& rigidBodies() const { return body_defs_; }

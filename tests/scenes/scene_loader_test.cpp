@@ -564,6 +564,15 @@ TEST_CASE("scene loader refuses a timestep outside the simulation's limits where
         "scene.yaml:4:13: timestep: expected a timestep in [1e-06, 1] s, got 2");
 }
 
+TEST_CASE("scene loader refuses more free bodies than a world holds, at the bodies key", "[scenes][loader]") {
+  CHECK(scenes::WorldDef::kMaxBodies == sim::kMaxRigidBodies);
+  std::string many = "bodies:\n";
+  for (int i = 0; i <= sim::kMaxRigidBodies; ++i)
+    many += "  - {name: b" + std::to_string(i) + ", shape: sphere, radius: 0.1, position: [0, 0, 1]}\n";
+  CHECK_THAT(loadError(withRobot(many) + kOneCase),
+             Catch::StartsWith("scene.yaml:4:3: bodies: expected at most 1000 bodies, got 1001"));
+}
+
 TEST_CASE("scene loader names a robot file one way however the scene's folder is spelled, and a symlink loop as such",
           "[scenes][loader]") {
   namespace fs = std::filesystem;

@@ -191,3 +191,16 @@ TEST_CASE("a passive pendulum with a full inertia tensor swings as its equation 
   REQUIRE(world.jointPositions()[0] == Approx(th).margin(5e-3));
   REQUIRE(std::abs(world.jointPositions()[0] - 0.8) > 0.05);  // it did swing
 }
+
+TEST_CASE("world refuses a free body past its limit, naming it", "[sim][world]") {
+  sim::World world(loadedToyArm());
+  sim::RigidBodyDef d;
+  d.geometry = robot::Geometry::sphere(0.05);
+  for (int i = 0; i < sim::kMaxRigidBodies; ++i) {
+    d.name = "b" + std::to_string(i);
+    d.X_WB.p = Eigen::Vector3d(0.2 * (i % 30), 0.2 * (i / 30), 5.0);
+    world.addRigidBody(d);
+  }
+  d.name = "one_more";
+  CHECK_THROWS_WITH(world.addRigidBody(d), "body 'one_more': a world holds at most 1000 free bodies");
+}
