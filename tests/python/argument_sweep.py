@@ -11,31 +11,15 @@ import numpy as np
 
 import robosandbox as rs
 from robosandbox import _robosandbox as m
+from robosandbox._arguments import _split_top_level as split_top_level
 
 SIGNATURE = re.compile(r"^(?:\d+\. )?(?:[\w.]+)?\((.*)\) -> .*$")
 
 
 def split_params(text):
-    """The parameters of a pybind11 signature, split at the commas outside brackets and quotes."""
-    out, depth, quote, cur = [], 0, None, ""
-    for ch in text:
-        if quote:
-            quote = None if ch == quote else quote
-        elif ch in "'\"":
-            quote = ch
-        elif ch in "[(":
-            depth += 1
-        elif ch in "])":
-            depth -= 1
-        elif ch == "," and depth == 0:
-            out.append(cur.strip())
-            cur = ""
-            continue
-        cur += ch
-    if cur.strip():
-        out.append(cur.strip())
+    """The (name, annotation, has_default) of each parameter of a pybind11 signature."""
     params = []
-    for p in out:
+    for p in split_top_level(text):
         name, _, rest = p.partition(": ")
         annotation, eq, _ = rest.partition(" = ")
         params.append((name, annotation, bool(eq)))
