@@ -11,6 +11,7 @@ import robosandbox as rs
 from robosandbox import _build
 
 PACKAGE_DIR = os.path.dirname(os.path.dirname(os.path.abspath(rs.__file__)))  # build/python
+HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 def launcher():
@@ -32,6 +33,11 @@ def test_the_launcher_imports_the_module_with_another_python3_first_on_path(tmp_
     assert proc.returncode == 0, proc.stderr
     dof, path = proc.stdout.split()
     assert dof == "3" and path.startswith(PACKAGE_DIR)
+    # and as the README shows it, on an example
+    example = os.path.join(os.path.dirname(os.path.dirname(HERE)), "examples", "homework_problem3.py")
+    proc = subprocess.run([launcher(), example, str(tmp_path / "out")], capture_output=True, text=True, env=env,
+                          cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
 
 
 def test_an_import_from_another_interpreter_names_the_one_the_module_was_built_for(tmp_path):
