@@ -58,31 +58,33 @@ EarlierRun findEarlierRun(const std::string& folder, const SceneDef& scene, cons
   run.summary = readSummary(folder + "/summary.json");
   const nlohmann::json& j = run.summary;
   if (j.is_null() || j.value("inputs", "") != inputs || j.value("passed", false) != true) return run;
-  if (!fileExists(folder + "/poses.csv") || !fileExists(folder + "/poses.jsonl")) return run;
-  if (scene.output.joint_states && !fileExists(folder + "/joints.csv")) return run;
-  if (scene.output.contacts && !fileExists(folder + "/contacts.csv")) return run;
-  if (images) {
-    for (const std::string& file : snapshotFileNames(scene))
-      if (!fileExists(folder + "/" + file)) return run;
-  }
-  if (videos) {
-    for (const std::string& file : videoFileNames(scene))
-      if (!fileExists(folder + "/" + file)) return run;
-  }
-  // every file is intact: the size and checksum the summary gives (a summary of an older run gives none)
-  // (images only when this run draws them: without a renderer a missing snapshot is no reason to run again)
+  // every file the scene writes is listed in the summary's outputs with its size and checksum, and is intact:
+  // a summary whose outputs were emptied (or one of an older run, which lists none) vouches for nothing
+  std::vector<std::string> required = {"poses.csv", "poses.jsonl"};
+  if (scene.output.joint_states) required.push_back("joints.csv");
+  if (scene.output.contacts) required.push_back("contacts.csv");
+  // images only when this run draws them: without a renderer a missing snapshot is no reason to run again
+  if (images)
+    for (const std::string& file : snapshotFileNames(scene)) required.push_back(file);
+  if (videos)
+    for (const std::string& file : videoFileNames(scene)) required.push_back(file);
+  if (!j.contains("outputs") || !j["outputs"].is_object()) return run;
+  const nlohmann::json& outputs = j["outputs"];
+  const auto intact = [&folder](const std::string& name, const nlohmann::json& d) {
+    if (name.empty() || name.find('/') != std::string::npos || !d.is_object()) return false;
+    const std::optional<io::FileDigest> now = io::digestFile(folder + "/" + name);
+    return now && d.contains("bytes") && d["bytes"].is_number_unsigned() &&
+           d["bytes"].get<std::uint64_t>() == now->bytes && d.value("fnv1a64", "") == io::hexDigest(now->fnv1a);
+  };
+  for (const std::string& name : required)
+    if (!outputs.contains(name) || !intact(name, outputs[name])) return run;
   const auto listed = [&j](const char* key, const std::string& name) {
     return j.contains(key) && j[key].is_array() && std::find(j[key].begin(), j[key].end(), name) != j[key].end();
   };
-  if (j.contains("outputs") && j["outputs"].is_object())
-    for (const auto& [name, d] : j["outputs"].items()) {
-      if (name.empty() || name.find('/') != std::string::npos || !d.is_object()) return run;
-      if ((!images && listed("snapshots", name)) || (!videos && listed("videos", name))) continue;
-      const std::optional<io::FileDigest> now = io::digestFile(folder + "/" + name);
-      if (!now || !d.contains("bytes") || !d["bytes"].is_number_unsigned() || d["bytes"].get<std::uint64_t>() != now->bytes ||
-          d.value("fnv1a64", "") != io::hexDigest(now->fnv1a))
-        return run;
-    }
+  for (const auto& [name, d] : outputs.items()) {
+    if ((!images && listed("snapshots", name)) || (!videos && listed("videos", name))) continue;
+    if (!intact(name, d)) return run;
+  }
   if (j.contains("plots") && j["plots"].is_array())  // the plots it drew
     for (const nlohmann::json& file : j["plots"])
       if (!file.is_string() || !fileExists(folder + "/" + file.get<std::string>())) return run;

@@ -3,6 +3,7 @@
 
 #include <fstream>
 
+#include "io/checksum.h"
 #include "scene_test_util.h"
 #include "scenes/batch_plan.h"
 #include "scenes/scene_loader.h"
@@ -19,7 +20,7 @@ TEST_CASE("an inputs fingerprint changes with the scene text, the robot text and
   CHECK(base != scenes::inputsFingerprint("scene", "robot", 1e-6));
 }
 
-TEST_CASE("an earlier run is complete only with its summary's inputs, a pass and every log",
+TEST_CASE("an earlier run is complete only with its summary's inputs, a pass and every log as recorded",
           "[scenes][batch]") {
   const ScratchDir dir("earlier");
   const std::string folder = dir.path().string();
@@ -29,7 +30,12 @@ TEST_CASE("an earlier run is complete only with its summary's inputs, a pass and
   dir.write("poses.csv", "");
   dir.write("poses.jsonl", "");
   dir.write("joints.csv", "");
-  dir.write("summary.json", R"({"inputs": "abc", "steps": 480, "cases": [{"checked": true}], "passed": true})");
+  // the size and checksum of each empty log, as the runner records them
+  const std::string empty = R"({"bytes": 0, "fnv1a64": ")" + io::hexDigest(io::fnv1a64("")) + R"("})";
+  const std::string outputs =
+      R"("outputs": {"poses.csv": )" + empty + R"(, "poses.jsonl": )" + empty + R"(, "joints.csv": )" + empty + "}";
+  dir.write("summary.json",
+            R"({"inputs": "abc", "steps": 480, "cases": [{"checked": true}], "passed": true, )" + outputs + "}");
   const scenes::EarlierRun run = scenes::findEarlierRun(folder, scene, "abc", false);
   CHECK(run.complete);
   CHECK(scenes::summaryNumber(run.summary, "steps") == 480);
@@ -41,7 +47,17 @@ TEST_CASE("an earlier run is complete only with its summary's inputs, a pass and
   dir.write("summary.json", R"({"inputs": "abc", "passed": tr)");
   CHECK_FALSE(scenes::findEarlierRun(folder, scene, "abc", false).complete);  // damaged
   CHECK(scenes::findEarlierRun(folder, scene, "abc", false).summary.is_null());
+  dir.write("summary.json", R"({"inputs": "abc", "passed": true, )" + outputs + "}");
+  dir.write("poses.csv", "x");
+  CHECK_FALSE(scenes::findEarlierRun(folder, scene, "abc", false).complete);  // a log is not the one recorded
+  // with the outputs emptied the summary vouches for no file: the run is not complete, whatever is there
+  dir.write("summary.json", R"({"inputs": "abc", "passed": true, "outputs": {}})");
+  CHECK_FALSE(scenes::findEarlierRun(folder, scene, "abc", false).complete);
   dir.write("summary.json", R"({"inputs": "abc", "passed": true})");
+  CHECK_FALSE(scenes::findEarlierRun(folder, scene, "abc", false).complete);
+  dir.write("poses.csv", "");
+  dir.write("summary.json", R"({"inputs": "abc", "passed": true, )" + outputs + "}");
+  CHECK(scenes::findEarlierRun(folder, scene, "abc", false).complete);
   std::filesystem::remove(dir.path() / "joints.csv");
   CHECK_FALSE(scenes::findEarlierRun(folder, scene, "abc", false).complete);  // a log is missing
 }
