@@ -185,9 +185,13 @@ void removeStaleTemporaries(const std::string& folder) {
   for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
     const std::size_t at = name.rfind(".tmp.");
-    // mkstemp's suffix: six characters after ".tmp."
-    if (at != std::string::npos && at > 0 && name.size() == at + 5 + 6 && it->is_regular_file(ec))
+    // mkstemp's (and mkdtemp's) suffix: six characters after ".tmp."
+    if (at == std::string::npos || at == 0 || name.size() != at + 5 + 6) continue;
+    if (it->is_symlink(ec)) continue;
+    if (it->is_regular_file(ec))
       fs::remove(it->path(), ec);
+    else if (it->is_directory(ec))
+      fs::remove_all(it->path(), ec);  // a folder a killed run was writing in
   }
 }
 

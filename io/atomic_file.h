@@ -68,7 +68,8 @@ void writeFileAtomically(const std::string& path, const std::string& contents,
 void removeWrittenFile(const std::string& path);
 
 /// Removes temporary files that writers killed before their commit (kill -9, a power cut) left in `folder`
-/// ("NAME.tmp.XXXXXX"); nothing else is touched, and a missing folder is fine.
+/// ("NAME.tmp.XXXXXX"), and temporary folders of that name with what they hold (a run's staging folder); nothing
+/// else is touched (a symbolic link of that name neither), and a missing folder is fine.
 void removeStaleTemporaries(const std::string& folder);
 
 }  // namespace io

@@ -108,12 +108,12 @@ double estimateOutputBytes(const SceneDef& scene, std::size_t links, int dof) {
   return bytes;
 }
 
-void removeEarlierSnapshots(const std::string& folder) {
+std::vector<std::string> earlierImageFiles(const std::string& folder) {
+  std::vector<std::string> out;
   const std::string path = folder + "/summary.json";
-  if (!fileExists(path)) return;
+  if (!fileExists(path)) return out;
   const nlohmann::json summary = readSummary(path);
-  if (!summary.is_object()) return;
-  std::error_code ec;
+  if (!summary.is_object()) return out;
   for (const auto& [key, extension] :
        {std::pair{"snapshots", ".png"}, std::pair{"videos", ".mp4"}, std::pair{"plots", ".png"}}) {
     if (!summary.contains(key) || !summary[key].is_array()) continue;
@@ -124,9 +124,10 @@ void removeEarlierSnapshots(const std::string& folder) {
       if (file.empty() || file.find('/') != std::string::npos || file == "." || file == ".." || file.size() < 5 ||
           file.compare(file.size() - 4, 4, extension) != 0)
         continue;
-      std::filesystem::remove(folder + "/" + file, ec);
+      out.push_back(file);
     }
   }
+  return out;
 }
 
 double summaryNumber(const nlohmann::json& summary, const std::string& key) {

@@ -46,9 +46,9 @@ double estimateOutputBytes(const SceneDef& scene, std::size_t links, int dof);
 /// The most bytes estimateOutputBytes may give for a scene that runs without BatchOptions::allow_large (20 GB).
 inline constexpr double kMaxSceneOutputBytes = 20e9;
 
-/// Removes the snapshots, videos and plots an earlier run's summary.json in `folder` lists (its `snapshots`,
-/// `videos` and `plots`: plain file names only), so that a rerun leaves only its own images.
-void removeEarlierSnapshots(const std::string& folder);
+/// The snapshots, videos and plots an earlier run's summary.json in `folder` lists (its `snapshots`, `videos` and
+/// `plots`: plain file names of a PNG or MP4 in the folder itself only), for a rerun to take away.
+std::vector<std::string> earlierImageFiles(const std::string& folder);
 
 /// A number at the top level of a summary, 0 when it holds none.
 double summaryNumber(const nlohmann::json& summary, const std::string& key);

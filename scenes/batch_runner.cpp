@@ -3,18 +3,24 @@
 #include <nlohmann/json.hpp>
 
 
+#include <stdlib.h>  // mkdtemp
+
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <ostream>
 #include <thread>
 
 #include "io/atomic_file.h"
 #include "io/folder_lock.h"
+#include "scenes/batch_plan.h"
 #include "scenes/log_files.h"
 #include "scenes/batch_loading.h"
 #include "scenes/scene_loader.h"
@@ -44,6 +50,40 @@ void checkSceneFolder(const std::string& folder) {
   throw io::OutputError(folder + ": is " + (fs::is_symlink(st) ? "a symbolic link" : "not a folder") +
                         "; a scene's outputs go only into a real folder inside --out: remove it or choose another "
                         "--out");
+}
+
+// a fresh folder inside the scene's folder that the run writes into, swapped in once the scene is done
+// ("FOLDER/.run.tmp.XXXXXX", the temporaries' pattern: one a killed run left is swept by the next)
+std::string makeStage(const std::string& folder) {
+  std::string stage = folder + "/.run.tmp.XXXXXX";
+  if (!::mkdtemp(stage.data()))
+    throw io::OutputError(folder + ": cannot make a folder to write the run in: " + std::strerror(errno));
+  return stage;
+}
+
+// the finished run's files from `stage` into `folder`, its summary last, and the earlier run's images and logs
+// that this run did not write taken away. Until this moment the earlier results are whole: a run that fails or is
+// stopped before it leaves them as they were.
+void swapIn(const std::string& stage, const std::string& folder) {
+  const std::vector<std::string> earlier = earlierImageFiles(folder);
+  removeOldOutput(folder + "/summary.json");  // the folder is incomplete until the new summary lands
+  std::set<std::string> moved;
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(stage)) {
+    const std::string name = e.path().filename().string();
+    if (name == "summary.json") continue;
+    removeOldOutput(folder + "/" + name);  // a folder of that name is the user's: refused
+    fs::rename(e.path(), folder + "/" + name, ec);
+    if (ec) throw io::OutputError(folder + "/" + name + ": cannot move into place: " + ec.message());
+    moved.insert(name);
+  }
+  for (const std::string& name : earlier)
+    if (!moved.count(name)) fs::remove(folder + "/" + name, ec);
+  for (const char* log : {"joints.csv", "contacts.csv"})
+    if (!moved.count(log)) removeOldOutput(folder + "/" + log);
+  fs::rename(stage + "/summary.json", folder + "/summary.json", ec);
+  if (ec) throw io::OutputError(folder + "/summary.json: cannot move into place: " + ec.message());
+  fs::remove(stage, ec);
 }
 
 using Clock = std::chrono::steady_clock;
@@ -186,7 +226,9 @@ class Batch {
     const std::string folder = options_.out_dir + "/" + p->scene.name;
     std::optional<io::FolderLock> lock;
     std::optional<LogFiles> files;
-    // an unfinished scene leaves nothing: its temporary files go, and its folder if that is left empty
+    std::string stage;  // where this run writes, inside the folder, until it is swapped in
+    // an unfinished scene leaves the folder as it found it: the staging folder goes, and the scene's folder if
+    // this run made it and it is left empty
     const bool images = options_.snapshots && p->scene.output.images;
     const std::vector<std::string> snapshots = images ? snapshotFileNames(p->scene) : std::vector<std::string>{};
     std::vector<std::string> videos, plots;
@@ -194,9 +236,7 @@ class Batch {
       files.reset();
       if (!lock) return;  // the folder is another run's: nothing in it is this run's to remove
       std::error_code ec;
-      for (const std::string& name : snapshots) fs::remove(folder + "/" + name, ec);  // this run's, if any
-      for (const std::string& name : videos) fs::remove(folder + "/" + name, ec);
-      for (const std::string& name : plots) fs::remove(folder + "/" + name, ec);
+      if (!stage.empty()) fs::remove_all(stage, ec);
       fs::remove(folder, ec);  // removes an empty folder only
     };
     try {
@@ -231,22 +271,19 @@ class Batch {
       // the folder is this run's alone while it writes: a second run (a requeued task overlapping its
       // predecessor) is refused at once, so the sweep of stale temporaries below never meets a live writer's
       lock.emplace(folder);
-      // a rerun first withdraws the old summary, so the folder never looks complete with logs of two runs,
-      // and drops the old joint log if this run writes none
-      removeEarlierSnapshots(folder);
-      removeOldOutput(folder + "/summary.json");
-      if (!p->scene.output.joint_states) removeOldOutput(folder + "/joints.csv");
-      if (!p->scene.output.contacts) removeOldOutput(folder + "/contacts.csv");
       io::removeStaleTemporaries(folder);
-      files.emplace(folder, p->scene.output.joint_states, p->scene.output.contacts);
+      // everything is written into a staging folder and swapped in at the end (swapIn), so that an earlier
+      // run's results stay whole however this one ends
+      stage = makeStage(folder);
+      files.emplace(stage, p->scene.output.joint_states, p->scene.output.contacts);
       PoseLog log(*files);
       RunControl control;
       control.mesh_vertices = options_.mesh_vertices;
       control.stop = options_.stop;
       control.steps_done = &steps_done_;
       control.frames_done = &frames_done_;
-      if (options_.snapshots) control.snapshot = options_.snapshots(p->scene, *p->model, folder);
-      if (!videos.empty()) control.video = options_.videos(p->scene, *p->model, folder);
+      if (options_.snapshots) control.snapshot = options_.snapshots(p->scene, *p->model, stage);
+      if (!videos.empty()) control.video = options_.videos(p->scene, *p->model, stage);
       const SceneOutcome o = runScene(p->scene, *p->model, log, control);
       r.steps = o.steps;
       files->checkWrites();  // a failed write ends the scene as an error, the moment it happened
@@ -259,11 +296,12 @@ class Batch {
       summarise(*p, o, r);
       // the summary goes last: a folder with a summary is complete
       log.flush();
-      for (const std::string& path : files->commit()) r.files.push_back(path);
+      for (const std::string& path : files->commit())
+        r.files.push_back(folder + "/" + fs::path(path).filename().string());
       for (const std::string& name : videos) r.files.push_back(folder + "/" + name);
       // the plots are drawn from the logs as written; a plot that cannot be drawn fails the scene like a log
       if (options_.plots && p->scene.output.plots) {
-        plots = options_.plots(p->scene, folder);
+        plots = options_.plots(p->scene, stage);
         for (const std::string& name : plots) r.files.push_back(folder + "/" + name);
       }
       control = RunControl{};  // the video writer finishes its files before the summary declares them
@@ -272,11 +310,15 @@ class Batch {
       using Names = const std::vector<std::string>*;
       for (Names names : {Names{&snapshots}, Names{&videos}, Names{&plots}})
         for (const std::string& name : *names)
-          if (const auto d = io::digestFile(folder + "/" + name)) outputs.emplace_back(name, *d);
-      writeOutput(folder + "/summary.json",
-                  summaryJson(p->scene, o, p->inputs, images ? &snapshots : nullptr, videos.empty() ? nullptr : &videos,
-                              plots.empty() ? nullptr : &plots, &outputs),
-                  r);
+          if (const auto d = io::digestFile(stage + "/" + name)) outputs.emplace_back(name, *d);
+      io::writeFileAtomically(stage + "/summary.json",
+                              summaryJson(p->scene, o, p->inputs, images ? &snapshots : nullptr,
+                                          videos.empty() ? nullptr : &videos, plots.empty() ? nullptr : &plots,
+                                          &outputs),
+                              io::ExistingPath::Replace);
+      files.reset();
+      swapIn(stage, folder);
+      r.files.push_back(folder + "/summary.json");
       r.status = o.passed ? SceneStatus::Passed : SceneStatus::Failed;
     } catch (const std::exception& e) {
       r.status = SceneStatus::Error;
@@ -326,11 +368,6 @@ class Batch {
     r.tolerance = sharedTolerance(p.scene);
     r.links_checked = checkedCases(summary) * loggedLinkCount(p);
     r.dynamics_error = largestDynamicsError(summary);
-  }
-
-  void writeOutput(const std::string& path, const std::string& text, SceneReport& r) {
-    io::writeFileAtomically(path, text, io::ExistingPath::Replace);
-    r.files.push_back(path);
   }
 
   void announce(const SceneReport& r) {

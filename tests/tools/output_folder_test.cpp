@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -152,4 +153,32 @@ TEST_CASE("a package:// mesh name that climbs out of its package is refused", "[
   const auto r = runCli({"check", urdf, "--package-path", dir.path()});
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Contains("climbs out of package 'pkg'"));
+}
+
+namespace {
+
+// every regular file under `folder` with its bytes, and every folder, by relative path
+std::map<std::string, std::string> snapshotTree(const std::string& folder) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(folder))
+    out[fs::relative(e.path(), folder).string()] = e.is_regular_file() ? slurp(e.path().string()) : "<folder>";
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a rerun that fails on a full disk leaves the earlier results as they were", "[tools][outputs]") {
+  TempDir dir;
+  const std::string scene = dir.write(
+      "plotted.yaml", "name: plotted\nrobot: {urdf: toy_arm}\ncases:\n  - {name: reach, drive: [0.6, 0.2, 0.1], "
+                      "duration: 1.0, log_every: 6}\noutput: {joint_states: true}\n");
+  REQUIRE(runCli({"run", scene, "--out", dir.path() + "/out"}).exit_code == 0);
+  const std::string folder = dir.path() + "/out/plotted";
+  const auto before = snapshotTree(folder);
+  REQUIRE(before.count("summary.json") == 1);
+  REQUIRE(before.count("reach_deviation.png") == 1);
+  // files may grow to 4 kB only: the logs of the rerun cannot be written
+  const auto r = tools_test::runCliWithFileLimit({"run", scene, "--out", dir.path() + "/out"}, 4096);
+  CHECK(r.exit_code == 2);
+  CHECK(snapshotTree(folder) == before);
 }

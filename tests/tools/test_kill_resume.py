@@ -1,8 +1,9 @@
 """`robosandbox run` killed with SIGKILL at random moments of a batch, then resumed.
 
 Every file a run writes goes to a temporary name beside it ("NAME.tmp.XXXXXX", mkstemp's six characters; see
-io/atomic_file.cpp and the video writer in image/video.cpp), is fsynced and renamed into place, and a scene's
-summary.json is written last. So after a `kill -9` at any moment, every file present under --out, temporaries
+io/atomic_file.cpp and the video writer in image/video.cpp), inside the scene's staging folder
+(SCENE/.run.tmp.XXXXXX), is fsynced and renamed into place, the staged files are moved into the scene's folder
+once the scene is done, and a scene's summary.json is moved last. So after a `kill -9` at any moment, every file present under --out, temporaries
 aside, must be the very file a clean run writes, and `--resume` must finish the batch with the clean run's
 bytes. The batch: the repository's example scenes (snapshots from two cameras, poses and joint logs, plots,
 free bodies, a floating base) and a small scene of its own with contacts and a video.
@@ -113,6 +114,8 @@ def tree(folder):
             path = os.path.join(at, d)
             assert not os.path.islink(path), f"{path}: a symbolic link"
             dirs.add(os.path.relpath(path, folder))
+        # a run's staging folder (SCENE/.run.tmp.XXXXXX) is a temporary: listed, its contents not read
+        subdirs[:] = [d for d in subdirs if not TEMPORARY.match(d)]
         for name in names:
             path = os.path.join(at, name)
             assert os.path.isfile(path) and not os.path.islink(path), f"{path}: not a regular file"
@@ -130,6 +133,7 @@ def assert_only_complete_files(out, clean, note):
     folder with a summary holds all of the clean run's files."""
     clean_dirs, clean_files = clean
     dirs, files = tree(out)
+    dirs = {d for d in dirs if not TEMPORARY.match(os.path.basename(d))}  # staging folders a kill left
     assert dirs <= clean_dirs, f"{note}: folders the clean run has not: {sorted(dirs - clean_dirs)}"
     for rel, data in sorted(files.items()):
         m = TEMPORARY.match(os.path.basename(rel))
