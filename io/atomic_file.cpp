@@ -103,11 +103,6 @@ void AtomicFileWriter::openReplacing() {
   if (::lstat(path_.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw OutputError(path_ + ": is a directory");
   const fs::path folder = target.parent_path();
   if (!folder.empty()) {
-    struct stat fst {};
-    if (::lstat(folder.c_str(), &fst) == 0 && !S_ISDIR(fst.st_mode))
-      throw OutputError(path_ + ": " + folder.string() + " is " +
-                        (S_ISLNK(fst.st_mode) ? "a symbolic link" : "not a folder") +
-                        "; files inside an output folder are written only into real folders");
     std::error_code ec;
     fs::create_directories(folder, ec);
     if (ec) throw OutputError(path_ + ": cannot create folder " + folder.string() + ": " + ec.message());

@@ -19,8 +19,8 @@ enum class ExistingPath {
   /// written (see AtomicFileWriter).
   FollowLinks,
   /// A file inside an output folder (`--out DIR`): whatever non-folder entry is at the path, a symbolic link, FIFO
-  /// or device included, is replaced, never written through, and the file's folder must be a real folder, not a
-  /// symbolic link, so that nothing is written outside the output folder.
+  /// or device included, is replaced, never written through, so that nothing is written outside the output folder
+  /// (the folder itself is the caller's to check: a scene's folder must be a real one, scenes/batch_runner.cpp).
   Replace,
 };
 

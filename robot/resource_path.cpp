@@ -181,12 +181,21 @@ ResolvedResource resolveResource(const std::string& name, const std::string& urd
     return also_parent && folder.has_parent_path() && tryFile(folder.parent_path() / rel);
   };
 
+  // a name inside a package stays inside it: package://pkg/../../etc/passwd names no file of the package
+  const auto climbs = [](const std::string& inner) {
+    const fs::path normal = fs::path(inner).lexically_normal();
+    return normal.is_absolute() || (!normal.empty() && *normal.begin() == "..");
+  };
   if (startsWith(name, "package://")) {
     std::string rest = name.substr(10);
     if (!rest.empty() && rest[0] == '/') {  // package:///PATH: no package named
       rest = rest.substr(rest.find_first_not_of('/') == std::string::npos ? rest.size() : rest.find_first_not_of('/'));
       if (rest.empty()) {
         r.problem = "expected package://PACKAGE/PATH";
+        return r;
+      }
+      if (climbs(rest)) {
+        r.problem = "the path climbs out of its package ('..'); a package's files are inside it";
         return r;
       }
       if (!tryRelative(rest, true)) r.problem = "no such file";
@@ -198,9 +207,11 @@ ResolvedResource resolveResource(const std::string& name, const std::string& urd
       return r;
     }
     const std::string pkg = rest.substr(0, slash), inner = rest.substr(slash + 1);
-    // a name inside a package stays inside it: package://pkg/../../etc/passwd names no file of the package
-    const fs::path normal = fs::path(inner).lexically_normal();
-    if (normal.is_absolute() || (!normal.empty() && *normal.begin() == "..")) {
+    if (pkg == "." || pkg == "..") {
+      r.problem = "'" + pkg + "' is no package name";
+      return r;
+    }
+    if (climbs(inner)) {
       r.problem = "the path climbs out of package '" + pkg + "' ('..'); a package's files are inside it";
       return r;
     }

@@ -41,6 +41,14 @@ void removeOldOutput(const std::string& path) {
   fs::remove(path, ec);
 }
 
+// refuses a folder at `path`, where the scene writes a file of that name
+void checkNotAFolder(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(fs::symlink_status(path, ec)))
+    throw io::OutputError(path + ": is a folder, where the scene writes a file of that name; move it or choose "
+                          "another --out");
+}
+
 // a scene's folder is a real folder inside --out (or not there yet): a symbolic link there would take every output
 // of the scene somewhere else
 void checkSceneFolder(const std::string& folder) {
@@ -65,25 +73,38 @@ std::string makeStage(const std::string& folder) {
 // that this run did not write taken away. Until this moment the earlier results are whole: a run that fails or is
 // stopped before it leaves them as they were.
 void swapIn(const std::string& stage, const std::string& folder) {
+  std::vector<std::string> names;
+  for (const fs::directory_entry& e : fs::directory_iterator(stage)) names.push_back(e.path().filename().string());
+  // a folder where a file goes is the user's: refused before anything of the earlier run is touched (a link,
+  // FIFO or device there is replaced by the rename)
+  for (const std::string& name : names) checkNotAFolder(folder + "/" + name);
   const std::vector<std::string> earlier = earlierImageFiles(folder);
   removeOldOutput(folder + "/summary.json");  // the folder is incomplete until the new summary lands
   std::set<std::string> moved;
   std::error_code ec;
-  for (const fs::directory_entry& e : fs::directory_iterator(stage)) {
-    const std::string name = e.path().filename().string();
+  for (const std::string& name : names) {
     if (name == "summary.json") continue;
-    removeOldOutput(folder + "/" + name);  // a folder of that name is the user's: refused
-    fs::rename(e.path(), folder + "/" + name, ec);
+    fs::rename(stage + "/" + name, folder + "/" + name, ec);
     if (ec) throw io::OutputError(folder + "/" + name + ": cannot move into place: " + ec.message());
     moved.insert(name);
   }
   for (const std::string& name : earlier)
     if (!moved.count(name)) fs::remove(folder + "/" + name, ec);
   for (const char* log : {"joints.csv", "contacts.csv"})
-    if (!moved.count(log)) removeOldOutput(folder + "/" + log);
+    if (!moved.count(log)) io::removeWrittenFile(folder + "/" + log);  // an earlier run's, not a FIFO or link
   fs::rename(stage + "/summary.json", folder + "/summary.json", ec);
   if (ec) throw io::OutputError(folder + "/summary.json: cannot move into place: " + ec.message());
   fs::remove(stage, ec);
+}
+
+// a scene skipped as complete: the temporaries and staging folders a killed run left are swept, unless another
+// run holds the folder (then they may be its own)
+void sweepIdleFolder(const std::string& folder) {
+  try {
+    const io::FolderLock lock(folder);
+    io::removeStaleTemporaries(folder);
+  } catch (const io::OutputError&) {
+  }
 }
 
 using Clock = std::chrono::steady_clock;
@@ -251,6 +272,7 @@ class Batch {
         const EarlierRun earlier =
             findEarlierRun(folder, p->scene, p->inputs, images, !videos.empty());
         if (earlier.complete) {
+          sweepIdleFolder(folder);
           summariseSkipped(*p, earlier.summary, r);
           steps_done_ += r.steps;  // done already: the time left counts only what is still to run
           prepared_[i].reset();
@@ -272,6 +294,9 @@ class Batch {
       // predecessor) is refused at once, so the sweep of stale temporaries below never meets a live writer's
       lock.emplace(folder);
       io::removeStaleTemporaries(folder);
+      // a folder where a log or the summary goes fails the scene now, not after its simulation
+      for (const char* name : {"poses.csv", "poses.jsonl", "joints.csv", "contacts.csv", "summary.json"})
+        checkNotAFolder(folder + "/" + name);
       // everything is written into a staging folder and swapped in at the end (swapIn), so that an earlier
       // run's results stay whole however this one ends
       stage = makeStage(folder);
@@ -322,7 +347,13 @@ class Batch {
       r.status = o.passed ? SceneStatus::Passed : SceneStatus::Failed;
     } catch (const std::exception& e) {
       r.status = SceneStatus::Error;
-      r.error = oneLine(e.what());
+      // the file as the user knows it: OUT/SCENE/poses.csv, not the staging folder's copy
+      std::string what = e.what();
+      if (!stage.empty())
+        for (std::size_t at = what.find(stage); at != std::string::npos; at = what.find(stage, at + folder.size()))
+          what.replace(at, stage.size(), folder);
+      r.error = oneLine(what);
+      r.files.clear();  // nothing of this run is in place
       discard();
     }
     r.wall_time = secondsSince(t0);

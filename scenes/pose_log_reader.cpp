@@ -74,7 +74,8 @@ void readRows(const std::string& path, Row row, const char* header_text = kPoseL
     throw PoseLogError(path + ":1: not a " + (columns == 21 ? "pose" : "joint") + " log (expected the header " +
                        header.substr(0, header.size() - 1) + ")");
   std::vector<std::string> fields;
-  std::string checked_scene, checked_case;  // the names last checked, so each is checked once per run of rows
+  // the names last checked, so that each is checked once per run of rows ("\n" is no field's: the first is checked)
+  std::string checked_scene = "\n", checked_case = "\n";
   for (long n = 2; std::getline(in, line); ++n) {
     const std::string where = path + ":" + std::to_string(n);
     if (!splitRow(line, fields) || fields.size() != columns)

@@ -30,9 +30,9 @@ def _split_top_level(text: str) -> List[str]:
             quote = "" if ch == quote else quote
         elif ch in "'\"":
             quote = ch
-        elif ch in "[(":
+        elif ch in "[({":
             depth += 1
-        elif ch in "])":
+        elif ch in "])}":
             depth -= 1
         elif ch == "," and depth == 0:
             parts.append(current.strip())
@@ -103,6 +103,8 @@ def _fits(annotation: str, value: Any) -> bool:
     """Whether pybind11 could convert `value` for `annotation` (as far as its type, not its values, tells)."""
     if annotation.startswith("Optional[") and annotation.endswith("]"):
         return value is None or _fits(annotation[9:-1], value)
+    if annotation in ("object", "bool") and value is None:
+        return True
     if annotation == "object":
         return True
     if value is None:
@@ -111,13 +113,14 @@ def _fits(annotation: str, value: Any) -> bool:
         return isinstance(value, numbers.Real) or hasattr(value, "__float__")
     if annotation == "int":
         return isinstance(value, numbers.Integral) or hasattr(value, "__index__")
-    if annotation == "bool":
-        return isinstance(value, bool) or type(value).__name__ == "bool_"
+    if annotation == "bool":  # pybind11 converts None, numbers and numpy's bools too
+        return value is None or isinstance(value, numbers.Number) or type(value).__name__ == "bool_"
     if annotation == "str":
         return isinstance(value, str)
-    if annotation.startswith("List["):
-        return isinstance(value, Sequence) and not isinstance(value, str) and all(
-            _fits(annotation[5:-1], v) for v in value)
+    if annotation.startswith("List["):  # any sequence, numpy arrays included
+        if isinstance(value, (str, bytes)) or not (isinstance(value, Sequence) or hasattr(value, "__array__")):
+            return False
+        return all(_fits(annotation[5:-1], v) for v in value)
     array = _ARRAY.match(annotation)
     if array:
         import numpy as np
@@ -134,8 +137,8 @@ def _fits(annotation: str, value: Any) -> bool:
             return False
         return (not rows.isdigit() or a.shape[0] == int(rows)) and (
             want == 1 or not cols.isdigit() or a.shape[1] == int(cols))
-    if annotation.startswith("robosandbox._robosandbox."):
-        return type(value).__name__ == annotation.rsplit(".", 1)[1]
+    if annotation.startswith("robosandbox._robosandbox."):  # the class or a subclass of it
+        return any(c.__name__ == annotation.rsplit(".", 1)[1] for c in type(value).__mro__)
     return True
 
 

@@ -228,7 +228,7 @@ TEST_CASE("a robot's glTF has a node per link, named after it, at its forward ki
   CHECK_FALSE(g.doc.contains("animations"));
 }
 
-TEST_CASE("without --qpos a robot's glTF is at q = 0; a mesh's texture and a URDF colour are its materials",
+TEST_CASE("without --qpos a robot's glTF is at q = 0: a mesh's texture and a URDF colour are its materials",
           "[render][gltf]") {
   tools_test::TempDir dir;
   const std::string urdf = texturedRobot(dir), out = dir.path() + "/textured.glb";

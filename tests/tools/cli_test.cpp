@@ -224,7 +224,7 @@ TEST_CASE("run stops a scene at the write that fails on a full disk, names the f
   CHECK(steps < 2000);
 }
 
-TEST_CASE("commands that draw nothing run without the render module; drawing without it exits 2 naming it",
+TEST_CASE("commands that draw nothing run without the render module: drawing without it exits 2 naming it",
           "[tools][cli]") {
   // a copy of the executable alone in a folder: the module it loads from its own folder is not there
   TempDir dir;
@@ -235,7 +235,8 @@ TEST_CASE("commands that draw nothing run without the render module; drawing wit
   CHECK_THAT(fk.out, Contains("Link link3's pose is: Pose([1.41421, 3.01421, 1.4]"));
   const auto render = tools_test::runProgram(exe, {"render", "--qpos", "0,0,0", "--out", dir.path() + "/a.png"});
   CHECK(render.exit_code == 2);
-  CHECK_THAT(render.err, Contains("cannot load the render module " + dir.path() + "/librobosandbox_render_module.so"));
+  CHECK_THAT(render.err, Contains("cannot find the render module: neither " + dir.path() +
+                                  "/librobosandbox_render_module.so nor "));
   CHECK(std::count(render.err.begin(), render.err.end(), '\n') == 1);
   CHECK_FALSE(std::filesystem::exists(dir.path() + "/a.png"));
 }
@@ -311,7 +312,7 @@ TEST_CASE("workspace plots that cannot be written whole leave no file behind", "
     CHECK_FALSE(e.is_regular_file());
 }
 
-TEST_CASE("a robot without movable joints needs no --qpos; one with joints names them when it is missing",
+TEST_CASE("a robot without movable joints needs no --qpos: one with joints names them when it is missing",
           "[tools][cli]") {
   TempDir dir;
   const std::string urdf = dir.write(

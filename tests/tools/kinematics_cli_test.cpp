@@ -62,7 +62,7 @@ TEST_CASE("so3 --quat of p and of -p: exponential coordinates 2 pi apart on the 
   CHECK(vec(m.at("exp_coords_canonical"))[0] == Approx(M_PI / 2).epsilon(1e-15));
 }
 
-TEST_CASE("so3 --exp builds [w] and exp([w]); --compose shows exp of a sum is not the product of exps",
+TEST_CASE("so3 --exp builds [w] and exp([w]): --compose shows exp of a sum is not the product of exps",
           "[tools][so3]") {
   const auto e = runJson({"so3", "--exp", "0,pi/2,0", "--json"});
   CHECK(e.at("skew")[0][2].get<double>() == Approx(M_PI / 2));
@@ -159,7 +159,7 @@ TEST_CASE("fk still requires --qpos without --symbolic, and --link and --latex n
   requireBadInput(runCli({"fk", "--symbolic", "--link", "hand"}), "--link: no link 'hand' in toy_arm");
 }
 
-TEST_CASE("jacobian gives the toy arm's space and body twist jacobians, rows [v; w]", "[tools][jacobian]") {
+TEST_CASE("jacobian gives the toy arm's space and body twist jacobians, rows v then w", "[tools][jacobian]") {
   const auto s = runJson({"jacobian", "--link", "end_effector", "--qpos", "0,pi/4,0.7", "--json"});
   CHECK(s.at("frame") == "space");
   CHECK(s.at("rows") == nlohmann::json({"v_x", "v_y", "v_z", "w_x", "w_y", "w_z"}));

@@ -37,4 +37,6 @@ robosandbox_warnings(robosandbox_bench)
 find_package(mujoco QUIET)
 if(mujoco_FOUND)
   target_compile_definitions(robosandbox_bench PRIVATE ROBOSANDBOX_BENCH_MUJOCO=1)
+  target_include_directories(robosandbox_bench PRIVATE
+    $<TARGET_PROPERTY:mujoco::mujoco,INTERFACE_INCLUDE_DIRECTORIES>)
 endif()
