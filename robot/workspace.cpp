@@ -96,6 +96,10 @@ WorkspaceSamples sampleWorkspace(const Model& model, const WorkspaceDef& def) {
     for (int i = 0; i < dof; ++i) qs(i, s) = ranges.lower[i] + unit(rng) * (ranges.upper[i] - ranges.lower[i]);
     forwardKinematics(model, qs.col(s), data);
     out.points[s] = data.X_WL[def.link] * def.p_LP;
+    // a point or a chain so far out that its sums overflow (p_LP = 1e308 m) has no finite workspace to measure
+    if (!out.points[s].allFinite())
+      throw ModelError("the workspace of link '" + model.links()[static_cast<size_t>(def.link)].name +
+                       "' is not finite: the point or the chain's joint origins overflow");
   }
 
   out.box_min = out.box_max = out.points.front();
@@ -115,6 +119,9 @@ WorkspaceSamples sampleWorkspace(const Model& model, const WorkspaceDef& def) {
   const Eigen::Vector3d margin = Eigen::Vector3d::Constant(0.01 * (out.box_max - out.box_min).norm());
   const Eigen::Vector3d lo = out.box_min - margin, extent = out.box_max - out.box_min + 2 * margin;
   out.probe_box_volume = extent.prod();
+  if (!lo.allFinite() || !extent.allFinite() || !std::isfinite(out.probe_box_volume))
+    throw ModelError("the workspace of link '" + model.links()[static_cast<size_t>(def.link)].name +
+                     "' is not finite: its box spans more than a double holds");
   if (def.volume_probes == 0 || !(out.probe_box_volume > 0)) return out;
   // cubes holding about 8 samples where the workspace fills the box
   const SampleGrid grid(out.points, lo, 2.0 * std::cbrt(out.probe_box_volume / n));

@@ -52,7 +52,8 @@ struct WorkspaceSamples {
 WorkspaceAxis firstJointAxis(const Model& model, int link);
 
 /// Samples and measures the workspace. Deterministic for a given def.
-/// @throws ModelError for an invalid link, ranges that do not fit the model, or samples < 1 or probes < 0.
+/// @throws ModelError for an invalid link, ranges that do not fit the model, samples < 1 or probes < 0, or a
+/// workspace that leaves the finite numbers (a point 1e308 m out).
 WorkspaceSamples sampleWorkspace(const Model& model, const WorkspaceDef& def);
 
 }  // namespace robot

@@ -129,12 +129,6 @@ CommandAction addWorkspaceCommand(CLI::App& app) {
     def.volume_probes = o->probes;
     def.seed = o->seed;
     const robot::WorkspaceSamples s = robot::sampleWorkspace(model, def);
-    // a point or a chain so far out that its sums overflow (--point 1e308,0,0) has no finite workspace to report
-    if (!s.box_min.allFinite() || !s.box_max.allFinite() || !std::isfinite(s.volume) ||
-        !std::isfinite(s.probe_box_volume))
-      throw UsageError("the workspace of link '" + model.links()[def.link].name + "' is not finite (box " +
-                       formatVector(s.box_min) + " to " + formatVector(s.box_max) +
-                       "): --point or the chain's joint origins overflow");
     const std::optional<robot::AnnularWorkspace> closed = robot::annularWorkspace(model, def);
     const std::string& name = model.links()[def.link].name;
     // the line radius and height are measured about: the first joint's axis, or W's z axis without joints
