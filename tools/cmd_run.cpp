@@ -2,7 +2,6 @@
 // Without scenes: the built-in default job, the homework's Fig. 2 simulated and checked.
 #include <unistd.h>
 
-#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstdio>

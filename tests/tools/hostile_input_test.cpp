@@ -67,9 +67,7 @@ TEST_CASE("replay refuses a log whose times would take more frames than it draws
                    "log_every: 24}\n");
   REQUIRE(runCli({"run", scene, "--out", dir.path() + "/out"}).exit_code == 0);
   const std::string log_path = dir.path() + "/out/long/poses.csv";
-  std::ifstream in(log_path);
-  std::stringstream text;
-  text << in.rdbuf();
+  std::istringstream text(tools_test::readFile(log_path));
   // the last logged step's time (field 4 of its rows) becomes 1e300 s
   std::string line, last_step, out;
   std::vector<std::string> rows;

@@ -9,12 +9,12 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 
 #include "cli_runner.h"
 
 using Catch::Matchers::Contains;
+using tools_test::readFile;
 using tools_test::runCli;
 using tools_test::runProgram;
 using tools_test::TempDir;
@@ -26,13 +26,6 @@ namespace {
 const char* kScene =
     "name: probe\nrobot: {urdf: toy_arm}\n"
     "cases:\n  - {name: reach, drive: [0.6, 0.2, 0.1], duration: 0.5, log_every: 24}\n";
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // the CLI under `timeout`: a call that would block on a FIFO ends with exit 124 instead of hanging the test
 tools_test::CliResult runBounded(const std::vector<std::string>& args) {
@@ -53,7 +46,7 @@ TEST_CASE("run replaces a symbolic link planted where a log goes and leaves its 
   const auto r = runCli({"run", scene, "--out", dir.path() + "/out"});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(slurp(victim) == "the user's file\n");
+  CHECK(readFile(victim) == "the user's file\n");
   for (const char* name : {"poses.csv", "poses.jsonl", "summary.json"}) {
     INFO(name);
     CHECK(fs::is_regular_file(fs::symlink_status(dir.path() + "/out/probe/" + name)));
@@ -82,11 +75,11 @@ TEST_CASE("view replaces a planted link to the page and refuses a case name that
   fs::create_symlink(victim, folder + "/reach.html");
   const auto ok = runCli({"view", folder});
   if (ok.exit_code == 0) {  // where the viewer's three.js modules are installed
-    CHECK(slurp(victim) == "kept\n");
+    CHECK(readFile(victim) == "kept\n");
     CHECK(fs::is_regular_file(fs::symlink_status(folder + "/reach.html")));
   }
   // a crafted log: its case is named to climb three folders up
-  std::string log = slurp(folder + "/poses.csv");
+  std::string log = readFile(folder + "/poses.csv");
   for (std::size_t at = log.find(",reach,"); at != std::string::npos; at = log.find(",reach,", at))
     log.replace(at, 7, ",../../../pwnview,");
   std::ofstream(folder + "/poses.csv", std::ios::trunc) << log;
@@ -130,7 +123,7 @@ TEST_CASE("a pose log holding a non-finite number is refused where it is read ba
   const std::string scene = dir.write("probe.yaml", kScene);
   REQUIRE(runCli({"run", scene, "--out", dir.path() + "/out"}).exit_code == 0);
   const std::string folder = dir.path() + "/out/probe";
-  std::string log = slurp(folder + "/poses.csv");
+  std::string log = readFile(folder + "/poses.csv");
   const std::size_t row = log.find('\n') + 1;
   std::size_t field = row;
   for (int k = 0; k < 5; ++k) field = log.find(',', field) + 1;  // x, after scene, case, step, time, link
@@ -161,7 +154,7 @@ namespace {
 std::map<std::string, std::string> snapshotTree(const std::string& folder) {
   std::map<std::string, std::string> out;
   for (const auto& e : fs::recursive_directory_iterator(folder))
-    out[fs::relative(e.path(), folder).string()] = e.is_regular_file() ? slurp(e.path().string()) : "<folder>";
+    out[fs::relative(e.path(), folder).string()] = e.is_regular_file() ? readFile(e.path().string()) : "<folder>";
   return out;
 }
 
