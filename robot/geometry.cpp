@@ -77,4 +77,25 @@ Eigen::Matrix3d Geometry::solidInertia(double mass) const {
   return d.asDiagonal();
 }
 
+double Geometry::boundingRadius() const {
+  switch (type) {
+    case GeometryType::Box:
+      return 0.5 * box_size.norm();
+    case GeometryType::Sphere:
+      return radius;
+    case GeometryType::Cylinder:
+      return std::hypot(radius, 0.5 * length);
+    case GeometryType::Capsule:
+      return radius + 0.5 * length;
+    case GeometryType::Mesh:
+      break;
+  }
+  return 0.0;
+}
+
+bool boundsOverlap(const Geometry& a, const Eigen::Vector3d& p_Wa, const Geometry& b, const Eigen::Vector3d& p_Wb) {
+  const double reach = a.boundingRadius() + b.boundingRadius();
+  return (p_Wa - p_Wb).squaredNorm() < reach * reach;
+}
+
 }  // namespace robot

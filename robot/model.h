@@ -43,7 +43,13 @@ struct Geometry {
   double volume() const;
   /// The inertia tensor about the centroid, in frame G, of a uniform solid of this shape and `mass` kg.
   Eigen::Matrix3d solidInertia(double mass) const;
+  /// The radius of the smallest sphere about G's origin that holds the shape, metres (0 for meshes).
+  double boundingRadius() const;
 };
+
+/// Whether the bounding spheres of shape a at p_Wa and shape b at p_Wb (their G origins, metres) overlap: a cheap
+/// bound that counts every pair of shapes that may be in contact (and some that are not).
+bool boundsOverlap(const Geometry& a, const Eigen::Vector3d& p_Wa, const Geometry& b, const Eigen::Vector3d& p_Wb);
 
 /// A visual or collision element of a link: a geometry at X_LG in the link frame L.
 struct Shape {

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <set>
 #include <ostream>
@@ -231,7 +232,7 @@ class Batch {
       prepared_[i] = std::move(p);
     } catch (const std::exception& e) {
       r.status = SceneStatus::Error;
-      r.error = oneLine(e.what());
+      r.error = dynamic_cast<const std::bad_alloc*>(&e) ? "out of memory while loading the scene" : oneLine(e.what());
     }
   }
 
@@ -348,7 +349,9 @@ class Batch {
     } catch (const std::exception& e) {
       r.status = SceneStatus::Error;
       // the file as the user knows it: OUT/SCENE/poses.csv, not the staging folder's copy
-      std::string what = e.what();
+      std::string what = dynamic_cast<const std::bad_alloc*>(&e)
+                             ? "out of memory while simulating the scene and writing its outputs"
+                             : std::string(e.what());
       if (!stage.empty())
         for (std::size_t at = what.find(stage); at != std::string::npos; at = what.find(stage, at + folder.size()))
           what.replace(at, stage.size(), folder);

@@ -99,6 +99,16 @@ void readBodies(const Mapping& top, SceneDef& scene) {
     if (const auto f = m.get("color")) body.rgba = readColor(*f);
     scene.bodies.push_back(body);
   }
+  int overlaps = 0;
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      overlaps += robot::boundsOverlap(scene.bodies[i].geometry, scene.bodies[i].X_WB.p, scene.bodies[j].geometry,
+                                       scene.bodies[j].X_WB.p)
+                      ? 1
+                      : 0;
+  if (overlaps > WorldDef::kMaxBodyOverlaps)
+    bodies->fail(std::to_string(overlaps) + " pairs of bodies overlap where they start, at most " +
+                 std::to_string(WorldDef::kMaxBodyOverlaps) + " may (each costs the first step a contact manifold)");
 }
 
 void readCameras(const Mapping& top, SceneDef& scene) {

@@ -142,6 +142,9 @@ struct WorldDef {
   static constexpr double kMinTimestep = 1e-6, kMaxTimestep = 1.0;
   /// The most free bodies a scene may have: the simulation's (sim::kMaxRigidBodies).
   static constexpr int kMaxBodies = 1000;
+  /// The most pairs of bodies whose bounding spheres overlap where they start: the simulation's
+  /// (sim::kMaxBodyOverlaps).
+  static constexpr int kMaxBodyOverlaps = 20000;
   double timestep = 1.0 / 240.0;                            ///< s, in [kMinTimestep, kMaxTimestep]
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  ///< m/s^2, in the world frame
   int solver_iterations = 50;                               ///< constraint solver iterations, >= 1

@@ -45,6 +45,12 @@ void World::addGround() {
 
 int World::addRigidBody(const RigidBodyDef& def) {
   checkBody(def, body_defs_);
+  int overlaps = body_overlaps_;
+  for (const RigidBodyDef& e : body_defs_)
+    overlaps += robot::boundsOverlap(def.geometry, def.X_WB.p, e.geometry, e.X_WB.p) ? 1 : 0;
+  if (overlaps > kMaxBodyOverlaps)
+    throw SimError("body '" + def.name + "': more than " + std::to_string(kMaxBodyOverlaps) +
+                   " pairs of free bodies overlap where they start (each costs the first step a contact manifold)");
   std::unique_ptr<btCollisionShape> shape = makeCollisionShape(def.geometry);
   // Bullet's rigid bodies sit at their centre of mass with principal axes: for these shapes, the shape frame;
   // the exact solid inertia (Bullet's own approximates capsules and cylinders by boxes)
@@ -62,6 +68,7 @@ int World::addRigidBody(const RigidBodyDef& def) {
   bt_->body_shapes.push_back(std::move(shape));
   bt_->rigid_bodies.push_back(std::move(body));
   body_defs_.push_back(def);
+  body_overlaps_ = overlaps;
   X_WB_.resize(body_defs_.size());
   return static_cast<int>(body_defs_.size()) - 1;
 }

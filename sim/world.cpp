@@ -2,10 +2,14 @@
 
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 
+#include <LinearMath/btAlignedAllocator.h>
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <new>
 
 #include "robot/joint_inertia.h"
 #include "robot/urdf_writer.h"
@@ -13,7 +17,20 @@
 #include "sim/world_bullet.h"
 
 namespace sim {
+
+void* allocateForBullet(std::size_t bytes) {
+  void* p = std::malloc(bytes);
+  if (p == nullptr && bytes != 0) throw std::bad_alloc();
+  return p;
+}
+
 namespace {
+
+void freeForBullet(void* p) { std::free(p); }
+
+// Bullet's allocator returns null when memory runs out and Bullet then writes through it; this one throws, so that
+// out of memory is an error the front ends name. It is malloc's, so what was allocated before it is freed alike.
+const bool kBulletAllocatorSet = (btAlignedAllocSetCustom(allocateForBullet, freeForBullet), true);
 
 // the share of a motor's effort its speed limit keeps in reserve for braking (the rest covers gravity and the
 // pull of the other joints)
@@ -62,6 +79,7 @@ std::unique_ptr<btCollisionShape> makeCollisionShape(const robot::Geometry& g) {
 
 World::World(const robot::Model& model, const WorldConfig& config)
     : model_(model), config_(config), bt_(std::make_unique<Bullet>()) {
+  assert(kBulletAllocatorSet);
   checkConfig(config_);
   if (model_.hasFloatingJoints()) {
     try {

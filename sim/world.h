@@ -46,6 +46,15 @@ constexpr double kMinTimestep = 1e-6, kMaxTimestep = 1.0;
 /// The most free rigid bodies a world holds: the cost of a step grows with the square of the bodies in contact
 /// (1,000 spheres at one point: seconds a step), and a step cannot be interrupted.
 constexpr int kMaxRigidBodies = 1000;
+/// The most pairs of free bodies whose bounding spheres overlap where they start (robot::boundsOverlap): the first
+/// step makes a contact manifold for each (1,000 spheres at one point: 500,000 pairs, 1.5 GB and seconds a step).
+/// 20,000 holds a packed grid of 1,000 touching boxes (about 10,500); its first step takes about 0.25 s.
+constexpr int kMaxBodyOverlaps = 20000;
+
+/// Bullet's allocator while this library is linked: malloc, throwing std::bad_alloc where it returns null (Bullet's
+/// own returns null and crashes on it). A step that runs out of memory throws std::bad_alloc, the one exception of
+/// a step.
+void* allocateForBullet(std::size_t bytes);
 
 /// Settings of a world, with defaults; checked once when the world is created.
 struct WorldConfig {
@@ -226,8 +235,8 @@ class World {
   void setJointVelocities(const Eigen::Ref<const Eigen::VectorXd>& qdot);
   /// Writes the joint positions and velocities into q and qdot, which must have dof() entries. Allocates nothing.
   void readJointState(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const;
-  /// Advances the world by one timestep. Never throws. NonFinite when a joint, the floating base or a free body
-  /// left the finite numbers (divergence() names it).
+  /// Advances the world by one timestep. Throws only std::bad_alloc, when memory runs out. NonFinite when a joint,
+  /// the floating base or a free body left the finite numbers (divergence() names it).
   StepStatus step();
   /// What went non-finite first, and when: "body 'crate' at 0.25 s", "link 'arm' at ...", "the floating base
   /// ('base') at ..."; empty while every state is finite.
@@ -238,7 +247,7 @@ class World {
 
   /// Adds a free rigid body and returns its index (0, 1, ... in the order added).
   /// @throws SimError naming the body for a non-positive mass or size, a mesh, a non-finite number, a
-  /// duplicate name, or one body more than kMaxRigidBodies.
+  /// duplicate name, one body more than kMaxRigidBodies, or one overlapping pair more than kMaxBodyOverlaps.
   int addRigidBody(const RigidBodyDef& def);
   /// The free bodies' definitions, in the order added.
   const std::vector<RigidBodyDef>& rigidBodies() const { return body_defs_; }
@@ -290,6 +299,7 @@ class World {
   CollisionShapes collision_shapes_;
   std::vector<RigidBodyDef> body_defs_;
   std::vector<robot::Pose> X_WB_;  // per free body
+  int body_overlaps_ = 0;          // pairs of free bodies whose bounding spheres overlap where they were added
   Eigen::VectorXd targets_;      // motor position targets, q order
   Eigen::VectorXd ref_speed_;    // a tracked reference's velocity per joint (0 for a hold or a drive)
   Eigen::VectorXd brake_accel_;  // per joint: deceleration the motor can count on, rad/s^2 or m/s^2

@@ -573,6 +573,17 @@ TEST_CASE("scene loader refuses more free bodies than a world holds, at the bodi
              Catch::StartsWith("scene.yaml:4:3: bodies: expected at most 1000 bodies, got 1001"));
 }
 
+TEST_CASE("scene loader refuses bodies that start in more overlapping pairs than a world takes, at the bodies key",
+          "[scenes][loader]") {
+  CHECK(scenes::WorldDef::kMaxBodyOverlaps == sim::kMaxBodyOverlaps);
+  std::string pile = "bodies:\n";
+  for (int i = 0; i < 201; ++i)
+    pile += "  - {name: b" + std::to_string(i) + ", shape: sphere, radius: 0.1, position: [0, 2, 1]}\n";
+  CHECK(loadError(withRobot(pile) + kOneCase) ==
+        "scene.yaml:4:3: bodies: 20100 pairs of bodies overlap where they start, at most 20000 may (each costs the "
+        "first step a contact manifold)");
+}
+
 TEST_CASE("scene loader names a robot file one way however the scene's folder is spelled, and a symlink loop as such",
           "[scenes][loader]") {
   namespace fs = std::filesystem;

@@ -1,7 +1,10 @@
 // Bullet against the analytic model: kinematic set, motor drive under gravity, inertia conversions.
+#include <LinearMath/btAlignedAllocator.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
+#include <new>
 #include <random>
 
 #include "robot/kinematics.h"
@@ -203,4 +206,46 @@ TEST_CASE("world refuses a free body past its limit, naming it", "[sim][world]")
   }
   d.name = "one_more";
   CHECK_THROWS_WITH(world.addRigidBody(d), "body 'one_more': a world holds at most 1000 free bodies");
+}
+
+TEST_CASE("world refuses the free body that makes too many overlapping pairs, and takes a packed grid of boxes",
+          "[sim][world]") {
+  sim::World world(loadedToyArm());
+  sim::RigidBodyDef d;
+  d.geometry = robot::Geometry::sphere(0.1);
+  d.X_WB.p = Eigen::Vector3d(0, 2, 1);
+  // n spheres at one point overlap in n (n - 1) / 2 pairs: 200 spheres make 19,900, the 201st 20,100
+  for (int i = 0; i < 200; ++i) {
+    d.name = "b" + std::to_string(i);
+    world.addRigidBody(d);
+  }
+  d.name = "one_more";
+  CHECK_THROWS_WITH(world.addRigidBody(d),
+                    "body 'one_more': more than 20000 pairs of free bodies overlap where they start (each costs the "
+                    "first step a contact manifold)");
+  CHECK(world.rigidBodies().size() == 200);
+  d.X_WB.p = Eigen::Vector3d(5, 5, 1);
+  world.addRigidBody(d);  // one apart from the rest still fits
+
+  // 10 x 10 x 10 touching boxes: the bounds of neighbours across a face, an edge or a corner overlap (about
+  // 10,500 pairs)
+  sim::World grid(loadedToyArm());
+  sim::RigidBodyDef box;
+  box.geometry = robot::Geometry::box(Eigen::Vector3d(0.2, 0.2, 0.2));
+  for (int i = 0; i < 1000; ++i) {
+    box.name = "c" + std::to_string(i);
+    box.X_WB.p = Eigen::Vector3d(2.0 + 0.2 * (i % 10), 0.2 * (i / 10 % 10), 0.1 + 0.2 * (i / 100));
+    grid.addRigidBody(box);
+  }
+  CHECK(grid.rigidBodies().size() == 1000);
+}
+
+TEST_CASE("world's Bullet allocations that cannot be met throw bad_alloc instead of returning null", "[sim][world]") {
+  const sim::World world(loadedToyArm());  // the allocator is Bullet's from the first world on
+  const std::size_t too_many = std::numeric_limits<std::size_t>::max() / 4;
+  CHECK_THROWS_AS(sim::allocateForBullet(too_many), std::bad_alloc);
+  CHECK_THROWS_AS(btAlignedAlloc(too_many, 16), std::bad_alloc);
+  void* small = btAlignedAlloc(64, 16);
+  CHECK(small != nullptr);
+  btAlignedFree(small);
 }
