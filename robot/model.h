@@ -58,6 +58,8 @@ struct Shape {
   Geometry geometry;
   std::optional<Eigen::Vector4d> rgba;  ///< colour, each channel in [0, 1] (visuals only)
   std::string material;                 ///< material name, if any
+  std::string texture_filename;  ///< the material's <texture filename>, as written in the URDF (visuals only)
+  std::string texture_path;      ///< the image file it resolved to when loaded (absolute); empty if none or missing
 };
 
 /// Mass properties of a link.

@@ -164,7 +164,7 @@ Geometry geometryOf(const urdf::GeometrySharedPtr& g, int line, const std::strin
 
 bool sameLook(const Shape& a, const Shape& b) {
   return a.name == b.name && a.material == b.material && a.rgba.has_value() == b.rgba.has_value() &&
-         (!a.rgba || *a.rgba == *b.rgba);
+         (!a.rgba || *a.rgba == *b.rgba) && a.texture_filename == b.texture_filename;
 }
 
 // The URDF writer's encoding of a capsule: a cylinder, then spheres of its radius centred on the two ends of its
@@ -216,6 +216,7 @@ std::vector<Shape> shapesOf(const std::vector<std::shared_ptr<Element>>& parsed,
         err.fail(line, scanned[i].label + ": material " + robot::quoted(scan.restore(e.material_name)) + " is not defined");
       s.material = scan.restore(e.material_name);
       s.rgba = scanned[i].rgba;
+      if (e.material) s.texture_filename = scan.restore(e.material->texture_filename);
     }
     shapes.push_back(std::move(s));
   }
@@ -270,18 +271,28 @@ void checkTriangleInequality(Inertial& in, const std::string& where, int line, c
   in.I_I = 0.5 * (in.I_I + in.I_I.transpose()).eval();
 }
 
-// Resolves the mesh file names of a link's shapes; a name that resolves to no file is a warning (the robot still
+// Resolves the mesh and texture file names of a link's shapes; a name that resolves to no file is a warning (the robot still
 // has its kinematics; drawing or simulating that shape reports it).
 void resolveMeshes(std::vector<Shape>& shapes, const std::string& what, const std::vector<int>& lines,
                    const UrdfLoadOptions& options, const UrdfErrors& err) {
   for (size_t i = 0; i < shapes.size(); ++i) {
+    const int line = i < lines.size() ? lines[i] : 0;
+    if (!shapes[i].texture_filename.empty()) {
+      const ResolvedResource t = resolveResource(shapes[i].texture_filename, options.folder, options.packages);
+      shapes[i].texture_path = t.path;
+      if (t.path.empty())
+        err.warn(line,
+                 what + " " + std::to_string(i) + ": texture " + robot::quoted(shapes[i].texture_filename) + " " +
+                     describeMissing(t),
+                 "drawn without it");
+    }
     Geometry& g = shapes[i].geometry;
     if (g.type != GeometryType::Mesh) continue;
     const ResolvedResource r = resolveResource(g.mesh_filename, options.folder, options.packages);
     g.mesh_path = r.path;
     if (!r.path.empty()) continue;
     g.mesh_missing = describeMissing(r);
-    err.warn(i < lines.size() ? lines[i] : 0,
+    err.warn(line,
              what + " " + std::to_string(i) + ": mesh " + robot::quoted(g.mesh_filename) + " " + g.mesh_missing,
              "the shape cannot be drawn or simulated");
   }

@@ -65,9 +65,14 @@ void writeElement(std::ostringstream& out, const char* tag, const Shape& s, cons
   out << ">\n      " << origin(X_LG) << "\n";
   writeGeometry(out, g);
   if (!material.empty()) {
-    const Eigen::Vector4d& c = *s.rgba;
-    out << "      <material name=\"" << escaped(material) << "\"><color rgba=\"" << formatShortest(c[0]) << " "
-        << formatShortest(c[1]) << " " << formatShortest(c[2]) << " " << formatShortest(c[3]) << "\"/></material>\n";
+    out << "      <material name=\"" << escaped(material) << "\">";
+    if (s.rgba) {
+      const Eigen::Vector4d& c = *s.rgba;
+      out << "<color rgba=\"" << formatShortest(c[0]) << " " << formatShortest(c[1]) << " " << formatShortest(c[2])
+          << " " << formatShortest(c[3]) << "\"/>";
+    }
+    if (!s.texture_filename.empty()) out << "<texture filename=\"" << escaped(s.texture_filename) << "\"/>";
+    out << "</material>\n";
   }
   out << "    </" << tag << ">\n";
 }
@@ -85,20 +90,21 @@ void writeShape(std::ostringstream& out, const char* tag, const Shape& s, const 
 
 // The material name written for each visual of each link. urdfdom and the tools built on it resolve materials by
 // name across the whole file, so an unnamed coloured visual gets a name of its own, "<link>_visual<i>" (made unique
-// against every name in use). A visual without a colour gets none: a material must define a colour or a texture,
+// against every name in use). A visual without a colour or texture gets none: a material must define a colour or a texture,
 // and a bare reference to one defined nowhere is refused.
 std::vector<std::vector<std::string>> materialNames(const Model& model) {
   std::set<std::string> taken;
   for (const Link& l : model.links())
     for (const Shape& s : l.visuals)
-      if (s.rgba && !s.material.empty()) taken.insert(s.material);
+      if ((s.rgba || !s.texture_filename.empty()) && !s.material.empty()) taken.insert(s.material);
   std::vector<std::vector<std::string>> names;
   for (const Link& l : model.links()) {
     std::vector<std::string>& link_names = names.emplace_back();
     for (size_t i = 0; i < l.visuals.size(); ++i) {
       const Shape& s = l.visuals[i];
-      if (!s.rgba || !s.material.empty()) {
-        link_names.push_back(s.rgba ? s.material : std::string());
+      const bool defined = s.rgba || !s.texture_filename.empty();  // a colour or a texture to write
+      if (!defined || !s.material.empty()) {
+        link_names.push_back(defined ? s.material : std::string());
         continue;
       }
       const std::string base = l.name + "_visual" + std::to_string(i);
