@@ -18,6 +18,7 @@ add_library(robosandbox_robot STATIC
   urdf_loader.cpp
   urdf_scan.cpp
   urdf_xml.cpp
+  urdf_fallbacks.cpp
   resource_path.cpp
   collision_visuals.cpp
   lowest_point.cpp

@@ -188,7 +188,7 @@ ResolvedResource resolveResource(const std::string& name, const std::string& urd
   };
   if (startsWith(name, "package://")) {
     std::string rest = name.substr(10);
-    if (!rest.empty() && rest[0] == '/') {  // package:///PATH: no package named
+    if (!rest.empty() && rest[0] == '/') {  // package:///PKG/PATH: read as package://PKG/PATH, else as PATH
       rest = rest.substr(rest.find_first_not_of('/') == std::string::npos ? rest.size() : rest.find_first_not_of('/'));
       if (rest.empty()) {
         r.problem = "expected package://PACKAGE/PATH";
@@ -197,6 +197,14 @@ ResolvedResource resolveResource(const std::string& name, const std::string& urd
       if (climbs(rest)) {
         r.problem = "the path climbs out of its package ('..'); a package's files are inside it";
         return r;
+      }
+      const size_t cut = rest.find('/');
+      if (cut != std::string::npos && cut + 1 < rest.size()) {
+        const std::string pkg = rest.substr(0, cut);
+        if (pkg != "." && pkg != "..") {
+          const auto dir = findPackage(pkg, folder, search, r.looked);
+          if (dir && tryFile(*dir / rest.substr(cut + 1))) return finish();
+        }
       }
       if (!tryRelative(rest, true)) r.problem = "no such file";
       return finish();

@@ -28,8 +28,9 @@ struct ResolvedResource {
 /// empty for a robot not read from a file, then only absolute names and packages found through `search` resolve):
 /// - "package://PKG/PATH": PATH inside package PKG, looked up in search.package_paths, ROS_PACKAGE_PATH,
 ///   AMENT_PREFIX_PATH (share/PKG), then urdf_folder's ancestors (nearest first) and the folders just below them
-///   (a folder holding a package.xml whose <name> is PKG, or a folder named PKG); "package:///PATH" and a package
-///   found nowhere fall back to PATH relative to urdf_folder and its ancestors, as PyBullet reads them;
+///   (a folder holding a package.xml whose <name> is PKG, or a folder named PKG); "package:///PKG/PATH" is read
+///   as "package://PKG/PATH"; it and a package found nowhere fall back to PATH (PKG/PATH for three slashes)
+///   relative to urdf_folder and its ancestors, as PyBullet reads them;
 /// - "file://PATH", absolute paths and relative paths (".." allowed), relative ones from urdf_folder.
 /// Never throws for a missing file: the result's `path` is then empty and `looked` lists where it was looked for.
 /// Package folders found are kept for the process (thread-safe).

@@ -271,12 +271,25 @@ void checkTriangleInequality(Inertial& in, const std::string& where, int line, c
   in.I_I = 0.5 * (in.I_I + in.I_I.transpose()).eval();
 }
 
+// "package:///PKG/PATH" (three slashes, as some exporters write) names no package: read as package://PKG/PATH,
+// as PyBullet finds it, with a warning
+void warnTripleSlash(const std::string& name, const std::string& what, int line, const UrdfErrors& err) {
+  if (name.rfind("package:///", 0) != 0) return;
+  const std::size_t start = name.find_first_not_of('/', 10);
+  err.warn(line, what + " " + robot::quoted(name) + ": three slashes after package: name no package",
+           "read as " + robot::quoted("package://" + (start == std::string::npos ? "" : name.substr(start))));
+}
+
 // Resolves the mesh and texture file names of a link's shapes; a name that resolves to no file is a warning (the robot still
 // has its kinematics; drawing or simulating that shape reports it).
 void resolveMeshes(std::vector<Shape>& shapes, const std::string& what, const std::vector<int>& lines,
                    const UrdfLoadOptions& options, const UrdfErrors& err) {
   for (size_t i = 0; i < shapes.size(); ++i) {
     const int line = i < lines.size() ? lines[i] : 0;
+    const std::string part = what + " " + std::to_string(i);
+    warnTripleSlash(shapes[i].texture_filename, part + ": texture", line, err);
+    if (shapes[i].geometry.type == GeometryType::Mesh)
+      warnTripleSlash(shapes[i].geometry.mesh_filename, part + ": mesh", line, err);
     if (!shapes[i].texture_filename.empty()) {
       const ResolvedResource t = resolveResource(shapes[i].texture_filename, options.folder, options.packages);
       shapes[i].texture_path = t.path;

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "robot/model.h"
+#include "robot/urdf_fallbacks.h"
 #include "robot/urdf_loader.h"
 #include "robot/urdf_xml.h"
 
@@ -55,6 +56,7 @@ class Scanner {
     if (const TiXmlElement* second = robot->NextSiblingElement())
       err_.fail(second->Row(), "a second root element <" + second->ValueStr() + "> after <robot>");
     scan_.robot_line = robot->Row();
+    refuseXacro(robot, err_);
     if (!robot->Attribute("name") || !*robot->Attribute("name")) {
       std::string stem = std::filesystem::path(err_.source).stem().string();
       if (stem.empty() || stem[0] == '<') stem = "robot";
@@ -81,6 +83,18 @@ class Scanner {
       if (e->ValueStr() == "link") scanLink(e);
       if (e->ValueStr() == "joint") scanJoint(e);
     }
+    std::set<std::string> joint_names;  // with the parts a planar joint becomes (J_x, J_y, J_yaw), which may be led
+    for (const TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+      if (!e->Attribute("name")) continue;
+      const std::string name = e->Attribute("name");
+      joint_names.insert(name);
+      if (e->Attribute("type") && std::string(e->Attribute("type")) == "planar")
+        joint_names.insert({name + "_x", name + "_y", name + "_yaw"});
+    }
+    for (TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint"))
+      if (e->Attribute("name") && dropMimicOfMissingJoint(e, "joint " + robot::quoted(e->Attribute("name")),
+                                                          joint_names, err_))
+        repaired_ = true;
     if (scan_.links.empty()) err_.fail(robot->Row(), "robot " + robot::quoted(robot->Attribute("name")) + " has no links");
     checkTree();
     return std::move(scan_);
@@ -195,8 +209,10 @@ class Scanner {
     ScannedShape s{e->Row(), label, std::nullopt};
     requireAtMostOne(e, "origin", label, err_);
     requireAtMostOne(e, "geometry", label, err_);
+    if (e->ValueStr() == "visual" && keepFirstMaterial(e, label, err_)) repaired_ = true;
     TiXmlElement* g = e->FirstChildElement("geometry");
     if (!g) err_.fail(e->Row(), label + " has no <geometry>");
+    if (dropOriginsInGeometry(g, label, err_)) repaired_ = true;
     // a <material> written inside <geometry> is the visual's material (urdfdom would see two shapes)
     for (TiXmlElement* c = g->FirstChildElement("material"); c;) {
       TiXmlElement* const next = c->NextSiblingElement("material");
@@ -218,6 +234,7 @@ class Scanner {
                 "left out (a plane is no part of a link here; a scene's ground stands for it)");
       return std::nullopt;
     }
+    if (zeroSizeShape(shape, label, err_)) return std::nullopt;
     if (shape->ValueStr() == "capsule") {
       err_.warn(shape->Row(), label + ": PyBullet's <capsule> is not URDF", "read as a capsule along z");
       shape->SetValue("cylinder");  // urdfdom reads its radius and length; the loader makes it a capsule
@@ -227,7 +244,6 @@ class Scanner {
     checkFiniteNumbers(e, label, err_);
     TiXmlElement* m = e->FirstChildElement("material");
     if (e->ValueStr() != "visual" || !m || !m->Attribute("name")) return s;
-    requireAtMostOne(e, "material", label, err_);
     // the visual's own colour first, then a top-level material of that name, then an earlier in-place one
     const std::string name = m->Attribute("name");
     const auto own = materialColor(m, label, err_);
@@ -265,6 +281,7 @@ class Scanner {
     for (const char* tag : {"parent", "child", "origin", "axis", "limit", "dynamics"})
       requireAtMostOne(e, tag, where, err_);
     if (t == "revolute") unlimitReversed(e, where);
+    if (unlimitNegativeLimits(e, where, err_) | dropFixedJointMimic(e, where, err_)) repaired_ = true;
     for (const char* tag : {"parent", "child"}) {
       const TiXmlElement* x = e->FirstChildElement(tag);
       const char* link = x ? x->Attribute("link") : nullptr;

@@ -216,7 +216,7 @@ TEST_CASE("model creation refuses joints marked as a planar joint's parts that d
   {
     robot::ModelDef def = definition();
     find(def.links, "drive_y_frame").visuals.push_back(
-        robot::Shape{"", robot::Pose::identity(), robot::Geometry::sphere(0.1), std::nullopt, ""});
+        robot::Shape{"", robot::Pose::identity(), robot::Geometry::sphere(0.1), std::nullopt, "", "", ""});
     CHECK_THROWS_WITH(robot::Model::create(def),
                       "joint 'drive_x': part x of planar joint 'drive', but link 'drive_y_frame' between its parts "
                       "has mass, shapes or other joints");

@@ -392,12 +392,20 @@ TEST_CASE("urdf loader with strict checks rejects an inertia with a negative pri
                            "</inertial></link>"})));
 }
 
-TEST_CASE("urdf loader rejects a mimic joint that names no joint", "[robot][urdf]") {
-  REQUIRE_THROWS_WITH(
-      load(urdf({"<link name=\"a\"/>", "<link name=\"b\"/>",
-                 "<joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/>"
-                 "<axis xyz=\"0 0 1\"/><mimic joint=\"zz\"/></joint>"})),
-      "robot.urdf:4: joint 'j': mimics joint 'zz', which the robot does not have");
+TEST_CASE("urdf loader reads a mimic joint that names no joint as independent, and strict rules refuse it",
+          "[robot][urdf]") {
+  const std::string text = urdf({"<link name=\"a\"/>", "<link name=\"b\"/>",
+                                 "<joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/>"
+                                 "<axis xyz=\"0 0 1\"/><mimic joint=\"zz\"/></joint>"});
+  REQUIRE_THROWS_WITH(loadStrict(text), "robot.urdf:4: joint 'j': mimics joint 'zz', which the robot does not have");
+  std::vector<robot::UrdfWarning> warnings;
+  const robot::Model m = robot::loadUrdfString(text, "robot.urdf", {}, &warnings);
+  CHECK(m.dof() == 1);
+  CHECK(m.mimicJoints().empty());
+  REQUIRE(warnings.size() == 1);
+  CHECK(robot::formatWarning("robot.urdf", warnings[0]) ==
+        "robot.urdf:4: warning: joint 'j': mimics joint 'zz', which the robot does not have; read as an independent "
+        "joint, as PyBullet reads it");
 }
 
 TEST_CASE("urdf loader rejects a shape without geometry or with two", "[robot][urdf]") {
@@ -448,7 +456,7 @@ TEST_CASE("urdf loader rejects a negative mass and a non-positive size", "[robot
       load(urdf({"<link name=\"a\">", "<inertial><mass value=\"-1\"/>", kInertia, "</inertial></link>"})),
       Contains("robot.urdf:3: link 'a': negative mass"));
   REQUIRE_THROWS_WITH(load(urdf({"<link name=\"a\">", "<visual><geometry><box size=\"1 1 1\"/></geometry></visual>",
-                                 "<visual><geometry><box size=\"1 0 1\"/></geometry></visual></link>"})),
+                                 "<visual><geometry><box size=\"1 -1 1\"/></geometry></visual></link>"})),
                       "robot.urdf:4: link 'a' visual 1: box size must be three positive numbers");
   REQUIRE_THROWS_WITH(load(urdf({"<link name=\"a\">", "<collision><geometry><sphere radius=\"-2\"/>",
                                  "</geometry></collision></link>"})),

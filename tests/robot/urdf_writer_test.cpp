@@ -21,7 +21,7 @@ robot::Model oneLink(std::vector<robot::Shape> visuals) {
 }
 
 robot::Shape box(const Eigen::Vector3d& p, std::optional<Eigen::Vector4d> rgba, const std::string& material) {
-  return robot::Shape{"", robot::Pose::translation(p), robot::Geometry::box({0.1, 0.2, 0.3}), rgba, material};
+  return robot::Shape{"", robot::Pose::translation(p), robot::Geometry::box({0.1, 0.2, 0.3}), rgba, material, "", ""};
 }
 
 // Every <material> the text defines, by name: what a reader resolving materials by name across the file sees.
@@ -112,7 +112,7 @@ TEST_CASE("an unnamed coloured visual's material name avoids names the model alr
 TEST_CASE("an unnamed coloured capsule is written under one material name and loads back as one capsule",
           "[robot][urdf_writer]") {
   const Eigen::Vector4d red(1, 0, 0, 1);
-  robot::Shape capsule{"", robot::Pose::translation({0, 0, 0.5}), robot::Geometry::capsule(0.1, 0.4), red, ""};
+  robot::Shape capsule{"", robot::Pose::translation({0, 0, 0.5}), robot::Geometry::capsule(0.1, 0.4), red, "", "", ""};
   const robot::Model built = oneLink({box({0, 0, 0}, Eigen::Vector4d(0, 0, 1, 1), ""), capsule});
   const std::string text = robot::writeUrdf(built);
   REQUIRE(materialColors(text).at("a_visual1") == "1 0 0 1");
