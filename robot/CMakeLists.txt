@@ -19,6 +19,7 @@ add_library(robosandbox_robot STATIC
   urdf_scan.cpp
   urdf_xml.cpp
   urdf_fallbacks.cpp
+  assumed_inertials.cpp
   resource_path.cpp
   collision_visuals.cpp
   lowest_point.cpp

@@ -13,6 +13,7 @@
 #include <mutex>
 #include <optional>
 
+#include "robot/assumed_inertials.h"
 #include "robot/urdf_scan.h"
 #include "robot/xml_guard.h"
 
@@ -245,30 +246,21 @@ void clampInertia(Inertial& in, const std::string& where, int line, const UrdfEr
   in.I_I = 0.5 * (in.I_I + in.I_I.transpose()).eval();
 }
 
-// An inertia no rigid body can have (a principal moment above the sum of the other two). Near misses, with the
-// largest at most 1.5 times the others' sum (exporters' estimates: the Allegro hand's fingers reach 1.39), and
-// token inertias of parts up to 1 g (placeholders such as HyQ's 1e-6 kg frames) are balanced for simulation as
-// MuJoCo's balanceinertia does, the smallest moment raised until the inequality holds; anything else is kept for
-// what does not simulate (fk, render), and sim::World refuses it.
-constexpr double kBalanceableExcess = 1.5;
-constexpr double kTokenMass = 1e-3;  // kg
+// An inertia no rigid body can have (a principal moment above the sum of the other two), as exporters' estimates
+// and placeholder frames have (PR2's sensor_mount_link, the Allegro hand's fingers): balanced for simulation as
+// MuJoCo's balanceinertia does, its three principal moments set to their mean (the inertial frame kept), with a
+// warning that strict loading makes an error.
 void checkTriangleInequality(Inertial& in, const std::string& where, int line, const UrdfErrors& err) {
   const std::optional<Eigen::Vector3d> m = triangleInequalityViolation(in.I_I);
   if (!m) return;
   const Eigen::Vector3d& v = *m;
-  const std::string finding = where + ": inertia tensor violates the triangle inequality (principal moments " +
-                              formatShort(v[0]) + ", " + formatShort(v[1]) + ", " + formatShort(v[2]) +
-                              " kg m^2: the largest exceeds the sum of the others), which no rigid body does";
-  if (v[2] > kBalanceableExcess * (v[0] + v[1]) && in.mass > kTokenMass) {
-    err.warn(line, finding, "kept for kinematics and drawing; the simulation refuses it", true);
-    return;
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(in.I_I);
-  Eigen::Vector3d balanced = eig.eigenvalues();
-  balanced[0] = balanced[2] - balanced[1];
-  err.warn(line, finding, "the smallest raised to " + formatShort(balanced[0]) + " kg m^2 for simulation", true);
-  in.I_I = eig.eigenvectors() * balanced.asDiagonal() * eig.eigenvectors().transpose();
-  in.I_I = 0.5 * (in.I_I + in.I_I.transpose()).eval();
+  const double mean = v.sum() / 3.0;
+  err.warn(line,
+           where + ": inertia tensor violates the triangle inequality (principal moments " + formatShort(v[0]) + ", " +
+               formatShort(v[1]) + ", " + formatShort(v[2]) +
+               " kg m^2: the largest exceeds the sum of the others), which no rigid body does",
+           "its moments set to their mean, " + formatShort(mean) + " kg m^2, as MuJoCo's balanceinertia does", true);
+  in.I_I = mean * Eigen::Matrix3d::Identity();
 }
 
 // "package:///PKG/PATH" (three slashes, as some exporters write) names no package: read as package://PKG/PATH,
@@ -282,7 +274,7 @@ void warnTripleSlash(const std::string& name, const std::string& what, int line,
 
 // Resolves the mesh and texture file names of a link's shapes; a name that resolves to no file is a warning (the robot still
 // has its kinematics; drawing or simulating that shape reports it).
-void resolveMeshes(std::vector<Shape>& shapes, const std::string& what, const std::vector<int>& lines,
+void resolveMeshes(std::vector<Shape>& shapes, bool visuals, const std::string& what, const std::vector<int>& lines,
                    const UrdfLoadOptions& options, const UrdfErrors& err) {
   for (size_t i = 0; i < shapes.size(); ++i) {
     const int line = i < lines.size() ? lines[i] : 0;
@@ -295,7 +287,7 @@ void resolveMeshes(std::vector<Shape>& shapes, const std::string& what, const st
       shapes[i].texture_path = t.path;
       if (t.path.empty())
         err.warn(line,
-                 what + " " + std::to_string(i) + ": texture " + robot::quoted(shapes[i].texture_filename) + " " +
+                 what + " " + std::to_string(i) + ": texture " + robot::quoted(shapes[i].texture_filename) + ": " +
                      describeMissing(t),
                  "drawn without it");
     }
@@ -306,8 +298,9 @@ void resolveMeshes(std::vector<Shape>& shapes, const std::string& what, const st
     if (!r.path.empty()) continue;
     g.mesh_missing = describeMissing(r);
     err.warn(line,
-             what + " " + std::to_string(i) + ": mesh " + robot::quoted(g.mesh_filename) + " " + g.mesh_missing,
-             "the shape cannot be drawn or simulated");
+             what + " " + std::to_string(i) + ": mesh " + robot::quoted(g.mesh_filename) + ": " + g.mesh_missing,
+             visuals ? "the robot is drawn without it, as RViz draws it"
+                     : "left out of collision, as PyBullet leaves it out (the simulation names it)");
   }
 }
 
@@ -339,8 +332,8 @@ LinkDef linkOf(const ScannedLink& sl, const urdf::ModelInterface& m, LinkLines& 
   for (const ScannedShape& s : sl.collisions) lines.collisions.push_back(s.line);
   fuseCapsules(def.visuals, lines.visuals);
   fuseCapsules(def.collisions, lines.collisions);
-  resolveMeshes(def.visuals, where + " visual", lines.visuals, options, err);
-  resolveMeshes(def.collisions, where + " collision", lines.collisions, options, err);
+  resolveMeshes(def.visuals, true, where + " visual", lines.visuals, options, err);
+  resolveMeshes(def.collisions, false, where + " collision", lines.collisions, options, err);
   return def;
 }
 
@@ -508,13 +501,22 @@ Model loadUrdfString(const std::string& xml, const std::string& source, const Ur
                                    std::to_string(m.joints_.size()) + " joints, the file has " +
                                    std::to_string(def.links.size()) + " and " + std::to_string(def.joints.size()));
   expandPlanarJoints(def, planar, lines, err);
+  std::optional<Model> model;
   try {
-    Model model = Model::create(std::move(def));
-    if (warnings) warnings->insert(warnings->end(), found.begin(), found.end());
-    return model;
+    model = Model::create(std::move(def));
   } catch (const ModelError& e) {
     err.fail(lineOf(e.what(), lines), e.what());
   }
+  // a kinematics-only link is fine for kinematics and drawing; the simulation assumes its inertial and says so
+  // (robot/assumed_inertials.h); strict loading refuses it here
+  if (options.strict)
+    for (int li : linksNeedingInertials(*model)) {
+      const std::string& name = model->links()[static_cast<std::size_t>(li)].name;
+      err.fail(lines.links[name].link, "link " + robot::quoted(name) +
+                                           " moves but has no <inertial> (the simulation would assume one)");
+    }
+  if (warnings) warnings->insert(warnings->end(), found.begin(), found.end());
+  return std::move(*model);
 }
 
 Model loadUrdfFile(const std::string& path, const UrdfLoadOptions& options, std::vector<UrdfWarning>* warnings) {

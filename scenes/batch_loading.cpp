@@ -5,6 +5,7 @@
 #include "scenes/robot_source.h"
 #include "scenes/scene_loader.h"
 #include "scenes/scene_runner.h"
+#include "sim/hull_solid.h"
 
 namespace scenes {
 
@@ -24,6 +25,9 @@ PreparedScene prepareScene(const SceneSource& source, const LoadOptions& options
   } catch (const robot::ModelError& e) {  // the robot's own error, placed at the scene's `urdf:` key
     throw SceneError(p.scene.source, p.scene.robot_mark, e.what());
   }
+  std::vector<std::string> assumed;  // inertials of kinematics-only links, for the simulation
+  p.model = std::make_unique<robot::Model>(sim::withSimulatedInertials(*p.model, options.mesh_vertices, assumed));
+  p.scene.robot_warnings.insert(p.scene.robot_warnings.end(), assumed.begin(), assumed.end());
   checkSceneAgainstModel(p.scene, *p.model);  // before the lift, which builds a world the robot must fit
   if (p.scene.base_auto) p.scene.X_WR = sim::liftOntoGround(*p.model, worldConfigOf(p.scene, options.mesh_vertices));
   p.inputs = inputsFingerprint(text, robot_text, options.tolerance);

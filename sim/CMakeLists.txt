@@ -6,6 +6,7 @@ add_library(robosandbox_sim STATIC
   world.cpp
   rigid_bodies.cpp
   convex_hull.cpp
+  hull_solid.cpp
   dynamics_check.cpp
   contacts.cpp
   computed_torque.cpp

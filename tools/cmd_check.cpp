@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "robot/assumed_inertials.h"
 #include "robot/urdf_loader.h"
 #include "render/render_error.h"
 #include "tools/cli_values.h"
@@ -24,15 +25,18 @@ struct FileCheck {
   std::vector<robot::UrdfWarning> warnings;
   std::string error;      // empty: the robot loaded and its meshes read
   int meshes = 0;         // mesh shapes (visual and collision)
+  int missing = 0;        // of those, the ones whose file was found nowhere (each a warning)
   std::string unchecked;  // why the meshes could not be read: no drawing module
   const char* status() const { return !error.empty() ? "error" : warnings.empty() ? "ok" : "warnings"; }
 };
 
-int countMeshes(const robot::Model& m) {
+// the mesh shapes (visual and collision), or those of them whose file was found nowhere
+int countMeshes(const robot::Model& m, bool missing_only = false) {
   int meshes = 0;
   for (const robot::Link& l : m.links())
     for (const auto* shapes : {&l.visuals, &l.collisions})
-      for (const robot::Shape& s : *shapes) meshes += s.geometry.type == robot::GeometryType::Mesh;
+      for (const robot::Shape& s : *shapes)
+        meshes += s.geometry.type == robot::GeometryType::Mesh && (!missing_only || !s.geometry.mesh_missing.empty());
   return meshes;
 }
 
@@ -45,6 +49,7 @@ FileCheck checkFile(const std::string& path, const RobotSpec& spec) {
   try {
     c.model = loadRobot(s, &c.warnings);
     c.meshes = countMeshes(*c.model);
+    c.missing = countMeshes(*c.model, true);
     if (c.meshes > 0) {
       const RenderModule* module = nullptr;
       try {
@@ -106,8 +111,18 @@ void printDetails(const FileCheck& c) {
               << robot::formatNumber(j.mimic->offset) << "\n";
   }
   std::cout << "total mass: " << robot::formatNumber(m.totalMass()) << " kg\n";
-  if (c.meshes > 0 && c.unchecked.empty())
+  const std::vector<int> assumed = robot::linksNeedingInertials(m);
+  if (!assumed.empty()) {
+    std::cout << "assumed inertials: " << assumed.size() << " moving links have no <inertial>; the simulation gives "
+              << "them a solid of their geometry at " << robot::formatNumber(robot::kAssumedDensity) << " kg/m^3:";
+    for (int li : assumed) std::cout << " " << m.links()[static_cast<std::size_t>(li)].name;
+    std::cout << "\n";
+  }
+  if (c.meshes > 0 && c.unchecked.empty() && c.missing == 0)
     std::cout << "mesh files: " << c.meshes << ", all found and readable\n";
+  else if (c.meshes > 0 && c.unchecked.empty())
+    std::cout << "mesh files: " << c.meshes << ", " << c.meshes - c.missing << " found and readable, " << c.missing
+              << " found nowhere (drawn and simulated without them)\n";
   else if (c.meshes > 0)
     std::cout << "mesh files: " << c.meshes << ", not checked (" << c.unchecked << ")\n";
   if (!c.warnings.empty()) {
@@ -132,8 +147,12 @@ nlohmann::json toJson(const FileCheck& c) {
                                    {"multiplier", mj.mimic->multiplier},
                                    {"offset", mj.mimic->offset}});
     }
+    j["assumed_inertials"] = nlohmann::json::array();
+    for (int li : robot::linksNeedingInertials(*c.model))
+      j["assumed_inertials"].push_back(c.model->links()[static_cast<std::size_t>(li)].name);
     j["mesh_files"] = c.meshes;
     j["meshes_checked"] = c.unchecked.empty();
+    j["mesh_files_missing"] = c.missing;
   }
   j["warnings"] = nlohmann::json::array();
   for (const robot::UrdfWarning& w : c.warnings)

@@ -7,6 +7,7 @@
 
 #include "robot/kinematics.h"
 #include "sim/dynamics_check.h"
+#include "sim/hull_solid.h"
 #include "sim/world.h"
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"
@@ -202,7 +203,9 @@ CommandAction addSimCommand(CLI::App& app) {
   cmd->add_flag("--json", o->json, "Print JSON");
   return [o] {
     const BaseSpec base = parseBase(o->base);
-    const robot::Model model = loadRobot(o->robot);
+    std::vector<std::string> assumed;  // inertials of kinematics-only links
+    const robot::Model model = sim::withSimulatedInertials(loadRobot(o->robot), moduleMeshReader(), assumed);
+    for (const std::string& w : assumed) std::cerr << "warning: " << w << "\n";
     model.requireOneValuePerJoint("sim");
     const Eigen::VectorXd q = parseQpos(o->qpos, model);
     model.checkConfiguration(q);

@@ -11,7 +11,7 @@ int checkMeshFiles(const robot::Model& model, const std::string& robot_folder) {
     for (const auto& [shapes, kind] : {std::pair{&link.visuals, "visual"}, std::pair{&link.collisions, "collision"}})
       for (std::size_t i = 0; i < shapes->size(); ++i) {
         const robot::Geometry& g = (*shapes)[i].geometry;
-        if (g.type != robot::GeometryType::Mesh) continue;
+        if (g.type != robot::GeometryType::Mesh || !g.mesh_missing.empty()) continue;  // missing: a load warning
         try {
           render::loadMeshFile(render::meshFileOf(g, robot_folder), g.mesh_scale);
         } catch (const render::RenderError& e) {

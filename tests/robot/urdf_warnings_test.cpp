@@ -198,7 +198,7 @@ TEST_CASE("urdf loader reads a floating joint from an empty world link as a free
   CHECK(inner.model.nq() == 7);
 }
 
-TEST_CASE("urdf loader keeps an inertia that violates the triangle inequality for kinematics, with a warning",
+TEST_CASE("urdf loader balances an inertia that violates the triangle inequality as MuJoCo does, with a warning",
           "[robot][urdf]") {
   const std::string xml = urdf({"<link name=\"slab\"><inertial><mass value=\"1\"/>",
                                 "<inertia ixx=\"1\" iyy=\"1\" izz=\"5\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>"});
@@ -206,9 +206,13 @@ TEST_CASE("urdf loader keeps an inertia that violates the triangle inequality fo
   REQUIRE(l.warnings.size() == 1);
   CHECK(l.warnings[0].changes_physics);
   CHECK(l.warnings[0].line == 2);
-  CHECK_THAT(l.warnings[0].message,
-             Contains("link 'slab': inertia tensor violates the triangle inequality (principal moments 1, 1, 5 kg m^2"));
-  CHECK(robot::triangleInequalityViolation(l.model.links()[0].inertial->I_I).has_value());
+  CHECK(l.warnings[0].message ==
+        "link 'slab': inertia tensor violates the triangle inequality (principal moments 1, 1, 5 kg m^2: the largest "
+        "exceeds the sum of the others), which no rigid body does; its moments set to their mean, 2.33 kg m^2, as "
+        "MuJoCo's balanceinertia does");
+  const Eigen::Matrix3d& I = l.model.links()[0].inertial->I_I;
+  CHECK_FALSE(robot::triangleInequalityViolation(I).has_value());
+  CHECK(I.isApprox(7.0 / 3.0 * Eigen::Matrix3d::Identity(), 1e-15));
   CHECK_THROWS_WITH(loadStrict(xml), Contains("robot.urdf:2: link 'slab': inertia tensor violates the triangle"));
   // a thin rod (1, 1, 0) and a flat plate (1, 1, 2) are at the limit, and allowed
   CHECK_FALSE(robot::triangleInequalityViolation(Eigen::Vector3d(1, 1, 0).asDiagonal()).has_value());
@@ -231,11 +235,11 @@ TEST_CASE("urdf loader balances an inertia just off the triangle inequality for 
   REQUIRE(l.warnings.size() == 1);
   CHECK(l.warnings[0].changes_physics);
   CHECK_THAT(l.warnings[0].message, Contains("violates the triangle inequality"));
-  CHECK_THAT(l.warnings[0].message, Contains("the smallest raised to 1.6 kg m^2 for simulation"));
+  CHECK_THAT(l.warnings[0].message, Contains("its moments set to their mean, 2.2 kg m^2, as MuJoCo's balanceinertia"));
   const Eigen::Matrix3d& I = l.model.links()[0].inertial->I_I;
   CHECK_FALSE(robot::triangleInequalityViolation(I).has_value());
-  CHECK(I(0, 0) == Approx(1.6));
-  CHECK(I(2, 2) == Approx(3.6));
+  CHECK(I(0, 0) == Approx(2.2));
+  CHECK(I(2, 2) == Approx(2.2));
   CHECK_THROWS(loadStrict(xml));
 }
 

@@ -56,12 +56,21 @@ TEST_CASE("a moving part with no mass anywhere is refused, naming its link", "[s
   CHECK_THROWS_WITH(sim::World(model), Contains("link 'frame', the links fixed to it and everything it carries have no mass"));
 }
 
-TEST_CASE("a link whose inertia no rigid body can have is refused by name", "[sim][mass]") {
+TEST_CASE("a link whose inertia no rigid body can have is refused by name, and simulated once balanced",
+          "[sim][mass]") {
   const robot::Model m = robot::loadUrdfString(R"(<robot name="r"><link name="a"/>
     <link name="slab"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="5" ixy="0" ixz="0" iyz="0"/>
     </inertial></link>
     <joint name="j" type="continuous"><parent link="a"/><child link="slab"/><axis xyz="0 0 1"/></joint></robot>)");
-  CHECK_THROWS_WITH(sim::World(m), Catch::StartsWith("link 'slab': its inertia violates the triangle inequality"));
+  CHECK_NOTHROW(sim::World(m));  // the loader balanced it
+  robot::ModelDef def;
+  def.name = m.name();
+  for (const robot::Link& l : m.links()) def.links.push_back(l);
+  for (const robot::Joint& j : m.joints()) def.joints.push_back(j);
+  def.links[1].inertial->I_I = Eigen::Vector3d(1, 1, 5).asDiagonal();  // as a model built in code can have it
+  const robot::Model unbalanced = robot::Model::create(def);
+  CHECK_THROWS_WITH(sim::World(unbalanced),
+                    Catch::StartsWith("link 'slab': its inertia violates the triangle inequality"));
 }
 
 TEST_CASE("a pendulum is held by its joint limit when it reaches it, and swings freely short of it", "[sim][limits]") {
