@@ -7,9 +7,10 @@
 namespace render {
 namespace {
 
-void addVertex(TriangleMesh& m, const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
+void addVertex(TriangleMesh& m, const Eigen::Vector3d& p, const Eigen::Vector3d& n, const Eigen::Vector2d& uv) {
   m.positions.push_back(p.cast<float>());
   m.normals.push_back(n.normalized().cast<float>());
+  m.uvs.push_back(uv.cast<float>());
 }
 
 void addTriangle(TriangleMesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
@@ -17,13 +18,22 @@ void addTriangle(TriangleMesh& m, std::uint32_t a, std::uint32_t b, std::uint32_
 }
 
 // A surface of revolution about z from a profile of (radius, z, normal radial part, normal z part) points,
-// ordered from the bottom to the top; `segments` copies around the axis, the seam duplicated.
+// ordered from the bottom to the top; `segments` copies around the axis, the seam duplicated. Texture coordinates
+// wrap the image once around: u from 0 to 1 counter-clockwise seen from above (from x), v from 0 at the bottom to
+// 1 at the top in proportion to the length along the profile.
 void addRevolution(TriangleMesh& m, const std::vector<Eigen::Vector4d>& profile, int segments) {
   const auto base = static_cast<std::uint32_t>(m.positions.size());
+  std::vector<double> along(profile.size(), 0.0);
+  for (size_t k = 1; k < profile.size(); ++k)
+    along[k] = along[k - 1] + (profile[k].head<2>() - profile[k - 1].head<2>()).norm();
+  const double total = along.back() > 0.0 ? along.back() : 1.0;
   for (int s = 0; s <= segments; ++s) {
     const double a = 2.0 * M_PI * (s % segments) / segments, c = std::cos(a), sn = std::sin(a);
-    for (const Eigen::Vector4d& pr : profile)
-      addVertex(m, {pr[0] * c, pr[0] * sn, pr[1]}, {pr[2] * c, pr[2] * sn, pr[3]});
+    const double u = static_cast<double>(s) / segments;
+    for (size_t k = 0; k < profile.size(); ++k) {
+      const Eigen::Vector4d& pr = profile[k];
+      addVertex(m, {pr[0] * c, pr[0] * sn, pr[1]}, {pr[2] * c, pr[2] * sn, pr[3]}, {u, along[k] / total});
+    }
   }
   const auto rows = static_cast<std::uint32_t>(profile.size());
   for (int s = 0; s < segments; ++s)
@@ -35,14 +45,15 @@ void addRevolution(TriangleMesh& m, const std::vector<Eigen::Vector4d>& profile,
     }
 }
 
-// A flat disc at height z facing +z (up) or -z.
+// A flat disc at height z facing +z (up) or -z, the image's square fitted around it as seen from outside (its
+// up along y).
 void addDisc(TriangleMesh& m, double radius, double z, bool up, int segments) {
   const auto centre = static_cast<std::uint32_t>(m.positions.size());
   const Eigen::Vector3d n(0, 0, up ? 1 : -1);
-  addVertex(m, {0, 0, z}, n);
+  addVertex(m, {0, 0, z}, n, {0.5, 0.5});
   for (int s = 0; s < segments; ++s) {
-    const double a = 2.0 * M_PI * s / segments;
-    addVertex(m, {radius * std::cos(a), radius * std::sin(a), z}, n);
+    const double a = 2.0 * M_PI * s / segments, c = std::cos(a), sn = std::sin(a);
+    addVertex(m, {radius * c, radius * sn, z}, n, {0.5 + (up ? 0.5 : -0.5) * c, 0.5 + 0.5 * sn});
   }
   for (int s = 0; s < segments; ++s) {
     const std::uint32_t a = centre + 1 + static_cast<std::uint32_t>(s);
@@ -84,10 +95,17 @@ TriangleMesh boxMesh(const Eigen::Vector3d& size) {
       v[va] = h[va] * sign;
       const Eigen::Vector3d c = n.cwiseProduct(h);
       const auto base = static_cast<std::uint32_t>(m.positions.size());
-      addVertex(m, c - u - v, n);
-      addVertex(m, c + u - v, n);
-      addVertex(m, c + u + v, n);
-      addVertex(m, c - u + v, n);
+      // the whole image on the face, not mirrored seen from outside: upright (+z) on the sides, +y up on the top
+      // and bottom; its right is up x n
+      const int upa = axis == 2 ? 1 : 2, ra = 3 - axis - upa;
+      const Eigen::Vector3d up = Eigen::Vector3d::Unit(upa), right = up.cross(n);
+      const auto uv = [&](const Eigen::Vector3d& p) {
+        const auto along = [](double x, double half) { return half > 0.0 ? 0.5 + 0.5 * x / half : 0.5; };
+        return Eigen::Vector2d(along(p.dot(right), h[ra]), along(p.dot(up), h[upa]));
+      };
+      for (const Eigen::Vector3d& p : {Eigen::Vector3d(c - u - v), Eigen::Vector3d(c + u - v),
+                                       Eigen::Vector3d(c + u + v), Eigen::Vector3d(c - u + v)})
+        addVertex(m, p, n, uv(p));
       addTriangle(m, base, base + 1, base + 2);
       addTriangle(m, base, base + 2, base + 3);
     }

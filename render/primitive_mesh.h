@@ -1,5 +1,5 @@
 // Triangle meshes of the primitive shapes, in the shape's own frame G (cylinders and capsules along z,
-// centred at G), with outward normals, counter-clockwise seen from outside.
+// centred at G), with outward normals, counter-clockwise seen from outside, and texture coordinates.
 #pragma once
 
 #include <Eigen/Core>
@@ -15,7 +15,9 @@ struct TriangleMesh {
   std::vector<Eigen::Vector3f> positions;  ///< vertex positions, metres
   std::vector<Eigen::Vector3f> normals;    ///< unit vertex normals, one per position
   std::vector<std::uint32_t> indices;      ///< three per triangle, counter-clockwise seen from outside
-  std::vector<Eigen::Vector2f> uvs;        ///< texture coordinates, one per position, or none
+  /// texture coordinates, one per position, or none: (0, 0) at the image's bottom left corner, (1, 1) at its top
+  /// right
+  std::vector<Eigen::Vector2f> uvs;
   bool closed = true;  ///< true when the surface is closed and consistently wound (back faces may be culled)
 
   /// The number of triangles.
@@ -27,6 +29,12 @@ struct TessellationDef {
   int segments = 40;  ///< divisions around the z axis (cylinders, capsules, spheres), at least 8
   int rings = 10;     ///< divisions of a quarter circle from equator to pole (spheres, capsule caps), at least 2
 };
+
+// Texture coordinates of the primitives: a box shows the whole image on each face, not mirrored seen from outside,
+// its up along +z on the four sides and along +y on the top and bottom; spheres, cylinders and capsules wrap it
+// once around z (u from 0 at +x, counter-clockwise seen from above) from v = 0 at the bottom to 1 at the top, in
+// proportion to the length along the surface; a cylinder's caps show the image's square fitted around them, its up
+// along +y.
 
 /// A box of full edge lengths `size` (metres), flat-shaded.
 TriangleMesh boxMesh(const Eigen::Vector3d& size);

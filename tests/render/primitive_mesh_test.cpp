@@ -1,6 +1,8 @@
 // Tessellated primitives: closed, outward, and on the true surface.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <map>
+#include <vector>
 
 #include "render/primitive_mesh.h"
 
@@ -77,4 +79,41 @@ TEST_CASE("box, sphere and cylinder meshes are closed, wound outwards and of the
   const render::TriangleMesh cyl = render::cylinderMesh(0.3, 2.0, {16, 4});
   CHECK(closedAndConsistent(cyl));
   CHECK(outward(cyl));
+}
+
+TEST_CASE("primitive meshes carry texture coordinates: a box's faces each the whole image upright, round shapes "
+          "wrapped once around from bottom to top", "[render]") {
+  const render::TriangleMesh box = render::boxMesh({0.2, 1.3, 0.1});
+  REQUIRE(box.uvs.size() == box.positions.size());
+  for (size_t i = 0; i < box.positions.size(); ++i) {
+    const Eigen::Vector3f& p = box.positions[i];
+    const Eigen::Vector3f& n = box.normals[i];
+    const Eigen::Vector2f& uv = box.uvs[i];
+    CHECK((uv.x() == 0.0f || uv.x() == 1.0f));  // a face's corners are the image's
+    CHECK((uv.y() == 0.0f || uv.y() == 1.0f));
+    if (std::abs(n.z()) < 0.5f)
+      CHECK((uv.y() == 1.0f) == (p.z() > 0.0f));  // the sides: the image's top at the box's top
+    else
+      CHECK((uv.y() == 1.0f) == (p.y() > 0.0f));  // the top and bottom: its top towards +y
+  }
+  // seen from outside, the image's right is to the viewer's right: on the +x face (seen from +x, right is +y)
+  for (size_t i = 0; i < box.positions.size(); ++i)
+    if (box.normals[i].x() > 0.5f) CHECK((box.uvs[i].x() == 1.0f) == (box.positions[i].y() > 0.0f));
+  // round surfaces: v grows with z from 0 at the bottom to 1 at the top (a cylinder's flat caps aside)
+  const std::vector<std::pair<render::TriangleMesh, bool>> round = {{render::cylinderMesh(0.3, 2.0, {16, 4}), true},
+                                                                    {render::sphereMesh(0.5, {16, 4}), false},
+                                                                    {render::capsuleMesh(0.2, 1.6), false}};
+  for (const auto& [m, flat_caps] : round) {
+    REQUIRE(m.uvs.size() == m.positions.size());
+    std::vector<std::pair<float, float>> z_v;
+    for (size_t i = 0; i < m.positions.size(); ++i) {
+      CHECK(m.uvs[i].minCoeff() >= 0.0f);
+      CHECK(m.uvs[i].maxCoeff() <= 1.0f);
+      if (!flat_caps || std::abs(m.normals[i].z()) < 0.5f) z_v.emplace_back(m.positions[i].z(), m.uvs[i].y());
+    }
+    std::sort(z_v.begin(), z_v.end());
+    CHECK(z_v.front().second == Approx(0.0f));
+    CHECK(z_v.back().second == Approx(1.0f));
+    for (size_t k = 1; k < z_v.size(); ++k) CHECK(z_v[k].second >= z_v[k - 1].second - 1e-6f);
+  }
 }
