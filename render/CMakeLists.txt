@@ -15,6 +15,7 @@ add_library(robosandbox_render STATIC
   primitive_mesh.cpp
   mesh_file.cpp
   texture_image.cpp
+  visual_look.cpp
   gl_check.cpp
   gl_program.cpp
   shaders.cpp

@@ -191,16 +191,16 @@ std::vector<MeshPart> readMeshParts(const std::string& path, const Eigen::Vector
     MeshPart& part = parts[static_cast<size_t>(pi)];
     TriangleMesh& m = part.mesh;
     const auto base = static_cast<std::uint32_t>(m.positions.size());
-    const bool uvs = !part.texture.empty() && mesh->HasTextureCoords(0);
-    if (!part.texture.empty() && (!uvs || m.uvs.size() != m.positions.size()))
-      part.texture.clear(), part.texture_pixels.reset(), m.uvs.clear();  // a textured part needs them on every vertex
+    // texture coordinates on every vertex of the part, or none: a texture of its own (or the URDF's) needs them all
+    const bool uvs = textures && mesh->HasTextureCoords(0) && m.uvs.size() == m.positions.size();
+    if (!uvs) part.texture.clear(), part.texture_pixels.reset(), m.uvs.clear();
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D& p = mesh->mVertices[v];
       const aiVector3D& n = mesh->mNormals[v];
       m.positions.push_back(Eigen::Vector3d(p.x, p.y, p.z).cwiseProduct(scale).cast<float>());
       Eigen::Vector3d nn = Eigen::Vector3d(n.x, n.y, n.z).cwiseProduct(inv);
       m.normals.push_back((nn.norm() > 0 ? nn.normalized() : Eigen::Vector3d::UnitZ()).cast<float>());
-      if (!part.texture.empty()) m.uvs.emplace_back(mesh->mTextureCoords[0][v].x, mesh->mTextureCoords[0][v].y);
+      if (uvs) m.uvs.emplace_back(mesh->mTextureCoords[0][v].x, mesh->mTextureCoords[0][v].y);
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];

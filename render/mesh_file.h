@@ -30,12 +30,14 @@ std::string meshFileOf(const robot::Geometry& mesh, const std::string& robot_fol
 
 /// The triangles of a mesh file that share one material.
 struct MeshPart {
+  /// The triangles; their uvs are the file's texture coordinates when every vertex of the part has them (even
+  /// without a texture of its own: a URDF material's texture may use them), else none.
   TriangleMesh mesh;
   std::optional<Eigen::Vector3d> diffuse;  ///< the material's diffuse colour, each channel in [0, 1]; none for
                                            ///< a file that names no material of its own (STL, OBJ without .mtl)
   /// The material's diffuse texture: an image file (PNG or JPEG), absolute; or, for an image the mesh file holds
   /// itself, the mesh's path followed by "*" and the image's index in the file ("/m/quad.glb*0"), which only names
-  /// it (its pixels are in texture_pixels); "" for none (the mesh then has no uvs either).
+  /// it (its pixels are in texture_pixels); "" for none, and for a part without texture coordinates.
   std::string texture;
   /// The pixels of an image the mesh file holds itself (8-bit RGB, rows top to bottom), shared by the parts that
   /// use it; null for none or an image file, which is read when drawn.

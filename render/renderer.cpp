@@ -11,6 +11,7 @@
 #include "render/render_error.h"
 #include "render/renderer_impl.h"
 #include "render/shaders.h"
+#include "render/visual_look.h"
 
 namespace render {
 namespace {
@@ -101,24 +102,38 @@ GlProgram& Renderer::Impl::groundProgram(bool shadows) {
 
 void Renderer::Impl::addShape(int body, const robot::Pose& X_BG, const robot::Geometry& geometry,
                               const Eigen::Vector3d& colour) {
-  if (geometry.type == robot::GeometryType::Mesh)
+  if (geometry.type == robot::GeometryType::Mesh) {
     addTriangles(body, X_BG, loadMeshFile(meshFileOf(geometry, options.robot_folder), geometry.mesh_scale), colour);
-  else
-    addTriangles(body, X_BG, primitiveMesh(geometry, options.tessellation), colour);
+  } else {
+    TriangleMesh tm = primitiveMesh(geometry, options.tessellation);
+    tm.uvs.clear();  // untextured
+    addTriangles(body, X_BG, tm, colour);
+  }
 }
 
-void Renderer::Impl::addMeshParts(int body, const robot::Pose& X_BG, const robot::Geometry& mesh,
-                                  const Eigen::Vector3d& fallback) {
-  for (const MeshPart& part : loadMeshParts(meshFileOf(mesh, options.robot_folder), mesh.mesh_scale))
-    addTriangles(body, X_BG, part.mesh, part.diffuse.value_or(fallback), part.texture.empty() ? 0 : textureOf(part));
+void Renderer::Impl::addVisual(int body, const robot::Shape& visual, const Eigen::Vector3d& palette) {
+  const std::string urdf_texture = urdfTextureFile(visual, options.robot_folder);
+  const Eigen::Vector4d fallback(palette.x(), palette.y(), palette.z(), 1.0);
+  const auto add = [&](TriangleMesh& tm, const PartLook& look) {
+    if (look.texture.empty()) tm.uvs.clear();  // no texture to lay on: not uploaded
+    addTriangles(body, visual.X_LG, tm, look.rgba.head<3>(), look.texture.empty() ? 0 : textureOf(look));
+  };
+  if (visual.geometry.type != robot::GeometryType::Mesh) {
+    TriangleMesh tm = primitiveMesh(visual.geometry, options.tessellation);
+    add(tm, primitiveLook(visual, urdf_texture, fallback));
+    return;
+  }
+  const robot::Geometry& mesh = visual.geometry;
+  for (MeshPart& part : loadMeshParts(meshFileOf(mesh, options.robot_folder), mesh.mesh_scale))
+    add(part.mesh, meshPartLook(part, visual, urdf_texture, fallback));
 }
 
-GLuint Renderer::Impl::textureOf(const MeshPart& part) {
-  const auto it = textures.find(part.texture);
+GLuint Renderer::Impl::textureOf(const PartLook& look) {
+  const auto it = textures.find(look.texture);
   if (it != textures.end()) return it->second;
   RgbImage read;
-  if (!part.texture_pixels) read = readTextureImage(part.texture);
-  const RgbImage& image = part.texture_pixels ? *part.texture_pixels : read;
+  if (!look.texture_pixels) read = readTextureImage(look.texture);
+  const RgbImage& image = look.texture_pixels ? *look.texture_pixels : read;
   GLuint t = 0;
   glGenTextures(1, &t);
   glBindTexture(GL_TEXTURE_2D, t);
@@ -131,7 +146,7 @@ GLuint Renderer::Impl::textureOf(const MeshPart& part) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
   glBindTexture(GL_TEXTURE_2D, 0);
-  textures.emplace(part.texture, t);
+  textures.emplace(look.texture, t);
   return t;
 }
 
@@ -207,17 +222,10 @@ Renderer::Renderer(const robot::Model& model, const std::vector<PropDef>& props,
                       std::to_string(m.link_count + props.size()));
   for (const PropDef& p : props) validate(p);
   m.context.makeCurrent();
-  // a visual's URDF colour wins; a mesh without one shows its materials' colours, as RViz draws it
+  // as RViz draws them (visual_look.h): a mesh's own materials, else the URDF's, else the link's palette colour
   for (int l = 0; l < m.link_count; ++l)
-    for (const robot::Shape& s : model.links()[static_cast<size_t>(l)].visuals) {
-      const Eigen::Vector3d palette = kPalette[static_cast<size_t>(l) % kPalette.size()];
-      if (s.rgba)
-        m.addShape(l, s.X_LG, s.geometry, s.rgba->head<3>());
-      else if (s.geometry.type == robot::GeometryType::Mesh)
-        m.addMeshParts(l, s.X_LG, s.geometry, palette);
-      else
-        m.addShape(l, s.X_LG, s.geometry, palette);
-    }
+    for (const robot::Shape& s : model.links()[static_cast<size_t>(l)].visuals)
+      m.addVisual(l, s, kPalette[static_cast<size_t>(l) % kPalette.size()]);
   for (size_t i = 0; i < props.size(); ++i)
     m.addShape(m.link_count + static_cast<int>(i), robot::Pose::identity(), props[i].geometry, props[i].rgba.head<3>());
   m.props = props;

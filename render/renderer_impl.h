@@ -22,6 +22,7 @@
 #include "render/program_cache.h"
 #include "render/renderer.h"
 #include "render/render_targets.h"
+#include "render/visual_look.h"
 
 namespace render {
 
@@ -43,7 +44,7 @@ struct Renderer::Impl {
   std::vector<PropDef> props;
   std::vector<GpuMesh> meshes;
   std::vector<DrawShape> shapes;
-  std::map<std::string, GLuint> textures;  // mesh texture images by MeshPart::texture, each uploaded once
+  std::map<std::string, GLuint> textures;  // texture images by PartLook::texture, each uploaded once
   std::size_t triangles = 0;
   RenderTargets targets;
   Backdrop backdrop;
@@ -62,16 +63,17 @@ struct Renderer::Impl {
   GlProgram& sceneProgram(bool shadows);
   /// The program of the ground, with or without the shadow lookup.
   GlProgram& groundProgram(bool shadows);
-  /// Uploads one visual of body `body` at X_BG.
+  /// Uploads one shape of body `body` at X_BG in one colour (a prop).
   void addShape(int body, const robot::Pose& X_BG, const robot::Geometry& geometry, const Eigen::Vector3d& colour);
-  // a mesh file's parts in their materials' colours, `fallback` for parts without one
-  void addMeshParts(int body, const robot::Pose& X_BG, const robot::Geometry& mesh, const Eigen::Vector3d& fallback);
+  /// Uploads a URDF visual of link `body`, its parts looking as visual_look.h decides, `palette` (linear RGB in
+  /// [0, 1]) for a visual without a colour of its own or its URDF's.
+  void addVisual(int body, const robot::Shape& visual, const Eigen::Vector3d& palette);
   // uploads triangles as one shape of `body`, coloured by `texture` when it is not 0
   void addTriangles(int body, const robot::Pose& X_BG, const TriangleMesh& tm, const Eigen::Vector3d& colour,
                     GLuint texture = 0);
-  // the texture of a mesh part (its image file, or the pixels its mesh file embeds), uploaded on first use
-  // (mipmapped, repeating)
-  GLuint textureOf(const MeshPart& part);
+  // the texture of a part's look (its image file, or the pixels its mesh file embeds), uploaded on first use
+  // (mipmapped, repeating); throws RenderError naming an image file that cannot be read
+  GLuint textureOf(const PartLook& look);
   /// Appends the corners of every shape's bounding box at X_WG to `out` (world, metres).
   void worldCorners(std::vector<Eigen::Vector3d>& out) const;
   /// Draws every shape with `p` bound; `labels` also sets u_label.

@@ -14,6 +14,7 @@
 #include "render/primitive_mesh.h"
 #include "render/render_error.h"
 #include "render/texture_image.h"
+#include "render/visual_look.h"
 
 namespace drawing {
 namespace {
@@ -128,19 +129,19 @@ class GlbBuilder {
     return index;
   }
 
-  // the texture of a mesh part (an image file or one the mesh file embeds), embedded as PNG; once per image
-  int texture(const render::MeshPart& part) {
-    const auto it = textures_.find(part.texture);
+  // the texture of a part's look (an image file or one the mesh file embeds), embedded as PNG; once per image
+  int texture(const render::PartLook& look) {
+    const auto it = textures_.find(look.texture);
     if (it != textures_.end()) return it->second;
-    const std::string png = image::encodePng(part.texture_pixels ? *part.texture_pixels
-                                                                 : render::readTextureImage(part.texture));
+    const std::string png = image::encodePng(look.texture_pixels ? *look.texture_pixels
+                                                                 : render::readTextureImage(look.texture));
     if (!doc.contains("images")) doc["images"] = doc["textures"] = doc["samplers"] = json::array();
     if (doc["samplers"].empty())
       doc["samplers"].push_back({{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}});
     doc["images"].push_back({{"bufferView", view(png.data(), png.size(), 0)}, {"mimeType", "image/png"}});
     doc["textures"].push_back({{"sampler", 0}, {"source", doc["images"].size() - 1}});
     const int index = static_cast<int>(doc["textures"].size()) - 1;
-    textures_.emplace(part.texture, index);
+    textures_.emplace(look.texture, index);
     return index;
   }
 
@@ -196,33 +197,24 @@ class GlbBuilder {
   std::map<std::string, int> textures_;
 };
 
-// the primitives of one visual, drawn as the renderer draws it: a URDF colour wins (one colour for the whole
-// mesh, no texture); else a mesh's parts with their materials' colours and textures; else the default grey
+// the primitives of one visual, drawn as the renderer draws it (render/visual_look.h): a mesh's parts in their own
+// materials' colours and textures, the URDF's texture or colour (rgba) for a part without, else the default grey
 json visualPrimitives(GlbBuilder& b, const robot::Shape& s, const std::string& robot_folder) {
   const Eigen::Vector4d grey(kGltfDefaultGrey, kGltfDefaultGrey, kGltfDefaultGrey, 1.0);
+  const std::string urdf_texture = render::urdfTextureFile(s, robot_folder);
   json primitives = json::array();
+  const auto add = [&](render::TriangleMesh& mesh, const render::PartLook& look) {
+    if (look.texture.empty()) mesh.uvs.clear();
+    primitives.push_back(b.primitive(mesh, look.rgba, look.texture.empty() ? -1 : b.texture(look)));
+  };
   if (s.geometry.type != robot::GeometryType::Mesh) {
-    primitives.push_back(b.primitive(render::primitiveMesh(s.geometry), s.rgba.value_or(grey), -1));
+    render::TriangleMesh mesh = render::primitiveMesh(s.geometry);
+    add(mesh, render::primitiveLook(s, urdf_texture, grey));
     return primitives;
   }
   const std::string path = render::meshFileOf(s.geometry, robot_folder);
-  for (render::MeshPart& part : render::loadMeshParts(path, s.geometry.mesh_scale)) {
-    if (s.rgba) {
-      part.mesh.uvs.clear();
-      primitives.push_back(b.primitive(part.mesh, *s.rgba, -1));
-      continue;
-    }
-    Eigen::Vector4d colour = grey;
-    if (part.diffuse) colour.head<3>() = *part.diffuse;
-    int texture = -1;
-    if (!part.texture.empty() && !part.mesh.uvs.empty()) {
-      texture = b.texture(part);
-      colour.head<3>().setOnes();  // the renderer draws a textured part in its texture's colours alone
-    } else {
-      part.mesh.uvs.clear();
-    }
-    primitives.push_back(b.primitive(part.mesh, colour, texture));
-  }
+  for (render::MeshPart& part : render::loadMeshParts(path, s.geometry.mesh_scale))
+    add(part.mesh, render::meshPartLook(part, s, urdf_texture, grey));
   return primitives;
 }
 
@@ -294,7 +286,9 @@ void buildGltf(const GltfJob& job, GlbBuilder& b) {
   for (std::size_t i = 0; i < job.bodies.size(); ++i) {
     const scenes::BodyDef& body = job.bodies[i];
     const std::string name = "body/" + body.name;
-    json prims = json::array({b.primitive(render::primitiveMesh(body.geometry), body.rgba, -1)});
+    render::TriangleMesh mesh = render::primitiveMesh(body.geometry);
+    mesh.uvs.clear();  // untextured
+    json prims = json::array({b.primitive(mesh, body.rgba, -1)});
     json node = {{"name", name}, {"mesh", b.mesh(std::move(prims), name)}};
     setTransform(node, job.X_WB[i]);
     body_nodes.push_back(b.node(std::move(node)));

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -21,6 +22,7 @@
 #include "robot/urdf_loader.h"
 #include "scenes/batch_runner.h"
 #include "scenes/pose_log_reader.h"
+#include "test_meshes.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -174,6 +176,42 @@ std::string texturedRobot(const tools_test::TempDir& dir) {
                    "</robot>\n");
 }
 
+
+// a URDF whose visuals each have a different URDF <material> over a mesh's own: the two-material Collada square
+// and the OBJ square without material under a half-transparent green, and that OBJ square and a box under a
+// texture-only material; returns its path
+std::string materialsRobot(const tools_test::TempDir& dir) {
+  fs::create_directories(dir.path() + "/looks/meshes");
+  std::ofstream(dir.path() + "/looks/meshes/two.dae") << kTwoMaterialDae;
+  std::ofstream(dir.path() + "/looks/meshes/plain.obj") << kPlainQuadObj;
+  std::ofstream(dir.path() + "/looks/meshes/skin.png", std::ios::binary) << redBluePng();
+  const auto link = [](const std::string& name, const std::string& geometry, const std::string& material) {
+    return "  <link name=\"" + name + "\"><visual><geometry>" + geometry + "</geometry>" + material +
+           "</visual></link>\n";
+  };
+  const auto fixed = [](const std::string& child) {
+    return "  <joint name=\"to_" + child + "\" type=\"fixed\"><parent link=\"dae\"/><child link=\"" + child +
+           "\"/></joint>\n";
+  };
+  const std::string green = "<material name=\"green\"/>", skin = "<material name=\"skin\"/>";
+  return dir.write("looks/looks.urdf",
+                   "<robot name=\"looks\">\n"
+                   "  <material name=\"green\"><color rgba=\"0.1 0.8 0.1 0.5\"/></material>\n"
+                   "  <material name=\"skin\"><texture filename=\"meshes/skin.png\"/></material>\n" +
+                       link("dae", "<mesh filename=\"meshes/two.dae\"/>", green) +
+                       link("plain", "<mesh filename=\"meshes/plain.obj\"/>", green) +
+                       link("skinned", "<mesh filename=\"meshes/plain.obj\"/>", skin) +
+                       link("box", "<box size=\"1 1 1\"/>", skin) + fixed("plain") + fixed("skinned") +
+                       fixed("box") + "</robot>\n");
+}
+
+// the primitives of the first visual of link `name`
+const json& visualPrimitives(const Glb& g, const std::string& name) {
+  const json& link = g.doc["nodes"][static_cast<std::size_t>(g.node(name))];
+  const json& visual = g.doc["nodes"][link["children"][0].get<std::size_t>()];
+  return g.doc["meshes"][visual["mesh"].get<std::size_t>()]["primitives"];
+}
+
 }  // namespace
 
 TEST_CASE("a robot's glTF has a node per link, named after it, at its forward kinematics pose below a y-up root",
@@ -267,6 +305,61 @@ TEST_CASE("without --qpos a robot's glTF is at q = 0: a mesh's texture and a URD
   }
 }
 
+TEST_CASE("a glTF keeps a mesh's own material colours under a URDF colour, which colours the parts without one, "
+          "and carries a URDF texture", "[render][gltf]") {
+  tools_test::TempDir dir;
+  const std::string urdf = materialsRobot(dir), out = dir.path() + "/looks.glb";
+  const tools_test::CliResult r = tools_test::runCli({"gltf", "--robot", urdf, "-o", out});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const Glb g = readGlb(out);
+  const auto material = [&](const json& prim) { return g.doc["materials"][prim["material"].get<std::size_t>()]; };
+  // the Collada square: its own red and blue, opaque, not the URDF's green
+  const json& dae = visualPrimitives(g, "dae");
+  REQUIRE(dae.size() == 2);
+  std::vector<json> colours;
+  for (const json& prim : dae) {
+    colours.push_back(material(prim)["pbrMetallicRoughness"]["baseColorFactor"]);
+    CHECK_FALSE(material(prim).contains("alphaMode"));
+  }
+  std::sort(colours.begin(), colours.end());
+  REQUIRE(colours[0].size() == 4);
+  for (int c = 0; c < 4; ++c) {
+    CHECK(colours[0][c].get<double>() == Approx(std::array<double, 4>{0.1, 0.1, 0.9, 1.0}[c]).margin(1e-6));
+    CHECK(colours[1][c].get<double>() == Approx(std::array<double, 4>{0.9, 0.1, 0.1, 1.0}[c]).margin(1e-6));
+  }
+  // the OBJ square without material: the URDF's colour, alpha and all, untextured
+  const json& plain = visualPrimitives(g, "plain");
+  REQUIRE(plain.size() == 1);
+  const json green = material(plain[0]);
+  const json expected_green = json::array({0.1, 0.8, 0.1, 0.5});
+  for (int c = 0; c < 4; ++c)
+    CHECK(green["pbrMetallicRoughness"]["baseColorFactor"][c].get<double>() == Approx(expected_green[c].get<double>()));
+  CHECK(green["alphaMode"] == "BLEND");
+  CHECK_FALSE(green["pbrMetallicRoughness"].contains("baseColorTexture"));
+  CHECK_FALSE(plain[0]["attributes"].contains("TEXCOORD_0"));
+  // the texture-only URDF material on the OBJ square and on the box: one embedded image, laid on both
+  int texture = -1;
+  for (const char* name : {"skinned", "box"}) {
+    INFO(name);
+    const json& prims = visualPrimitives(g, name);
+    REQUIRE(prims.size() == 1);
+    const json pbr = material(prims[0])["pbrMetallicRoughness"];
+    REQUIRE(pbr.contains("baseColorTexture"));
+    CHECK(pbr["baseColorFactor"] == json::array({1.0, 1.0, 1.0, 1.0}));
+    if (texture < 0) texture = pbr["baseColorTexture"]["index"].get<int>();
+    CHECK(pbr["baseColorTexture"]["index"] == texture);
+    CHECK(prims[0]["attributes"].contains("TEXCOORD_0"));
+  }
+  REQUIRE(g.doc["images"].size() == 1);
+  const json& view = g.doc["bufferViews"][g.doc["images"][0]["bufferView"].get<std::size_t>()];
+  const image::DecodedPng skin = image::decodePng(
+      g.bin.substr(view["byteOffset"].get<std::size_t>(), view["byteLength"].get<std::size_t>()));
+  CHECK(skin.width == 2);
+  CHECK(skin.at(0, 0, 0) == 230);  // red on the left
+  CHECK(skin.at(1, 0, 2) == 230);  // blue on the right
+}
+
 TEST_CASE("a logged case's glTF animates every link and free body at the logged times with the logged poses",
           "[render][gltf]") {
   tools_test::TempDir dir;
@@ -343,12 +436,13 @@ TEST_CASE("the glTF files pass the Khronos glTF validator without errors", "[ren
     return;
   }
   tools_test::TempDir dir;
-  const std::string folder = runScene(dir), urdf = texturedRobot(dir);
+  const std::string folder = runScene(dir), urdf = texturedRobot(dir), looks = materialsRobot(dir);
   const std::vector<std::string> files = {dir.path() + "/arm.glb", dir.path() + "/textured.glb",
-                                          dir.path() + "/reach.glb"};
+                                          dir.path() + "/reach.glb", dir.path() + "/looks.glb"};
   REQUIRE(tools_test::runCli({"gltf", "--qpos", "pi/4,-pi/6,0.5", "-o", files[0]}).exit_code == 0);
   REQUIRE(tools_test::runCli({"gltf", "--robot", urdf, "--qpos", "0.5", "-o", files[1]}).exit_code == 0);
   REQUIRE(tools_test::runCli({"gltf", folder, "--case", "reach", "-o", files[2]}).exit_code == 0);
+  REQUIRE(tools_test::runCli({"gltf", "--robot", looks, "-o", files[3]}).exit_code == 0);
   std::vector<std::string> args = {ROBOSANDBOX_SOURCE_DIR "/tests/render/validate_gltf.js", modules};
   args.insert(args.end(), files.begin(), files.end());
   const tools_test::CliResult v = tools_test::runProgram(node, args);

@@ -15,6 +15,7 @@
 #include "render/texture_image.h"
 #include "render/render_error.h"
 #include "render/renderer.h"
+#include "test_meshes.h"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
@@ -146,52 +147,6 @@ TEST_CASE("STL and OBJ meshes load scaled per axis and are drawn with their link
 }
 
 
-namespace {
-
-// a 2 m x 2 m square in the z = 0 plane: its left half red, its right half blue, as two Collada materials
-const char* kTwoMaterialDae = R"DAE(<?xml version="1.0" encoding="utf-8"?>
-<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
-  <asset><unit name="meter" meter="1"/><up_axis>Z_UP</up_axis></asset>
-  <library_effects>
-    <effect id="red-fx"><profile_COMMON><technique sid="common"><lambert><diffuse><color>0.9 0.1 0.1 1</color></diffuse></lambert></technique></profile_COMMON></effect>
-    <effect id="blue-fx"><profile_COMMON><technique sid="common"><lambert><diffuse><color>0.1 0.1 0.9 1</color></diffuse></lambert></technique></profile_COMMON></effect>
-  </library_effects>
-  <library_materials>
-    <material id="red" name="red"><instance_effect url="#red-fx"/></material>
-    <material id="blue" name="blue"><instance_effect url="#blue-fx"/></material>
-  </library_materials>
-  <library_geometries>
-    <geometry id="quad" name="quad"><mesh>
-      <source id="pos"><float_array id="pos-a" count="18">-1 -1 0 0 -1 0 0 1 0 -1 1 0 1 -1 0 1 1 0</float_array>
-        <technique_common><accessor source="#pos-a" count="6" stride="3"><param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
-      <vertices id="verts"><input semantic="POSITION" source="#pos"/></vertices>
-      <triangles material="m_red" count="2"><input semantic="VERTEX" source="#verts" offset="0"/><p>0 1 2 0 2 3</p></triangles>
-      <triangles material="m_blue" count="2"><input semantic="VERTEX" source="#verts" offset="0"/><p>1 4 5 1 5 2</p></triangles>
-    </mesh></geometry>
-  </library_geometries>
-  <library_visual_scenes>
-    <visual_scene id="scene"><node id="n"><instance_geometry url="#quad"><bind_material><technique_common>
-      <instance_material symbol="m_red" target="#red"/><instance_material symbol="m_blue" target="#blue"/>
-    </technique_common></bind_material></instance_geometry></node></visual_scene>
-  </library_visual_scenes>
-  <scene><instance_visual_scene url="#scene"/></scene>
-</COLLADA>
-)DAE";
-
-// counts the pixels of an RGB image whose red or blue channel clearly dominates
-std::pair<int, int> redAndBlue(const image::DecodedPng& png) {
-  int red = 0, blue = 0;
-  for (int y = 0; y < png.height; ++y)
-    for (int x = 0; x < png.width; ++x) {
-      const int r = png.at(x, y, 0), g = png.at(x, y, 1), b = png.at(x, y, 2);
-      red += r > 150 && g < 90 && b < 90;
-      blue += b > 150 && r < 90 && g < 90;
-    }
-  return {red, blue};
-}
-
-}  // namespace
-
 TEST_CASE("a Collada mesh is read one part per material with its diffuse colour, an STL with none", "[render]") {
   RobotFolder r;
   std::ofstream(r.urdf_dir + "/meshes/two.dae") << kTwoMaterialDae;
@@ -209,30 +164,6 @@ TEST_CASE("a Collada mesh is read one part per material with its diffuse colour,
   CHECK_FALSE(stl[0].diffuse.has_value());
 }
 
-TEST_CASE("render draws a mesh without a URDF colour in its materials' colours, and a URDF rgba wins",
-          "[render][cli]") {
-  RobotFolder r;
-  std::ofstream(r.urdf_dir + "/meshes/two.dae") << kTwoMaterialDae;
-  const auto draw = [&](const std::string& material) {
-    const std::string urdf = r.urdf_dir + "/two.urdf";
-    std::ofstream(urdf) << "<robot name=\"two\"><link name=\"a\"><visual><origin xyz=\"0 0 0.5\"/><geometry>"
-                           "<mesh filename=\"meshes/two.dae\"/></geometry>" + material + "</visual></link></robot>\n";
-    const std::string out = r.tmp.path() + "/two.png";
-    const auto res = tools_test::runCli({"render", "--robot", urdf, "--out", out, "--camera-position", "0,0,4",
-                                         "--look-at", "0,0.01,0.5", "--no-shadows"});
-    INFO(res.err);
-    REQUIRE(res.exit_code == 0);
-    return redAndBlue(image::decodePng(tools_test::readFile(out)));
-  };
-  const auto [red, blue] = draw("");
-  CHECK(red > 20000);
-  CHECK(blue > 20000);
-  const auto [red_g, blue_g] = draw("<material name=\"green\"><color rgba=\"0.1 0.8 0.1 1\"/></material>");
-  CHECK(red_g == 0);
-  CHECK(blue_g == 0);
-}
-
-
 namespace {
 
 // a 2 m x 2 m square in z = 0 with texture coordinates, its material in quad.mtl naming `image`
@@ -241,14 +172,6 @@ void writeTexturedQuad(const std::string& dir, const std::string& image) {
                                       "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nusemtl skin\n"
                                       "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n";
   std::ofstream(dir + "/quad.mtl") << "newmtl skin\nKd 0.5 0.5 0.5\nmap_Kd " << image << "\n";
-}
-
-// a 2 x 1 image: red on the left, blue on the right
-std::string redBluePng() {
-  render::RgbImage img;
-  img.resize(2, 1);
-  img.pixels = {230, 20, 20, 20, 20, 230};
-  return image::encodePng(img);
 }
 
 // a 16 x 16 JPEG of one green
@@ -304,7 +227,8 @@ TEST_CASE("an OBJ's .mtl texture is read from the mesh's folder with its coordin
   writeTexturedQuad(dir, "../../../outside.png");
   std::ofstream(r.tmp.path() + "/outside.png", std::ios::binary) << redBluePng();
   CHECK(render::loadMeshParts(dir + "/quad.obj")[0].texture.empty());
-  CHECK(render::loadMeshParts(dir + "/quad.obj")[0].mesh.uvs.empty());
+  // its coordinates stay, for a URDF material's texture
+  CHECK(render::loadMeshParts(dir + "/quad.obj")[0].mesh.uvs.size() == 4);
   std::ofstream(dir + "/skin.jpg", std::ios::binary) << greenJpeg();
   const render::RgbImage green = render::readTextureImage(dir + "/skin.jpg");
   CHECK(green.width == 16);
@@ -417,7 +341,7 @@ TEST_CASE("a glTF binary's embedded PNG texture is read with its mesh, decoded t
   REQUIRE(other.size() == 1);
   CHECK(other[0].texture.empty());
   CHECK_FALSE(other[0].texture_pixels);
-  CHECK(other[0].mesh.uvs.empty());
+  CHECK(other[0].mesh.uvs.size() == 4);  // its coordinates kept, for a URDF material's texture
   // a PNG that does not decode is an error naming it
   std::string broken = image::encodePng(fourColours());
   broken.resize(20);
