@@ -9,16 +9,25 @@
 namespace robot {
 namespace {
 
-// the first element of the subtree at `root` (root included) whose name starts with "xacro:", iteratively
-const TiXmlElement* firstXacroElement(const TiXmlElement* root) {
+// the first element of the subtree at `root` (root included) that is a xacro macro: named "xacro:...", or, with
+// `namespaced`, holding an attribute with a ${...} or $(...) substitution; iteratively, in file order
+const TiXmlElement* firstXacroElement(const TiXmlElement* root, bool namespaced, std::string& what) {
   std::vector<const TiXmlElement*> stack{root};
   while (!stack.empty()) {
     const TiXmlElement* e = stack.back();
     stack.pop_back();
-    if (e->ValueStr().rfind("xacro:", 0) == 0) return e;
+    if (e->ValueStr().rfind("xacro:", 0) == 0) {
+      what = "an <" + e->ValueStr() + "> element";
+      return e;
+    }
+    for (const TiXmlAttribute* a = e->FirstAttribute(); namespaced && a; a = a->Next())
+      if (a->ValueStr().find("${") != std::string::npos || a->ValueStr().find("$(") != std::string::npos) {
+        what = std::string("the substitution ") + quoted(a->ValueStr());
+        return e;
+      }
     std::vector<const TiXmlElement*> children;
     for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) children.push_back(c);
-    stack.insert(stack.end(), children.rbegin(), children.rend());  // file order
+    stack.insert(stack.end(), children.rbegin(), children.rend());
   }
   return nullptr;
 }
@@ -35,10 +44,10 @@ std::optional<double> numberOf(const TiXmlElement* e, const char* name) {
 }  // namespace
 
 void refuseXacro(const TiXmlElement* robot, const UrdfErrors& err) {
-  const TiXmlElement* macro = firstXacroElement(robot);
-  const bool declared = robot->Attribute("xmlns:xacro") != nullptr;
-  if (!macro && !declared) return;
-  const std::string what = macro ? "an <" + macro->ValueStr() + "> element" : "the xacro namespace";
+  // xacro's output keeps the namespace on <robot>: only macros or substitutions left in the file make it unexpanded
+  std::string what;
+  const TiXmlElement* macro = firstXacroElement(robot, robot->Attribute("xmlns:xacro") != nullptr, what);
+  if (!macro) return;
   // the expanded file's name: robot.urdf.xacro gives robot.urdf; any other name gets "_expanded.urdf", so that the
   // command never writes over the file it reads
   const std::string& in = err.source;
@@ -50,7 +59,7 @@ void refuseXacro(const TiXmlElement* robot, const UrdfErrors& err) {
   };
   const std::string out = endsWith(in, ".xacro") ? cut(cut(in, ".xacro"), ".urdf") + ".urdf"
                                                  : cut(in, ".urdf") + "_expanded.urdf";
-  err.fail(macro ? macro->Row() : robot->Row(), "this is an unexpanded xacro file (" + what +
+  err.fail(macro->Row(), "this is an unexpanded xacro file (" + what +
                                                     "): expand it first, with `xacro " + in + " > " + out +
                                                     "` in a ROS install");
 }

@@ -12,8 +12,9 @@
 
 namespace robot {
 
-/// Refuses an unexpanded xacro file (an xmlns:xacro attribute or an <xacro:...> element anywhere), with one line
-/// saying how to expand it. Never lenient: the macros cannot be read as URDF.
+/// Refuses an unexpanded xacro file (an <xacro:...> element anywhere, or, where <robot> declares the xacro
+/// namespace, an attribute with a ${...} or $(...) substitution), with one line saying how to expand it. Never
+/// lenient: the macros cannot be read as URDF. The namespace alone is no sign: xacro's output keeps it.
 void refuseXacro(const TiXmlElement* robot, const UrdfErrors& err);
 
 /// A visual with several <material> elements keeps the first, as urdfdom and PyBullet do. True if it changed.

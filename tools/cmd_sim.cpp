@@ -203,12 +203,13 @@ CommandAction addSimCommand(CLI::App& app) {
   cmd->add_flag("--json", o->json, "Print JSON");
   return [o] {
     const BaseSpec base = parseBase(o->base);
+    const robot::Model loaded = loadRobot(o->robot);
+    loaded.requireOneValuePerJoint("sim");
+    const Eigen::VectorXd q = parseQpos(o->qpos, loaded);
+    loaded.checkConfiguration(q);
     std::vector<std::string> assumed;  // inertials of kinematics-only links
-    const robot::Model model = sim::withSimulatedInertials(loadRobot(o->robot), moduleMeshReader(), assumed);
+    const robot::Model model = sim::withSimulatedInertials(loaded, moduleMeshReader(), assumed);
     for (const std::string& w : assumed) std::cerr << "warning: " << w << "\n";
-    model.requireOneValuePerJoint("sim");
-    const Eigen::VectorXd q = parseQpos(o->qpos, model);
-    model.checkConfiguration(q);
     sim::WorldConfig config;
     config.solver_iterations = o->solver_iterations > 0 ? o->solver_iterations : defaultSolverIterations(model);
     config.mesh_vertices = moduleMeshReader();

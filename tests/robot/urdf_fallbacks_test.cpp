@@ -186,11 +186,14 @@ TEST_CASE("urdf loader refuses an unexpanded xacro file in one line that says ho
       "robot.urdf > robot_expanded.urdf` in a ROS install";
   CHECK_THROWS_WITH(lenient(macro), expected);
   CHECK(strictError(macro) == expected);
-  // the namespace alone says so too
-  CHECK_THROWS_WITH(lenient("<robot name=\"r\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\"><link name=\"a\"/>"
-                            "</robot>"),
-                    "robot.urdf:1: this is an unexpanded xacro file (the xacro namespace): expand it first, with "
-                    "`xacro robot.urdf > robot_expanded.urdf` in a ROS install");
+  // a substitution left in a file that declares the namespace says so too; the namespace alone, as xacro's output
+  // keeps it, does not
+  CHECK_THROWS_WITH(lenient("<robot name=\"r\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">\n<link name=\"a\">"
+                            "<visual><geometry><box size=\"${w} 1 1\"/></geometry></visual></link></robot>"),
+                    "robot.urdf:2: this is an unexpanded xacro file (the substitution '${w} 1 1'): expand it first, "
+                    "with `xacro robot.urdf > robot_expanded.urdf` in a ROS install");
+  CHECK(lenient("<robot name=\"r\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\"><link name=\"a\"/></robot>")
+            .warnings.empty());
   robot::UrdfLoadOptions o;
   CHECK_THROWS_WITH(robot::loadUrdfString(macro, "arm.urdf.xacro", o),
                     Catch::Contains("with `xacro arm.urdf.xacro > arm.urdf` in a ROS install"));

@@ -97,8 +97,9 @@ TEST_CASE("check finds package:// meshes through --package-path, by the name the
                 "<robot name=\"r\"><link name=\"a\"><visual><geometry><mesh filename=\"package://my_robot/meshes/"
                 "tri.obj\"/></geometry></visual></link></robot>\n");
   const auto missing = runCli({"check", file});
-  CHECK(missing.exit_code == 2);
-  CHECK_THAT(missing.err, Contains("package 'my_robot' found nowhere"));
+  CHECK(missing.exit_code == 0);  // a warning: the robot is drawn without the mesh
+  CHECK_THAT(missing.out, Contains("package 'my_robot' found nowhere"));
+  CHECK_THAT(missing.out, Contains("mesh files: 1, 0 found and readable, 1 found nowhere"));
   const auto found = runCli({"check", "--package-path", dir.path() + "/ws", file});
   INFO(found.err);
   CHECK(found.exit_code == 0);

@@ -339,7 +339,7 @@ TEST_CASE("run says when a scene has nothing to compare, and prints a tiny toler
   CHECK_THAT(t.out, Contains("within 1e-20 m and rad"));
 }
 
-TEST_CASE("check reads the URDF's mesh files and refuses a missing or unreadable one, naming the link",
+TEST_CASE("check reads the URDF's mesh files, warns of a missing one and refuses an unreadable one, naming the link",
           "[tools][cli]") {
   TempDir dir;
   auto robot = [&](const std::string& mesh) {
@@ -351,8 +351,12 @@ TEST_CASE("check reads the URDF's mesh files and refuses a missing or unreadable
   const auto ok = runCli({"check", robot("tri.obj")});
   CHECK(ok.exit_code == 0);
   CHECK_THAT(ok.out, Contains("mesh files: 1, all found and readable"));
-  requireUsageError(runCli({"check", robot("missing.stl")}), "link 'a' visual 0: mesh \"missing.stl\": no such file");
-  requireUsageError(runCli({"check", robot("../nowhere/outside.stl")}), "no such file (looked in ");
+  const auto missing = runCli({"check", robot("missing.stl")});
+  CHECK(missing.exit_code == 0);
+  CHECK_THAT(missing.out, Contains("warning: link 'a' visual 0: mesh 'missing.stl': no such file (looked in "));
+  CHECK_THAT(missing.out, Contains("the robot is drawn without it, as RViz draws it"));
+  requireUsageError(runCli({"check", "--strict", robot("missing.stl")}), "link 'a' visual 0: mesh 'missing.stl': no such file");
+  requireUsageError(runCli({"check", "--strict", robot("../nowhere/outside.stl")}), "no such file (looked in ");
   requireUsageError(runCli({"check", robot("bad.stl")}), "not a readable mesh");
 }
 

@@ -135,7 +135,8 @@ TEST_CASE("a pose log holding a non-finite number is refused where it is read ba
   CHECK_FALSE(fs::exists(dir.path() + "/x.glb"));
 }
 
-TEST_CASE("a package:// mesh name that climbs out of its package is refused", "[tools][outputs]") {
+TEST_CASE("a package:// mesh name that climbs out of its package names no file, and strict rules refuse it",
+          "[tools][outputs]") {
   TempDir dir;
   fs::create_directories(dir.path() + "/pkg/meshes");
   dir.write("pkg/package.xml", "<package><name>pkg</name></package>\n");
@@ -144,8 +145,12 @@ TEST_CASE("a package:// mesh name that climbs out of its package is refused", "[
       "<robot name=\"r\"><link name=\"a\"><visual><geometry><mesh filename=\"package://pkg/../../../../../etc/passwd\"/>"
       "</geometry></visual></link></robot>\n");
   const auto r = runCli({"check", urdf, "--package-path", dir.path()});
-  CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Contains("climbs out of package 'pkg'"));
+  CHECK(r.exit_code == 0);  // a mesh found nowhere: a warning, and the robot drawn without it
+  CHECK_THAT(r.out, Contains("climbs out of package 'pkg'"));
+  CHECK_THAT(r.out, Contains("mesh files: 1, 0 found and readable, 1 found nowhere"));
+  const auto strict = runCli({"check", "--strict", urdf, "--package-path", dir.path()});
+  CHECK(strict.exit_code == 2);
+  CHECK_THAT(strict.err, Contains("climbs out of package 'pkg'"));
 }
 
 namespace {
