@@ -124,6 +124,7 @@ void Renderer::Impl::addVisual(int body, const robot::Shape& visual, const Eigen
     return;
   }
   const robot::Geometry& mesh = visual.geometry;
+  if (!mesh.mesh_missing.empty()) return;  // found nowhere when loaded (a warning then): drawn without it, as RViz
   for (MeshPart& part : loadMeshParts(meshFileOf(mesh, options.robot_folder), mesh.mesh_scale))
     add(part.mesh, meshPartLook(part, visual, urdf_texture, fallback));
 }

@@ -212,6 +212,7 @@ json visualPrimitives(GlbBuilder& b, const robot::Shape& s, const std::string& r
     add(mesh, render::primitiveLook(s, urdf_texture, grey));
     return primitives;
   }
+  if (!s.geometry.mesh_missing.empty()) return primitives;  // found nowhere when loaded: left out, as RViz does
   const std::string path = render::meshFileOf(s.geometry, robot_folder);
   for (render::MeshPart& part : render::loadMeshParts(path, s.geometry.mesh_scale))
     add(part.mesh, render::meshPartLook(part, s, urdf_texture, grey));
@@ -275,7 +276,9 @@ void buildGltf(const GltfJob& job, GlbBuilder& b) {
     for (std::size_t v = 0; v < link.visuals.size(); ++v) {
       const robot::Shape& s = link.visuals[v];
       const std::string name = link.name + "/visual/" + (s.name.empty() ? std::to_string(v) : s.name);
-      json child = {{"name", name}, {"mesh", b.mesh(visualPrimitives(b, s, job.robot_folder), name)}};
+      json primitives = visualPrimitives(b, s, job.robot_folder);
+      if (primitives.empty()) continue;  // a mesh found nowhere: no node (a glTF mesh needs a primitive)
+      json child = {{"name", name}, {"mesh", b.mesh(std::move(primitives), name)}};
       setTransform(child, s.X_LG);
       children.push_back(b.node(std::move(child)));
     }
