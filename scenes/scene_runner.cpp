@@ -127,7 +127,10 @@ class CaseRun {
     out.dynamics_tolerance = c_.dynamics_tolerance;
     // passive cases: Bullet's joint accelerations against the model's dynamics at every step
     std::optional<sim::DynamicsCheck> dynamics;
-    if (c_.mode == CaseMode::Passive) dynamics.emplace(model_, config);
+    if (c_.mode == CaseMode::Passive) {
+      dynamics.emplace(model_, config);
+      dynamics->setTolerance(c_.dynamics_tolerance);
+    }
 
     const double dt = config.timestep;
     // the video's frames, frame k at frame_steps[k] (made once, before the step loop)
@@ -175,6 +178,8 @@ class CaseRun {
     if (dynamics) {
       out.dynamics_error = dynamics->error();
       out.dynamics_steps = dynamics->steps();
+      out.dynamics_first = dynamics->firstDisagreement();
+      out.speed_capped = dynamics->speedCapped();
       if (!(out.dynamics_error <= out.dynamics_tolerance)) out.dynamics_links = dynamics->suspects(world);
     }
     return out;
@@ -424,6 +429,8 @@ std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, cons
       one["dynamics_steps"] = c.dynamics_steps;
       one["dynamics_tolerance"] = c.dynamics_tolerance;
       one["dynamics_links"] = c.dynamics_links;
+      one["dynamics_first_disagreement"] = c.dynamics_first;
+      one["speed_capped"] = c.speed_capped;
     }
     one["tolerance"] = tol;
     one["diverged"] = c.diverged;

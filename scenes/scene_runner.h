@@ -39,6 +39,10 @@ struct CaseOutcome {
   /// when the dynamics check fails: the links (with inertials) of the bodies that Bullet holds with other mass
   /// properties than the URDF's inertials combine to
   std::vector<std::string> dynamics_links;
+  /// where the dynamics check first disagreed: step, time and joint (sim::DynamicsCheck::firstDisagreement)
+  std::string dynamics_first;
+  /// the joints that reached Bullet's joint speed cap, and at which step (sim::DynamicsCheck::speedCapped)
+  std::vector<std::string> speed_capped;
   std::vector<robot::Pose> final_X_WL;  ///< every link's final pose, Model::links() order
   std::vector<std::string> sim_warnings;  ///< what the simulation could not take as given (sim::World::warnings)
   sim::CollisionShapes collision_shapes;  ///< what the robot's collision geometry became

@@ -65,22 +65,42 @@ void DynamicsCheck::before(const World& world) {
 
 void DynamicsCheck::after(const World& world) {
   if (!data_) return;
+  ++calls_;
   world.readJointState(q1_, qd1_);
+  // a joint at Bullet's speed cap was clamped there, as the model is not: named, and the step not compared
+  bool at_cap = false;
+  capped_joint_.resize(static_cast<std::size_t>(model_.dof()), false);
+  for (int i = 0; i < model_.dof(); ++i) {
+    if (!(std::abs(qd1_[i]) >= world.speedCap() * (1.0 - 1e-9))) continue;
+    at_cap = true;
+    if (capped_joint_[static_cast<std::size_t>(i)]) continue;
+    capped_joint_[static_cast<std::size_t>(i)] = true;
+    const robot::Joint& j = model_.joints()[static_cast<std::size_t>(model_.movableJoints()[i])];
+    capped_.push_back("joint '" + j.name + "' reached Bullet's joint speed cap of " +
+                      robot::formatNumber(world.speedCap()) +
+                      (j.type == robot::JointType::Prismatic ? " m/s" : " rad/s") + " at step " +
+                      std::to_string(calls_));
+  }
+  if (at_cap) return;
   // infinity norms: 0 for a robot with no joints, where maxCoeff is undefined
   const double margin = std::max(1e-6, 2.0 * dt_ * qd0_.lpNorm<Eigen::Infinity>());
   if (world.contactPointCount() > 0 || !insideLimits(model_, q0_, margin) || !insideLimits(model_, q1_, margin))
     return;
   double worst = 0, scale = 1.0;
+  int worst_joint = -1;  // -1: the base's angular acceleration, -2: its centre of mass's
+  const auto track = [&](double d, int joint) {
+    if (d > worst) worst = d, worst_joint = joint;
+  };
   if (!floating_) {
     const Eigen::VectorXd& qdd = robot::forwardDynamics(model_, *data_, q0_, qd0_, zero_);
-    for (int i = 0; i < model_.dof(); ++i) worst = std::max(worst, std::abs((qd1_[i] - qd0_[i]) / dt_ - qdd[i]));
+    for (int i = 0; i < model_.dof(); ++i) track(std::abs((qd1_[i] - qd0_[i]) / dt_ - qdd[i]), i);
     scale = std::max(scale, qdd.lpNorm<Eigen::Infinity>());
   } else {
     data_->X_WR = X_WR0_;
     const Eigen::VectorXd& nu_dot = robot::floatingForwardDynamics(model_, *data_, q0_, V0_, qd0_, zero_);
     const Eigen::Index n = model_.dof();
     for (Eigen::Index i = 0; i < n; ++i)
-      worst = std::max(worst, std::abs((qd1_[i] - qd0_[i]) / dt_ - nu_dot[6 + i]));
+      track(std::abs((qd1_[i] - qd0_[i]) / dt_ - nu_dot[6 + i]), static_cast<int>(i));
     scale = std::max(scale, nu_dot.tail(n).lpNorm<Eigen::Infinity>());
     // the base's angular acceleration and its centre of mass's, in the world frame, from the model's A_R
     const robot::Vector6d& V = V0_;
@@ -91,13 +111,22 @@ void DynamicsCheck::after(const World& world) {
     const Eigen::Vector3d alpha_W = R * nu_dot.segment<3>(3), r_W = R * com_R_;
     const Eigen::Vector3d a_origin_W = R * (nu_dot.head<3>() + V.tail<3>().cross(V.head<3>()));
     const Eigen::Vector3d a_com_W = a_origin_W + alpha_W.cross(r_W) + w0.cross(w0.cross(r_W));
-    worst = std::max(worst, ((w1 - w0) / dt_ - alpha_W).cwiseAbs().maxCoeff());
-    worst = std::max(worst, ((v1 - v0) / dt_ - a_com_W).cwiseAbs().maxCoeff());
+    track(((w1 - w0) / dt_ - alpha_W).cwiseAbs().maxCoeff(), -1);
+    track(((v1 - v0) / dt_ - a_com_W).cwiseAbs().maxCoeff(), -2);
     scale = std::max({scale, alpha_W.cwiseAbs().maxCoeff(), a_com_W.cwiseAbs().maxCoeff()});
   }
   const double e = worst / scale;
   error_ = std::isnan(e) || std::isnan(error_) ? std::nan("") : std::max(error_, e);
   ++steps_;
+  if (first_.empty() && !(e <= tolerance_)) {
+    const std::string what =
+        worst_joint >= 0
+            ? "joint '" + model_.joints()[static_cast<std::size_t>(model_.movableJoints()[worst_joint])].name + "'"
+            : worst_joint == -1 ? std::string("the base's angular acceleration")
+                                : std::string("the acceleration of the base's centre of mass");
+    first_ = "step " + std::to_string(calls_) + " (" + robot::formatShort(static_cast<double>(calls_) * dt_) +
+             " s), " + what + ": mismatch " + robot::formatShort(e);
+  }
 }
 
 std::vector<std::string> DynamicsCheck::suspects(const World& world) const {

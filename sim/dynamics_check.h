@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,6 +38,16 @@ class DynamicsCheck {
   double error() const { return error_; }
   /// The steps compared.
   long steps() const { return steps_; }
+  /// Sets the relative mismatch above which a step disagrees (for firstDisagreement); none by default.
+  void setTolerance(double tolerance) { tolerance_ = tolerance; }
+  /// Where the first step over the tolerance disagreed: "step 17 (0.0708 s), joint 'elbow': mismatch 0.02" (the
+  /// joint whose acceleration differs most there, or the base's angular or linear acceleration); empty while none
+  /// has.
+  const std::string& firstDisagreement() const { return first_; }
+  /// The joints that reached Bullet's joint speed cap (World::speedCap), with the first step each did there:
+  /// "joint 'j' reached Bullet's joint speed cap of 100 rad/s at step 240"; those steps are not compared (Bullet
+  /// clamps the speed, which the model does not).
+  const std::vector<std::string>& speedCapped() const { return capped_; }
   /// The links (with inertials) of the bodies whose mass properties in Bullet differ from those the URDF's
   /// inertials combine to (robot::bodyInertials against World::bodyInertias), to name what a failed check found.
   std::vector<std::string> suspects(const World& world) const;
@@ -55,6 +66,11 @@ class DynamicsCheck {
                       Eigen::Vector3d& v_com_W) const;
   double error_ = -1;
   long steps_ = 0;
+  long calls_ = 0;  // steps taken (after() calls)
+  double tolerance_ = std::numeric_limits<double>::infinity();
+  std::string first_;
+  std::vector<std::string> capped_;
+  std::vector<bool> capped_joint_;
 };
 
 }  // namespace sim

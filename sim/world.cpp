@@ -139,6 +139,10 @@ World::World(const robot::Model& model, const WorldConfig& config)
   mb.setAngularDamping(0.0);
   mb.setHasSelfCollision(false);
   mb.setCanSleep(false);
+  // Bullet clamps every joint's speed to 100 (rad/s or m/s) by default: a joint allowed to move faster is not held
+  for (const robot::Joint& j : model_.joints())
+    if (j.movable()) speed_cap_ = std::max(speed_cap_, j.velocity);
+  mb.setMaxCoordinateVelocity(speed_cap_);
   world.addMultiBody(&mb);
 
   // colliders: one compound per body; a body without collision geometry gets a tiny collider that touches

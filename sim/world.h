@@ -267,6 +267,9 @@ class World {
   Eigen::VectorXd jointVelocities() const;
   /// Simulated time since creation, s.
   double time() const { return time_; }
+  /// Bullet's cap on every joint's speed, rad/s or m/s: its default of 100, raised to the largest URDF velocity
+  /// limit of the robot's joints.
+  double speedCap() const { return speed_cap_; }
 
   /// The underlying Bullet objects, for benchmarks and tests.
   btMultiBody* multibody();
@@ -299,7 +302,8 @@ class World {
   CollisionShapes collision_shapes_;
   std::vector<RigidBodyDef> body_defs_;
   std::vector<robot::Pose> X_WB_;  // per free body
-  int body_overlaps_ = 0;          // pairs of free bodies whose bounding spheres overlap where they were added
+  int body_overlaps_ = 0;
+  double speed_cap_ = 100.0;       // Bullet's joint speed cap, rad/s or m/s (btMultiBody's maximum coordinate velocity)          // pairs of free bodies whose bounding spheres overlap where they were added
   Eigen::VectorXd targets_;      // motor position targets, q order
   Eigen::VectorXd ref_speed_;    // a tracked reference's velocity per joint (0 for a hold or a drive)
   Eigen::VectorXd brake_accel_;  // per joint: deceleration the motor can count on, rad/s^2 or m/s^2

@@ -103,6 +103,7 @@ int runPassive(const robot::Model& model, const Eigen::VectorXd& q, sim::WorldCo
   world.setConfiguration(q);
   world.setJointVelocities(qvel);
   sim::DynamicsCheck check(model, config);
+  check.setTolerance(o.dynamics_tolerance);
   if (!check.applies())
     throw UsageError("--passive: the dynamics check takes a robot without mimic joints");
   const int steps = o.steps > 0 ? o.steps : 240;
@@ -121,6 +122,8 @@ int runPassive(const robot::Model& model, const Eigen::VectorXd& q, sim::WorldCo
     j["dynamics_steps"] = check.steps();
     j["dynamics_tolerance"] = o.dynamics_tolerance;
     j["dynamics_links"] = suspects;
+    j["dynamics_first_disagreement"] = check.firstDisagreement();
+    j["speed_capped"] = check.speedCapped();
     j["passed"] = ok;
     std::cout << j.dump(2) << "\n";
     return ok ? 0 : 1;
@@ -139,6 +142,8 @@ int runPassive(const robot::Model& model, const Eigen::VectorXd& q, sim::WorldCo
   std::cout << "Simulated " << model.name() << " passively for " << steps << " steps from qpos: "
             << robot::formatQpos(q) << ", qvel: " << robot::formatQpos(qvel) << ".\n"
             << line;
+  if (!check.firstDisagreement().empty()) std::cout << "first disagreement: " << check.firstDisagreement() << "\n";
+  for (const std::string& c : check.speedCapped()) std::cout << "not compared: " << c << "\n";
   if (!suspects.empty()) {
     std::string names;
     for (const std::string& l : suspects) names += (names.empty() ? "'" : ", '") + l + "'";

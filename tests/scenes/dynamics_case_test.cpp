@@ -93,6 +93,9 @@ void requireCaughtAndNamed(const scenes::SceneOutcome& o, const std::string& lin
   CHECK(swing.dynamics_error > swing.dynamics_tolerance);
   CHECK_FALSE(o.passed);
   CHECK(swing.dynamics_links == std::vector<std::string>{link});
+  // where it first disagreed: a step, its time and the joint whose acceleration differs most there
+  CHECK_THAT(swing.dynamics_first, Catch::Matches("step [0-9]+ \\([0-9.e-]+ s\\), joint '[a-z0-9_]+': mismatch .*"));
+  CHECK(swing.speed_capped.empty());
 }
 
 }  // namespace

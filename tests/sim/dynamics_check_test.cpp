@@ -118,3 +118,40 @@ TEST_CASE("a free-floating robot tumbling in the air moves in Bullet as the mode
   CHECK(world.basePose().p.z() < 3.0);  // it falls
   CHECK(world.baseTwist().tail<3>().norm() > 1e-3);  // and turns, as the joints swing
 }
+
+TEST_CASE("the dynamics check names a joint that reaches Bullet's speed cap instead of reporting a mismatch",
+          "[sim][dynamics]") {
+  const robot::Model model = robot::loadUrdfString(R"(<robot name="fast"><link name="a"/>
+    <link name="bob"><inertial><origin xyz="0 0 -1"/><mass value="1"/>
+      <inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
+    <joint name="spin" type="continuous"><parent link="a"/><child link="bob"/><axis xyz="0 1 0"/></joint></robot>)");
+  sim::WorldConfig config;
+  config.joint_motors = false;
+  sim::World world(model, config);
+  CHECK(world.speedCap() == 100.0);  // Bullet's default: no joint asks for more
+  world.setJointVelocities(Eigen::VectorXd::Constant(1, 150.0));
+  sim::DynamicsCheck check(model, config);
+  check.setTolerance(1e-6);
+  for (int k = 0; k < 10; ++k) {
+    check.before(world);
+    world.step();
+    check.after(world);
+  }
+  CHECK(world.jointVelocities()[0] <= 100.0);  // clamped at the first step, slowed by gravity since
+  CHECK(check.speedCapped() ==
+        std::vector<std::string>{"joint 'spin' reached Bullet's joint speed cap of 100 rad/s at step 1"});
+  CHECK(check.steps() == 9);  // the clamped step is not compared; the others agree
+  CHECK(check.firstDisagreement().empty());
+  CHECK(check.error() < 1e-9);
+
+  // a joint whose URDF limit is faster raises the cap to it
+  const robot::Model quick = robot::loadUrdfString(R"(<robot name="quick"><link name="a"/>
+    <link name="b"><inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/>
+    </inertial></link><joint name="rotor" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    <limit effort="1" velocity="300"/></joint></robot>)");
+  sim::World spinning(quick, config);
+  CHECK(spinning.speedCap() == 300.0);
+  spinning.setJointVelocities(Eigen::VectorXd::Constant(1, 250.0));
+  spinning.step();
+  CHECK(spinning.jointVelocities()[0] == Approx(250.0));
+}
