@@ -1,10 +1,15 @@
 // robosandbox sim [--robot toy_arm|FILE.urdf] --qpos A,B,C [--steps N] [--solver-iterations N] [--base X,Y,Z[,R,P,Y]]
 // [--floating-base] [--tolerance T] [--json]
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <memory>
 
+#include "robot/dynamics.h"
 #include "robot/kinematics.h"
 #include "sim/dynamics_check.h"
 #include "sim/hull_solid.h"
@@ -18,18 +23,62 @@
 namespace tools {
 namespace {
 
-constexpr double kSettleTime = 1.0;  // s beyond the slowest joint's travel at its velocity limit
+constexpr double kSettleTime = 1.0;      // s beyond the slowest joint's travel
+constexpr double kMaxDefaultTime = 60.0;  // s: the longest drive the default step count simulates
 
-// Steps long enough for every joint to travel from 0 to its target at its velocity limit, plus kSettleTime;
-// at least 2 s.
-int defaultSteps(const robot::Model& model, const Eigen::VectorXd& q, double dt) {
-  double travel = 0;
-  for (int qi = 0; qi < model.dof(); ++qi) {
-    const robot::Joint& j = model.joints()[model.movableJoints()[qi]];
-    if (j.velocity > 0) travel = std::max(travel, std::abs(q[qi]) / j.velocity);
-  }
-  return std::max(480, static_cast<int>(std::ceil((travel + kSettleTime) / dt)));
+// The time, s, for joint qi to travel from 0 to q[qi] and stop: at its velocity limit (Bullet's speed cap for an
+// unlimited joint), and accelerating and braking
+// with the half of its effort that the motors spend on motion (sim::World keeps the rest for gravity and braking),
+// less what holding the target against gravity takes, over the joint's own inertia at the target (M_ii).
+double travelTime(const robot::Joint& j, double distance, double inertia, double gravity, double default_effort,
+                  double speed_cap) {
+  const double v = j.velocity > 0 ? std::min(j.velocity, speed_cap) : speed_cap;
+  const double spare = 0.5 * (j.effort > 0 ? j.effort : default_effort) - std::abs(gravity);
+  const double a = spare > 0 && inertia > 0 ? spare / inertia : std::numeric_limits<double>::infinity();
+  if (std::isinf(a)) return std::isinf(v) ? 0.0 : distance / v;
+  if (std::isinf(v) || distance < v * v / a) return 2.0 * std::sqrt(distance / a);  // never at full speed
+  return distance / v + v / a;
 }
+
+// Steps long enough for every joint to travel from 0 to its target (travelTime) plus kSettleTime, at least 2 s and
+// at most kMaxDefaultTime (`capped` tells it was cut there, and `needed` how long the joints would take).
+int defaultSteps(const robot::Model& model, const Eigen::VectorXd& q, const sim::WorldConfig& config,
+                 double speed_cap, bool& capped, double& needed) {
+  robot::DynamicsData data(model);
+  data.gravity_W = config.gravity;
+  data.X_WR = config.X_WR;
+  const Eigen::MatrixXd& M = robot::massMatrix(model, data, q);
+  const Eigen::VectorXd& g = robot::gravityTorques(model, data, q);
+  double travel = 0;
+  for (int qi = 0; qi < model.dof(); ++qi)
+    travel = std::max(travel, travelTime(model.joints()[model.movableJoints()[qi]], std::abs(q[qi]), M(qi, qi),
+                                         g[qi], config.default_effort, speed_cap));
+  needed = travel + kSettleTime;
+  capped = needed > kMaxDefaultTime;
+  return std::max(480, static_cast<int>(std::ceil(std::min(needed, kMaxDefaultTime) / config.timestep)));
+}
+
+// Shows "step k of n" on a terminal's stderr, at most every quarter second and only for runs over a second.
+class Progress {
+ public:
+  explicit Progress(int steps) : steps_(steps), on_(::isatty(STDERR_FILENO) == 1) {}
+  ~Progress() {
+    if (shown_) std::cerr << "\r\033[K" << std::flush;
+  }
+  void at(int step) {
+    if (!on_ || (step & 255) != 0) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(250)) return;
+    last_ = now;
+    shown_ = true;
+    std::cerr << "\rstep " << step << " of " << steps_ << std::flush;
+  }
+
+ private:
+  int steps_;
+  bool on_, shown_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_;
+};
 
 // 50 solver iterations per movable joint on the longest chain from the root, from 50 to 1000: with 50 in all, a
 // 7-joint arm under gravity keeps a steady error of 1e-6 to 1e-5 (the panda 9.8e-7 m, 2.9e-6 rad at one pose)
@@ -52,13 +101,16 @@ struct JointVerdict {
 };
 
 JointVerdict judge(const robot::Model& model, const sim::World& world, int qi, double target, double final,
-                   double speed, double tolerance, double duration) {
+                   double speed, double tolerance, double duration, double needed) {
   JointVerdict v{target, final, std::abs(final - target), speed, false, ""};
   v.settled = v.error <= tolerance && speed <= tolerance;
   if (v.settled) return v;
   const robot::Joint& j = model.joints()[model.movableJoints()[qi]];
   char why[200];
-  if (j.velocity > 0 && std::abs(target) / j.velocity > duration)
+  if (needed > duration)
+    std::snprintf(why, sizeof why, "the %.3g s run is shorter than the about %.3g s the joints need (--steps N)",
+                  duration, needed);
+  else if (j.velocity > 0 && std::abs(target) / j.velocity > duration)
     std::snprintf(why, sizeof why, "velocity limit: %g %s at %g a second needs %.3g s, more than the %.3g s run",
                   std::abs(target), j.type == robot::JointType::Prismatic ? "m" : "rad", j.velocity,
                   std::abs(target) / j.velocity, duration);
@@ -227,11 +279,19 @@ CommandAction addSimCommand(CLI::App& app) {
     if (!o->qvel.empty()) throw UsageError("--qvel: only with --passive (a drive starts at rest)");
     sim::World world(model, config);
     for (const std::string& w : world.warnings()) std::cerr << "warning: " << w << "\n";
-    const int steps = o->steps > 0 ? o->steps : defaultSteps(model, q, config.timestep);
+    bool capped = false;
+    double needed = 0;
+    const int steps = o->steps > 0 ? o->steps : defaultSteps(model, q, config, world.speedCap(), capped, needed);
+    if (capped)
+      std::cerr << "note: the joints need about " << robot::formatShort(needed) << " s to arrive; the default run is "
+                << robot::formatNumber(kMaxDefaultTime) << " s (" << steps << " steps): --steps N runs longer\n";
     // motors carry the joints from q = 0 to the target under gravity
     world.setMotorTargets(q);
-    for (int i = 0; i < steps; ++i)
+    Progress progress(steps);
+    for (int i = 0; i < steps; ++i) {
       if (world.step() != sim::StepStatus::Ok) return reportDivergence(world, i + 1);
+      progress.at(i + 1);
+    }
     const std::vector<robot::Pose>& X_sim = world.readLinkPoses();
     std::vector<robot::Pose> X_fk = robot::computeLinkPoses(model, q);
     placeAtBase(world.basePose(), X_fk);  // a floating base is compared where it ended up
@@ -245,7 +305,7 @@ CommandAction addSimCommand(CLI::App& app) {
     std::vector<JointVerdict> verdicts;
     for (int qi = 0; qi < model.dof(); ++qi)
       verdicts.push_back(judge(model, world, qi, q[qi], q_end[qi], std::abs(qdot_end[qi]), o->tolerance,
-                               steps * config.timestep));
+                               steps * config.timestep, needed));
     if (o->json) {
       nlohmann::json j = posesJson(model, q, X_sim);
       j["steps"] = steps;

@@ -93,3 +93,31 @@ TEST_CASE("sim --base auto puts the robot's lowest collision point on the ground
   CHECK(dropped["passed"] == true);
   CHECK(double(dropped["links"][0]["position"][2]) == Approx(0.5).margin(0.005));
 }
+
+TEST_CASE("sim's default step count covers what a joint's effort limit takes, and stops at 60 s with a note",
+          "[tools][sim]") {
+  TempDir dir;
+  // 100 kg at 1 m on a vertical axis with 20 N m: effort, not the 2 rad/s limit, sets the time (about 11 s)
+  const std::string spinner = dir.write(
+      "spinner.urdf",
+      "<robot name=\"spinner\"><link name=\"a\"/><link name=\"arm\"><inertial><origin xyz=\"1 0 0\"/>"
+      "<mass value=\"100\"/><inertia ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>"
+      "</link><joint name=\"turn\" type=\"revolute\"><parent link=\"a\"/><child link=\"arm\"/><axis xyz=\"0 0 1\"/>"
+      "<limit lower=\"-3.2\" upper=\"3.2\" effort=\"20\" velocity=\"2\"/></joint></robot>\n");
+  const auto turned = runCli({"sim", "--robot", spinner, "--qpos", "3"});
+  INFO(turned.out << turned.err);
+  CHECK(turned.exit_code == 0);
+  CHECK_THAT(turned.out, Contains("Simulated spinner for 2871 steps"));  // (2 sqrt(3 / 0.1) + 1) s at 240 Hz
+  // 9e5 m on a rail at Bullet's 100 m/s: 9,000 s, cut to 60 s
+  const std::string rail = dir.write(
+      "far.urdf",
+      "<robot name=\"far\"><link name=\"a\"/><link name=\"sled\"><inertial><mass value=\"1\"/>"
+      "<inertia ixx=\"0.01\" iyy=\"0.01\" izz=\"0.01\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>"
+      "<joint name=\"rail\" type=\"prismatic\"><parent link=\"a\"/><child link=\"sled\"/><axis xyz=\"1 0 0\"/>"
+      "<limit lower=\"-999999\" upper=\"999999\" effort=\"100\" velocity=\"0\"/></joint></robot>\n");
+  const auto far = runCli({"sim", "--robot", rail, "--qpos", "9e5"});
+  CHECK(far.exit_code == 1);
+  CHECK_THAT(far.err, Contains("note: the joints need about 9e+03 s to arrive; the default run is 60 s (14400 steps)"));
+  CHECK_THAT(far.out, Contains("Simulated far for 14400 steps"));
+  CHECK_THAT(far.out, Contains("not settled: the 60 s run is shorter than the about 9e+03 s the joints need"));
+}
