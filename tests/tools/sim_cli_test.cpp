@@ -36,7 +36,8 @@ TEST_CASE("sim runs long enough for a slow joint by default, and names the veloc
   TempDir dir;
   const std::string slow = dir.write("slow.urdf", pendulum("100", "0.5"));
   const nlohmann::json full = simJson({"--robot", slow, "--qpos", "-1.5"});
-  CHECK(full["steps"] == 960);  // (1.5 rad / 0.5 rad/s + 1 s) x 240
+  // (1.5 rad / 0.5 rad/s + 0.5 rad/s over the 73 rad/s^2 of half its effort less gravity, + 1 s) x 240
+  CHECK(full["steps"] == 962);
   CHECK(full["passed"] == true);
   CHECK(full["joint_report"][0]["settled"] == true);
   const nlohmann::json cut = simJson({"--robot", slow, "--qpos", "-1.5", "--steps", "240"});
