@@ -144,11 +144,16 @@ std::string caseLine(const CaseOutcome& c, double tolerance) {
     std::snprintf(buf, sizeof buf, "  case %s (%s): %ld steps, not compared", c.name.c_str(), what.c_str(), c.steps);
   } else {
     std::string settle;
-    if (c.mode == CaseMode::Drive) settle = c.settle_time >= 0 ? "settled in " + robot::formatNumber(c.settle_time) + " s, "
-                                                               : "NOT settled, ";
+    const bool floating = !std::isnan(c.target_error);  // checked at the simulated q, and its distance to the target
+    if (floating)
+      settle = "joints " + robot::formatShort(c.target_error) + " from the target (tolerance " +
+               robot::formatNumber(c.target_tolerance) + "), ";
+    else if (c.mode == CaseMode::Drive)
+      settle = c.settle_time >= 0 ? "settled in " + robot::formatNumber(c.settle_time) + " s, " : "NOT settled, ";
+    const bool far = floating && c.target_error > c.target_tolerance;
     std::snprintf(buf, sizeof buf, "  case %s (%s): %slargest deviation %.3g m, %.3g rad%s", c.name.c_str(),
                   what.c_str(), settle.c_str(), c.position_error, c.rotation_error,
-                  c.passed(tolerance) ? "" : " (over the tolerance)");
+                  c.passed(tolerance) ? "" : far ? " (joints over the target tolerance)" : " (over the tolerance)");
   }
   return buf;
 }

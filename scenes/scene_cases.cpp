@@ -15,7 +15,7 @@ using yaml_fields::Mapping;
 const std::vector<std::string> kCaseKeys = {"name",     "set",       "drive",     "trajectory", "passive",
                                             "velocity", "start",     "steps",     "duration",   "log_every",
                                             "snapshots", "check",    "tolerance", "dynamics_tolerance",
-                                            "video"};
+                                            "target_tolerance", "video"};
 const std::vector<std::string> kModes = {"set", "drive", "trajectory", "passive", "velocity"};
 
 bool before(SourceMark a, SourceMark b) { return a.line != b.line ? a.line < b.line : a.column < b.column; }
@@ -210,6 +210,7 @@ CaseDef readCase(const Field& item, const SceneDef& scene, std::map<std::string,
   c.check = c.mode != CaseMode::Passive;
   if (const auto f = m.get("check")) c.check = yaml_fields::readBool(*f);
   if (const auto f = m.get("tolerance")) c.tolerance = yaml_fields::readPositive(*f);
+  if (const auto f = m.get("target_tolerance")) c.target_tolerance = yaml_fields::readPositive(*f);
   if (const auto f = m.get("dynamics_tolerance")) {
     if (c.mode != CaseMode::Passive) f->fail("applies to passive cases only");
     c.dynamics_tolerance = yaml_fields::readPositive(*f);

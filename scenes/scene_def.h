@@ -75,6 +75,11 @@ struct CaseDef {
   int steps = 480;                    ///< steps simulated (duration / timestep if the file gives a duration)
   int log_every = 0;                  ///< log every N steps (0: only the final state)
   double tolerance = 1e-6;            ///< m and rad: the largest sim-vs-analytic deviation that passes
+  /// A floating base's case (checked at the simulated q, as its joints carry the load of standing): the largest
+  /// distance of a joint from its target that passes, rad or m (`target_tolerance`)
+  double target_tolerance = kFloatingTargetTolerance;
+  /// The default target_tolerance: a standing quadruped's joints settle within 1e-4 rad of their targets
+  static constexpr double kFloatingTargetTolerance = 0.01;
   /// Passive: the largest relative mismatch between Bullet's joint accelerations and the model's forward
   /// dynamics that passes (`dynamics_tolerance`)
   double dynamics_tolerance = 1e-6;

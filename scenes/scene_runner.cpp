@@ -125,6 +125,7 @@ class CaseRun {
     state_.fk.X_WR = scene_.X_WR;
     start(world, out.target);
     out.dynamics_tolerance = c_.dynamics_tolerance;
+    out.target_tolerance = c_.target_tolerance;
     // passive cases: Bullet's joint accelerations against the model's dynamics at every step
     std::optional<sim::DynamicsCheck> dynamics;
     if (c_.mode == CaseMode::Passive) {
@@ -274,8 +275,17 @@ class CaseRun {
   void checkFinal(const sim::World& world, CaseOutcome& out) {
     world.readJointState(state_.q, state_.qdot);
     Eigen::VectorXd& q_check = state_.q_ref;
-    for (Eigen::Index qi = 0; qi < out.target.size(); ++qi)
+    const bool floating = !scene_.world.fixed_base;
+    if (floating) out.target_error = 0;
+    for (Eigen::Index qi = 0; qi < out.target.size(); ++qi) {
       q_check[qi] = std::isnan(out.target[qi]) ? state_.q[qi] : out.target[qi];
+      // a floating base stands on its joints, which carry its weight off their targets: its links are checked at
+      // the simulated q, and the distance to the target has its own tolerance
+      if (floating && !std::isnan(out.target[qi])) {
+        out.target_error = std::max(out.target_error, std::abs(state_.q[qi] - out.target[qi]));
+        q_check[qi] = state_.q[qi];
+      }
+    }
     state_.fk.X_WR = scene_.world.fixed_base ? scene_.X_WR : world.basePose();
     robot::forwardKinematics(model_, q_check, state_.fk);
     for (int li : links_) {
@@ -433,6 +443,10 @@ std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, cons
       one["speed_capped"] = c.speed_capped;
     }
     one["tolerance"] = tol;
+    if (!std::isnan(c.target_error)) {
+      one["target_error"] = jsonNumber(c.target_error);
+      one["target_tolerance"] = c.target_tolerance;
+    }
     one["diverged"] = c.diverged;
     one["divergence"] = c.diverged ? Json(c.divergence) : Json(nullptr);
     one["passed"] = c.passed(tol);

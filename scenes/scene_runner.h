@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,10 @@ struct CaseOutcome {
   double position_error = 0;     ///< m: largest final distance between a simulated and an analytic link frame
   double rotation_error = 0;     ///< rad: likewise for orientations
   double consistency_error = 0;  ///< m or rad: largest Bullet-vs-FK(simulated q) difference over logged steps
+  /// A checked case of a floating base: the largest final distance of a joint from its target, rad or m (its links
+  /// are checked at the simulated q); NaN otherwise
+  double target_error = std::numeric_limits<double>::quiet_NaN();
+  double target_tolerance = 0.01;  ///< the case's target_tolerance (floating bases)
   /// Passive cases: the largest relative mismatch, over the steps compared, between the joint accelerations Bullet
   /// applied ((qd[k+1] - qd[k]) / dt) and the model's forward dynamics at (q[k], qd[k]); -1 when not compared (a
   /// floating base, or no step free of contacts and joint limits)
@@ -49,7 +54,7 @@ struct CaseOutcome {
   /// True if the case ran to the end without diverging and, if checked, within its tolerance.
   bool passed(double tolerance) const {
     return !diverged && (!checked || (position_error <= tolerance && rotation_error <= tolerance)) &&
-           dynamics_error <= dynamics_tolerance;
+           dynamics_error <= dynamics_tolerance && !(target_error > target_tolerance);
   }
 };
 

@@ -11,6 +11,7 @@
 
 #include "robot/dynamics.h"
 #include "robot/kinematics.h"
+#include "scenes/scene_def.h"
 #include "sim/dynamics_check.h"
 #include "sim/hull_solid.h"
 #include "sim/world.h"
@@ -25,6 +26,8 @@ namespace {
 
 constexpr double kSettleTime = 1.0;      // s beyond the slowest joint's travel
 constexpr double kMaxDefaultTime = 60.0;  // s: the longest drive the default step count simulates
+// rad or m: how far a floating base's joints may end from their targets (scenes' target_tolerance default)
+constexpr double kFloatingTargetTolerance = scenes::CaseDef::kFloatingTargetTolerance;
 
 // The time, s, for joint qi to travel from 0 to q[qi] and stop: at its velocity limit (Bullet's speed cap for an
 // unlimited joint), and accelerating and braking
@@ -293,25 +296,32 @@ CommandAction addSimCommand(CLI::App& app) {
       progress.at(i + 1);
     }
     const std::vector<robot::Pose>& X_sim = world.readLinkPoses();
-    std::vector<robot::Pose> X_fk = robot::computeLinkPoses(model, q);
-    placeAtBase(world.basePose(), X_fk);  // a floating base is compared where it ended up
+    const Eigen::VectorXd q_end = world.jointPositions(), qdot_end = world.jointVelocities();
+    // a floating base stands on its joints, which carry its weight off their targets: its links are compared at
+    // the simulated q, where it ended up, and the joints' distance to the target has its own tolerance
+    std::vector<robot::Pose> X_fk = robot::computeLinkPoses(model, o->floating ? q_end : q);
+    placeAtBase(world.basePose(), X_fk);
     double dp = 0, dr = 0;
     for (size_t i = 0; i < X_fk.size(); ++i) {
       dp = std::max(dp, robot::translationDistance(X_sim[i], X_fk[i]));
       dr = std::max(dr, robot::rotationDistance(X_sim[i], X_fk[i]));
     }
-    const bool ok = dp <= o->tolerance && dr <= o->tolerance;
-    const Eigen::VectorXd q_end = world.jointPositions(), qdot_end = world.jointVelocities();
+    const double joint_tolerance = o->floating ? kFloatingTargetTolerance : o->tolerance;
     std::vector<JointVerdict> verdicts;
-    for (int qi = 0; qi < model.dof(); ++qi)
-      verdicts.push_back(judge(model, world, qi, q[qi], q_end[qi], std::abs(qdot_end[qi]), o->tolerance,
+    bool arrived = true;
+    for (int qi = 0; qi < model.dof(); ++qi) {
+      verdicts.push_back(judge(model, world, qi, q[qi], q_end[qi], std::abs(qdot_end[qi]), joint_tolerance,
                                steps * config.timestep, needed));
+      arrived = arrived && verdicts.back().settled;
+    }
+    const bool ok = dp <= o->tolerance && dr <= o->tolerance && (!o->floating || arrived);
     if (o->json) {
       nlohmann::json j = posesJson(model, q, X_sim);
       j["steps"] = steps;
       j["max_position_deviation_m"] = dp;
       j["max_rotation_deviation_rad"] = dr;
       j["tolerance"] = o->tolerance;
+      if (o->floating) j["target_tolerance"] = kFloatingTargetTolerance;
       j["solver_iterations"] = config.solver_iterations;
       // the model's inverse dynamics added to the motors
       j["feed_forward"] = config.feed_forward && config.fixed_base && o->drive == "motors";
@@ -344,6 +354,13 @@ CommandAction addSimCommand(CLI::App& app) {
         std::snprintf(row, sizeof row, "joint %s: %.3g from its target, not settled: %s\n",
                       model.joints()[model.movableJoints()[qi]].name.c_str(), v.error, v.why.c_str());
         std::cout << row;
+      }
+      if (o->floating) {
+        double farthest = 0;
+        for (const JointVerdict& v : verdicts) farthest = std::max(farthest, v.error);
+        std::cout << "joints' largest distance from the target: " << robot::formatShort(farthest)
+                  << " (target tolerance " << robot::formatNumber(kFloatingTargetTolerance)
+                  << "; the links are compared at the simulated joint values)\n";
       }
       std::cout << line;
     }
