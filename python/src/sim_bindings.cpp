@@ -6,7 +6,9 @@
 #include <memory>
 
 #include "python/src/bindings.h"
+#include "robot/assumed_inertials.h"
 #include "scenes/drawing/scene_snapshots.h"
+#include "sim/hull_solid.h"
 #include "sim/world.h"
 
 namespace pyrobosandbox {
@@ -14,6 +16,9 @@ namespace {
 
 struct PyWorld {
   std::shared_ptr<PyModel> model;  // the world keeps its model alive
+  // the model with inertials assumed for its kinematics-only links (sim::withSimulatedInertials), if it has any
+  std::unique_ptr<robot::Model> simulated;
+  std::vector<std::string> assumed;  // a warning per such link
   std::unique_ptr<sim::World> world;
   std::atomic<bool> stepping{false};
 
@@ -105,7 +110,12 @@ void bindSimulation(py::module_& m) {
              if (mesh_collisions) c.mesh_vertices = &drawing::readMeshVertices;
              auto w = std::make_unique<PyWorld>();
              w->model = modelArg(model, "World: model");
-             w->world = std::make_unique<sim::World>(*model->model, c);
+             const robot::Model& given = *w->model->model;
+             if (!robot::linksNeedingInertials(given).empty())
+               w->simulated = std::make_unique<robot::Model>(sim::withSimulatedInertials(
+                   given, mesh_collisions ? sim::MeshVertexReader(&drawing::readMeshVertices) : sim::MeshVertexReader(),
+                   w->assumed));
+             w->world = std::make_unique<sim::World>(w->simulated ? *w->simulated : given, c);
              return w;
            }),
            py::arg("model").none(false), py::arg("timestep") = 1.0 / 240.0, py::arg("gravity") = std::vector<double>{0, 0, -9.81},
@@ -120,8 +130,16 @@ void bindSimulation(py::module_& m) {
       .def_property_readonly("model", [](const PyWorld& w) { return w.model; }, "The Model simulated.")
       .def_property_readonly("time", [](PyWorld& w) { return w.get().time(); }, "Simulated time, s.")
       .def_property_readonly("timestep", [](PyWorld& w) { return w.get().config().timestep; }, "The timestep, s.")
-      .def_property_readonly("warnings", [](PyWorld& w) { return w.get().warnings(); },
-                             "What the simulation approximates or leaves out of the model.")
+      .def_property_readonly("warnings",
+                             [](PyWorld& w) {
+                               std::vector<std::string> all = w.assumed;
+                               const std::vector<std::string>& sim = w.get().warnings();
+                               all.insert(all.end(), sim.begin(), sim.end());
+                               return all;
+                             },
+                             "What the simulation approximates or leaves out of the model: the inertials assumed "
+                             "for moving links without <inertial> (a solid of their geometry at 1000 kg/m^3), then "
+                             "what Bullet leaves out.")
       .def_property_readonly(
           "collision_shapes",
           [](PyWorld& w) {

@@ -127,3 +127,26 @@ def test_a_robot_without_movable_joints_steps_as_one_rigid_body(tmp_path):
     floating = rs.World(model, fixed_base=False, base=rs.Pose([0, 0, 1]))
     floating.step(24)
     assert floating.base_pose.p[2] < 1.0  # it falls
+
+
+def test_a_kinematics_only_arm_is_simulated_with_inertials_from_its_geometry(tmp_path):
+    links = ['<link name="base"/>']
+    joints = []
+    for i in range(3):
+        links.append(f'<link name="l{i}"><collision><origin xyz="0 0 0.15"/><geometry><box size="0.05 0.05 0.3"/>'
+                     '</geometry></collision></link>')
+        parent = "base" if i == 0 else f"l{i - 1}"
+        joints.append(f'<joint name="j{i}" type="revolute"><parent link="{parent}"/><child link="l{i}"/>'
+                      f'<origin xyz="0 0 {0 if i == 0 else 0.3}"/><axis xyz="0 1 0"/>'
+                      '<limit lower="-2" upper="2" effort="100" velocity="2"/></joint>')
+    path = tmp_path / "kinematic.urdf"
+    path.write_text('<robot name="kinematic">' + "".join(links + joints) + "</robot>")
+    model = rs.load_urdf(str(path))
+    assert model.total_mass == 0
+    world = rs.World(model)
+    assert len(world.warnings) == 3
+    assert world.warnings[0] == ("link 'l0' moves but has no <inertial>; simulated as 0.75 kg, a solid of its "
+                                 "collision geometry at 1000 kg/m^3, as MuJoCo infers it")
+    assert world.model is model  # the user's model is unchanged; the simulation holds the assumed inertials
+    world.drive_to([0.4, -0.6, 0.3])
+    assert np.max(np.abs(world.get_qpos() - [0.4, -0.6, 0.3])) < 1e-6
