@@ -60,14 +60,17 @@ bool hasVolume(const Link& l) {
 
 }  // namespace
 
-std::vector<int> linksNeedingInertials(const Model& model) {
+std::vector<int> linksNeedingInertials(const Model& model, bool floating_base) {
   const std::size_t n = model.links().size();
   const std::vector<int> lead = groupLeads(model);
   // per group (indexed by its lead link): an <inertial> in it, a shape with a volume in it
-  std::vector<bool> declared(n, false), shaped(n, false), carries(n, false), assumed(n, false);
+  // and a positive mass in it
+  std::vector<bool> declared(n, false), massive(n, false), shaped(n, false), carries(n, false), assumed(n, false);
   for (std::size_t li = 0; li < n; ++li) {
     const auto g = static_cast<std::size_t>(lead[li]);
-    declared[g] = declared[g] || model.links()[li].inertial.has_value();
+    const auto& in = model.links()[li].inertial;
+    declared[g] = declared[g] || in.has_value();
+    massive[g] = massive[g] || (in && in->mass > 0);
     shaped[g] = shaped[g] || hasVolume(model.links()[li]);
   }
   // children before parents: a group carries mass when a group below it has or gets some
@@ -79,9 +82,11 @@ std::vector<int> linksNeedingInertials(const Model& model) {
     if (!j.movable()) continue;  // the same group
     assert(child == static_cast<std::size_t>(j.child_link));
     assumed[child] = !declared[child] && (shaped[child] || !carries[child]);
-    const bool massive = assumed[child] || declared[child] || carries[child];
-    carries[parent] = carries[parent] || massive;
+    carries[parent] = carries[parent] || assumed[child] || massive[child] || carries[child];
   }
+  // a floating base needs mass of its own, whatever it carries
+  const auto root = static_cast<std::size_t>(model.rootLink());
+  if (floating_base) assumed[root] = !declared[root];
   std::vector<int> links;
   for (std::size_t li = 0; li < n; ++li) {
     const auto g = static_cast<std::size_t>(lead[li]);
@@ -92,8 +97,9 @@ std::vector<int> linksNeedingInertials(const Model& model) {
   return links;
 }
 
-Model withAssumedInertials(const Model& model, const MeshSolid& mesh_solid, std::vector<AssumedInertial>* assumed) {
-  const std::vector<int> links = linksNeedingInertials(model);
+Model withAssumedInertials(const Model& model, const MeshSolid& mesh_solid, std::vector<AssumedInertial>* assumed,
+                           bool floating_base) {
+  const std::vector<int> links = linksNeedingInertials(model, floating_base);
   if (links.empty()) return model;
   ModelDef def;
   def.name = model.name();

@@ -24,10 +24,10 @@ constexpr double kPyBulletDefaultMoment = 1.0;
 using MeshSolid = std::function<std::optional<Inertial>(const Geometry& mesh)>;
 
 /// The links that need an assumed inertial to be simulated: links without <inertial> whose welded group (the
-/// links joined to them by fixed joints) moves on a joint and has no link with an <inertial> of its own, and
-/// carries no mass below it either (a massless frame that carries mass is simulated as a small part of that mass).
-/// In Model::links() order.
-std::vector<int> linksNeedingInertials(const Model& model);
+/// links joined to them by fixed joints) moves on a joint, or is the root of a `floating_base`, and has no link with
+/// an <inertial> of its own; unless the group has no shape and carries mass below it (a massless frame that carries
+/// mass is simulated as a small part of that mass). In Model::links() order.
+std::vector<int> linksNeedingInertials(const Model& model, bool floating_base = false);
 
 /// What was assumed for one link.
 struct AssumedInertial {
@@ -36,11 +36,11 @@ struct AssumedInertial {
   std::string source;  ///< "its collision geometry", "its visual geometry" or "PyBullet's default"
 };
 
-/// `model` with an inertial for each link of linksNeedingInertials: the uniform solid (kAssumedDensity) of its
+/// `model` with an inertial for each link of linksNeedingInertials(model, floating_base): the uniform solid (kAssumedDensity) of its
 /// collision shapes, else of its visual shapes (meshes through `mesh_solid`, which may be empty); or PyBullet's
 /// default where it has no shape with a volume. What was assumed goes to `assumed` (if given), in link order. The
 /// model itself when no link needs one.
 Model withAssumedInertials(const Model& model, const MeshSolid& mesh_solid,
-                           std::vector<AssumedInertial>* assumed = nullptr);
+                           std::vector<AssumedInertial>* assumed = nullptr, bool floating_base = false);
 
 }  // namespace robot

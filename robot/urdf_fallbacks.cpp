@@ -90,23 +90,31 @@ bool dropOriginsInGeometry(TiXmlElement* geometry, const std::string& label, con
   return changed;
 }
 
-bool zeroSizeShape(const TiXmlElement* shape, const std::string& label, const UrdfErrors& err) {
+bool hasNoExtent(const TiXmlElement* shape, std::string* why) {
   const std::string& type = shape->ValueStr();
-  std::string why;
+  std::string what;
   if (type == "box") {
     const char* text = shape->Attribute("size");
     std::optional<std::vector<double>> v;
     if (text) v = attributeNumbers(text);
     if (v && v->size() == 3 && ((*v)[0] == 0 || (*v)[1] == 0 || (*v)[2] == 0) && (*v)[0] >= 0 && (*v)[1] >= 0 &&
         (*v)[2] >= 0)
-      why = "a box of size " + quoted(text);
+      what = "a box of size " + quoted(text);
   } else if (type == "sphere" || type == "cylinder" || type == "capsule") {
     const auto radius = numberOf(shape, "radius");
-    const auto length = type == "sphere" ? std::optional<double>(1.0) : numberOf(shape, "length");
+    // a capsule of length 0 is a sphere, and has its extent
+    const auto length = type == "cylinder" ? numberOf(shape, "length") : std::optional<double>(1.0);
     if (radius && length && *radius >= 0 && *length >= 0 && (*radius == 0 || *length == 0))
-      why = "a " + type + " of radius " + formatNumber(*radius) +
-            (type == "sphere" ? std::string() : " and length " + formatNumber(*length));
+      what = "a " + type + " of radius " + formatNumber(*radius) +
+             (type == "cylinder" ? " and length " + formatNumber(*length) : std::string());
   }
+  if (why) *why = what;
+  return !what.empty();
+}
+
+bool zeroSizeShape(const TiXmlElement* shape, const std::string& label, const UrdfErrors& err) {
+  std::string why;
+  hasNoExtent(shape, &why);
   if (why.empty()) return false;
   err.warn(shape->Row(), label + ": " + why + " has no extent",
            "left out of drawing and collision, as RViz and PyBullet draw and collide with nothing there");

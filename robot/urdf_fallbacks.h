@@ -24,9 +24,13 @@ bool keepFirstMaterial(TiXmlElement* visual, const std::string& label, const Urd
 /// <origin>). True if it changed.
 bool dropOriginsInGeometry(TiXmlElement* geometry, const std::string& label, const UrdfErrors& err);
 
-/// Whether `shape` (the one child of <geometry>) is a box with a zero edge, or a sphere or cylinder of zero radius
-/// or length: it has no extent, and is left out of drawing and collision, as it draws and collides with nothing in
-/// RViz and PyBullet. Warns when it is. Negative sizes are left for the loader to refuse.
+/// Whether `shape` (the one child of <geometry>) is a box with a zero edge, a sphere or capsule of zero radius, or a
+/// cylinder of zero radius or length: it has no extent (`why` says which, if given). Negative sizes are not (the
+/// loader refuses them).
+bool hasNoExtent(const TiXmlElement* shape, std::string* why = nullptr);
+
+/// hasNoExtent, with a warning: such a shape is left out of drawing and collision, as it draws and collides with
+/// nothing in RViz and PyBullet.
 bool zeroSizeShape(const TiXmlElement* shape, const std::string& label, const UrdfErrors& err);
 
 /// A <limit> whose effort or velocity is negative (SDF's "no limit", effort="-1") is read as unlimited (0, the

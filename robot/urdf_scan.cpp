@@ -102,15 +102,20 @@ class Scanner {
 
  private:
   // True for a link that the model gets with no inertial and no shapes: other elements are not read, and a
-  // PyBullet <plane> is left out (scanShape). The URDF writer writes such a link with no children, so that a
+  // PyBullet <plane> and shapes of no extent are left out (scanShape). The URDF writer writes such a link with no children, so that a
   // floating joint from it is read back the same way.
   static bool emptyLink(const TiXmlElement* link) {
     for (const TiXmlElement* c = link->FirstChildElement(); c; c = c->NextSiblingElement()) {
       if (c->ValueStr() == "inertial") return false;
       if (c->ValueStr() != "visual" && c->ValueStr() != "collision") continue;
       const TiXmlElement* g = c->FirstChildElement("geometry");
-      const TiXmlElement* shape = g ? g->FirstChildElement() : nullptr;
-      if (!shape || shape->ValueStr() != "plane" || shape->NextSiblingElement()) return false;
+      // its one shape, besides an <origin> or <material> written inside <geometry> (which scanShape moves out)
+      const TiXmlElement* shape = nullptr;
+      int shapes = 0;
+      for (const TiXmlElement* x = g ? g->FirstChildElement() : nullptr; x; x = x->NextSiblingElement())
+        if (x->ValueStr() != "origin" && x->ValueStr() != "material") shape = x, ++shapes;
+      // PyBullet's <plane> and shapes of no extent are left out (scanShape)
+      if (shapes != 1 || (shape->ValueStr() != "plane" && !hasNoExtent(shape))) return false;
     }
     return true;
   }

@@ -77,8 +77,13 @@ void writeElement(std::ostringstream& out, const char* tag, const Shape& s, cons
   out << "    </" << tag << ">\n";
 }
 
-// a capsule becomes a cylinder plus spheres centred on the ends of its axis, all three with the same material
+// a capsule becomes a cylinder plus spheres centred on the ends of its axis, all three with the same material; one
+// of length 0 is a sphere
 void writeShape(std::ostringstream& out, const char* tag, const Shape& s, const std::string& material = {}) {
+  if (s.geometry.type == GeometryType::Capsule && s.geometry.length == 0) {
+    writeElement(out, tag, s, material, s.X_LG, Geometry::sphere(s.geometry.radius));
+    return;
+  }
   writeElement(out, tag, s, material, s.X_LG, s.geometry);
   if (s.geometry.type != GeometryType::Capsule) return;
   const Geometry cap = Geometry::sphere(s.geometry.radius);

@@ -26,7 +26,8 @@ PreparedScene prepareScene(const SceneSource& source, const LoadOptions& options
     throw SceneError(p.scene.source, p.scene.robot_mark, e.what());
   }
   std::vector<std::string> assumed;  // inertials of kinematics-only links, for the simulation
-  p.model = std::make_unique<robot::Model>(sim::withSimulatedInertials(*p.model, options.mesh_vertices, assumed));
+  p.model = std::make_unique<robot::Model>(
+      sim::withSimulatedInertials(*p.model, options.mesh_vertices, assumed, !p.scene.world.fixed_base));
   p.scene.robot_warnings.insert(p.scene.robot_warnings.end(), assumed.begin(), assumed.end());
   checkSceneAgainstModel(p.scene, *p.model);  // before the lift, which builds a world the robot must fit
   if (p.scene.base_auto) p.scene.X_WR = sim::liftOntoGround(*p.model, worldConfigOf(p.scene, options.mesh_vertices));

@@ -81,13 +81,21 @@ void DynamicsCheck::after(const World& world) {
                       (j.type == robot::JointType::Prismatic ? " m/s" : " rad/s") + " at step " +
                       std::to_string(calls_));
   }
+  // Bullet clamps the floating base's six velocities alike
+  if (floating_ && world.baseTwist().cwiseAbs().maxCoeff() >= world.speedCap() * (1.0 - 1e-9)) {
+    at_cap = true;
+    if (!base_capped_)
+      capped_.push_back("the floating base reached Bullet's speed cap of " + robot::formatNumber(world.speedCap()) +
+                        " m/s or rad/s at step " + std::to_string(calls_));
+    base_capped_ = true;
+  }
   if (at_cap) return;
   // infinity norms: 0 for a robot with no joints, where maxCoeff is undefined
   const double margin = std::max(1e-6, 2.0 * dt_ * qd0_.lpNorm<Eigen::Infinity>());
   if (world.contactPointCount() > 0 || !insideLimits(model_, q0_, margin) || !insideLimits(model_, q1_, margin))
     return;
   double worst = 0, scale = 1.0;
-  int worst_joint = -1;  // -1: the base's angular acceleration, -2: its centre of mass's
+  int worst_joint = -3;  // -1: the base's angular acceleration, -2: its centre of mass's, -3: none (not finite)
   const auto track = [&](double d, int joint) {
     if (d > worst) worst = d, worst_joint = joint;
   };
@@ -123,7 +131,8 @@ void DynamicsCheck::after(const World& world) {
         worst_joint >= 0
             ? "joint '" + model_.joints()[static_cast<std::size_t>(model_.movableJoints()[worst_joint])].name + "'"
             : worst_joint == -1 ? std::string("the base's angular acceleration")
-                                : std::string("the acceleration of the base's centre of mass");
+            : worst_joint == -2 ? std::string("the acceleration of the base's centre of mass")
+                                : std::string("a value that left the finite numbers");
     first_ = "step " + std::to_string(calls_) + " (" + robot::formatShort(static_cast<double>(calls_) * dt_) +
              " s), " + what + ": mismatch " + robot::formatShort(e);
   }

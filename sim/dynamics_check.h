@@ -71,6 +71,7 @@ class DynamicsCheck {
   std::string first_;
   std::vector<std::string> capped_;
   std::vector<bool> capped_joint_;
+  bool base_capped_ = false;
 };
 
 }  // namespace sim

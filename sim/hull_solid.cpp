@@ -64,9 +64,9 @@ robot::MeshSolid hullSolid(const MeshVertexReader& read) {
 }
 
 robot::Model withSimulatedInertials(const robot::Model& model, const MeshVertexReader& read,
-                                    std::vector<std::string>& warnings) {
+                                    std::vector<std::string>& warnings, bool floating_base) {
   std::vector<robot::AssumedInertial> assumed;
-  robot::Model out = robot::withAssumedInertials(model, hullSolid(read), &assumed);
+  robot::Model out = robot::withAssumedInertials(model, hullSolid(read), &assumed, floating_base);
   for (const robot::AssumedInertial& a : assumed)
     warnings.push_back("link '" + a.link + "' moves but has no <inertial>; simulated as " + robot::formatShort(a.mass) +
                        " kg, " +

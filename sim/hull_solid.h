@@ -20,10 +20,11 @@ std::optional<robot::Inertial> convexSolid(const std::vector<Eigen::Vector3d>& p
 /// the solid of its convex hull; nothing when the mesh cannot be read.
 robot::MeshSolid hullSolid(const MeshVertexReader& read);
 
-/// `model` with inertials assumed for its kinematics-only links (robot::withAssumedInertials, meshes as their
+/// `model` with inertials assumed for its kinematics-only links, and its root for a `floating_base`
+/// (robot::withAssumedInertials, meshes as their
 /// convex hulls read through `read`), one warning per link added to `warnings`: "link 'a' moves but has no
 /// <inertial>; simulated as 2.1 kg, a solid of its collision geometry at 1000 kg/m^3, as MuJoCo infers it".
 robot::Model withSimulatedInertials(const robot::Model& model, const MeshVertexReader& read,
-                                    std::vector<std::string>& warnings);
+                                    std::vector<std::string>& warnings, bool floating_base = false);
 
 }  // namespace sim

@@ -535,7 +535,14 @@ StepStatus World::step() {
   // against 1.2 s with twice the room)
   bt_->solver.reserve(static_cast<int>(2 * (bt_->constraints.size() + 2 * active_limits_) + 8) *
                       (bt_->body->getNumDofs() + 6));
-  bt_->world.stepSimulation(config_.timestep, 0, config_.timestep);
+  // Bullet is not exception-safe inside a step: a world whose step ran out of memory is not stepped again
+  if (out_of_memory_) throw std::bad_alloc();
+  try {
+    bt_->world.stepSimulation(config_.timestep, 0, config_.timestep);
+  } catch (const std::bad_alloc&) {
+    out_of_memory_ = true;
+    throw;
+  }
   stepped_ = true;
   time_ += config_.timestep;
   return checkFinite();

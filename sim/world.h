@@ -235,8 +235,9 @@ class World {
   void setJointVelocities(const Eigen::Ref<const Eigen::VectorXd>& qdot);
   /// Writes the joint positions and velocities into q and qdot, which must have dof() entries. Allocates nothing.
   void readJointState(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const;
-  /// Advances the world by one timestep. Throws only std::bad_alloc, when memory runs out. NonFinite when a joint,
-  /// the floating base or a free body left the finite numbers (divergence() names it).
+  /// Advances the world by one timestep. Throws only std::bad_alloc, when memory runs out (then on every later
+  /// call: Bullet's state is unknown). NonFinite when a joint, the floating base or a free body left the finite
+  /// numbers (divergence() names it).
   StepStatus step();
   /// What went non-finite first, and when: "body 'crate' at 0.25 s", "link 'arm' at ...", "the floating base
   /// ('base') at ..."; empty while every state is finite.
@@ -303,6 +304,7 @@ class World {
   std::vector<RigidBodyDef> body_defs_;
   std::vector<robot::Pose> X_WB_;  // per free body
   int body_overlaps_ = 0;
+  bool out_of_memory_ = false;     // a step ran out of memory inside Bullet, whose state is then unknown
   double speed_cap_ = 100.0;       // Bullet's joint speed cap, rad/s or m/s (btMultiBody's maximum coordinate velocity)          // pairs of free bodies whose bounding spheres overlap where they were added
   Eigen::VectorXd targets_;      // motor position targets, q order
   Eigen::VectorXd ref_speed_;    // a tracked reference's velocity per joint (0 for a hold or a drive)

@@ -65,8 +65,11 @@ int defaultSteps(const robot::Model& model, const Eigen::VectorXd& q, const sim:
 class Progress {
  public:
   explicit Progress(int steps) : steps_(steps), on_(::isatty(STDERR_FILENO) == 1) {}
-  ~Progress() {
+  ~Progress() { clear(); }
+  /// Takes the line off the terminal, before anything else is printed.
+  void clear() {
     if (shown_) std::cerr << "\r\033[K" << std::flush;
+    shown_ = false;
   }
   void at(int step) {
     if (!on_ || (step & 255) != 0) return;
@@ -268,7 +271,7 @@ CommandAction addSimCommand(CLI::App& app) {
     const Eigen::VectorXd q = parseQpos(o->qpos, loaded);
     loaded.checkConfiguration(q);
     std::vector<std::string> assumed;  // inertials of kinematics-only links
-    const robot::Model model = sim::withSimulatedInertials(loaded, moduleMeshReader(), assumed);
+    const robot::Model model = sim::withSimulatedInertials(loaded, moduleMeshReader(), assumed, o->floating);
     for (const std::string& w : assumed) std::cerr << "warning: " << w << "\n";
     sim::WorldConfig config;
     config.solver_iterations = o->solver_iterations > 0 ? o->solver_iterations : defaultSolverIterations(model);
@@ -292,7 +295,10 @@ CommandAction addSimCommand(CLI::App& app) {
     world.setMotorTargets(q);
     Progress progress(steps);
     for (int i = 0; i < steps; ++i) {
-      if (world.step() != sim::StepStatus::Ok) return reportDivergence(world, i + 1);
+      if (world.step() != sim::StepStatus::Ok) {
+        progress.clear();
+        return reportDivergence(world, i + 1);
+      }
       progress.at(i + 1);
     }
     const std::vector<robot::Pose>& X_sim = world.readLinkPoses();

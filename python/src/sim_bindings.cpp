@@ -111,10 +111,10 @@ void bindSimulation(py::module_& m) {
              auto w = std::make_unique<PyWorld>();
              w->model = modelArg(model, "World: model");
              const robot::Model& given = *w->model->model;
-             if (!robot::linksNeedingInertials(given).empty())
+             if (!robot::linksNeedingInertials(given, !fixed_base).empty())
                w->simulated = std::make_unique<robot::Model>(sim::withSimulatedInertials(
                    given, mesh_collisions ? sim::MeshVertexReader(&drawing::readMeshVertices) : sim::MeshVertexReader(),
-                   w->assumed));
+                   w->assumed, !fixed_base));
              w->world = std::make_unique<sim::World>(w->simulated ? *w->simulated : given, c);
              return w;
            }),
@@ -127,7 +127,8 @@ void bindSimulation(py::module_& m) {
            "Pose (a floating base's initial pose); feed_forward adds the model's gravity and Coriolis torques to the "
            "motors; drive 'motors' or 'computed_torque'; mesh_collisions simulates collision meshes as convex hulls. "
            "Raises ValueError for a bad setting or a model the simulator cannot take.")
-      .def_property_readonly("model", [](const PyWorld& w) { return w.model; }, "The Model simulated.")
+      .def_property_readonly("model", [](const PyWorld& w) { return w.model; },
+                             "The Model given (for links without <inertial> the simulation assumes some: warnings).")
       .def_property_readonly("time", [](PyWorld& w) { return w.get().time(); }, "Simulated time, s.")
       .def_property_readonly("timestep", [](PyWorld& w) { return w.get().config().timestep; }, "The timestep, s.")
       .def_property_readonly("warnings",

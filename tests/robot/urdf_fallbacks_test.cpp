@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "robot/urdf_loader.h"
+#include "robot/urdf_writer.h"
 
 namespace fs = std::filesystem;
 
@@ -197,4 +198,33 @@ TEST_CASE("urdf loader refuses an unexpanded xacro file in one line that says ho
   robot::UrdfLoadOptions o;
   CHECK_THROWS_WITH(robot::loadUrdfString(macro, "arm.urdf.xacro", o),
                     Catch::Contains("with `xacro arm.urdf.xacro > arm.urdf` in a ROS install"));
+}
+
+TEST_CASE("urdf loader keeps a capsule of length 0, a sphere, and writes it back as one", "[robot][urdf]") {
+  const std::string xml =
+      "<robot name=\"r\"><link name=\"a\"><collision><geometry><capsule radius=\"0.05\" length=\"0\"/></geometry>"
+      "</collision></link></robot>\n";
+  const Loaded l = lenient(xml);
+  REQUIRE(l.model.links()[0].collisions.size() == 1);
+  CHECK(l.model.links()[0].collisions[0].geometry.type == robot::GeometryType::Capsule);
+  const robot::Model again = robot::loadUrdfString(robot::writeUrdf(l.model), "written.urdf");
+  REQUIRE(again.links()[0].collisions.size() == 1);
+  CHECK(again.links()[0].collisions[0].geometry.radius == 0.05);
+}
+
+TEST_CASE("urdf loader reads a world link holding only a zero-size shape as empty, so a floating joint from it is the "
+          "free base, the same after writing",
+          "[robot][urdf]") {
+  const std::string xml =
+      "<robot name=\"r\"><link name=\"world\"><visual><geometry><origin xyz=\"0 0 1\"/><box size=\"0 0 0\"/>"
+      "</geometry></visual></link>"
+      "<link name=\"base\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" "
+      "iyz=\"0\"/></inertial></link>"
+      "<joint name=\"free\" type=\"floating\"><parent link=\"world\"/><child link=\"base\"/></joint></robot>\n";
+  const Loaded l = lenient(xml);
+  CHECK(l.model.links().size() == 1);
+  CHECK(l.model.dof() == 0);
+  const robot::Model again = robot::loadUrdfString(robot::writeUrdf(l.model), "written.urdf");
+  CHECK(again.links().size() == l.model.links().size());
+  CHECK(again.dof() == l.model.dof());
 }

@@ -83,3 +83,28 @@ TEST_CASE("assumed inertials go to moving links from collision, else visual geom
   CHECK_THROWS_WITH(robot::loadUrdfString(kArm, "kin.urdf", strict),
                     "kin.urdf:3: link 'upper' moves but has no <inertial> (the simulation would assume one)");
 }
+
+TEST_CASE("a floating base without inertials gets one for its root, and a declared zero mass carries nothing",
+          "[sim][mass]") {
+  const robot::Model rover = robot::loadUrdfString(R"(<robot name="rover">
+    <link name="chassis"><collision><geometry><box size="1 0.5 0.2"/></geometry></collision></link>
+    <link name="wheel"><collision><geometry><cylinder radius="0.1" length="0.05"/></geometry></collision></link>
+    <joint name="axle" type="continuous"><parent link="chassis"/><child link="wheel"/><axis xyz="0 1 0"/></joint>
+  </robot>)");
+  CHECK(robot::linksNeedingInertials(rover) == std::vector<int>{1});  // a fixed base needs no mass of its own
+  CHECK(robot::linksNeedingInertials(rover, true) == std::vector<int>{0, 1});
+  std::vector<std::string> warnings;
+  const robot::Model floating = sim::withSimulatedInertials(rover, {}, warnings, true);
+  CHECK(floating.links()[0].inertial->mass == Approx(100.0));
+  sim::WorldConfig config;
+  config.fixed_base = false;
+  CHECK_NOTHROW(sim::World(floating, config));
+
+  // a shapeless frame on a joint, carrying only a tool whose <inertial> says 0 kg: the frame gets PyBullet's mass
+  const robot::Model tool = robot::loadUrdfString(R"(<robot name="t"><link name="base"/><link name="frame"/>
+    <link name="tip"><inertial><mass value="0"/><inertia ixx="0" iyy="0" izz="0" ixy="0" ixz="0" iyz="0"/></inertial>
+    </link>
+    <joint name="j" type="continuous"><parent link="base"/><child link="frame"/><axis xyz="0 0 1"/></joint>
+    <joint name="k" type="continuous"><parent link="frame"/><child link="tip"/><axis xyz="0 0 1"/></joint></robot>)");
+  CHECK(robot::linksNeedingInertials(tool) == std::vector<int>{1});
+}
