@@ -16,8 +16,9 @@ CC=clang CXX=clang++ cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebI
   -DROBOSANDBOX_BUILD_BENCH=OFF -DROBOSANDBOX_BUILD_PYTHON=OFF
 cmake --build "$BUILD" -j"$(nproc)"
 # leaks the libraries keep to the end of the process by design are suppressed (tools/lsan.supp); any report of
-# the sanitizers fails the test that made it
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0
+# the sanitizers fails the test that made it. An allocation too large to meet returns null (or throws bad_alloc
+# from new), as without the sanitizer: the code handles it (sim::allocateForBullet), and a test checks that it does
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:allocator_may_return_null=1
 export LSAN_OPTIONS="suppressions=$ROOT/tools/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 ctest --test-dir "$BUILD" --output-on-failure -j"$(nproc)"
