@@ -107,11 +107,11 @@ Model withAssumedInertials(const Model& model, const MeshSolid& mesh_solid, std:
   for (const Joint& j : model.joints()) def.joints.push_back(j);
   for (int li : links) {
     LinkDef& l = def.links[static_cast<std::size_t>(li)];
-    std::string from = "its collision geometry";
+    AssumedInertial::Source from = AssumedInertial::Source::Collision;
     std::optional<Inertial> in = solidOf(l.collisions, mesh_solid);
-    if (!in) from = "its visual geometry", in = solidOf(l.visuals, mesh_solid);
+    if (!in) from = AssumedInertial::Source::Visual, in = solidOf(l.visuals, mesh_solid);
     if (!in) {
-      from = "PyBullet's default";
+      from = AssumedInertial::Source::PyBulletDefault;
       in = Inertial{kPyBulletDefaultMass, Pose::identity(), kPyBulletDefaultMoment * Eigen::Matrix3d::Identity()};
     }
     l.inertial = in;

@@ -33,7 +33,8 @@ std::vector<int> linksNeedingInertials(const Model& model, bool floating_base = 
 struct AssumedInertial {
   std::string link;    ///< the link's name
   double mass = 0.0;   ///< kg
-  std::string source;  ///< "its collision geometry", "its visual geometry" or "PyBullet's default"
+  /// Where it came from.
+  enum class Source { Collision, Visual, PyBulletDefault } source = Source::Collision;
 };
 
 /// `model` with an inertial for each link of linksNeedingInertials(model, floating_base): the uniform solid (kAssumedDensity) of its

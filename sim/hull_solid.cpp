@@ -70,9 +70,11 @@ robot::Model withSimulatedInertials(const robot::Model& model, const MeshVertexR
   for (const robot::AssumedInertial& a : assumed)
     warnings.push_back("link '" + a.link + "' moves but has no <inertial>; simulated as " + robot::formatShort(a.mass) +
                        " kg, " +
-                       (a.source == "PyBullet's default"
+                       (a.source == robot::AssumedInertial::Source::PyBulletDefault
                             ? std::string("PyBullet's default for a link with no shape")
-                            : "a solid of " + a.source + " at " + robot::formatNumber(robot::kAssumedDensity) +
+                            : std::string("a solid of its ") +
+                                  (a.source == robot::AssumedInertial::Source::Collision ? "collision" : "visual") +
+                                  " geometry at " + robot::formatNumber(robot::kAssumedDensity) +
                                   " kg/m^3, as MuJoCo infers it"));
   return out;
 }
