@@ -11,7 +11,7 @@ import numpy as np
 import robosandbox as rs
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SCENES = [os.path.join(HERE, "..", "scenes", name) for name in ("toy_arm_fig2.yaml", "toy_arm_sweep.yaml")]
+SCENES = [os.path.join(HERE, "..", "scenes", "examples", name) for name in ("toy_arm_fig2.yaml", "toy_arm_sweep.yaml")]
 
 
 def main(out_dir: str) -> None:

@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "robot/pose.h"
+#include "robot/math/pose.h"
 
 namespace render {
 

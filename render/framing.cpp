@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "robot/kinematics.h"
+#include "robot/kinematics/kinematics.h"
 #include "render/render_error.h"
 #include "render/renderer.h"
 

@@ -6,7 +6,7 @@
 #include <limits>
 #include <vector>
 
-#include "robot/model.h"
+#include "robot/model/model.h"
 #include "render/camera.h"
 
 namespace render {

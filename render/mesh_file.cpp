@@ -14,7 +14,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "robot/resource_path.h"
+#include "robot/urdf/resource_path.h"
 #include "render/render_error.h"
 #include "render/texture_image.h"
 

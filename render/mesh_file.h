@@ -1,4 +1,4 @@
-// Mesh files of URDF visuals: their names resolved as ROS resolves them (robot/resource_path.h), and their
+// Mesh files of URDF visuals: their names resolved as ROS resolves them (robot/urdf/resource_path.h), and their
 // triangles read through assimp (STL, OBJ, Collada, glTF).
 #pragma once
 
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "robot/model.h"
+#include "robot/model/model.h"
 #include "render/image.h"
 #include "render/primitive_mesh.h"
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "robot/model.h"
+#include "robot/model/model.h"
 
 namespace render {
 

@@ -3,7 +3,7 @@
 #include <cctype>
 #include <filesystem>
 
-#include "robot/resource_path.h"
+#include "robot/urdf/resource_path.h"
 
 namespace render {
 namespace {

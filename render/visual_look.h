@@ -10,7 +10,7 @@
 
 #include "render/image.h"
 #include "render/mesh_file.h"
-#include "robot/model.h"
+#include "robot/model/model.h"
 
 namespace render {
 

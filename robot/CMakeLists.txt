@@ -3,35 +3,35 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 
 add_library(robosandbox_robot STATIC
-  pose.cpp
-  geometry.cpp
-  model.cpp
-  articulation_builder.cpp
-  kinematics.cpp
-  joint_inertia.cpp
-  dynamics.cpp
-  floating_dynamics.cpp
-  toy_arm.cpp
-  builtin_robots.cpp
-  urdf_writer.cpp
-  xml_guard.cpp
-  urdf_loader.cpp
-  urdf_scan.cpp
-  urdf_xml.cpp
-  urdf_fallbacks.cpp
-  assumed_inertials.cpp
-  resource_path.cpp
-  collision_visuals.cpp
-  lowest_point.cpp
-  rotation.cpp
-  kinematic_chain.cpp
-  jacobian.cpp
-  trig_polynomial.cpp
-  symbolic_fk.cpp
-  joint_ranges.cpp
-  point_reacher.cpp
-  workspace.cpp
-  workspace_closed_form.cpp
+  math/pose.cpp
+  model/geometry.cpp
+  model/model.cpp
+  model/articulation_builder.cpp
+  kinematics/kinematics.cpp
+  dynamics/joint_inertia.cpp
+  dynamics/dynamics.cpp
+  dynamics/floating_dynamics.cpp
+  builtin/toy_arm.cpp
+  builtin/builtin_robots.cpp
+  urdf/urdf_writer.cpp
+  urdf/xml_guard.cpp
+  urdf/urdf_loader.cpp
+  urdf/urdf_scan.cpp
+  urdf/urdf_xml.cpp
+  urdf/urdf_fallbacks.cpp
+  model/assumed_inertials.cpp
+  urdf/resource_path.cpp
+  model/collision_visuals.cpp
+  kinematics/lowest_point.cpp
+  math/rotation.cpp
+  kinematics/kinematic_chain.cpp
+  kinematics/jacobian.cpp
+  analysis/trig_polynomial.cpp
+  analysis/symbolic_fk.cpp
+  kinematics/joint_ranges.cpp
+  kinematics/point_reacher.cpp
+  analysis/workspace.cpp
+  analysis/workspace_closed_form.cpp
 )
 add_library(robosandbox::robot ALIAS robosandbox_robot)
 target_include_directories(robosandbox_robot PUBLIC ${PROJECT_SOURCE_DIR})

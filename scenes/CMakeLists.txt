@@ -1,7 +1,7 @@
 # scenes: the jobs the sandbox runs (today the built-in toy-arm job) and their outputs.
 # the default job's scene file, compiled in so that `robosandbox run` needs no file at run time
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/toy_arm_fig2.yaml)
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/toy_arm_fig2.yaml FIG2_SCENE_TEXT)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/examples/toy_arm_fig2.yaml)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/examples/toy_arm_fig2.yaml FIG2_SCENE_TEXT)
 configure_file(builtin_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene.cpp @ONLY)
 
 # the scene schema: scene files read and checked against their robot, into plain definitions (scene_def.h), and

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "robot/model.h"
+#include "robot/model/model.h"
 #include "scenes/batch_plan.h"
 #include "scenes/scene_def.h"
 #include "sim/world.h"

@@ -5,7 +5,7 @@
 
 namespace scenes {
 
-/// The text of scenes/toy_arm_fig2.yaml, compiled in: the homework's Fig. 2 configurations of the toy arm.
+/// The text of scenes/examples/toy_arm_fig2.yaml, compiled in: the homework's Fig. 2 configurations of the toy arm.
 const std::string& builtinFig2Scene();
 
 }  // namespace scenes

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "robot/pose.h"
+#include "robot/math/pose.h"
 
 namespace scenes {
 

@@ -11,7 +11,7 @@
 #include <map>
 #include <tuple>
 
-#include "robot/rotation.h"
+#include "robot/math/rotation.h"
 #include "scenes/pose_log.h"
 #include "scenes/yaml_fields.h"
 

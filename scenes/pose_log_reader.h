@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "robot/pose.h"
+#include "robot/math/pose.h"
 
 namespace scenes {
 

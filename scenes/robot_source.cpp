@@ -2,9 +2,9 @@
 
 #include <filesystem>
 
-#include "robot/builtin_robots.h"
-#include "robot/urdf_loader.h"
-#include "robot/xml_guard.h"
+#include "robot/builtin/builtin_robots.h"
+#include "robot/urdf/urdf_loader.h"
+#include "robot/urdf/xml_guard.h"
 
 namespace scenes {
 

@@ -4,11 +4,11 @@
 #include <string>
 #include <vector>
 
-#include "robot/model.h"
+#include "robot/model/model.h"
 
 namespace scenes {
 
-/// True for the name of a built-in robot (robot/builtin_robots.h).
+/// True for the name of a built-in robot (robot/builtin/builtin_robots.h).
 bool isBuiltinRobot(const std::string& spec);
 /// The URDF text of a robot: the generated URDF of a built-in one, else the file's bytes.
 /// @throws robot::ModelError naming the file if it cannot be read.

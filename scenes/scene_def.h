@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "robot/model.h"
-#include "robot/pose.h"
+#include "robot/model/model.h"
+#include "robot/math/pose.h"
 
 namespace scenes {
 

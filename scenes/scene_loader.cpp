@@ -15,8 +15,8 @@
 #include <sstream>
 
 #include "io/bounded_read.h"
-#include "robot/builtin_robots.h"
-#include "robot/urdf_writer.h"
+#include "robot/builtin/builtin_robots.h"
+#include "robot/urdf/urdf_writer.h"
 #include "scenes/scene_sections.h"
 
 namespace scenes {

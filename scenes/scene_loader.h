@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "robot/model.h"
+#include "robot/model/model.h"
 #include "scenes/scene_def.h"
 
 namespace scenes {

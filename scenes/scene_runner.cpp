@@ -8,8 +8,8 @@
 #include <memory>
 #include <optional>
 
-#include "robot/kinematics.h"
-#include "robot/builtin_robots.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/builtin/builtin_robots.h"
 #include "scenes/trajectory.h"
 #include "sim/dynamics_check.h"
 #include "sim/world.h"

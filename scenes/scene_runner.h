@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "io/checksum.h"
-#include "robot/model.h"
+#include "robot/model/model.h"
 #include "scenes/pose_log.h"
 #include "scenes/scene_def.h"
 #include "scenes/snapshots.h"

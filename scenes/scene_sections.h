@@ -1,7 +1,7 @@
 // The sections of a scene file, each read into its part of SceneDef (internal to the scene loader).
 #pragma once
 
-#include "robot/pose.h"
+#include "robot/math/pose.h"
 #include "scenes/scene_def.h"
 #include "scenes/yaml_fields.h"
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "robot/pose.h"
+#include "robot/math/pose.h"
 #include "scenes/scene_def.h"
 
 namespace scenes {

@@ -4,7 +4,7 @@
 
 #include <LinearMath/btTransform.h>
 
-#include "robot/pose.h"
+#include "robot/math/pose.h"
 
 static_assert(sizeof(btScalar) == sizeof(double), "robosandbox needs float64 Bullet (BT_USE_DOUBLE_PRECISION)");
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "robot/floating_dynamics.h"
+#include "robot/dynamics/floating_dynamics.h"
 
 namespace sim {
 namespace {

@@ -1,5 +1,5 @@
 // The dynamics check: the joint accelerations Bullet applies in each step against the model's forward dynamics
-// (robot/dynamics.h) at the step's start, for a robot whose motors are off. A wrong inertia in the simulation (an
+// (robot/dynamics/dynamics.h) at the step's start, for a robot whose motors are off. A wrong inertia in the simulation (an
 // import mistake: a centre of mass or an inertia frame misplaced) shows here while every kinematic check passes.
 #pragma once
 
@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "robot/dynamics.h"
-#include "robot/model.h"
+#include "robot/dynamics/dynamics.h"
+#include "robot/model/model.h"
 #include "sim/world.h"
 
 namespace sim {
@@ -21,7 +21,7 @@ class DynamicsCheck {
  public:
   /// For a robot without mimic joints (Bullet holds mimic joints by constraints), fixed or floating (then the
   /// base's angular acceleration and its centre of mass's acceleration are compared too, with
-  /// robot/floating_dynamics.h); otherwise applies() is false and the calls do nothing.
+  /// robot/dynamics/floating_dynamics.h); otherwise applies() is false and the calls do nothing.
   DynamicsCheck(const robot::Model& model, const WorldConfig& config);
 
   /// Whether the robot is one the check compares.

@@ -1,12 +1,12 @@
 // The solid of a mesh as the simulation collides with it: the uniform solid filling its convex hull, for the
-// inertials assumed of kinematics-only links (robot/assumed_inertials.h).
+// inertials assumed of kinematics-only links (robot/model/assumed_inertials.h).
 #pragma once
 
 #include <Eigen/Core>
 #include <optional>
 #include <vector>
 
-#include "robot/assumed_inertials.h"
+#include "robot/model/assumed_inertials.h"
 #include "sim/convex_hull.h"
 
 namespace sim {

@@ -11,8 +11,8 @@
 #include <limits>
 #include <new>
 
-#include "robot/joint_inertia.h"
-#include "robot/urdf_writer.h"
+#include "robot/dynamics/joint_inertia.h"
+#include "robot/urdf/urdf_writer.h"
 #include "sim/bullet_convert.h"
 #include "sim/world_bullet.h"
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "robot/dynamics.h"
-#include "robot/model.h"
-#include "robot/spatial.h"
+#include "robot/dynamics/dynamics.h"
+#include "robot/model/model.h"
+#include "robot/math/spatial.h"
 #include "sim/body_plan.h"
 #include "sim/convex_hull.h"
 
@@ -69,7 +69,7 @@ struct WorldConfig {
   /// from, with half its effort, before the target (so saturated motors arrive without overshoot)
   bool motor_speed_limits = true;
   /// true: the joints held or driven to a position also get the torques of the model's inverse dynamics at the
-  /// current state (gravity, Coriolis and centrifugal terms; robot/dynamics.h) added every step, each within its
+  /// current state (gravity, Coriolis and centrifugal terms; robot/dynamics/dynamics.h) added every step, each within its
   /// joint's effort, so that the motors need not work against gravity (fixed bases)
   bool feed_forward = true;
   /// How the joints are driven to their targets (with joint_motors on).
@@ -258,7 +258,7 @@ class World {
   /// The root link's pose in the world, X_WR: the base pose (constant for a fixed base).
   robot::Pose basePose() const;
   /// The root link's twist V_R = [v; w]: the velocity of its origin and its angular velocity, both in its own
-  /// frame (m/s, rad/s; zero for a fixed base), as robot/floating_dynamics.h takes it.
+  /// frame (m/s, rad/s; zero for a fixed base), as robot/dynamics/floating_dynamics.h takes it.
   robot::Vector6d baseTwist() const;
   /// Reads every link frame back from Bullet, X_WL indexed like Model::links(). Allocates nothing.
   const std::vector<robot::Pose>& readLinkPoses();

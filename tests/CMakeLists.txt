@@ -54,6 +54,21 @@ robosandbox_layering("image includes nothing of the project but image" image
   "\"(io|robot|sim|render|scenes|tools)/")
 robosandbox_layering("robot includes nothing from Bullet, OpenGL, sim, render, scenes or tools" robot
   "(${bullet_or_gl}|\"(sim|render|image|scenes|tools)/)")
+# inside robot/: math below the model, the model below URDF and kinematics, dynamics and analysis above them
+robosandbox_layering("robot's math includes nothing of robot but math" robot/math
+  "\"robot/(model|urdf|builtin|kinematics|dynamics|analysis)/")
+robosandbox_layering("robot's model includes only robot's math and model" robot/model
+  "\"robot/(urdf|builtin|kinematics|dynamics|analysis)/")
+robosandbox_layering("robot's URDF reading and writing includes only robot's math, model and URDF" robot/urdf
+  "\"robot/(builtin|kinematics|dynamics|analysis)/")
+robosandbox_layering("robot's built-in robots include nothing of kinematics, dynamics or analysis" robot/builtin
+  "\"robot/(kinematics|dynamics|analysis)/")
+robosandbox_layering("robot's kinematics includes only robot's math, model and kinematics" robot/kinematics
+  "\"robot/(urdf|builtin|dynamics|analysis)/")
+robosandbox_layering("robot's dynamics includes nothing of URDF, built-in robots or analysis" robot/dynamics
+  "\"robot/(urdf|builtin|analysis)/")
+robosandbox_layering("robot's analysis includes nothing of URDF, built-in robots or dynamics" robot/analysis
+  "\"robot/(urdf|builtin|dynamics)/")
 robosandbox_layering("sim includes nothing from OpenGL, render, scenes or tools" sim
   "(GL/|osmesa|\"(render|image|scenes|tools)/)")
 add_test(NAME "layering: the renderer core includes nothing from Bullet, sim, scenes, tools or the figures"
@@ -147,7 +162,7 @@ endif()
 
 # the fuzz targets (tools/fuzz) run once on each seed of their corpus and on every input that once failed
 set(fuzz_seeds_urdf ${PROJECT_SOURCE_DIR}/assets/*.urdf ${PROJECT_SOURCE_DIR}/tools/fuzz/corpus/urdf/*)
-set(fuzz_seeds_scene ${PROJECT_SOURCE_DIR}/scenes/*.yaml)
+set(fuzz_seeds_scene ${PROJECT_SOURCE_DIR}/scenes/examples/*.yaml)
 set(fuzz_seeds_value ${PROJECT_SOURCE_DIR}/tools/fuzz/corpus/value/*)
 foreach(target urdf scene value)
   file(GLOB inputs CONFIGURE_DEPENDS ${fuzz_seeds_${target}} ${PROJECT_SOURCE_DIR}/tools/fuzz/regressions/${target}/*)

@@ -6,7 +6,7 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install ${BUILD} --prefix ${PREFIX} failed")
 endif()
 foreach(f bin/robosandbox lib/robosandbox/librobosandbox_render_module.so share/robosandbox/assets/toy_arm.urdf
-          share/robosandbox/scenes/seven_dof_trajectory.yaml share/doc/robosandbox/LICENSE)
+          share/robosandbox/scenes/examples/seven_dof_trajectory.yaml share/doc/robosandbox/LICENSE)
   if(NOT EXISTS ${PREFIX}/${f})
     message(FATAL_ERROR "the installed tree lacks ${f}")
   endif()
@@ -16,7 +16,7 @@ execute_process(COMMAND ${PREFIX}/bin/robosandbox run --out ${PREFIX}/out WORKIN
 if(NOT rc EQUAL 0 OR NOT EXISTS ${PREFIX}/out/fig1.png)
   message(FATAL_ERROR "the installed robosandbox run failed (exit ${rc}): ${err}")
 endif()
-execute_process(COMMAND ${PREFIX}/bin/robosandbox run ${PREFIX}/share/robosandbox/scenes/seven_dof_trajectory.yaml
+execute_process(COMMAND ${PREFIX}/bin/robosandbox run ${PREFIX}/share/robosandbox/scenes/examples/seven_dof_trajectory.yaml
   --out ${PREFIX}/out7 WORKING_DIRECTORY / RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the installed example scene failed (exit ${rc}): ${err}")

@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include "robot/builtin_robots.h"
-#include "robot/collision_visuals.h"
+#include "robot/builtin/builtin_robots.h"
+#include "robot/model/collision_visuals.h"
 #include "tools/scene_summary.h"
 
 namespace tools {

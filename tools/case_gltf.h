@@ -6,7 +6,7 @@
 #include <string>
 #include <utility>
 
-#include "robot/model.h"
+#include "robot/model/model.h"
 #include "scenes/drawing/gltf_export.h"
 #include "scenes/pose_log_reader.h"
 #include "tools/cli_values.h"

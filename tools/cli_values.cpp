@@ -2,10 +2,10 @@
 
 #include <iostream>
 
-#include "robot/kinematic_chain.h"
-#include "robot/builtin_robots.h"
-#include "robot/urdf_loader.h"
-#include "robot/urdf_writer.h"
+#include "robot/kinematics/kinematic_chain.h"
+#include "robot/builtin/builtin_robots.h"
+#include "robot/urdf/urdf_loader.h"
+#include "robot/urdf/urdf_writer.h"
 #include "io/value_expression.h"
 
 namespace tools {

@@ -8,8 +8,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "robot/model.h"
-#include "robot/urdf_loader.h"
+#include "robot/model/model.h"
+#include "robot/urdf/urdf_loader.h"
 
 namespace tools {
 

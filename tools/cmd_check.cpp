@@ -7,8 +7,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "robot/assumed_inertials.h"
-#include "robot/urdf_loader.h"
+#include "robot/model/assumed_inertials.h"
+#include "robot/urdf/urdf_loader.h"
 #include "render/render_error.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"

@@ -8,8 +8,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "robot/dynamics.h"
-#include "robot/floating_dynamics.h"
+#include "robot/dynamics/dynamics.h"
+#include "robot/dynamics/floating_dynamics.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 #include "tools/number_text.h"

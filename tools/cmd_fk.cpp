@@ -4,9 +4,9 @@
 #include <iostream>
 #include <memory>
 
-#include "robot/kinematics.h"
-#include "robot/lowest_point.h"
-#include "robot/symbolic_fk.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/kinematics/lowest_point.h"
+#include "robot/analysis/symbolic_fk.h"
 #include "tools/cli_values.h"
 #include "tools/render_module_loader.h"
 #include "tools/commands.h"

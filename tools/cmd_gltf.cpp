@@ -6,7 +6,7 @@
 #include <iostream>
 #include <memory>
 
-#include "robot/kinematics.h"
+#include "robot/kinematics/kinematics.h"
 #include "tools/case_gltf.h"
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"

@@ -1,10 +1,10 @@
 // robosandbox jacobian --link NAME --qpos ... [--frame space|body] [--robot ...] [--json]
-// The twist Jacobian of a link: rows [v; w] (robot/jacobian.h), one column per joint value.
+// The twist Jacobian of a link: rows [v; w] (robot/kinematics/jacobian.h), one column per joint value.
 #include <algorithm>
 #include <iostream>
 #include <memory>
 
-#include "robot/jacobian.h"
+#include "robot/kinematics/jacobian.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 #include "tools/number_text.h"

@@ -10,8 +10,8 @@
 #include <memory>
 #include <optional>
 
-#include "robot/collision_visuals.h"
-#include "robot/builtin_robots.h"
+#include "robot/model/collision_visuals.h"
+#include "robot/builtin/builtin_robots.h"
 #include "io/atomic_file.h"
 #include "render/camera.h"
 #include "tools/cli_checks.h"

@@ -6,7 +6,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "robot/builtin_robots.h"
+#include "robot/builtin/builtin_robots.h"
 #include "scenes/pose_log_reader.h"
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"

@@ -9,8 +9,8 @@
 #include <limits>
 #include <memory>
 
-#include "robot/dynamics.h"
-#include "robot/kinematics.h"
+#include "robot/dynamics/dynamics.h"
+#include "robot/kinematics/kinematics.h"
 #include "scenes/scene_def.h"
 #include "sim/dynamics_check.h"
 #include "sim/hull_solid.h"

@@ -5,8 +5,8 @@
 #include <memory>
 #include <stdexcept>
 
-#include "robot/pose.h"
-#include "robot/rotation.h"
+#include "robot/math/pose.h"
+#include "robot/math/rotation.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 #include "tools/number_text.h"

@@ -2,7 +2,7 @@
 #include <iostream>
 #include <memory>
 
-#include "robot/builtin_robots.h"
+#include "robot/builtin/builtin_robots.h"
 #include "io/atomic_file.h"
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"

@@ -4,7 +4,7 @@
 #include <iostream>
 #include <memory>
 
-#include "robot/jacobian.h"
+#include "robot/kinematics/jacobian.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 #include "tools/number_text.h"

@@ -7,8 +7,8 @@
 #include <iostream>
 #include <memory>
 
-#include "robot/workspace.h"
-#include "robot/workspace_closed_form.h"
+#include "robot/analysis/workspace.h"
+#include "robot/analysis/workspace_closed_form.h"
 #include "io/atomic_file.h"
 #include "render/render_error.h"
 #include "tools/cli_checks.h"

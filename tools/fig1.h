@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "robot/model.h"
+#include "robot/model/model.h"
 
 namespace tools {
 

@@ -12,7 +12,7 @@
 #include <new>
 #include <string>
 
-#include "robot/model.h"
+#include "robot/model/model.h"
 #include "io/atomic_file.h"
 #include "render/render_error.h"
 #include "sim/world.h"

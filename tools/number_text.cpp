@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "robot/pose.h"
+#include "robot/math/pose.h"
 
 namespace tools {
 

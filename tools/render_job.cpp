@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "robot/kinematics.h"
+#include "robot/kinematics/kinematics.h"
 #include "io/atomic_file.h"
 #include "render/camera_json.h"
 #include "render/framing.h"

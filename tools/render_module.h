@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "robot/model.h"
-#include "robot/workspace.h"
-#include "robot/workspace_closed_form.h"
+#include "robot/model/model.h"
+#include "robot/analysis/workspace.h"
+#include "robot/analysis/workspace_closed_form.h"
 #include "scenes/drawing/gltf_export.h"
 #include "scenes/snapshots.h"
 #include "tools/replay_video.h"

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "image/video.h"
-#include "robot/pose.h"
+#include "robot/math/pose.h"
 #include "render/render_error.h"
 #include "render/renderer.h"
 #include "scenes/drawing/scene_snapshots.h"

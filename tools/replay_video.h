@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "robot/model.h"
+#include "robot/model/model.h"
 #include "scenes/pose_log_reader.h"
 #include "scenes/scene_def.h"
 

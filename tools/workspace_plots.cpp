@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "robot/kinematics.h"
-#include "robot/pose.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/math/pose.h"
 #include "render/framing.h"
 #include "render/renderer.h"
 #include "plot/chart.h"

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "robot/model.h"
-#include "robot/workspace.h"
-#include "robot/workspace_closed_form.h"
+#include "robot/model/model.h"
+#include "robot/analysis/workspace.h"
+#include "robot/analysis/workspace_closed_form.h"
 
 namespace tools {
 

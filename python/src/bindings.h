@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "robot/dynamics.h"
-#include "robot/jacobian.h"
-#include "robot/model.h"
+#include "robot/dynamics/dynamics.h"
+#include "robot/kinematics/jacobian.h"
+#include "robot/model/model.h"
 
 namespace pyrobosandbox {
 

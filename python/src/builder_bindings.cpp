@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "python/src/bindings.h"
-#include "robot/articulation_builder.h"
+#include "robot/model/articulation_builder.h"
 
 namespace pyrobosandbox {
 namespace {

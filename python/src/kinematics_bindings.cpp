@@ -3,11 +3,11 @@
 // the rigid-body dynamics (fixed and floating base). Every call checks its vectors first (ValueError "expected N
 // values, got M").
 #include "python/src/bindings.h"
-#include "robot/floating_dynamics.h"
-#include "robot/kinematics.h"
-#include "robot/symbolic_fk.h"
-#include "robot/workspace.h"
-#include "robot/workspace_closed_form.h"
+#include "robot/dynamics/floating_dynamics.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/analysis/symbolic_fk.h"
+#include "robot/analysis/workspace.h"
+#include "robot/analysis/workspace_closed_form.h"
 
 namespace pyrobosandbox {
 namespace {

@@ -5,9 +5,9 @@
 #include <limits>
 
 #include "python/src/bindings.h"
-#include "robot/builtin_robots.h"
-#include "robot/urdf_loader.h"
-#include "robot/urdf_writer.h"
+#include "robot/builtin/builtin_robots.h"
+#include "robot/urdf/urdf_loader.h"
+#include "robot/urdf/urdf_writer.h"
 #include "scenes/robot_source.h"
 
 namespace pyrobosandbox {
@@ -121,7 +121,7 @@ std::shared_ptr<PyModel> builtin(const std::string& name) {
   return wrapModel(robot::builtinRobotModel(*b), "", name);
 }
 
-// a Model as pickle keeps it: its URDF (robot/urdf_writer.h round-trips it exactly) and where its mesh names resolve
+// a Model as pickle keeps it: its URDF (robot/urdf/urdf_writer.h round-trips it exactly) and where its mesh names resolve
 py::tuple modelState(const PyModel& p) {
   return py::make_tuple(1, robot::writeUrdf(*p.model), p.folder, p.source, p.warnings, p.package_paths);
 }

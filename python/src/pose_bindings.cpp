@@ -1,10 +1,10 @@
 // Poses and rotations: robot::Pose as robosandbox.Pose (p in metres, q as w, x, y, z), printed as the CLI prints,
-// and the so3 toolkit of robot/rotation.h (quaternions, matrices, axis-angle, exponential coordinates).
+// and the so3 toolkit of robot/math/rotation.h (quaternions, matrices, axis-angle, exponential coordinates).
 #include <cmath>
 
 #include "python/src/bindings.h"
-#include "robot/pose.h"
-#include "robot/rotation.h"
+#include "robot/math/pose.h"
+#include "robot/math/rotation.h"
 
 namespace pyrobosandbox {
 namespace {

@@ -14,7 +14,7 @@
 #include "render/camera_json.h"
 #include "render/framing.h"
 #include "render/renderer.h"
-#include "robot/kinematics.h"
+#include "robot/kinematics/kinematics.h"
 
 namespace pyrobosandbox {
 namespace {

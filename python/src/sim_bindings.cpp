@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "python/src/bindings.h"
-#include "robot/assumed_inertials.h"
+#include "robot/model/assumed_inertials.h"
 #include "scenes/drawing/scene_snapshots.h"
 #include "sim/hull_solid.h"
 #include "sim/world.h"

@@ -1,6 +1,6 @@
 #include "render/figures/figure.h"
 
-#include "robot/kinematics.h"
+#include "robot/kinematics/kinematics.h"
 #include "render/camera_json.h"
 #include "render/render_error.h"
 

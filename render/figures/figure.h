@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "robot/model.h"
+#include "robot/model/model.h"
 #include "render/camera.h"
 #include "render/figures/contact_sheet.h"
 #include "render/framing.h"

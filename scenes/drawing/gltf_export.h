@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "robot/model.h"
-#include "robot/pose.h"
+#include "robot/model/model.h"
+#include "robot/math/pose.h"
 #include "scenes/pose_log_reader.h"
 #include "scenes/scene_def.h"
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "robot/model.h"
+#include "robot/model/model.h"
 #include "scenes/snapshots.h"
 
 namespace drawing {

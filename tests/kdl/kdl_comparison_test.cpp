@@ -13,8 +13,8 @@
 
 #include "../robot/model_samples.h"
 #include "mimic_gripper.h"
-#include "robot/jacobian.h"
-#include "robot/urdf_loader.h"
+#include "robot/kinematics/jacobian.h"
+#include "robot/urdf/urdf_loader.h"
 
 namespace {
 

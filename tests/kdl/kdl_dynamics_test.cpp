@@ -15,8 +15,8 @@
 
 #include "../robot/model_samples.h"
 #include "mimic_gripper.h"
-#include "robot/dynamics.h"
-#include "robot/urdf_loader.h"
+#include "robot/dynamics/dynamics.h"
+#include "robot/urdf/urdf_loader.h"
 
 namespace {
 

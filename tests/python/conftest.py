@@ -28,4 +28,4 @@ def asset():
 
 @pytest.fixture
 def scene_file():
-    return lambda name: os.path.join(ROOT, "scenes", name)
+    return lambda name: os.path.join(ROOT, "scenes", "examples", name)

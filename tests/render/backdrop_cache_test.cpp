@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "robot/kinematics.h"
-#include "robot/toy_arm.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/builtin/toy_arm.h"
 #include "render/renderer.h"
 
 

@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ray_cast.h"
-#include "robot/toy_arm.h"
+#include "robot/builtin/toy_arm.h"
 #include "render/camera_json.h"
 #include "render/framing.h"
 #include "render/render_error.h"

@@ -4,8 +4,8 @@
 
 #include "../tools/cli_runner.h"
 #include "ray_cast.h"
-#include "robot/kinematics.h"
-#include "robot/toy_arm.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/builtin/toy_arm.h"
 #include "render/figures/caption_text.h"
 #include "render/figures/contact_sheet.h"
 #include "render/figures/figure.h"

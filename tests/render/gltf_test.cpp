@@ -17,9 +17,9 @@
 
 #include "../tools/cli_runner.h"
 #include "image/png.h"
-#include "robot/builtin_robots.h"
-#include "robot/kinematics.h"
-#include "robot/urdf_loader.h"
+#include "robot/builtin/builtin_robots.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/urdf/urdf_loader.h"
 #include "scenes/batch_runner.h"
 #include "scenes/pose_log_reader.h"
 #include "test_meshes.h"

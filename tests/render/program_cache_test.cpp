@@ -6,8 +6,8 @@
 #include <fstream>
 
 #include "../tools/cli_runner.h"
-#include "robot/kinematics.h"
-#include "robot/toy_arm.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/builtin/toy_arm.h"
 #include "render/renderer.h"
 
 namespace fs = std::filesystem;

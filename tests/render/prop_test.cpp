@@ -5,8 +5,8 @@
 
 #include "../tools/cli_runner.h"
 #include "ray_cast.h"
-#include "robot/kinematics.h"
-#include "robot/toy_arm.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/builtin/toy_arm.h"
 #include "scenes/robot_source.h"
 #include "scenes/scene_loader.h"
 #include "scenes/scene_runner.h"
@@ -128,7 +128,7 @@ TEST_CASE("a render refuses prop poses of the wrong count, and props that cannot
 }
 
 TEST_CASE("a snapshot of the playground scene shows its bodies in their colours where they are", "[render]") {
-  scenes::SceneDef scene = scenes::loadSceneFile(ROBOSANDBOX_SOURCE_DIR "/scenes/playground.yaml");
+  scenes::SceneDef scene = scenes::loadSceneFile(ROBOSANDBOX_SOURCE_DIR "/scenes/examples/playground.yaml");
   const robot::Model model = scenes::loadSceneRobot(scene.robot);
   scenes::checkSceneAgainstModel(scene, model);
   scene.cases.resize(1);  // "still": the bodies fall and settle beside the arm

@@ -12,7 +12,7 @@
 
 #include "../tools/cli_runner.h"
 #include "render/renderer.h"
-#include "robot/builtin_robots.h"
+#include "robot/builtin/builtin_robots.h"
 #include "scenes/batch_runner.h"
 #include "scenes/drawing/scene_snapshots.h"
 #include "scenes/drawing/scene_video.h"

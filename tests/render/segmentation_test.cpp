@@ -3,8 +3,8 @@
 #include <random>
 
 #include "ray_cast.h"
-#include "robot/kinematics.h"
-#include "robot/toy_arm.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/builtin/toy_arm.h"
 #include "render/camera_json.h"
 #include "render/framing.h"
 #include "render/renderer.h"

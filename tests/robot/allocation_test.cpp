@@ -18,12 +18,12 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "robot/dynamics.h"
-#include "robot/floating_dynamics.h"
-#include "robot/jacobian.h"
-#include "robot/point_reacher.h"
-#include "robot/toy_arm.h"
-#include "robot/urdf_loader.h"
+#include "robot/dynamics/dynamics.h"
+#include "robot/dynamics/floating_dynamics.h"
+#include "robot/kinematics/jacobian.h"
+#include "robot/kinematics/point_reacher.h"
+#include "robot/builtin/toy_arm.h"
+#include "robot/urdf/urdf_loader.h"
 
 extern "C" {
 void* __libc_malloc(size_t size);

@@ -5,8 +5,8 @@
 #include <random>
 
 #include "model_samples.h"
-#include "robot/jacobian.h"
-#include "robot/urdf_loader.h"
+#include "robot/kinematics/jacobian.h"
+#include "robot/urdf/urdf_loader.h"
 
 namespace {
 

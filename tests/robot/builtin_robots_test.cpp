@@ -3,8 +3,8 @@
 
 #include <random>
 
-#include "robot/builtin_robots.h"
-#include "robot/kinematics.h"
+#include "robot/builtin/builtin_robots.h"
+#include "robot/kinematics/kinematics.h"
 
 TEST_CASE("built-in robots are found by name and unknown names are not", "[robot][builtin]") {
   REQUIRE(robot::findBuiltinRobot("toy_arm") != nullptr);

@@ -6,11 +6,11 @@
 #include <random>
 
 #include "model_samples.h"
-#include "robot/dynamics.h"
-#include "robot/jacobian.h"
-#include "robot/kinematics.h"
-#include "robot/toy_arm.h"
-#include "robot/urdf_loader.h"
+#include "robot/dynamics/dynamics.h"
+#include "robot/kinematics/jacobian.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/builtin/toy_arm.h"
+#include "robot/urdf/urdf_loader.h"
 
 namespace {
 

@@ -8,10 +8,10 @@
 
 #include "../kdl/mimic_gripper.h"
 #include "model_samples.h"
-#include "robot/dynamics.h"
-#include "robot/floating_dynamics.h"
-#include "robot/toy_arm.h"
-#include "robot/urdf_loader.h"
+#include "robot/dynamics/dynamics.h"
+#include "robot/dynamics/floating_dynamics.h"
+#include "robot/builtin/toy_arm.h"
+#include "robot/urdf/urdf_loader.h"
 
 namespace {
 

@@ -5,12 +5,12 @@
 #include <Eigen/Geometry>
 #include <random>
 
-#include "robot/dynamics.h"
-#include "robot/jacobian.h"
-#include "robot/joint_ranges.h"
-#include "robot/kinematics.h"
-#include "robot/urdf_loader.h"
-#include "robot/urdf_writer.h"
+#include "robot/dynamics/dynamics.h"
+#include "robot/kinematics/jacobian.h"
+#include "robot/kinematics/joint_ranges.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/urdf/urdf_loader.h"
+#include "robot/urdf/urdf_writer.h"
 
 using Catch::Matchers::Contains;
 

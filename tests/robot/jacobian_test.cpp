@@ -1,14 +1,14 @@
 // Twist and point Jacobians against central differences of forward kinematics, and the homework's point velocity.
-#include "robot/jacobian.h"
+#include "robot/kinematics/jacobian.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 
 #include "model_samples.h"
-#include "robot/kinematic_chain.h"
-#include "robot/rotation.h"
-#include "robot/toy_arm.h"
+#include "robot/kinematics/kinematic_chain.h"
+#include "robot/math/rotation.h"
+#include "robot/builtin/toy_arm.h"
 
 namespace {
 

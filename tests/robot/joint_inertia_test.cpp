@@ -1,9 +1,9 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "robot/joint_inertia.h"
-#include "robot/kinematics.h"
-#include "robot/toy_arm.h"
+#include "robot/dynamics/joint_inertia.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/builtin/toy_arm.h"
 
 namespace {
 

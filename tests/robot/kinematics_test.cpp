@@ -4,9 +4,9 @@
 #include <limits>
 #include <random>
 
-#include "robot/kinematics.h"
-#include "robot/sin_cos.h"
-#include "robot/model.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/math/sin_cos.h"
+#include "robot/model/model.h"
 
 namespace {
 

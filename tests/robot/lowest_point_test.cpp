@@ -4,9 +4,9 @@
 #include <cmath>
 #include <limits>
 
-#include "robot/lowest_point.h"
-#include "robot/toy_arm.h"
-#include "robot/kinematics.h"
+#include "robot/kinematics/lowest_point.h"
+#include "robot/builtin/toy_arm.h"
+#include "robot/kinematics/kinematics.h"
 
 TEST_CASE("the lowest point of a box, sphere, cylinder and capsule in any orientation is exact",
           "[robot][geometry]") {

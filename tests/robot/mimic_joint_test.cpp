@@ -3,10 +3,10 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "robot/jacobian.h"
-#include "robot/kinematics.h"
-#include "robot/urdf_loader.h"
-#include "robot/urdf_writer.h"
+#include "robot/kinematics/jacobian.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/urdf/urdf_loader.h"
+#include "robot/urdf/urdf_writer.h"
 
 using Catch::Matchers::Contains;
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "robot/kinematics.h"
-#include "robot/model.h"
-#include "robot/pose.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/model/model.h"
+#include "robot/math/pose.h"
 
 namespace test_models {
 

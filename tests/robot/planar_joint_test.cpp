@@ -5,9 +5,9 @@
 #include <random>
 #include <stdexcept>
 
-#include "robot/kinematics.h"
-#include "robot/urdf_loader.h"
-#include "robot/urdf_writer.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/urdf/urdf_loader.h"
+#include "robot/urdf/urdf_writer.h"
 
 using Catch::Matchers::Contains;
 

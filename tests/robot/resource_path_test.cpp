@@ -9,7 +9,7 @@
 #include <fstream>
 #include <optional>
 
-#include "robot/resource_path.h"
+#include "robot/urdf/resource_path.h"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;

@@ -1,6 +1,6 @@
 // Rotations: the exponential map and its inverse, quaternions and the double cover, distances, and the
 // homework's Problem 2 numbers.
-#include "robot/rotation.h"
+#include "robot/math/rotation.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>

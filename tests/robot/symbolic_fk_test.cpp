@@ -1,14 +1,14 @@
 // Forward kinematics as expressions: the toy arm's T(q) as a student writes it, and every link of every robot
 // evaluated against the numeric forward kinematics.
-#include "robot/symbolic_fk.h"
+#include "robot/analysis/symbolic_fk.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 
 #include "model_samples.h"
-#include "robot/toy_arm.h"
-#include "robot/urdf_loader.h"
+#include "robot/builtin/toy_arm.h"
+#include "robot/urdf/urdf_loader.h"
 
 namespace {
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <random>
 
-#include "robot/kinematics.h"
-#include "robot/toy_arm.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/builtin/toy_arm.h"
 
 using robot::Pose;
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "robot/urdf_loader.h"
-#include "robot/urdf_writer.h"
+#include "robot/urdf/urdf_loader.h"
+#include "robot/urdf/urdf_writer.h"
 
 namespace fs = std::filesystem;
 

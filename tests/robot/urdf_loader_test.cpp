@@ -9,10 +9,10 @@
 #include <fstream>
 #include <initializer_list>
 
-#include "robot/kinematics.h"
-#include "robot/toy_arm.h"
-#include "robot/urdf_loader.h"
-#include "robot/urdf_writer.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/builtin/toy_arm.h"
+#include "robot/urdf/urdf_loader.h"
+#include "robot/urdf/urdf_writer.h"
 
 using Catch::Matchers::Contains;
 namespace fs = std::filesystem;

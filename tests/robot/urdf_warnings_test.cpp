@@ -8,7 +8,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "robot/urdf_loader.h"
+#include "robot/urdf/urdf_loader.h"
 
 using Catch::Matchers::Contains;
 

@@ -5,10 +5,10 @@
 #include <regex>
 #include <sstream>
 
-#include "robot/kinematics.h"
-#include "robot/toy_arm.h"
-#include "robot/urdf_loader.h"
-#include "robot/urdf_writer.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/builtin/toy_arm.h"
+#include "robot/urdf/urdf_loader.h"
+#include "robot/urdf/urdf_writer.h"
 
 namespace {
 

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <random>
 
-#include "robot/point_reacher.h"
-#include "robot/toy_arm.h"
-#include "robot/urdf_loader.h"
-#include "robot/workspace_closed_form.h"
+#include "robot/kinematics/point_reacher.h"
+#include "robot/builtin/toy_arm.h"
+#include "robot/urdf/urdf_loader.h"
+#include "robot/analysis/workspace_closed_form.h"
 
 namespace {
 

@@ -7,9 +7,9 @@
 #include <fstream>
 #include <string>
 
-#include "robot/model.h"
-#include "robot/urdf_loader.h"
-#include "robot/xml_guard.h"
+#include "robot/model/model.h"
+#include "robot/urdf/urdf_loader.h"
+#include "robot/urdf/xml_guard.h"
 
 using Catch::Matchers::Contains;
 namespace fs = std::filesystem;

@@ -5,9 +5,9 @@
 
 #include <functional>
 
-#include "robot/pose.h"
-#include "robot/toy_arm.h"
-#include "robot/urdf_loader.h"
+#include "robot/math/pose.h"
+#include "robot/builtin/toy_arm.h"
+#include "robot/urdf/urdf_loader.h"
 #include "scene_test_util.h"
 #include "scenes/scene_loader.h"
 #include "scenes/scene_runner.h"

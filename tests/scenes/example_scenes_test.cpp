@@ -1,4 +1,4 @@
-// Every example scene in scenes/ runs through the batch runner and passes; the playground's bodies come to rest
+// Every example scene in scenes/examples/ runs through the batch runner and passes; the playground's bodies come to rest
 // and the toy car drives where its wheel speeds take it.
 #include <catch2/catch.hpp>
 
@@ -52,9 +52,9 @@ Eigen::Quaterniond orientationOf(const std::vector<std::string>& f) {
 
 }  // namespace
 
-TEST_CASE("every example scene in scenes/ runs and passes its checks", "[scenes][examples]") {
+TEST_CASE("every example scene in scenes/examples/ runs and passes its checks", "[scenes][examples]") {
   std::vector<scenes::SceneSource> sources;
-  for (const auto& e : fs::directory_iterator(ROBOSANDBOX_SOURCE_DIR "/scenes"))
+  for (const auto& e : fs::directory_iterator(ROBOSANDBOX_SOURCE_DIR "/scenes/examples"))
     if (e.path().extension() == ".yaml") sources.push_back({e.path().string(), ""});
   std::sort(sources.begin(), sources.end(), [](const auto& a, const auto& b) { return a.path < b.path; });
   REQUIRE(sources.size() >= 4);

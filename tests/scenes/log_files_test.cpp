@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "robot/toy_arm.h"
+#include "robot/builtin/toy_arm.h"
 #include "scene_test_util.h"
 #include "scenes/log_files.h"
 #include "scenes/scene_loader.h"

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "robot/rotation.h"
+#include "robot/math/rotation.h"
 #include "scenes/pose_log.h"
 #include "scenes/pose_log_reader.h"
 #include "scene_test_util.h"

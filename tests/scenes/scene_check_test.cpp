@@ -13,8 +13,8 @@
 #include <regex>
 #include <sstream>
 
-#include "robot/toy_arm.h"
-#include "robot/urdf_loader.h"
+#include "robot/builtin/toy_arm.h"
+#include "robot/urdf/urdf_loader.h"
 #include "scene_test_util.h"
 #include "scenes/batch_loading.h"
 #include "scenes/scene_loader.h"
@@ -114,8 +114,8 @@ TEST_CASE("scene check refuses an unknown output link and suggests the closest",
   CHECK(checkError(cases + "output: {links: [joint1_frame, right_pad]}\n") == "passed");
 }
 
-TEST_CASE("the example scenes in scenes/ load and pass the check against their robots", "[scenes][loader]") {
-  const std::filesystem::path dir = std::filesystem::path(ROBOSANDBOX_SOURCE_DIR) / "scenes";
+TEST_CASE("the example scenes in scenes/examples/ load and pass the check against their robots", "[scenes][loader]") {
+  const std::filesystem::path dir = std::filesystem::path(ROBOSANDBOX_SOURCE_DIR) / "scenes" / "examples";
   for (const char* name : {"toy_arm_fig2.yaml", "toy_arm_sweep.yaml", "playground.yaml"}) {
     INFO(name);
     const scenes::SceneDef scene = scenes::loadSceneFile((dir / name).string());
@@ -135,7 +135,7 @@ TEST_CASE("the example scenes in scenes/ load and pass the check against their r
 }
 
 TEST_CASE("the Fig. 2 scene holds the built-in job's configurations exactly", "[scenes][loader]") {
-  const scenes::SceneDef scene = scenes::loadSceneFile(ROBOSANDBOX_SOURCE_DIR "/scenes/toy_arm_fig2.yaml");
+  const scenes::SceneDef scene = scenes::loadSceneFile(ROBOSANDBOX_SOURCE_DIR "/scenes/examples/toy_arm_fig2.yaml");
   const std::vector<scene_test::JobCase> job = scene_test::toyArmJobCases();
   REQUIRE(scene.cases.size() == job.size());
   for (std::size_t i = 0; i < job.size(); ++i) {
@@ -238,7 +238,7 @@ TEST_CASE("scene loader refuses a scene with too many nodes or expanding through
 
 TEST_CASE("scene loader reports every mutation of a valid scene as a SceneError with a position, never crashing",
           "[scenes][loader]") {
-  const std::string base = readText(ROBOSANDBOX_SOURCE_DIR "/scenes/playground.yaml");
+  const std::string base = readText(ROBOSANDBOX_SOURCE_DIR "/scenes/examples/playground.yaml");
   REQUIRE(base.size() > 1000);
   const std::string alphabet = "[]{}:,-&*!|>'\"#%? \n\t0123456789.eE+-pi~";
   std::mt19937 rng(20240605);
@@ -266,7 +266,7 @@ TEST_CASE("scene loader reports every mutation of a valid scene as a SceneError 
       if (text.empty()) text = "x";
     }
     try {
-      scenes::loadSceneString(text, "fuzz.yaml", ROBOSANDBOX_SOURCE_DIR "/scenes");
+      scenes::loadSceneString(text, "fuzz.yaml", ROBOSANDBOX_SOURCE_DIR "/scenes/examples");
       ++loaded;
     } catch (const scenes::SceneError& err) {
       ++refused;

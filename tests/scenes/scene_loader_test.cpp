@@ -5,7 +5,7 @@
 #include <fstream>
 #include <string>
 
-#include "robot/toy_arm.h"
+#include "robot/builtin/toy_arm.h"
 #include "scene_test_util.h"
 #include "scenes/scene_loader.h"
 #include "scenes/scene_runner.h"

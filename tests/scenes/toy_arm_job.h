@@ -1,4 +1,4 @@
-// The configurations of the built-in default job (scenes/toy_arm_fig2.yaml), for the tests that check the
+// The configurations of the built-in default job (scenes/examples/toy_arm_fig2.yaml), for the tests that check the
 // scene against them without reading it.
 #pragma once
 

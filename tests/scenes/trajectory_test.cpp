@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "robot/urdf_loader.h"
+#include "robot/urdf/urdf_loader.h"
 #include "scenes/scene_loader.h"
 #include "scenes/scene_runner.h"
 #include "scenes/trajectory.h"
@@ -69,7 +69,7 @@ namespace {
 // the largest distance of the simulated joints from the waypoints at the waypoints' times, tracking the example
 // 7-DoF trajectory with 50 solver iterations, with or without the motors' feed-forward torques
 double waypointLag(bool feed_forward) {
-  const scenes::SceneDef scene = scenes::loadSceneFile(ROBOSANDBOX_SOURCE_DIR "/scenes/seven_dof_trajectory.yaml");
+  const scenes::SceneDef scene = scenes::loadSceneFile(ROBOSANDBOX_SOURCE_DIR "/scenes/examples/seven_dof_trajectory.yaml");
   const scenes::CaseDef& c = scene.cases.at(0);
   const robot::Model model = robot::loadUrdfFile(ROBOSANDBOX_ASSETS_DIR "/seven_dof_arm.urdf");
   sim::WorldConfig config = scenes::worldConfigOf(scene);
@@ -105,7 +105,7 @@ TEST_CASE("with feed-forward torques the 7-DoF arm tracks a cubic trajectory wit
 
 TEST_CASE("a cubic trajectory's sampled acceleration is the derivative of its sampled velocity",
           "[scenes][trajectory]") {
-  const scenes::SceneDef scene = scenes::loadSceneFile(ROBOSANDBOX_SOURCE_DIR "/scenes/seven_dof_trajectory.yaml");
+  const scenes::SceneDef scene = scenes::loadSceneFile(ROBOSANDBOX_SOURCE_DIR "/scenes/examples/seven_dof_trajectory.yaml");
   const scenes::CaseDef& c = scene.cases.at(0);
   const Eigen::Index n = c.waypoints.front().q.size();
   Eigen::VectorXd q(n), v0(n), v1(n), a(n);

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "robot/urdf_loader.h"
+#include "robot/urdf/urdf_loader.h"
 #include "scene_test_util.h"
 #include "scenes/pose_log.h"
 #include "scenes/scene_loader.h"

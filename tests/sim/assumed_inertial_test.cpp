@@ -3,8 +3,8 @@
 #include <catch2/catch.hpp>
 #include <vector>
 
-#include "robot/assumed_inertials.h"
-#include "robot/urdf_loader.h"
+#include "robot/model/assumed_inertials.h"
+#include "robot/urdf/urdf_loader.h"
 #include "sim/hull_solid.h"
 #include "sim/world.h"
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "robot/urdf_loader.h"
+#include "robot/urdf/urdf_loader.h"
 #include "sim/world.h"
 
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "robot/urdf_loader.h"
+#include "robot/urdf/urdf_loader.h"
 #include "sim/world.h"
 
 namespace {

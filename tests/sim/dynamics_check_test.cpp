@@ -4,9 +4,9 @@
 
 #include <random>
 
-#include "robot/dynamics.h"
-#include "robot/toy_arm.h"
-#include "robot/urdf_loader.h"
+#include "robot/dynamics/dynamics.h"
+#include "robot/builtin/toy_arm.h"
+#include "robot/urdf/urdf_loader.h"
 #include "sim/dynamics_check.h"
 #include "sim/world.h"
 

@@ -3,8 +3,8 @@
 
 #include <algorithm>
 
-#include "robot/kinematics.h"
-#include "robot/urdf_loader.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/urdf/urdf_loader.h"
 #include "sim/world.h"
 
 using Catch::Matchers::Contains;

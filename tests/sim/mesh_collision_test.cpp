@@ -4,7 +4,7 @@
 #include <atomic>
 #include <stdexcept>
 
-#include "robot/urdf_loader.h"
+#include "robot/urdf/urdf_loader.h"
 #include "sim/convex_hull.h"
 #include "sim/world.h"
 

@@ -2,8 +2,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "robot/kinematics.h"
-#include "robot/urdf_loader.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/urdf/urdf_loader.h"
 #include "sim/world.h"
 
 namespace {

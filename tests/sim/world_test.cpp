@@ -7,10 +7,10 @@
 #include <new>
 #include <random>
 
-#include "robot/kinematics.h"
-#include "robot/toy_arm.h"
-#include "robot/urdf_loader.h"
-#include "robot/urdf_writer.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/builtin/toy_arm.h"
+#include "robot/urdf/urdf_loader.h"
+#include "robot/urdf/urdf_writer.h"
 #include "sim/world.h"
 
 namespace {

@@ -75,13 +75,13 @@ class Batch:
     def __init__(self, root):
         self.root = str(root)
         self.exe = cli()
-        scenes = os.path.join(self.root, "scenes")
+        scenes = os.path.join(self.root, "scenes", "examples")
         os.makedirs(scenes)
-        # the scenes find their URDFs at ../assets, as in the repository
+        # the scenes find their URDFs at ../../assets, as in the repository
         shutil.copytree(os.path.join(SOURCE_DIR, "assets"), os.path.join(self.root, "assets"))
         self.scenes = []
         for name in EXAMPLE_SCENES:
-            self.scenes.append(shutil.copy(os.path.join(SOURCE_DIR, "scenes", name), scenes))
+            self.scenes.append(shutil.copy(os.path.join(SOURCE_DIR, "scenes", "examples", name), scenes))
         drop = os.path.join(scenes, "filmed_drop.yaml")
         with open(drop, "w") as f:
             f.write(FILMED_DROP)

@@ -9,9 +9,9 @@
 
 #include "alloc_counter.h"
 #include "bench_common.h"
-#include "robot/toy_arm.h"
-#include "robot/urdf_loader.h"
-#include "robot/urdf_writer.h"
+#include "robot/builtin/toy_arm.h"
+#include "robot/urdf/urdf_loader.h"
+#include "robot/urdf/urdf_writer.h"
 
 namespace bench {
 

@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "bench_common.h"
-#include "robot/urdf_loader.h"
+#include "robot/urdf/urdf_loader.h"
 
 namespace bench {
 namespace {

@@ -4,7 +4,7 @@
 #include <kdl/chain.hpp>
 #include <vector>
 
-#include "robot/model.h"
+#include "robot/model/model.h"
 
 namespace bench {
 

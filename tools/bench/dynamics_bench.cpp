@@ -9,7 +9,7 @@
 #include "alloc_counter.h"
 #include "bench_common.h"
 #include "bench_robots.h"
-#include "robot/dynamics.h"
+#include "robot/dynamics/dynamics.h"
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include "alloc_counter.h"
 #include "bench_common.h"
 #include "bench_robots.h"
-#include "robot/jacobian.h"
+#include "robot/kinematics/jacobian.h"
 
 namespace {
 

@@ -1,8 +1,8 @@
 // The analytic models: the toy arm's closed-form T(q) and the generic forward kinematics of every link.
 #include "alloc_counter.h"
 #include "bench_common.h"
-#include "robot/kinematics.h"
-#include "robot/toy_arm.h"
+#include "robot/kinematics/kinematics.h"
+#include "robot/builtin/toy_arm.h"
 
 namespace {
 

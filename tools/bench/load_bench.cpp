@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "bench_common.h"
-#include "robot/urdf_loader.h"
+#include "robot/urdf/urdf_loader.h"
 #include "render/mesh_file.h"
 
 namespace {

@@ -21,7 +21,7 @@
 #include <type_traits>
 
 #include "bench_common.h"
-#include "robot/kinematics.h"
+#include "robot/kinematics/kinematics.h"
 #include "render/framing.h"
 #include "image/png.h"
 #include "render/renderer.h"

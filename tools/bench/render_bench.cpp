@@ -19,7 +19,7 @@
 #include <Eigen/Geometry>
 
 #include "bench_common.h"
-#include "robot/kinematics.h"
+#include "robot/kinematics/kinematics.h"
 #include "render/framing.h"
 #include "image/png.h"
 #include "render/renderer.h"

@@ -5,7 +5,7 @@
 
 #include "alloc_counter.h"
 #include "bench_common.h"
-#include "robot/urdf_loader.h"
+#include "robot/urdf/urdf_loader.h"
 #include "sim/world.h"
 
 namespace {

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "robot/model.h"
+#include "robot/model/model.h"
 #include "scenes/robot_source.h"
 #include "scenes/scene_loader.h"
 
