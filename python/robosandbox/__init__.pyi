@@ -19,6 +19,7 @@ from ._robosandbox import (
     builtin_names as builtin_names,
     load_scene as load_scene,
     load_urdf as load_urdf,
+    render as render,
     run_scenes as run_scenes,
     so3 as so3,
     toy_arm as toy_arm,
@@ -35,5 +36,6 @@ __version__: str
 __all__ = [
     "ArticulationBuilder", "Camera", "Image", "JointTrack", "LinkBuilder", "LinkTrack", "Model", "Pose", "PoseLog",
     "Renderer", "RobotFileError", "RobotFileWarning", "Scene", "SceneError", "SimulationError", "SymbolicPose",
-    "World", "builtin", "builtin_names", "load_scene", "load_urdf", "read_pose_log", "run_scenes", "so3", "toy_arm",
+    "World", "builtin", "builtin_names", "load_scene", "load_urdf", "read_pose_log", "render", "run_scenes", "so3",
+    "toy_arm",
 ]
