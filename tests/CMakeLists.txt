@@ -100,7 +100,7 @@ if(NOT ROBOSANDBOX_SANITIZE)
 endif()
 
 # tests/python: the Python package, each test file a CTest test of its own (pytest), and the examples run as a
-# user runs them; the type stub checked by mypy against the examples and the tests
+# user runs them; test_stub.py compares the type stubs with the module both ways and runs mypy on the examples
 if(TARGET robosandbox_python)
   set(python_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "ROBOSANDBOX_CLI=$<TARGET_FILE:robosandbox>"
     "PYTHONDONTWRITEBYTECODE=1")
@@ -117,14 +117,6 @@ if(TARGET robosandbox_python)
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties("python example: ${stem}" PROPERTIES ENVIRONMENT "${python_env}")
   endforeach()
-  find_program(MYPY mypy)
-  if(MYPY)
-    add_test(NAME "python: the type stub passes mypy on the examples"
-      COMMAND ${MYPY} --strict --no-incremental --cache-dir=/dev/null --python-executable ${ROBOSANDBOX_PYTHON}
-      ${python_examples})
-    set_tests_properties("python: the type stub passes mypy on the examples" PROPERTIES
-      ENVIRONMENT "MYPYPATH=${PROJECT_BINARY_DIR}/python")
-  endif()
 endif()
 robosandbox_layering("the Python module includes nothing from tools" python "\"tools/")
 
