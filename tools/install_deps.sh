@@ -24,7 +24,7 @@ case "${1:-}" in
       catch2
       libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev  # benchmarks, and KDL as the tests' reference
       libmujoco-dev  # benchmark only: MuJoCo's renderer beside ours (tools/bench/render_bench.cpp)
-      python3-pytest mypy  # the Python package's tests and its type stub's check
+      python3-pytest python3-mypy  # the Python package's tests and its type stub's check (python3 -m mypy)
       ffmpeg  # ffprobe and ffmpeg decode the videos in the tests
       nodejs  # runs the glTF validator (tests/render/validate_gltf.js)
       chromium  # loads the pages of `robosandbox view` headless (tests/render/view_test.cpp)
