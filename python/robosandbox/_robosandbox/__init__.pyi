@@ -1,6 +1,7 @@
 # Types of robosandbox._robosandbox, the compiled module (python/src/*.cpp). Units are SI; quaternions (w, x, y, z).
-# Vectors and matrices come back as float64 numpy arrays; they go in as numpy arrays or sequences of numbers.
-# A Pose default (`pose: Pose = ...`) is the identity, Pose().
+# Vectors and matrices come back as float64 numpy arrays; they go in as numpy arrays or sequences of numbers
+# (_Vector, _Matrix, as so3.pyi defines them). A Pose default (`pose: Pose = ...`) is the identity, Pose(). A class
+# whose __init__ takes only Never has no constructor: calling it raises TypeError; functions of the module make it.
 from collections.abc import Sequence
 from typing import Any, Literal, SupportsIndex, TypedDict, overload
 
@@ -9,11 +10,8 @@ import numpy.typing as npt
 from typing_extensions import Never, NotRequired, TypeAlias
 
 from . import so3 as so3
+from .so3 import _Array, _Matrix, _Vector
 
-_Array: TypeAlias = npt.NDArray[np.float64]
-_RealArray: TypeAlias = npt.NDArray[np.floating[Any] | np.integer[Any]]
-_Vector: TypeAlias = Sequence[float] | _RealArray
-_Matrix: TypeAlias = Sequence[Sequence[float]] | _RealArray
 _Link: TypeAlias = str | SupportsIndex  # a link (or joint) by name or index
 _Ground: TypeAlias = bool | float | None  # True: at z = 0; a height in m; False or None: none
 _BodyShape: TypeAlias = Literal["box", "sphere", "cylinder", "capsule"]
@@ -22,15 +20,14 @@ _BodyShape: TypeAlias = Literal["box", "sphere", "cylinder", "capsule"]
 class _Pybind11Type(type): ...
 class _Pybind11Object(metaclass=_Pybind11Type): ...
 
-class RobotFileError(ValueError):
+# not a class at runtime: what RobotFileError and SceneError share, where in the file (None when not known)
+class _LocatedError(ValueError):
     path: str | None
     line: int | None
     column: int | None
 
-class SceneError(ValueError):
-    path: str | None
-    line: int | None
-    column: int | None
+class RobotFileError(_LocatedError): ...
+class SceneError(_LocatedError): ...
 
 class SimulationError(RuntimeError): ...
 class RobotFileWarning(UserWarning): ...
@@ -48,12 +45,12 @@ class Pose(_Pybind11Object):
     @property
     def R(self) -> _Array: ...
     def to_matrix(self) -> _Array: ...
-    def to_transformation_matrix(self) -> _Array: ...
+    to_transformation_matrix = to_matrix  # SAPIEN's name
     def is_close(self, other: Pose, tol: float = 1e-9) -> bool: ...
     def __eq__(self, other: object) -> bool: ...
     def __hash__(self) -> int: ...
     def inv(self) -> Pose: ...
-    def inverse(self) -> Pose: ...
+    inverse = inv
     @overload
     def __mul__(self, other: Pose, /) -> Pose: ...
     @overload
@@ -72,24 +69,19 @@ class _ClosedFormWorkspace(TypedDict):
     height_max: float
     volume: float
 
-class _Workspace(TypedDict):
+class _Workspace(_ClosedFormWorkspace):
     points: _Array
     box_min: _Array
     box_max: _Array
     axis_point: _Array
     axis_direction: _Array
-    radius_min: float
-    radius_max: float
-    height_min: float
-    height_max: float
-    volume: float
     volume_std: float
     probes: int
     hits: int
     closed_form: _ClosedFormWorkspace | None
 
 class Model(_Pybind11Object):
-    def __init__(self, *args: Never, **kwargs: Never) -> None: ...  # no constructor: TypeError
+    def __init__(self, *args: Never, **kwargs: Never) -> None: ...
     @property
     def name(self) -> str: ...
     @property
@@ -169,7 +161,7 @@ class Model(_Pybind11Object):
     ) -> _Array: ...
 
 class SymbolicPose(_Pybind11Object):
-    def __init__(self, *args: Never, **kwargs: Never) -> None: ...  # no constructor: TypeError
+    def __init__(self, *args: Never, **kwargs: Never) -> None: ...
     def text(self) -> str: ...
     def latex(self) -> str: ...
     def entry(self, row: int, col: int) -> str: ...
@@ -182,7 +174,7 @@ def builtin_names() -> list[str]: ...
 def toy_arm() -> Model: ...
 
 class LinkBuilder(_Pybind11Object):
-    def __init__(self, *args: Never, **kwargs: Never) -> None: ...  # no constructor: TypeError
+    def __init__(self, *args: Never, **kwargs: Never) -> None: ...
     @property
     def name(self) -> str: ...
     def set_name(self, name: str) -> None: ...
@@ -290,7 +282,7 @@ class World(_Pybind11Object):
     def step(self, n: int = 1) -> None: ...
     def drive_to(self, q: _Vector, max_time: float = 2.0, tolerance: float = 1e-9) -> _DriveResult: ...
     def link_poses(self) -> dict[str, Pose]: ...
-    def get_link_poses(self) -> dict[str, Pose]: ...
+    get_link_poses = link_poses  # SAPIEN's name
     @property
     def base_pose(self) -> Pose: ...
     @property
@@ -354,7 +346,7 @@ class _CameraJson(TypedDict):
     labels: dict[str, str]
 
 class Image(_Pybind11Object):
-    def __init__(self, *args: Never, **kwargs: Never) -> None: ...  # no constructor: TypeError
+    def __init__(self, *args: Never, **kwargs: Never) -> None: ...
     @property
     def rgb(self) -> npt.NDArray[np.uint8]: ...
     @property
@@ -425,7 +417,7 @@ class _Case(TypedDict):
     tolerance: float
 
 class Scene(_Pybind11Object):
-    def __init__(self, *args: Never, **kwargs: Never) -> None: ...  # no constructor: TypeError
+    def __init__(self, *args: Never, **kwargs: Never) -> None: ...
     @property
     def name(self) -> str: ...
     @property

@@ -1,5 +1,6 @@
 # Types of robosandbox.so3 (robosandbox._robosandbox.so3, a submodule of the compiled module): rotations as
-# quaternions (w, x, y, z), matrices, axis-angle and exponential coordinates, radians.
+# quaternions (w, x, y, z), matrices, axis-angle and exponential coordinates, radians. Its array aliases are the
+# compiled module's stub's too.
 from collections.abc import Sequence
 from typing import Any
 
