@@ -29,7 +29,7 @@ PACKAGE = "robosandbox"
 #   __all__ is compared on its own, as lists of names.
 # - Imported names that the package does not own (numpy as np, csv, dataclass, typing's names; the
 #   `annotations` a __future__ import leaves behind), in the modules; in the stubs, imports that do not re-export
-#   (only `from M import X as X` and names in __all__ re-export, as mypy reads a stub).
+#   (only `from M import X as X`, `from M import *` and names in __all__ re-export, as mypy reads a stub).
 # - In classes, names that start with "_pybind11" (pybind11's own, on every class of some versions) and the
 #   dunders in IMPLIED_DUNDERS: every object has them, typed as object's stub types them (repr, str, pickling),
 #   so the stubs leave them out. Other dunders are compared when callable (a constructor, operators, __copy__);
