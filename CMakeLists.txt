@@ -52,9 +52,10 @@ function(robosandbox_warnings target)
 endfunction()
 
 add_subdirectory(io)
-add_subdirectory(robot)
-add_subdirectory(sim)
 add_subdirectory(image)
+add_subdirectory(robot)
+add_subdirectory(mesh)
+add_subdirectory(sim)
 add_subdirectory(plot)  # charts (cairo): the workspace plots and the scenes' plots
 add_subdirectory(render)
 add_subdirectory(scenes)

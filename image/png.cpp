@@ -76,8 +76,7 @@ bool littleEndian() {
 
 // The rows as PNG's filtered image data with filter type 0 (none) on every row, 16-bit samples in PNG's
 // big-endian order. No filter: on rendered frames, whose flat sky and ground libdeflate's matches cover well,
-// it compressed faster and smaller than SUB or UP (2.2 against 3.1 and 3.4 ms at level 1, 117 against 131 and
-// 169 kB, on a 640x480 frame of the toy arm).
+// it compresses faster and smaller than SUB or UP (docs/benchmarks.md, "PNG").
 void filterRows(const std::uint8_t* data, int height, std::size_t row_bytes, bool swap16,
                 std::vector<std::uint8_t>& out) {
   out.resize((row_bytes + 1) * static_cast<std::size_t>(height));
@@ -123,10 +122,9 @@ void appendLibdeflateIdat(const std::uint8_t* data, int height, std::size_t row_
 // Encodes rows in PNG sample order (but for 16-bit endianness, which is swapped here) into `out`, replacing its
 // contents and keeping its capacity.
 //
-// Why libdeflate and not libpng's zlib for the image data: on a rendered 640x480 frame libdeflate's level 1
-// takes 2.72 ms of CPU where zlib's level 1 through libpng takes 4.95 ms (1.82x; BM_PngEncodeRgb640x480 against
-// BM_PngEncodeRgb640x480Zlib, medians of one run of tools/bench), for a 17% smaller file. libpng offers no way to
-// hand it a compressor, so the IDAT chunk is framed here and libpng writes the header and the end.
+// Why libdeflate and not libpng's zlib for the image data: on rendered frames libdeflate's level 1 is faster and
+// smaller (BM_PngEncodeRgb640x480 against BM_PngEncodeRgb640x480Zlib; figures in docs/benchmarks.md). libpng
+// offers no way to hand it a compressor, so the IDAT chunk is framed here and libpng writes the header and the end.
 void encode(const std::uint8_t* data, int width, int height, int colour_type, int bit_depth, std::size_t row_bytes,
             const PngOptions& o, std::string& out) {
   out.clear();

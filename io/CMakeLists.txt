@@ -6,6 +6,8 @@ add_library(robosandbox_io STATIC
   bounded_read.cpp
   value_expression.cpp
   checksum.cpp
+  located_error.cpp
+  text_format.cpp
 )
 add_library(robosandbox::io ALIAS robosandbox_io)
 target_include_directories(robosandbox_io PUBLIC ${PROJECT_SOURCE_DIR})

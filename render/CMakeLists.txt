@@ -5,16 +5,12 @@
 # dispatching to the context's driver). A target that links the renderer gets OSMesa's unless it sets its
 # property ROBOSANDBOX_GL to egl (the EGL drawing module, tools/CMakeLists.txt).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
-find_package(JPEG REQUIRED)  # mesh textures
 
 add_library(robosandbox_render STATIC
   camera.cpp
   camera_json.cpp
   framing.cpp
   primitive_mesh.cpp
-  mesh_file.cpp
-  texture_image.cpp
   visual_look.cpp
   gl_check.cpp
   gl_program.cpp
@@ -31,8 +27,8 @@ add_library(robosandbox_render STATIC
   program_cache.cpp
 )
 add_library(robosandbox::render ALIAS robosandbox_render)
-target_link_libraries(robosandbox_render PUBLIC robosandbox::robot robosandbox::image
-  PRIVATE PkgConfig::ASSIMP JPEG::JPEG nlohmann_json::nlohmann_json)
+target_link_libraries(robosandbox_render PUBLIC robosandbox::robot robosandbox::image robosandbox::mesh
+  PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(robosandbox_render PRIVATE GL_GLEXT_PROTOTYPES)
 robosandbox_warnings(robosandbox_render)
 

@@ -9,8 +9,8 @@ namespace render {
 /// are taken from the main heap and kept there after they are freed (glibc mallopt), and `bytes` of it are
 /// faulted in at once, as transparent huge pages where the kernel offers them. Worth it for a process that
 /// renders a few frames and exits (a first frame writes some 15 MB: multisampled targets, shadow map, images,
-/// compression state), where each 4 KiB page fault costs microseconds (a whole `robosandbox render` process:
-/// 147 ms with it, 201 ms without, medians of 33 runs each on the benchmark VM); harmless elsewhere.
+/// compression state), where each 4 KiB page fault costs microseconds (docs/benchmarks.md, "Rendering", has the
+/// whole process with and without it); harmless elsewhere.
 /// Process-wide: call it from a program's main thread, before the Renderer, and never from a library.
 void reserveRenderHeap(std::size_t bytes = 24u << 20);
 

@@ -12,6 +12,8 @@
 #include <iterator>
 #include <vector>
 
+#include "io/checksum.h"
+
 namespace render {
 namespace {
 
@@ -20,13 +22,8 @@ namespace fs = std::filesystem;
 // Version of the file layout: a 4-byte binary format, then the driver's bytes.
 constexpr const char* kLayout = "robosandbox-program-1";
 
-std::uint64_t fnv1a(std::uint64_t h, const char* s) {
-  for (; *s; ++s) {
-    h ^= static_cast<unsigned char>(*s);
-    h *= 1099511628211ull;
-  }
-  return h ^ 0xff;  // ends every string, so that ("ab", "c") and ("a", "bc") differ
-}
+// FNV-1a of `s` and a NUL after it, which ends every string, so that ("ab", "c") and ("a", "bc") differ
+std::uint64_t fnv1a(std::uint64_t h, const char* s) { return io::fnv1a64(std::string_view(s, std::strlen(s) + 1), h); }
 
 bool turnedOff() {
   const char* v = std::getenv("MESA_SHADER_CACHE_DISABLE");
@@ -47,7 +44,7 @@ std::string cacheFolder() {
 ProgramCache::ProgramCache(std::string driver) : driver_(std::move(driver)), folder_(cacheFolder()) {}
 
 std::string ProgramCache::path(const char* vertex_source, const char* fragment_source) const {
-  std::uint64_t h = 14695981039346656037ull;
+  std::uint64_t h = io::kFnv1aOffset;
   for (const char* s : {kLayout, driver_.c_str(), vertex_source, fragment_source}) h = fnv1a(h, s);
   char name[40];
   std::snprintf(name, sizeof name, "program-%016llx.bin", static_cast<unsigned long long>(h));

@@ -1,5 +1,5 @@
 // A disk cache of linked GL programs (glGetProgramBinary), so that a new process skips the GLSL compiler, whose
-// first use alone costs some 25 ms in Mesa. Beside Mesa's own shader cache, which keeps the JIT-compiled code but
+// first use is costly in Mesa (docs/benchmarks.md, "Rendering"). Beside Mesa's own shader cache, which keeps the JIT-compiled code but
 // not the linked program; disabled with it (MESA_SHADER_CACHE_DISABLE). Internal to the renderer.
 #pragma once
 

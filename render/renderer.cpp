@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
-#include "render/mesh_file.h"
-#include "render/texture_image.h"
+#include "mesh/mesh_file.h"
+#include "image/texture_image.h"
 #include "render/render_error.h"
 #include "render/renderer_impl.h"
 #include "render/shaders.h"
@@ -103,7 +103,7 @@ GlProgram& Renderer::Impl::groundProgram(bool shadows) {
 void Renderer::Impl::addShape(int body, const robot::Pose& X_BG, const robot::Geometry& geometry,
                               const Eigen::Vector3d& colour) {
   if (geometry.type == robot::GeometryType::Mesh) {
-    addTriangles(body, X_BG, loadMeshFile(meshFileOf(geometry, options.robot_folder), geometry.mesh_scale), colour);
+    addTriangles(body, X_BG, mesh::loadMeshFile(mesh::meshFileOf(geometry, options.robot_folder), geometry.mesh_scale), colour);
   } else {
     TriangleMesh tm = primitiveMesh(geometry, options.tessellation);
     tm.uvs.clear();  // untextured
@@ -125,7 +125,7 @@ void Renderer::Impl::addVisual(int body, const robot::Shape& visual, const Eigen
   }
   const robot::Geometry& mesh = visual.geometry;
   if (!mesh.mesh_missing.empty()) return;  // found nowhere when loaded (a warning then): drawn without it, as RViz
-  for (MeshPart& part : loadMeshParts(meshFileOf(mesh, options.robot_folder), mesh.mesh_scale))
+  for (mesh::MeshPart& part : mesh::loadMeshParts(mesh::meshFileOf(mesh, options.robot_folder), mesh.mesh_scale))
     add(part.mesh, meshPartLook(part, visual, urdf_texture, fallback));
 }
 
@@ -133,7 +133,7 @@ GLuint Renderer::Impl::textureOf(const PartLook& look) {
   const auto it = textures.find(look.texture);
   if (it != textures.end()) return it->second;
   RgbImage read;
-  if (!look.texture_pixels) read = readTextureImage(look.texture);
+  if (!look.texture_pixels) read = image::readTextureImage(look.texture);
   const RgbImage& image = look.texture_pixels ? *look.texture_pixels : read;
   GLuint t = 0;
   glGenTextures(1, &t);

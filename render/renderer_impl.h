@@ -18,7 +18,7 @@
 #include "render/gl_program.h"
 #include "render/gpu_mesh.h"
 #include "render/light_frame.h"
-#include "render/mesh_file.h"
+#include "mesh/mesh_file.h"
 #include "render/program_cache.h"
 #include "render/renderer.h"
 #include "render/render_targets.h"

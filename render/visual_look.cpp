@@ -37,9 +37,9 @@ std::string urdfTextureFile(const robot::Shape& visual, const std::string& robot
   return isPngOrJpegName(path) ? path : std::string();
 }
 
-bool hasOwnMaterial(const MeshPart& part) { return part.diffuse.has_value() || !part.texture.empty(); }
+bool hasOwnMaterial(const mesh::MeshPart& part) { return part.diffuse.has_value() || !part.texture.empty(); }
 
-PartLook meshPartLook(const MeshPart& part, const robot::Shape& visual, const std::string& urdf_texture,
+PartLook meshPartLook(const mesh::MeshPart& part, const robot::Shape& visual, const std::string& urdf_texture,
                       const Eigen::Vector4d& fallback) {
   if (!hasOwnMaterial(part)) return urdfLook(visual, urdf_texture, !part.mesh.uvs.empty(), fallback);
   PartLook look;

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "render/image.h"
-#include "render/mesh_file.h"
+#include "mesh/mesh_file.h"
 #include "robot/model/model.h"
 
 namespace render {
@@ -19,10 +19,10 @@ struct PartLook {
   /// Linear RGB and alpha, each in [0, 1]: the colour of an untextured part; white for a textured one (drawn in its
   /// texture's colours alone). Alpha is the URDF colour's where the URDF material gives the look, else 1.
   Eigen::Vector4d rgba = Eigen::Vector4d::Ones();
-  /// The image that colours the part over its texture coordinates, named as MeshPart::texture names one (an image
+  /// The image that colours the part over its texture coordinates, named as mesh::MeshPart::texture names one (an image
   /// file, absolute, or a mesh file's path followed by "*N"); "" for none.
   std::string texture;
-  /// The image's pixels when the mesh file holds them itself (MeshPart::texture_pixels), else null: the file named
+  /// The image's pixels when the mesh file holds them itself (mesh::MeshPart::texture_pixels), else null: the file named
   /// by `texture` is read.
   std::shared_ptr<const RgbImage> texture_pixels;
 };
@@ -34,13 +34,13 @@ struct PartLook {
 std::string urdfTextureFile(const robot::Shape& visual, const std::string& robot_folder);
 
 /// Whether a mesh part has a material of its own: a diffuse colour or a texture from its mesh file.
-bool hasOwnMaterial(const MeshPart& part);
+bool hasOwnMaterial(const mesh::MeshPart& part);
 
 /// The look of `part` of the mesh visual `visual`: its own texture, else its own diffuse colour (alpha 1). A part
 /// without a material of its own takes the visual's URDF material: the image `urdf_texture` (urdfTextureFile; ""
 /// for none) when the part has texture coordinates, else the URDF colour, else `fallback` (RGB and alpha in
 /// [0, 1]).
-PartLook meshPartLook(const MeshPart& part, const robot::Shape& visual, const std::string& urdf_texture,
+PartLook meshPartLook(const mesh::MeshPart& part, const robot::Shape& visual, const std::string& urdf_texture,
                       const Eigen::Vector4d& fallback);
 
 /// The look of a primitive visual (box, sphere, cylinder, capsule: primitive_mesh.h, with texture coordinates):

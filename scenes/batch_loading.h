@@ -22,8 +22,9 @@ struct PreparedScene {
 /// How a batch loads its scenes.
 struct LoadOptions {
   double tolerance = -1;  ///< if >= 0, replaces every case's tolerance (m and rad)
-  /// reads collision mesh vertices, for `base: auto` (the lowest collision point at q = 0 on the ground)
-  sim::MeshVertexReader mesh_vertices;
+  /// reads collision mesh vertices, for `base: auto` (the lowest collision point at q = 0 on the ground) and the
+  /// assumed inertials of mesh links
+  sim::MeshVertexReader mesh_vertices = &mesh::readMeshVertices;
 };
 
 /// Loads `source`: the scene (its name defaulting to the file's stem), its robot (warnings recorded in

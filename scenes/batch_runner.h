@@ -33,8 +33,9 @@ struct BatchOptions {
   std::function<std::vector<std::string>(const SceneDef&, const std::string&)> plots;
   /// true: every case without a video of its own gets one with the defaults (`run --video`)
   bool video_every_case = false;
-  /// If set, reads collision mesh vertices for every scene's world (see sim::WorldConfig::mesh_vertices).
-  sim::MeshVertexReader mesh_vertices;
+  /// Reads collision mesh vertices for every scene's world (see sim::WorldConfig::mesh_vertices); unset: mesh
+  /// colliders left out.
+  sim::MeshVertexReader mesh_vertices = &mesh::readMeshVertices;
   /// run scenes whose estimated output passes kMaxSceneOutputBytes (batch_plan.h) instead of refusing them
   bool allow_large = false;
 };

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <utility>
 
+#include "io/text_format.h"
+
 namespace scenes {
 
 const char* const kPoseLogCsvHeader =
@@ -20,28 +22,6 @@ void appendNumber(std::string& out, double v) {
   NumberText t;
   t.set(v);
   out.append(t.text, t.size);
-}
-
-void appendJsonString(std::string& out, const std::string& text) {
-  out += '"';
-  for (const char c : text) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char esc[8];
-          std::snprintf(esc, sizeof esc, "\\u%04x", static_cast<unsigned char>(c));
-          out += esc;
-        } else {
-          out += c;
-        }
-    }
-  }
-  out += '"';
 }
 
 void appendCsvField(std::string& out, const std::string& text) {
@@ -58,14 +38,8 @@ void appendCsvField(std::string& out, const std::string& text) {
 }
 
 void NumberText::set(double v) {
-  const char* special = v == 0.0 ? "0" : std::isnan(v) ? "nan" : std::isinf(v) ? (v > 0 ? "inf" : "-inf") : nullptr;
-  if (special != nullptr) {
-    size = static_cast<unsigned char>(std::strlen(special));
-    std::memcpy(text, special, size);
-    return;
-  }
-  // the shortest text that reads back as v, in fixed or scientific notation, whichever is shorter
-  size = static_cast<unsigned char>(std::to_chars(text, text + sizeof text, v).ptr - text);
+  static_assert(sizeof text >= io::kMaxShortestChars);
+  size = static_cast<unsigned char>(io::writeShortest(text, v) - text);
 }
 
 namespace {
@@ -107,31 +81,6 @@ char* putCsvField(char* p, const std::string& text) {
   for (const char c : text) {
     if (c == '"') *p++ = '"';
     *p++ = c;
-  }
-  *p++ = '"';
-  return p;
-}
-
-char* putJsonString(char* p, const std::string& text) {
-  *p++ = '"';
-  for (const char c : text) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u >= 0x20 && c != '"' && c != '\\') {
-      *p++ = c;
-      continue;
-    }
-    *p++ = '\\';
-    switch (c) {
-      case '"': *p++ = '"'; break;
-      case '\\': *p++ = '\\'; break;
-      case '\n': *p++ = 'n'; break;
-      case '\t': *p++ = 't'; break;
-      case '\r': *p++ = 'r'; break;
-      default:
-        p = put(p, "u00");
-        *p++ = "0123456789abcdef"[u >> 4];
-        *p++ = "0123456789abcdef"[u & 15];
-    }
   }
   *p++ = '"';
   return p;
@@ -289,15 +238,15 @@ void PoseLog::addPose(const PoseRecord& r) {
   poses_csv_.append(row, p);
 
   p = put(row, "{\"scene\": ");
-  p = putJsonString(p, *r.scene);
+  p = io::writeJsonString(p, *r.scene);
   p = put(p, ", \"case\": ");
-  p = putJsonString(p, *r.case_name);
+  p = io::writeJsonString(p, *r.case_name);
   p = put(p, ", \"step\": ");
   p = put(p, step);
   p = put(p, ", \"time\": ");
   p = put(p, time);
   p = put(p, ", \"link\": ");
-  p = putJsonString(p, *r.link);
+  p = io::writeJsonString(p, *r.link);
   p = put(p, ", \"position\": ");
   p = putList(p, sim, 3);
   p = put(p, ", \"quaternion\": ");

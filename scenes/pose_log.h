@@ -119,8 +119,6 @@ class PoseLog {
 
 /// Appends the shortest text that reads back as exactly `v` ("0" for both zeros, "nan", "inf", "-inf").
 void appendNumber(std::string& out, double v);
-/// Appends `text` as a JSON string literal, with quotes and escapes.
-void appendJsonString(std::string& out, const std::string& text);
 /// Appends `text` as a CSV field, quoted if it holds a comma, quote or line break.
 void appendCsvField(std::string& out, const std::string& text);
 

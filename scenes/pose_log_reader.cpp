@@ -1,6 +1,7 @@
 #include "scenes/pose_log_reader.h"
 
 #include <algorithm>
+#include <climits>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -42,18 +43,18 @@ bool splitRow(const std::string& line, std::vector<std::string>& out) {
   return !quoted;
 }
 
-double number(const std::string& text, const std::string& where) {
+double number(const std::string& text, const io::Location& where) {
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size())
-    throw PoseLogError(where + ": expected a number, got '" + text + "'");
-  if (!std::isfinite(v)) throw PoseLogError(where + ": expected a finite number, got '" + text + "'");
+    throw PoseLogError(where, "expected a number, got '" + text + "'");
+  if (!std::isfinite(v)) throw PoseLogError(where, "expected a finite number, got '" + text + "'");
   return v;
 }
 
 // a number of a log that may be empty (none: NaN)
-double optionalNumber(const std::string& text, const std::string& where) {
+double optionalNumber(const std::string& text, const io::Location& where) {
   return text.empty() ? std::numeric_limits<double>::quiet_NaN() : number(text, where);
 }
 
@@ -64,28 +65,30 @@ void readRows(const std::string& path, Row row, const char* header_text = kPoseL
   // a FIFO or device planted where a log goes is refused, never opened (a read of /dev/zero would not end)
   std::error_code ec;
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
-    throw PoseLogError(path + ": is not a regular file (a scene's log is one)");
+    throw PoseLogError(io::Location{path, 0, 0, ""}, "is not a regular file (a scene's log is one)");
   std::ifstream in(path);
-  if (!in) throw PoseLogError(path + ": cannot be read (is it a scene's output folder with its logs?)");
+  if (!in)
+    throw PoseLogError(io::Location{path, 0, 0, ""}, "cannot be read (is it a scene's output folder with its logs?)");
   std::string line;
   const std::string header(header_text);
   const std::size_t columns = static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
   if (!std::getline(in, line) || line + "\n" != header)
-    throw PoseLogError(path + ":1: not a " + (columns == 21 ? "pose" : "joint") + " log (expected the header " +
-                       header.substr(0, header.size() - 1) + ")");
+    throw PoseLogError(io::Location{path, 1, 0, ""}, std::string("not a ") + (columns == 21 ? "pose" : "joint") +
+                                                          " log (expected the header " +
+                                                          header.substr(0, header.size() - 1) + ")");
   std::vector<std::string> fields;
   // the names last checked, so that each is checked once per run of rows ("\n" is no field's: the first is checked)
   std::string checked_scene = "\n", checked_case = "\n";
   for (long n = 2; std::getline(in, line); ++n) {
-    const std::string where = path + ":" + std::to_string(n);
+    const io::Location where{path, static_cast<int>(std::min<long>(n, INT_MAX)), 0, ""};
     if (!splitRow(line, fields) || fields.size() != columns)
-      throw PoseLogError(where + ": expected " + std::to_string(columns) + " fields, got " +
+      throw PoseLogError(where, "expected " + std::to_string(columns) + " fields, got " +
                          std::to_string(fields.size()));
     // scene and case names become file names (CASE.html, CASE_deviation.png): the scene file's rules hold here too
     for (auto [field, last, what] : {std::tuple{0, &checked_scene, "scene"}, std::tuple{1, &checked_case, "case"}}) {
       if (fields[static_cast<std::size_t>(field)] == *last) continue;
       const std::string problem = yaml_fields::nameProblem(fields[static_cast<std::size_t>(field)]);
-      if (!problem.empty()) throw PoseLogError(where + ": " + what + " name: " + problem);
+      if (!problem.empty()) throw PoseLogError(where, std::string(what) + " name: " + problem);
       *last = fields[static_cast<std::size_t>(field)];
     }
     if (!row(fields, where)) return;
@@ -97,7 +100,7 @@ void readRows(const std::string& path, Row row, const char* header_text = kPoseL
                               const std::vector<std::string>& cases) {
   std::string names;
   for (const std::string& c : cases) names += (names.empty() ? "" : ", ") + c;
-  throw PoseLogError(path + ": no case '" + case_name + "' in the log" +
+  throw PoseLogError(io::Location{path, 0, 0, ""}, "no case '" + case_name + "' in the log" +
                      (names.empty() ? std::string(" (it logs no case)") : " (it logs " + names + ")"));
 }
 
@@ -132,7 +135,7 @@ void CaseTrack::posesAt(double t, std::vector<robot::Pose>& out) const {
 
 std::vector<std::string> loggedCases(const std::string& csv_path) {
   std::vector<std::string> cases;
-  readRows(csv_path, [&](const std::vector<std::string>& f, const std::string&) {
+  readRows(csv_path, [&](const std::vector<std::string>& f, const io::Location&) {
     if (cases.empty() || cases.back() != f[1])
       if (std::find(cases.begin(), cases.end(), f[1]) == cases.end()) cases.push_back(f[1]);
     return true;
@@ -153,7 +156,7 @@ std::vector<std::pair<std::string, Track>> readTracks(const std::string& path, c
   std::map<std::string, std::size_t> index;
   readRows(
       path,
-      [&](const std::vector<std::string>& f, const std::string& where) {
+      [&](const std::vector<std::string>& f, const io::Location& where) {
         const auto [it, fresh] = index.emplace(f[1], tracks.size());
         if (fresh) cases.push_back(f[1]);
         if (only && f[1] != *only) return true;
@@ -166,14 +169,14 @@ std::vector<std::pair<std::string, Track>> readTracks(const std::string& path, c
 }
 
 // one row of poses.csv into its case's track
-void addPoseRow(CaseTrack& track, std::size_t& at, const std::vector<std::string>& f, const std::string& where) {
+void addPoseRow(CaseTrack& track, std::size_t& at, const std::vector<std::string>& f, const io::Location& where) {
   const long step = std::strtol(f[2].c_str(), nullptr, 10);
   if (track.steps.empty() || step != track.steps.back()) {
     if (!track.steps.empty() && at != track.names.size())
-      throw PoseLogError(where + ": step " + std::to_string(track.steps.back()) + " logs " + std::to_string(at) +
+      throw PoseLogError(where, "step " + std::to_string(track.steps.back()) + " logs " + std::to_string(at) +
                          " poses where the first step logged " + std::to_string(track.names.size()));
     if (!track.steps.empty() && step < track.steps.back())
-      throw PoseLogError(where + ": step " + std::to_string(step) + " comes after step " +
+      throw PoseLogError(where, "step " + std::to_string(step) + " comes after step " +
                          std::to_string(track.steps.back()));
     track.steps.push_back(step);
     track.times.push_back(number(f[3], where));
@@ -186,11 +189,11 @@ void addPoseRow(CaseTrack& track, std::size_t& at, const std::vector<std::string
   if (track.steps.size() == 1) {
     track.names.push_back(f[4]);
   } else if (at >= track.names.size() || track.names[at] != f[4]) {
-    throw PoseLogError(where + ": step " + std::to_string(step) + " logs '" + f[4] + "' where the first step logged " +
+    throw PoseLogError(where, "step " + std::to_string(step) + " logs '" + f[4] + "' where the first step logged " +
                        (at < track.names.size() ? "'" + track.names[at] + "'" : "nothing more"));
   }
   const Eigen::Quaterniond q(number(f[8], where), number(f[9], where), number(f[10], where), number(f[11], where));
-  if (!(q.norm() > 0.5)) throw PoseLogError(where + ": the quaternion of '" + f[4] + "' is not a rotation");
+  if (!(q.norm() > 0.5)) throw PoseLogError(where, "the quaternion of '" + f[4] + "' is not a rotation");
   track.poses.back().push_back(robot::Pose::fromQuaternion(
       q.normalized(), Eigen::Vector3d(number(f[5], where), number(f[6], where), number(f[7], where))));
   const double dp = optionalNumber(f[19], where), dr = optionalNumber(f[20], where);
@@ -200,11 +203,11 @@ void addPoseRow(CaseTrack& track, std::size_t& at, const std::vector<std::string
 }
 
 // one row of joints.csv into its case's track
-void addJointRow(JointTrack& track, std::size_t& at, const std::vector<std::string>& f, const std::string& where) {
+void addJointRow(JointTrack& track, std::size_t& at, const std::vector<std::string>& f, const io::Location& where) {
   const long step = std::strtol(f[2].c_str(), nullptr, 10);
   if (track.steps.empty() || step != track.steps.back()) {
     if (!track.steps.empty() && (at != track.joints.size() || step < track.steps.back()))
-      throw PoseLogError(where + ": step " + std::to_string(step) + " does not follow step " +
+      throw PoseLogError(where, "step " + std::to_string(step) + " does not follow step " +
                          std::to_string(track.steps.back()) + " with every joint of the first step");
     track.steps.push_back(step);
     track.times.push_back(number(f[3], where));
@@ -214,7 +217,7 @@ void addJointRow(JointTrack& track, std::size_t& at, const std::vector<std::stri
   if (track.steps.size() == 1)
     track.joints.push_back(f[4]);
   else if (at >= track.joints.size() || track.joints[at] != f[4])
-    throw PoseLogError(where + ": step " + std::to_string(step) + " logs joint '" + f[4] +
+    throw PoseLogError(where, "step " + std::to_string(step) + " logs joint '" + f[4] +
                        "' out of the first step's order");
   track.position.back().push_back(number(f[5], where));
   track.velocity.back().push_back(number(f[6], where));
@@ -229,7 +232,7 @@ std::vector<std::pair<std::string, CaseTrack>> poseTracks(const std::string& pat
   auto tracks = readTracks<CaseTrack>(path, kPoseLogCsvHeader, only, cases, addPoseRow);
   for (const auto& [name, track] : tracks)
     if (track.poses.back().size() != track.names.size())
-      throw PoseLogError(path + ": the last step of case '" + name + "' logs " +
+      throw PoseLogError(io::Location{path, 0, 0, ""}, "the last step of case '" + name + "' logs " +
                          std::to_string(track.poses.back().size()) + " poses where the first logged " +
                          std::to_string(track.names.size()));
   return tracks;

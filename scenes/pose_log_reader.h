@@ -7,14 +7,15 @@
 #include <utility>
 #include <vector>
 
+#include "io/located_error.h"
 #include "robot/math/pose.h"
 
 namespace scenes {
 
 /// A pose log that cannot be read: "PATH:LINE: what" (or "PATH: what").
-class PoseLogError : public std::runtime_error {
+class PoseLogError : public io::LocatedError {
  public:
-  using std::runtime_error::runtime_error;
+  using io::LocatedError::LocatedError;
 };
 
 /// One case's logged poses: every name the log gives (links, then `body/NAME`), and at each logged step the time

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 
+#include "io/text_format.h"
 #include "scenes/scene_sections.h"
 
 namespace scenes::sections {
@@ -21,7 +22,7 @@ robot::Pose readPlacement(const Mapping& m) {
     const double norm = wxyz.norm();
     if (std::abs(norm - 1.0) > 1e-3)
       quaternion->fail("expected a unit quaternion [w, x, y, z], got one of length " +
-                       yaml_fields::formatShortest(norm));
+                       io::formatShortest(norm));
     return robot::Pose::fromQuaternion(Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized(), p);
   }
   if (rpy) return robot::Pose::fromRpy(yaml_fields::readVector3(*rpy), p);
@@ -137,7 +138,7 @@ void readCameras(const Mapping& top, SceneDef& scene) {
     if (const auto f = m.get("fov")) {
       camera.fov_deg = yaml_fields::readNumber(*f);
       if (!(camera.fov_deg > 0.0 && camera.fov_deg < 180.0))
-        f->fail("must be in (0, 180) degrees, got " + yaml_fields::formatShortest(camera.fov_deg));
+        f->fail("must be in (0, 180) degrees, got " + io::formatShortest(camera.fov_deg));
     }
     // the renderer's limit, so that a size it would refuse at run time is refused here, at its line and column
     if (const auto f = m.get("width"))

@@ -3,13 +3,13 @@
 #include <cmath>
 #include <map>
 
+#include "io/text_format.h"
 #include "scenes/scene_sections.h"
 
 namespace scenes::sections {
 namespace {
 
 using yaml_fields::Field;
-using yaml_fields::formatShortest;
 using yaml_fields::Mapping;
 
 const std::vector<std::string> kCaseKeys = {"name",     "set",       "drive",     "trajectory", "passive",
@@ -50,8 +50,8 @@ void readTrajectory(const Field& f, CaseDef& c) {
     wp.time = yaml_fields::readNonNegative(time);
     wp.time_mark = time.mark;
     if (!c.waypoints.empty() && !(wp.time > c.waypoints.back().time))
-      time.fail("waypoint times must increase strictly: " + formatShortest(wp.time) + " s comes after " +
-                formatShortest(c.waypoints.back().time) + " s");
+      time.fail("waypoint times must increase strictly: " + io::formatShortest(wp.time) + " s comes after " +
+                io::formatShortest(c.waypoints.back().time) + " s");
     wp.q = yaml_fields::readNumbers(w.require("q"), &wp.q_value_marks);
     wp.mark = item.mark;
     c.waypoints.push_back(std::move(wp));
@@ -105,11 +105,11 @@ void readLength(const Mapping& m, CaseDef& c, double timestep) {
   const double n = std::round(seconds / timestep);
   const SourceMark at = duration ? duration->mark : c.q_mark;
   if (n < 1.0)
-    m.self().reader->fail(at, "duration: " + formatShortest(seconds) + " s is shorter than one timestep (" +
-                                  formatShortest(timestep) + " s)");
+    m.self().reader->fail(at, "duration: " + io::formatShortest(seconds) + " s is shorter than one timestep (" +
+                                  io::formatShortest(timestep) + " s)");
   if (n > static_cast<double>(kMaxSteps))
     m.self().reader->fail(
-        at, "duration: " + formatShortest(seconds) + " s is more than " + std::to_string(kMaxSteps) + " steps");
+        at, "duration: " + io::formatShortest(seconds) + " s is more than " + std::to_string(kMaxSteps) + " steps");
   c.steps = static_cast<int>(n);
 }
 
@@ -120,7 +120,7 @@ void checkWaypointsWithin(const Mapping& m, const CaseDef& c, double timestep) {
   for (const Waypoint& wp : c.waypoints) {
     if (wp.time <= end + 0.5 * timestep) continue;
     const std::string steps = m.has("steps") ? " (" + std::to_string(c.steps) + " steps)" : "";
-    m.self().reader->fail(wp.time_mark, "time: waypoint time " + formatShortest(wp.time) +
+    m.self().reader->fail(wp.time_mark, "time: waypoint time " + io::formatShortest(wp.time) +
                                             " s is later than the case's duration of " + robot::formatNumber(end) +
                                             " s" + steps + ", so the case would end before reaching it");
   }
@@ -135,11 +135,11 @@ void readSnapshots(const Field& f, CaseDef& c, double timestep) {
     for (Eigen::Index i = 0; i < t.size(); ++i) {
       const SourceMark at = marks[static_cast<std::size_t>(i)];
       if (t[i] < 0.0 || t[i] > end + 0.5 * timestep)
-        times->reader->fail(at, "times: snapshot time " + formatShortest(t[i]) + " s is outside the case (0 to " +
+        times->reader->fail(at, "times: snapshot time " + io::formatShortest(t[i]) + " s is outside the case (0 to " +
                                     robot::formatNumber(end) + " s)");
       if (i > 0 && !(t[i] > t[i - 1]))
-        times->reader->fail(at, "times: snapshot times must increase strictly: " + formatShortest(t[i]) +
-                                    " s comes after " + formatShortest(t[i - 1]) + " s");
+        times->reader->fail(at, "times: snapshot times must increase strictly: " + io::formatShortest(t[i]) +
+                                    " s comes after " + io::formatShortest(t[i - 1]) + " s");
       c.snapshot_times.push_back(t[i]);
     }
   }

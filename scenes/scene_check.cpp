@@ -1,13 +1,13 @@
 // Checking a loaded scene against its robot: joint-value counts, finite values within the limits, link names.
 #include <cmath>
 
+#include "io/text_format.h"
 #include "scenes/scene_loader.h"
 #include "scenes/yaml_fields.h"
 
 namespace scenes {
 namespace {
 
-using yaml_fields::formatShortest;
 
 struct Checker {
   const SceneDef& scene;
@@ -35,10 +35,10 @@ struct Checker {
       const SourceMark at = static_cast<std::size_t>(i) < each.size() ? each[static_cast<std::size_t>(i)] : whole;
       const double v = q[i];
       if (!std::isfinite(v))
-        fail(at, what + ": joint '" + joint.name + "' value " + formatShortest(v) + " is not a finite number");
+        fail(at, what + ": joint '" + joint.name + "' value " + io::formatShortest(v) + " is not a finite number");
       if (limits && joint.limited() && (v < joint.lower || v > joint.upper))
-        fail(at, what + ": joint '" + joint.name + "' value " + formatShortest(v) + " is outside its limits [" +
-                     formatShortest(joint.lower) + ", " + formatShortest(joint.upper) + "]");
+        fail(at, what + ": joint '" + joint.name + "' value " + io::formatShortest(v) + " is outside its limits [" +
+                     io::formatShortest(joint.lower) + ", " + io::formatShortest(joint.upper) + "]");
     }
   }
 
@@ -68,12 +68,12 @@ struct Checker {
         seen.push_back(&cmd);
         const robot::Joint& joint = model.joints()[static_cast<std::size_t>(ji)];
         if (!std::isfinite(cmd.value))
-          fail(cmd.value_mark, where + ": joint '" + joint.name + "' value " + formatShortest(cmd.value) +
+          fail(cmd.value_mark, where + ": joint '" + joint.name + "' value " + io::formatShortest(cmd.value) +
                                    " is not a finite number");
         if (positions && joint.limited() && (cmd.value < joint.lower || cmd.value > joint.upper))
-          fail(cmd.value_mark, where + ": joint '" + joint.name + "' value " + formatShortest(cmd.value) +
-                                   " is outside its limits [" + formatShortest(joint.lower) + ", " +
-                                   formatShortest(joint.upper) + "]");
+          fail(cmd.value_mark, where + ": joint '" + joint.name + "' value " + io::formatShortest(cmd.value) +
+                                   " is outside its limits [" + io::formatShortest(joint.lower) + ", " +
+                                   io::formatShortest(joint.upper) + "]");
       }
     };
     check(c.velocities, "qvel", false);

@@ -1,6 +1,7 @@
 // Reading a scene file: the file checked before it is read, the YAML checked for size before it becomes a
 // tree, then the top-level sections (robot, world, output here; bodies, cameras and cases in their own files).
 #include "scenes/scene_loader.h"
+#include "io/text_format.h"
 #include "scenes/snapshots.h"
 
 #include <yaml-cpp/depthguard.h>
@@ -178,7 +179,7 @@ void readWorld(const Mapping& top, SceneDef& scene) {
     w.timestep = yaml_fields::readPositive(*f);
     if (!(w.timestep >= WorldDef::kMinTimestep && w.timestep <= WorldDef::kMaxTimestep))
       f->fail("expected a timestep in [" + robot::formatNumber(WorldDef::kMinTimestep) + ", " +
-              robot::formatNumber(WorldDef::kMaxTimestep) + "] s, got " + robot::formatShortest(w.timestep));
+              robot::formatNumber(WorldDef::kMaxTimestep) + "] s, got " + io::formatShortest(w.timestep));
   }
   if (const auto f = m.get("feed_forward")) w.feed_forward = yaml_fields::readBool(*f);
   if (const auto f = m.get("drive")) {
@@ -240,11 +241,6 @@ void readOutput(const Mapping& top, SceneDef& scene) {
 bool wantsSnapshots(const CaseDef& c) { return !c.snapshot_times.empty() || c.snapshot_every > 0 || c.snapshot_at_end; }
 
 }  // namespace
-
-SceneError::SceneError(const std::string& source, SourceMark at, const std::string& message)
-    : std::runtime_error(at.line > 0
-                             ? source + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": " + message
-                             : source + ": " + message) {}
 
 SceneDef loadSceneFile(const std::string& path, std::string* text_out) {
   std::string text;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "io/located_error.h"
 #include "robot/model/model.h"
 #include "scenes/scene_def.h"
 
@@ -14,11 +15,12 @@ namespace scenes {
 
 /// A bad scene: one line "FILE:LINE:COLUMN: message" (1-based line and column), or "FILE: message" for a
 /// problem with the file as a whole (missing, too large, not a regular file). Tools map it to exit code 2.
-class SceneError : public std::runtime_error {
+class SceneError : public io::LocatedError {
  public:
-  using std::runtime_error::runtime_error;
-  /// "SOURCE:LINE:COLUMN: message", or "SOURCE: message" when `at` has no line.
-  SceneError(const std::string& source, SourceMark at, const std::string& message);
+  using io::LocatedError::LocatedError;
+  /// "SOURCE:LINE:COLUMN: message", or "SOURCE: message" when `at` has no line; location() holds the three.
+  SceneError(const std::string& source, SourceMark at, const std::string& message)
+      : io::LocatedError(io::Location{source, at.line, at.line > 0 ? at.column : 0, ""}, message) {}
 };
 
 /// The largest scene file accepted, bytes (16 MiB).

@@ -73,7 +73,8 @@ struct SceneOutcome {
 
 /// The simulated world of `scene`: its world section with the robot placed at scene.X_WR, collision meshes read
 /// through `mesh_vertices` (unset: left out, with a warning), and sim's defaults for the rest.
-sim::WorldConfig worldConfigOf(const SceneDef& scene, const sim::MeshVertexReader& mesh_vertices = {});
+sim::WorldConfig worldConfigOf(const SceneDef& scene,
+                               const sim::MeshVertexReader& mesh_vertices = &mesh::readMeshVertices);
 
 /// A scene's free body as the simulation takes it.
 sim::RigidBodyDef rigidBodyOf(const BodyDef& body);
@@ -85,8 +86,8 @@ struct RunControl {
   std::atomic<long>* frames_done = nullptr;  ///< if set, increased by one for every video frame taken
   SnapshotFn snapshot;                      ///< if set, called for every snapshot the cases ask for
   VideoFn video;                            ///< if set, called for every video frame the cases ask for
-  /// if set, reads collision mesh vertices, each mesh simulated as its convex hull (sim::WorldConfig)
-  sim::MeshVertexReader mesh_vertices;
+  /// reads collision mesh vertices, each mesh simulated as its convex hull (sim::WorldConfig); unset: left out
+  sim::MeshVertexReader mesh_vertices = &mesh::readMeshVertices;
   /// for testing the dynamics check: one link's inertial handed to Bullet instead of the model's
   sim::WorldConfig::InertialOverride inertial_override;
 };

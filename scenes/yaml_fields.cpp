@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "io/text_format.h"
 #include "scenes/scene_loader.h"
 #include "io/value_expression.h"
 
@@ -77,15 +78,6 @@ std::string describe(const YAML::Node& node) {
     default:
       return "nothing";
   }
-}
-
-std::string formatShortest(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  if (v == 0.0) return "0";
-  char buf[32];
-  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
-  return std::string(buf, end);
 }
 
 std::string closestMatch(const std::string& word, const std::vector<std::string>& known) {
@@ -192,20 +184,20 @@ double readNumber(const Field& field) {
 
 double readPositive(const Field& field) {
   const double v = readNumber(field);
-  if (!(v > 0.0)) field.fail("must be positive, got " + formatShortest(v));
+  if (!(v > 0.0)) field.fail("must be positive, got " + io::formatShortest(v));
   return v;
 }
 
 double readNonNegative(const Field& field) {
   const double v = readNumber(field);
-  if (v < 0.0) field.fail("must not be negative, got " + formatShortest(v));
+  if (v < 0.0) field.fail("must not be negative, got " + io::formatShortest(v));
   return v;
 }
 
 double readInRange(const Field& field, double lo, double hi) {
   const double v = readNumber(field);
   if (v < lo || v > hi)
-    field.fail("must be in [" + formatShortest(lo) + ", " + formatShortest(hi) + "], got " + formatShortest(v));
+    field.fail("must be in [" + io::formatShortest(lo) + ", " + io::formatShortest(hi) + "], got " + io::formatShortest(v));
   return v;
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "io/text_format.h"
 #include "scenes/scene_def.h"
 
 namespace scenes::yaml_fields {
@@ -55,8 +56,6 @@ struct Field {
 std::string quoted(const std::string& text);
 /// How a node reads in a message: 'text' for a scalar, "a sequence", "a mapping" or "nothing".
 std::string describe(const YAML::Node& node);
-/// The shortest decimal text that reads back as exactly `v` ("0.1", "6.283185307179586", "nan").
-std::string formatShortest(double v);
 /// The entry of `known` closest to `word` by edit distance (letter case ignored, swapped neighbours counting
 /// as one edit) when it is close enough to be a likely typo; "" otherwise.
 std::string closestMatch(const std::string& word, const std::vector<std::string>& known);

@@ -11,6 +11,7 @@
 #include <limits>
 #include <new>
 
+#include "io/text_format.h"
 #include "robot/dynamics/joint_inertia.h"
 #include "robot/urdf/urdf_writer.h"
 #include "sim/bullet_convert.h"
@@ -41,7 +42,7 @@ constexpr double kMinRhsClamp = 1e-12;
 void checkConfig(const WorldConfig& c) {
   if (!(c.timestep >= kMinTimestep && c.timestep <= kMaxTimestep))
     throw SimError("timestep must be in [" + robot::formatNumber(kMinTimestep) + ", " +
-                   robot::formatNumber(kMaxTimestep) + "] s, got " + robot::formatShortest(c.timestep));
+                   robot::formatNumber(kMaxTimestep) + "] s, got " + io::formatShortest(c.timestep));
   if (!c.gravity.allFinite()) throw SimError("gravity must be three finite numbers");
   if (c.solver_iterations < 1)
     throw SimError("solver iterations must be at least 1, got " + std::to_string(c.solver_iterations));

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "mesh/mesh_file.h"
 #include "robot/dynamics/dynamics.h"
 #include "robot/model/model.h"
 #include "robot/math/spatial.h"
@@ -89,9 +90,9 @@ struct WorldConfig {
   double link_friction = 0.5;        ///< Coulomb friction of the robot's colliders, >= 0 (Bullet multiplies the
                                      ///< two friction coefficients of a contact)
   GroundDef ground;                  ///< the ground plane (none by default)
-  /// Reads the vertices of collision meshes, each simulated as its convex hull; unset: collision meshes are left
-  /// out, with a warning
-  MeshVertexReader mesh_vertices;
+  /// Reads the vertices of collision meshes, each simulated as its convex hull (mesh/: assimp); unset: collision
+  /// meshes are left out, with a warning
+  MeshVertexReader mesh_vertices = &mesh::readMeshVertices;
   /// For testing the dynamics check: an inertial handed to Bullet for one link instead of the model's (an import
   /// mistake made on purpose); link -1 (the default) hands every link its own.
   struct InertialOverride {

@@ -82,7 +82,7 @@ robosandbox_layering("the scene schema includes nothing from Bullet or sim" scen
   scene_bodies.cpp scene_cases.cpp scene_check.cpp snapshots.h snapshots.cpp trajectory.h trajectory.cpp
   robot_source.h robot_source.cpp builtin_scene.h pose_log.h pose_log.cpp pose_log_reader.h pose_log_reader.cpp)
 robosandbox_layering("the drawing module's sources include nothing from Bullet or sim" tools "(Bullet|btBullet|\"sim/)"
-  render_module.h render_module_entry.cpp render_job.h render_job.cpp fig1.h fig1.cpp mesh_check.h mesh_check.cpp
+  render_module.h render_module_entry.cpp render_job.h render_job.cpp fig1.h fig1.cpp
   workspace_plots.h workspace_plots.cpp replay_video.h replay_video.cpp)
 robosandbox_layering("plot includes nothing of the project but io and image" plot
   "\"(robot|sim|render|scenes|tools)/")

@@ -22,6 +22,7 @@ add_executable(robosandbox
   cmd_gltf.cpp
   cmd_view.cpp
   case_gltf.cpp
+  mesh_check.cpp
   scene_summary.cpp
   render_module_loader.cpp
   executable_folder.cpp
@@ -37,7 +38,6 @@ add_library(robosandbox_drawing_objects OBJECT
   render_module_entry.cpp
   render_job.cpp
   fig1.cpp
-  mesh_check.cpp
   workspace_plots.cpp
   replay_video.cpp
 )

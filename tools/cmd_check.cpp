@@ -9,10 +9,10 @@
 
 #include "robot/model/assumed_inertials.h"
 #include "robot/urdf/urdf_loader.h"
-#include "render/render_error.h"
+#include "mesh/mesh_file.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
-#include "tools/render_module_loader.h"
+#include "tools/mesh_check.h"
 
 namespace tools {
 namespace fs = std::filesystem;
@@ -26,7 +26,6 @@ struct FileCheck {
   std::string error;      // empty: the robot loaded and its meshes read
   int meshes = 0;         // mesh shapes (visual and collision)
   int missing = 0;        // of those, the ones whose file was found nowhere (each a warning)
-  std::string unchecked;  // why the meshes could not be read: no drawing module
   const char* status() const { return !error.empty() ? "error" : warnings.empty() ? "ok" : "warnings"; }
 };
 
@@ -50,18 +49,10 @@ FileCheck checkFile(const std::string& path, const RobotSpec& spec) {
     c.model = loadRobot(s, &c.warnings);
     c.meshes = countMeshes(*c.model);
     c.missing = countMeshes(*c.model, true);
-    if (c.meshes > 0) {
-      const RenderModule* module = nullptr;
-      try {
-        module = &renderModule();
-      } catch (const render::RenderError& e) {
-        c.unchecked = e.what();
-      }
-      if (module) module->check_meshes(*c.model, fs::absolute(path).parent_path().string());
-    }
+    if (c.meshes > 0) checkMeshFiles(*c.model, fs::absolute(path).parent_path().string());
   } catch (const robot::ModelError& e) {
     c.error = e.what();
-  } catch (const render::RenderError& e) {
+  } catch (const mesh::MeshError& e) {
     c.error = path + ": " + e.what();
   }
   return c;
@@ -118,13 +109,11 @@ void printDetails(const FileCheck& c) {
     for (int li : assumed) std::cout << " " << m.links()[static_cast<std::size_t>(li)].name;
     std::cout << "\n";
   }
-  if (c.meshes > 0 && c.unchecked.empty() && c.missing == 0)
+  if (c.meshes > 0 && c.missing == 0)
     std::cout << "mesh files: " << c.meshes << ", all found and readable\n";
-  else if (c.meshes > 0 && c.unchecked.empty())
+  else if (c.meshes > 0)
     std::cout << "mesh files: " << c.meshes << ", " << c.meshes - c.missing << " found and readable, " << c.missing
               << " found nowhere (drawn and simulated without them)\n";
-  else if (c.meshes > 0)
-    std::cout << "mesh files: " << c.meshes << ", not checked (" << c.unchecked << ")\n";
   if (!c.warnings.empty()) {
     std::cout << "warnings: " << c.warnings.size() << "\n";
     for (const robot::UrdfWarning& w : c.warnings) std::cout << "  " << robot::formatWarning(c.path, w) << "\n";
@@ -151,7 +140,7 @@ nlohmann::json toJson(const FileCheck& c) {
     for (int li : robot::linksNeedingInertials(*c.model))
       j["assumed_inertials"].push_back(c.model->links()[static_cast<std::size_t>(li)].name);
     j["mesh_files"] = c.meshes;
-    j["meshes_checked"] = c.unchecked.empty();
+    j["meshes_checked"] = true;  // every mesh file found is read (mesh/), with or without the drawing module
     j["mesh_files_missing"] = c.missing;
   }
   j["warnings"] = nlohmann::json::array();

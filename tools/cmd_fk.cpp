@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "mesh/mesh_file.h"
 #include "robot/kinematics/kinematics.h"
 #include "robot/kinematics/lowest_point.h"
 #include "robot/analysis/symbolic_fk.h"
@@ -116,7 +117,7 @@ CommandAction addFkCommand(CLI::App& app) {
     model.checkConfiguration(q);
     std::vector<robot::Pose> X_WL = robot::computeLinkPoses(model, q);
     if (base.automatic) {
-      const sim::MeshVertexReader read = moduleMeshReader();
+      const sim::MeshVertexReader read = &mesh::readMeshVertices;
       const double lowest = robot::lowestVisualZ(model, X_WL, read);
       if (std::isfinite(lowest))
         base.X_WR.p.z() -= lowest;

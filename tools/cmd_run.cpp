@@ -180,7 +180,6 @@ CommandAction addRunCommand(CLI::App& app) {
       return sceneModule(scene).scene_plots(scene, folder);
     };
     options.video_every_case = o->video;
-    options.mesh_vertices = moduleMeshReader();
     // a line per scene for batches; on a terminal, a live line with steps/s and the time left, also for one scene
     options.progress_bar = isatty(STDERR_FILENO) == 1;
     options.progress = sources.size() > 1 || options.progress_bar ? &std::cerr : nullptr;

@@ -9,6 +9,7 @@
 #include <limits>
 #include <memory>
 
+#include "mesh/mesh_file.h"
 #include "robot/dynamics/dynamics.h"
 #include "robot/kinematics/kinematics.h"
 #include "scenes/scene_def.h"
@@ -271,11 +272,10 @@ CommandAction addSimCommand(CLI::App& app) {
     const Eigen::VectorXd q = parseQpos(o->qpos, loaded);
     loaded.checkConfiguration(q);
     std::vector<std::string> assumed;  // inertials of kinematics-only links
-    const robot::Model model = sim::withSimulatedInertials(loaded, moduleMeshReader(), assumed, o->floating);
+    const robot::Model model = sim::withSimulatedInertials(loaded, &mesh::readMeshVertices, assumed, o->floating);
     for (const std::string& w : assumed) std::cerr << "warning: " << w << "\n";
     sim::WorldConfig config;
     config.solver_iterations = o->solver_iterations > 0 ? o->solver_iterations : defaultSolverIterations(model);
-    config.mesh_vertices = moduleMeshReader();
     config.X_WR = base.X_WR;
     config.fixed_base = !o->floating;
     if (o->drive == "computed_torque") config.drive = sim::WorldConfig::Drive::ComputedTorque;

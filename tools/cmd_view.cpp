@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "io/text_format.h"
 #include "io/atomic_file.h"
 #include "io/bounded_read.h"
 #include "tools/case_gltf.h"
@@ -99,20 +100,6 @@ std::string scriptSafe(const std::string& json_text) {
   return out;
 }
 
-std::string htmlEscaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out.push_back(c);
-    }
-  }
-  return out;
-}
-
 // the file `path` (of at most `max_bytes`), or a UsageError naming it
 std::string readInput(const std::string& path, std::size_t max_bytes, const std::string& kind) {
   try {
@@ -175,7 +162,7 @@ CommandAction addViewCommand(CLI::App& app) {
       data["deviation"] = "data:image/png;base64," + base64(readInput(plot, kMaxPlotBytes, "plot"));
 
     std::string html = readInput(viewer + "/" + kTemplate, kMaxModuleBytes, "viewer template");
-    std::size_t at = fill(html, 0, "@TITLE@", htmlEscaped(c->case_name + " - robosandbox view"));
+    std::size_t at = fill(html, 0, "@TITLE@", io::escapeXml(c->case_name + " - robosandbox view"));
     at = fill(html, at, "@IMPORT_MAP@", scriptSafe(nlohmann::json{{"imports", imports}}.dump()));
     fill(html, at, "@CASE_DATA@", scriptSafe(data.dump()));
     const std::string out = o->out.empty() ? o->folder + "/" + c->case_name + ".html" : o->out;

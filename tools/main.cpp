@@ -13,7 +13,9 @@
 #include <string>
 
 #include "robot/model/model.h"
+#include "image/image.h"
 #include "io/atomic_file.h"
+#include "io/located_error.h"
 #include "render/render_error.h"
 #include "sim/world.h"
 #include "tools/cli_values.h"
@@ -103,7 +105,11 @@ int main(int argc, char** argv) {
   } catch (const tools::UsageError& e) {
     std::cerr << "robosandbox: error: " << e.what() << "\n";
     return 2;
-  } catch (const robot::ModelError& e) {
+  } catch (const io::LocatedError& e) {
+    // a robot file, scene, pose log or mesh at fault (robot::ModelError, scenes::SceneError, ...)
+    std::cerr << "robosandbox: error: " << e.what() << "\n";
+    return 2;
+  } catch (const image::ImageError& e) {
     std::cerr << "robosandbox: error: " << e.what() << "\n";
     return 2;
   } catch (const sim::SimError& e) {

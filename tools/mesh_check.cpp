@@ -1,6 +1,6 @@
 #include "tools/mesh_check.h"
 
-#include "render/mesh_file.h"
+#include "mesh/mesh_file.h"
 #include "render/render_error.h"
 
 namespace tools {
@@ -13,10 +13,9 @@ int checkMeshFiles(const robot::Model& model, const std::string& robot_folder) {
         const robot::Geometry& g = (*shapes)[i].geometry;
         if (g.type != robot::GeometryType::Mesh || !g.mesh_missing.empty()) continue;  // missing: a load warning
         try {
-          render::loadMeshFile(render::meshFileOf(g, robot_folder), g.mesh_scale);
-        } catch (const render::RenderError& e) {
-          throw render::RenderError("link '" + link.name + "' " + kind + " " + std::to_string(i) + ": " +
-                                         e.what());
+          mesh::loadMeshFile(mesh::meshFileOf(g, robot_folder), g.mesh_scale);
+        } catch (const mesh::MeshError& e) {
+          throw mesh::MeshError("link '" + link.name + "' " + kind + " " + std::to_string(i) + ": " + e.what());
         }
         ++read;
       }

@@ -11,7 +11,7 @@
 namespace tools {
 
 /// Resolves against `robot_folder` and reads every mesh of every visual and collision of `model`; returns how many
-/// it read. @throws render::RenderError "link 'L' visual N: mesh ...: WHY" for the first that fails.
+/// it read. @throws mesh::MeshError "link 'L' visual N: mesh ...: WHY" for the first that fails.
 int checkMeshFiles(const robot::Model& model, const std::string& robot_folder);
 
 }  // namespace tools

@@ -1,7 +1,7 @@
 // The interface of the drawing part of the command line (the render command's images, Fig. 1, scene snapshots, workspace plots),
 // built as a module of its own, librobosandbox_render_module.so beside the executable, and loaded the first time
-// a command draws something: the commands that draw nothing then start without OSMesa, LLVM, assimp and cairo
-// (about 0.01 s instead of 0.1 s).
+// a command draws something: the commands that draw nothing then start without OSMesa, LLVM and cairo
+// (about 0.01 s instead of 0.1 s). Mesh files are read without it (mesh/).
 #pragma once
 
 #include <Eigen/Core>
@@ -57,10 +57,6 @@ struct RenderModule {
   /// tools::writePerspectiveView (workspace_plots.h).
   std::string (*perspective_view)(const std::string& dir, const std::string& title, const robot::Model& model,
                                   const Eigen::VectorXd& q, const robot::WorkspaceSamples& s);
-  /// tools::checkMeshFiles (mesh_check.h).
-  int (*check_meshes)(const robot::Model& model, const std::string& robot_folder);
-  /// drawing::readMeshVertices (scenes/drawing/scene_snapshots.h).
-  std::vector<Eigen::Vector3d> (*mesh_vertices)(const std::string& path, const Eigen::Vector3d& scale);
   /// drawing::makeVideoWriter (scenes/drawing/scene_video.h).
   scenes::VideoFn (*video_writer)(const scenes::SceneDef& scene, const robot::Model& model, const std::string& folder);
   /// tools::replayVideo (replay_video.h).

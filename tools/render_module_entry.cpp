@@ -4,7 +4,6 @@
 #include "scenes/drawing/scene_snapshots.h"
 #include "scenes/drawing/scene_video.h"
 #include "tools/fig1.h"
-#include "tools/mesh_check.h"
 #include "tools/render_job.h"
 #include "tools/render_module.h"
 #include "tools/replay_video.h"
@@ -13,7 +12,7 @@
 extern "C" __attribute__((visibility("default"))) const tools::RenderModule* robosandbox_render_module() {
   static const tools::RenderModule module{&tools::renderJob,      &tools::writeFig1,     &drawing::makeSnapshotWriter,
                                           &tools::writeTopView,   &tools::writeSideView, &tools::writePerspectiveView,
-                                          &tools::checkMeshFiles, &drawing::readMeshVertices, &drawing::makeVideoWriter,
+                                          &drawing::makeVideoWriter,
                                           &tools::replayVideo, &drawing::writeScenePlots,
                                           &drawing::writeGltf, &drawing::gltfBytes};
   return &module;

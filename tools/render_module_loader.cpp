@@ -91,8 +91,4 @@ const RenderModule& renderModule(GlApi api) {
   }
 }
 
-sim::MeshVertexReader moduleMeshReader() {
-  return [](const std::string& path, const Eigen::Vector3d& scale) { return renderModule().mesh_vertices(path, scale); };
-}
-
 }  // namespace tools

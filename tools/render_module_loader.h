@@ -30,8 +30,5 @@ void addGlOption(CLI::App* cmd);
 /// API's module is loaded once and kept. @throws render::RenderError naming the file when it cannot be loaded.
 const RenderModule& renderModule(GlApi api = GlApi::Auto);
 
-/// A reader of collision mesh vertices for sim::WorldConfig::mesh_vertices, through the module (loaded on the
-/// first mesh read). @throws std::runtime_error naming the file or the module that cannot be loaded.
-sim::MeshVertexReader moduleMeshReader();
 
 }  // namespace tools

@@ -15,6 +15,10 @@
 #include "robot/kinematics/jacobian.h"
 #include "robot/model/model.h"
 
+namespace scenes {
+class SceneError;
+}
+
 namespace pyrobosandbox {
 
 namespace py = pybind11;
@@ -77,11 +81,12 @@ void bindSimulation(py::module_& m);
 void bindRendering(py::module_& m);
 void bindScenes(py::module_& m);
 
-/// Raises RobotFileError (a ValueError with path, line and column) for a loader message "PATH:LINE: message".
-[[noreturn]] void raiseRobotFileError(const std::string& message, const std::string& path);
+/// Raises RobotFileError (a ValueError with path, line, column and element) for an error of the robot file at
+/// `path`, its place read from the error's fields.
+[[noreturn]] void raiseRobotFileError(const robot::ModelError& e, const std::string& path);
 /// Raises SimulationError (a RuntimeError) with `message`.
 [[noreturn]] void raiseSimulationError(const std::string& message);
-/// Raises SceneError (a ValueError with path, line and column) for a message "PATH:LINE:COLUMN: message".
-[[noreturn]] void raiseSceneError(const std::string& message);
+/// Raises SceneError (a ValueError with path, line, column and element) for a scene error, from its fields.
+[[noreturn]] void raiseSceneError(const scenes::SceneError& e);
 
 }  // namespace pyrobosandbox

@@ -2,8 +2,6 @@
 // SimulationError (RuntimeError) for a simulation that left the finite numbers; the project's other errors map to
 // ValueError (bad arguments and definitions), RuntimeError (rendering) and OSError (outputs), each with the CLI's
 // one-line message.
-#include <regex>
-
 #include "io/atomic_file.h"
 #include "io/bounded_read.h"
 #include "python/src/bindings.h"
@@ -19,14 +17,14 @@ PyObject* g_robot_file_error = nullptr;
 PyObject* g_scene_error = nullptr;
 PyObject* g_simulation_error = nullptr;
 
-// raises `type` with `message` and the attributes path, line and column (None when not known)
-[[noreturn]] void raiseLocated(PyObject* type, const std::string& message, const std::string& path, int line,
-                               int column) {
+// raises `type` with `message` and the attributes path, line, column and element of `at` (None when not known)
+[[noreturn]] void raiseLocated(PyObject* type, const std::string& message, const io::Location& at) {
   {
     py::object error = py::reinterpret_borrow<py::object>(type)(message);
-    error.attr("path") = path.empty() ? py::none() : py::object(py::str(path));
-    error.attr("line") = line > 0 ? py::object(py::int_(line)) : py::none();
-    error.attr("column") = column > 0 ? py::object(py::int_(column)) : py::none();
+    error.attr("path") = at.file.empty() ? py::none() : py::object(py::str(at.file));
+    error.attr("line") = at.line > 0 ? py::object(py::int_(at.line)) : py::none();
+    error.attr("column") = at.column > 0 ? py::object(py::int_(at.column)) : py::none();
+    error.attr("element") = at.element.empty() ? py::none() : py::object(py::str(at.element));
     PyErr_SetObject(type, error.ptr());
   }
   throw py::error_already_set();
@@ -41,28 +39,13 @@ PyObject* newError(py::module_& m, const char* name, PyObject* base, const char*
 
 }  // namespace
 
-void raiseRobotFileError(const std::string& message, const std::string& path) {
-  // "PATH:LINE:COLUMN: message" (XML syntax errors), "PATH:LINE: message" or "PATH: message", PATH as given
-  int line = 0, column = 0;
-  if (!path.empty() && message.rfind(path + ":", 0) == 0) {
-    const std::string rest = message.substr(path.size() + 1);
-    std::smatch m;
-    if (std::regex_search(rest, m, std::regex("^([0-9]+):(?:([0-9]+):)?"))) {
-      line = std::stoi(m[1]);
-      if (m[2].matched) column = std::stoi(m[2]);
-    }
-  }
-  raiseLocated(g_robot_file_error, message, path, line, column);
+void raiseRobotFileError(const robot::ModelError& e, const std::string& path) {
+  io::Location at = e.location();
+  if (at.file.empty()) at.file = path;  // a problem urdfdom reported, of the file as a whole
+  raiseLocated(g_robot_file_error, e.what(), at);
 }
 
-void raiseSceneError(const std::string& message) {
-  std::smatch m;
-  if (std::regex_search(message, m, std::regex("^(.*?):([0-9]+):([0-9]+): ")))
-    raiseLocated(g_scene_error, message, m[1], std::stoi(m[2]), std::stoi(m[3]));
-  if (std::regex_search(message, m, std::regex("^(.*?): ")))
-    raiseLocated(g_scene_error, message, m[1], 0, 0);
-  raiseLocated(g_scene_error, message, "", 0, 0);
-}
+void raiseSceneError(const scenes::SceneError& e) { raiseLocated(g_scene_error, e.what(), e.location()); }
 
 void raiseSimulationError(const std::string& message) {
   PyErr_SetString(g_simulation_error, message.c_str());
@@ -72,11 +55,11 @@ void raiseSimulationError(const std::string& message) {
 void bindErrors(py::module_& m) {
   g_robot_file_error = newError(m, "RobotFileError", PyExc_ValueError,
                                 "A robot file that cannot be read or built. The message is the CLI's one line, "
-                                "'PATH:LINE: what'; the attributes path, line and column (None when not known) "
-                                "locate it.");
+                                "'PATH:LINE: what'; the attributes path, line, column and element (None when "
+                                "not known) locate it.");
   g_scene_error = newError(m, "SceneError", PyExc_ValueError,
                            "A scene file that cannot be loaded or does not fit its robot: 'PATH:LINE:COLUMN: what', "
-                           "with the attributes path, line and column (None when not known).");
+                           "with the attributes path, line, column and element (None when not known).");
   g_simulation_error = newError(m, "SimulationError", PyExc_RuntimeError,
                                         "A simulation that left the finite numbers; the message names the body or "
                                         "link and the time.");
@@ -91,7 +74,7 @@ void bindErrors(py::module_& m) {
       PyErr_SetString(PyExc_TypeError, text.c_str());
     } catch (const scenes::SceneError& e) {
       try {
-        raiseSceneError(e.what());
+        raiseSceneError(e);
       } catch (py::error_already_set& set) {
         set.restore();
       }

@@ -111,7 +111,7 @@ std::shared_ptr<PyModel> loadUrdf(const std::string& path, const std::vector<std
     warnAll(warnings);
     return m;
   } catch (const robot::ModelError& e) {
-    raiseRobotFileError(e.what(), path);
+    raiseRobotFileError(e, path);
   }
 }
 

@@ -25,7 +25,6 @@ struct PyScene {
 
 PyScene loadScene(const std::string& path) {
   scenes::LoadOptions options;
-  options.mesh_vertices = &drawing::readMeshVertices;
   scenes::PreparedScene p = scenes::prepareScene(scenes::SceneSource{path, ""}, options);
   PyScene s;
   s.scene = std::move(p.scene);
@@ -102,7 +101,6 @@ py::list runScenes(const std::vector<std::string>& paths, const std::string& out
   options.videos = &drawing::makeVideoWriter;
   options.plots = &drawing::writeScenePlots;
   options.video_every_case = video;
-  options.mesh_vertices = &drawing::readMeshVertices;
   scenes::BatchReport report;
   std::exception_ptr failure;
   std::atomic<bool> done{false};

@@ -107,13 +107,13 @@ void bindSimulation(py::module_& m) {
                c.ground.enabled = true;
                c.ground.height = castArg<double>(ground, "ground", "True, False, None or a height in m");
              }
-             if (mesh_collisions) c.mesh_vertices = &drawing::readMeshVertices;
+             if (!mesh_collisions) c.mesh_vertices = {};
              auto w = std::make_unique<PyWorld>();
              w->model = modelArg(model, "World: model");
              const robot::Model& given = *w->model->model;
              if (!robot::linksNeedingInertials(given, !fixed_base).empty())
                w->simulated = std::make_unique<robot::Model>(sim::withSimulatedInertials(
-                   given, mesh_collisions ? sim::MeshVertexReader(&drawing::readMeshVertices) : sim::MeshVertexReader(),
+                   given, mesh_collisions ? sim::MeshVertexReader(&mesh::readMeshVertices) : sim::MeshVertexReader(),
                    w->assumed, !fixed_base));
              w->world = std::make_unique<sim::World>(w->simulated ? *w->simulated : given, c);
              return w;

@@ -24,7 +24,7 @@ ArticulationBuilder& ArticulationBuilder::addLink(const std::string& name) {
 ArticulationBuilder& ArticulationBuilder::addShape(const Geometry& geometry, const Pose& X_LG,
                                                    const Eigen::Vector4d& rgba) {
   LinkDef& l = current();
-  Shape s{"", X_LG, geometry, rgba, l.name + "_color"};
+  Shape s{"", X_LG, geometry, rgba, l.name + "_color", "", ""};
   l.visuals.push_back(s);
   s.rgba.reset();
   s.material.clear();
@@ -36,12 +36,12 @@ ArticulationBuilder& ArticulationBuilder::addVisual(const Geometry& geometry, co
                                                     const Eigen::Vector4d& rgba) {
   LinkDef& l = current();
   const std::string material = l.name + "_visual" + std::to_string(l.visuals.size());
-  l.visuals.push_back(Shape{"", X_LG, geometry, rgba, material});
+  l.visuals.push_back(Shape{"", X_LG, geometry, rgba, material, "", ""});
   return *this;
 }
 
 ArticulationBuilder& ArticulationBuilder::addCollision(const Geometry& geometry, const Pose& X_LG) {
-  current().collisions.push_back(Shape{"", X_LG, geometry, std::nullopt, ""});
+  current().collisions.push_back(Shape{"", X_LG, geometry, std::nullopt, "", "", ""});
   return *this;
 }
 

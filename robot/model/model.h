@@ -7,14 +7,16 @@
 #include <string>
 #include <vector>
 
+#include "io/located_error.h"
 #include "robot/math/pose.h"
 
 namespace robot {
 
-/// Thrown for an invalid model definition or robot file; the message names the element at fault.
-class ModelError : public std::runtime_error {
+/// Thrown for an invalid model definition or robot file; the message names the element at fault, and for a
+/// robot file location() holds the file, line and column.
+class ModelError : public io::LocatedError {
  public:
-  using std::runtime_error::runtime_error;
+  using io::LocatedError::LocatedError;
 };
 
 /// The primitive kinds of geometry a link can carry.

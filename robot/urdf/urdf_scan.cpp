@@ -397,14 +397,12 @@ std::string oneLine(std::string message) {
 }  // namespace
 
 void UrdfErrors::fail(int line, std::string message) const {
-  throw ModelError(source + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
-                   oneLine(std::move(message)));
+  throw ModelError(io::Location{source, line > 0 ? line : 0, 0, ""}, oneLine(std::move(message)));
 }
 
 void UrdfErrors::fail(int line, int column, std::string message) const {
   if (line <= 0 || column <= 0) fail(line, std::move(message));
-  throw ModelError(source + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
-                   oneLine(std::move(message)));
+  throw ModelError(io::Location{source, line, column, ""}, oneLine(std::move(message)));
 }
 
 void UrdfErrors::warn(int line, const std::string& finding, const std::string& fallback, bool changes_physics) const {

@@ -5,25 +5,10 @@
 #include <sstream>
 #include <vector>
 
+#include "io/text_format.h"
+
 namespace robot {
 namespace {
-
-// The text of an XML attribute value, with the five characters XML reserves written as entities.
-std::string escaped(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // Text that can sit inside an XML comment: "--" is not allowed there.
 std::string commentSafe(std::string text) {
@@ -32,7 +17,7 @@ std::string commentSafe(std::string text) {
 }
 
 std::string triple(const Eigen::Vector3d& v) {
-  return formatShortest(v.x()) + " " + formatShortest(v.y()) + " " + formatShortest(v.z());
+  return io::formatShortest(v.x()) + " " + io::formatShortest(v.y()) + " " + io::formatShortest(v.z());
 }
 
 std::string origin(const Pose& X) {
@@ -44,14 +29,14 @@ void writeGeometry(std::ostringstream& out, const Geometry& g) {
   out << "      <geometry>";
   switch (g.type) {
     case GeometryType::Box: out << "<box size=\"" << triple(g.box_size) << "\"/>"; break;
-    case GeometryType::Sphere: out << "<sphere radius=\"" << formatShortest(g.radius) << "\"/>"; break;
+    case GeometryType::Sphere: out << "<sphere radius=\"" << io::formatShortest(g.radius) << "\"/>"; break;
     case GeometryType::Cylinder:
     case GeometryType::Capsule:
-      out << "<cylinder radius=\"" << formatShortest(g.radius) << "\" length=\"" << formatShortest(g.length)
+      out << "<cylinder radius=\"" << io::formatShortest(g.radius) << "\" length=\"" << io::formatShortest(g.length)
           << "\"/>";
       break;
     case GeometryType::Mesh:
-      out << "<mesh filename=\"" << escaped(g.mesh_filename) << "\" scale=\"" << triple(g.mesh_scale) << "\"/>";
+      out << "<mesh filename=\"" << io::escapeXml(g.mesh_filename) << "\" scale=\"" << triple(g.mesh_scale) << "\"/>";
       break;
   }
   out << "</geometry>\n";
@@ -61,17 +46,17 @@ void writeGeometry(std::ostringstream& out, const Geometry& g) {
 void writeElement(std::ostringstream& out, const char* tag, const Shape& s, const std::string& material,
                   const Pose& X_LG, const Geometry& g) {
   out << "    <" << tag;
-  if (!s.name.empty()) out << " name=\"" << escaped(s.name) << "\"";
+  if (!s.name.empty()) out << " name=\"" << io::escapeXml(s.name) << "\"";
   out << ">\n      " << origin(X_LG) << "\n";
   writeGeometry(out, g);
   if (!material.empty()) {
-    out << "      <material name=\"" << escaped(material) << "\">";
+    out << "      <material name=\"" << io::escapeXml(material) << "\">";
     if (s.rgba) {
       const Eigen::Vector4d& c = *s.rgba;
-      out << "<color rgba=\"" << formatShortest(c[0]) << " " << formatShortest(c[1]) << " " << formatShortest(c[2])
-          << " " << formatShortest(c[3]) << "\"/>";
+      out << "<color rgba=\"" << io::formatShortest(c[0]) << " " << io::formatShortest(c[1]) << " " << io::formatShortest(c[2])
+          << " " << io::formatShortest(c[3]) << "\"/>";
     }
-    if (!s.texture_filename.empty()) out << "<texture filename=\"" << escaped(s.texture_filename) << "\"/>";
+    if (!s.texture_filename.empty()) out << "<texture filename=\"" << io::escapeXml(s.texture_filename) << "\"/>";
     out << "</material>\n";
   }
   out << "    </" << tag << ">\n";
@@ -134,21 +119,21 @@ std::vector<bool> planarFrames(const Model& model) {
 void writeLimitAndDynamics(std::ostringstream& out, const Joint& j, bool limit) {
   if (limit) {
     out << "    <limit";
-    if (j.limited()) out << " lower=\"" << formatShortest(j.lower) << "\" upper=\"" << formatShortest(j.upper) << "\"";
-    out << " effort=\"" << formatShortest(j.effort) << "\" velocity=\"" << formatShortest(j.velocity) << "\"/>\n";
+    if (j.limited()) out << " lower=\"" << io::formatShortest(j.lower) << "\" upper=\"" << io::formatShortest(j.upper) << "\"";
+    out << " effort=\"" << io::formatShortest(j.effort) << "\" velocity=\"" << io::formatShortest(j.velocity) << "\"/>\n";
   }
-  if (j.damping > 0) out << "    <dynamics damping=\"" << formatShortest(j.damping) << "\"/>\n";
+  if (j.damping > 0) out << "    <dynamics damping=\"" << io::formatShortest(j.damping) << "\"/>\n";
   if (j.mimic)
-    out << "    <mimic joint=\"" << escaped(j.mimic->joint) << "\" multiplier=\"" << formatShortest(j.mimic->multiplier)
-        << "\" offset=\"" << formatShortest(j.mimic->offset) << "\"/>\n";
+    out << "    <mimic joint=\"" << io::escapeXml(j.mimic->joint) << "\" multiplier=\"" << io::formatShortest(j.mimic->multiplier)
+        << "\" offset=\"" << io::formatShortest(j.mimic->offset) << "\"/>\n";
 }
 
 // A planar joint from its three parts (Model::create checked that they make one): x's parent and origin, yaw's
 // child and axis (the plane's normal), and what the three share.
 void writePlanarJoint(std::ostringstream& out, const Model& model, const Joint& x, const Joint& yaw) {
-  out << "  <joint name=\"" << escaped(x.planar->joint) << "\" type=\"planar\">\n"
-      << "    <parent link=\"" << escaped(model.links()[x.parent_link].name) << "\"/>\n"
-      << "    <child link=\"" << escaped(model.links()[yaw.child_link].name) << "\"/>\n"
+  out << "  <joint name=\"" << io::escapeXml(x.planar->joint) << "\" type=\"planar\">\n"
+      << "    <parent link=\"" << io::escapeXml(model.links()[x.parent_link].name) << "\"/>\n"
+      << "    <child link=\"" << io::escapeXml(model.links()[yaw.child_link].name) << "\"/>\n"
       << "    " << origin(x.X_PJ) << "\n"
       << "    <axis xyz=\"" << triple(yaw.axis) << "\"/>\n";
   writeLimitAndDynamics(out, yaw, yaw.effort > 0 || yaw.velocity > 0);  // a planar joint's limit: only these
@@ -157,34 +142,27 @@ void writePlanarJoint(std::ostringstream& out, const Model& model, const Joint& 
 
 }  // namespace
 
-std::string formatShortest(double v) {
-  if (v == 0.0) return "0";
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
-
 std::string writeUrdf(const Model& model) {
   std::ostringstream out;
   out << "<?xml version=\"1.0\"?>\n"
       << "<!-- generated by robosandbox; regenerate with: robosandbox urdf " << commentSafe(model.name()) << " -->\n"
       << "<!-- capsules are written as a cylinder plus two spheres; links named <joint>_frame are massless frames on\n"
       << "     a joint's axis, joined by a fixed <joint>_offset joint to the link whose frame is off the axis -->\n"
-      << "<robot name=\"" << escaped(model.name()) << "\">\n";
+      << "<robot name=\"" << io::escapeXml(model.name()) << "\">\n";
   const std::vector<std::vector<std::string>> materials = materialNames(model);
   const std::vector<bool> planar_frames = planarFrames(model);
   for (size_t li = 0; li < model.links().size(); ++li) {
     if (planar_frames[li]) continue;
     const Link& l = model.links()[li];
-    out << "  <link name=\"" << escaped(l.name) << "\">\n";
+    out << "  <link name=\"" << io::escapeXml(l.name) << "\">\n";
     if (l.inertial) {
       const Inertial& in = *l.inertial;
       const Eigen::Matrix3d& I = in.I_I;
       out << "    <inertial>\n      " << origin(in.X_LI) << "\n"
-          << "      <mass value=\"" << formatShortest(in.mass) << "\"/>\n"
-          << "      <inertia ixx=\"" << formatShortest(I(0, 0)) << "\" ixy=\"" << formatShortest(I(0, 1))
-          << "\" ixz=\"" << formatShortest(I(0, 2)) << "\" iyy=\"" << formatShortest(I(1, 1)) << "\" iyz=\""
-          << formatShortest(I(1, 2)) << "\" izz=\"" << formatShortest(I(2, 2)) << "\"/>\n"
+          << "      <mass value=\"" << io::formatShortest(in.mass) << "\"/>\n"
+          << "      <inertia ixx=\"" << io::formatShortest(I(0, 0)) << "\" ixy=\"" << io::formatShortest(I(0, 1))
+          << "\" ixz=\"" << io::formatShortest(I(0, 2)) << "\" iyy=\"" << io::formatShortest(I(1, 1)) << "\" iyz=\""
+          << io::formatShortest(I(1, 2)) << "\" izz=\"" << io::formatShortest(I(2, 2)) << "\"/>\n"
           << "    </inertial>\n";
     }
     for (size_t i = 0; i < l.visuals.size(); ++i) writeShape(out, "visual", l.visuals[i], materials[li][i]);
@@ -197,9 +175,9 @@ std::string writeUrdf(const Model& model) {
       if (j.planar->part == PlanarPart::X) writePlanarJoint(out, model, j, model.joints()[ji + 2]);
       continue;
     }
-    out << "  <joint name=\"" << escaped(j.name) << "\" type=\"" << jointTypeName(j.type) << "\">\n"
-        << "    <parent link=\"" << escaped(model.links()[j.parent_link].name) << "\"/>\n"
-        << "    <child link=\"" << escaped(model.links()[j.child_link].name) << "\"/>\n"
+    out << "  <joint name=\"" << io::escapeXml(j.name) << "\" type=\"" << jointTypeName(j.type) << "\">\n"
+        << "    <parent link=\"" << io::escapeXml(model.links()[j.parent_link].name) << "\"/>\n"
+        << "    <child link=\"" << io::escapeXml(model.links()[j.child_link].name) << "\"/>\n"
         << "    " << origin(j.X_PJ) << "\n";
     if (j.type == JointType::Floating) {  // no axis and no position limits: effort and velocity only, if given
       writeLimitAndDynamics(out, j, j.effort > 0 || j.velocity > 0);

@@ -17,7 +17,5 @@ namespace robot {
 /// `planar` joint, without the links between them (the loader reads it back as the same three).
 std::string writeUrdf(const Model& model);
 
-/// The shortest text that reads back as exactly `v` ("1.7", "1.5707963267948966"); -0 is written as 0.
-std::string formatShortest(double v);
 
 }  // namespace robot

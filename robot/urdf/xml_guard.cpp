@@ -44,7 +44,7 @@ class XmlScanner {
   Where here() const { return {line_, static_cast<int>(i_ - line_start_) + 1}; }
 
   [[noreturn]] void fail(Where at, const std::string& what) const {
-    throw ModelError(source_ + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": XML error: " + what);
+    throw ModelError(io::Location{source_, at.line, at.column, ""}, "XML error: " + what);
   }
 
   bool eof() const { return i_ >= t_.size(); }
@@ -209,8 +209,8 @@ class XmlScanner {
     if (eof() || !isNameStart(cur())) fail(at, "malformed tag");
     const std::string tag = name();
     if (depth_ + 1 > max_depth_)
-      throw ModelError(source_ + ":" + std::to_string(at.line) + ": XML elements nested deeper than " +
-                       std::to_string(max_depth_) + " levels");
+      throw ModelError(io::Location{source_, at.line, 0, ""},
+                       "XML elements nested deeper than " + std::to_string(max_depth_) + " levels");
     int attributes = 0;
     for (;;) {
       const bool spaced = !eof() && isSpace(cur());
@@ -266,7 +266,7 @@ std::string readRobotFile(const std::string& path, std::size_t max_bytes) {
   try {
     return io::readBoundedFile(path, max_bytes, "robot file");
   } catch (const io::ReadError& e) {
-    throw ModelError(path + ": " + e.what());
+    throw ModelError(io::Location{path, 0, 0, ""}, e.what());
   }
 }
 

@@ -10,10 +10,10 @@
 
 #include "image/png.h"
 #include "io/atomic_file.h"
-#include "render/mesh_file.h"
+#include "mesh/mesh_file.h"
 #include "render/primitive_mesh.h"
 #include "render/render_error.h"
-#include "render/texture_image.h"
+#include "image/texture_image.h"
 #include "render/visual_look.h"
 
 namespace drawing {
@@ -134,7 +134,7 @@ class GlbBuilder {
     const auto it = textures_.find(look.texture);
     if (it != textures_.end()) return it->second;
     const std::string png = image::encodePng(look.texture_pixels ? *look.texture_pixels
-                                                                 : render::readTextureImage(look.texture));
+                                                                 : image::readTextureImage(look.texture));
     if (!doc.contains("images")) doc["images"] = doc["textures"] = doc["samplers"] = json::array();
     if (doc["samplers"].empty())
       doc["samplers"].push_back({{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}});
@@ -213,8 +213,8 @@ json visualPrimitives(GlbBuilder& b, const robot::Shape& s, const std::string& r
     return primitives;
   }
   if (!s.geometry.mesh_missing.empty()) return primitives;  // found nowhere when loaded: left out, as RViz does
-  const std::string path = render::meshFileOf(s.geometry, robot_folder);
-  for (render::MeshPart& part : render::loadMeshParts(path, s.geometry.mesh_scale))
+  const std::string path = mesh::meshFileOf(s.geometry, robot_folder);
+  for (mesh::MeshPart& part : mesh::loadMeshParts(path, s.geometry.mesh_scale))
     add(part.mesh, render::meshPartLook(part, s, urdf_texture, grey));
   return primitives;
 }

@@ -7,7 +7,7 @@
 #include "scenes/snapshots.h"
 #include "scenes/robot_source.h"
 #include "image/png.h"
-#include "render/mesh_file.h"
+#include "mesh/mesh_file.h"
 #include "render/renderer.h"
 
 namespace drawing {
@@ -57,14 +57,6 @@ scenes::SnapshotFn makeSnapshotWriter(const scenes::SceneDef& scene, const robot
                               io::ExistingPath::Replace);
     }
   };
-}
-
-std::vector<Eigen::Vector3d> readMeshVertices(const std::string& path, const Eigen::Vector3d& scale) {
-  const render::TriangleMesh mesh = render::loadMeshFile(path, scale);
-  std::vector<Eigen::Vector3d> out;
-  out.reserve(mesh.positions.size());
-  for (const Eigen::Vector3f& p : mesh.positions) out.push_back(p.cast<double>());
-  return out;
 }
 
 }  // namespace drawing

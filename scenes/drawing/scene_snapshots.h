@@ -27,8 +27,4 @@ std::vector<render::PropDef> sceneProps(const scenes::SceneDef& scene);
 scenes::SnapshotFn makeSnapshotWriter(const scenes::SceneDef& scene, const robot::Model& model,
                                       const std::string& folder);
 
-/// The vertex positions of the mesh file at `path`, metres, multiplied per axis by `scale`, read as the renderer
-/// reads them: what sim::WorldConfig::mesh_vertices takes. @throws render::RenderError naming the file.
-std::vector<Eigen::Vector3d> readMeshVertices(const std::string& path, const Eigen::Vector3d& scale);
-
 }  // namespace drawing

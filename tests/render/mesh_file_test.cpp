@@ -10,9 +10,9 @@
 #include <fstream>
 
 #include "../tools/cli_runner.h"
-#include "render/mesh_file.h"
+#include "mesh/mesh_file.h"
 #include "image/png.h"
-#include "render/texture_image.h"
+#include "image/texture_image.h"
 #include "render/render_error.h"
 #include "render/renderer.h"
 #include "test_meshes.h"
@@ -84,36 +84,36 @@ TEST_CASE("mesh file names resolve against the robot's folder: package://, relat
   RobotFolder r;
   const std::string cube = fs::canonical(r.pkg + "/meshes/cube.stl").string();
   const std::string tetra = fs::canonical(r.urdf_dir + "/meshes/tetra.obj").string();
-  CHECK(render::resolveMeshPath("package://my_robot/meshes/cube.stl", r.urdf_dir) == cube);
-  CHECK(render::resolveMeshPath("meshes/tetra.obj", r.urdf_dir) == tetra);
-  CHECK(render::resolveMeshPath("./meshes/../meshes/tetra.obj", r.urdf_dir) == tetra);
-  CHECK(render::resolveMeshPath("file://" + tetra, r.urdf_dir) == tetra);
-  CHECK(render::resolveMeshPath(tetra, r.urdf_dir) == tetra);
+  CHECK(mesh::resolveMeshPath("package://my_robot/meshes/cube.stl", r.urdf_dir) == cube);
+  CHECK(mesh::resolveMeshPath("meshes/tetra.obj", r.urdf_dir) == tetra);
+  CHECK(mesh::resolveMeshPath("./meshes/../meshes/tetra.obj", r.urdf_dir) == tetra);
+  CHECK(mesh::resolveMeshPath("file://" + tetra, r.urdf_dir) == tetra);
+  CHECK(mesh::resolveMeshPath(tetra, r.urdf_dir) == tetra);
   // a package the folder is not part of: looked for inside the URDF's folder
-  CHECK(render::resolveMeshPath("package://other/meshes/tetra.obj", r.urdf_dir) == tetra);
+  CHECK(mesh::resolveMeshPath("package://other/meshes/tetra.obj", r.urdf_dir) == tetra);
 }
 
 TEST_CASE("mesh paths outside the robot's folder are read as ROS reads them, and a missing one names where it was "
           "looked for", "[render]") {
   RobotFolder r;
   const std::string outside = fs::canonical(r.tmp.path() + "/outside.stl").string();
-  CHECK(render::resolveMeshPath("../../outside.stl", r.urdf_dir) == outside);
-  CHECK(render::resolveMeshPath(r.tmp.path() + "/outside.stl", r.urdf_dir) == outside);
+  CHECK(mesh::resolveMeshPath("../../outside.stl", r.urdf_dir) == outside);
+  CHECK(mesh::resolveMeshPath(r.tmp.path() + "/outside.stl", r.urdf_dir) == outside);
   // but a package's name stays inside it
-  CHECK_THROWS_WITH(render::resolveMeshPath("package://my_robot/../outside.stl", r.urdf_dir),
+  CHECK_THROWS_WITH(mesh::resolveMeshPath("package://my_robot/../outside.stl", r.urdf_dir),
                     Contains("climbs out of package 'my_robot'"));
   fs::create_symlink(r.tmp.path() + "/outside.stl", r.urdf_dir + "/meshes/link.stl");
-  CHECK(render::resolveMeshPath("meshes/link.stl", r.urdf_dir) == outside);
+  CHECK(mesh::resolveMeshPath("meshes/link.stl", r.urdf_dir) == outside);
   const std::string missing = fs::weakly_canonical(r.urdf_dir + "/meshes/missing.stl").string();
-  CHECK_THROWS_WITH(render::resolveMeshPath("meshes/missing.stl", r.urdf_dir),
+  CHECK_THROWS_WITH(mesh::resolveMeshPath("meshes/missing.stl", r.urdf_dir),
                     "mesh \"meshes/missing.stl\": no such file (looked in " + missing + ")");
-  CHECK_THROWS_WITH(render::resolveMeshPath("meshes/tetra.obj", ""), Contains("no folder to resolve it against"));
+  CHECK_THROWS_WITH(mesh::resolveMeshPath("meshes/tetra.obj", ""), Contains("no folder to resolve it against"));
 }
 
 TEST_CASE("a file that is not a mesh is an error naming it, not a silent empty shape", "[render]") {
   RobotFolder r;
-  CHECK_THROWS_WITH(render::loadMeshFile(r.urdf_dir + "/meshes/garbage.stl"), Contains("garbage.stl"));
-  CHECK_THROWS_WITH(render::loadMeshFile(r.urdf_dir + "/meshes/notes.txt"), Contains("expected an .stl, .obj"));
+  CHECK_THROWS_WITH(mesh::loadMeshFile(r.urdf_dir + "/meshes/garbage.stl"), Contains("garbage.stl"));
+  CHECK_THROWS_WITH(mesh::loadMeshFile(r.urdf_dir + "/meshes/notes.txt"), Contains("expected an .stl, .obj"));
   render::RenderOptions options;
   options.robot_folder = r.urdf_dir;
   CHECK_THROWS_WITH(render::Renderer(meshModel("meshes/garbage.stl", Eigen::Vector3d::Ones()), options),
@@ -123,10 +123,10 @@ TEST_CASE("a file that is not a mesh is an error naming it, not a silent empty s
 TEST_CASE("STL and OBJ meshes load scaled per axis and are drawn with their link's label", "[render]") {
   RobotFolder r;
   const render::TriangleMesh cube =
-      render::loadMeshFile(render::resolveMeshPath("package://my_robot/meshes/cube.stl", r.urdf_dir), {2, 1, 0.5});
+      mesh::loadMeshFile(mesh::resolveMeshPath("package://my_robot/meshes/cube.stl", r.urdf_dir), {2, 1, 0.5});
   CHECK(cube.triangleCount() == 12);
   for (const Eigen::Vector3f& p : cube.positions) CHECK(p.cwiseAbs().isApprox(Eigen::Vector3f(1.0f, 0.5f, 0.25f)));
-  const render::TriangleMesh tetra = render::loadMeshFile(r.urdf_dir + "/meshes/tetra.obj");
+  const render::TriangleMesh tetra = mesh::loadMeshFile(r.urdf_dir + "/meshes/tetra.obj");
   CHECK(tetra.triangleCount() == 4);
 
   render::RenderOptions options;
@@ -150,7 +150,7 @@ TEST_CASE("STL and OBJ meshes load scaled per axis and are drawn with their link
 TEST_CASE("a Collada mesh is read one part per material with its diffuse colour, an STL with none", "[render]") {
   RobotFolder r;
   std::ofstream(r.urdf_dir + "/meshes/two.dae") << kTwoMaterialDae;
-  const auto parts = render::loadMeshParts(r.urdf_dir + "/meshes/two.dae");
+  const auto parts = mesh::loadMeshParts(r.urdf_dir + "/meshes/two.dae");
   REQUIRE(parts.size() == 2);
   REQUIRE(parts[0].diffuse.has_value());
   REQUIRE(parts[1].diffuse.has_value());
@@ -158,8 +158,8 @@ TEST_CASE("a Collada mesh is read one part per material with its diffuse colour,
   CHECK(parts[red_first ? 0 : 1].diffuse->isApprox(Eigen::Vector3d(0.9, 0.1, 0.1), 1e-6));
   CHECK(parts[red_first ? 1 : 0].diffuse->isApprox(Eigen::Vector3d(0.1, 0.1, 0.9), 1e-6));
   CHECK(parts[0].mesh.triangleCount() == 2);
-  CHECK(render::loadMeshFile(r.urdf_dir + "/meshes/two.dae").triangleCount() == 4);
-  const auto stl = render::loadMeshParts(r.pkg + "/meshes/cube.stl");
+  CHECK(mesh::loadMeshFile(r.urdf_dir + "/meshes/two.dae").triangleCount() == 4);
+  const auto stl = mesh::loadMeshParts(r.pkg + "/meshes/cube.stl");
   REQUIRE(stl.size() == 1);
   CHECK_FALSE(stl[0].diffuse.has_value());
 }
@@ -219,22 +219,22 @@ TEST_CASE("an OBJ's .mtl texture is read from the mesh's folder with its coordin
   const std::string dir = r.urdf_dir + "/meshes";
   std::ofstream(dir + "/skin.png", std::ios::binary) << redBluePng();
   writeTexturedQuad(dir, "skin.png");
-  const auto parts = render::loadMeshParts(dir + "/quad.obj");
+  const auto parts = mesh::loadMeshParts(dir + "/quad.obj");
   REQUIRE(parts.size() == 1);
   CHECK(parts[0].texture == fs::canonical(dir + "/skin.png").string());
   CHECK(parts[0].mesh.uvs.size() == parts[0].mesh.positions.size());
   // a texture outside the mesh's folder is not read
   writeTexturedQuad(dir, "../../../outside.png");
   std::ofstream(r.tmp.path() + "/outside.png", std::ios::binary) << redBluePng();
-  CHECK(render::loadMeshParts(dir + "/quad.obj")[0].texture.empty());
+  CHECK(mesh::loadMeshParts(dir + "/quad.obj")[0].texture.empty());
   // its coordinates stay, for a URDF material's texture
-  CHECK(render::loadMeshParts(dir + "/quad.obj")[0].mesh.uvs.size() == 4);
+  CHECK(mesh::loadMeshParts(dir + "/quad.obj")[0].mesh.uvs.size() == 4);
   std::ofstream(dir + "/skin.jpg", std::ios::binary) << greenJpeg();
-  const render::RgbImage green = render::readTextureImage(dir + "/skin.jpg");
+  const render::RgbImage green = image::readTextureImage(dir + "/skin.jpg");
   CHECK(green.width == 16);
   CHECK(std::abs(int(green.pixels[1]) - 210) < 8);
   std::ofstream(dir + "/bad.png", std::ios::binary) << "not an image";
-  CHECK_THROWS_WITH(render::readTextureImage(dir + "/bad.png"), Contains("not a PNG or JPEG image"));
+  CHECK_THROWS_WITH(image::readTextureImage(dir + "/bad.png"), Contains("not a PNG or JPEG image"));
 }
 
 TEST_CASE("render draws a textured mesh in its texture's colours", "[render][cli]") {
@@ -319,9 +319,9 @@ TEST_CASE("a glTF binary's embedded PNG texture is read with its mesh, decoded t
   RobotFolder r;
   const std::string dir = r.urdf_dir + "/meshes";
   std::ofstream(dir + "/quad.glb", std::ios::binary) << texturedQuadGlb(image::encodePng(fourColours()));
-  const auto parts = render::loadMeshParts(dir + "/quad.glb");
+  const auto parts = mesh::loadMeshParts(dir + "/quad.glb");
   REQUIRE(parts.size() == 1);
-  const render::MeshPart& part = parts[0];
+  const mesh::MeshPart& part = parts[0];
   CHECK(part.texture == fs::canonical(dir + "/quad.glb").string() + "*0");
   REQUIRE(part.texture_pixels);
   CHECK(part.texture_pixels->width == 2);
@@ -334,10 +334,10 @@ TEST_CASE("a glTF binary's embedded PNG texture is read with its mesh, decoded t
     const Eigen::Vector3f& p = part.mesh.positions[v];
     CHECK(part.mesh.uvs[v].isApprox(Eigen::Vector2f((p.x() + 1) / 2, (p.y() + 1) / 2)));
   }
-  CHECK(render::loadMeshFile(dir + "/quad.glb").triangleCount() == 2);
+  CHECK(mesh::loadMeshFile(dir + "/quad.glb").triangleCount() == 2);
   // an embedded image of another format leaves the part untextured, as an image file of another format does
   std::ofstream(dir + "/other.glb", std::ios::binary) << texturedQuadGlb("GIF89a and more", "image/gif");
-  const auto other = render::loadMeshParts(dir + "/other.glb");
+  const auto other = mesh::loadMeshParts(dir + "/other.glb");
   REQUIRE(other.size() == 1);
   CHECK(other[0].texture.empty());
   CHECK_FALSE(other[0].texture_pixels);
@@ -346,8 +346,8 @@ TEST_CASE("a glTF binary's embedded PNG texture is read with its mesh, decoded t
   std::string broken = image::encodePng(fourColours());
   broken.resize(20);
   std::ofstream(dir + "/broken.glb", std::ios::binary) << texturedQuadGlb(broken);
-  CHECK_THROWS_WITH(render::loadMeshParts(dir + "/broken.glb"), Contains("texture *0 embedded in " + dir + "/broken.glb"));
-  CHECK(render::loadMeshFile(dir + "/broken.glb").triangleCount() == 2);  // which reads no texture
+  CHECK_THROWS_WITH(mesh::loadMeshParts(dir + "/broken.glb"), Contains("texture *0 embedded in " + dir + "/broken.glb"));
+  CHECK(mesh::loadMeshFile(dir + "/broken.glb").triangleCount() == 2);  // which reads no texture
 }
 
 TEST_CASE("render draws a glTF binary's embedded texture as it draws the same image from a file", "[render][cli]") {

@@ -52,7 +52,7 @@ struct LookFolder {
   }
 };
 
-std::string mesh(const std::string& file) { return "<geometry><mesh filename=\"meshes/" + file + "\"/></geometry>"; }
+std::string meshGeometry(const std::string& file) { return "<geometry><mesh filename=\"meshes/" + file + "\"/></geometry>"; }
 
 // pixels of the image's left or right half whose red, green or blue channel clearly dominates
 std::array<int, 3> dominant(const image::DecodedPng& png, bool right_half) {
@@ -77,13 +77,13 @@ TEST_CASE("a mesh part's own colour or texture wins over the URDF material, whic
   const Eigen::Vector4d fallback(0.3, 0.3, 0.3, 1.0);
   robot::Shape visual = meshVisual();
   visual.rgba = Eigen::Vector4d(0.1, 0.8, 0.1, 0.5);
-  render::MeshPart coloured;
+  mesh::MeshPart coloured;
   coloured.diffuse = Eigen::Vector3d(0.9, 0.1, 0.1);
   coloured.mesh.uvs.assign(3, Eigen::Vector2f::Zero());
-  render::MeshPart textured;
+  mesh::MeshPart textured;
   textured.texture = "/m/own.png";
   textured.mesh.uvs.assign(3, Eigen::Vector2f::Zero());
-  render::MeshPart bare, bare_with_uvs;
+  mesh::MeshPart bare, bare_with_uvs;
   bare_with_uvs.mesh.uvs.assign(3, Eigen::Vector2f::Zero());
   for (const std::string urdf_texture : {"", "/r/urdf.png"}) {
     INFO("URDF texture '" << urdf_texture << "'");
@@ -122,7 +122,7 @@ TEST_CASE("render draws a Collada mesh in its own materials' colours under a dif
           "a mesh without materials", "[render][cli]") {
   LookFolder f;
   image::DecodedPng png;
-  const tools_test::CliResult r = f.render(f.robot(mesh("two.dae") + kGreen, mesh("plain.obj") + kGreen), &png);
+  const tools_test::CliResult r = f.render(f.robot(meshGeometry("two.dae") + kGreen, meshGeometry("plain.obj") + kGreen), &png);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const std::array<int, 3> left = dominant(png, false), right = dominant(png, true);
@@ -133,7 +133,7 @@ TEST_CASE("render draws a Collada mesh in its own materials' colours under a dif
   CHECK(right[0] == 0);
   CHECK(right[2] == 0);
   // a URDF colour on an STL, which has no materials, colours it too
-  const tools_test::CliResult stl = f.render(f.robot(mesh("two.dae"), mesh("square.stl") + kGreen), &png);
+  const tools_test::CliResult stl = f.render(f.robot(meshGeometry("two.dae"), meshGeometry("square.stl") + kGreen), &png);
   REQUIRE(stl.exit_code == 0);
   CHECK(dominant(png, true)[1] > 20000);
   CHECK(dominant(png, false)[0] > 10000);
@@ -145,13 +145,13 @@ TEST_CASE("render draws a URDF texture-only material on a mesh with texture coor
   const std::string skin = "<material name=\"skin\"><texture filename=\"meshes/skin.png\"/></material>";
   image::DecodedPng png;
   // without the texture: the link's palette colour (orange), neither red nor blue
-  REQUIRE(f.render(f.robot(mesh("plain.obj"), "<geometry><box size=\"2 2 0.01\"/></geometry>"), &png).exit_code == 0);
+  REQUIRE(f.render(f.robot(meshGeometry("plain.obj"), "<geometry><box size=\"2 2 0.01\"/></geometry>"), &png).exit_code == 0);
   for (bool right : {false, true}) {
     CHECK(dominant(png, right)[0] == 0);
     CHECK(dominant(png, right)[2] == 0);
   }
   const tools_test::CliResult r =
-      f.render(f.robot(mesh("plain.obj") + skin, "<geometry><box size=\"2 2 0.01\"/></geometry>" + skin), &png);
+      f.render(f.robot(meshGeometry("plain.obj") + skin, "<geometry><box size=\"2 2 0.01\"/></geometry>" + skin), &png);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   for (bool right : {false, true}) {
@@ -164,7 +164,7 @@ TEST_CASE("render draws a URDF texture-only material on a mesh with texture coor
   // a mesh's own colours stay under a URDF texture; an STL without texture coordinates takes the URDF colour
   const std::string green_skin = "<material name=\"gs\"><color rgba=\"0.1 0.8 0.1 1\"/>"
                                  "<texture filename=\"meshes/skin.png\"/></material>";
-  REQUIRE(f.render(f.robot(mesh("two.dae") + skin, mesh("square.stl") + green_skin), &png).exit_code == 0);
+  REQUIRE(f.render(f.robot(meshGeometry("two.dae") + skin, meshGeometry("square.stl") + green_skin), &png).exit_code == 0);
   CHECK(dominant(png, false)[0] > 10000);
   CHECK(dominant(png, false)[2] > 10000);
   CHECK(dominant(png, true)[1] > 20000);
@@ -176,7 +176,7 @@ TEST_CASE("a URDF texture that is not a readable image is an error naming it, as
   LookFolder f;
   std::ofstream(f.dir + "/meshes/bad.png") << "not an image\n";
   const std::string bad = "<material name=\"bad\"><texture filename=\"meshes/bad.png\"/></material>";
-  const tools_test::CliResult r = f.render(f.robot(mesh("plain.obj") + bad, mesh("square.stl")), nullptr);
+  const tools_test::CliResult r = f.render(f.robot(meshGeometry("plain.obj") + bad, meshGeometry("square.stl")), nullptr);
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Contains("texture ") && Contains("/meshes/bad.png: not a PNG or JPEG image"));
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
@@ -186,6 +186,6 @@ TEST_CASE("a URDF texture that is not a readable image is an error naming it, as
   const std::string tga = "<material name=\"tga\"><color rgba=\"0.1 0.8 0.1 1\"/>"
                           "<texture filename=\"meshes/skin.tga\"/></material>";
   image::DecodedPng png;
-  REQUIRE(f.render(f.robot(mesh("two.dae"), mesh("plain.obj") + tga), &png).exit_code == 0);
+  REQUIRE(f.render(f.robot(meshGeometry("two.dae"), meshGeometry("plain.obj") + tga), &png).exit_code == 0);
   CHECK(dominant(png, true)[1] > 20000);
 }

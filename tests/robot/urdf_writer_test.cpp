@@ -5,6 +5,7 @@
 #include <regex>
 #include <sstream>
 
+#include "io/text_format.h"
 #include "robot/kinematics/kinematics.h"
 #include "robot/builtin/toy_arm.h"
 #include "robot/urdf/urdf_loader.h"
@@ -76,9 +77,9 @@ TEST_CASE("toy arm read back from its URDF has the same links, joints, masses an
 }
 
 TEST_CASE("numbers are written in their shortest round-trip form", "[robot][urdf_writer]") {
-  REQUIRE(robot::formatShortest(1.7) == "1.7");
-  REQUIRE(robot::formatShortest(-0.0) == "0");
-  REQUIRE(std::stod(robot::formatShortest(M_PI / 2)) == M_PI / 2);
+  REQUIRE(io::formatShortest(1.7) == "1.7");
+  REQUIRE(io::formatShortest(-0.0) == "0");
+  REQUIRE(std::stod(io::formatShortest(M_PI / 2)) == M_PI / 2);
 }
 
 TEST_CASE("two unnamed coloured visuals keep their own colours through write and load", "[robot][urdf_writer]") {

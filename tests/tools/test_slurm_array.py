@@ -316,9 +316,9 @@ def array_run():
     work = root / "work"
     batch = work / "scenes" / "batch"
     batch.mkdir(parents=True)
-    # the repository's scenes name their robots as ../assets/..., relative to scenes/
-    (work / "scenes" / "assets").symlink_to(SOURCE / "assets")
-    for scene in sorted((SOURCE / "scenes").glob("*.yaml")):
+    # the repository's example scenes name their robots as ../../assets/..., relative to scenes/examples/
+    (work / "assets").symlink_to(SOURCE / "assets")
+    for scene in sorted((SOURCE / "scenes" / "examples").glob("*.yaml")):
         shutil.copy(scene, batch / scene.name)
     (batch / f"{SLOW_SCENE}.yaml").write_text(SLOW_SCENE_YAML)
     script = work / "array.sh"

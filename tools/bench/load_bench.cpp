@@ -14,7 +14,7 @@
 
 #include "bench_common.h"
 #include "robot/urdf/urdf_loader.h"
-#include "render/mesh_file.h"
+#include "mesh/mesh_file.h"
 
 namespace {
 
@@ -88,7 +88,7 @@ void BM_LoadRobot50Meshes(benchmark::State& state) {
     std::size_t triangles = 0;
     for (const robot::Link& l : m.links())
       for (const robot::Shape& s : l.visuals)
-        triangles += render::loadMeshFile(s.geometry.mesh_path, s.geometry.mesh_scale).triangleCount();
+        triangles += mesh::loadMeshFile(s.geometry.mesh_path, s.geometry.mesh_scale).triangleCount();
     benchmark::DoNotOptimize(triangles);
   }
 }

@@ -25,6 +25,7 @@ class _LocatedError(ValueError):
     path: str | None
     line: int | None
     column: int | None
+    element: str | None  # the key or XML element at fault, where the loader names one
 
 class RobotFileError(_LocatedError): ...
 class SceneError(_LocatedError): ...

@@ -1,4 +1,4 @@
-#include "render/texture_image.h"
+#include "image/texture_image.h"
 
 #include <cstddef>  // jpeglib.h needs size_t and FILE declared before it
 #include <cstdio>
@@ -9,14 +9,13 @@
 #include <iterator>
 
 #include "image/png.h"
-#include "render/render_error.h"
 
-namespace render {
+namespace image {
 namespace {
 
 void checkSize(const std::string& path, long w, long h) {
   if (w < 1 || h < 1 || w > kMaxTextureSide || h > kMaxTextureSide)
-    throw RenderError("texture " + path + ": expected 1 to " + std::to_string(kMaxTextureSide) + " pixels a side, got " +
+    throw ImageError("texture " + path + ": expected 1 to " + std::to_string(kMaxTextureSide) + " pixels a side, got " +
                       std::to_string(w) + " x " + std::to_string(h));
 }
 
@@ -25,7 +24,7 @@ RgbImage fromPng(const std::string& path, const std::string& bytes) {
   try {
     png = image::decodePng(bytes);
   } catch (const image::ImageError& e) {
-    throw RenderError("texture " + path + ": " + e.what());
+    throw ImageError("texture " + path + ": " + e.what());
   }
   checkSize(path, png.width, png.height);
   RgbImage img;
@@ -83,7 +82,7 @@ RgbImage fromJpeg(const std::string& path, const std::string& bytes) {
   }
   jpeg_destroy_decompress(&info);
   if (why == "size") checkSize(path, info.output_width, info.output_height);
-  if (!why.empty()) throw RenderError("texture " + path + ": not a readable JPEG: " + why);
+  if (!why.empty()) throw ImageError("texture " + path + ": not a readable JPEG: " + why);
   return img;
 }
 
@@ -100,14 +99,14 @@ bool isPngOrJpeg(const std::string& bytes) { return isPng(bytes) || isJpeg(bytes
 RgbImage decodeTextureImage(const std::string& bytes, const std::string& what) {
   if (isPng(bytes)) return fromPng(what, bytes);
   if (isJpeg(bytes)) return fromJpeg(what, bytes);
-  throw RenderError("texture " + what + ": not a PNG or JPEG image");
+  throw ImageError("texture " + what + ": not a PNG or JPEG image");
 }
 
 RgbImage readTextureImage(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw RenderError("texture " + path + ": cannot read");
+  if (!in) throw ImageError("texture " + path + ": cannot read");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   return decodeTextureImage(bytes, path);
 }
 
-}  // namespace render
+}  // namespace image

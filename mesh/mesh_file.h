@@ -8,11 +8,20 @@
 #include <string>
 #include <vector>
 
+#include "image/image.h"
+#include "io/located_error.h"
+#include "mesh/triangle_mesh.h"
 #include "robot/model/model.h"
-#include "render/image.h"
-#include "render/primitive_mesh.h"
 
-namespace render {
+namespace mesh {
+
+using image::RgbImage;
+
+/// A mesh file that cannot be found or read: the one-line message names the file and what is wrong with it.
+class MeshError : public io::LocatedError {
+ public:
+  using io::LocatedError::LocatedError;
+};
 
 /// The largest mesh file read, bytes.
 inline constexpr std::size_t kMaxMeshFileBytes = 256u << 20;
@@ -20,11 +29,11 @@ inline constexpr std::size_t kMaxMeshFileBytes = 256u << 20;
 /// Resolves a mesh file name as a URDF writes it against `robot_folder` (the folder of the URDF file) through
 /// robot::resolveResource: package:// through the package search path and the folder's ancestors, "file://PATH",
 /// absolute and relative paths (".." allowed) as they are, relative ones from robot_folder.
-/// @throws RenderError naming the file name and every place looked in when no file is found.
+/// @throws MeshError naming the file name and every place looked in when no file is found.
 std::string resolveMeshPath(const std::string& filename, const std::string& robot_folder);
 
 /// The file of a mesh geometry: the path the URDF loader resolved it to, else `filename` resolved against
-/// `robot_folder` (a model built in code). @throws RenderError when the loader found no file (its places looked
+/// `robot_folder` (a model built in code). @throws MeshError when the loader found no file (its places looked
 /// in) or the name resolves to none.
 std::string meshFileOf(const robot::Geometry& mesh, const std::string& robot_folder);
 
@@ -50,13 +59,17 @@ struct MeshPart {
 /// file embeds (assimp's "*N" textures, such as a .glb's images) are decoded: compressed ones as PNG or JPEG (any
 /// other format leaves the part untextured, as an image file of another format does), uncompressed texels as they
 /// are.
-/// @throws RenderError as loadMeshFile does, and naming an embedded PNG or JPEG image that does not decode.
+/// @throws MeshError as loadMeshFile does, and naming an embedded PNG or JPEG image that does not decode.
 std::vector<MeshPart> loadMeshParts(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
 
 /// Reads the triangles of the mesh file at `path` (.stl, .obj, .dae, .gltf or .glb, at most kMaxMeshFileBytes) in
 /// its own frame, coordinates multiplied per axis by `scale`; normals from the file, else generated per face.
 /// Reads no texture; an OBJ's .mtl only from the mesh's folder and below.
-/// @throws RenderError naming the path: an unsupported extension, a file that is not a mesh or has no triangles.
+/// @throws MeshError naming the path: an unsupported extension, a file that is not a mesh or has no triangles.
 TriangleMesh loadMeshFile(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
 
-}  // namespace render
+/// The vertex positions of the mesh file at `path` as loadMeshFile reads them (metres, the mesh's own frame, scaled
+/// per axis by `scale`): what the simulation's convex hulls are made of. @throws MeshError naming the file.
+std::vector<Eigen::Vector3d> readMeshVertices(const std::string& path, const Eigen::Vector3d& scale);
+
+}  // namespace mesh

@@ -1,4 +1,4 @@
-#include "render/mesh_file.h"
+#include "mesh/mesh_file.h"
 
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
@@ -15,10 +15,9 @@
 #include <iterator>
 
 #include "robot/urdf/resource_path.h"
-#include "render/render_error.h"
-#include "render/texture_image.h"
+#include "image/texture_image.h"
 
-namespace render {
+namespace mesh {
 namespace fs = std::filesystem;
 namespace {
 
@@ -65,13 +64,13 @@ bool isImage(const std::string& path) {
 
 std::string resolveMeshPath(const std::string& filename, const std::string& robot_folder) {
   const robot::ResolvedResource r = robot::resolveResource(filename, robot_folder);
-  if (r.path.empty()) throw RenderError("mesh \"" + filename + "\": " + robot::describeMissing(r));
+  if (r.path.empty()) throw MeshError("mesh \"" + filename + "\": " + robot::describeMissing(r));
   return r.path;
 }
 
 std::string meshFileOf(const robot::Geometry& mesh, const std::string& robot_folder) {
   if (!mesh.mesh_path.empty()) return mesh.mesh_path;
-  if (!mesh.mesh_missing.empty()) throw RenderError("mesh \"" + mesh.mesh_filename + "\": " + mesh.mesh_missing);
+  if (!mesh.mesh_missing.empty()) throw MeshError("mesh \"" + mesh.mesh_filename + "\": " + mesh.mesh_missing);
   return resolveMeshPath(mesh.mesh_filename, robot_folder);
 }
 
@@ -84,13 +83,13 @@ std::shared_ptr<const RgbImage> embeddedPixels(const aiTexture& t, const std::st
   if (t.mHeight == 0) {  // compressed: the mWidth bytes of an image file, whose format achFormatHint names
     const std::string bytes(reinterpret_cast<const char*>(t.pcData), t.mWidth);
     const std::string hint(t.achFormatHint, strnlen(t.achFormatHint, sizeof t.achFormatHint));
-    if (!isPngOrJpeg(bytes) && hint != "png" && hint != "jpg" && hint != "jpeg") return nullptr;
-    return std::make_shared<const RgbImage>(decodeTextureImage(bytes, what));
+    if (!image::isPngOrJpeg(bytes) && hint != "png" && hint != "jpg" && hint != "jpeg") return nullptr;
+    return std::make_shared<const RgbImage>(image::decodeTextureImage(bytes, what));
   }
   // uncompressed: mWidth x mHeight texels (b, g, r, a), rows top to bottom as in an image file
   if (t.mWidth == 0) return nullptr;
-  if (t.mWidth > static_cast<unsigned>(kMaxTextureSide) || t.mHeight > static_cast<unsigned>(kMaxTextureSide))
-    throw RenderError("texture " + what + ": expected 1 to " + std::to_string(kMaxTextureSide) +
+  if (t.mWidth > static_cast<unsigned>(image::kMaxTextureSide) || t.mHeight > static_cast<unsigned>(image::kMaxTextureSide))
+    throw MeshError("texture " + what + ": expected 1 to " + std::to_string(image::kMaxTextureSide) +
                       " pixels a side, got " + std::to_string(t.mWidth) + " x " + std::to_string(t.mHeight));
   auto image = std::make_shared<RgbImage>();
   image->resize(static_cast<int>(t.mWidth), static_cast<int>(t.mHeight));
@@ -107,19 +106,19 @@ std::shared_ptr<const RgbImage> embeddedPixels(const aiTexture& t, const std::st
 std::vector<MeshPart> readMeshParts(const std::string& path, const Eigen::Vector3d& scale, bool textures) {
   const std::string ext = lowerExtension(path);
   if (ext != "stl" && ext != "obj" && ext != "dae" && ext != "gltf" && ext != "glb")
-    throw RenderError("mesh " + path + ": expected an .stl, .obj, .dae, .gltf or .glb file, got \"" + ext + "\"");
+    throw MeshError("mesh " + path + ": expected an .stl, .obj, .dae, .gltf or .glb file, got \"" + ext + "\"");
   if (!scale.allFinite() || (scale.array() == 0.0).any())
-    throw RenderError("mesh " + path + ": expected a finite non-zero scale");
+    throw MeshError("mesh " + path + ": expected a finite non-zero scale");
   std::error_code ec;
   const auto size = fs::file_size(path, ec);
-  if (ec) throw RenderError("mesh " + path + ": cannot read: " + ec.message());
+  if (ec) throw MeshError("mesh " + path + ": cannot read: " + ec.message());
   if (size > kMaxMeshFileBytes)
-    throw RenderError("mesh " + path + ": expected at most " + std::to_string(kMaxMeshFileBytes) + " bytes, got " +
+    throw MeshError("mesh " + path + ": expected at most " + std::to_string(kMaxMeshFileBytes) + " bytes, got " +
                       std::to_string(size));
   std::ifstream in(path, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (!in && !in.eof()) throw RenderError("mesh " + path + ": cannot read");
-  if (bytes.empty()) throw RenderError("mesh " + path + ": not a mesh (empty file)");
+  if (!in && !in.eof()) throw MeshError("mesh " + path + ": cannot read");
+  if (bytes.empty()) throw MeshError("mesh " + path + ": not a mesh (empty file)");
 
   // from memory; the side files it names through FolderIo, which keeps them inside the mesh's folder
   Assimp::Importer importer;
@@ -131,8 +130,7 @@ std::vector<MeshPart> readMeshParts(const std::string& path, const Eigen::Vector
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   // STL and OBJ give every corner of every face a vertex of its own: joined, they share them. COLLADA and glTF
-  // files are indexed already, and joining them is most of their reading: the panda's ten visual DAE files,
-  // 402,912 vertices, read in 206 ms with the join and 50 ms without, which leaves 1.2% more vertices.
+  // files are indexed already, and joining them would be most of their reading (docs/benchmarks.md, "Meshes").
   const bool unindexed = ext == "stl" || ext == "obj";
   const unsigned flags = aiProcess_Triangulate | (unindexed ? unsigned{aiProcess_JoinIdenticalVertices} : 0u) |
                          aiProcess_GenNormals | aiProcess_PreTransformVertices | aiProcess_SortByPType;
@@ -147,7 +145,7 @@ std::vector<MeshPart> readMeshParts(const std::string& path, const Eigen::Vector
       why.replace(at, end - at, name);
       at += name.size();
     }
-    throw RenderError("mesh " + path + ": not a readable mesh: " + why);
+    throw MeshError("mesh " + path + ": not a readable mesh: " + why);
   }
 
   // one part per material, in the order the materials first appear
@@ -213,10 +211,10 @@ std::vector<MeshPart> readMeshParts(const std::string& path, const Eigen::Vector
   std::vector<MeshPart> out;
   for (MeshPart& part : parts) {
     for (const Eigen::Vector3f& p : part.mesh.positions)
-      if (!p.allFinite()) throw RenderError("mesh " + path + ": not a mesh (non-finite vertex)");
+      if (!p.allFinite()) throw MeshError("mesh " + path + ": not a mesh (non-finite vertex)");
     if (!part.mesh.indices.empty()) out.push_back(std::move(part));
   }
-  if (out.empty()) throw RenderError("mesh " + path + ": not a mesh (no triangles)");
+  if (out.empty()) throw MeshError("mesh " + path + ": not a mesh (no triangles)");
   return out;
 }
 
@@ -240,4 +238,12 @@ TriangleMesh loadMeshFile(const std::string& path, const Eigen::Vector3d& scale)
   return m;
 }
 
-}  // namespace render
+std::vector<Eigen::Vector3d> readMeshVertices(const std::string& path, const Eigen::Vector3d& scale) {
+  const TriangleMesh mesh = loadMeshFile(path, scale);
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(mesh.positions.size());
+  for (const Eigen::Vector3f& p : mesh.positions) out.push_back(p.cast<double>());
+  return out;
+}
+
+}  // namespace mesh

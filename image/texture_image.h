@@ -4,15 +4,15 @@
 
 #include <string>
 
-#include "render/image.h"
+#include "image/image.h"
 
-namespace render {
+namespace image {
 
 /// The largest texture side read, pixels.
 inline constexpr int kMaxTextureSide = 8192;
 
 /// Reads the PNG or JPEG file at `path` as 8-bit RGB, rows top to bottom (grey is widened, alpha dropped,
-/// 16-bit samples rounded). @throws RenderError naming the file: unreadable, not an image, larger than
+/// 16-bit samples rounded). @throws ImageError naming the file: unreadable, not an image, larger than
 /// kMaxTextureSide on a side.
 RgbImage readTextureImage(const std::string& path);
 
@@ -20,7 +20,7 @@ RgbImage readTextureImage(const std::string& path);
 bool isPngOrJpeg(const std::string& bytes);
 
 /// Decodes the bytes of a PNG or JPEG file held in memory (an image a mesh file embeds) as readTextureImage reads
-/// a file; `what` names the image in errors ("texture WHAT: ..."). @throws RenderError as readTextureImage does.
+/// a file; `what` names the image in errors ("texture WHAT: ..."). @throws ImageError as readTextureImage does.
 RgbImage decodeTextureImage(const std::string& bytes, const std::string& what);
 
-}  // namespace render
+}  // namespace image
