@@ -27,7 +27,7 @@ add_library(robosandbox_render STATIC
   program_cache.cpp
 )
 add_library(robosandbox::render ALIAS robosandbox_render)
-target_link_libraries(robosandbox_render PUBLIC robosandbox::robot robosandbox::image robosandbox::mesh
+target_link_libraries(robosandbox_render PUBLIC robosandbox::robot robosandbox::image robosandbox::mesh robosandbox::world
   PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(robosandbox_render PRIVATE GL_GLEXT_PROTOTYPES)
 robosandbox_warnings(robosandbox_render)

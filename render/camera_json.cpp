@@ -6,7 +6,7 @@
 
 namespace render {
 
-std::string cameraJson(const Camera& camera, const robot::Model& model, const std::vector<PropDef>& props) {
+std::string cameraJson(const Camera& camera, const robot::Model& model, const std::vector<world::BodyDef>& props) {
   nlohmann::ordered_json j;
   j["width"] = camera.width();
   j["height"] = camera.height();
@@ -22,7 +22,7 @@ std::string cameraJson(const Camera& camera, const robot::Model& model, const st
   nlohmann::ordered_json labels = nlohmann::ordered_json::object();
   std::size_t label = 0;
   for (const robot::Link& l : model.links()) labels[std::to_string(++label)] = l.name;
-  for (const PropDef& p : props) labels[std::to_string(++label)] = p.name;
+  for (const world::BodyDef& p : props) labels[std::to_string(++label)] = p.name;
   j["labels"] = labels;
   return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }

@@ -41,7 +41,7 @@ void validate(const RenderOptions& o) {
     throw RenderError("render to_light: expected a finite direction with z > 0");
 }
 
-void validate(const PropDef& p) {
+void validate(const world::BodyDef& p) {
   const auto bad = [&](const std::string& why) { return RenderError("prop " + p.name + ": " + why); };
   const robot::Geometry& g = p.geometry;
   if (!p.rgba.allFinite() || (p.rgba.array() < 0.0).any() || (p.rgba.array() > 1.0).any())
@@ -212,7 +212,7 @@ void Renderer::Impl::drawShapes(const GlProgram& p, bool labels) {
 
 Renderer::Renderer(const robot::Model& model, const RenderOptions& options) : Renderer(model, {}, options) {}
 
-Renderer::Renderer(const robot::Model& model, const std::vector<PropDef>& props, const RenderOptions& options)
+Renderer::Renderer(const robot::Model& model, const std::vector<world::BodyDef>& props, const RenderOptions& options)
     : impl_(std::make_unique<Impl>()) {
   validate(options);
   Impl& m = *impl_;
@@ -221,7 +221,7 @@ Renderer::Renderer(const robot::Model& model, const std::vector<PropDef>& props,
   if (m.link_count + props.size() >= 65535)
     throw RenderError("model: expected fewer than 65535 links and props for 16-bit labels, got " +
                       std::to_string(m.link_count + props.size()));
-  for (const PropDef& p : props) validate(p);
+  for (const world::BodyDef& p : props) validate(p);
   m.context.makeCurrent();
   // as RViz draws them (visual_look.h): a mesh's own materials, else the URDF's, else the link's palette colour
   for (int l = 0; l < m.link_count; ++l)
@@ -314,7 +314,7 @@ Aabb Renderer::bounds(const std::vector<robot::Pose>& X_WL, const std::vector<ro
 
 std::size_t Renderer::triangleCount() const { return impl_->triangles; }
 
-const std::vector<PropDef>& Renderer::props() const { return impl_->props; }
+const std::vector<world::BodyDef>& Renderer::props() const { return impl_->props; }
 
 const RenderOptions& Renderer::options() const { return impl_->options; }
 

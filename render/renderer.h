@@ -54,7 +54,7 @@ class Renderer {
   /// The same, plus `props` drawn beside the robot (lit, shadowed and in the depth and label images like links),
   /// each at the pose given with every frame.
   /// @throws RenderError as above, or "prop NAME: ..." for a prop that cannot be drawn.
-  Renderer(const robot::Model& model, const std::vector<PropDef>& props, const RenderOptions& options = {});
+  Renderer(const robot::Model& model, const std::vector<world::BodyDef>& props, const RenderOptions& options = {});
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -82,7 +82,7 @@ class Renderer {
   /// The number of triangles drawn per image for the model and the props (the ground excluded).
   std::size_t triangleCount() const;
   /// The props it draws, in label order (see propLabel).
-  const std::vector<PropDef>& props() const;
+  const std::vector<world::BodyDef>& props() const;
   /// The options it was created with.
   const RenderOptions& options() const;
   /// The GL renderer and version in use.

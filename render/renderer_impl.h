@@ -41,7 +41,7 @@ struct Renderer::Impl {
   GlContext context;
   ProgramCache program_cache{context.description()};
   int link_count = 0;
-  std::vector<PropDef> props;
+  std::vector<world::BodyDef> props;
   std::vector<GpuMesh> meshes;
   std::vector<DrawShape> shapes;
   std::map<std::string, GLuint> textures;  // texture images by PartLook::texture, each uploaded once

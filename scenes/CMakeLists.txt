@@ -23,7 +23,7 @@ add_library(robosandbox_scene_schema STATIC
 )
 add_library(robosandbox::scene_schema ALIAS robosandbox_scene_schema)
 find_package(yaml-cpp REQUIRED)
-target_link_libraries(robosandbox_scene_schema PUBLIC robosandbox::io robosandbox::robot PRIVATE yaml-cpp)
+target_link_libraries(robosandbox_scene_schema PUBLIC robosandbox::io robosandbox::robot robosandbox::world PRIVATE yaml-cpp)
 robosandbox_warnings(robosandbox_scene_schema)
 
 # the runner and the batch: scenes simulated, their logs and summaries written
@@ -39,6 +39,3 @@ find_package(Threads REQUIRED)
 target_link_libraries(robosandbox_scenes PUBLIC robosandbox::scene_schema robosandbox::sim PRIVATE Threads::Threads nlohmann_json::nlohmann_json)
 robosandbox_warnings(robosandbox_scenes)
 
-# the drawing of a scene description: snapshots of its cameras, collision mesh vertices read as the renderer reads
-# them. Only the drawing module and the Python package link it, never the executable (no OSMesa at its start).
-add_subdirectory(drawing)

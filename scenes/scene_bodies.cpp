@@ -86,7 +86,7 @@ void readBodies(const Mapping& top, SceneDef& scene) {
                  std::to_string(items.size()) + " (a step's cost grows with the square of the bodies in contact)");
   for (const Field& item : items) {
     const Mapping m(item, "a body", kBodyKeys);
-    BodyDef body;
+    world::BodyDef body;
     const Field name = m.require("name");
     body.name = yaml_fields::readName(name);
     if (!names.insert(body.name).second) name.failPlain("duplicate body name '" + body.name + "'");

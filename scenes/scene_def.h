@@ -9,6 +9,7 @@
 
 #include "robot/model/model.h"
 #include "robot/math/pose.h"
+#include "world/body_def.h"
 
 namespace scenes {
 
@@ -132,13 +133,6 @@ struct OutputDef {
   std::vector<SourceMark> link_marks;  ///< where each name of `links` was written
 };
 
-/// The ground plane of a scene (`world.ground`).
-struct GroundDef {
-  bool enabled = false;   ///< false: no ground
-  double height = 0.0;    ///< m, world z of the plane
-  double friction = 0.8;  ///< Coulomb friction coefficient, >= 0
-};
-
 /// The world of a scene (`world:` and the robot's `fixed_base` and `friction`); the runner makes a
 /// sim::WorldConfig of it, whose defaults these are (a test in tests/scenes checks that they agree).
 struct WorldDef {
@@ -155,27 +149,13 @@ struct WorldDef {
   int solver_iterations = 50;                               ///< constraint solver iterations, >= 1
   bool fixed_base = true;       ///< false: the root link is a free-floating body that collides with the ground
   double link_friction = 0.5;   ///< Coulomb friction of the robot's colliders, >= 0
-  GroundDef ground;             ///< the ground plane (none by default)
+  world::GroundDef ground;             ///< the ground plane (none by default)
   /// `world.feed_forward`: the motors get the model's inverse-dynamics torques added (sim::WorldConfig)
   bool feed_forward = true;
   /// `world.drive`: false (`motors`) Bullet's joint motors; true (`computed_torque`) joint torques from the
   /// model's inverse dynamics on a PD law (sim::WorldConfig::Drive)
   bool computed_torque = false;
   double drive_bandwidth = 40.0;  ///< `world.drive_bandwidth`, rad/s: the computed-torque law's frequency
-};
-
-/// A free rigid body of a scene (`bodies:`): a primitive shape of uniform density with an initial pose and
-/// velocity.
-struct BodyDef {
-  std::string name;                                                 ///< unique among the scene's bodies
-  robot::Geometry geometry = robot::Geometry::box(Eigen::Vector3d(0.2, 0.2, 0.2));  ///< box, sphere, cylinder, capsule
-  double mass = 1.0;                                                ///< kg, > 0
-  robot::Pose X_WB;                                                 ///< initial pose of the shape's centre frame
-  Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();  ///< initial velocity of its centre, m/s, world frame
-  Eigen::Vector3d w_WB = Eigen::Vector3d::Zero();  ///< initial angular velocity, rad/s, world frame
-  double friction = 0.5;                           ///< Coulomb friction coefficient, >= 0
-  double restitution = 0.0;                        ///< coefficient of restitution, [0, 1]
-  Eigen::Vector4d rgba = Eigen::Vector4d(0.8, 0.8, 0.8, 1.0);  ///< colour for rendering, each in [0, 1]
 };
 
 /// A whole scene.
@@ -192,7 +172,7 @@ struct SceneDef {
   /// `base: auto`: runBatch lifts X_WR so that the robot's lowest collision point at q = 0 touches the ground
   bool base_auto = false;
   WorldDef world;                   ///< gravity, timestep, solver iterations, ground plane; fixed or floating base
-  std::vector<BodyDef> bodies;      ///< free rigid bodies
+  std::vector<world::BodyDef> bodies;      ///< free rigid bodies
   std::vector<CaseDef> cases;
   std::vector<SceneCamera> cameras;
   OutputDef output;

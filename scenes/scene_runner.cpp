@@ -121,7 +121,7 @@ class CaseRun {
     sim::World world(model_, config);
     out.sim_warnings = world.warnings();
     out.collision_shapes = world.collisionShapes();
-    for (const BodyDef& b : scene_.bodies) world.addRigidBody(rigidBodyOf(b));
+    for (const world::BodyDef& b : scene_.bodies) world.addRigidBody(b);
     state_.fk.X_WR = scene_.X_WR;
     start(world, out.target);
     out.dynamics_tolerance = c_.dynamics_tolerance;
@@ -368,20 +368,6 @@ sim::WorldConfig worldConfigOf(const SceneDef& scene, const sim::MeshVertexReade
   return config;
 }
 
-sim::RigidBodyDef rigidBodyOf(const BodyDef& body) {
-  sim::RigidBodyDef b;
-  b.name = body.name;
-  b.geometry = body.geometry;
-  b.mass = body.mass;
-  b.X_WB = body.X_WB;
-  b.v_WB = body.v_WB;
-  b.w_WB = body.w_WB;
-  b.friction = body.friction;
-  b.restitution = body.restitution;
-  b.rgba = body.rgba;
-  return b;
-}
-
 std::string formatFigureBlocks(const SceneDef& scene, const robot::Model& model, const SceneOutcome& outcome) {
   const std::vector<int> links = loggedLinks(scene, model);
   std::string s;
@@ -473,7 +459,7 @@ std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, cons
                        {"up", vec(c.up)}, {"fov_deg", c.fov_deg}, {"width", c.width}, {"height", c.height}});
   j["cameras"] = std::move(cameras);
   Json bodies = Json::array();
-  for (const BodyDef& b : scene.bodies) {
+  for (const world::BodyDef& b : scene.bodies) {
     static const char* const kShape[] = {"box", "cylinder", "sphere", "capsule", "mesh"};
     Json one = {{"name", b.name}, {"shape", kShape[static_cast<int>(b.geometry.type)]}};
     if (b.geometry.type == robot::GeometryType::Box) one["size"] = vec(b.geometry.box_size);

@@ -76,9 +76,6 @@ struct SceneOutcome {
 sim::WorldConfig worldConfigOf(const SceneDef& scene,
                                const sim::MeshVertexReader& mesh_vertices = &mesh::readMeshVertices);
 
-/// A scene's free body as the simulation takes it.
-sim::RigidBodyDef rigidBodyOf(const BodyDef& body);
-
 /// What a scene run is given besides the scene: where to stop and count, and what to do with snapshots.
 struct RunControl {
   const std::atomic<bool>* stop = nullptr;  ///< checked every step: when true, the run returns interrupted

@@ -12,7 +12,7 @@ add_library(robosandbox_sim STATIC
   computed_torque.cpp
 )
 add_library(robosandbox::sim ALIAS robosandbox_sim)
-target_link_libraries(robosandbox_sim PUBLIC robosandbox::robot robosandbox::mesh PkgConfig::BULLET)
+target_link_libraries(robosandbox_sim PUBLIC robosandbox::robot robosandbox::mesh robosandbox::world PkgConfig::BULLET)
 robosandbox_warnings(robosandbox_sim)
 
 # rendering is its own target at the top level (render/), which knows nothing of Bullet

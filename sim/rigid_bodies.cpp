@@ -7,12 +7,12 @@
 namespace sim {
 namespace {
 
-void checkBody(const RigidBodyDef& d, const std::vector<RigidBodyDef>& existing) {
+void checkBody(const world::BodyDef& d, const std::vector<world::BodyDef>& existing) {
   const std::string where = "body '" + d.name + "'";
   if (d.name.empty()) throw SimError("a free body needs a name");
   if (existing.size() >= static_cast<std::size_t>(kMaxRigidBodies))
     throw SimError(where + ": a world holds at most " + std::to_string(kMaxRigidBodies) + " free bodies");
-  for (const RigidBodyDef& e : existing)
+  for (const world::BodyDef& e : existing)
     if (e.name == d.name) throw SimError(where + ": the name is used twice");
   if (!(d.mass > 0.0) || !std::isfinite(d.mass))
     throw SimError(where + ": mass must be positive, got " + robot::formatNumber(d.mass));
@@ -43,10 +43,10 @@ void World::addGround() {
   bt_->world.addCollisionObject(bt_->ground.get(), kStaticGroup, mask);
 }
 
-int World::addRigidBody(const RigidBodyDef& def) {
+int World::addRigidBody(const world::BodyDef& def) {
   checkBody(def, body_defs_);
   int overlaps = body_overlaps_;
-  for (const RigidBodyDef& e : body_defs_)
+  for (const world::BodyDef& e : body_defs_)
     overlaps += robot::boundsOverlap(def.geometry, def.X_WB.p, e.geometry, e.X_WB.p) ? 1 : 0;
   if (overlaps > kMaxBodyOverlaps)
     throw SimError("body '" + def.name + "': more than " + std::to_string(kMaxBodyOverlaps) +

@@ -12,6 +12,7 @@
 #include "robot/model/model.h"
 #include "robot/math/spatial.h"
 #include "sim/body_plan.h"
+#include "world/body_def.h"
 #include "sim/convex_hull.h"
 
 class btMultiBody;
@@ -19,27 +20,6 @@ class btMultiBodyDynamicsWorld;
 class btCollisionShape;
 
 namespace sim {
-
-/// A ground plane: the horizontal plane z = height, which free bodies rest on. A fixed-base robot passes
-/// through it; a floating-base robot stands, rolls or falls on it.
-struct GroundDef {
-  bool enabled = false;  ///< false: no ground
-  double height = 0.0;   ///< m, world z of the plane
-  double friction = 0.8; ///< Coulomb friction coefficient, >= 0
-};
-
-/// A free rigid body: a primitive shape of uniform density with an initial pose and velocity.
-struct RigidBodyDef {
-  std::string name;                                                 ///< unique among the world's bodies
-  robot::Geometry geometry = robot::Geometry::box(Eigen::Vector3d(0.2, 0.2, 0.2));  ///< box, sphere, cylinder, capsule
-  double mass = 1.0;                                                ///< kg, > 0
-  robot::Pose X_WB;                                                 ///< initial pose of the shape's centre frame
-  Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();  ///< initial velocity of its centre, m/s, world frame
-  Eigen::Vector3d w_WB = Eigen::Vector3d::Zero();  ///< initial angular velocity, rad/s, world frame
-  double friction = 0.5;                           ///< Coulomb friction coefficient, >= 0
-  double restitution = 0.0;                        ///< coefficient of restitution, [0, 1]
-  Eigen::Vector4d rgba = Eigen::Vector4d(0.8, 0.8, 0.8, 1.0);  ///< colour for rendering, each in [0, 1]
-};
 
 /// The shortest and longest timestep a world takes, s: below 1e-6 s Bullet's step rounds to none at all (it skips
 /// steps shorter than its epsilon) and a long run's step count overflows; above 1 s no contact or motor is resolved.
@@ -89,7 +69,7 @@ struct WorldConfig {
   bool fixed_base = true;
   double link_friction = 0.5;        ///< Coulomb friction of the robot's colliders, >= 0 (Bullet multiplies the
                                      ///< two friction coefficients of a contact)
-  GroundDef ground;                  ///< the ground plane (none by default)
+  world::GroundDef ground;                  ///< the ground plane (none by default)
   /// Reads the vertices of collision meshes, each simulated as its convex hull (mesh/: assimp); unset: collision
   /// meshes are left out, with a warning
   MeshVertexReader mesh_vertices = &mesh::readMeshVertices;
@@ -250,9 +230,9 @@ class World {
   /// Adds a free rigid body and returns its index (0, 1, ... in the order added).
   /// @throws SimError naming the body for a non-positive mass or size, a mesh, a non-finite number, a
   /// duplicate name, one body more than kMaxRigidBodies, or one overlapping pair more than kMaxBodyOverlaps.
-  int addRigidBody(const RigidBodyDef& def);
+  int addRigidBody(const world::BodyDef& def);
   /// The free bodies' definitions, in the order added.
-  const std::vector<RigidBodyDef>& rigidBodies() const { return body_defs_; }
+  const std::vector<world::BodyDef>& rigidBodies() const { return body_defs_; }
   /// Reads every free body's pose back, X_WB indexed like rigidBodies(). Allocates nothing.
   const std::vector<robot::Pose>& readBodyPoses();
 
@@ -302,7 +282,7 @@ class World {
   std::vector<robot::Pose> X_WL_;  // per link
   std::vector<std::string> warnings_;
   CollisionShapes collision_shapes_;
-  std::vector<RigidBodyDef> body_defs_;
+  std::vector<world::BodyDef> body_defs_;
   std::vector<robot::Pose> X_WB_;  // per free body
   int body_overlaps_ = 0;
   bool out_of_memory_ = false;     // a step ran out of memory inside Bullet, whose state is then unknown

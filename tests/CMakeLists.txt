@@ -34,7 +34,7 @@ if(TARGET robosandbox::render AND TARGET robosandbox)
   find_package(JPEG REQUIRED)  # the texture tests write a JPEG
   robosandbox_add_test(render_tests render robosandbox::figures robosandbox::scenes nlohmann_json::nlohmann_json
     JPEG::JPEG)
-  target_sources(render_tests PRIVATE tools/cli_runner.cpp ${PROJECT_SOURCE_DIR}/tools/fig1.cpp)
+  target_sources(render_tests PRIVATE tools/cli_runner.cpp ${PROJECT_SOURCE_DIR}/drawing/fig1.cpp)
   target_link_libraries(render_tests PRIVATE robosandbox::scene_drawing)
   add_dependencies(render_tests robosandbox)
 endif()
@@ -49,11 +49,11 @@ function(robosandbox_layering name dir bad)
     "-DWHAT=${name}" "-DFILES=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 endfunction()
 set(bullet_or_gl "Bullet|btBullet|LinearMath|BulletDynamics|BulletCollision|GL/|osmesa")
-robosandbox_layering("io includes nothing of the project but io" io "\"(robot|sim|render|image|scenes|tools)/")
+robosandbox_layering("io includes nothing of the project but io" io "\"(robot|mesh|world|sim|render|image|scenes|drawing|tools)/")
 robosandbox_layering("image includes nothing of the project but image" image
-  "\"(io|robot|sim|render|scenes|tools)/")
+  "\"(io|robot|mesh|world|sim|render|scenes|drawing|tools)/")
 robosandbox_layering("robot includes nothing from Bullet, OpenGL, sim, render, scenes or tools" robot
-  "(${bullet_or_gl}|\"(sim|render|image|scenes|tools)/)")
+  "(${bullet_or_gl}|\"(mesh|world|sim|render|image|scenes|drawing|tools)/)")
 # inside robot/: math below the model, the model below URDF and kinematics, dynamics and analysis above them
 robosandbox_layering("robot's math includes nothing of robot but math" robot/math
   "\"robot/(model|urdf|builtin|kinematics|dynamics|analysis)/")
@@ -70,7 +70,7 @@ robosandbox_layering("robot's dynamics includes nothing of URDF, built-in robots
 robosandbox_layering("robot's analysis includes nothing of URDF, built-in robots or dynamics" robot/analysis
   "\"robot/(urdf|builtin|dynamics)/")
 robosandbox_layering("sim includes nothing from OpenGL, render, scenes or tools" sim
-  "(GL/|osmesa|\"(render|image|scenes|tools)/)")
+  "(GL/|osmesa|\"(render|image|scenes|drawing|tools)/)")
 add_test(NAME "layering: the renderer core includes nothing from Bullet, sim, scenes, tools or the figures"
   COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/render
   "-DBAD=(Bullet|btBullet|LinearMath|\"(sim|scenes|tools|render/figures)/)" "-DWHAT=the renderer core"
@@ -81,12 +81,13 @@ robosandbox_layering("the scene schema includes nothing from Bullet or sim" scen
   scene_def.h scene_def.cpp yaml_fields.h yaml_fields.cpp scene_loader.h scene_loader.cpp scene_sections.h
   scene_bodies.cpp scene_cases.cpp scene_check.cpp snapshots.h snapshots.cpp trajectory.h trajectory.cpp
   robot_source.h robot_source.cpp builtin_scene.h pose_log.h pose_log.cpp pose_log_reader.h pose_log_reader.cpp)
-robosandbox_layering("the drawing module's sources include nothing from Bullet or sim" tools "(Bullet|btBullet|\"sim/)"
-  render_module.h render_module_entry.cpp render_job.h render_job.cpp fig1.h fig1.cpp
-  workspace_plots.h workspace_plots.cpp replay_video.h replay_video.cpp)
+robosandbox_layering("mesh includes nothing of the project but io, image and robot" mesh
+  "(${bullet_or_gl}|\"(sim|render|scenes|drawing|tools|world)/)")
+robosandbox_layering("world includes nothing of the project but robot" world
+  "(${bullet_or_gl}|\"(io|image|mesh|sim|render|scenes|drawing|tools)/)")
 robosandbox_layering("plot includes nothing of the project but io and image" plot
   "\"(robot|sim|render|scenes|tools)/")
-robosandbox_layering("the drawing of scenes includes nothing from Bullet, sim or tools" scenes/drawing
+robosandbox_layering("the drawing module and the drawing of scenes include nothing from Bullet, sim or tools" drawing
   "(Bullet|btBullet|\"(sim|tools)/)")
 if(TARGET robosandbox_render_module)
   add_test(NAME "layering: the built drawing module holds no Bullet or sim symbol"

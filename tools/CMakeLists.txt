@@ -31,38 +31,10 @@ add_executable(robosandbox
 target_link_libraries(robosandbox PRIVATE robosandbox::robot robosandbox::sim robosandbox::scenes
   CLI11::CLI11 nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
-# the drawing (GL, LLVM, assimp, cairo), loaded by the executable from its own folder when a command first draws
-# something (render_module.h); building the executable builds it. Two modules of the same code: one draws through
-# OSMesa, the other (where EGL and glvnd's libOpenGL are installed) through EGL (`--gl`, render_module_loader.cpp)
-add_library(robosandbox_drawing_objects OBJECT
-  render_module_entry.cpp
-  render_job.cpp
-  fig1.cpp
-  workspace_plots.cpp
-  replay_video.cpp
-)
-target_link_libraries(robosandbox_drawing_objects PRIVATE robosandbox::figures robosandbox::plot
-  robosandbox::scene_drawing robosandbox::video)
-set_target_properties(robosandbox_drawing_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-robosandbox_warnings(robosandbox_drawing_objects)
-function(robosandbox_drawing_module target gl)
-  add_library(${target} MODULE $<TARGET_OBJECTS:robosandbox_drawing_objects>)
-  target_link_libraries(${target} PRIVATE robosandbox::figures robosandbox::plot robosandbox::scene_drawing
-    robosandbox::video)
-  set_target_properties(${target} PROPERTIES ROBOSANDBOX_GL ${gl}
-    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  target_link_options(${target} PRIVATE -Wl,-Bsymbolic -Wl,--exclude-libs,ALL)
-  # every symbol resolved at link time; not in a sanitizer build, where clang leaves the sanitizers' runtime to
-  # the executable that loads the module
-  if(NOT ROBOSANDBOX_SANITIZE AND NOT ROBOSANDBOX_FUZZ)
-    target_link_options(${target} PRIVATE -Wl,--no-undefined)
-  endif()
-  add_dependencies(robosandbox ${target})
-  install(TARGETS ${target} LIBRARY DESTINATION lib/robosandbox)
-endfunction()
-robosandbox_drawing_module(robosandbox_render_module osmesa)
-if(ROBOSANDBOX_EGL)
-  robosandbox_drawing_module(robosandbox_render_module_egl egl)
+# the drawing module (drawing/), built with the executable and loaded from its folder
+add_dependencies(robosandbox robosandbox_render_module)
+if(TARGET robosandbox_render_module_egl)
+  add_dependencies(robosandbox robosandbox_render_module_egl)
 endif()
 robosandbox_warnings(robosandbox)
 

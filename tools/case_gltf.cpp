@@ -46,7 +46,7 @@ std::unique_ptr<CaseGltf> loadCaseGltf(const std::string& folder, const std::str
     job.link_names.push_back(i);
     job.X_WL.push_back(track.poses.front()[static_cast<std::size_t>(i)]);
   }
-  for (const scenes::BodyDef& b : job.bodies) {
+  for (const world::BodyDef& b : job.bodies) {
     const int i = track.find("body/" + b.name);
     if (i < 0) throw UsageError(poses + ": case '" + c->case_name + "' logs no pose of body '" + b.name + "'");
     job.body_names.push_back(i);

@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "robot/model/model.h"
-#include "scenes/drawing/gltf_export.h"
+#include "drawing/gltf_export.h"
 #include "scenes/pose_log_reader.h"
 #include "tools/cli_values.h"
 

@@ -135,7 +135,7 @@ CommandAction addRenderCommand(CLI::App& app) {
     if (from_collisions)
       std::cerr << "warning: robot '" << loaded.name() << "' has no visuals; drawn from its collision shapes\n";
     const robot::Model model = from_collisions ? robot::withCollisionsAsVisuals(loaded) : loaded;
-    RenderJob job;
+    drawing::RenderJob job;
     job.model = &model;
     job.q = parseQpos(o->qpos, model);
     model.checkConfiguration(job.q);

@@ -63,7 +63,7 @@ CommandAction addReplayCommand(CLI::App& app) {
     try {
       case_name = chooseLoggedCase(poses, o->case_name);
       const scenes::CaseTrack track = scenes::readCaseTrack(poses, case_name);
-      ReplayJob job;
+      drawing::ReplayJob job;
       job.model = &model;
       if (!robot::findBuiltinRobot(spec.robot))
         job.robot_folder = std::filesystem::path(spec.robot).parent_path().string();
@@ -78,7 +78,7 @@ CommandAction addReplayCommand(CLI::App& app) {
                            "' (a replay needs every link: run the scene without output.links)");
         job.link_names.push_back(i);
       }
-      for (const scenes::BodyDef& b : job.bodies) {
+      for (const world::BodyDef& b : job.bodies) {
         const int i = track.find("body/" + b.name);
         if (i < 0) throw UsageError(poses + ": case '" + case_name + "' logs no pose of body '" + b.name + "'");
         job.body_names.push_back(i);

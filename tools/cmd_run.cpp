@@ -25,7 +25,7 @@ namespace tools {
 namespace {
 
 // The drawing module of a scene's output.gl (auto: the one --gl chose), loaded on first use.
-const RenderModule& sceneModule(const scenes::SceneDef& scene) {
+const drawing::RenderModule& sceneModule(const scenes::SceneDef& scene) {
   return renderModule(parseGlApi(scene.output.gl, "output.gl"));
 }
 

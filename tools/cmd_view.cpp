@@ -154,7 +154,7 @@ CommandAction addViewCommand(CLI::App& app) {
                            {"links", nlohmann::json::array()}, {"bodies", nlohmann::json::array()}};
     data["scene"] = c->scene.empty() ? fs::path(o->folder).lexically_normal().filename().string() : c->scene;
     for (const robot::Link& l : c->model.links()) data["links"].push_back(l.name);
-    for (const scenes::BodyDef& b : c->job.bodies) data["bodies"].push_back(b.name);
+    for (const world::BodyDef& b : c->job.bodies) data["bodies"].push_back(b.name);
     const std::string plot = o->folder + "/" + c->case_name + "_deviation.png";
     std::error_code ec;
     data["deviation"] = nullptr;

@@ -20,7 +20,7 @@ namespace tools {
 namespace {
 
 // the module in `file_name`. @throws render::RenderError naming the file when it cannot be found or loaded
-const RenderModule& load(const char* file_name) {
+const drawing::RenderModule& load(const char* file_name) {
   const std::filesystem::path folder = executableFolder();
   if (folder.empty()) throw render::RenderError("cannot find the render module: /proc/self/exe is not readable");
   std::string file = (folder / file_name).string();
@@ -34,7 +34,7 @@ const RenderModule& load(const char* file_name) {
   // never closed: the snapshot handlers it makes run its code until the process ends
   void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) throw render::RenderError("cannot load the render module " + file + ": " + ::dlerror());
-  using Entry = const RenderModule* (*)();
+  using Entry = const drawing::RenderModule* (*)();
   const auto entry = reinterpret_cast<Entry>(::dlsym(handle, "robosandbox_render_module"));
   if (!entry) throw render::RenderError(file + ": not a render module (no robosandbox_render_module)");
   return *entry();
@@ -43,10 +43,10 @@ const RenderModule& load(const char* file_name) {
 constexpr const char* kModuleFiles[] = {"librobosandbox_render_module.so", "librobosandbox_render_module_egl.so"};
 std::atomic<GlApi> default_api{GlApi::Auto};
 std::mutex loading;
-const RenderModule* loaded[2] = {nullptr, nullptr};  // OSMesa's, EGL's; under `loading`
+const drawing::RenderModule* loaded[2] = {nullptr, nullptr};  // OSMesa's, EGL's; under `loading`
 
 // the module of OSMesa (0) or EGL (1); a failed load throws, and the next call tries again
-const RenderModule& moduleOf(int which) {
+const drawing::RenderModule& moduleOf(int which) {
   std::lock_guard<std::mutex> lock(loading);
   if (!loaded[which]) loaded[which] = &load(kModuleFiles[which]);
   return *loaded[which];
@@ -76,7 +76,7 @@ void addGlOption(CLI::App* cmd) {
       ->check(CLI::Validator([](std::string& text) { return glApiProblem(text); }, ""));
 }
 
-const RenderModule& renderModule(GlApi api) {
+const drawing::RenderModule& renderModule(GlApi api) {
   if (api == GlApi::Auto) api = default_api;
   if (api == GlApi::OsMesa) return moduleOf(0);
   if (api == GlApi::Egl) return moduleOf(1);

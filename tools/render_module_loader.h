@@ -5,7 +5,7 @@
 #include <string>
 
 #include "sim/convex_hull.h"
-#include "tools/render_module.h"
+#include "drawing/module.h"
 
 namespace CLI {
 class App;
@@ -28,7 +28,7 @@ void addGlOption(CLI::App* cmd);
 
 /// The module of `api` (Auto: the default, see setDefaultGlApi), loaded on first use (from any thread); each
 /// API's module is loaded once and kept. @throws render::RenderError naming the file when it cannot be loaded.
-const RenderModule& renderModule(GlApi api = GlApi::Auto);
+const drawing::RenderModule& renderModule(GlApi api = GlApi::Auto);
 
 
 }  // namespace tools

@@ -62,11 +62,11 @@ std::vector<scenes::SceneCamera> summaryCameras(const nlohmann::json& summary, c
   return cameras;
 }
 
-std::vector<scenes::BodyDef> summaryBodies(const nlohmann::json& summary, const std::string& where) {
-  std::vector<scenes::BodyDef> bodies;
+std::vector<world::BodyDef> summaryBodies(const nlohmann::json& summary, const std::string& where) {
+  std::vector<world::BodyDef> bodies;
   if (!summary.contains("bodies")) return bodies;
   for (const nlohmann::json& b : summary["bodies"]) {
-    scenes::BodyDef body;
+    world::BodyDef body;
     try {
       body.name = b.at("name").get<std::string>();
       const std::string shape = b.at("shape").get<std::string>();

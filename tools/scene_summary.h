@@ -20,7 +20,7 @@ std::vector<scenes::SceneCamera> summaryCameras(const nlohmann::json& summary, c
 
 /// The free bodies the summary lists (name, shape and colour; poses are the log's `body/NAME` rows).
 /// @throws UsageError for a malformed body or an unknown shape.
-std::vector<scenes::BodyDef> summaryBodies(const nlohmann::json& summary, const std::string& where);
+std::vector<world::BodyDef> summaryBodies(const nlohmann::json& summary, const std::string& where);
 
 /// `case_name`, or when it is empty the only case the pose log `poses_csv` holds.
 /// @throws UsageError "--case is required: ..." when it holds several; scenes::PoseLogError for a bad log.

@@ -32,7 +32,7 @@ struct PyRenderer {
   std::atomic<bool> busy{false};  // drawing in some thread (the GIL is released meanwhile)
   std::unique_ptr<render::Renderer> renderer;
   std::vector<std::string> body_names;
-  std::vector<render::PropDef> props;
+  std::vector<world::BodyDef> props;
   std::unique_ptr<robot::KinematicsData> kinematics;
   render::Frame frame;
 };
@@ -87,13 +87,13 @@ std::unique_ptr<PyRenderer> makeRenderer(const std::shared_ptr<PyModel>& model, 
     o.ground_height = castArg<double>(ground, "ground", "True, False, None or a height in m");
   else
     o.ground = false;
-  std::vector<render::PropDef> props;
+  std::vector<world::BodyDef> props;
   auto r = std::make_unique<PyRenderer>();
   for (const py::handle& b : bodies) {
     if (!py::isinstance<py::dict>(b))
       throw py::type_error("bodies: expected a list of dicts, got a " + typeName(b) + " in it");
     const py::dict d = b.cast<py::dict>();
-    render::PropDef p;
+    world::BodyDef p;
     if (!d.contains("name")) throw py::value_error("bodies: every body needs a 'name'");
     p.name = castArg<std::string>(d["name"], "bodies: name", "a string");
     const std::string shape = d.contains("shape") ? castArg<std::string>(d["shape"], "bodies: shape", "a string") : "box";

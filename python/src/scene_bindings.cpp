@@ -9,9 +9,9 @@
 #include "python/src/bindings.h"
 #include "scenes/batch_loading.h"
 #include "scenes/batch_runner.h"
-#include "scenes/drawing/scene_plots.h"
-#include "scenes/drawing/scene_snapshots.h"
-#include "scenes/drawing/scene_video.h"
+#include "drawing/scene_plots.h"
+#include "drawing/scene_snapshots.h"
+#include "drawing/scene_video.h"
 #include "scenes/robot_source.h"
 #include "scenes/scene_loader.h"
 

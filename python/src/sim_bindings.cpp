@@ -7,7 +7,7 @@
 
 #include "python/src/bindings.h"
 #include "robot/model/assumed_inertials.h"
-#include "scenes/drawing/scene_snapshots.h"
+#include "drawing/scene_snapshots.h"
 #include "sim/hull_solid.h"
 #include "sim/world.h"
 
@@ -235,7 +235,7 @@ void bindSimulation(py::module_& m) {
           [](PyWorld& w, const std::string& name, const std::string& shape, const py::object& size, double radius,
              double length, double mass, const robot::Pose& pose, const py::object& velocity,
              const py::object& angular_velocity, double friction, double restitution, const py::object& color) {
-            sim::RigidBodyDef d;
+            world::BodyDef d;
             d.name = name;
             d.geometry = bodyGeometry(shape, size, radius, length);
             d.mass = mass;
@@ -260,7 +260,7 @@ void bindSimulation(py::module_& m) {
           "body_definitions",
           [](PyWorld& w) {
             py::list out;
-            for (const sim::RigidBodyDef& b : w.get().rigidBodies()) {
+            for (const world::BodyDef& b : w.get().rigidBodies()) {
               py::dict d;
               d["name"] = b.name;
               switch (b.geometry.type) {

@@ -10,7 +10,7 @@
 #include "render/figures/contact_sheet.h"
 #include "render/figures/figure.h"
 #include "render/render_error.h"
-#include "tools/fig1.h"
+#include "drawing/fig1.h"
 
 
 TEST_CASE("a figure renders every configuration from one camera that keeps the whole arm in view", "[render]") {
@@ -76,7 +76,7 @@ TEST_CASE("Fig. 1 writes one PNG per configuration, the contact sheet fig1.png a
   const robot::Model model = robot::toyArmModel();
   const std::vector<Eigen::VectorXd> qs = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(M_PI / 4, -M_PI / 6, 0.5)};
   const std::string out = dir.path() + "/out";
-  const std::vector<std::string> written = tools::writeFig1(model, qs, out);
+  const std::vector<std::string> written = drawing::writeFig1(model, qs, out);
   CHECK(written == std::vector<std::string>{out + "/fig1_1.png", out + "/fig1_2.png", out + "/fig1.png",
                                             out + "/fig1.json"});
   const image::DecodedPng sheet = image::decodePng(tools_test::readFile(out + "/fig1.png"));
@@ -84,5 +84,5 @@ TEST_CASE("Fig. 1 writes one PNG per configuration, the contact sheet fig1.png a
   CHECK((one.width == 480 && one.height == 400));
   CHECK(sheet.width > 2 * one.width);
   CHECK(sheet.height > one.height);
-  CHECK_THROWS_AS(tools::writeFig1(model, {Eigen::Vector3d(0, 0, 5)}, out), robot::ModelError);
+  CHECK_THROWS_AS(drawing::writeFig1(model, {Eigen::Vector3d(0, 0, 5)}, out), robot::ModelError);
 }

@@ -12,6 +12,15 @@
 
 namespace {
 
+// a red 1 m crate
+world::BodyDef redCrate() {
+  world::BodyDef crate;
+  crate.name = "crate";
+  crate.geometry = robot::Geometry::box(Eigen::Vector3d(1.0, 1.0, 1.0));
+  crate.rgba = Eigen::Vector4d(0.9, 0.2, 0.3, 1.0);
+  return crate;
+}
+
 // the largest difference of the three channels at pixel i
 int channelDifference(const render::RgbImage& a, const render::RgbImage& b, std::size_t i) {
   int d = 0;
@@ -37,8 +46,7 @@ TEST_CASE("a multisampled frame is the single-sampled one but at edges, with a s
           "[render]") {
   const robot::Model model = robot::toyArmModel();
   // a crate sunk half into the ground, seen obliquely: drawn whole, its lower half would show over the ground
-  const std::vector<render::PropDef> props = {
-      {"crate", robot::Geometry::box(Eigen::Vector3d(1.0, 1.0, 1.0)), Eigen::Vector4d(0.9, 0.2, 0.3, 1.0)}};
+  const std::vector<world::BodyDef> props = {redCrate()};
   const std::vector<robot::Pose> X_WB = {robot::Pose::fromRpy({0, 0, 0.4}, {2.5, -2.0, 0.0})};
   const std::vector<robot::Pose> X_WL = robot::computeLinkPoses(model, Eigen::Vector3d(0.6, -0.3, 0.2));
   render::CameraDef def;
@@ -76,8 +84,7 @@ TEST_CASE("a multisampled frame is the single-sampled one but at edges, with a s
 
 TEST_CASE("without a ground, shapes below its height are drawn, multisampled or not", "[render]") {
   const robot::Model model = robot::toyArmModel();
-  const std::vector<render::PropDef> props = {
-      {"crate", robot::Geometry::box(Eigen::Vector3d(1.0, 1.0, 1.0)), Eigen::Vector4d(0.9, 0.2, 0.3, 1.0)}};
+  const std::vector<world::BodyDef> props = {redCrate()};
   const std::vector<robot::Pose> X_WB = {robot::Pose::fromRpy({0, 0, 0}, {2.5, -2.0, -3.0})};
   const std::vector<robot::Pose> X_WL = robot::computeLinkPoses(model, Eigen::Vector3d(0.6, -0.3, 0.2));
   render::CameraDef def;

@@ -14,15 +14,24 @@
 #include "image/png.h"
 #include "render/render_error.h"
 #include "render/renderer.h"
-#include "scenes/drawing/scene_snapshots.h"
+#include "drawing/scene_snapshots.h"
 
 using Catch::Matchers::Contains;
 
 namespace {
 
+// A free body to draw: its name, shape and colour (the rest, unused by the renderer, at their defaults).
+world::BodyDef prop(const std::string& name, const robot::Geometry& geometry, const Eigen::Vector4d& rgba) {
+  world::BodyDef b;
+  b.name = name;
+  b.geometry = geometry;
+  b.rgba = rgba;
+  return b;
+}
+
 // A box prop of 0.6 x 0.8 x 0.5 m turned 30 degrees about z, beside the toy arm (which stands at the origin).
-render::PropDef crate() {
-  return {"crate", robot::Geometry::box(Eigen::Vector3d(0.6, 0.8, 0.5)), Eigen::Vector4d(0.9, 0.2, 0.3, 1.0)};
+world::BodyDef crate() {
+  return prop("crate", robot::Geometry::box(Eigen::Vector3d(0.6, 0.8, 0.5)), Eigen::Vector4d(0.9, 0.2, 0.3, 1.0));
 }
 const robot::Pose kCrateX_WB = robot::Pose::fromRpy({0, 0, M_PI / 6}, {3.0, -2.5, 0.25});
 
@@ -58,8 +67,8 @@ TEST_CASE("a box prop seen face-on shows in the depth image at the distance to i
 TEST_CASE("props get the labels after the links, and the camera JSON names them", "[render]") {
   const robot::Model model = robot::toyArmModel();
   const int links = static_cast<int>(model.links().size());
-  const render::PropDef ball{"ball", robot::Geometry::sphere(0.3), Eigen::Vector4d(0.2, 0.4, 0.9, 1.0)};
-  const render::PropDef can{"can", robot::Geometry::cylinder(0.25, 0.6), Eigen::Vector4d(0.8, 0.8, 0.8, 1.0)};
+  const world::BodyDef ball = prop("ball", robot::Geometry::sphere(0.3), Eigen::Vector4d(0.2, 0.4, 0.9, 1.0));
+  const world::BodyDef can = prop("can", robot::Geometry::cylinder(0.25, 0.6), Eigen::Vector4d(0.8, 0.8, 0.8, 1.0));
   render::Renderer renderer(model, {ball, can});
   const std::vector<robot::Pose> X_WL = robot::computeLinkPoses(model, Eigen::Vector3d(0, 0, 0));
   const std::vector<robot::Pose> X_WB = {robot::Pose::fromRpy({0, 0, 0}, {3.0, -2.0, 0.3}),
@@ -118,11 +127,11 @@ TEST_CASE("a render refuses prop poses of the wrong count, and props that cannot
   const render::Camera camera = render::Camera::create(render::CameraDef{});
   CHECK_THROWS_WITH(renderer.render(X_WL, camera, {}, f), "prop poses: expected 1, got 0");
   CHECK_THROWS_WITH(renderer.render(X_WL, {kCrateX_WB, kCrateX_WB}, camera, {}, f), "prop poses: expected 1, got 2");
-  render::PropDef flat = crate();
+  world::BodyDef flat = crate();
   flat.name = "flat";
   flat.geometry.box_size.z() = 0.0;
   CHECK_THROWS_WITH(render::Renderer(model, {flat}), Contains("prop flat: expected a positive"));
-  render::PropDef odd = crate();
+  world::BodyDef odd = crate();
   odd.rgba.x() = 2.0;
   CHECK_THROWS_WITH(render::Renderer(model, {odd}), Contains("prop crate: expected rgba"));
 }
@@ -163,7 +172,7 @@ TEST_CASE("a snapshot of the playground scene shows its bodies in their colours 
   REQUIRE((png.width == camera.width() && png.height == camera.height()));
   render::RenderOptions options;
   options.ground_height = scene.world.ground.height;
-  render::Renderer labeller(model, drawing::sceneProps(scene), options);
+  render::Renderer labeller(model, scene.bodies, options);
   render::Frame f;
   labeller.render(last_X_WL, last_X_WB, camera, {false, false, true}, f);
 

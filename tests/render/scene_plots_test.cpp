@@ -13,7 +13,7 @@
 #include "../tools/cli_runner.h"
 #include "image/png.h"
 #include "scenes/batch_runner.h"
-#include "scenes/drawing/scene_plots.h"
+#include "drawing/scene_plots.h"
 #include "tests/io/io_test_util.h"
 
 namespace fs = std::filesystem;

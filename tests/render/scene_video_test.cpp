@@ -14,8 +14,8 @@
 #include "render/renderer.h"
 #include "robot/builtin/builtin_robots.h"
 #include "scenes/batch_runner.h"
-#include "scenes/drawing/scene_snapshots.h"
-#include "scenes/drawing/scene_video.h"
+#include "drawing/scene_snapshots.h"
+#include "drawing/scene_video.h"
 #include "scenes/scene_loader.h"
 #include "tests/image/video_probe.h"
 #include "tests/io/io_test_util.h"
@@ -78,7 +78,7 @@ TEST_CASE("a case's video has a frame per 1/fps s, each the still render of the 
   std::vector<robot::Pose> X_WL, X_WB;
   for (const robot::Link& l : model.links()) X_WL.push_back(poses.at(l.name));
   X_WB.push_back(poses.at("body/crate"));
-  render::Renderer renderer(model, drawing::sceneProps(scene));
+  render::Renderer renderer(model, scene.bodies);
   render::CameraDef def;
   def.position = {8, -7, 5}, def.look_at = {0, 0, 1.2}, def.width = 160, def.height = 120;
   render::Frame still;
@@ -162,7 +162,7 @@ TEST_CASE("replay draws a logged case again: each frame the still render of the 
   X_WB.push_back(poses.at("body/crate"));
   render::RenderOptions options;
   options.ground_height = 0;
-  render::Renderer renderer(model, drawing::sceneProps(scene), options);
+  render::Renderer renderer(model, scene.bodies, options);
   render::CameraDef def;
   def.position = {8, -7, 5}, def.look_at = {0, 0, 1.2}, def.width = 160, def.height = 120;
   render::Frame still;

@@ -8,7 +8,7 @@
 
 #include "scenes/batch_runner.h"
 #include "../tools/cli_runner.h"
-#include "scenes/drawing/scene_snapshots.h"
+#include "drawing/scene_snapshots.h"
 
 namespace fs = std::filesystem;
 

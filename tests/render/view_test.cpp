@@ -15,7 +15,7 @@
 #include "../tools/cli_runner.h"
 #include "image/png.h"
 #include "scenes/batch_runner.h"
-#include "scenes/drawing/scene_plots.h"
+#include "drawing/scene_plots.h"
 #include "scenes/pose_log_reader.h"
 
 namespace fs = std::filesystem;

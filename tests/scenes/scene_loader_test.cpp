@@ -97,7 +97,7 @@ TEST_CASE("scene loader reads every key of a full scene with exact values", "[sc
   CHECK(s.world.ground.friction == 0.8);
 
   REQUIRE(s.bodies.size() == 4);
-  const scenes::BodyDef& box = s.bodies[0];
+  const world::BodyDef& box = s.bodies[0];
   CHECK(box.name == "box1");
   CHECK(box.geometry.type == robot::GeometryType::Box);
   CHECK(box.geometry.box_size == Eigen::Vector3d(0.2, 0.3, 0.4));
@@ -511,7 +511,7 @@ TEST_CASE("scene loader refuses a camera larger than the renderer draws, at its 
   CHECK(loadError(head + "{width: 640.0}\n") == "scene.yaml:6:13: width: expected a whole number, got '640.0'");
 }
 
-TEST_CASE("a scene's world and bodies default to the simulation's own defaults", "[scenes][loader]") {
+TEST_CASE("a scene's world defaults to the simulation's own defaults", "[scenes][loader]") {
   const sim::WorldConfig from_scene = scenes::worldConfigOf(scenes::SceneDef{});
   const sim::WorldConfig sim_default;
   CHECK(from_scene.timestep == sim_default.timestep);
@@ -525,14 +525,6 @@ TEST_CASE("a scene's world and bodies default to the simulation's own defaults",
   CHECK(from_scene.feed_forward == sim_default.feed_forward);
   CHECK(from_scene.drive == sim_default.drive);
   CHECK(from_scene.drive_bandwidth == sim_default.drive_bandwidth);
-  const sim::RigidBodyDef body = scenes::rigidBodyOf(scenes::BodyDef{});
-  const sim::RigidBodyDef body_default;
-  CHECK(body.geometry.type == body_default.geometry.type);
-  CHECK(body.geometry.box_size == body_default.geometry.box_size);
-  CHECK(body.mass == body_default.mass);
-  CHECK(body.friction == body_default.friction);
-  CHECK(body.restitution == body_default.restitution);
-  CHECK(body.rgba == body_default.rgba);
 }
 
 TEST_CASE("scene loader reads the drive and refuses an unknown one or a bandwidth too high for the timestep",

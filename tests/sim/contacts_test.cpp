@@ -29,8 +29,8 @@ const char* kCrate = R"(<robot name="crate">
   </link>
 </robot>)";
 
-sim::RigidBodyDef box(const std::string& name, double mass, const Eigen::Vector3d& p) {
-  sim::RigidBodyDef b;
+world::BodyDef box(const std::string& name, double mass, const Eigen::Vector3d& p) {
+  world::BodyDef b;
   b.name = name;
   b.mass = mass;
   b.geometry = robot::Geometry::box(Eigen::Vector3d(0.3, 0.3, 0.3));
@@ -106,7 +106,7 @@ TEST_CASE("a box sliding on the ground reports the friction Bullet's pyramid app
   c.ground.enabled = true;
   c.ground.friction = 0.5;
   sim::World world(post, c);
-  sim::RigidBodyDef b = box("slider", 2.0, Eigen::Vector3d(0, 0, 0.15));
+  world::BodyDef b = box("slider", 2.0, Eigen::Vector3d(0, 0, 0.15));
   b.friction = 0.6;  // Bullet multiplies the two: mu = 0.3
   b.v_WB = Eigen::Vector3d(3, 0, 0);
   world.addRigidBody(b);
@@ -140,7 +140,7 @@ TEST_CASE("a free body whose state leaves the finite numbers makes the step repo
   c.ground.enabled = true;
   sim::World world(post, c);
   world.addRigidBody(box("calm", 1.0, Eigen::Vector3d(0, 0, 0.15)));
-  sim::RigidBodyDef wild = box("wild", 1.0, Eigen::Vector3d(1, 0, 0.15));
+  world::BodyDef wild = box("wild", 1.0, Eigen::Vector3d(1, 0, 0.15));
   wild.v_WB = Eigen::Vector3d(1e300, 0, -1e300);
   world.addRigidBody(wild);
   sim::StepStatus status = sim::StepStatus::Ok;

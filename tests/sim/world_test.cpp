@@ -197,7 +197,7 @@ TEST_CASE("a passive pendulum with a full inertia tensor swings as its equation 
 
 TEST_CASE("world refuses a free body past its limit, naming it", "[sim][world]") {
   sim::World world(loadedToyArm());
-  sim::RigidBodyDef d;
+  world::BodyDef d;
   d.geometry = robot::Geometry::sphere(0.05);
   for (int i = 0; i < sim::kMaxRigidBodies; ++i) {
     d.name = "b" + std::to_string(i);
@@ -211,7 +211,7 @@ TEST_CASE("world refuses a free body past its limit, naming it", "[sim][world]")
 TEST_CASE("world refuses the free body that makes too many overlapping pairs, and takes a packed grid of boxes",
           "[sim][world]") {
   sim::World world(loadedToyArm());
-  sim::RigidBodyDef d;
+  world::BodyDef d;
   d.geometry = robot::Geometry::sphere(0.1);
   d.X_WB.p = Eigen::Vector3d(0, 2, 1);
   // n spheres at one point overlap in n (n - 1) / 2 pairs: 200 spheres make 19,900, the 201st 20,100
@@ -230,7 +230,7 @@ TEST_CASE("world refuses the free body that makes too many overlapping pairs, an
   // 10 x 10 x 10 touching boxes: the bounds of neighbours across a face, an edge or a corner overlap (about
   // 10,500 pairs)
   sim::World grid(loadedToyArm());
-  sim::RigidBodyDef box;
+  world::BodyDef box;
   box.geometry = robot::Geometry::box(Eigen::Vector3d(0.2, 0.2, 0.2));
   for (int i = 0; i < 1000; ++i) {
     box.name = "c" + std::to_string(i);

@@ -19,7 +19,7 @@ add_executable(robosandbox_bench
   dynamics_bench.cpp
   load_bench.cpp
   video_bench.cpp
-  ${PROJECT_SOURCE_DIR}/tools/replay_video.cpp
+  ${PROJECT_SOURCE_DIR}/drawing/replay_video.cpp
 )
 target_link_libraries(robosandbox_bench PRIVATE robosandbox::robot robosandbox::sim robosandbox::scenes benchmark::benchmark
   PkgConfig::KDL)

@@ -10,10 +10,10 @@
 #include "render/renderer.h"
 #include "robot/builtin/builtin_robots.h"
 #include "scenes/batch_runner.h"
-#include "scenes/drawing/scene_snapshots.h"
-#include "scenes/drawing/scene_video.h"
+#include "drawing/scene_snapshots.h"
+#include "drawing/scene_video.h"
 #include "scenes/pose_log_reader.h"
-#include "tools/replay_video.h"
+#include "drawing/replay_video.h"
 
 namespace {
 
@@ -65,7 +65,7 @@ void BM_ReplayFrame320x240(benchmark::State& state) {
   if (scenes::runBatch({{scene, ""}}, options).exitCode() != 0) state.SkipWithError("the logged scene failed");
   const scenes::CaseTrack track = scenes::readCaseTrack(options.out_dir + "/log/poses.csv", "reach");
   const robot::Model& model = robot::builtinRobotModel(*robot::findBuiltinRobot("toy_arm"));
-  tools::ReplayJob job;
+  drawing::ReplayJob job;
   job.model = &model;
   job.camera.width = 320, job.camera.height = 240;
   job.track = &track;
@@ -73,7 +73,7 @@ void BM_ReplayFrame320x240(benchmark::State& state) {
   job.shadows = false;
   job.out = kFolder + "/replay.mp4";
   long frames = 0;
-  for (auto _ : state) frames += tools::replayVideo(job);
+  for (auto _ : state) frames += drawing::replayVideo(job);
   state.SetItemsProcessed(frames);
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
 }

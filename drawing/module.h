@@ -12,11 +12,11 @@
 #include "robot/model/model.h"
 #include "robot/analysis/workspace.h"
 #include "robot/analysis/workspace_closed_form.h"
-#include "scenes/drawing/gltf_export.h"
+#include "drawing/gltf_export.h"
 #include "scenes/snapshots.h"
-#include "tools/replay_video.h"
+#include "drawing/replay_video.h"
 
-namespace tools {
+namespace drawing {
 
 /// One `robosandbox render` job with its arguments checked: what to draw, from where, and which files to write.
 struct RenderJob {
@@ -42,34 +42,34 @@ struct RenderModule {
   /// Renders a job and writes its files atomically (a failed write takes back the ones before it); returns the
   /// paths written, the camera JSON last. @throws render::RenderError, io::OutputError.
   std::vector<std::string> (*render)(const RenderJob& job);
-  /// tools::writeFig1 (fig1.h).
+  /// drawing::writeFig1 (fig1.h).
   std::vector<std::string> (*write_fig1)(const robot::Model& model, const std::vector<Eigen::VectorXd>& qs,
                                          const std::string& out_dir);
-  /// drawing::makeSnapshotWriter (scenes/drawing/scene_snapshots.h).
+  /// drawing::makeSnapshotWriter (drawing/scene_snapshots.h).
   scenes::SnapshotFn (*snapshot_writer)(const scenes::SceneDef& scene, const robot::Model& model,
                                         const std::string& folder);
-  /// tools::writeTopView (workspace_plots.h).
+  /// drawing::writeTopView (workspace_plots.h).
   std::string (*top_view)(const std::string& dir, const std::string& title, const robot::WorkspaceSamples& s,
                           const std::optional<robot::AnnularWorkspace>& closed);
-  /// tools::writeSideView (workspace_plots.h).
+  /// drawing::writeSideView (workspace_plots.h).
   std::string (*side_view)(const std::string& dir, const std::string& title, const robot::WorkspaceSamples& s,
                            const std::optional<robot::AnnularWorkspace>& closed);
-  /// tools::writePerspectiveView (workspace_plots.h).
+  /// drawing::writePerspectiveView (workspace_plots.h).
   std::string (*perspective_view)(const std::string& dir, const std::string& title, const robot::Model& model,
                                   const Eigen::VectorXd& q, const robot::WorkspaceSamples& s);
-  /// drawing::makeVideoWriter (scenes/drawing/scene_video.h).
+  /// drawing::makeVideoWriter (drawing/scene_video.h).
   scenes::VideoFn (*video_writer)(const scenes::SceneDef& scene, const robot::Model& model, const std::string& folder);
-  /// tools::replayVideo (replay_video.h).
+  /// drawing::replayVideo (replay_video.h).
   long (*replay_video)(const ReplayJob& job);
-  /// drawing::writeScenePlots (scenes/drawing/scene_plots.h).
+  /// drawing::writeScenePlots (drawing/scene_plots.h).
   std::vector<std::string> (*scene_plots)(const scenes::SceneDef& scene, const std::string& folder);
-  /// drawing::writeGltf (scenes/drawing/gltf_export.h).
+  /// drawing::writeGltf (drawing/gltf_export.h).
   std::size_t (*write_gltf)(const drawing::GltfJob& job, const std::string& path);
-  /// drawing::gltfBytes (scenes/drawing/gltf_export.h).
+  /// drawing::gltfBytes (drawing/gltf_export.h).
   std::string (*gltf_bytes)(const drawing::GltfJob& job);
 };
 
-}  // namespace tools
+}  // namespace drawing
 
 /// The module's one exported symbol: its entry points.
-extern "C" const tools::RenderModule* robosandbox_render_module();
+extern "C" const drawing::RenderModule* robosandbox_render_module();

@@ -10,14 +10,14 @@
 #include "scenes/pose_log_reader.h"
 #include "scenes/scene_def.h"
 
-namespace tools {
+namespace drawing {
 
 /// One replay: the robot, what the scene drew besides it, the log and the file to write.
 struct ReplayJob {
   const robot::Model* model = nullptr;
   std::string robot_folder;               ///< the URDF's folder, against which meshes resolve; "" for built-ins
   scenes::SceneCamera camera;             ///< the camera filmed from
-  std::vector<scenes::BodyDef> bodies;    ///< the scene's free bodies (shape and colour)
+  std::vector<world::BodyDef> bodies;    ///< the scene's free bodies (shape and colour)
   std::optional<double> ground_height;    ///< the ground plane's z, metres; none: the renderer's default at 0
   const scenes::CaseTrack* track = nullptr;
   std::vector<int> link_names;            ///< per model link: its index in track->names
@@ -37,4 +37,4 @@ constexpr long kMaxReplayFrames = 216000;
 /// @throws render::RenderError naming the camera, a mesh or the file, or for more than kMaxReplayFrames frames.
 long replayVideo(const ReplayJob& job);
 
-}  // namespace tools
+}  // namespace drawing

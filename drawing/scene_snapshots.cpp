@@ -1,4 +1,4 @@
-#include "scenes/drawing/scene_snapshots.h"
+#include "drawing/scene_snapshots.h"
 
 #include <filesystem>
 #include <memory>
@@ -23,12 +23,6 @@ render::CameraDef cameraDefOf(const scenes::SceneCamera& camera) {
   return def;
 }
 
-std::vector<render::PropDef> sceneProps(const scenes::SceneDef& scene) {
-  std::vector<render::PropDef> props;
-  for (const scenes::BodyDef& b : scene.bodies) props.push_back({b.name, b.geometry, b.rgba});
-  return props;
-}
-
 scenes::SnapshotFn makeSnapshotWriter(const scenes::SceneDef& scene, const robot::Model& model,
                                       const std::string& folder) {
   if (!scene.output.images) return {};
@@ -43,7 +37,7 @@ scenes::SnapshotFn makeSnapshotWriter(const scenes::SceneDef& scene, const robot
   if (!scenes::isBuiltinRobot(scene.robot))
     options.robot_folder = std::filesystem::path(scene.robot).parent_path().string();
   if (scene.world.ground.enabled) options.ground_height = scene.world.ground.height;
-  auto props = std::make_shared<const std::vector<render::PropDef>>(sceneProps(scene));
+  auto props = std::make_shared<const std::vector<world::BodyDef>>(scene.bodies);
   auto frame = std::make_shared<render::Frame>();
   auto png = std::make_shared<std::string>();
   return [checked, renderer, m, folder, options, props, frame, png](const scenes::CaseDef& c, long step,

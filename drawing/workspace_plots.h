@@ -10,7 +10,7 @@
 #include "robot/analysis/workspace.h"
 #include "robot/analysis/workspace_closed_form.h"
 
-namespace tools {
+namespace drawing {
 
 /// Writes DIR/workspace_top.png: the samples' x and y (metres, equal scale) and, when the closed form exists and
 /// its axis is vertical, its two boundary circles. @throws plot::PlotError naming the file.
@@ -25,4 +25,4 @@ std::string writeSideView(const std::string& dir, const std::string& title, cons
 std::string writePerspectiveView(const std::string& dir, const std::string& title, const robot::Model& model,
                                  const Eigen::VectorXd& q, const robot::WorkspaceSamples& s);
 
-}  // namespace tools
+}  // namespace drawing

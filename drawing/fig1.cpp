@@ -1,9 +1,9 @@
-#include "tools/fig1.h"
+#include "drawing/fig1.h"
 
 #include "io/atomic_file.h"
 #include "render/figures/figure.h"
 
-namespace tools {
+namespace drawing {
 
 std::vector<std::string> writeFig1(const robot::Model& model, const std::vector<Eigen::VectorXd>& qs,
                                    const std::string& out_dir) {
@@ -26,4 +26,4 @@ std::vector<std::string> writeFig1(const robot::Model& model, const std::vector<
   return written;
 }
 
-}  // namespace tools
+}  // namespace drawing

@@ -4,11 +4,11 @@
 #include <string>
 #include <vector>
 
-#include "tools/render_module.h"
+#include "drawing/module.h"
 
-namespace tools {
+namespace drawing {
 
 /// Renders `job` and writes its files; see RenderModule::render.
 std::vector<std::string> renderJob(const RenderJob& job);
 
-}  // namespace tools
+}  // namespace drawing

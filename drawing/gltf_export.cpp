@@ -1,4 +1,4 @@
-#include "scenes/drawing/gltf_export.h"
+#include "drawing/gltf_export.h"
 
 #include <cmath>
 #include <cstdint>
@@ -287,7 +287,7 @@ void buildGltf(const GltfJob& job, GlbBuilder& b) {
     root_children.push_back(link_nodes.back());
   }
   for (std::size_t i = 0; i < job.bodies.size(); ++i) {
-    const scenes::BodyDef& body = job.bodies[i];
+    const world::BodyDef& body = job.bodies[i];
     const std::string name = "body/" + body.name;
     render::TriangleMesh mesh = render::primitiveMesh(body.geometry);
     mesh.uvs.clear();  // untextured

@@ -1,11 +1,11 @@
-#include "scenes/drawing/scene_video.h"
+#include "drawing/scene_video.h"
 
 #include <filesystem>
 #include <memory>
 
 #include "image/video.h"
 #include "render/renderer.h"
-#include "scenes/drawing/scene_snapshots.h"
+#include "drawing/scene_snapshots.h"
 #include "scenes/robot_source.h"
 
 namespace drawing {
@@ -15,7 +15,7 @@ namespace {
 struct VideoState {
   const robot::Model* model = nullptr;
   render::RenderOptions options;
-  std::vector<render::PropDef> props;
+  std::vector<world::BodyDef> props;
   std::unique_ptr<render::Renderer> renderer;
   std::unique_ptr<image::VideoWriter> video;  // the case being filmed
   std::optional<render::Camera> camera;
@@ -30,7 +30,7 @@ scenes::VideoFn makeVideoWriter(const scenes::SceneDef& scene, const robot::Mode
   if (!scenes::isBuiltinRobot(scene.robot))
     state->options.robot_folder = std::filesystem::path(scene.robot).parent_path().string();
   if (scene.world.ground.enabled) state->options.ground_height = scene.world.ground.height;
-  state->props = sceneProps(scene);
+  state->props = scene.bodies;
   const scenes::SceneDef* s = &scene;
   return [state, s, folder](const scenes::CaseDef& c, long frame, const std::vector<robot::Pose>& X_WL,
                             const std::vector<robot::Pose>& X_WB) {

@@ -1,4 +1,4 @@
-#include "tools/replay_video.h"
+#include "drawing/replay_video.h"
 
 #include <cmath>
 
@@ -6,9 +6,9 @@
 #include "robot/math/pose.h"
 #include "render/render_error.h"
 #include "render/renderer.h"
-#include "scenes/drawing/scene_snapshots.h"
+#include "drawing/scene_snapshots.h"
 
-namespace tools {
+namespace drawing {
 
 long replayVideo(const ReplayJob& job) {
   const scenes::CaseTrack& track = *job.track;
@@ -16,15 +16,13 @@ long replayVideo(const ReplayJob& job) {
   options.robot_folder = job.robot_folder;
   options.shadows = job.shadows;
   if (job.ground_height) options.ground_height = *job.ground_height;
-  scenes::SceneDef scene;  // only its bodies, for their props
-  scene.bodies = job.bodies;
   const double end = track.times.back();
   const double frames = std::floor(end * job.fps + 1e-9) + 1;
   if (!(frames <= kMaxReplayFrames))
     throw render::RenderError("the log's last time, " + robot::formatNumber(end) + " s, makes " +
                               robot::formatNumber(frames) + " frames at " + std::to_string(job.fps) +
                               " fps; a replay draws at most " + std::to_string(kMaxReplayFrames));
-  render::Renderer renderer(*job.model, drawing::sceneProps(scene), options);
+  render::Renderer renderer(*job.model, job.bodies, options);
   const render::CameraDef def = drawing::cameraDefOf(job.camera);
   const render::Camera camera = render::Camera::create(def);
   try {
@@ -50,4 +48,4 @@ long replayVideo(const ReplayJob& job) {
   }
 }
 
-}  // namespace tools
+}  // namespace drawing

@@ -1,4 +1,4 @@
-#include "tools/workspace_plots.h"
+#include "drawing/workspace_plots.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include "render/renderer.h"
 #include "plot/chart.h"
 
-namespace tools {
+namespace drawing {
 namespace {
 
 constexpr size_t kMostDrawn = 40000;  // more dots only darken the picture
@@ -159,4 +159,4 @@ std::string writePerspectiveView(const std::string& dir, const std::string& titl
   return path;
 }
 
-}  // namespace tools
+}  // namespace drawing

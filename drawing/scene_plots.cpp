@@ -1,4 +1,4 @@
-#include "scenes/drawing/scene_plots.h"
+#include "drawing/scene_plots.h"
 
 #include <algorithm>
 #include <cmath>

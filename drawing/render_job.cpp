@@ -12,9 +12,9 @@
 #include "render/process_heap.h"
 #include "render/render_error.h"
 #include "render/renderer.h"
-#include "tools/render_job.h"
+#include "drawing/render_job.h"
 
-namespace tools {
+namespace drawing {
 
 
 std::vector<std::string> renderJob(const RenderJob& job) {
@@ -99,4 +99,4 @@ std::vector<std::string> renderJob(const RenderJob& job) {
   return written;
 }
 
-}  // namespace tools
+}  // namespace drawing

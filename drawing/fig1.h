@@ -8,7 +8,7 @@
 
 #include "robot/model/model.h"
 
-namespace tools {
+namespace drawing {
 
 /// Renders `model` at every configuration of `qs` and writes, each atomically, into `out_dir`:
 /// fig1_1.png ... fig1_N.png (one per configuration, 480x400), fig1.png (the contact sheet, captioned
@@ -18,4 +18,4 @@ namespace tools {
 std::vector<std::string> writeFig1(const robot::Model& model, const std::vector<Eigen::VectorXd>& qs,
                                    const std::string& out_dir);
 
-}  // namespace tools
+}  // namespace drawing

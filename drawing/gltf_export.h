@@ -19,7 +19,7 @@ struct GltfJob {
   const robot::Model* model = nullptr;
   std::string robot_folder;             ///< the URDF's folder, against which meshes resolve; "" for built-ins
   std::vector<robot::Pose> X_WL;        ///< per model link, its pose in W (the nodes' transforms)
-  std::vector<scenes::BodyDef> bodies;  ///< free bodies (shape, colour), nodes named "body/NAME"
+  std::vector<world::BodyDef> bodies;  ///< free bodies (shape, colour), nodes named "body/NAME"
   std::vector<robot::Pose> X_WB;        ///< per body, its pose in W
   /// A logged case to animate, or null for a still file: per link and body a translation and a rotation channel
   /// sampled at every logged time (s), LINEAR.
