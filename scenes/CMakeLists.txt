@@ -33,6 +33,7 @@ add_library(robosandbox_scenes STATIC
   batch_plan.cpp
   batch_loading.cpp
   batch_runner.cpp
+  batch_spool.cpp
 )
 add_library(robosandbox::scenes ALIAS robosandbox_scenes)
 find_package(Threads REQUIRED)
