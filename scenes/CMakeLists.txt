@@ -34,6 +34,7 @@ add_library(robosandbox_scenes STATIC
   batch_loading.cpp
   batch_runner.cpp
   batch_spool.cpp
+  batch_sources.cpp
 )
 add_library(robosandbox::scenes ALIAS robosandbox_scenes)
 find_package(Threads REQUIRED)

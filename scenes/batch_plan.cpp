@@ -35,12 +35,15 @@ nlohmann::json readSummary(const std::string& path) {
 
 }  // namespace
 
+bool inShard(const std::string& path, int k, int n) {
+  return io::fnv1a64(fs::path(path).filename().string()) % static_cast<std::uint64_t>(n) ==
+         static_cast<std::uint64_t>(k - 1);
+}
+
 std::vector<SceneSource> selectShard(const std::vector<SceneSource>& scenes, int k, int n) {
   std::vector<SceneSource> out;
   for (const SceneSource& s : scenes)
-    if (io::fnv1a64(fs::path(s.path).filename().string()) % static_cast<std::uint64_t>(n) ==
-        static_cast<std::uint64_t>(k - 1))
-      out.push_back(s);
+    if (inShard(s.path, k, n)) out.push_back(s);
   return out;
 }
 

@@ -22,6 +22,9 @@ struct SceneSource {
 /// The scenes of shard k of n (1 <= k <= n): a stable choice by a hash of each file's name, so that n machines
 /// given the same list share it without overlap, whatever the list's order.
 std::vector<SceneSource> selectShard(const std::vector<SceneSource>& scenes, int k, int n);
+/// Whether the scene file `path` is in shard k of n (1 <= k <= n): the choice selectShard makes, by a hash of
+/// the file's name alone (not its folder).
+bool inShard(const std::string& path, int k, int n);
 
 /// A stable fingerprint (16 hex digits) of what a scene's results depend on: its text, its robot's URDF text
 /// and the batch's tolerance override (m and rad, < 0 for none).
