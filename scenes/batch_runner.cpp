@@ -1,17 +1,18 @@
+// Batches of scenes: loaded and run by worker threads, one scene at a time each, the reports kept on disk.
 #include "scenes/batch_runner.h"
 
 #include <nlohmann/json.hpp>
-
 
 #include <stdlib.h>  // mkdtemp
 
 #include <cerrno>
 #include <chrono>
+#include <condition_variable>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <map>
 #include <mutex>
 #include <new>
 #include <optional>
@@ -24,6 +25,7 @@
 #include "scenes/batch_plan.h"
 #include "scenes/log_files.h"
 #include "scenes/batch_loading.h"
+#include "scenes/batch_spool.h"
 #include "scenes/scene_loader.h"
 
 namespace scenes {
@@ -160,91 +162,105 @@ std::string caseLine(const CaseOutcome& c, double tolerance) {
 
 class Batch {
  public:
-  Batch(const std::vector<SceneSource>& sources, const BatchOptions& options)
-      : sources_(sources), options_(options), prepared_(sources.size()) {
-    report_.scenes.resize(sources.size());
-  }
+  Batch(const SceneList& sources, const BatchOptions& options)
+      : sources_(sources), options_(options), count_(sources.size()), names_(sources.size()) {}
 
-  BatchReport run() {
+  BatchResults run() {
     const Clock::time_point t0 = Clock::now();
     int jobs = options_.jobs > 0 ? options_.jobs : static_cast<int>(std::thread::hardware_concurrency());
-    jobs = std::max(1, std::min<int>(jobs, static_cast<int>(sources_.size())));
-    prepareAll(jobs);
-    for (const auto& p : prepared_)
-      if (p)
-        for (const CaseDef& c : p->scene.cases) {
-          total_steps_ += c.steps;
-          // the video frames to take, for the progress line
-          const int fps = !options_.videos ? 0 : c.video ? c.video->fps : options_.video_every_case ? 30 : 0;
-          if (fps > 0) total_frames_ += static_cast<long>(c.steps * p->scene.world.timestep * fps + 1e-9) + 1;
-        }
+    jobs = std::max(1, std::min<int>(jobs, static_cast<int>(count_)));
     std::vector<std::thread> workers;
     for (int w = 0; w < jobs; ++w)
       workers.emplace_back([this] {
-        for (size_t i = next_.fetch_add(1); i < sources_.size(); i = next_.fetch_add(1)) runOne(i);
+        for (size_t i = next_.fetch_add(1); i < count_; i = next_.fetch_add(1)) runOne(i);
       });
     std::thread reporter;
     if (options_.progress && options_.progress_bar) reporter = std::thread([this, t0] { showProgress(t0); });
     for (std::thread& w : workers) w.join();
     finished_ = true;
     if (reporter.joinable()) reporter.join();
-    report_.wall_time = secondsSince(t0);
-    report_.interrupted = stopped();
-    return std::move(report_);
+    // a report that could not be kept (the temporary folder full) leaves the batch without its summary
+    if (!spool_error_.empty()) throw io::OutputError(spool_error_);
+    results_.wall_time = secondsSince(t0);
+    results_.interrupted = stopped();
+    return std::move(results_);
   }
 
  private:
   bool stopped() const { return options_.stop && options_.stop->load(); }
 
-  // Loads every scene, `jobs` at a time (a few ms each: its YAML, its robot, the checks), then finds duplicate
-  // names in the order given and reports the scenes that cannot run, in that order, so that the output does not
-  // depend on the timing.
-  void prepareAll(int jobs) {
-    std::atomic<size_t> next{0};
-    auto work = [&] {
-      for (size_t i = next.fetch_add(1); i < sources_.size(); i = next.fetch_add(1)) prepareOne(i);
-    };
-    std::vector<std::thread> loaders;
-    for (int w = 1; w < jobs; ++w) loaders.emplace_back(work);
-    work();
-    for (std::thread& t : loaders) t.join();
-    std::map<std::string, std::string> names;  // scene name -> the file that has it
-    for (size_t i = 0; i < sources_.size(); ++i) {
-      SceneReport& r = report_.scenes[i];
-      if (!r.name.empty()) {  // the scene got as far as its name
-        const auto [it, fresh] = names.emplace(r.name, sources_[i].path);
-        if (!fresh) {  // the name's error comes first, as the name comes before the rest of a scene
-          prepared_[i].reset();
-          r.status = SceneStatus::Error;
-          r.error = oneLine(sources_[i].path + ": scene name '" + r.name + "' is also the name of " + it->second);
-        }
-      }
-      if (!prepared_[i]) announce(r);
-    }
-  }
-
-  // loads scene i into prepared_[i], or puts the reason it cannot run into its report
-  void prepareOne(size_t i) {
-    SceneReport& r = report_.scenes[i];
-    r.source = sources_[i].path;
+  // loads scene `source`, or puts the reason it cannot run into its report
+  std::unique_ptr<PreparedScene> prepareOne(const SceneSource& source, SceneReport& r) {
     try {
       LoadOptions load;
       load.tolerance = options_.tolerance;
       load.mesh_vertices = options_.mesh_vertices;
       // a scene that gets as far as its name takes part in the duplicate-name check, loaded or not
-      auto p = std::make_unique<PreparedScene>(prepareScene(sources_[i], load, &r.name));
+      auto p = std::make_unique<PreparedScene>(prepareScene(source, load, &r.name));
       r.warnings = p->scene.robot_warnings;
-      prepared_[i] = std::move(p);
+      return p;
     } catch (const std::exception& e) {
       r.status = SceneStatus::Error;
       r.error = dynamic_cast<const std::bad_alloc*>(&e) ? "out of memory while loading the scene" : oneLine(e.what());
+      return nullptr;
     }
   }
 
+  // Scene i, loaded on this worker while the others load or run theirs, takes its name in the order given, after
+  // every scene before it: the first with a name keeps it, and the scenes that cannot run are announced in that
+  // order, so that neither depends on the timing.
+  void claimInOrder(size_t i, std::unique_ptr<PreparedScene>& p, SceneReport& r) {
+    std::unique_lock<std::mutex> lock(claim_mutex_);
+    claim_turn_changed_.wait(lock, [&] { return claim_turn_ == i; });
+    if (!r.name.empty()) {  // the scene got as far as its name
+      try {
+        const size_t first = names_.claim(r.name, i);
+        if (first != i) {  // the name's error comes first, as the name comes before the rest of a scene
+          p.reset();
+          r.status = SceneStatus::Error;
+          r.error = oneLine(r.source + ": scene name '" + r.name + "' is also the name of " + sources_.at(first).path);
+        }
+      } catch (const std::exception& e) {  // the table on disk could not be written: the scene cannot run
+        p.reset();
+        r.status = SceneStatus::Error;
+        r.error = oneLine(e.what());
+      }
+    }
+    if (p)
+      for (const CaseDef& c : p->scene.cases) {
+        loaded_steps_ += c.steps;
+        // the video frames to take, for the progress line
+        const int fps = !options_.videos ? 0 : c.video ? c.video->fps : options_.video_every_case ? 30 : 0;
+        if (fps > 0) loaded_frames_ += static_cast<long>(c.steps * p->scene.world.timestep * fps + 1e-9) + 1;
+      }
+    if (!p && r.status == SceneStatus::Error) announce(r);
+    ++claim_turn_;
+    lock.unlock();
+    claim_turn_changed_.notify_all();
+  }
+
   void runOne(size_t i) {
-    SceneReport& r = report_.scenes[i];
-    PreparedScene* p = prepared_[i].get();
-    if (!p) return;  // it did not load; the report says why
+    SceneReport r;
+    const SceneSource source = sources_.at(i);
+    r.source = source.path;
+    std::unique_ptr<PreparedScene> p;
+    if (stopped())  // a stopped batch loads nothing more: the scenes not reached are listed as stopped
+      r.status = SceneStatus::Interrupted;
+    else
+      p = prepareOne(source, r);
+    claimInOrder(i, p, r);
+    if (p) runPrepared(*p, r);
+    p.reset();  // the model and logs go now, and the report goes to disk: memory stays flat however many scenes
+    try {
+      results_.put(i, r);
+    } catch (const std::exception& e) {
+      const std::lock_guard<std::mutex> lock(print_mutex_);
+      if (spool_error_.empty()) spool_error_ = e.what();
+    }
+  }
+
+  void runPrepared(PreparedScene& prepared, SceneReport& r) {
+    PreparedScene* p = &prepared;
     if (stopped()) {
       r.status = SceneStatus::Interrupted;
       return;
@@ -281,7 +297,6 @@ class Batch {
           sweepIdleFolder(folder);
           summariseSkipped(*p, earlier.summary, r);
           steps_done_ += r.steps;  // done already: the time left counts only what is still to run
-          prepared_[i].reset();
           announce(r);
           return;
         }
@@ -365,7 +380,6 @@ class Batch {
       discard();
     }
     r.wall_time = secondsSince(t0);
-    prepared_[i].reset();  // the model and logs go now, so memory stays flat however many scenes there are
     announce(r);
   }
 
@@ -415,13 +429,13 @@ class Batch {
     std::lock_guard<std::mutex> lock(print_mutex_);
     char line[512];
     if (r.status == SceneStatus::Error)
-      std::snprintf(line, sizeof line, "[%d/%zu] %s: ERROR: %s\n", done, sources_.size(), r.source.c_str(),
+      std::snprintf(line, sizeof line, "[%d/%zu] %s: ERROR: %s\n", done, count_, r.source.c_str(),
                     r.error.c_str());
     else if (r.status == SceneStatus::Skipped)
-      std::snprintf(line, sizeof line, "[%d/%zu] %s: %s: %s (%d cases, %ld steps)\n", done, sources_.size(),
+      std::snprintf(line, sizeof line, "[%d/%zu] %s: %s: %s (%d cases, %ld steps)\n", done, count_,
                     r.name.c_str(), sceneStatusName(r.status), r.note.c_str(), r.cases, r.steps);
     else
-      std::snprintf(line, sizeof line, "[%d/%zu] %s: %s (%d cases, %ld steps, %.2f s)\n", done, sources_.size(),
+      std::snprintf(line, sizeof line, "[%d/%zu] %s: %s (%d cases, %ld steps, %.2f s)\n", done, count_,
                     r.name.c_str(), sceneStatusName(r.status), r.cases, r.steps, r.wall_time);
     *options_.progress << line << std::flush;
   }
@@ -439,31 +453,46 @@ class Batch {
       const int done = done_.load();
       // the time left from the steps still to take at the mean rate so far (skipped scenes count as done)
       const double mean_rate = elapsed > 0 ? steps / elapsed : 0;
-      const double left = static_cast<double>(std::max(0L, total_steps_ - steps));
+      // until every scene has loaded, the steps of those not loaded yet are guessed from the mean of the others
+      const size_t loaded = claim_turn_.load();
+      const bool all = loaded >= count_;
+      const long total_steps = all || loaded == 0 ? loaded_steps_.load()
+                                                  : static_cast<long>(static_cast<double>(loaded_steps_.load()) *
+                                                                      static_cast<double>(count_) / loaded);
+      const long total_frames = all || loaded == 0 ? loaded_frames_.load()
+                                                   : static_cast<long>(static_cast<double>(loaded_frames_.load()) *
+                                                                       static_cast<double>(count_) / loaded);
+      const double left = static_cast<double>(std::max(0L, total_steps - steps));
       const double eta = mean_rate > 0 ? left / mean_rate : 0;
       char line[240], frames[64] = "";
-      if (total_frames_ > 0)
-        std::snprintf(frames, sizeof frames, ", %ld of %ld video frames", frames_done_.load(), total_frames_);
-      std::snprintf(line, sizeof line, "\r[%d/%zu scenes] %ld of %ld steps%s, %.0f steps/s, %.0f s left   ", done,
-                    sources_.size(), steps, total_steps_, frames, rate, eta);
+      if (total_frames > 0)
+        std::snprintf(frames, sizeof frames, ", %ld of %s%ld video frames", frames_done_.load(), all ? "" : "about ",
+                      total_frames);
+      std::snprintf(line, sizeof line, "\r[%d/%zu scenes] %ld of %s%ld steps%s, %.0f steps/s, %.0f s left   ", done,
+                    count_, steps, all ? "" : "about ", total_steps, frames, rate, eta);
       std::lock_guard<std::mutex> lock(print_mutex_);
       *options_.progress << line << std::flush;
     }
     *options_.progress << "\n" << std::flush;
   }
 
-  const std::vector<SceneSource>& sources_;
+  const SceneList& sources_;
   const BatchOptions& options_;
-  std::vector<std::unique_ptr<PreparedScene>> prepared_;
-  BatchReport report_;
+  const size_t count_;
+  BatchResults results_;
+  NameTable names_;  // the scene names taken so far, on disk
+  std::mutex claim_mutex_;
+  std::condition_variable claim_turn_changed_;
+  std::atomic<size_t> claim_turn_{0};  // the scene whose turn it is to take its name; all before it have loaded
   std::atomic<size_t> next_{0};
   std::atomic<int> done_{0};
   std::atomic<long> steps_done_{0};
-  long total_steps_ = 0;  // every case's steps in the scenes that loaded
+  std::atomic<long> loaded_steps_{0};  // every case's steps in the scenes that loaded so far
   std::atomic<long> frames_done_{0};
-  long total_frames_ = 0;  // the video frames those cases take
+  std::atomic<long> loaded_frames_{0};  // the video frames those cases take
   std::atomic<bool> finished_{false};
   std::mutex print_mutex_;
+  std::string spool_error_;  // the first report that could not be written to disk, under print_mutex_
 };
 
 }  // namespace
@@ -489,29 +518,184 @@ int BatchReport::exitCode() const {
   return code;
 }
 
+namespace {
+
+// a report as bytes, for the batch's results on disk: numbers as their bytes, texts and lists with their lengths
+class Writer {
+ public:
+  template <typename T>
+  void raw(const T& v) {
+    bytes.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  void text(const std::string& t) {
+    raw(static_cast<std::uint64_t>(t.size()));
+    bytes += t;
+  }
+  void texts(const std::vector<std::string>& ts) {
+    raw(static_cast<std::uint64_t>(ts.size()));
+    for (const std::string& t : ts) text(t);
+  }
+  std::string bytes;
+};
+
+class Reader {
+ public:
+  explicit Reader(const std::string& b) : bytes_(b) {}
+  template <typename T>
+  void raw(T& v) {
+    need(sizeof v);
+    std::memcpy(&v, bytes_.data() + at_, sizeof v);
+    at_ += sizeof v;
+  }
+  void text(std::string& t) {
+    std::uint64_t n = 0;
+    raw(n);
+    need(n);
+    t.assign(bytes_, at_, n);
+    at_ += n;
+  }
+  void texts(std::vector<std::string>& ts) {
+    std::uint64_t n = 0;
+    raw(n);
+    ts.resize(n);
+    for (std::string& t : ts) text(t);
+  }
+
+ private:
+  void need(std::uint64_t n) const {
+    if (n > bytes_.size() - at_) throw io::OutputError("the batch's temporary file (in $TMPDIR) holds a cut report");
+  }
+  const std::string& bytes_;
+  std::size_t at_ = 0;
+};
+
+std::string encodeReport(const SceneReport& r) {
+  Writer w;
+  w.text(r.source);
+  w.text(r.name);
+  w.raw(r.status);
+  w.text(r.error);
+  w.text(r.note);
+  w.raw(r.cases);
+  w.raw(r.steps);
+  w.raw(r.links_checked);
+  w.raw(r.position_error);
+  w.raw(r.rotation_error);
+  w.raw(r.dynamics_error);
+  w.raw(r.wall_time);
+  w.raw(r.tolerance);
+  w.text(r.figure);
+  w.texts(r.files);
+  w.texts(r.case_lines);
+  w.texts(r.warnings);
+  return std::move(w.bytes);
+}
+
+SceneReport decodeReport(const std::string& bytes) {
+  SceneReport r;
+  Reader in(bytes);
+  in.text(r.source);
+  in.text(r.name);
+  in.raw(r.status);
+  in.text(r.error);
+  in.text(r.note);
+  in.raw(r.cases);
+  in.raw(r.steps);
+  in.raw(r.links_checked);
+  in.raw(r.position_error);
+  in.raw(r.rotation_error);
+  in.raw(r.dynamics_error);
+  in.raw(r.wall_time);
+  in.raw(r.tolerance);
+  in.text(r.figure);
+  in.texts(r.files);
+  in.texts(r.case_lines);
+  in.texts(r.warnings);
+  return r;
+}
+
+// the summary table's first line and a scene's line (and its error's), `width` the widest scene name
+std::string tableHeader(std::size_t width) {
+  char line[512];
+  std::snprintf(line, sizeof line, "%-*s %6s %9s %12s %12s %12s %8s  %s\n", static_cast<int>(width), "scene",
+                "cases", "steps", "dev (m)", "dev (rad)", "dynamics", "wall (s)", "status");
+  return line;
+}
+std::string tableRow(const SceneReport& s, std::size_t width) {
+  char line[512];
+  char dynamics[32] = "-";  // the largest relative mismatch of the passive cases' dynamics check
+  if (s.dynamics_error >= 0 || std::isnan(s.dynamics_error))
+    std::snprintf(dynamics, sizeof dynamics, "%.3g", s.dynamics_error);
+  std::snprintf(line, sizeof line, "%-*s %6d %9ld %12.3g %12.3g %12s %8.2f  %s\n", static_cast<int>(width),
+                (s.name.empty() ? s.source : s.name).c_str(), s.cases, s.steps, s.position_error, s.rotation_error,
+                dynamics, s.wall_time, sceneStatusName(s.status));
+  std::string t = line;
+  if (s.status == SceneStatus::Error) t += "  " + s.error + "\n";
+  return t;
+}
+std::size_t tableWidth(std::size_t width, const SceneReport& s) {
+  return std::max(width, (s.name.empty() ? s.source : s.name).size());
+}
+
+}  // namespace
+
+struct BatchResults::Store {
+  RecordSpool reports;
+  std::atomic<int> errors{0}, failures{0};
+};
+
+BatchResults::BatchResults() : store_(std::make_unique<Store>()) {}
+BatchResults::BatchResults(BatchResults&&) noexcept = default;
+BatchResults& BatchResults::operator=(BatchResults&&) noexcept = default;
+BatchResults::~BatchResults() = default;
+
+void BatchResults::put(std::size_t i, const SceneReport& report) {
+  store_->reports.put(i, encodeReport(report));
+  if (report.status == SceneStatus::Error) store_->errors.fetch_add(1);
+  if (report.status == SceneStatus::Failed || report.status == SceneStatus::Interrupted) store_->failures.fetch_add(1);
+}
+
+std::size_t BatchResults::size() const { return store_->reports.size(); }
+
+SceneReport BatchResults::at(std::size_t i) const { return decodeReport(store_->reports.get(i)); }
+
+void BatchResults::forEach(const std::function<void(const SceneReport&)>& f) const {
+  for (std::size_t i = 0, n = size(); i < n; ++i) f(at(i));
+}
+
+int BatchResults::exitCode() const {
+  if (interrupted) return 130;
+  if (store_->errors.load() > 0) return 2;
+  return store_->failures.load() > 0 ? 1 : 0;
+}
+
+BatchResults runBatch(const SceneList& scenes, const BatchOptions& options) { return Batch(scenes, options).run(); }
+
 BatchReport runBatch(const std::vector<SceneSource>& scenes, const BatchOptions& options) {
-  return Batch(scenes, options).run();
+  SceneList list;
+  for (const SceneSource& s : scenes) list.add(s);
+  const BatchResults results = runBatch(list, options);
+  BatchReport report;
+  report.scenes.reserve(results.size());
+  results.forEach([&report](const SceneReport& s) { report.scenes.push_back(s); });
+  report.interrupted = results.interrupted;
+  report.wall_time = results.wall_time;
+  return report;
 }
 
 std::string formatSummaryTable(const BatchReport& report) {
   std::size_t width = 5;
-  for (const SceneReport& s : report.scenes) width = std::max(width, (s.name.empty() ? s.source : s.name).size());
-  std::string t;
-  char line[512];
-  std::snprintf(line, sizeof line, "%-*s %6s %9s %12s %12s %12s %8s  %s\n", static_cast<int>(width), "scene",
-                "cases", "steps", "dev (m)", "dev (rad)", "dynamics", "wall (s)", "status");
-  t += line;
-  for (const SceneReport& s : report.scenes) {
-    char dynamics[32] = "-";  // the largest relative mismatch of the passive cases' dynamics check
-    if (s.dynamics_error >= 0 || std::isnan(s.dynamics_error))
-      std::snprintf(dynamics, sizeof dynamics, "%.3g", s.dynamics_error);
-    std::snprintf(line, sizeof line, "%-*s %6d %9ld %12.3g %12.3g %12s %8.2f  %s\n", static_cast<int>(width),
-                  (s.name.empty() ? s.source : s.name).c_str(), s.cases, s.steps, s.position_error,
-                  s.rotation_error, dynamics, s.wall_time, sceneStatusName(s.status));
-    t += line;
-    if (s.status == SceneStatus::Error) t += "  " + s.error + "\n";
-  }
+  for (const SceneReport& s : report.scenes) width = tableWidth(width, s);
+  std::string t = tableHeader(width);
+  for (const SceneReport& s : report.scenes) t += tableRow(s, width);
   return t;
+}
+
+void writeSummaryTable(const BatchResults& results, std::ostream& out) {
+  std::size_t width = 5;
+  results.forEach([&width](const SceneReport& s) { width = tableWidth(width, s); });
+  out << tableHeader(width);
+  results.forEach([&out, width](const SceneReport& s) { out << tableRow(s, width); });
 }
 
 }  // namespace scenes

@@ -2,12 +2,15 @@
 #pragma once
 
 #include <atomic>
+#include <cstddef>
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "scenes/batch_plan.h"
+#include "scenes/batch_sources.h"
 #include "scenes/scene_runner.h"
 
 namespace scenes {
@@ -77,11 +80,45 @@ struct BatchReport {
   int exitCode() const;
 };
 
+/// A whole batch's reports, scenes in the order given, kept on disk (a RecordSpool) rather than in memory.
+class BatchResults {
+ public:
+  BatchResults();
+  BatchResults(BatchResults&&) noexcept;
+  BatchResults& operator=(BatchResults&&) noexcept;
+  ~BatchResults();
+  /// Records scene i's report (each scene once, from any thread).
+  void put(std::size_t i, const SceneReport& report);
+  /// One more than the highest scene recorded: the batch's number of scenes once it has run.
+  std::size_t size() const;
+  /// Scene i's report, read back.
+  SceneReport at(std::size_t i) const;
+  /// Calls `f` with every scene's report in order, one at a time.
+  void forEach(const std::function<void(const SceneReport&)>& f) const;
+  /// As BatchReport::exitCode.
+  int exitCode() const;
+
+  bool interrupted = false;
+  double wall_time = 0;  ///< s
+
+ private:
+  struct Store;  // the reports on disk and the counts of errors and failures
+  std::unique_ptr<Store> store_;
+};
+
 /// Runs the scenes. Bad or failing scenes fail alone; the others complete. Outputs per scene: poses.csv,
 /// poses.jsonl, joints.csv (if asked for) and summary.json, written last, each to a temporary name and renamed.
+/// Each worker loads a scene just before it runs it, and its report goes to disk once it is done, so that memory
+/// does not grow with the number of scenes. Scenes take their names in the order given (the first keeps a name
+/// used twice), and the ones that cannot run are announced in that order.
+BatchResults runBatch(const SceneList& scenes, const BatchOptions& options);
+
+/// runBatch for scenes given in memory, the reports gathered into one BatchReport.
 BatchReport runBatch(const std::vector<SceneSource>& scenes, const BatchOptions& options);
 
 /// The summary table: scene, cases, steps, largest sim-vs-analytic deviation, wall time, status.
 std::string formatSummaryTable(const BatchReport& report);
+/// The same table of a batch's results, written to `out` a line at a time.
+void writeSummaryTable(const BatchResults& results, std::ostream& out);
 
 }  // namespace scenes

@@ -60,11 +60,11 @@ std::pair<int, int> parseShard(const std::string& text) {
   return {k, n};
 }
 
-std::string verdict(const scenes::BatchReport& r, double tolerance_override) {
+std::string verdict(const scenes::BatchResults& r, double tolerance_override) {
   char line[320];
   if (r.interrupted) return "STOPPED: the run was interrupted; finished scenes are complete, the rest wrote nothing\n";
-  if (r.scenes.size() == 1) {
-    const scenes::SceneReport& s = r.scenes.front();
+  if (r.size() == 1) {
+    const scenes::SceneReport s = r.at(0);
     if (s.status == scenes::SceneStatus::Error) return "";  // its one-line reason is on stderr
     const bool ok = s.status == scenes::SceneStatus::Passed || s.status == scenes::SceneStatus::Skipped;
     const double t = tolerance_override >= 0 ? tolerance_override : s.tolerance;
@@ -95,14 +95,14 @@ std::string verdict(const scenes::BatchReport& r, double tolerance_override) {
     return out;
   }
   int passed = 0, failed = 0, errors = 0, skipped = 0;
-  for (const scenes::SceneReport& s : r.scenes) {
+  r.forEach([&](const scenes::SceneReport& s) {
     passed += s.status == scenes::SceneStatus::Passed || s.status == scenes::SceneStatus::Skipped;
     failed += s.status == scenes::SceneStatus::Failed || s.status == scenes::SceneStatus::Interrupted;
     errors += s.status == scenes::SceneStatus::Error;
     skipped += s.status == scenes::SceneStatus::Skipped;
-  }
+  });
   std::snprintf(line, sizeof line, "%s: %d of %zu scenes passed, %d failed, %d could not run, %d already complete\n",
-                failed + errors == 0 ? "PASS" : "FAIL", passed, r.scenes.size(), failed, errors, skipped);
+                failed + errors == 0 ? "PASS" : "FAIL", passed, r.size(), failed, errors, skipped);
   return line;
 }
 
@@ -157,14 +157,15 @@ CommandAction addRunCommand(CLI::App& app) {
   cmd->add_flag("--allow-large", o->allow_large,
                 "Run scenes whose logs and snapshots are estimated above 20 GB instead of refusing them");
   return [o] {
-    std::vector<scenes::SceneSource> sources;
-    if (o->scenes.empty())
-      sources.push_back({"<built-in>", scenes::builtinFig2Scene()});
-    for (const std::string& path : o->scenes) sources.push_back({path, ""});
+    // the scenes, listed on disk: a million files take no memory
+    const bool builtin = o->scenes.empty();
+    scenes::SceneList sources;
     if (!o->shard.empty()) {
       const auto [k, n] = parseShard(o->shard);
-      sources = scenes::selectShard(sources, k, n);
+      sources.keepShard(k, n);
     }
+    if (builtin) sources.add({"<built-in>", scenes::builtinFig2Scene()});
+    for (const std::string& path : o->scenes) sources.add({path, ""});
 
     std::optional<StopSignals> signals(std::in_place);  // until the batch ends
     scenes::BatchOptions options;
@@ -184,44 +185,54 @@ CommandAction addRunCommand(CLI::App& app) {
     // a line per scene for batches; on a terminal, a live line with steps/s and the time left, also for one scene
     options.progress_bar = isatty(STDERR_FILENO) == 1;
     options.progress = sources.size() > 1 || options.progress_bar ? &std::cerr : nullptr;
-    const scenes::BatchReport r = scenes::runBatch(sources, options);
+    const scenes::BatchResults r = scenes::runBatch(sources, options);
     signals.reset();
 
-    // the robot loader's warnings, once per robot file
+    // the reports are read back from disk one scene at a time, in the order given, once per part of the output
+    // the robot loader's warnings, once per robot file (memory grows only with the different warnings)
     std::set<std::string> warned;
-    for (const scenes::SceneReport& s : r.scenes)
+    r.forEach([&warned](const scenes::SceneReport& s) {
       for (const std::string& w : s.warnings)
         if (warned.insert(w).second) std::cerr << w << "\n";
-    for (const scenes::SceneReport& s : r.scenes) std::cout << s.figure;
-    if (r.scenes.size() == 1 && !r.scenes.front().case_lines.empty()) {
+    });
+    bool any_files = false;
+    r.forEach([&any_files](const scenes::SceneReport& s) {
+      std::cout << s.figure;
+      any_files = any_files || !s.files.empty();
+    });
+    const bool one = r.size() == 1;
+    const scenes::SceneReport first = one ? r.at(0) : scenes::SceneReport{};
+    if (one && !first.case_lines.empty()) {
       std::cout << "\nChecked against the analytic model:\n";
-      for (const std::string& line : r.scenes.front().case_lines) std::cout << line << "\n";
+      for (const std::string& line : first.case_lines) std::cout << line << "\n";
     }
-    std::vector<std::string> files;
-    for (const scenes::SceneReport& s : r.scenes) files.insert(files.end(), s.files.begin(), s.files.end());
+    std::vector<std::string> files = first.files;  // one scene's: a batch of many says only where they are
     // the built-in job also draws the homework's Fig. 1: the arm at each configuration, from one camera
-    if (o->scenes.empty() && r.scenes.size() == 1 && !r.interrupted &&
-        r.scenes.front().status != scenes::SceneStatus::Error) {
+    if (builtin && one && !r.interrupted && first.status != scenes::SceneStatus::Error) {
       const scenes::SceneDef fig2 = scenes::loadSceneString(scenes::builtinFig2Scene(), "<built-in>", ".");
       std::vector<Eigen::VectorXd> qs;
       for (const scenes::CaseDef& c : fig2.cases) qs.push_back(c.q);
       const std::vector<std::string> images = renderModule().write_fig1(loadRobot(fig2.robot), qs, o->out);
       files.insert(files.end(), images.begin(), images.end());
     }
-    if (r.scenes.size() > 1) {
-      if (!files.empty()) std::cout << "outputs in " << o->out << "/<scene>/\n";
+    if (r.size() > 1) {
+      if (any_files) std::cout << "outputs in " << o->out << "/<scene>/\n";
     } else if (!files.empty()) {
       std::cout << "wrote";
       for (size_t i = 0; i < files.size(); ++i) std::cout << (i ? ", " : " ") << files[i];
       std::cout << "\n";
     }
-    if (r.scenes.size() > 1) std::cout << "\n" << scenes::formatSummaryTable(r);
+    if (r.size() > 1) {
+      std::cout << "\n";
+      scenes::writeSummaryTable(r, std::cout);
+    }
     // a scene that could not run is bad input: its reason goes to stderr as one line
-    for (const scenes::SceneReport& s : r.scenes)
+    r.forEach([](const scenes::SceneReport& s) {
       if (s.status == scenes::SceneStatus::Error) std::cerr << "robosandbox: error: " << s.error << "\n";
+    });
     std::cout << verdict(r, o->tolerance);
     // the built-in job is a new user's first command: its last line says how to go on in Python
-    if (o->scenes.empty() && !r.interrupted) std::cout << pythonHint();
+    if (builtin && !r.interrupted) std::cout << pythonHint();
     if (r.interrupted) return StopSignals::exitCode();
     return r.exitCode();
   };

@@ -142,7 +142,7 @@ TEST_CASE("scenes load on every worker, and errors and duplicate names are repor
     CHECK(r.scenes[6].status == scenes::SceneStatus::Error);
     CHECK_THAT(r.scenes[6].error, Catch::Matchers::Contains("late.yaml: scene name 's0'"));
     for (int i : {1, 3, 5}) CHECK(r.scenes[static_cast<size_t>(i)].status == scenes::SceneStatus::Passed);
-    // the errors are announced first, in the order of the files
+    // the errors are announced in the order of the files, each as its scene is reached
     const std::string text = progress.str();
     const size_t again = text.find("again.yaml: ERROR"), broken = text.find("broken.yaml: ERROR"),
                  late = text.find("late.yaml: ERROR");
@@ -151,7 +151,7 @@ TEST_CASE("scenes load on every worker, and errors and duplicate names are repor
     REQUIRE(late != std::string::npos);
     CHECK(again < broken);
     CHECK(broken < late);
-    CHECK(text.find("PASS") > late);
+    if (jobs == 1) CHECK(text.find("s0: PASS") < again);  // one worker: scene by scene, in the order given
   }
 }
 
@@ -445,4 +445,56 @@ TEST_CASE("resume runs a scene again when a file is damaged, even at the same si
   fs::resize_file(out.path + "/a/joints.csv", 10);
   CHECK(scenes::runBatch({{a, ""}}, options).scenes[0].status == scenes::SceneStatus::Passed);
   CHECK(slurp(out.path + "/a/summary.json") == summary);  // the rerun writes the same files
+}
+
+TEST_CASE("a batch's results kept on disk read back as recorded and give the same summary table",
+          "[scenes][batch]") {
+  scenes::BatchReport report;
+  scenes::SceneReport a;
+  a.source = "scenes/a.yaml";
+  a.name = "a";
+  a.status = scenes::SceneStatus::Passed;
+  a.cases = 2;
+  a.steps = 125;
+  a.position_error = 1.5e-16;
+  a.rotation_error = 2.5e-17;
+  a.dynamics_error = 0.004;
+  a.wall_time = 0.25;
+  a.figure = "Test with qpos: [0, 0, 0].\n";
+  a.files = {"out/a/poses.csv", "out/a/summary.json"};
+  a.case_lines = {"  case reach (drive [0.5, 0.1, 0.2]): settled in 0.2 s, largest deviation 1e-16 m, 2e-17 rad"};
+  a.warnings = {"toy_arm:3: warning: something"};
+  scenes::SceneReport broken;
+  broken.source = "scenes/a_scene_with_a_long_file_name.yaml";
+  broken.error = "scenes/a_scene_with_a_long_file_name.yaml:3:5: expected 3 joint values, got 2";
+  scenes::SceneReport skipped = a;
+  skipped.name = "c";
+  skipped.status = scenes::SceneStatus::Skipped;
+  skipped.note = "passed before with the same inputs, and its outputs are all there";
+  report.scenes = {a, broken, skipped};
+  scenes::BatchResults results;
+  for (std::size_t i : {std::size_t{2}, std::size_t{0}, std::size_t{1}}) results.put(i, report.scenes[i]);  // in the order the scenes end
+  REQUIRE(results.size() == 3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const scenes::SceneReport got = results.at(i), want = report.scenes[i];
+    CHECK(got.source == want.source);
+    CHECK(got.name == want.name);
+    CHECK(got.status == want.status);
+    CHECK(got.error == want.error);
+    CHECK(got.note == want.note);
+    CHECK(got.cases == want.cases);
+    CHECK(got.steps == want.steps);
+    CHECK(got.position_error == want.position_error);
+    CHECK(got.dynamics_error == want.dynamics_error);
+    CHECK(got.figure == want.figure);
+    CHECK(got.files == want.files);
+    CHECK(got.case_lines == want.case_lines);
+    CHECK(got.warnings == want.warnings);
+  }
+  std::ostringstream table;
+  scenes::writeSummaryTable(results, table);
+  CHECK(table.str() == scenes::formatSummaryTable(report));
+  CHECK_THAT(table.str(), Catch::Matchers::Contains("\nscenes/a_scene_with_a_long_file_name.yaml      0 "));
+  CHECK(results.exitCode() == report.exitCode());
+  CHECK(results.exitCode() == 2);
 }
