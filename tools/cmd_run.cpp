@@ -1,4 +1,4 @@
-// robosandbox run [SCENE...] [--out DIR] [-j N] [--resume] [--shard K/N] [--tolerance T]
+// robosandbox run [SCENE|DIR...] [--scene-list FILE] [--out DIR] [-j N] [--resume] [--shard K/N] [--tolerance T]
 // Without scenes: the built-in default job, the homework's Fig. 2 simulated and checked.
 #include <unistd.h>
 
@@ -127,6 +127,7 @@ std::string pythonHint() {
 CommandAction addRunCommand(CLI::App& app) {
   struct Options {
     std::vector<std::string> scenes;
+    std::vector<std::string> lists;
     std::string out = "out";
     int jobs = 0;
     bool resume = false;
@@ -138,7 +139,14 @@ CommandAction addRunCommand(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "run", "Run scene files (without any: the built-in job, the toy arm's Fig. 2 simulated and checked)");
-  cmd->add_option("scenes", o->scenes, "Scene files (YAML, see scenes/README.md)");
+  cmd->add_option("scenes", o->scenes,
+                  "Scene files (YAML, see scenes/README.md) and folders of them: a folder runs every *.yaml and "
+                  "*.yml in it and its subfolders, sorted by path");
+  cmd->add_option("--scene-list", o->lists,
+                  "A file naming scenes, one path a line (relative to the file's folder; empty lines and lines "
+                  "starting with # skipped); may be given more than once, after the scenes given directly")
+      ->allow_extra_args(false)  // one file a --scene-list: the scenes after it stay scenes
+      ->check(nonEmpty("a file name"));
   addGlOption(cmd);
   cmd->add_option("--out", o->out, "Folder for the outputs, one subfolder per scene")
       ->capture_default_str()
@@ -157,15 +165,20 @@ CommandAction addRunCommand(CLI::App& app) {
   cmd->add_flag("--allow-large", o->allow_large,
                 "Run scenes whose logs and snapshots are estimated above 20 GB instead of refusing them");
   return [o] {
-    // the scenes, listed on disk: a million files take no memory
-    const bool builtin = o->scenes.empty();
+    // the scenes, listed on disk: a million files take no memory (and no shell glob past ARG_MAX)
+    const bool builtin = o->scenes.empty() && o->lists.empty();
     scenes::SceneList sources;
     if (!o->shard.empty()) {
       const auto [k, n] = parseShard(o->shard);
       sources.keepShard(k, n);
     }
-    if (builtin) sources.add({"<built-in>", scenes::builtinFig2Scene()});
-    for (const std::string& path : o->scenes) sources.add({path, ""});
+    try {
+      if (builtin) sources.add({"<built-in>", scenes::builtinFig2Scene()});
+      for (const std::string& path : o->scenes) scenes::addSceneArgument(sources, path);
+      for (const std::string& list : o->lists) scenes::addSceneListFile(sources, list);
+    } catch (const scenes::SceneListError& e) {  // before anything is written
+      throw UsageError(e.what());
+    }
 
     std::optional<StopSignals> signals(std::in_place);  // until the batch ends
     scenes::BatchOptions options;
