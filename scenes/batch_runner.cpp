@@ -241,13 +241,18 @@ class Batch {
 
   void runOne(size_t i) {
     SceneReport r;
-    const SceneSource source = sources_.at(i);
-    r.source = source.path;
     std::unique_ptr<PreparedScene> p;
-    if (stopped())  // a stopped batch loads nothing more: the scenes not reached are listed as stopped
-      r.status = SceneStatus::Interrupted;
-    else
-      p = prepareOne(source, r);
+    try {
+      const SceneSource source = sources_.at(i);
+      r.source = source.path;
+      if (stopped())  // a stopped batch loads nothing more: the scenes not reached are listed as stopped
+        r.status = SceneStatus::Interrupted;
+      else
+        p = prepareOne(source, r);
+    } catch (const std::exception& e) {  // the list on disk could not be read back
+      r.status = SceneStatus::Error;
+      r.error = oneLine(e.what());
+    }
     claimInOrder(i, p, r);
     if (p) runPrepared(*p, r);
     p.reset();  // the model and logs go now, and the report goes to disk: memory stays flat however many scenes

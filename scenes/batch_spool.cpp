@@ -32,7 +32,7 @@ SpoolFile::SpoolFile() {
   std::string path = ((ec ? fs::path("/tmp") : folder) / "robosandbox_batch_XXXXXX").string();
   fd_ = ::mkstemp(path.data());
   if (fd_ < 0)
-    throw io::OutputError(path + ": cannot make a temporary file for the batch's list: " + std::strerror(errno));
+    throw io::OutputError(path + ": cannot make a temporary file for the batch (set TMPDIR to another folder): " + std::strerror(errno));
   ::unlink(path.c_str());  // gone with the process, however it ends
 }
 
