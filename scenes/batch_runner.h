@@ -83,6 +83,7 @@ struct BatchReport {
 /// A whole batch's reports, scenes in the order given, kept on disk (a RecordSpool) rather than in memory.
 class BatchResults {
  public:
+  /// No results yet; the store on disk is made at once. @throws io::OutputError.
   BatchResults();
   BatchResults(BatchResults&&) noexcept;
   BatchResults& operator=(BatchResults&&) noexcept;
