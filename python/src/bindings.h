@@ -84,6 +84,10 @@ void bindScenes(py::module_& m);
 /// Raises RobotFileError (a ValueError with path, line, column and element) for an error of the robot file at
 /// `path`, its place read from the error's fields.
 [[noreturn]] void raiseRobotFileError(const robot::ModelError& e, const std::string& path);
+/// The geometry of a free body given as World.add_body and Renderer's bodies take it: `shape` "box" (`size`, 3
+/// edge lengths, m), "sphere", "cylinder" or "capsule" (`radius`, `length` along the body's z, m).
+/// @throws py::value_error naming the shape or the size at fault.
+robot::Geometry bodyGeometry(const std::string& shape, const py::object& size, double radius, double length);
 /// Raises SimulationError (a RuntimeError) with `message`.
 [[noreturn]] void raiseSimulationError(const std::string& message);
 /// Raises SceneError (a ValueError with path, line, column and element) for a scene error, from its fields.

@@ -99,16 +99,12 @@ std::unique_ptr<PyRenderer> makeRenderer(const std::shared_ptr<PyModel>& model, 
     const std::string shape = d.contains("shape") ? castArg<std::string>(d["shape"], "bodies: shape", "a string") : "box";
     const double radius = d.contains("radius") ? castArg<double>(d["radius"], "bodies: radius", "a number") : 0.1;
     const double length = d.contains("length") ? castArg<double>(d["length"], "bodies: length", "a number") : 0.2;
-    if (shape == "box")
-      p.geometry = robot::Geometry::box(d.contains("size") ? vector3(d["size"], "size") : Eigen::Vector3d(0.2, 0.2, 0.2));
-    else if (shape == "sphere")
-      p.geometry = robot::Geometry::sphere(radius);
-    else if (shape == "cylinder")
-      p.geometry = robot::Geometry::cylinder(radius, length);
-    else if (shape == "capsule")
-      p.geometry = robot::Geometry::capsule(radius, length);
-    else
-      throw py::value_error("body '" + p.name + "': shape: expected box, sphere, cylinder or capsule");
+    const py::object size = d.contains("size") ? py::object(d["size"]) : py::object(py::make_tuple(0.2, 0.2, 0.2));
+    try {
+      p.geometry = bodyGeometry(shape, size, radius, length);
+    } catch (const py::value_error& e) {
+      throw py::value_error("body '" + p.name + "': " + e.what());
+    }
     if (d.contains("color")) {
       const auto c = castArg<std::vector<double>>(d["color"], "bodies: color", "3 or 4 numbers");
       if (c.size() != 3 && c.size() != 4) throw py::value_error("body '" + p.name + "': color: expected 3 or 4 values");

@@ -61,16 +61,6 @@ std::string sideName(const sim::World& w, const sim::ContactSide& s) {
   return "ground";
 }
 
-robot::Geometry bodyGeometry(const std::string& shape, const py::object& size, double radius, double length) {
-  if (shape == "box") {
-    const Eigen::Vector3d s = vector3(size, "size");
-    return robot::Geometry::box(s);
-  }
-  if (shape == "sphere") return robot::Geometry::sphere(radius);
-  if (shape == "cylinder") return robot::Geometry::cylinder(radius, length);
-  if (shape == "capsule") return robot::Geometry::capsule(radius, length);
-  throw py::value_error("shape: expected 'box', 'sphere', 'cylinder' or 'capsule', got '" + shape + "'");
-}
 
 // every link's pose as Bullet has it, X_WL, by name
 py::dict linkPoses(PyWorld& w) {
@@ -82,6 +72,17 @@ py::dict linkPoses(PyWorld& w) {
 }
 
 }  // namespace
+
+robot::Geometry bodyGeometry(const std::string& shape, const py::object& size, double radius, double length) {
+  if (shape == "box") {
+    const Eigen::Vector3d s = vector3(size, "size");
+    return robot::Geometry::box(s);
+  }
+  if (shape == "sphere") return robot::Geometry::sphere(radius);
+  if (shape == "cylinder") return robot::Geometry::cylinder(radius, length);
+  if (shape == "capsule") return robot::Geometry::capsule(radius, length);
+  throw py::value_error("shape: expected 'box', 'sphere', 'cylinder' or 'capsule', got '" + shape + "'");
+}
 
 void bindSimulation(py::module_& m) {
   py::class_<PyWorld>(m, "World",
