@@ -18,9 +18,10 @@ namespace scenes {
 class SceneError : public io::LocatedError {
  public:
   using io::LocatedError::LocatedError;
-  /// "SOURCE:LINE:COLUMN: message", or "SOURCE: message" when `at` has no line; location() holds the three.
-  SceneError(const std::string& source, SourceMark at, const std::string& message)
-      : io::LocatedError(io::Location{source, at.line, at.line > 0 ? at.column : 0, ""}, message) {}
+  /// "SOURCE:LINE:COLUMN: ELEMENT: message" (ELEMENT: the key at fault, if named), or "SOURCE: message" when `at`
+  /// has no line; location() holds them as fields.
+  SceneError(const std::string& source, SourceMark at, const std::string& message, const std::string& element = "")
+      : io::LocatedError(io::Location{source, at.line, at.line > 0 ? at.column : 0, element}, message) {}
 };
 
 /// The largest scene file accepted, bytes (16 MiB).

@@ -50,6 +50,10 @@ bool isNonFiniteSpelling(const std::string& s) {
 
 void Reader::fail(SourceMark at, const std::string& message) const { throw SceneError(source_, at, message); }
 
+void Reader::fail(SourceMark at, const std::string& element, const std::string& message) const {
+  throw SceneError(source_, at, message, element);
+}
+
 void Reader::count(SourceMark at) {
   if (++values_read_ > kMaxValuesRead)
     fail(at, "the scene expands to more than " + std::to_string(kMaxValuesRead) + " values (through aliases)");
@@ -61,7 +65,7 @@ SourceMark markOf(const YAML::Node& node, SourceMark fallback) {
   return SourceMark{m.line + 1, m.column + 1};
 }
 
-void Field::fail(const std::string& message) const { reader->fail(mark, key.empty() ? message : key + ": " + message); }
+void Field::fail(const std::string& message) const { reader->fail(mark, key, message); }
 
 std::string quoted(const std::string& text) {
   return "'" + (text.size() > 40 ? text.substr(0, 37) + "..." : text) + "'";

@@ -27,6 +27,8 @@ class Reader {
   const std::string& source() const { return source_; }
   /// Throws SceneError "SOURCE:LINE:COLUMN: message" (or "SOURCE: message" when `at` is unknown).
   [[noreturn]] void fail(SourceMark at, const std::string& message) const;
+  /// Throws SceneError at `at` about `element` (the key at fault, "" for none), "SOURCE:LINE:COLUMN: KEY: message".
+  [[noreturn]] void fail(SourceMark at, const std::string& element, const std::string& message) const;
   /// Counts one value read; fails at `at` once the scene has expanded past kMaxValuesRead values.
   void count(SourceMark at);
 

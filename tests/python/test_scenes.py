@@ -43,6 +43,15 @@ def test_a_bad_scene_raises_scene_error_with_line_and_column(tmp_path):
     assert str(e.value).startswith(f"{path}:5:")
 
 
+def test_a_scene_error_names_the_key_at_fault_in_its_element(tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_text("robot:\n  urdf: toy_arm\nworld:\n  timestep: -1\ncases:\n  - {name: a, set: [0, 0, 0]}\n")
+    with pytest.raises(rs.SceneError) as e:
+        rs.load_scene(str(path))
+    assert e.value.element == "timestep" and e.value.line == 4
+    assert f"{path}:4:" in str(e.value) and ": timestep: " in str(e.value)
+
+
 def test_a_batch_runs_and_its_logs_read_back_into_arrays(tmp_path, cli):
     path = tmp_path / "py_scene.yaml"
     path.write_text(SCENE)

@@ -347,6 +347,17 @@ TEST_CASE("urdf loader keeps '%' in names and never lets urdfdom read it as a pr
 
 // ---- what it refuses ----
 
+TEST_CASE("urdf loader errors hold the file and line as fields", "[robot][urdf]") {
+  try {
+    load(urdf({"<link name=\"a\"/>", "<link name=\"a\"/>"}));
+    FAIL("a duplicate link loaded");
+  } catch (const robot::ModelError& e) {
+    CHECK(e.location().file == "robot.urdf");
+    CHECK(e.location().line == 3);
+    CHECK(e.message() == "link 'a' is declared twice (first at line 2)");
+  }
+}
+
 TEST_CASE("urdf loader rejects duplicate link and joint names", "[robot][urdf]") {
   REQUIRE_THROWS_WITH(load(urdf({"<link name=\"a\"/>", "<link name=\"a\"/>"})),
                       "robot.urdf:3: link 'a' is declared twice (first at line 2)");

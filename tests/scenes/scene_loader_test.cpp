@@ -230,6 +230,20 @@ TEST_CASE("scene loader runs a trajectory to its last waypoint and checks no pas
   CHECK(s.cases[2].check);
 }
 
+TEST_CASE("a scene error holds the file, line, column and key at fault as fields", "[scenes][loader]") {
+  try {
+    scenes::loadSceneString(withRobot("world:\n  timestep: -1\n") + kOneCase, "scene.yaml", ".");
+    FAIL("a negative timestep loaded");
+  } catch (const scenes::SceneError& e) {
+    CHECK(e.location().file == "scene.yaml");
+    CHECK(e.location().line == 4);
+    CHECK(e.location().column > 0);
+    CHECK(e.location().element == "timestep");
+    CHECK(std::string(e.what()).rfind("scene.yaml:4:", 0) == 0);
+    CHECK(std::string(e.what()).find(": timestep: " + e.message()) != std::string::npos);
+  }
+}
+
 TEST_CASE("scene loader names the line and column of an unknown key and suggests the closest one", "[scenes][loader]") {
   CHECK(loadError(withRobot("world:\n  timestpe: 0.01\n") + kOneCase) ==
         "scene.yaml:4:3: unknown key 'timestpe' (did you mean 'timestep'?)");
