@@ -22,7 +22,7 @@ for target in urdf scene value; do
   mkdir -p "$corpus"
   case $target in
     urdf) cp "$ROOT"/assets/*.urdf "$ROOT"/tools/fuzz/corpus/urdf/* "$corpus"/ ;;
-    scene) cp "$ROOT"/scenes/*.yaml "$corpus"/ ;;
+    scene) cp "$ROOT"/scenes/examples/*.yaml "$corpus"/ ;;
     value) cp "$ROOT"/tools/fuzz/corpus/value/* "$corpus"/ ;;
   esac
   [[ -d "$ROOT/tools/fuzz/regressions/$target" ]] && cp "$ROOT/tools/fuzz/regressions/$target"/* "$corpus"/
