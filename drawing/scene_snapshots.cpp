@@ -7,7 +7,6 @@
 #include "scenes/snapshots.h"
 #include "scenes/robot_source.h"
 #include "image/png.h"
-#include "mesh/mesh_file.h"
 #include "render/renderer.h"
 
 namespace drawing {

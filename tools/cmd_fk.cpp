@@ -9,7 +9,6 @@
 #include "robot/kinematics/lowest_point.h"
 #include "robot/analysis/symbolic_fk.h"
 #include "tools/cli_values.h"
-#include "tools/render_module_loader.h"
 #include "tools/commands.h"
 #include "tools/number_text.h"
 #include "tools/pose_output.h"
@@ -117,7 +116,7 @@ CommandAction addFkCommand(CLI::App& app) {
     model.checkConfiguration(q);
     std::vector<robot::Pose> X_WL = robot::computeLinkPoses(model, q);
     if (base.automatic) {
-      const sim::MeshVertexReader read = &mesh::readMeshVertices;
+      const robot::MeshPoints read = &mesh::readMeshVertices;
       const double lowest = robot::lowestVisualZ(model, X_WL, read);
       if (std::isfinite(lowest))
         base.X_WR.p.z() -= lowest;

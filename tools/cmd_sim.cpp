@@ -20,7 +20,6 @@
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 #include "tools/pose_output.h"
-#include "tools/render_module_loader.h"
 
 namespace tools {
 namespace {

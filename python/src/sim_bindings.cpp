@@ -7,7 +7,7 @@
 
 #include "python/src/bindings.h"
 #include "robot/model/assumed_inertials.h"
-#include "drawing/scene_snapshots.h"
+#include "mesh/mesh_file.h"
 #include "sim/hull_solid.h"
 #include "sim/world.h"
 
