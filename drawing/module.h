@@ -32,7 +32,7 @@ struct RenderJob {
   std::string out, json;                          ///< the RGB PNG and the camera JSON
   std::string depth, segmentation, preview;       ///< the other images, each "" when not asked for
   robot::Pose X_WR;                               ///< the root link in the world
-  bool base_auto = false;  ///< lift X_WR so that the lowest visual point at q touches the ground (or z = 0)
+  bool base_auto = false;  ///< lift X_WR onto the ground by robot::liftOntoGround at q (the ground at z = 0 if none)
   bool ground = true;                             ///< draw the ground plane
   double ground_height = 0.0;                     ///< its z in the world, metres
 };

@@ -3,7 +3,9 @@
 #include <filesystem>
 #include <memory>
 
+#include "mesh/mesh_file.h"
 #include "robot/kinematics/kinematics.h"
+#include "robot/kinematics/lowest_point.h"
 #include "io/atomic_file.h"
 #include "render/camera_json.h"
 #include "render/framing.h"
@@ -31,13 +33,9 @@ std::vector<std::string> renderJob(const RenderJob& job) {
   options.robot_folder = job.robot_folder;
   render::reserveRenderHeap();  // one frame, then exit: fault the memory it needs in at once
   render::Renderer renderer(model, options);
-  if (job.base_auto) {  // the lowest point of what is drawn onto the ground
-    const render::Aabb box = renderer.bounds(X_WL);
-    if (!box.empty()) {
-      robot::Pose X_WR = job.X_WR;
-      X_WR.p.z() += job.ground_height - box.min.z();
-      for (size_t i = 0; i < X_WL.size(); ++i) X_WL[i] = X_WR * X_RL[i];
-    }
+  if (job.base_auto) {  // the one base-lift rule: the lowest collision point at q onto the ground
+    const robot::Pose X_WR = robot::liftOntoGround(model, job.X_WR, job.q, job.ground_height, &mesh::readMeshVertices);
+    for (size_t i = 0; i < X_WL.size(); ++i) X_WL[i] = X_WR * X_RL[i];
   }
 
   render::CameraDef def;

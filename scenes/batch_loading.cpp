@@ -2,12 +2,41 @@
 
 #include <filesystem>
 
+#include "robot/kinematics/lowest_point.h"
+#include "scenes/drive_expectation.h"
 #include "scenes/robot_source.h"
 #include "scenes/scene_loader.h"
 #include "scenes/scene_runner.h"
 #include "sim/hull_solid.h"
 
 namespace scenes {
+
+robot::Model prepareRun(SceneDef& scene, const robot::Model& loaded, const sim::MeshVertexReader& mesh_vertices) {
+  std::vector<std::string> assumed;  // inertials of kinematics-only links, for the simulation
+  robot::Model model = sim::withSimulatedInertials(loaded, mesh_vertices, assumed, !scene.world.fixed_base);
+  scene.robot_warnings.insert(scene.robot_warnings.end(), assumed.begin(), assumed.end());
+  checkSceneAgainstModel(scene, model);
+  if (scene.base_auto) {
+    // the lift skips what the simulation leaves out: meshes that cannot be read
+    const robot::MeshPoints points = [&mesh_vertices](const std::string& path, const Eigen::Vector3d& scale) {
+      try {
+        return mesh_vertices ? mesh_vertices(path, scale) : std::vector<Eigen::Vector3d>{};
+      } catch (const std::exception&) {
+        return std::vector<Eigen::Vector3d>{};
+      }
+    };
+    scene.X_WR = robot::liftOntoGround(model, scene.X_WR, Eigen::VectorXd::Zero(model.dof()),
+                                       scene.world.ground.height, points);
+  }
+  if (scene.world.solver_iterations == 0) scene.world.solver_iterations = defaultSolverIterations(model);
+  const sim::WorldConfig config = worldConfigOf(scene, mesh_vertices);
+  for (CaseDef& c : scene.cases) {
+    if (c.mode != CaseMode::Drive) continue;
+    c.drive_time = driveTime(model, c.start, c.q, config);
+    if (!c.length_given) c.steps = defaultDriveSteps(c.drive_time, config.timestep);
+  }
+  return model;
+}
 
 PreparedScene prepareScene(const SceneSource& source, const LoadOptions& options, std::string* name) {
   PreparedScene p;
@@ -25,12 +54,7 @@ PreparedScene prepareScene(const SceneSource& source, const LoadOptions& options
   } catch (const robot::ModelError& e) {  // the robot's own error, placed at the scene's `urdf:` key
     throw SceneError(p.scene.source, p.scene.robot_mark, e.what());
   }
-  std::vector<std::string> assumed;  // inertials of kinematics-only links, for the simulation
-  p.model = std::make_unique<robot::Model>(
-      sim::withSimulatedInertials(*p.model, options.mesh_vertices, assumed, !p.scene.world.fixed_base));
-  p.scene.robot_warnings.insert(p.scene.robot_warnings.end(), assumed.begin(), assumed.end());
-  checkSceneAgainstModel(p.scene, *p.model);  // before the lift, which builds a world the robot must fit
-  if (p.scene.base_auto) p.scene.X_WR = sim::liftOntoGround(*p.model, worldConfigOf(p.scene, options.mesh_vertices));
+  p.model = std::make_unique<robot::Model>(prepareRun(p.scene, *p.model, options.mesh_vertices));
   p.inputs = inputsFingerprint(text, robot_text, options.tolerance);
   return p;
 }

@@ -27,8 +27,16 @@ struct LoadOptions {
   sim::MeshVertexReader mesh_vertices = &mesh::readMeshVertices;
 };
 
+/// Makes `loaded` ready to simulate and `scene` ready to run on it, as every command that simulates does:
+/// inertials assumed for the robot's kinematics-only links (warnings appended to scene.robot_warnings), the scene
+/// checked against the robot, `base: auto` resolved by robot::liftOntoGround at q = 0, and the robot's defaults
+/// filled in: the solver iterations when the scene gives none (defaultSolverIterations) and, for every drive case,
+/// the time its joints need (driveTime), which is its length when it gives none (defaultDriveSteps).
+/// @throws SceneError for a scene the robot does not fit.
+robot::Model prepareRun(SceneDef& scene, const robot::Model& loaded, const sim::MeshVertexReader& mesh_vertices);
+
 /// Loads `source`: the scene (its name defaulting to the file's stem), its robot (warnings recorded in
-/// scene.robot_warnings), `base: auto` resolved, the scene checked against the robot. `name`, if given, receives
+/// scene.robot_warnings), then prepareRun. `name`, if given, receives
 /// the scene's name as soon as the scene is read, also when a later step throws.
 /// @throws SceneError naming the file, line and column (the robot's own errors at the scene's `urdf:` key),
 /// sim::SimError for a world the robot cannot be placed in.

@@ -95,11 +95,12 @@ void readLength(const Mapping& m, CaseDef& c, double timestep) {
   const std::optional<Field> steps = m.get("steps");
   const std::optional<Field> duration = m.get("duration");
   if (steps && duration) duration->fail("give steps or duration, not both");
+  c.length_given = steps || duration;
   if (steps) {
     c.steps = static_cast<int>(yaml_fields::readInteger(*steps, 1, kMaxSteps));
     return;
   }
-  double seconds = 2.0;
+  double seconds = CaseDef::kDefaultDuration;
   if (c.mode == CaseMode::Trajectory && c.waypoints.back().time > 0.0) seconds = c.waypoints.back().time;
   if (duration) seconds = yaml_fields::readPositive(*duration);
   const double n = std::round(seconds / timestep);

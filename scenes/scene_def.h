@@ -74,6 +74,13 @@ struct CaseDef {
   std::vector<JointCommand> free;        ///< Velocity: joints whose motors are released
   Interpolation interpolation = Interpolation::Cubic;
   int steps = 480;                    ///< steps simulated (duration / timestep if the file gives a duration)
+  /// whether the file gave `steps` or `duration`; a drive case that gives neither lasts as long as its joints
+  /// need (scenes::defaultDriveSteps, filled in by scenes::prepareRun), at least 2 s
+  bool length_given = false;
+  /// The length of a case that gives none, s (a trajectory's: until its last waypoint; a drive's: at least this)
+  static constexpr double kDefaultDuration = 2.0;
+  /// Drive: how long the joints need to reach q and settle, s (scenes::driveTime, filled in by prepareRun)
+  double drive_time = 0;
   int log_every = 0;                  ///< log every N steps (0: only the final state)
   double tolerance = 1e-6;            ///< m and rad: the largest sim-vs-analytic deviation that passes
   /// A floating base's case (checked at the simulated q, as its joints carry the load of standing): the largest
@@ -134,7 +141,8 @@ struct OutputDef {
 };
 
 /// The world of a scene (`world:` and the robot's `fixed_base` and `friction`); the runner makes a
-/// sim::WorldConfig of it, whose defaults these are (a test in tests/scenes checks that they agree).
+/// sim::WorldConfig of it, whose defaults these are but for the solver iterations, which scale with the robot
+/// (a test in tests/scenes checks that they agree).
 struct WorldDef {
   /// The timesteps a scene may give, s: the simulation's (sim::kMinTimestep, sim::kMaxTimestep; a test in
   /// tests/scenes checks that they agree).
@@ -146,7 +154,9 @@ struct WorldDef {
   static constexpr int kMaxBodyOverlaps = 20000;
   double timestep = 1.0 / 240.0;                            ///< s, in [kMinTimestep, kMaxTimestep]
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  ///< m/s^2, in the world frame
-  int solver_iterations = 50;                               ///< constraint solver iterations, >= 1
+  /// constraint solver iterations, >= 1; 0: the robot's default (scenes::defaultSolverIterations, filled in by
+  /// scenes::prepareRun)
+  int solver_iterations = 0;
   bool fixed_base = true;       ///< false: the root link is a free-floating body that collides with the ground
   double link_friction = 0.5;   ///< Coulomb friction of the robot's colliders, >= 0
   world::GroundDef ground;             ///< the ground plane (none by default)

@@ -117,6 +117,7 @@ class CaseRun {
 
     sim::WorldConfig config = worldConfigOf(scene_, control_.mesh_vertices);
     config.inertial_override = control_.inertial_override;
+    if (scene_.world.solver_iterations == 0) config.solver_iterations = defaultSolverIterations(model_);
     if (c_.mode == CaseMode::Passive) config.joint_motors = false;
     sim::World world(model_, config);
     out.sim_warnings = world.warnings();
@@ -172,8 +173,12 @@ class CaseRun {
       // counted in blocks: workers adding to one counter every step would pass its cache line back and forth
       if (control_.steps_done && out.steps % kStepsPerCount == 0)
         control_.steps_done->fetch_add(kStepsPerCount, std::memory_order_relaxed);
+      if (control_.progress && (out.steps & 255) == 0) control_.progress(out.steps);
     }
     out.final_X_WL = world.readLinkPoses();
+    world.readJointState(state_.q, state_.qdot);
+    out.final_q = state_.q;
+    out.final_qdot = state_.qdot;
     if (video) control_.video(c_, -1, out.final_X_WL, world.readBodyPoses());
     if (out.checked) checkFinal(world, out);
     if (dynamics) {
@@ -191,7 +196,9 @@ class CaseRun {
     switch (c_.mode) {
       case CaseMode::Set: world.setConfiguration(c_.q); break;
       case CaseMode::Drive:
-        world.setConfiguration(c_.start.size() == n ? c_.start : Eigen::VectorXd::Zero(n));
+        // without a start the world's own q = 0, also where that is outside a joint's limits (as a robot's zero
+        // pose may be: the motors then drive it in)
+        if (c_.start.size() == n) world.setConfiguration(c_.start);
         world.setMotorTargets(c_.q);
         break;
       case CaseMode::Trajectory:
@@ -285,6 +292,13 @@ class CaseRun {
         out.target_error = std::max(out.target_error, std::abs(state_.q[qi] - out.target[qi]));
         q_check[qi] = state_.q[qi];
       }
+    }
+    if (c_.mode == CaseMode::Drive) {
+      const double tolerance = floating ? c_.target_tolerance : c_.tolerance;
+      for (int qi = 0; qi < model_.dof(); ++qi)
+        out.joints.push_back(judgeJoint(model_, world, qi, out.target[qi], state_.q[qi], std::abs(state_.qdot[qi]),
+                                        tolerance, static_cast<double>(out.steps) * world.config().timestep,
+                                        c_.drive_time));
     }
     state_.fk.X_WR = scene_.world.fixed_base ? scene_.X_WR : world.basePose();
     robot::forwardKinematics(model_, q_check, state_.fk);

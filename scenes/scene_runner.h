@@ -9,6 +9,7 @@
 
 #include "io/checksum.h"
 #include "robot/model/model.h"
+#include "scenes/drive_expectation.h"
 #include "scenes/pose_log.h"
 #include "scenes/scene_def.h"
 #include "scenes/snapshots.h"
@@ -49,6 +50,11 @@ struct CaseOutcome {
   /// the joints that reached Bullet's joint speed cap, and at which step (sim::DynamicsCheck::speedCapped)
   std::vector<std::string> speed_capped;
   std::vector<robot::Pose> final_X_WL;  ///< every link's final pose, Model::links() order
+  Eigen::VectorXd final_q;     ///< the final joint positions, rad or m (empty if the case did not end)
+  Eigen::VectorXd final_qdot;  ///< the final joint velocities, rad/s or m/s (likewise)
+  /// A checked drive case: every joint against its target, within the case's tolerance (a floating base's:
+  /// within its target_tolerance), with the likeliest reason for each that did not settle
+  std::vector<JointVerdict> joints;
   std::vector<std::string> sim_warnings;  ///< what the simulation could not take as given (sim::World::warnings)
   sim::CollisionShapes collision_shapes;  ///< what the robot's collision geometry became
   /// True if the case ran to the end without diverging and, if checked, within its tolerance.
@@ -72,7 +78,8 @@ struct SceneOutcome {
 };
 
 /// The simulated world of `scene`: its world section with the robot placed at scene.X_WR, collision meshes read
-/// through `mesh_vertices` (unset: left out, with a warning), and sim's defaults for the rest.
+/// through `mesh_vertices` (unset: left out, with a warning), and sim's defaults for the rest (the solver
+/// iterations too while the scene gives 0, before prepareRun fills in the robot's default).
 sim::WorldConfig worldConfigOf(const SceneDef& scene,
                                const sim::MeshVertexReader& mesh_vertices = &mesh::readMeshVertices);
 
@@ -81,6 +88,8 @@ struct RunControl {
   const std::atomic<bool>* stop = nullptr;  ///< checked every step: when true, the run returns interrupted
   std::atomic<long>* steps_done = nullptr;  ///< if set, increased as steps are taken, in blocks of 64 (for progress)
   std::atomic<long>* frames_done = nullptr;  ///< if set, increased by one for every video frame taken
+  /// if set, called every 256 steps of a case with the steps taken in it so far (a terminal's progress line)
+  std::function<void(long steps)> progress;
   SnapshotFn snapshot;                      ///< if set, called for every snapshot the cases ask for
   VideoFn video;                            ///< if set, called for every video frame the cases ask for
   /// reads collision mesh vertices, each mesh simulated as its convex hull (sim::WorldConfig); unset: left out
@@ -89,7 +98,7 @@ struct RunControl {
   sim::WorldConfig::InertialOverride inertial_override;
 };
 
-/// Runs every case of `scene` on `model` (already checked with checkSceneAgainstModel), appending the logs the
+/// Runs every case of `scene` on `model` (both made ready by prepareRun, batch_loading.h), appending the logs the
 /// scene's output section asks for to `log`. The toy arm is also checked against its closed-form T(q). A log whose
 /// sink fails stops the run at its next logged step (SceneOutcome::log_failed).
 /// @throws sim::SimError or robot::ModelError for a world the scene cannot build (bad bodies, bad world values).

@@ -7,12 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "robot/kinematics/lowest_point.h"
+
 namespace sim {
 
 /// Reads a mesh file's vertex positions: metres, in the mesh's own frame, multiplied per axis by `scale`.
-/// Throws a std::exception naming the file when it cannot be read. Called from any thread.
-using MeshVertexReader =
-    std::function<std::vector<Eigen::Vector3d>(const std::string& path, const Eigen::Vector3d& scale)>;
+/// Throws a std::exception naming the file when it cannot be read. Called from any thread. The robot's own
+/// mesh reader type (robot::MeshPoints), so that one reader serves the lift and the simulation.
+using MeshVertexReader = robot::MeshPoints;
 
 /// The most points a collision hull keeps (PyBullet's default hulls are of the same order).
 inline constexpr int kMaxHullPoints = 256;

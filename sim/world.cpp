@@ -141,8 +141,7 @@ World::World(const robot::Model& model, const WorldConfig& config)
   mb.setHasSelfCollision(false);
   mb.setCanSleep(false);
   // Bullet clamps every joint's speed to 100 (rad/s or m/s) by default: a joint allowed to move faster is not held
-  for (const robot::Joint& j : model_.joints())
-    if (j.movable()) speed_cap_ = std::max(speed_cap_, j.velocity);
+  speed_cap_ = jointSpeedCap(model_);
   mb.setMaxCoordinateVelocity(speed_cap_);
   world.addMultiBody(&mb);
 
@@ -282,25 +281,11 @@ int World::contactPointCount() const {
   return n;
 }
 
-double World::lowestCollisionPoint() const {
-  double lowest = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < bt_->colliders.size(); ++i) {
-    if (bt_->placeholder[i]) continue;
-    const btMultiBodyLinkCollider& c = *bt_->colliders[i];
-    btVector3 lo, hi;
-    c.getCollisionShape()->getAabb(c.getWorldTransform(), lo, hi);
-    lowest = std::min(lowest, static_cast<double>(lo.z()));
-  }
-  return lowest;
-}
-
-robot::Pose liftOntoGround(const robot::Model& model, const WorldConfig& config) {
-  WorldConfig probe = config;
-  probe.ground.enabled = false;
-  const double lowest = World(model, probe).lowestCollisionPoint();
-  robot::Pose X_WR = config.X_WR;
-  if (std::isfinite(lowest)) X_WR.p.z() += config.ground.height - lowest;
-  return X_WR;
+double jointSpeedCap(const robot::Model& model) {
+  double cap = 100.0;
+  for (const robot::Joint& j : model.joints())
+    if (j.movable()) cap = std::max(cap, j.velocity);
+  return cap;
 }
 
 double World::jointEffort(int qi) const {

@@ -97,10 +97,9 @@ struct CollisionShapes {
   int left_out = 0;     ///< shapes not simulated (each with a warning)
 };
 
-/// The root pose config.X_WR raised or lowered along world z so that the robot's lowest collision point at q = 0
-/// touches the ground plane (config.ground.height, also when the ground is off); unchanged for a robot without
-/// collision geometry. Builds a world of its own to measure.
-robot::Pose liftOntoGround(const robot::Model& model, const WorldConfig& config);
+/// Bullet's joint speed cap for `model`, rad/s or m/s: 100 (Bullet's default), or the fastest joint's velocity
+/// limit where that is higher (so that no joint is held below its own limit).
+double jointSpeedCap(const robot::Model& model);
 
 /// Thrown for an invalid world configuration or a model the simulator cannot take.
 class SimError : public std::runtime_error {
@@ -162,9 +161,6 @@ class World {
   const std::vector<std::string>& warnings() const { return warnings_; }
   /// What the robot's collision geometry became in the simulation.
   const CollisionShapes& collisionShapes() const { return collision_shapes_; }
-  /// The lowest world z of the robot's collision geometry as it stands now (bounding boxes of its colliders,
-  /// Bullet's margins included), metres; infinity for a robot without collision geometry.
-  double lowestCollisionPoint() const;
   /// The contact points Bullet's collision detection found in the last step, between any two colliders
   /// (robot links, free bodies, the ground), touching or within Bullet's contact margin.
   int contactPointCount() const;

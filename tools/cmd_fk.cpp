@@ -107,7 +107,7 @@ CommandAction addFkCommand(CLI::App& app) {
   cmd->add_flag("--latex", o->latex, "With --symbolic: print LaTeX")->needs(symbolic);
   cmd->add_option("--base", o->base,
                   "The root link in the world: X,Y,Z[,ROLL,PITCH,YAW] (m, rad; default origin), or auto: lifted so "
-                  "that the robot's lowest visual point at q touches z = 0");
+                  "that the robot's lowest collision point at q (visual, without collision geometry) touches z = 0");
   return [o] {
     BaseSpec base = parseBase(o->base);
     const robot::Model model = loadRobot(o->robot);
@@ -116,13 +116,11 @@ CommandAction addFkCommand(CLI::App& app) {
     model.checkConfiguration(q);
     std::vector<robot::Pose> X_WL = robot::computeLinkPoses(model, q);
     if (base.automatic) {
-      const robot::MeshPoints read = &mesh::readMeshVertices;
-      const double lowest = robot::lowestVisualZ(model, X_WL, read);
-      if (std::isfinite(lowest))
-        base.X_WR.p.z() -= lowest;
-      else
-        std::cerr << "warning: --base auto: " << model.name() << " has no visual geometry to stand on; the root "
-                  << "stays at the origin\n";
+      bool found = false;
+      base.X_WR = robot::liftOntoGround(model, base.X_WR, q, 0.0, &mesh::readMeshVertices, &found);
+      if (!found)
+        std::cerr << "warning: --base auto: " << model.name() << " has no geometry to stand on; the root stays at "
+                  << "the origin\n";
     }
     placeAtBase(base.X_WR, X_WL);
     if (o->json) {

@@ -89,7 +89,8 @@ CommandAction addRenderCommand(CLI::App& app) {
   cmd->add_option("--samples", o->samples, "Multisampling of the RGB image: 1 or 4")->capture_default_str();
   cmd->add_option("--base", o->base,
                   "The root link in the world: X,Y,Z[,ROLL,PITCH,YAW] (m, rad), or auto: lifted so that the "
-                  "robot's lowest visual point at q touches the ground (default: the origin)");
+                  "robot's lowest collision point at q (visual, without collision geometry) touches the ground "
+                  "(default: the origin)");
   cmd->add_option("--ground", o->ground, "The ground plane's height z in metres, or none")->capture_default_str();
   return [o] {
     // every argument checked before anything is loaded, rendered or written

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "robot/kinematics/kinematics.h"
+
 namespace robot {
 
 double lowestPointZ(const Geometry& g, const Pose& X_WG, const MeshPoints& mesh_points) {
@@ -36,6 +38,26 @@ double lowestVisualZ(const Model& model, const std::vector<Pose>& X_WL, const Me
     for (const Shape& s : model.links()[l].visuals)
       lowest = std::min(lowest, lowestPointZ(s.geometry, X_WL[l] * s.X_LG, mesh_points));
   return lowest;
+}
+
+double lowestCollisionZ(const Model& model, const std::vector<Pose>& X_WL, const MeshPoints& mesh_points) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (std::size_t l = 0; l < model.links().size() && l < X_WL.size(); ++l)
+    for (const Shape& s : model.links()[l].collisions)
+      lowest = std::min(lowest, lowestPointZ(s.geometry, X_WL[l] * s.X_LG, mesh_points));
+  return lowest;
+}
+
+Pose liftOntoGround(const Model& model, const Pose& X_WR, const Eigen::VectorXd& q, double ground_height,
+                    const MeshPoints& mesh_points, bool* found) {
+  std::vector<Pose> X_WL = computeLinkPoses(model, q);
+  for (Pose& X : X_WL) X = X_WR * X;
+  double lowest = lowestCollisionZ(model, X_WL, mesh_points);
+  if (!std::isfinite(lowest)) lowest = lowestVisualZ(model, X_WL, mesh_points);
+  if (found) *found = std::isfinite(lowest);
+  Pose lifted = X_WR;
+  if (std::isfinite(lowest)) lifted.p.z() += ground_height - lowest;
+  return lifted;
 }
 
 }  // namespace robot

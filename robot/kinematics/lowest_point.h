@@ -1,5 +1,5 @@
-// How low a robot reaches: the lowest world z of its visual shapes at given link poses, for placing a robot's
-// root so that it stands on the ground.
+// How low a robot reaches: the lowest world z of its shapes at given link poses, and the one rule that places a
+// robot's root so that it stands on the ground (`--base auto`, `base: auto`).
 #pragma once
 
 #include <Eigen/Core>
@@ -21,5 +21,15 @@ double lowestPointZ(const Geometry& shape, const Pose& X_WG, const MeshPoints& m
 /// The lowest world z of every visual of `model` with its links at X_WL (Model::links() order), metres;
 /// +infinity for a robot without visuals.
 double lowestVisualZ(const Model& model, const std::vector<Pose>& X_WL, const MeshPoints& mesh_points = {});
+
+/// The lowest world z of every collision shape of `model` with its links at X_WL, metres; +infinity for a robot
+/// without collision shapes (or whose only ones are meshes that `mesh_points` cannot read).
+double lowestCollisionZ(const Model& model, const std::vector<Pose>& X_WL, const MeshPoints& mesh_points = {});
+
+/// The base-lift rule of every command and scene: X_WR moved along world z so that the robot's lowest collision
+/// point at configuration q (its lowest visual point for a robot without collision geometry) touches
+/// z = ground_height. Returns X_WR unchanged, and sets `*found` false, for a robot with neither.
+Pose liftOntoGround(const Model& model, const Pose& X_WR, const Eigen::VectorXd& q, double ground_height,
+                    const MeshPoints& mesh_points = {}, bool* found = nullptr);
 
 }  // namespace robot

@@ -7,6 +7,7 @@
 #include "robot/kinematics/lowest_point.h"
 #include "robot/builtin/toy_arm.h"
 #include "robot/kinematics/kinematics.h"
+#include "robot/urdf/urdf_loader.h"
 
 TEST_CASE("the lowest point of a box, sphere, cylinder and capsule in any orientation is exact",
           "[robot][geometry]") {
@@ -48,4 +49,50 @@ TEST_CASE("the toy arm at q = 0 stands with its base box on z = 0", "[robot][geo
   const robot::Model model = robot::toyArmModel();
   const std::vector<robot::Pose> X_WL = robot::computeLinkPoses(model, Eigen::Vector3d::Zero());
   CHECK(robot::lowestVisualZ(model, X_WL) == Approx(0.0).margin(1e-12));
+}
+
+namespace {
+
+// a base box standing 0.5 m over its link frame, with an arm link whose collision sphere (radius 0.1) hangs
+// 1 m below its joint and whose visual sits higher up; with_collision false leaves the collision elements out
+robot::Model standingRobot(bool with_collision) {
+  const std::string collision = with_collision ? R"(<collision><origin xyz="0 0 -1"/><geometry><sphere radius="0.1"/></geometry></collision>)" : "";
+  return robot::loadUrdfString(R"(<robot name="stand">
+  <link name="base"><visual><origin xyz="0 0 0.5"/><geometry><box size="1 1 1"/></geometry></visual></link>
+  <link name="arm"><visual><geometry><sphere radius="0.1"/></geometry></visual>)" +
+                               collision + R"(</link>
+  <joint name="j" type="revolute"><parent link="base"/><child link="arm"/><origin xyz="0 0 0.5"/>
+    <axis xyz="1 0 0"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+</robot>)");
+}
+
+}  // namespace
+
+TEST_CASE("the base lift stands a robot on its lowest collision point at the configuration given",
+          "[robot][geometry]") {
+  const robot::Model model = standingRobot(true);
+  const robot::Pose X_WR = robot::Pose::fromRpy(Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 2, 3));
+  bool found = false;
+  // at q = 0 the sphere's lowest point is 0.5 - 1 - 0.1 = -0.6 below the root: the root goes to z = 0.6 + 0.25
+  robot::Pose X = robot::liftOntoGround(model, X_WR, Eigen::VectorXd::Zero(1), 0.25, {}, &found);
+  CHECK(found);
+  CHECK(X.p.x() == 1.0);
+  CHECK(X.p.y() == 2.0);
+  CHECK(X.p.z() == Approx(0.85).margin(1e-12));
+  // swung up by pi the sphere, the only collision shape, is 0.5 + 1 - 0.1 = 1.4 above the root (the box, a
+  // visual of a robot with collision geometry, does not count)
+  X = robot::liftOntoGround(model, X_WR, Eigen::VectorXd::Constant(1, M_PI), 0.0);
+  CHECK(X.p.z() == Approx(-1.4).margin(1e-12));
+}
+
+TEST_CASE("the base lift stands a robot without collision geometry on its visuals", "[robot][geometry]") {
+  const robot::Model model = standingRobot(false);
+  bool found = false;
+  const robot::Pose X = robot::liftOntoGround(model, robot::Pose(), Eigen::VectorXd::Zero(1), 0.0, {}, &found);
+  CHECK(found);
+  CHECK(X.p.z() == Approx(0.0).margin(1e-12));  // the box's bottom is the lowest visual point, at the root
+  const robot::Model bare = robot::loadUrdfString(R"(<robot name="bare"><link name="only"/></robot>)");
+  const robot::Pose X_bare = robot::liftOntoGround(bare, robot::Pose(), Eigen::VectorXd::Zero(0), 0.5, {}, &found);
+  CHECK_FALSE(found);
+  CHECK(X_bare.p.z() == 0.0);
 }

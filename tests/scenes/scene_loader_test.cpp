@@ -191,7 +191,7 @@ TEST_CASE("scene loader fills the documented defaults for a minimal scene", "[sc
   CHECK(s.X_WR.R == Eigen::Matrix3d::Identity());
   CHECK(s.world.timestep == 1.0 / 240.0);
   CHECK(s.world.gravity == Eigen::Vector3d(0, 0, -9.81));
-  CHECK(s.world.solver_iterations == 50);
+  CHECK(s.world.solver_iterations == 0);  // the robot's default, filled in by prepareRun
   CHECK_FALSE(s.world.ground.enabled);
   CHECK(s.bodies.empty());
   CHECK(s.cameras.empty());
@@ -530,7 +530,6 @@ TEST_CASE("a scene's world defaults to the simulation's own defaults", "[scenes]
   const sim::WorldConfig sim_default;
   CHECK(from_scene.timestep == sim_default.timestep);
   CHECK(from_scene.gravity == sim_default.gravity);
-  CHECK(from_scene.solver_iterations == sim_default.solver_iterations);
   CHECK(from_scene.fixed_base == sim_default.fixed_base);
   CHECK(from_scene.link_friction == sim_default.link_friction);
   CHECK(from_scene.ground.enabled == sim_default.ground.enabled);
