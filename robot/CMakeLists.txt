@@ -30,6 +30,7 @@ add_library(robosandbox_robot STATIC
   analysis/symbolic_fk.cpp
   kinematics/joint_ranges.cpp
   kinematics/point_reacher.cpp
+  kinematics/inverse_kinematics.cpp
   analysis/workspace.cpp
   analysis/workspace_closed_form.cpp
 )

@@ -21,6 +21,7 @@
 #include "robot/dynamics/dynamics.h"
 #include "robot/dynamics/floating_dynamics.h"
 #include "robot/kinematics/jacobian.h"
+#include "robot/kinematics/inverse_kinematics.h"
 #include "robot/kinematics/point_reacher.h"
 #include "robot/builtin/toy_arm.h"
 #include "robot/urdf/urdf_loader.h"
@@ -140,6 +141,26 @@ TEST_CASE("the position solver allocates nothing per solve", "[robot][allocation
   const long n = allocationsOf([&] { miss = reacher.solve(target, q); });
   CHECK(n == 0);
   CHECK(miss < 1e-9);
+}
+
+TEST_CASE("inverse kinematics allocates nothing per solve, restarts included", "[robot][allocation][ik]") {
+  const robot::Model model = robot::loadUrdfFile(ROBOSANDBOX_ASSETS_DIR "/seven_dof_arm.urdf");
+  const int tip = static_cast<int>(model.links().size()) - 1;
+  robot::InverseKinematics ik(model, tip);
+  const Eigen::VectorXd q_goal = Eigen::VectorXd::Constant(model.dof(), 0.4);
+  const robot::Pose X_goal = robot::computeLinkPoses(model, q_goal)[static_cast<std::size_t>(tip)];
+  robot::Pose X_far = X_goal;
+  X_far.p += Eigen::Vector3d(50, 0, 0);  // out of reach: every restart runs
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.dof());
+  robot::IkResult reached, missed;
+  const long n = allocationsOf([&] {
+    reached = ik.solve(X_goal, q);
+    missed = ik.solve(X_far, q);
+  });
+  CHECK(n == 0);
+  CHECK(reached.converged);
+  CHECK_FALSE(missed.converged);
+  CHECK(missed.attempts == 1 + ik.options().restarts);
 }
 
 TEST_CASE("inverse and forward dynamics, the mass matrices and the energies allocate nothing per call",

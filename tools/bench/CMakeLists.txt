@@ -15,6 +15,7 @@ add_executable(robosandbox_bench
   mujoco_bench.cpp
   mujoco_step_bench.cpp
   jacobian_bench.cpp
+  ik_bench.cpp
   bench_robots.cpp
   dynamics_bench.cpp
   load_bench.cpp
@@ -30,7 +31,8 @@ pkg_check_modules(BENCH_ASSIMP REQUIRED IMPORTED_TARGET assimp)
 target_link_libraries(robosandbox_bench PRIVATE PkgConfig::BENCH_URDFDOM PkgConfig::BENCH_ASSIMP)
 target_compile_definitions(robosandbox_bench PRIVATE ROBOSANDBOX_CLI="$<TARGET_FILE:robosandbox>")
 add_dependencies(robosandbox_bench robosandbox)
-target_compile_definitions(robosandbox_bench PRIVATE ROBOSANDBOX_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_compile_definitions(robosandbox_bench PRIVATE ROBOSANDBOX_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+  ROBOSANDBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 robosandbox_warnings(robosandbox_bench)
 # MuJoCo, a reference for the renderer and the step (mujoco_bench.cpp, mujoco_step_bench.cpp), where installed:
 # only its header is compiled in, the library is opened at run time

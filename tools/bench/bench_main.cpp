@@ -50,13 +50,17 @@ namespace {
 class MedianReporter : public benchmark::ConsoleReporter {
  public:
   std::map<std::string, double> median_ns;
+  /// the medians of the benchmarks' own counters, by benchmark name and counter
+  std::map<std::string, std::map<std::string, double>> median_counters;
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs)
-      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median") {
+        for (const auto& [name, counter] : r.counters) median_counters[r.run_name.str()][name] = counter.value;
         // CPU time for the single-threaded benchmarks, what another process on a shared machine disturbs
         // least; real time for those that ask for it (the multi-threaded batch). Each in its benchmark's unit.
         median_ns[r.run_name.str()] =
             r.run_name.time_type.empty() ? r.GetAdjustedCPUTime() : r.GetAdjustedRealTime();
+      }
     ConsoleReporter::ReportRuns(runs);
   }
 };
@@ -118,6 +122,26 @@ int main(int argc, char** argv) {
       const std::string line = std::string(robot) + " " + what + " / KDL";
       if (has(ours.c_str()) && has(kdl.c_str())) all &= target(line.c_str(), m.at(ours) / m.at(kdl), limit, "x");
     }
+  // inverse kinematics: the median time of one solve / KDL's LMA on the same targets, and the success rate
+  const auto counter = [&](const std::string& name, const char* c) {
+    const auto it = reporter.median_counters.find(name);
+    return it == reporter.median_counters.end() || !it->second.count(c) ? -1.0 : it->second.at(c);
+  };
+  for (const char* robot : {"SevenDof", "Panda"}) {
+    const std::string ours = std::string("BM_Ik") + robot + "FullPose/iterations:1",
+                      kdl = std::string("BM_KdlLma") + robot + "FullPose/iterations:1";
+    const double t_ours = counter(ours, "median_us"), t_kdl = counter(kdl, "median_us");
+    if (t_ours > 0 && t_kdl > 0)
+      all &= target((std::string(robot) + " IK full pose from zero: median solve / KDL LMA").c_str(), t_ours / t_kdl,
+                    0.3, "x");
+    const double success = counter(ours, "success");
+    if (success >= 0)
+      all &= target((std::string(robot) + " IK full pose from zero: failures within 1e-6 m and rad").c_str(),
+                    1.0 - success, 0.001, "");
+    if (counter(kdl, "success") >= 0)
+      std::printf("  %-64s %8.4f (reference)\n", (std::string(robot) + " KDL LMA success rate").c_str(),
+                  counter(kdl, "success"));
+  }
   if (has("BM_WorldSetConfigurationAndRead") && has("BM_BulletSetJointPosAndForwardKinematics"))
     all &= target("World kinematic set + readback / Bullet setJointPos + forwardKinematics",
                   m.at("BM_WorldSetConfigurationAndRead") / m.at("BM_BulletSetJointPosAndForwardKinematics"), 1.1,

@@ -1,7 +1,9 @@
 #include "bench_robots.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <iterator>
 #include <kdl/tree.hpp>
 #include <kdl_parser/kdl_parser.hpp>
@@ -45,6 +47,19 @@ const BenchRobot& sevenDof() {
     return makeRobot(text, "end_effector");
   }();
   return r;
+}
+
+const BenchRobot* panda() {
+  static const std::unique_ptr<BenchRobot> r = []() -> std::unique_ptr<BenchRobot> {
+    const char* env = std::getenv("ROBOSANDBOX_PANDA_URDF");
+    std::ifstream in(env ? std::string(env)
+                         : std::string(ROBOSANDBOX_SOURCE_DIR
+                                       "/../shared/robots/example-robot-data/robots/panda_description/urdf/panda.urdf"));
+    if (!in) return nullptr;
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return std::make_unique<BenchRobot>(makeRobot(text, "panda_hand"));
+  }();
+  return r.get();
 }
 
 }  // namespace bench

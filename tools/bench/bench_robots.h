@@ -1,4 +1,4 @@
-// The two arms of the benchmarks as both this project and KDL see them, built once per process.
+// The arms of the benchmarks as both this project and KDL see them, built once per process.
 #pragma once
 
 #include <kdl/chain.hpp>
@@ -21,5 +21,9 @@ struct BenchRobot {
 const BenchRobot& toyArmRobot();
 /// The 7-DoF arm (assets/seven_dof_arm.urdf), its chain from the base to the end effector.
 const BenchRobot& sevenDof();
+
+/// The panda of example-robot-data (ROBOSANDBOX_PANDA_URDF, else ../shared/robots beside the project), its chain
+/// from panda_link0 to panda_hand; null where the file is not there.
+const BenchRobot* panda();
 
 }  // namespace bench
