@@ -9,6 +9,7 @@ add_executable(robosandbox
   cmd_urdf.cpp
   cmd_check.cpp
   cmd_fk.cpp
+  cmd_ik.cpp
   cmd_sim.cpp
   cmd_run.cpp
   cmd_render.cpp

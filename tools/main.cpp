@@ -62,7 +62,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "robosandbox 0.1.0");
   std::vector<std::pair<std::string, tools::CommandAction>> actions = {
       {"urdf", tools::addUrdfCommand(app)}, {"check", tools::addCheckCommand(app)},
-      {"fk", tools::addFkCommand(app)},     {"sim", tools::addSimCommand(app)},
+      {"fk", tools::addFkCommand(app)},     {"ik", tools::addIkCommand(app)},
+      {"sim", tools::addSimCommand(app)},
       {"run", tools::addRunCommand(app)},
       {"render", tools::addRenderCommand(app)},
       {"so3", tools::addSo3Command(app)},

@@ -77,6 +77,7 @@ void bindPose(py::module_& m);
 void bindModel(py::module_& m);
 void bindBuilder(py::module_& m);
 void bindKinematics(py::module_& m);
+void bindInverseKinematics(py::module_& m);
 void bindSimulation(py::module_& m);
 void bindRendering(py::module_& m);
 void bindScenes(py::module_& m);

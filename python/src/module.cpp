@@ -9,6 +9,7 @@ PYBIND11_MODULE(_robosandbox, m) {
   pyrobosandbox::bindModel(m);
   pyrobosandbox::bindBuilder(m);
   pyrobosandbox::bindKinematics(m);
+  pyrobosandbox::bindInverseKinematics(m);
   pyrobosandbox::bindSimulation(m);
   pyrobosandbox::bindRendering(m);
   pyrobosandbox::bindScenes(m);
