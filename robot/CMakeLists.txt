@@ -15,6 +15,7 @@ add_library(robosandbox_robot STATIC
   builtin/builtin_robots.cpp
   urdf/urdf_writer.cpp
   urdf/xml_guard.cpp
+  urdf/srdf_reader.cpp
   urdf/urdf_loader.cpp
   urdf/urdf_scan.cpp
   urdf/urdf_xml.cpp

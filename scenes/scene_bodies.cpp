@@ -33,7 +33,8 @@ namespace {
 
 const std::vector<std::string> kBodyKeys = {
     "name", "shape",      "size",     "radius",           "length",   "mass",        "position",
-    "rpy",  "quaternion", "velocity", "angular_velocity", "friction", "restitution", "color"};
+    "rpy",  "quaternion", "velocity", "angular_velocity", "friction", "restitution", "color",
+    "static"};
 const std::vector<std::string> kShapes = {"box", "sphere", "cylinder", "capsule"};
 
 // the shape and its size keys; keys that belong to other shapes are refused
@@ -98,6 +99,12 @@ void readBodies(const Mapping& top, SceneDef& scene) {
     if (const auto f = m.get("friction")) body.friction = yaml_fields::readNonNegative(*f);
     if (const auto f = m.get("restitution")) body.restitution = yaml_fields::readInRange(*f, 0.0, 1.0);
     if (const auto f = m.get("color")) body.rgba = readColor(*f);
+    if (const auto f = m.get("static")) {
+      body.is_static = yaml_fields::readBool(*f);
+      for (const char* moving : {"mass", "velocity", "angular_velocity"})
+        if (body.is_static && m.has(moving))
+          m.get(moving)->fail("a static body never moves and has no mass; leave it out");
+    }
     scene.bodies.push_back(body);
   }
   int overlaps = 0;

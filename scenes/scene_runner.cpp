@@ -481,6 +481,7 @@ std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, cons
     if (b.geometry.type == robot::GeometryType::Cylinder || b.geometry.type == robot::GeometryType::Capsule)
       one["length"] = b.geometry.length;
     one["color"] = Json::array({b.rgba[0], b.rgba[1], b.rgba[2], b.rgba[3]});
+    if (b.is_static) one["static"] = true;
     bodies.push_back(std::move(one));
   }
   j["bodies"] = std::move(bodies);

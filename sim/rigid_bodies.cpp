@@ -14,7 +14,9 @@ void checkBody(const world::BodyDef& d, const std::vector<world::BodyDef>& exist
     throw SimError(where + ": a world holds at most " + std::to_string(kMaxRigidBodies) + " free bodies");
   for (const world::BodyDef& e : existing)
     if (e.name == d.name) throw SimError(where + ": the name is used twice");
-  if (!(d.mass > 0.0) || !std::isfinite(d.mass))
+  if (d.is_static && (!d.v_WB.isZero(0.0) || !d.w_WB.isZero(0.0)))
+    throw SimError(where + ": a static body cannot move; its velocity must be zero");
+  if (!d.is_static && (!(d.mass > 0.0) || !std::isfinite(d.mass)))
     throw SimError(where + ": mass must be positive, got " + robot::formatNumber(d.mass));
   if (d.geometry.type == robot::GeometryType::Mesh) throw SimError(where + ": meshes cannot be free bodies");
   const robot::Geometry& g = d.geometry;
@@ -54,8 +56,11 @@ int World::addRigidBody(const world::BodyDef& def) {
   std::unique_ptr<btCollisionShape> shape = makeCollisionShape(def.geometry);
   // Bullet's rigid bodies sit at their centre of mass with principal axes: for these shapes, the shape frame;
   // the exact solid inertia (Bullet's own approximates capsules and cylinders by boxes)
-  const btVector3 inertia = toBt(Eigen::Vector3d(def.geometry.solidInertia(def.mass).diagonal()));
-  btRigidBody::btRigidBodyConstructionInfo info(def.mass, nullptr, shape.get(), inertia);
+  // a static body: mass 0, which Bullet takes as immovable
+  const double mass = def.is_static ? 0.0 : def.mass;
+  const btVector3 inertia =
+      def.is_static ? btVector3(0, 0, 0) : toBt(Eigen::Vector3d(def.geometry.solidInertia(def.mass).diagonal()));
+  btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, shape.get(), inertia);
   info.m_startWorldTransform = toBt(def.X_WB);
   info.m_friction = def.friction;
   info.m_restitution = def.restitution;
@@ -64,7 +69,10 @@ int World::addRigidBody(const world::BodyDef& def) {
   body->setAngularVelocity(toBt(def.w_WB));
   body->setActivationState(DISABLE_DEACTIVATION);
   body->setUserIndex(rigidBodyUserIndex(static_cast<int>(body_defs_.size())));
-  bt_->world.addRigidBody(body.get(), kFreeGroup, btBroadphaseProxy::AllFilter);
+  if (def.is_static)
+    bt_->world.addRigidBody(body.get(), kObstacleGroup, kFreeGroup | kRobotGroup);
+  else
+    bt_->world.addRigidBody(body.get(), kFreeGroup, btBroadphaseProxy::AllFilter);
   bt_->body_shapes.push_back(std::move(shape));
   bt_->rigid_bodies.push_back(std::move(body));
   body_defs_.push_back(def);

@@ -193,7 +193,7 @@ World::World(const robot::Model& model, const WorldConfig& config)
     col->setInterpolationWorldTransform(X);
     // the robot touches free bodies, not itself; a floating-base robot also the ground
     const int group = bi == 0 && !floating ? kStaticGroup : kRobotGroup;
-    const int mask = placeholder ? 0 : floating ? kFreeGroup | kStaticGroup : kFreeGroup;
+    const int mask = placeholder ? 0 : (floating ? kFreeGroup | kStaticGroup : kFreeGroup) | kObstacleGroup;
     col->setFriction(config_.link_friction);
     world.addCollisionObject(col.get(), group, mask);
     if (bi == 0)
@@ -302,31 +302,39 @@ double World::motorLoad(int qi) const {
   return std::min(1.0, std::abs(motor->getAppliedImpulse(0)) / (effortOf(j, config_) * config_.timestep));
 }
 
-std::unique_ptr<btCollisionShape> World::meshCollisionShape(const std::string& what, const robot::Geometry& g,
-                                                            std::string& why) {
+std::unique_ptr<btConvexHullShape> makeHullShape(const std::string& what, const robot::Geometry& g,
+                                                 const MeshVertexReader& read, std::string& why) {
   const std::string mesh = what + ": mesh '" + g.mesh_filename + "'";
   if (g.mesh_path.empty()) {
     why = mesh + " was not found" + (g.mesh_missing.empty() ? "" : " (" + g.mesh_missing + ")") +
           "; left out of the simulation";
     return nullptr;
   }
-  if (!config_.mesh_vertices) {
+  if (!read) {
     why = mesh + ": no mesh reader was given; left out of the simulation";
     return nullptr;
   }
   try {
-    const auto hull = convexHullPoints(g.mesh_path, g.mesh_scale, config_.mesh_vertices);
+    const auto hull = convexHullPoints(g.mesh_path, g.mesh_scale, read);
     auto shape = std::make_unique<btConvexHullShape>();
     for (const Eigen::Vector3d& p : *hull) shape->addPoint(btVector3(p.x(), p.y(), p.z()), false);
     shape->recalcLocalAabb();
     shape->setMargin(0.001);  // m, as PyBullet gives its mesh hulls
-    ++collision_shapes_.mesh_hulls;
-    collision_shapes_.hull_points += static_cast<int>(hull->size());
     return shape;
   } catch (const std::exception& e) {
     why = mesh + " cannot be read (" + std::string(e.what()) + "); left out of the simulation";
     return nullptr;
   }
+}
+
+std::unique_ptr<btCollisionShape> World::meshCollisionShape(const std::string& what, const robot::Geometry& g,
+                                                            std::string& why) {
+  std::unique_ptr<btConvexHullShape> shape = makeHullShape(what, g, config_.mesh_vertices, why);
+  if (shape) {
+    ++collision_shapes_.mesh_hulls;
+    collision_shapes_.hull_points += shape->getNumPoints();
+  }
+  return shape;
 }
 
 void World::holdMimicJoints() {

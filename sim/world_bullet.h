@@ -16,11 +16,13 @@
 namespace sim {
 
 /// Collision groups: free bodies collide with everything; the static geometry (a fixed base, the ground) with free
-/// bodies, and the ground also with a floating-base robot; the robot's links with free bodies, and with the
-/// ground when the base floats; never with each other.
+/// bodies, and the ground also with a floating-base robot; the robot's links with free and static bodies, and
+/// with the ground when the base floats; never with each other.
 constexpr int kFreeGroup = btBroadphaseProxy::DefaultFilter;
 constexpr int kStaticGroup = btBroadphaseProxy::StaticFilter;
 constexpr int kRobotGroup = 1 << 6;
+/// Static bodies (tables, shelves): they collide with free bodies and with the robot's links.
+constexpr int kObstacleGroup = 1 << 7;
 
 /// The user index of a collision object names it in contacts: a robot collider holds its body index (>= 0),
 /// the ground kGroundUserIndex, free body i rigidBodyUserIndex(i).
@@ -31,6 +33,12 @@ constexpr int rigidBodyUserIndex(int i) { return -2 - i; }
 /// The Bullet shape of one piece of geometry, centred in its frame (cylinders and capsules along z); null for
 /// meshes, which the simulator does not collide.
 std::unique_ptr<btCollisionShape> makeCollisionShape(const robot::Geometry& g);
+
+/// The convex hull of a mesh geometry as a Bullet shape (margin 1 mm, as PyBullet gives its hulls), its points
+/// read through `read` (convexHullPoints); null, with `why` saying so in a sentence naming `what`, when the mesh
+/// was not found or cannot be read.
+std::unique_ptr<btConvexHullShape> makeHullShape(const std::string& what, const robot::Geometry& g,
+                                                 const MeshVertexReader& read, std::string& why);
 
 /// Bullet's multibody constraint solver with its Jacobian buffers reserved ahead. Bullet appends every
 /// constraint row's Jacobian (one number per degree of freedom) to one buffer whose resize reallocates to the exact

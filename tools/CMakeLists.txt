@@ -10,6 +10,7 @@ add_executable(robosandbox
   cmd_check.cpp
   cmd_fk.cpp
   cmd_ik.cpp
+  cmd_collide.cpp
   cmd_sim.cpp
   cmd_run.cpp
   cmd_render.cpp

@@ -17,6 +17,8 @@ CommandAction addCheckCommand(CLI::App& app);
 CommandAction addFkCommand(CLI::App& app);
 /// `robosandbox ik [--robot R] [--link L] --pose X,Y,Z,QW,QX,QY,QZ | --targets FILE.csv [...]`: inverse kinematics.
 CommandAction addIkCommand(CLI::App& app);
+/// `robosandbox collide [--robot R] --qpos Q [--scene S.yaml] [--json]`: collisions of a configuration.
+CommandAction addCollideCommand(CLI::App& app);
 /// `robosandbox sim [--robot R] --qpos Q [--steps N] [--json]`: poses read back from Bullet after driving to Q.
 CommandAction addSimCommand(CLI::App& app);
 /// `robosandbox run`: the built-in default job (the homework's Fig. 2, simulated and checked).

@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
   std::vector<std::pair<std::string, tools::CommandAction>> actions = {
       {"urdf", tools::addUrdfCommand(app)}, {"check", tools::addCheckCommand(app)},
       {"fk", tools::addFkCommand(app)},     {"ik", tools::addIkCommand(app)},
-      {"sim", tools::addSimCommand(app)},
+      {"sim", tools::addSimCommand(app)},   {"collide", tools::addCollideCommand(app)},
       {"run", tools::addRunCommand(app)},
       {"render", tools::addRenderCommand(app)},
       {"so3", tools::addSo3Command(app)},

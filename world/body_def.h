@@ -26,7 +26,10 @@ struct BodyDef {
   std::string name;  ///< unique among the world's bodies
   /// box, sphere, cylinder or capsule (a mesh is drawn, read like a link's, but not simulated)
   robot::Geometry geometry = robot::Geometry::box(Eigen::Vector3d(0.2, 0.2, 0.2));
-  double mass = 1.0;                               ///< kg, > 0
+  double mass = 1.0;                               ///< kg, > 0 (unused when is_static)
+  /// a static body never moves and has no mass: a table, a shelf, a wall; the robot's links and free bodies
+  /// collide with it (its velocity must be zero)
+  bool is_static = false;
   robot::Pose X_WB;                                ///< initial pose of the body frame B in the world
   Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();  ///< initial velocity of B's origin, m/s, world frame
   Eigen::Vector3d w_WB = Eigen::Vector3d::Zero();  ///< initial angular velocity, rad/s, world frame

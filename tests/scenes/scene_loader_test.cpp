@@ -622,3 +622,14 @@ TEST_CASE("scene loader bounds the cameras: their number, their pixels per snaps
   CHECK(loadError(withRobot("cameras:\n  - {position: [1e300, 0, 0]}\n") + kOneCase) ==
         "scene.yaml:4:16: position: the camera and its target must be within 1e12 m of each other");
 }
+
+TEST_CASE("a static body is read without mass or velocity, and refuses them", "[scenes][loader]") {
+  const std::string head = withRobot("bodies:\n  - {name: table, shape: box, size: [1, 1, 0.1], static: true");
+  const scenes::SceneDef s = scenes::loadSceneString(head + "}\n" + kOneCase, "scene.yaml", ".");
+  REQUIRE(s.bodies.size() == 1);
+  CHECK(s.bodies[0].is_static);
+  CHECK(loadError(head + ", mass: 2}\n" + kOneCase) ==
+        "scene.yaml:4:70: mass: a static body never moves and has no mass; leave it out");
+  CHECK_THAT(loadError(head + ", velocity: [1, 0, 0]}\n" + kOneCase),
+             Catch::Matchers::Contains("velocity: a static body never moves"));
+}

@@ -16,6 +16,7 @@ add_executable(robosandbox_bench
   mujoco_step_bench.cpp
   jacobian_bench.cpp
   ik_bench.cpp
+  collision_bench.cpp
   bench_robots.cpp
   dynamics_bench.cpp
   load_bench.cpp

@@ -142,6 +142,9 @@ int main(int argc, char** argv) {
       std::printf("  %-64s %8.4f (reference)\n", (std::string(robot) + " KDL LMA success rate").c_str(),
                   counter(kdl, "success"));
   }
+  if (has("BM_CollisionCheckPandaTableFiveBoxes"))
+    all &= target("collision check: panda against a table and five boxes", m.at("BM_CollisionCheckPandaTableFiveBoxes"),
+                  20, " us");
   if (has("BM_WorldSetConfigurationAndRead") && has("BM_BulletSetJointPosAndForwardKinematics"))
     all &= target("World kinematic set + readback / Bullet setJointPos + forwardKinematics",
                   m.at("BM_WorldSetConfigurationAndRead") / m.at("BM_BulletSetJointPosAndForwardKinematics"), 1.1,
