@@ -27,6 +27,7 @@ pybind11_add_module(robosandbox_python MODULE
   src/builder_bindings.cpp
   src/kinematics_bindings.cpp
   src/ik_bindings.cpp
+  src/collision_bindings.cpp
   src/sim_bindings.cpp
   src/render_bindings.cpp
   src/scene_bindings.cpp

@@ -28,6 +28,7 @@ _wrap_module(_compiled.so3)
 from ._robosandbox import (  # noqa: F401
     ArticulationBuilder,
     Camera,
+    CollisionChecker,
     IkBatchResult,
     IkResult,
     Image,
@@ -56,7 +57,7 @@ from .poselog import JointTrack, LinkTrack, PoseLog, read_pose_log  # noqa: F401
 __version__ = "0.1.0"
 
 __all__ = [
-    "ArticulationBuilder", "Camera", "IkBatchResult", "IkResult", "Image", "JointTrack", "LinkBuilder", "LinkTrack",
+    "ArticulationBuilder", "Camera", "CollisionChecker", "IkBatchResult", "IkResult", "Image", "JointTrack", "LinkBuilder", "LinkTrack",
     "Model", "Pose", "PoseLog",
     "Renderer", "RobotFileError", "RobotFileWarning", "Scene", "SceneError", "SimulationError", "SymbolicPose",
     "World", "builtin", "builtin_names", "load_scene", "load_urdf", "read_pose_log", "render", "run_scenes", "so3",

@@ -6,7 +6,7 @@ from .poselog import JointTrack, LinkTrack, PoseLog, read_pose_log
 __version__: str
 
 __all__ = [
-    "ArticulationBuilder", "Camera", "IkBatchResult", "IkResult", "Image", "JointTrack", "LinkBuilder", "LinkTrack",
+    "ArticulationBuilder", "Camera", "CollisionChecker", "IkBatchResult", "IkResult", "Image", "JointTrack", "LinkBuilder", "LinkTrack",
     "Model", "Pose", "PoseLog",
     "Renderer", "RobotFileError", "RobotFileWarning", "Scene", "SceneError", "SimulationError", "SymbolicPose",
     "World", "builtin", "builtin_names", "load_scene", "load_urdf", "read_pose_log", "render", "run_scenes", "so3",

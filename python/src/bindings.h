@@ -78,6 +78,7 @@ void bindModel(py::module_& m);
 void bindBuilder(py::module_& m);
 void bindKinematics(py::module_& m);
 void bindInverseKinematics(py::module_& m);
+void bindCollision(py::module_& m);
 void bindSimulation(py::module_& m);
 void bindRendering(py::module_& m);
 void bindScenes(py::module_& m);

@@ -11,6 +11,7 @@ PYBIND11_MODULE(_robosandbox, m) {
   pyrobosandbox::bindKinematics(m);
   pyrobosandbox::bindInverseKinematics(m);
   pyrobosandbox::bindSimulation(m);
+  pyrobosandbox::bindCollision(m);
   pyrobosandbox::bindRendering(m);
   pyrobosandbox::bindScenes(m);
 }

@@ -235,8 +235,10 @@ void bindSimulation(py::module_& m) {
           "add_body",
           [](PyWorld& w, const std::string& name, const std::string& shape, const py::object& size, double radius,
              double length, double mass, const robot::Pose& pose, const py::object& velocity,
-             const py::object& angular_velocity, double friction, double restitution, const py::object& color) {
+             const py::object& angular_velocity, double friction, double restitution, const py::object& color,
+             bool is_static) {
             world::BodyDef d;
+            d.is_static = is_static;
             d.name = name;
             d.geometry = bodyGeometry(shape, size, radius, length);
             d.mass = mass;
@@ -254,9 +256,11 @@ void bindSimulation(py::module_& m) {
           py::arg("radius") = 0.1, py::arg("length") = 0.2, py::arg("mass") = 1.0, py::arg("pose") = robot::Pose{},
           py::arg("velocity") = std::vector<double>{0, 0, 0}, py::arg("angular_velocity") = std::vector<double>{0, 0, 0},
           py::arg("friction") = 0.5, py::arg("restitution") = 0.0, py::arg("color") = std::vector<double>{0.8, 0.8, 0.8},
+          py::arg("static") = false,
           "Adds a free rigid body of uniform density: shape 'box' (full edge lengths `size`, m), 'sphere' (radius), "
           "'cylinder' or 'capsule' (radius and length along z); mass kg; pose of its centre; initial velocity "
-          "(m/s) and angular velocity (rad/s) in the world. Returns its index.")
+          "(m/s) and angular velocity (rad/s) in the world; static: it never moves and has no mass (a table), and "
+          "the robot's links collide with it. Returns its index.")
       .def(
           "body_definitions",
           [](PyWorld& w) {

@@ -300,6 +300,41 @@ class _Contact(TypedDict):
     friction_force: float
     distance: float
 
+class _CollisionBody(TypedDict, total=False):
+    name: str
+    shape: _BodyShape
+    size: _Vector
+    radius: float
+    length: float
+    pose: Pose
+
+class _CollisionPair(TypedDict):
+    a: str
+    b: str
+    distance: float
+    point: _Array
+    normal: _Array
+
+class CollisionChecker(_Pybind11Object):
+    def __init__(
+        self,
+        model: Model,
+        bodies: Sequence[_CollisionBody] | None = None,
+        scene: str | None = None,
+        base: Pose | None = None,
+        self_collision: bool = True,
+        margin: float = 0.0,
+        srdf: str | None = None,
+        sample_pairs: int = 10000,
+        seed: int = 0,
+    ) -> None: ...
+    def check(self, q: _Vector) -> list[_CollisionPair]: ...
+    def in_collision(self, q: _Vector) -> bool: ...
+    @property
+    def disabled_pairs(self) -> list[tuple[str, str, str]]: ...
+    @property
+    def warnings(self) -> list[str]: ...
+
 class World(_Pybind11Object):
     def __init__(
         self,
@@ -354,6 +389,7 @@ class World(_Pybind11Object):
         friction: float = 0.5,
         restitution: float = 0.0,
         color: _Vector = [0.8, 0.8, 0.8],
+        static: bool = False,
     ) -> int: ...
     def body_definitions(self) -> list[_BodyDefinition]: ...
     def get_body_poses(self) -> dict[str, Pose]: ...
