@@ -35,6 +35,7 @@ add_compile_options(-fno-semantic-interposition)
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(ompl 1.5 REQUIRED)  # motion planning (plan/); Debian's libompl-dev
 
 # What the tests and the benchmarks need beyond the build itself (tools/install_deps.sh --tests): Catch2 2 and KDL
 # for the tests (and pytest where the Python package is built), Google Benchmark and KDL for the benchmarks.
@@ -57,6 +58,7 @@ add_subdirectory(robot)
 add_subdirectory(mesh)
 add_subdirectory(world)
 add_subdirectory(sim)
+add_subdirectory(plan)  # motion planning on OMPL, over sim's collision checker
 add_subdirectory(plot)  # charts (cairo): the workspace plots and the scenes' plots
 add_subdirectory(render)
 add_subdirectory(scenes)

@@ -14,6 +14,7 @@ add_library(robosandbox_scene_schema STATIC
   scene_bodies.cpp
   scene_cases.cpp
   scene_check.cpp
+  scene_writer.cpp
   snapshots.cpp
   trajectory.cpp
   robot_source.cpp

@@ -11,6 +11,7 @@ add_executable(robosandbox
   cmd_fk.cpp
   cmd_ik.cpp
   cmd_collide.cpp
+  cmd_plan.cpp
   cmd_sim.cpp
   cmd_run.cpp
   cmd_render.cpp
@@ -30,7 +31,7 @@ add_executable(robosandbox
   executable_folder.cpp
   stop_signals.cpp
 )
-target_link_libraries(robosandbox PRIVATE robosandbox::robot robosandbox::sim robosandbox::scenes
+target_link_libraries(robosandbox PRIVATE robosandbox::robot robosandbox::sim robosandbox::plan robosandbox::scenes
   CLI11::CLI11 nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
 # the drawing module (drawing/), built with the executable and loaded from its folder

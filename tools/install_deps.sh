@@ -14,6 +14,7 @@ packages=(
   libosmesa6-dev libpng-dev libdeflate-dev libjpeg-dev libassimp-dev
   libegl-dev libopengl-dev libegl-mesa0  # the EGL drawing path (--gl egl): EGL, glvnd's libOpenGL, Mesa's EGL
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
+  libompl-dev  # motion planning (plan/)
   libcairo2-dev fonts-dejavu-core
   libavcodec-dev libavformat-dev libswscale-dev  # videos (H.264 in MP4)
   pybind11-dev python3-dev python3-numpy  # the Python package (python/)

@@ -64,6 +64,7 @@ int main(int argc, char** argv) {
       {"urdf", tools::addUrdfCommand(app)}, {"check", tools::addCheckCommand(app)},
       {"fk", tools::addFkCommand(app)},     {"ik", tools::addIkCommand(app)},
       {"sim", tools::addSimCommand(app)},   {"collide", tools::addCollideCommand(app)},
+      {"plan", tools::addPlanCommand(app)},
       {"run", tools::addRunCommand(app)},
       {"render", tools::addRenderCommand(app)},
       {"so3", tools::addSo3Command(app)},
