@@ -14,6 +14,7 @@
 #include "robot/dynamics/dynamics.h"
 #include "robot/kinematics/jacobian.h"
 #include "robot/model/model.h"
+#include "sim/collision_checker.h"
 
 namespace scenes {
 class SceneError;
@@ -39,6 +40,13 @@ struct PyModel {
   robot::JacobianData& jacobianData();
   /// The dynamics workspace, made on first use.
   robot::DynamicsData& dynamicsData();
+};
+
+/// A CollisionChecker as Python holds it: the checker, its model and its bodies (for naming pairs).
+struct PyCollisionChecker {
+  std::shared_ptr<PyModel> model;
+  std::vector<world::BodyDef> bodies;
+  std::unique_ptr<sim::CollisionChecker> checker;
 };
 
 /// Wraps a built model.
@@ -79,6 +87,7 @@ void bindBuilder(py::module_& m);
 void bindKinematics(py::module_& m);
 void bindInverseKinematics(py::module_& m);
 void bindCollision(py::module_& m);
+void bindPlanning(py::module_& m);
 void bindSimulation(py::module_& m);
 void bindRendering(py::module_& m);
 void bindScenes(py::module_& m);

@@ -12,13 +12,6 @@
 namespace pyrobosandbox {
 namespace {
 
-// a checker and the model it holds on to
-struct PyCollisionChecker {
-  std::shared_ptr<PyModel> model;
-  std::vector<world::BodyDef> bodies;
-  std::unique_ptr<sim::CollisionChecker> checker;
-};
-
 // a body given as a dict: name, shape, size, radius, length, pose (as World.add_body takes them)
 world::BodyDef bodyOf(const py::handle& item, std::size_t index) {
   const std::string what = "bodies[" + std::to_string(index) + "]";

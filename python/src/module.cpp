@@ -12,6 +12,7 @@ PYBIND11_MODULE(_robosandbox, m) {
   pyrobosandbox::bindInverseKinematics(m);
   pyrobosandbox::bindSimulation(m);
   pyrobosandbox::bindCollision(m);
+  pyrobosandbox::bindPlanning(m);
   pyrobosandbox::bindRendering(m);
   pyrobosandbox::bindScenes(m);
 }

@@ -142,6 +142,15 @@ int main(int argc, char** argv) {
       std::printf("  %-64s %8.4f (reference)\n", (std::string(robot) + " KDL LMA success rate").c_str(),
                   counter(kdl, "success"));
   }
+  {
+    const std::string plan = "BM_PlanPandaTableShelf/iterations:1";
+    if (counter(plan, "success") >= 0) {
+      all &= target("planning the panda around a table and shelf: failed queries", 1.0 - counter(plan, "success"), 0,
+                    "");
+      all &= target("planning the panda around a table and shelf: median plan", counter(plan, "median_ms"), 50, " ms");
+      all &= target("planning the panda around a table and shelf: slowest plan", counter(plan, "max_ms"), 1000, " ms");
+    }
+  }
   if (has("BM_CollisionCheckPandaTableFiveBoxes"))
     all &= target("collision check: panda against a table and five boxes", m.at("BM_CollisionCheckPandaTableFiveBoxes"),
                   20, " us");

@@ -335,6 +335,33 @@ class CollisionChecker(_Pybind11Object):
     @property
     def warnings(self) -> list[str]: ...
 
+class _Plan(TypedDict):
+    solved: bool
+    message: str
+    goal: _Array
+    waypoints: _Array
+    times: _Array
+    trajectory: _Array
+    duration: float
+    path_length: float
+    planning_time: float
+    checked_states: int
+    smooth: bool
+
+def plan(
+    model: Model,
+    start: _Vector,
+    goal: _Vector | None = None,
+    goal_pose: Pose | None = None,
+    link: _Link | None = None,
+    checker: CollisionChecker | None = None,
+    planner: str = "RRTConnect",
+    time_limit: float = 1.0,
+    seed: int = 0,
+    resolution: float = 0.01,
+    velocity_scale: float = 1.0,
+) -> _Plan: ...
+
 class World(_Pybind11Object):
     def __init__(
         self,
