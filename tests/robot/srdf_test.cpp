@@ -61,6 +61,7 @@ TEST_CASE("a bad SRDF is refused with its file and line", "[robot][srdf]") {
 
 TEST_CASE("the SRDF of a robot package is found beside its URDF or in ../srdf", "[robot][srdf]") {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "robosandbox_srdf_pkg";
+  std::filesystem::remove_all(dir);  // what an earlier run left
   std::filesystem::create_directories(dir / "urdf");
   std::filesystem::create_directories(dir / "srdf");
   std::ofstream(dir / "urdf" / "bot.urdf") << "<robot name=\"bot\"/>";

@@ -62,4 +62,28 @@ const BenchRobot* panda() {
   return r.get();
 }
 
+const PandaWithMeshes* pandaWithMeshes() {
+  static const std::unique_ptr<PandaWithMeshes> r = []() -> std::unique_ptr<PandaWithMeshes> {
+    const std::string robots = ROBOSANDBOX_SOURCE_DIR "/../shared/robots";
+    const std::string urdf = robots + "/example-robot-data/robots/panda_description/urdf/panda.urdf";
+    if (!std::ifstream(urdf)) return nullptr;
+    robot::UrdfLoadOptions load;
+    load.packages.package_paths = {robots};
+    robot::Model model = robot::loadUrdfFile(urdf, load);
+    std::vector<robot::DisabledCollision> disabled =
+        robot::readSrdfDisabledCollisions(robot::findSrdfBeside(urdf), model);
+    return std::make_unique<PandaWithMeshes>(PandaWithMeshes{std::move(model), std::move(disabled)});
+  }();
+  return r.get();
+}
+
+world::BodyDef staticBox(const std::string& name, const Eigen::Vector3d& size, const Eigen::Vector3d& at) {
+  world::BodyDef b;
+  b.name = name;
+  b.is_static = true;
+  b.geometry = robot::Geometry::box(size);
+  b.X_WB.p = at;
+  return b;
+}
+
 }  // namespace bench

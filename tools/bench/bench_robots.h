@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "robot/model/model.h"
+#include "robot/urdf/srdf_reader.h"
+#include "world/body_def.h"
 
 namespace bench {
 
@@ -25,5 +27,16 @@ const BenchRobot& sevenDof();
 /// The panda of example-robot-data (ROBOSANDBOX_PANDA_URDF, else ../shared/robots beside the project), its chain
 /// from panda_link0 to panda_hand; null where the file is not there.
 const BenchRobot* panda();
+
+/// The panda read from its file with its meshes (../shared/robots beside the project) and its SRDF's disabled
+/// collision pairs, for the collision and planning benchmarks; null where the file is not there.
+struct PandaWithMeshes {
+  robot::Model model;
+  std::vector<robot::DisabledCollision> disabled;
+};
+const PandaWithMeshes* pandaWithMeshes();
+
+/// A static box of full edge lengths `size` centred at `at`, m.
+world::BodyDef staticBox(const std::string& name, const Eigen::Vector3d& size, const Eigen::Vector3d& at);
 
 }  // namespace bench

@@ -3,40 +3,27 @@
 // shortened, smoothed and timed. Counters: the success rate, the median and the slowest plan.
 #include <algorithm>
 #include <chrono>
-#include <filesystem>
 #include <random>
 
 #include "bench_common.h"
 #include "plan/motion_planner.h"
-#include "robot/urdf/srdf_reader.h"
-#include "robot/urdf/urdf_loader.h"
+#include "bench_robots.h"
 
 namespace {
 
-const std::string kRobots = ROBOSANDBOX_SOURCE_DIR "/../shared/robots";
-const std::string kPanda = kRobots + "/example-robot-data/robots/panda_description/urdf/panda.urdf";
-
 void BM_PlanPandaTableShelf(benchmark::State& state) {
-  if (!std::filesystem::exists(kPanda)) {
+  const bench::PandaWithMeshes* loaded = bench::pandaWithMeshes();
+  if (!loaded) {
     state.SkipWithError("the panda's URDF is not there");
     return;
   }
-  robot::UrdfLoadOptions load;
-  load.packages.package_paths = {kRobots};
-  const robot::Model panda = robot::loadUrdfFile(kPanda, load);
+  const robot::Model& panda = loaded->model;
   sim::CollisionCheckDef def;
-  def.disabled = robot::readSrdfDisabledCollisions(robot::findSrdfBeside(kPanda), panda);
-  const auto box = [](const std::string& name, Eigen::Vector3d size, Eigen::Vector3d at) {
-    world::BodyDef b;
-    b.name = name;
-    b.is_static = true;
-    b.geometry = robot::Geometry::box(size);
-    b.X_WB.p = at;
-    return b;
-  };
-  def.bodies = {box("table", {1.2, 1.2, 0.05}, {0.45, 0, -0.03}), box("shelf", {0.3, 0.8, 0.02}, {0.6, 0, 0.45}),
-                box("left_post", {0.04, 0.04, 0.45}, {0.6, 0.38, 0.22}),
-                box("right_post", {0.04, 0.04, 0.45}, {0.6, -0.38, 0.22})};
+  def.disabled = loaded->disabled;
+  def.bodies = {bench::staticBox("table", {1.2, 1.2, 0.05}, {0.45, 0, -0.03}),
+                bench::staticBox("shelf", {0.3, 0.8, 0.02}, {0.6, 0, 0.45}),
+                bench::staticBox("left_post", {0.04, 0.04, 0.45}, {0.6, 0.38, 0.22}),
+                bench::staticBox("right_post", {0.04, 0.04, 0.45}, {0.6, -0.38, 0.22})};
   sim::CollisionChecker checker(panda, def);
   std::mt19937 rng(11);
   const auto freeSample = [&] {
