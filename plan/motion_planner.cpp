@@ -96,10 +96,10 @@ void checkDef(const PlanDef& d) {
   }
   if (!(d.time_limit > 0 && d.time_limit <= 3600)) bad("time_limit: expected (0, 3600] s");
   if (!(d.resolution > 0 && d.resolution <= 1)) bad("resolution: expected (0, 1] rad or m");
-  if (!(d.velocity_scale > 0 && d.velocity_scale <= 1)) bad("velocity_scale: expected (0, 1]");
-  if (!(d.acceleration_per_velocity > 0 && std::isfinite(d.acceleration_per_velocity)))
-    bad("acceleration_per_velocity: expected a number > 0");
-  if (!(d.dt > 0 && d.dt <= 1)) bad("dt: expected (0, 1] s");
+  if (!(d.velocity_scale >= 1e-3 && d.velocity_scale <= 1)) bad("velocity_scale: expected [0.001, 1]");
+  if (!(d.acceleration_per_velocity >= 1e-3 && d.acceleration_per_velocity <= 1e6))
+    bad("acceleration_per_velocity: expected [0.001, 1e6] per second");
+  if (!(d.dt >= 1e-4 && d.dt <= 1)) bad("dt: expected [0.0001, 1] s");
   if (d.ik_goals < 1) bad("ik_goals: expected >= 1");
 }
 
@@ -168,6 +168,10 @@ PlanResult planMotion(const robot::Model& model, sim::CollisionChecker& checker,
   PlanResult r;
   r.goal = goal;
   JointSpace js = jointSpace(model, def);
+  if (n == 0 || !((js.upper - js.lower).maxCoeff() > 0)) {
+    r.message = "the robot has no joint that moves";
+    return r;
+  }
   const unsigned seed = def.seed;
   js.space->setStateSamplerAllocator(
       [seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed); });
@@ -180,7 +184,8 @@ PlanResult planMotion(const robot::Model& model, sim::CollisionChecker& checker,
     ++checked;
     return js.space->satisfiesBounds(s) && !checker.inCollision(q);
   });
-  si->setStateValidityCheckingResolution(def.resolution / js.space->getMaximumExtent());
+  // OMPL takes the resolution as a fraction of the space's extent, below 1
+  si->setStateValidityCheckingResolution(std::min(def.resolution / js.space->getMaximumExtent(), 0.5));
   si->setup();
   const auto bad = [&](const Eigen::VectorXd& x, const char* what) -> std::string {
     for (int i = 0; i < n; ++i)
@@ -240,6 +245,14 @@ PlanResult planMotion(const robot::Model& model, sim::CollisionChecker& checker,
   // timed as a cubic; where the cubic leaves the checked corridor into a collision, along the straight segments
   const Eigen::VectorXd acceleration = def.acceleration_per_velocity * js.velocity;
   r.timed = timePath(r.path, js.velocity, acceleration, def.dt, r.path.size() <= 2);
+  constexpr std::size_t kMaxSamples = 1000000;  // a path timed over more samples is refused, not written
+  if (r.timed.q.size() > kMaxSamples) {
+    r.message = "the timed path would take " + std::to_string(r.timed.duration) + " s, over " +
+                std::to_string(kMaxSamples) + " samples of " + std::to_string(def.dt) + " s";
+    r.timed = TimedPath{};
+    r.checked_states = checked;
+    return r;
+  }
   ob::ScopedState<> a(js.space), b(js.space);
   const auto motionValid = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
     for (int i = 0; i < n; ++i) {
@@ -276,6 +289,10 @@ PlanResult planToPose(const robot::Model& model, sim::CollisionChecker& checker,
                                                       std::isfinite(ik.upper()[i]) ? ik.upper()[i] : M_PI)(rng);
     const robot::IkResult r = ik.solve(X_RT, q);
     if (!r.converged) continue;
+    for (int ji : model.movableJoints()) {  // the planner's box holds continuous joints within [-pi, pi]
+      const robot::Joint& j = model.joints()[static_cast<std::size_t>(ji)];
+      if (j.type == robot::JointType::Continuous && !j.mimics()) q[j.q_index] = std::remainder(q[j.q_index], 2 * M_PI);
+    }
     if (checker.inCollision(q)) {
       last = "every IK solution found for the goal pose collides";
       continue;

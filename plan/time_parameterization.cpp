@@ -59,7 +59,8 @@ TimedPath linearPath(const std::vector<Eigen::VectorXd>& w, const Eigen::VectorX
     };
     out.peak_velocity_ratio = std::max(out.peak_velocity_ratio, (peak * d.cwiseAbs().cwiseQuotient(v)).maxCoeff());
     out.peak_acceleration_ratio = std::max(out.peak_acceleration_ratio, (u_a * d.cwiseAbs().cwiseQuotient(a)).maxCoeff());
-    for (double t = dt; t < T; t += dt) {
+    for (long j = 1; j * dt < T - 1e-9; ++j) {
+      const double t = j * dt;
       out.times.push_back(t0 + t);
       out.q.push_back(w[k] + std::clamp(u(t), 0.0, 1.0) * d);
     }
@@ -109,7 +110,8 @@ TimedPath timePath(const std::vector<Eigen::VectorXd>& waypoints, const Eigen::V
   out.times.push_back(0);
   out.q.push_back(waypoints.front());
   for (std::size_t k = 0; k + 1 < n; ++k) {
-    for (double t = dt; t < h[k] - 1e-9; t += dt) {
+    for (long j = 1; j * dt < h[k] - 1e-9; ++j) {
+      const double t = j * dt;
       hermite(waypoints[k], m[k], waypoints[k + 1], m[k + 1], h[k], t / h[k], q, qd, qdd);
       out.times.push_back(t0 + t);
       out.q.push_back(q);

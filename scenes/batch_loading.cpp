@@ -16,18 +16,9 @@ robot::Model prepareRun(SceneDef& scene, const robot::Model& loaded, const sim::
   robot::Model model = sim::withSimulatedInertials(loaded, mesh_vertices, assumed, !scene.world.fixed_base);
   scene.robot_warnings.insert(scene.robot_warnings.end(), assumed.begin(), assumed.end());
   checkSceneAgainstModel(scene, model);
-  if (scene.base_auto) {
-    // the lift skips what the simulation leaves out: meshes that cannot be read
-    const robot::MeshPoints points = [&mesh_vertices](const std::string& path, const Eigen::Vector3d& scale) {
-      try {
-        return mesh_vertices ? mesh_vertices(path, scale) : std::vector<Eigen::Vector3d>{};
-      } catch (const std::exception&) {
-        return std::vector<Eigen::Vector3d>{};
-      }
-    };
+  if (scene.base_auto)
     scene.X_WR = robot::liftOntoGround(model, scene.X_WR, Eigen::VectorXd::Zero(model.dof()),
-                                       scene.world.ground.height, points);
-  }
+                                       scene.world.ground.height, mesh_vertices);
   if (scene.world.solver_iterations == 0) scene.world.solver_iterations = defaultSolverIterations(model);
   const sim::WorldConfig config = worldConfigOf(scene, mesh_vertices);
   for (CaseDef& c : scene.cases) {

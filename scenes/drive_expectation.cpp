@@ -59,17 +59,18 @@ int defaultDriveSteps(double drive_time, double timestep) {
   return static_cast<int>(std::max(shortest, needed));
 }
 
-JointVerdict judgeJoint(const robot::Model& model, const sim::World& world, int qi, double target, double final,
-                        double speed, double tolerance, double duration, double drive_time) {
+JointVerdict judgeJoint(const robot::Model& model, const sim::World& world, int qi, double start, double target,
+                        double final, double speed, double tolerance, double duration, double drive_time) {
   JointVerdict v{target, final, std::abs(final - target), speed, false, ""};
   v.settled = v.error <= tolerance && speed <= tolerance;
   if (v.settled) return v;
   const robot::Joint& j = model.joints()[model.movableJoints()[qi]];
   const char* unit = j.type == robot::JointType::Prismatic ? "m" : "rad";
   char why[200];
-  if (j.velocity > 0 && std::abs(target) / j.velocity > duration)
+  const double travel = std::abs(target - start);
+  if (j.velocity > 0 && travel / j.velocity > duration)
     std::snprintf(why, sizeof why, "velocity limit: %g %s at %g a second needs %.3g s, more than the %.3g s run",
-                  std::abs(target), unit, j.velocity, std::abs(target) / j.velocity, duration);
+                  travel, unit, j.velocity, travel / j.velocity, duration);
   else if (drive_time > duration)
     std::snprintf(why, sizeof why, "the %.3g s run is shorter than the about %.3g s the joints need (give more steps)",
                   duration, drive_time);

@@ -43,9 +43,10 @@ struct JointVerdict {
   std::string why;       ///< when not settled: the likeliest reason, one sentence
 };
 
-/// Judges joint qi of a drive that ran `duration` s of the `drive_time` s its joints need (driveTime), ending at
-/// `final` with speed `speed`, against `tolerance` (rad or m); `world` tells whether its motor was at its limit.
-JointVerdict judgeJoint(const robot::Model& model, const sim::World& world, int qi, double target, double final,
-                        double speed, double tolerance, double duration, double drive_time);
+/// Judges joint qi of a drive from `start` to `target` that ran `duration` s of the `drive_time` s its joints
+/// need (driveTime), ending at `final` with speed `speed`, against `tolerance` (rad or m); `world` tells whether
+/// its motor was at its limit.
+JointVerdict judgeJoint(const robot::Model& model, const sim::World& world, int qi, double start, double target,
+                        double final, double speed, double tolerance, double duration, double drive_time);
 
 }  // namespace scenes

@@ -296,7 +296,8 @@ class CaseRun {
     if (c_.mode == CaseMode::Drive) {
       const double tolerance = floating ? c_.target_tolerance : c_.tolerance;
       for (int qi = 0; qi < model_.dof(); ++qi)
-        out.joints.push_back(judgeJoint(model_, world, qi, out.target[qi], state_.q[qi], std::abs(state_.qdot[qi]),
+        out.joints.push_back(judgeJoint(model_, world, qi, c_.start.size() == model_.dof() ? c_.start[qi] : 0.0,
+                                        out.target[qi], state_.q[qi], std::abs(state_.qdot[qi]),
                                         tolerance, static_cast<double>(out.steps) * world.config().timestep,
                                         c_.drive_time));
     }

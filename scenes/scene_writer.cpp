@@ -53,6 +53,7 @@ std::string sceneYaml(const SceneDef& scene) {
     s += "  ground: {height: " + num(w.ground.height) + ", friction: " + num(w.ground.friction) + "}\n";
   s += std::string("  feed_forward: ") + (w.feed_forward ? "true" : "false") + "\n";
   s += std::string("  drive: ") + (w.computed_torque ? "computed_torque" : "motors") + "\n";
+  s += "  drive_bandwidth: " + num(w.drive_bandwidth) + "\n";
   if (!scene.bodies.empty()) s += "bodies:\n";
   static const char* const kShape[] = {"box", "cylinder", "sphere", "capsule", "mesh"};
   for (const world::BodyDef& b : scene.bodies) {

@@ -93,6 +93,12 @@ struct CollisionChecker::Bullet {
     world_ptr = std::make_unique<CheckerWorld>(&dispatcher, broadphase.get(), &config);
   }
   robot::KinematicsData fk;
+  // the objects leave the world before they are freed, also when the checker's constructor throws
+  ~Bullet() {
+    if (!world_ptr) return;
+    while (world_ptr->getNumCollisionObjects() > 0)
+      world_ptr->removeCollisionObject(world_ptr->getCollisionObjectArray()[0]);
+  }
 };
 
 CollisionChecker::CollisionChecker(const robot::Model& model, const CollisionCheckDef& def)
@@ -100,6 +106,17 @@ CollisionChecker::CollisionChecker(const robot::Model& model, const CollisionChe
   if (!(def.margin >= 0.0 && def.margin <= kMaxMargin))
     throw SimError("collision margin must be in [0, 0.01] m, got " + robot::formatNumber(def.margin));
   if (def.sample_pairs < 0) throw SimError("sample_pairs must be >= 0");
+  for (const world::BodyDef& b : def.bodies) {
+    const std::string where = "body '" + b.name + "'";
+    const robot::Geometry& g = b.geometry;
+    if (g.type == robot::GeometryType::Mesh) throw SimError(where + ": meshes cannot be collision bodies");
+    const bool sized = g.type == robot::GeometryType::Box
+                           ? (g.box_size.array() > 0).all() && g.box_size.allFinite()
+                           : g.radius > 0 && std::isfinite(g.radius) &&
+                                 (g.type == robot::GeometryType::Sphere || (g.length > 0 && std::isfinite(g.length)));
+    if (!sized) throw SimError(where + ": sizes must be positive numbers");
+    if (!b.X_WB.p.allFinite() || !b.X_WB.R.allFinite()) throw SimError(where + ": pose must be finite");
+  }
   const int n = static_cast<int>(model.links().size());
   allowed_.assign(static_cast<std::size_t>(n * n), def.self ? 1 : 0);
   for (int i = 0; i < n; ++i) allowed_[static_cast<std::size_t>(i * n + i)] = 0;
@@ -185,9 +202,7 @@ CollisionChecker::CollisionChecker(const robot::Model& model, const CollisionChe
   // the obstacles, where they are
   for (std::size_t bi = 0; bi < def.bodies.size(); ++bi) {
     const world::BodyDef& b = def.bodies[bi];
-    std::unique_ptr<btCollisionShape> shape = makeCollisionShape(b.geometry);
-    if (!shape) throw SimError("body '" + b.name + "': meshes cannot be collision bodies");
-    if (!b.X_WB.p.allFinite() || !b.X_WB.R.allFinite()) throw SimError("body '" + b.name + "': pose must be finite");
+    std::unique_ptr<btCollisionShape> shape = makeCollisionShape(b.geometry);  // checked above: a primitive
     auto object = std::make_unique<btCollisionObject>();
     object->setCollisionShape(shape.get());
     object->setWorldTransform(toBt(b.X_WB));
@@ -204,10 +219,7 @@ CollisionChecker::CollisionChecker(const robot::Model& model, const CollisionChe
   pairs_.reserve(64);
 }
 
-CollisionChecker::~CollisionChecker() {
-  for (const auto& object : bt_->bodies) bt_->world().removeCollisionObject(object.get());
-  for (const auto& object : bt_->links) bt_->world().removeCollisionObject(object.get());
-}
+CollisionChecker::~CollisionChecker() = default;
 
 void CollisionChecker::disable(int a, int b, const std::string& reason) {
   const int n = static_cast<int>(model_.links().size());
@@ -221,8 +233,11 @@ void CollisionChecker::disable(int a, int b, const std::string& reason) {
 }
 
 void CollisionChecker::samplePairs(int samples, unsigned seed) {
-  const std::string key = robot::writeUrdf(model_) + "\n" + std::to_string(samples) + "/" + std::to_string(seed) +
-                          "/" + std::to_string(def_.margin);
+  // what the sampling finds depends on the robot, the sampling, and which pairs and links it could see
+  std::string key = robot::writeUrdf(model_) + "\n" + std::to_string(samples) + "/" + std::to_string(seed) + "/" +
+                    std::to_string(def_.margin) + "\n";
+  for (char c : allowed_) key += c ? '1' : '0';
+  for (int li : bt_->link_of) key += "," + std::to_string(li);
   std::vector<robot::DisabledCollision> found;
   bool cached = false;
   {

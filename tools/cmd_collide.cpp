@@ -10,6 +10,7 @@
 #include "robot/builtin/builtin_robots.h"
 #include "robot/kinematics/lowest_point.h"
 #include "robot/urdf/srdf_reader.h"
+#include "scenes/batch_loading.h"
 #include "scenes/scene_loader.h"
 #include "sim/collision_checker.h"
 #include "tools/cli_checks.h"
@@ -37,7 +38,8 @@ CommandAction addCollideCommand(CLI::App& app) {
   addRobotOptions(cmd, o->robot);
   cmd->add_option("--qpos", o->qpos, "Joint values, movable joints in file order (rad or m; pi expressions)")
       ->required();
-  cmd->add_option("--scene", o->scene, "A scene file whose bodies (and base) the robot is checked against");
+  cmd->add_option("--scene", o->scene,
+                  "A scene file whose bodies (and base) the robot is checked against; its robot unless --robot");
   cmd->add_option("--srdf", o->srdf,
                   "A MoveIt SRDF whose <disable_collisions> pairs are left out (default: STEM.srdf beside the URDF "
                   "or in ../srdf/), or none");
@@ -49,26 +51,36 @@ CommandAction addCollideCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--write-srdf", o->write_srdf, "Write every pair left out as an SRDF file");
   cmd->add_flag("--json", o->json, "Print JSON");
-  return [o] {
-    const robot::Model model = loadRobot(o->robot);
+  return [o, cmd] {
+    if (!(o->margin >= 0 && o->margin <= 0.01)) throw UsageError("--margin: expected 0 to 0.01 m");
+    // the scene's robot unless --robot names one
+    scenes::SceneDef scene;
+    std::unique_ptr<robot::Model> loaded;
+    const bool robot_given = cmd->get_option("--robot")->count() > 0;
+    if (!o->scene.empty() && !robot_given) {
+      scenes::PreparedScene p = scenes::prepareScene(scenes::SceneSource{o->scene, ""}, scenes::LoadOptions{});
+      scene = std::move(p.scene);
+      loaded = std::move(p.model);
+    } else {
+      if (!o->scene.empty()) scene = scenes::loadSceneFile(o->scene);
+      scene.robot = o->robot.robot;
+      loaded = std::make_unique<robot::Model>(loadRobot(o->robot));
+      if (scene.base_auto)
+        scene.X_WR = robot::liftOntoGround(*loaded, scene.X_WR, Eigen::VectorXd::Zero(loaded->dof()),
+                                           scene.world.ground.height, &mesh::readMeshVertices);
+    }
+    const robot::Model& model = *loaded;
     const Eigen::VectorXd q = parseQpos(o->qpos, model);
     model.checkConfiguration(q);
-    if (!(o->margin >= 0 && o->margin <= 0.01)) throw UsageError("--margin: expected 0 to 0.01 m");
     sim::CollisionCheckDef def;
     def.margin = o->margin;
     def.sample_pairs = o->samples;
-    std::string scene_name;
-    if (!o->scene.empty()) {
-      const scenes::SceneDef scene = scenes::loadSceneFile(o->scene);
-      def.bodies = scene.bodies;
-      def.X_WR = scene.base_auto ? robot::liftOntoGround(model, scene.X_WR, Eigen::VectorXd::Zero(model.dof()),
-                                                         scene.world.ground.height, &mesh::readMeshVertices)
-                                 : scene.X_WR;
-      scene_name = scene.name.empty() ? o->scene : scene.name;
-    }
+    def.bodies = scene.bodies;
+    def.X_WR = scene.X_WR;
+    const std::string scene_name = o->scene.empty() ? "" : scene.name.empty() ? o->scene : scene.name;
     std::vector<std::string> warnings;
     std::string srdf = o->srdf;
-    if (srdf.empty() && !robot::findBuiltinRobot(o->robot.robot)) srdf = robot::findSrdfBeside(o->robot.robot);
+    if (srdf.empty() && !robot::findBuiltinRobot(scene.robot)) srdf = robot::findSrdfBeside(scene.robot);
     if (!srdf.empty() && srdf != "none") def.disabled = robot::readSrdfDisabledCollisions(srdf, model, &warnings);
     sim::CollisionChecker checker(model, def);
     warnings.insert(warnings.end(), checker.warnings().begin(), checker.warnings().end());

@@ -2,6 +2,7 @@
 // [--planner NAME] [--time-limit S] [--seed N] [--resolution R] [-o PLAN.yaml] [--json]
 // A collision-free, timed joint-space path among a scene's bodies (plan::planMotion), written as a scene whose
 // trajectory case `robosandbox run` executes.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -104,8 +105,11 @@ CommandAction addPlanCommand(CLI::App& app) {
         X.R = quat.normalized().toRotationMatrix();
         r = plan::planToPose(*model, checker, start, parseLink(*model, o->link, "--link"), X, o->def);
       }
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--") + e.what());
+    } catch (const std::invalid_argument& e) {  // "field: ..." of PlanDef, named as its option
+      std::string what = e.what();
+      const std::size_t colon = what.find(':');
+      std::replace(what.begin(), what.begin() + static_cast<std::ptrdiff_t>(colon == std::string::npos ? 0 : colon), '_', '-');
+      throw UsageError("--" + what);
     }
     if (r.solved && !o->out.empty()) {
       scenes::SceneDef written = scene;
@@ -122,7 +126,10 @@ CommandAction addPlanCommand(CLI::App& app) {
         c.waypoints.push_back(wp);
       }
       // the motion and half a second to settle, logged at 20 Hz
-      c.steps = static_cast<int>(std::ceil((r.timed.duration + 0.5) / scene.world.timestep));
+      const double steps = std::ceil((r.timed.duration + 0.5) / scene.world.timestep);
+      if (!(steps <= 1e9)) throw UsageError("-o: the plan's " + robot::formatShort(r.timed.duration) + " s are more "
+                                            "than a scene case's 10^9 steps");
+      c.steps = static_cast<int>(steps);
       c.log_every = std::max(1, static_cast<int>(std::lround(0.05 / scene.world.timestep)));
       c.length_given = true;
       written.cases.push_back(c);

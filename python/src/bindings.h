@@ -8,6 +8,7 @@
 #include <pybind11/stl.h>
 
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,8 @@ struct PyCollisionChecker {
   std::shared_ptr<PyModel> model;
   std::vector<world::BodyDef> bodies;
   std::unique_ptr<sim::CollisionChecker> checker;
+  /// held by whoever uses the checker: rs.plan uses it without the GIL, another thread may call check meanwhile
+  std::mutex busy;
 };
 
 /// Wraps a built model.

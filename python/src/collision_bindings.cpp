@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "python/src/bindings.h"
+#include "robot/builtin/builtin_robots.h"
 #include "robot/kinematics/lowest_point.h"
 #include "robot/urdf/srdf_reader.h"
 #include "scenes/scene_loader.h"
@@ -88,7 +89,8 @@ void bindCollision(py::module_& m) {
              def.sample_seed = seed;
              std::string srdf_path;
              if (srdf.is_none()) {
-               if (!c->model->source.empty()) srdf_path = robot::findSrdfBeside(c->model->source);
+               if (!c->model->source.empty() && !robot::findBuiltinRobot(c->model->source))
+                 srdf_path = robot::findSrdfBeside(c->model->source);
              } else {
                srdf_path = py::str(srdf).cast<std::string>();
              }
@@ -116,8 +118,14 @@ void bindCollision(py::module_& m) {
           "check",
           [](PyCollisionChecker& c, const Eigen::VectorXd& q) {
             checkJointVector(*c.model->model, q, "q");
+            std::vector<sim::CollisionPair> pairs;
+            {
+              py::gil_scoped_release release;  // a plan on another thread may hold the checker
+              std::lock_guard<std::mutex> lock(c.busy);
+              pairs = c.checker->check(q);
+            }
             py::list out;
-            for (const sim::CollisionPair& p : c.checker->check(q)) out.append(pairDict(c, p));
+            for (const sim::CollisionPair& p : pairs) out.append(pairDict(c, p));
             return out;
           },
           py::arg("q"),
@@ -127,6 +135,8 @@ void bindCollision(py::module_& m) {
           "in_collision",
           [](PyCollisionChecker& c, const Eigen::VectorXd& q) {
             checkJointVector(*c.model->model, q, "q");
+            py::gil_scoped_release release;
+            std::lock_guard<std::mutex> lock(c.busy);
             return c.checker->inCollision(q);
           },
           py::arg("q"), "Whether any pair collides at q.")

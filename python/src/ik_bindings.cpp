@@ -3,6 +3,9 @@
 #include <pybind11/numpy.h>
 
 #include <algorithm>
+#include <exception>
+#include <mutex>
+#include <system_error>
 #include <thread>
 
 #include "python/src/bindings.h"
@@ -151,11 +154,17 @@ void bindInverseKinematics(py::module_& m) {
             out.position_error.resize(n);
             out.rotation_error.resize(n);
             out.iterations.resize(n);
-            const int workers = static_cast<int>(std::clamp<Eigen::Index>(
-                threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency()), 1, std::max<Eigen::Index>(n, 1)));
+            // at most one thread per core and per target
+            const Eigen::Index cores = std::max(1u, std::thread::hardware_concurrency());
+            const int workers = static_cast<int>(
+                std::clamp<Eigen::Index>(threads > 0 ? std::min<Eigen::Index>(threads, cores) : cores, 1,
+                                         std::max<Eigen::Index>(n, 1)));
             {
               py::gil_scoped_release release;
-              const auto work = [&](int w) {
+              std::exception_ptr failed;
+              std::mutex failed_mutex;
+              const auto work = [&](int w) noexcept {
+                try {
                 robot::InverseKinematics ik(*p.model, li, options);
                 Vec q(p.model->dof());
                 for (Eigen::Index k = w; k < n; k += workers) {  // each target alone: any split gives the same
@@ -167,11 +176,22 @@ void bindInverseKinematics(py::module_& m) {
                   out.rotation_error[k] = r.rotation_error;
                   out.iterations[k] = r.iterations;
                 }
+                } catch (...) {  // kept for the caller: an exception must not leave a thread
+                  std::lock_guard<std::mutex> lock(failed_mutex);
+                  if (!failed) failed = std::current_exception();
+                }
               };
               std::vector<std::thread> pool;
-              for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
+              try {
+                for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
+              } catch (const std::system_error&) {  // fewer threads than asked: the started ones share the rest
+              }
+              const int started = static_cast<int>(pool.size()) + 1;
+              if (started < workers)
+                for (int w = started; w < workers; ++w) work(w);
               work(0);
               for (std::thread& t : pool) t.join();
+              if (failed) std::rethrow_exception(failed);
             }
             return out;
           },

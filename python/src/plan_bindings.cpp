@@ -47,11 +47,15 @@ void bindPlanning(py::module_& m) {
             const Eigen::VectorXd q_goal = castArg<Eigen::VectorXd>(goal, "goal", "a sequence of joint values");
             checkJointVector(mdl, q_goal, "goal");
             py::gil_scoped_release release;
+            std::unique_lock<std::mutex> lock;
+            if (checker) lock = std::unique_lock<std::mutex>(checker->busy);
             r = plan::planMotion(mdl, c, start, q_goal, def);
           } else {
             const robot::Pose X = poseArg(goal_pose, "goal_pose");
             const int li = link.is_none() ? robot::defaultTipLink(mdl) : linkIndex(mdl, link);
             py::gil_scoped_release release;
+            std::unique_lock<std::mutex> lock;
+            if (checker) lock = std::unique_lock<std::mutex>(checker->busy);
             r = plan::planToPose(mdl, c, start, li, X, def);
           }
         } catch (const std::invalid_argument& e) {
@@ -81,7 +85,8 @@ void bindPlanning(py::module_& m) {
       "the root frame, through the IK), among `checker`'s bodies (default: the robot alone), planned with OMPL "
       "(`planner`), shortened, smoothed and timed within the joint limits. Returns a dict: solved, message, goal, "
       "waypoints (N, dof), times (M,), trajectory (M, dof), duration, path_length, planning_time, "
-      "checked_states, smooth. The same seed gives the same path. Releases the GIL while planning.");
+      "checked_states, smooth. With RRTConnect the same seed gives the same path. Releases the GIL while planning "
+      "(the checker is locked meanwhile).");
 }
 
 }  // namespace pyrobosandbox

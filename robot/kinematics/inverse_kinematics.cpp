@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace robot {
 namespace {
@@ -35,6 +36,7 @@ InverseKinematics::InverseKinematics(const Model& model, int link, const IkOptio
   lower_.setConstant(n, -std::numeric_limits<double>::infinity());
   upper_.setConstant(n, std::numeric_limits<double>::infinity());
   continuous_.setConstant(n, false);
+  std::vector<char> turns_move(static_cast<std::size_t>(n), 0);  // leaders of followers with a fractional scale
   for (const Joint& j : model.joints()) {
     if (!j.movable()) continue;
     const int qi = j.q_index;
@@ -47,13 +49,16 @@ InverseKinematics::InverseKinematics(const Model& model, int link, const IkOptio
       }
       continue;
     }
-    if (!j.limited() || j.mimic->multiplier == 0.0) continue;
-    // a follower within [lower, upper] bounds its leader to (bound - offset) / multiplier
-    const double a = (j.lower - j.mimic->offset) / j.mimic->multiplier;
-    const double b = (j.upper - j.mimic->offset) / j.mimic->multiplier;
+    if (j.q_scale != std::round(j.q_scale)) turns_move[qi] = 1;  // a turn of 2 pi would move the follower
+    if (!j.limited() || j.q_scale == 0.0) continue;
+    // a follower within [lower, upper] bounds its leader (of q) to (bound - offset) / scale, with the scale and
+    // offset composed along a chain of mimics
+    const double a = (j.lower - j.q_offset) / j.q_scale;
+    const double b = (j.upper - j.q_offset) / j.q_scale;
     lower_[qi] = std::max(lower_[qi], std::min(a, b));
     upper_[qi] = std::min(upper_[qi], std::max(a, b));
   }
+  for (int qi = 0; qi < n; ++qi) continuous_[qi] = continuous_[qi] && !turns_move[static_cast<std::size_t>(qi)];
   for (int qi = 0; qi < n; ++qi)
     if (lower_[qi] > upper_[qi])
       throw ModelError("inverse kinematics: the limits of q[" + std::to_string(qi) +
@@ -210,7 +215,8 @@ IkResult InverseKinematics::solve(const Pose& X_RT, Eigen::VectorXd& q) {
   }
   // continuous joints: the turn nearest the seed (the same pose)
   for (Eigen::Index i = 0; i < q.size(); ++i)
-    if (continuous_[i]) q[i] = seed_[i] + std::remainder(q[i] - seed_[i], 2.0 * M_PI);
+    if (continuous_[i] && std::isinf(lower_[i]) && std::isinf(upper_[i]))
+      q[i] = seed_[i] + std::remainder(q[i] - seed_[i], 2.0 * M_PI);
   return total;
 }
 

@@ -52,8 +52,16 @@ Pose liftOntoGround(const Model& model, const Pose& X_WR, const Eigen::VectorXd&
                     const MeshPoints& mesh_points, bool* found) {
   std::vector<Pose> X_WL = computeLinkPoses(model, q);
   for (Pose& X : X_WL) X = X_WR * X;
-  double lowest = lowestCollisionZ(model, X_WL, mesh_points);
-  if (!std::isfinite(lowest)) lowest = lowestVisualZ(model, X_WL, mesh_points);
+  // a mesh that cannot be read is skipped, as the simulation leaves it out
+  const MeshPoints points = [&mesh_points](const std::string& path, const Eigen::Vector3d& scale) {
+    try {
+      return mesh_points ? mesh_points(path, scale) : std::vector<Eigen::Vector3d>{};
+    } catch (const std::exception&) {
+      return std::vector<Eigen::Vector3d>{};
+    }
+  };
+  double lowest = lowestCollisionZ(model, X_WL, points);
+  if (!std::isfinite(lowest)) lowest = lowestVisualZ(model, X_WL, points);
   if (found) *found = std::isfinite(lowest);
   Pose lifted = X_WR;
   if (std::isfinite(lowest)) lifted.p.z() += ground_height - lowest;

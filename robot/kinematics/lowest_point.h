@@ -28,7 +28,8 @@ double lowestCollisionZ(const Model& model, const std::vector<Pose>& X_WL, const
 
 /// The base-lift rule of every command and scene: X_WR moved along world z so that the robot's lowest collision
 /// point at configuration q (its lowest visual point for a robot without collision geometry) touches
-/// z = ground_height. Returns X_WR unchanged, and sets `*found` false, for a robot with neither.
+/// z = ground_height; meshes that `mesh_points` cannot read are skipped. Returns X_WR unchanged, and sets
+/// `*found` false, for a robot with neither.
 Pose liftOntoGround(const Model& model, const Pose& X_WR, const Eigen::VectorXd& q, double ground_height,
                     const MeshPoints& mesh_points = {}, bool* found = nullptr);
 

@@ -49,9 +49,9 @@ std::vector<DisabledCollision> readSrdfDisabledCollisions(const std::string& pat
 
 std::string findSrdfBeside(const std::string& urdf_path) {
   namespace fs = std::filesystem;
-  const fs::path urdf(urdf_path);
-  const std::string stem = urdf.stem().string();
   std::error_code ec;
+  const fs::path urdf = fs::absolute(fs::path(urdf_path), ec).lexically_normal();
+  const std::string stem = urdf.stem().string();
   for (const fs::path& candidate : {urdf.parent_path() / (stem + ".srdf"),
                                     urdf.parent_path().parent_path() / "srdf" / (stem + ".srdf")})
     if (fs::is_regular_file(candidate, ec)) return candidate.string();
