@@ -77,6 +77,8 @@ std::string sceneYaml(const SceneDef& scene) {
     s += "  - {name: " + quoted(c.name) + ", position: " + list(c.position) + ", look_at: " + list(c.look_at) +
          ", up: " + list(c.up) + ", fov: " + num(c.fov_deg) + ", width: " + std::to_string(c.width) +
          ", height: " + std::to_string(c.height) + "}\n";
+  s += std::string("output: {joint_states: ") + (scene.output.joint_states ? "true" : "false") +
+       ", contacts: " + (scene.output.contacts ? "true" : "false") + "}\n";
   s += "cases:\n";
   for (const CaseDef& c : scene.cases) {
     if (c.mode != CaseMode::Trajectory) continue;

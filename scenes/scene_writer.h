@@ -10,7 +10,8 @@ namespace scenes {
 
 /// The YAML text of `scene`: name, robot (a URDF path made absolute, package paths, strict, fixed_base, friction),
 /// base (position and quaternion w, x, y, z), world (gravity, timestep, solver iterations where given, ground,
-/// feed-forward, drive, drive bandwidth), bodies (every field), cameras, and its trajectory cases (interpolation, waypoints,
+/// feed-forward, drive, drive bandwidth), bodies (every field), cameras, output (joint states, contacts), and its
+/// trajectory cases (interpolation, waypoints,
 /// steps, log_every, tolerance); numbers in their shortest exact form. Other case kinds are not written.
 std::string sceneYaml(const SceneDef& scene);
 

@@ -95,10 +95,10 @@ CommandAction addCollideCommand(CLI::App& app) {
     for (const robot::DisabledCollision& d : checker.disabledPairs()) ++reasons[d.reason];
     if (o->json) {
       nlohmann::json j = {{"robot", model.name()}, {"qpos", std::vector<double>(q.data(), q.data() + q.size())},
-                          {"colliding", !pairs.empty()}, {"margin_m", o->margin}};
+                          {"collides", !pairs.empty()}, {"margin_m", o->margin}};
       j["pairs"] = nlohmann::json::array();
       for (const sim::CollisionPair& p : pairs)
-        j["pairs"].push_back({{"a", nameOf(p.a)}, {"b", nameOf(p.b)}, {"distance_m", p.distance},
+        j["pairs"].push_back({{"a", nameOf(p.a)}, {"b", nameOf(p.b)}, {"distance", p.distance},
                               {"point", vec3(p.p_W)}, {"normal", vec3(p.n_W)}});
       j["disabled_pairs"] = nlohmann::json::array();
       for (const robot::DisabledCollision& d : checker.disabledPairs())

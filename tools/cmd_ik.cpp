@@ -65,26 +65,30 @@ nlohmann::json vectorJson(const Eigen::VectorXd& v) {
   return a;
 }
 
+// one target's result as a JSON object, the keys of `ik --json`
+nlohmann::json resultJson(const robot::Model& model, const robot::InverseKinematics& ik, const robot::Pose& X_target,
+                          const Eigen::VectorXd& q, const robot::IkResult& r) {
+  const Eigen::Quaterniond quat(X_target.R);
+  return {{"robot", model.name()},
+          {"link", model.links()[static_cast<std::size_t>(ik.link())].name},
+          {"target", {{"position", vectorJson(X_target.p)}, {"quaternion", {quat.w(), quat.x(), quat.y(), quat.z()}}}},
+          {"position_only", ik.options().position_only},
+          {"converged", r.converged},
+          {"qpos", vectorJson(q)},
+          {"joints", movableJointNames(model)},
+          {"position_error", r.position_error},
+          {"rotation_error", r.rotation_error},
+          {"iterations", r.iterations},
+          {"attempts", r.attempts}};
+}
+
 int solveOne(const robot::Model& model, robot::InverseKinematics& ik, const robot::Pose& X_target,
              const Eigen::VectorXd& seed, bool json) {
   Eigen::VectorXd q = seed;
   const robot::IkResult r = ik.solve(X_target, q);
   const std::string& link = model.links()[static_cast<std::size_t>(ik.link())].name;
   if (json) {
-    const Eigen::Quaterniond quat(X_target.R);
-    nlohmann::json j = {{"robot", model.name()},
-                        {"link", link},
-                        {"target", {{"position", vectorJson(X_target.p)},
-                                    {"quaternion", {quat.w(), quat.x(), quat.y(), quat.z()}}}},
-                        {"position_only", ik.options().position_only},
-                        {"converged", r.converged},
-                        {"qpos", vectorJson(q)},
-                        {"joints", movableJointNames(model)},
-                        {"position_error_m", r.position_error},
-                        {"rotation_error_rad", r.rotation_error},
-                        {"iterations", r.iterations},
-                        {"attempts", r.attempts}};
-    std::cout << j.dump(2) << "\n";
+    std::cout << resultJson(model, ik, X_target, q, r).dump(2) << "\n";
   } else {
     char line[240];
     std::snprintf(line, sizeof line, "position error %.3g m, rotation error %.3g rad%s (tolerance %g m, %g rad)\n",
@@ -102,16 +106,23 @@ int solveOne(const robot::Model& model, robot::InverseKinematics& ik, const robo
 }
 
 int solveTable(const robot::Model& model, robot::InverseKinematics& ik, const std::vector<robot::Pose>& targets,
-               const Eigen::VectorXd& seed, const std::string& out_path) {
-  std::string text = "target,converged,position_error_m,rotation_error_rad,iterations";
-  for (const std::string& name : movableJointNames(model)) text += "," + name;
-  text += "\n";
+               const Eigen::VectorXd& seed, const std::string& out_path, bool json) {
+  std::string text;
+  if (!json) {
+    text = "target,converged,position_error_m,rotation_error_rad,iterations";
+    for (const std::string& name : movableJointNames(model)) text += "," + name;
+    text += "\n";
+  }
   Eigen::VectorXd q(model.dof());
   int converged = 0;
   for (std::size_t k = 0; k < targets.size(); ++k) {
     q = seed;
     const robot::IkResult r = ik.solve(targets[k], q);
     converged += r.converged;
+    if (json) {  // JSON Lines: one object a target, in order
+      text += resultJson(model, ik, targets[k], q, r).dump() + "\n";
+      continue;
+    }
     text += std::to_string(k) + (r.converged ? ",true," : ",false,") + io::formatShortest(r.position_error) + "," +
             io::formatShortest(r.rotation_error) + "," + std::to_string(r.iterations);
     for (Eigen::Index i = 0; i < q.size(); ++i) text += "," + io::formatShortest(q[i]);
@@ -161,7 +172,7 @@ CommandAction addIkCommand(CLI::App& app) {
   cmd->add_option("--iterations", o->iterations, "Iterations per attempt")
       ->capture_default_str()
       ->transform(wholeNumber(1, 100000));
-  cmd->add_flag("--json", o->json, "Print JSON (one target)")->excludes(targets);
+  cmd->add_flag("--json", o->json, "Print JSON (with --targets: JSON Lines, one object a target)");
   return [o] {
     if (o->pose.empty() && o->targets.empty()) throw UsageError("ik: give --pose X,Y,Z,QW,QX,QY,QZ or --targets FILE");
     const robot::Model model = loadRobot(o->robot);
@@ -180,7 +191,8 @@ CommandAction addIkCommand(CLI::App& app) {
     options.restarts = o->restarts;
     options.max_iterations = o->iterations;
     robot::InverseKinematics ik(model, link, options);  // refuses floating bases with a ModelError
-    if (!o->targets.empty()) return solveTable(model, ik, readTargets(o->targets, o->position_only), seed, o->out);
+    if (!o->targets.empty()) return solveTable(model, ik, readTargets(o->targets, o->position_only), seed, o->out,
+                                                 o->json);
     return solveOne(model, ik, targetOf(parseValueList(o->pose, "--pose"), o->position_only, "--pose"), seed,
                     o->json);
   };

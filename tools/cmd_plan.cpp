@@ -115,6 +115,8 @@ CommandAction addPlanCommand(CLI::App& app) {
       scenes::SceneDef written = scene;
       written.name = "plan";
       written.cases.clear();
+      written.output.contacts = true;  // a run of the plan shows that it touches nothing
+      written.output.joint_states = true;
       scenes::CaseDef c;
       c.name = "plan";
       c.mode = scenes::CaseMode::Trajectory;

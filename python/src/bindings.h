@@ -52,6 +52,13 @@ struct PyCollisionChecker {
   std::mutex busy;
 };
 
+/// A CollisionChecker of `model` (CollisionChecker's constructor in Python): bodies as dicts, a scene's bodies and
+/// base, the SRDF beside the URDF unless `srdf` names one. @throws py::value_error and the located errors.
+std::unique_ptr<PyCollisionChecker> makeCollisionChecker(const std::shared_ptr<PyModel>& model,
+                                                         const py::object& bodies, const py::object& scene,
+                                                         const py::object& base, bool self_collision, double margin,
+                                                         const py::object& srdf, int sample_pairs, unsigned seed);
+
 /// Wraps a built model.
 std::shared_ptr<PyModel> wrapModel(robot::Model model, std::string folder = "", std::string source = "",
                                    std::vector<std::string> warnings = {},

@@ -52,14 +52,10 @@ py::dict pairDict(const PyCollisionChecker& c, const sim::CollisionPair& p) {
 
 }  // namespace
 
-void bindCollision(py::module_& m) {
-  py::class_<PyCollisionChecker>(
-      m, "CollisionChecker",
-      "Checks configurations of a Model for collisions with itself and with bodies, without simulating, on the "
-      "simulation's colliders (primitives, mesh convex hulls).")
-      .def(py::init([](const std::shared_ptr<PyModel>& model, const py::object& bodies, const py::object& scene,
-                       const py::object& base, bool self_collision, double margin, const py::object& srdf,
-                       int sample_pairs, unsigned seed) {
+std::unique_ptr<PyCollisionChecker> makeCollisionChecker(const std::shared_ptr<PyModel>& model,
+                                                         const py::object& bodies, const py::object& scene,
+                                                         const py::object& base, bool self_collision, double margin,
+                                                         const py::object& srdf, int sample_pairs, unsigned seed) {
              auto c = std::make_unique<PyCollisionChecker>();
              c->model = modelArg(model, "model");
              const robot::Model& mdl = *c->model->model;
@@ -104,8 +100,15 @@ void bindCollision(py::module_& m) {
              } catch (const sim::SimError& e) {
                throw py::value_error(e.what());
              }
-             return c;
-           }),
+               return c;
+}
+
+void bindCollision(py::module_& m) {
+  py::class_<PyCollisionChecker>(
+      m, "CollisionChecker",
+      "Checks configurations of a Model for collisions with itself and with bodies, without simulating, on the "
+      "simulation's colliders (primitives, mesh convex hulls).")
+      .def(py::init(&makeCollisionChecker),
            py::arg("model"), py::arg("bodies") = py::none(), py::arg("scene") = py::none(),
            py::arg("base") = py::none(), py::arg("self_collision") = true, py::arg("margin") = 0.0,
            py::arg("srdf") = py::none(), py::arg("sample_pairs") = 10000, py::arg("seed") = 0u,

@@ -87,7 +87,8 @@ Vec seedOf(const PyModel& p, const py::object& q0) {
 
 void bindInverseKinematics(py::module_& m) {
   py::class_<PyIkResult>(m, "IkResult", "What Model.ik found: q, whether it converged, its errors and effort.")
-      .def_readonly("q", &PyIkResult::q, "The joint values found (the closest attempt's when not converged).")
+      .def_readonly("qpos", &PyIkResult::q, "The joint values found (the closest attempt's when not converged).")
+      .def_readonly("q", &PyIkResult::q, "The same as qpos.")
       .def_readonly("converged", &PyIkResult::converged, "Within the tolerance of the target.")
       .def_readonly("position_error", &PyIkResult::position_error, "m, of q's link origin from the target.")
       .def_readonly("rotation_error", &PyIkResult::rotation_error, "rad, of q's link frame from the target.")

@@ -22,19 +22,19 @@ void bindPlanning(py::module_& m) {
       "plan",
       [](const std::shared_ptr<PyModel>& model, const Eigen::VectorXd& start, const py::object& goal,
          const py::object& goal_pose, const py::object& link, PyCollisionChecker* checker, const std::string& planner,
-         double time_limit, unsigned seed, double resolution, double velocity_scale) {
+         double time_limit, unsigned seed, double resolution, double velocity_scale, const py::object& bodies,
+         const py::object& scene, const py::object& base) {
         const robot::Model& mdl = *modelArg(model, "model")->model;
         checkJointVector(mdl, start, "start");
         if (goal.is_none() == goal_pose.is_none()) throw py::value_error("give goal (joint values) or goal_pose, one");
         if (checker && checker->model->model.get() != &mdl)
           throw py::value_error("checker: a CollisionChecker of another model");
-        std::unique_ptr<sim::CollisionChecker> own;
-        if (!checker) {
-          sim::CollisionCheckDef def;
-          def.sample_pairs = 10000;
-          own = std::make_unique<sim::CollisionChecker>(mdl, def);
-        }
-        sim::CollisionChecker& c = checker ? *checker->checker : *own;
+        if (checker && !(bodies.is_none() && scene.is_none() && base.is_none()))
+          throw py::value_error("give a checker, or bodies, scene and base, not both");
+        // without a checker, one of the robot with `bodies` (dicts, as CollisionChecker takes them) and `scene`
+        std::unique_ptr<PyCollisionChecker> own;
+        if (!checker) own = makeCollisionChecker(model, bodies, scene, base, true, 0.0, py::none(), 10000, 0);
+        sim::CollisionChecker& c = checker ? *checker->checker : *own->checker;
         plan::PlanDef def;
         def.planner = planner;
         def.time_limit = time_limit;
@@ -81,8 +81,10 @@ void bindPlanning(py::module_& m) {
       py::arg("model"), py::arg("start"), py::arg("goal") = py::none(), py::arg("goal_pose") = py::none(),
       py::arg("link") = py::none(), py::arg("checker") = nullptr, py::arg("planner") = "RRTConnect",
       py::arg("time_limit") = 1.0, py::arg("seed") = 0u, py::arg("resolution") = 0.01, py::arg("velocity_scale") = 1.0,
+      py::arg("bodies") = py::none(), py::arg("scene") = py::none(), py::arg("base") = py::none(),
       "A collision-free joint-space path from start to goal (joint values) or to goal_pose (a Pose of `link` in "
-      "the root frame, through the IK), among `checker`'s bodies (default: the robot alone), planned with OMPL "
+      "the root frame, through the IK), among `checker`'s bodies, or `bodies` (dicts as CollisionChecker takes "
+      "them) and a `scene` file's, placed at `base` (default: the robot alone), planned with OMPL "
       "(`planner`), shortened, smoothed and timed within the joint limits. Returns a dict: solved, message, goal, "
       "waypoints (N, dof), times (M,), trajectory (M, dof), duration, path_length, planning_time, "
       "checked_states, smooth. With RRTConnect the same seed gives the same path. Releases the GIL while planning "

@@ -53,3 +53,13 @@ def test_plan_to_a_pose_and_failures(arm, checker):
         rs.plan(arm, [0, 0], goal=[0.1, 0], planner="Teleport")
     with pytest.raises(ValueError, match="give goal"):
         rs.plan(arm, [0, 0])
+
+
+def test_plan_takes_bodies_as_dicts_and_ik_answers_qpos(arm):
+    post = {"name": "post", "shape": "box", "size": [0.3, 0.3, 1], "pose": rs.Pose([1.3, 1.0, 0])}
+    p = rs.plan(arm, [-0.2, 0.3], goal=[1.9, -0.3], bodies=[post])
+    assert p["solved"] and len(p["waypoints"]) >= 3  # around the post, not straight through it
+    with pytest.raises(ValueError, match="give a checker, or bodies"):
+        rs.plan(arm, [0, 0], goal=[0.1, 0], bodies=[post], checker=rs.CollisionChecker(arm, sample_pairs=0))
+    r = arm.ik("l2", arm.fk([0.4, 0.5])["l2"], position_only=True)
+    assert r.converged and np.array_equal(r.qpos, r.q)

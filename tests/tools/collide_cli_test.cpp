@@ -47,11 +47,11 @@ TEST_CASE("collide names the colliding pairs of a folded arm and a scene's wall,
   const auto wall = runCli({"collide", "--robot", urdf, "--qpos", "0,1.5", "--scene", scene, "--json", "--samples", "0"});
   CHECK(wall.exit_code == 1);
   const nlohmann::json j = nlohmann::json::parse(wall.out);
-  CHECK(j["colliding"] == true);
+  CHECK(j["collides"] == true);
   REQUIRE(j["pairs"].size() == 1);
   CHECK(j["pairs"][0]["a"] == "l3");
   CHECK(j["pairs"][0]["b"] == "body/wall");
-  CHECK(j["pairs"][0]["distance_m"].get<double>() < 0);
+  CHECK(j["pairs"][0]["distance"].get<double>() < 0);
   CHECK(j["disabled_pairs"].size() == 2);
 }
 

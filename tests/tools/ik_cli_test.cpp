@@ -45,8 +45,9 @@ TEST_CASE("ik --json finds joint values whose forward kinematics is at the targe
   const nlohmann::json j = nlohmann::json::parse(r.out);
   CHECK(j["converged"] == true);
   CHECK(j["link"] == "end_effector");
-  CHECK(j["position_error_m"].get<double>() <= 1e-6);
-  CHECK(j["rotation_error_rad"].get<double>() <= 1e-6);
+  CHECK(j["position_error"].get<double>() <= 1e-6);
+  CHECK(j["rotation_error"].get<double>() <= 1e-6);
+  CHECK(j["iterations"].get<int>() >= 1);
   REQUIRE(j["qpos"].size() == 7);
   CHECK(j["joints"].size() == 7);
   std::string q;
@@ -94,6 +95,24 @@ TEST_CASE("ik --targets writes one row per target, with a header and comments sk
   CHECK_THAT(row1, StartsWith("0,true,"));
   CHECK_THAT(row2, StartsWith("1,true,"));
   CHECK_THAT(row3, StartsWith("2,false,"));
+}
+
+TEST_CASE("ik --targets --json writes JSON Lines, one object a target in order", "[tools][ik]") {
+  TempDir dir;
+  const std::string csv = dir.write("t.csv", "x,y,z,qw,qx,qy,qz\n" + poseAt("0.1,0.2,0.3,-1,0.5,0.6,0.7") +
+                                                 "\n40,0,0,1,0,0,0\n");
+  const auto r = runCli({"ik", "--robot", kArm, "--targets", csv, "--json", "--restarts", "1"});
+  CHECK(r.exit_code == 1);
+  std::istringstream lines(r.out);
+  std::string first, second, third;
+  std::getline(lines, first);
+  std::getline(lines, second);
+  CHECK_FALSE(std::getline(lines, third));
+  CHECK(nlohmann::json::parse(first)["converged"] == true);
+  const nlohmann::json miss = nlohmann::json::parse(second);
+  CHECK(miss["converged"] == false);
+  CHECK(miss["position_error"].get<double>() > 30);
+  CHECK(miss["qpos"].size() == 7);
 }
 
 TEST_CASE("ik refuses a bad pose, seed, link or targets file with one line naming it", "[tools][ik]") {

@@ -46,6 +46,37 @@ TEST_CASE("plan writes a scene whose trajectory run executes and passes, the sam
   INFO(run.out << run.err);
   CHECK(run.exit_code == 0);
   CHECK_THAT(run.out, Contains("PASS"));
+  // run with the drives, the arm touches no obstacle: no contact of a link with a body in contacts.csv
+  std::istringstream contacts(slurp(dir.path() + "/out/plan/contacts.csv"));
+  std::string line;
+  std::getline(contacts, line);
+  CHECK(line == "scene,case,step,time,a,b,x,y,z,nx,ny,nz,normal_force,friction_force");
+  int rows = 0;
+  while (std::getline(contacts, line)) {
+    ++rows;
+    CHECK(line.find("body/") == std::string::npos);
+  }
+  CHECK(rows == 0);
+  // and ends within 1e-3 rad of the goal: the last logged step of every joint against the plan's last waypoint
+  const std::string plan_text = slurp(out);
+  const std::size_t last = plan_text.rfind("q: [");
+  REQUIRE(last != std::string::npos);
+  std::istringstream goal_text(plan_text.substr(last + 4, plan_text.find(']', last) - last - 4));
+  std::vector<double> goal;
+  for (std::string v; std::getline(goal_text, v, ',');) goal.push_back(std::stod(v));
+  REQUIRE(goal.size() == 7);
+  std::istringstream joints(slurp(dir.path() + "/out/plan/joints.csv"));
+  std::getline(joints, line);
+  std::vector<std::string> rows_text;
+  while (std::getline(joints, line)) rows_text.push_back(line);
+  REQUIRE(rows_text.size() >= 7);
+  for (std::size_t k = rows_text.size() - 7; k < rows_text.size(); ++k) {
+    std::istringstream fields(rows_text[k]);
+    std::vector<std::string> f;
+    for (std::string v; std::getline(fields, v, ',');) f.push_back(v);
+    const std::size_t joint = std::stoul(f[4].substr(5)) - 1;  // "jointN"
+    CHECK(std::abs(std::stod(f[5]) - goal[joint]) < 1e-3);
+  }
   const auto json = runCli({"plan", "--scene", kScene, "--start-qpos", kHome, "--goal-qpos", "0.3,0,0,-2.0,0,2.0,0.8",
                             "--json"});
   REQUIRE(json.exit_code == 0);

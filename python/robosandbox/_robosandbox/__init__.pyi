@@ -84,6 +84,8 @@ class _Workspace(_ClosedFormWorkspace):
 class IkResult(_Pybind11Object):
     def __init__(self, *args: Never, **kwargs: Never) -> None: ...
     @property
+    def qpos(self) -> _Array: ...
+    @property
     def q(self) -> _Array: ...
     @property
     def converged(self) -> bool: ...
@@ -360,6 +362,9 @@ def plan(
     seed: int = 0,
     resolution: float = 0.01,
     velocity_scale: float = 1.0,
+    bodies: Sequence[_CollisionBody] | None = None,
+    scene: str | None = None,
+    base: Pose | None = None,
 ) -> _Plan: ...
 
 class World(_Pybind11Object):
