@@ -21,5 +21,9 @@ cmake --build "$BUILD" -j"$(nproc)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:allocator_may_return_null=1
 export LSAN_OPTIONS="suppressions=$ROOT/tools/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# llvmpipe draws on one thread: LeakSanitizer's end-of-process check stops every thread, and Mesa's render threads
+# still shutting down then crash its tracer ("Tracer caught signal 11", not a report of the project's code); the
+# test that renders with other LP_NUM_THREADS sets its own
+export LP_NUM_THREADS="${LP_NUM_THREADS:-1}"
 ctest --test-dir "$BUILD" --output-on-failure -j"$(nproc)"
 bash "$ROOT/tools/fuzz/run_fuzzers.sh" "$BUILD" "$FUZZ_SECONDS"
