@@ -108,13 +108,8 @@ CollisionChecker::CollisionChecker(const robot::Model& model, const CollisionChe
   if (def.sample_pairs < 0) throw SimError("sample_pairs must be >= 0");
   for (const world::BodyDef& b : def.bodies) {
     const std::string where = "body '" + b.name + "'";
-    const robot::Geometry& g = b.geometry;
-    if (g.type == robot::GeometryType::Mesh) throw SimError(where + ": meshes cannot be collision bodies");
-    const bool sized = g.type == robot::GeometryType::Box
-                           ? (g.box_size.array() > 0).all() && g.box_size.allFinite()
-                           : g.radius > 0 && std::isfinite(g.radius) &&
-                                 (g.type == robot::GeometryType::Sphere || (g.length > 0 && std::isfinite(g.length)));
-    if (!sized) throw SimError(where + ": sizes must be positive numbers");
+    if (b.geometry.type == robot::GeometryType::Mesh) throw SimError(where + ": meshes cannot be collision bodies");
+    checkBodySizes(b);
     if (!b.X_WB.p.allFinite() || !b.X_WB.R.allFinite()) throw SimError(where + ": pose must be finite");
   }
   const int n = static_cast<int>(model.links().size());

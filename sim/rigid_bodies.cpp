@@ -19,12 +19,7 @@ void checkBody(const world::BodyDef& d, const std::vector<world::BodyDef>& exist
   if (!d.is_static && (!(d.mass > 0.0) || !std::isfinite(d.mass)))
     throw SimError(where + ": mass must be positive, got " + robot::formatNumber(d.mass));
   if (d.geometry.type == robot::GeometryType::Mesh) throw SimError(where + ": meshes cannot be free bodies");
-  const robot::Geometry& g = d.geometry;
-  const bool sized = g.type == robot::GeometryType::Box ? (g.box_size.array() > 0).all() && g.box_size.allFinite()
-                                                        : g.radius > 0 && std::isfinite(g.radius) &&
-                                                              (g.type == robot::GeometryType::Sphere ||
-                                                               (g.length > 0 && std::isfinite(g.length)));
-  if (!sized) throw SimError(where + ": sizes must be positive numbers");
+  checkBodySizes(d);
   if (!d.X_WB.R.allFinite() || !d.X_WB.p.allFinite() || !d.v_WB.allFinite() || !d.w_WB.allFinite())
     throw SimError(where + ": pose and velocity must be finite");
   if (!(d.friction >= 0.0) || !std::isfinite(d.friction)) throw SimError(where + ": friction must be >= 0");
@@ -32,6 +27,15 @@ void checkBody(const world::BodyDef& d, const std::vector<world::BodyDef>& exist
 }
 
 }  // namespace
+
+void checkBodySizes(const world::BodyDef& d) {
+  const robot::Geometry& g = d.geometry;
+  const bool sized = g.type == robot::GeometryType::Box ? (g.box_size.array() > 0).all() && g.box_size.allFinite()
+                                                        : g.radius > 0 && std::isfinite(g.radius) &&
+                                                              (g.type == robot::GeometryType::Sphere ||
+                                                               (g.length > 0 && std::isfinite(g.length)));
+  if (!sized) throw SimError("body '" + d.name + "': sizes must be positive numbers");
+}
 
 void World::addGround() {
   if (!config_.ground.enabled) return;

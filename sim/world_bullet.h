@@ -34,6 +34,10 @@ constexpr int rigidBodyUserIndex(int i) { return -2 - i; }
 /// meshes, which the simulator does not collide.
 std::unique_ptr<btCollisionShape> makeCollisionShape(const robot::Geometry& g);
 
+/// Throws SimError "body 'NAME': sizes must be positive numbers" unless every size of a body's primitive shape
+/// (box edges; radius; cylinder and capsule length) is a positive finite number.
+void checkBodySizes(const world::BodyDef& body);
+
 /// The convex hull of a mesh geometry as a Bullet shape (margin 1 mm, as PyBullet gives its hulls), its points
 /// read through `read` (convexHullPoints); null, with `why` saying so in a sentence naming `what`, when the mesh
 /// was not found or cannot be read.

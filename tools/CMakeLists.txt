@@ -12,6 +12,7 @@ add_executable(robosandbox
   cmd_ik.cpp
   cmd_collide.cpp
   cmd_plan.cpp
+  scene_robot.cpp
   cmd_sim.cpp
   cmd_run.cpp
   cmd_render.cpp

@@ -16,6 +16,7 @@
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
+#include "tools/scene_robot.h"
 
 namespace tools {
 namespace {
@@ -54,22 +55,9 @@ CommandAction addCollideCommand(CLI::App& app) {
   return [o, cmd] {
     if (!(o->margin >= 0 && o->margin <= 0.01)) throw UsageError("--margin: expected 0 to 0.01 m");
     // the scene's robot unless --robot names one
-    scenes::SceneDef scene;
-    std::unique_ptr<robot::Model> loaded;
-    const bool robot_given = cmd->get_option("--robot")->count() > 0;
-    if (!o->scene.empty() && !robot_given) {
-      scenes::PreparedScene p = scenes::prepareScene(scenes::SceneSource{o->scene, ""}, scenes::LoadOptions{});
-      scene = std::move(p.scene);
-      loaded = std::move(p.model);
-    } else {
-      if (!o->scene.empty()) scene = scenes::loadSceneFile(o->scene);
-      scene.robot = o->robot.robot;
-      loaded = std::make_unique<robot::Model>(loadRobot(o->robot));
-      if (scene.base_auto)
-        scene.X_WR = robot::liftOntoGround(*loaded, scene.X_WR, Eigen::VectorXd::Zero(loaded->dof()),
-                                           scene.world.ground.height, &mesh::readMeshVertices);
-    }
-    const robot::Model& model = *loaded;
+    const SceneRobot loaded = loadSceneRobot(o->scene, o->robot, cmd->get_option("--robot")->count() > 0);
+    const scenes::SceneDef& scene = loaded.scene;
+    const robot::Model& model = *loaded.model;
     const Eigen::VectorXd q = parseQpos(o->qpos, model);
     model.checkConfiguration(q);
     sim::CollisionCheckDef def;
@@ -79,9 +67,8 @@ CommandAction addCollideCommand(CLI::App& app) {
     def.X_WR = scene.X_WR;
     const std::string scene_name = o->scene.empty() ? "" : scene.name.empty() ? o->scene : scene.name;
     std::vector<std::string> warnings;
-    std::string srdf = o->srdf;
-    if (srdf.empty() && !robot::findBuiltinRobot(scene.robot)) srdf = robot::findSrdfBeside(scene.robot);
-    if (!srdf.empty() && srdf != "none") def.disabled = robot::readSrdfDisabledCollisions(srdf, model, &warnings);
+    std::string srdf;
+    def.disabled = srdfPairs(o->srdf, scene, model, &warnings, &srdf);
     sim::CollisionChecker checker(model, def);
     warnings.insert(warnings.end(), checker.warnings().begin(), checker.warnings().end());
     for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
@@ -118,7 +105,7 @@ CommandAction addCollideCommand(CLI::App& app) {
       std::string off;
       for (const auto& [reason, count] : reasons) off += (off.empty() ? "" : ", ") + std::to_string(count) + " " + reason;
       std::cout << checker.disabledPairs().size() << " link pairs left out" << (off.empty() ? "" : " (" + off + ")")
-                << (srdf.empty() || srdf == "none" ? "" : "; SRDF " + srdf) << "\n";
+                << (srdf.empty() ? "" : "; SRDF " + srdf) << "\n";
     }
     return pairs.empty() ? 0 : 1;
   };

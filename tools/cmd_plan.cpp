@@ -18,6 +18,7 @@
 #include "tools/cli_checks.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
+#include "tools/scene_robot.h"
 
 namespace tools {
 namespace {
@@ -65,19 +66,9 @@ CommandAction addPlanCommand(CLI::App& app) {
   cmd->add_flag("--json", o->json, "Print JSON");
   return [o, cmd] {
     if (o->goal_qpos.empty() && o->goal_pose.empty()) throw UsageError("plan: give --goal-qpos Q or --goal-pose P");
-    const bool robot_given = cmd->get_option("--robot")->count() > 0;
-    scenes::SceneDef scene;
-    std::unique_ptr<robot::Model> model;
-    if (!o->scene.empty() && !robot_given) {
-      scenes::PreparedScene p = scenes::prepareScene(scenes::SceneSource{o->scene, ""}, scenes::LoadOptions{});
-      scene = std::move(p.scene);
-      model = std::move(p.model);
-    } else {
-      if (!o->scene.empty()) scene = scenes::loadSceneFile(o->scene);
-      scene.robot = o->robot.robot;
-      scene.package_paths = o->robot.package_paths;
-      model = std::make_unique<robot::Model>(scenes::prepareRun(scene, loadRobot(o->robot), &mesh::readMeshVertices));
-    }
+    SceneRobot loaded = loadSceneRobot(o->scene, o->robot, cmd->get_option("--robot")->count() > 0);
+    const scenes::SceneDef& scene = loaded.scene;
+    const std::unique_ptr<robot::Model>& model = loaded.model;
     for (const std::string& w : scene.robot_warnings) std::cerr << "warning: " << w << "\n";
     const Eigen::VectorXd start =
         o->start.empty() ? Eigen::VectorXd::Zero(model->dof()) : parseQpos(o->start, *model);
@@ -85,9 +76,7 @@ CommandAction addPlanCommand(CLI::App& app) {
     check.X_WR = scene.X_WR;
     check.bodies = scene.bodies;
     check.sample_pairs = 10000;
-    std::string srdf = o->srdf;
-    if (srdf.empty() && !robot::findBuiltinRobot(scene.robot)) srdf = robot::findSrdfBeside(scene.robot);
-    if (!srdf.empty() && srdf != "none") check.disabled = robot::readSrdfDisabledCollisions(srdf, *model);
+    check.disabled = srdfPairs(o->srdf, scene, *model, nullptr);
     sim::CollisionChecker checker(*model, check);
     for (const std::string& w : checker.warnings()) std::cerr << "warning: " << w << "\n";
     plan::PlanResult r;
