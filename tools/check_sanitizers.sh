@@ -25,5 +25,7 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # still shutting down then crash its tracer ("Tracer caught signal 11", not a report of the project's code); the
 # test that renders with other LP_NUM_THREADS sets its own
 export LP_NUM_THREADS="${LP_NUM_THREADS:-1}"
+# for the same reason Mesa keeps no shader cache here: its writer is one more thread left running at exit
+export MESA_SHADER_CACHE_DISABLE=true
 ctest --test-dir "$BUILD" --output-on-failure -j"$(nproc)"
 bash "$ROOT/tools/fuzz/run_fuzzers.sh" "$BUILD" "$FUZZ_SECONDS"

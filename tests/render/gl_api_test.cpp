@@ -106,6 +106,7 @@ TEST_CASE("with OSMesa's module missing, --gl auto draws through EGL and --gl os
   INFO(a.err);
   REQUIRE(a.exit_code == 0);
   const auto e = runCli({"render", "--gl", "egl", "--qpos", "0.3,0.4,0.1", "--out", dir.path() + "/egl.png"});
+  INFO(e.err);
   REQUIRE(e.exit_code == 0);
   CHECK(readFile(dir.path() + "/auto.png") == readFile(dir.path() + "/egl.png"));
   const auto o =
