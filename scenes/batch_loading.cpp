@@ -19,7 +19,7 @@ robot::Model prepareRun(SceneDef& scene, const robot::Model& loaded, const sim::
   if (scene.base_auto)
     scene.X_WR = robot::liftOntoGround(model, scene.X_WR, Eigen::VectorXd::Zero(model.dof()),
                                        scene.world.ground.height, mesh_vertices);
-  if (scene.world.solver_iterations == 0) scene.world.solver_iterations = defaultSolverIterations(model);
+  if (scene.world.solver_iterations == 0) scene.world.solver_iterations = sim::defaultSolverIterations(model);
   const sim::WorldConfig config = worldConfigOf(scene, mesh_vertices);
   for (CaseDef& c : scene.cases) {
     if (c.mode != CaseMode::Drive) continue;

@@ -24,17 +24,6 @@ double travelTime(const robot::Joint& j, double distance, double inertia, double
 
 }  // namespace
 
-int defaultSolverIterations(const robot::Model& model) {
-  std::vector<int> depth(model.links().size(), 0);
-  int deepest = 0;
-  for (int ji : model.traversal()) {
-    const robot::Joint& j = model.joints()[ji];
-    depth[j.child_link] = depth[j.parent_link] + (j.movable() ? 1 : 0);
-    deepest = std::max(deepest, depth[j.child_link]);
-  }
-  return std::clamp(50 * deepest, 50, 1000);
-}
-
 double driveTime(const robot::Model& model, const Eigen::VectorXd& start, const Eigen::VectorXd& target,
                  const sim::WorldConfig& config) {
   robot::DynamicsData data(model);

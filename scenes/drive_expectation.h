@@ -1,5 +1,5 @@
-// What a drive case may expect of the motors: how many solver iterations a robot's chain needs, how long its joints
-// take to reach a target (the default length of a drive), and, for a joint that did not arrive, why.
+// What a drive case may expect of the motors: how long its joints take to reach a target (the default length of a
+// drive), and, for a joint that did not arrive, why.
 #pragma once
 
 #include <Eigen/Core>
@@ -15,11 +15,6 @@ namespace scenes {
 inline constexpr double kDriveSettleTime = 1.0;
 /// The longest drive a default case length simulates, s.
 inline constexpr double kMaxDefaultDriveTime = 60.0;
-
-/// The default solver iterations for `model`: 50 per movable joint on the longest chain from the root, 50 to
-/// 1000. With 50 in all, a 7-joint arm under gravity keeps a steady error of 1e-6 to 1e-5 (the panda 9.8e-7 m,
-/// 2.9e-6 rad at one pose).
-int defaultSolverIterations(const robot::Model& model);
 
 /// The time, s, the motors of `config` take to carry every joint of `model` from `start` to `target` and stop:
 /// each joint at its velocity limit (Bullet's speed cap for an unlimited one), accelerating and braking with the

@@ -82,8 +82,8 @@ void readBodies(const Mapping& top, SceneDef& scene) {
   if (!bodies || bodies->isNull()) return;
   std::set<std::string> names;
   const std::vector<Field> items = yaml_fields::readSequence(*bodies);
-  if (items.size() > static_cast<std::size_t>(WorldDef::kMaxBodies))
-    bodies->fail("expected at most " + std::to_string(WorldDef::kMaxBodies) + " bodies, got " +
+  if (items.size() > static_cast<std::size_t>(world::kMaxBodies))
+    bodies->fail("expected at most " + std::to_string(world::kMaxBodies) + " bodies, got " +
                  std::to_string(items.size()) + " (a step's cost grows with the square of the bodies in contact)");
   for (const Field& item : items) {
     const Mapping m(item, "a body", kBodyKeys);
@@ -114,9 +114,9 @@ void readBodies(const Mapping& top, SceneDef& scene) {
                                        scene.bodies[j].X_WB.p)
                       ? 1
                       : 0;
-  if (overlaps > WorldDef::kMaxBodyOverlaps)
+  if (overlaps > world::kMaxBodyOverlaps)
     bodies->fail(std::to_string(overlaps) + " pairs of bodies overlap where they start, at most " +
-                 std::to_string(WorldDef::kMaxBodyOverlaps) + " may (each costs the first step a contact manifold)");
+                 std::to_string(world::kMaxBodyOverlaps) + " may (each costs the first step a contact manifold)");
 }
 
 void readCameras(const Mapping& top, SceneDef& scene) {

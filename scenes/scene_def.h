@@ -10,6 +10,7 @@
 #include "robot/model/model.h"
 #include "robot/math/pose.h"
 #include "world/body_def.h"
+#include "world/world_settings.h"
 
 namespace scenes {
 
@@ -140,34 +141,6 @@ struct OutputDef {
   std::vector<SourceMark> link_marks;  ///< where each name of `links` was written
 };
 
-/// The world of a scene (`world:` and the robot's `fixed_base` and `friction`); the runner makes a
-/// sim::WorldConfig of it, whose defaults these are but for the solver iterations, which scale with the robot
-/// (a test in tests/scenes checks that they agree).
-struct WorldDef {
-  /// The timesteps a scene may give, s: the simulation's (sim::kMinTimestep, sim::kMaxTimestep; a test in
-  /// tests/scenes checks that they agree).
-  static constexpr double kMinTimestep = 1e-6, kMaxTimestep = 1.0;
-  /// The most free bodies a scene may have: the simulation's (sim::kMaxRigidBodies).
-  static constexpr int kMaxBodies = 1000;
-  /// The most pairs of bodies whose bounding spheres overlap where they start: the simulation's
-  /// (sim::kMaxBodyOverlaps).
-  static constexpr int kMaxBodyOverlaps = 20000;
-  double timestep = 1.0 / 240.0;                            ///< s, in [kMinTimestep, kMaxTimestep]
-  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  ///< m/s^2, in the world frame
-  /// constraint solver iterations, >= 1; 0: the robot's default (scenes::defaultSolverIterations, filled in by
-  /// scenes::prepareRun)
-  int solver_iterations = 0;
-  bool fixed_base = true;       ///< false: the root link is a free-floating body that collides with the ground
-  double link_friction = 0.5;   ///< Coulomb friction of the robot's colliders, >= 0
-  world::GroundDef ground;             ///< the ground plane (none by default)
-  /// `world.feed_forward`: the motors get the model's inverse-dynamics torques added (sim::WorldConfig)
-  bool feed_forward = true;
-  /// `world.drive`: false (`motors`) Bullet's joint motors; true (`computed_torque`) joint torques from the
-  /// model's inverse dynamics on a PD law (sim::WorldConfig::Drive)
-  bool computed_torque = false;
-  double drive_bandwidth = 40.0;  ///< `world.drive_bandwidth`, rad/s: the computed-torque law's frequency
-};
-
 /// A whole scene.
 struct SceneDef {
   std::string name;                 ///< defaults to the file's stem
@@ -181,7 +154,9 @@ struct SceneDef {
   robot::Pose X_WR;                 ///< the root link in the world (a floating base's initial pose)
   /// `base: auto`: runBatch lifts X_WR so that the robot's lowest collision point at q = 0 touches the ground
   bool base_auto = false;
-  WorldDef world;                   ///< gravity, timestep, solver iterations, ground plane; fixed or floating base
+  /// `world:` and the robot's `fixed_base` and `friction`: gravity, timestep, solver iterations (0 until
+  /// scenes::prepareRun fills in the robot's default), ground plane, drive; fixed or floating base
+  world::WorldSettings world;
   std::vector<world::BodyDef> bodies;      ///< free rigid bodies
   std::vector<CaseDef> cases;
   std::vector<SceneCamera> cameras;

@@ -173,25 +173,26 @@ void readWorld(const Mapping& top, SceneDef& scene) {
   if (!world || world->isNull()) return;
   const Mapping m(*world, "world", {"gravity", "timestep", "solver_iterations", "ground", "feed_forward", "drive",
                                        "drive_bandwidth"});
-  WorldDef& w = scene.world;
+  world::WorldSettings& w = scene.world;
   if (const auto f = m.get("gravity")) w.gravity = yaml_fields::readVector3(*f);
   if (const auto f = m.get("timestep")) {
     w.timestep = yaml_fields::readPositive(*f);
-    if (!(w.timestep >= WorldDef::kMinTimestep && w.timestep <= WorldDef::kMaxTimestep))
-      f->fail("expected a timestep in [" + robot::formatNumber(WorldDef::kMinTimestep) + ", " +
-              robot::formatNumber(WorldDef::kMaxTimestep) + "] s, got " + io::formatShortest(w.timestep));
+    if (!(w.timestep >= world::kMinTimestep && w.timestep <= world::kMaxTimestep))
+      f->fail("expected a timestep in [" + robot::formatNumber(world::kMinTimestep) + ", " +
+              robot::formatNumber(world::kMaxTimestep) + "] s, got " + io::formatShortest(w.timestep));
   }
   if (const auto f = m.get("feed_forward")) w.feed_forward = yaml_fields::readBool(*f);
   if (const auto f = m.get("drive")) {
-    w.computed_torque = yaml_fields::readChoice(*f, {"motors", "computed_torque"}) == 1;
-    if (w.computed_torque && !m.get("drive_bandwidth") && w.drive_bandwidth * w.timestep > 0.5)
+    w.drive = yaml_fields::readChoice(*f, {"motors", "computed_torque"}) == 1 ? world::Drive::ComputedTorque
+                                                                               : world::Drive::Motors;
+    if (w.drive == world::Drive::ComputedTorque && !m.get("drive_bandwidth") && w.drive_bandwidth * w.timestep > 0.5)
       f->fail("the computed-torque drive's default bandwidth, " + robot::formatNumber(w.drive_bandwidth) +
               " rad/s, is above 0.5 / timestep = " + robot::formatNumber(0.5 / w.timestep) +
               " rad/s: give a drive_bandwidth of at most that, or a shorter timestep");
   }
   if (const auto f = m.get("drive_bandwidth")) {
     w.drive_bandwidth = yaml_fields::readPositive(*f);
-    if (w.computed_torque && w.drive_bandwidth * w.timestep > 0.5)
+    if (w.drive == world::Drive::ComputedTorque && w.drive_bandwidth * w.timestep > 0.5)
       f->fail("expected at most 0.5 / timestep = " + robot::formatNumber(0.5 / w.timestep) +
               " rad/s, got " + robot::formatNumber(w.drive_bandwidth));
   }

@@ -117,7 +117,6 @@ class CaseRun {
 
     sim::WorldConfig config = worldConfigOf(scene_, control_.mesh_vertices);
     config.inertial_override = control_.inertial_override;
-    if (scene_.world.solver_iterations == 0) config.solver_iterations = defaultSolverIterations(model_);
     if (c_.mode == CaseMode::Passive) config.joint_motors = false;
     sim::World world(model_, config);
     out.sim_warnings = world.warnings();
@@ -367,17 +366,7 @@ SceneOutcome runScene(const SceneDef& scene, const robot::Model& model, PoseLog&
 
 sim::WorldConfig worldConfigOf(const SceneDef& scene, const sim::MeshVertexReader& mesh_vertices) {
   sim::WorldConfig config;
-  config.timestep = scene.world.timestep;
-  config.gravity = scene.world.gravity;
-  config.solver_iterations = scene.world.solver_iterations;
-  config.fixed_base = scene.world.fixed_base;
-  config.link_friction = scene.world.link_friction;
-  config.feed_forward = scene.world.feed_forward;
-  config.drive = scene.world.computed_torque ? sim::WorldConfig::Drive::ComputedTorque : sim::WorldConfig::Drive::Motors;
-  config.drive_bandwidth = scene.world.drive_bandwidth;
-  config.ground.enabled = scene.world.ground.enabled;
-  config.ground.height = scene.world.ground.height;
-  config.ground.friction = scene.world.ground.friction;
+  static_cast<world::WorldSettings&>(config) = scene.world;
   config.X_WR = scene.X_WR;
   config.mesh_vertices = mesh_vertices;
   return config;
@@ -415,8 +404,8 @@ std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, cons
   j["sim_warnings"] = outcome.sim_warnings;
   const sim::CollisionShapes& cs = outcome.collision_shapes;
   // what the motors apply besides their constraints: the model's inverse-dynamics torques, or nothing
-  j["feed_forward"] = scene.world.feed_forward && scene.world.fixed_base && !scene.world.computed_torque;
-  j["drive"] = scene.world.computed_torque ? "computed_torque" : "motors";
+  j["feed_forward"] = scene.world.feed_forward && scene.world.fixed_base && !(scene.world.drive == world::Drive::ComputedTorque);
+  j["drive"] = (scene.world.drive == world::Drive::ComputedTorque) ? "computed_torque" : "motors";
   j["collision_shapes"] = {{"primitives", cs.primitives}, {"mesh_hulls", cs.mesh_hulls},
                            {"hull_points", cs.hull_points}, {"left_out", cs.left_out}};
   Json cases = Json::array();

@@ -78,8 +78,8 @@ struct SceneOutcome {
 };
 
 /// The simulated world of `scene`: its world section with the robot placed at scene.X_WR, collision meshes read
-/// through `mesh_vertices` (unset: left out, with a warning), and sim's defaults for the rest (the solver
-/// iterations too while the scene gives 0, before prepareRun fills in the robot's default).
+/// through `mesh_vertices` (unset: left out, with a warning), and sim's defaults for the rest (a solver iteration
+/// count of 0 is the robot's default, sim::defaultSolverIterations).
 sim::WorldConfig worldConfigOf(const SceneDef& scene,
                                const sim::MeshVertexReader& mesh_vertices = &mesh::readMeshVertices);
 

@@ -46,13 +46,13 @@ std::string sceneYaml(const SceneDef& scene) {
   if (scene.strict) s += "  strict: true\n";
   if (!scene.world.fixed_base) s += "  fixed_base: false\n";
   s += "  friction: " + num(scene.world.link_friction) + "\n";
-  const WorldDef& w = scene.world;
+  const world::WorldSettings& w = scene.world;
   s += "world:\n  gravity: " + list(w.gravity) + "\n  timestep: " + num(w.timestep) + "\n";
   if (w.solver_iterations > 0) s += "  solver_iterations: " + std::to_string(w.solver_iterations) + "\n";
   if (w.ground.enabled)
     s += "  ground: {height: " + num(w.ground.height) + ", friction: " + num(w.ground.friction) + "}\n";
   s += std::string("  feed_forward: ") + (w.feed_forward ? "true" : "false") + "\n";
-  s += std::string("  drive: ") + (w.computed_torque ? "computed_torque" : "motors") + "\n";
+  s += std::string("  drive: ") + (w.drive == world::Drive::ComputedTorque ? "computed_torque" : "motors") + "\n";
   s += "  drive_bandwidth: " + num(w.drive_bandwidth) + "\n";
   if (!scene.bodies.empty()) s += "bodies:\n";
   static const char* const kShape[] = {"box", "cylinder", "sphere", "capsule", "mesh"};

@@ -141,7 +141,7 @@ void DynamicsCheck::after(const World& world) {
 std::vector<std::string> DynamicsCheck::suspects(const World& world) const {
   std::vector<std::string> out;
   const std::vector<robot::BodyInertial> urdf = robot::bodyInertials(model_);
-  for (const BodyInertia& b : world.bodyInertias())
+  for (const robot::BodyInertial& b : world.bodyInertials())
     for (const robot::BodyInertial& u : urdf) {
       if (u.link != b.link) continue;
       const double scale = std::max(1.0, u.I_com.cwiseAbs().maxCoeff());

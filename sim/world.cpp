@@ -44,8 +44,9 @@ void checkConfig(const WorldConfig& c) {
     throw SimError("timestep must be in [" + robot::formatNumber(kMinTimestep) + ", " +
                    robot::formatNumber(kMaxTimestep) + "] s, got " + io::formatShortest(c.timestep));
   if (!c.gravity.allFinite()) throw SimError("gravity must be three finite numbers");
-  if (c.solver_iterations < 1)
-    throw SimError("solver iterations must be at least 1, got " + std::to_string(c.solver_iterations));
+  if (c.solver_iterations < 0)
+    throw SimError("solver iterations must be at least 1 (0: the robot's default), got " +
+                   std::to_string(c.solver_iterations));
   if (!(c.motor_kp > 0.0 && c.motor_kp <= 1.0)) throw SimError("motor kp must be in (0, 1]");
   if (!(c.motor_kd >= 0.0) || !std::isfinite(c.motor_kd)) throw SimError("motor kd must be >= 0");
   if (!(c.default_effort > 0.0) || !std::isfinite(c.default_effort)) throw SimError("default effort must be > 0");
@@ -82,6 +83,7 @@ World::World(const robot::Model& model, const WorldConfig& config)
     : model_(model), config_(config), bt_(std::make_unique<Bullet>()) {
   assert(kBulletAllocatorSet);
   checkConfig(config_);
+  if (config_.solver_iterations == 0) config_.solver_iterations = defaultSolverIterations(model_);
   if (model_.hasFloatingJoints()) {
     try {
       model_.requireOneValuePerJoint("the simulation");
@@ -256,14 +258,14 @@ World::World(const robot::Model& model, const WorldConfig& config)
 
 World::~World() = default;
 
-std::vector<BodyInertia> World::bodyInertias() const {
-  std::vector<BodyInertia> out;
+std::vector<robot::BodyInertial> World::bodyInertials() const {
+  std::vector<robot::BodyInertial> out;
   const btMultiBody& mb = *bt_->body;
   for (std::size_t bi = 0; bi < plan_.bodies.size(); ++bi) {
     const BodyPlan& b = plan_.bodies[bi];
     const int link = static_cast<int>(bi) - 1;  // Bullet's link index; -1 is the base
     const btVector3 I = link < 0 ? mb.getBaseInertia() : mb.getLinkInertia(link);
-    BodyInertia r;
+    robot::BodyInertial r;
     r.link = b.lead_link;
     r.mass = link < 0 ? mb.getBaseMass() : mb.getLinkMass(link);
     r.com = b.X_BC.p;
@@ -279,6 +281,17 @@ int World::contactPointCount() const {
   for (int m = 0; m < dispatcher.getNumManifolds(); ++m)
     n += dispatcher.getManifoldByIndexInternal(m)->getNumContacts();
   return n;
+}
+
+int defaultSolverIterations(const robot::Model& model) {
+  std::vector<int> depth(model.links().size(), 0);
+  int deepest = 0;
+  for (int ji : model.traversal()) {
+    const robot::Joint& j = model.joints()[ji];
+    depth[j.child_link] = depth[j.parent_link] + (j.movable() ? 1 : 0);
+    deepest = std::max(deepest, depth[j.child_link]);
+  }
+  return std::clamp(50 * deepest, 50, 1000);
 }
 
 double jointSpeedCap(const robot::Model& model) {

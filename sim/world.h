@@ -13,6 +13,7 @@
 #include "robot/math/spatial.h"
 #include "sim/body_plan.h"
 #include "world/body_def.h"
+#include "world/world_settings.h"
 #include "sim/convex_hull.h"
 
 class btMultiBody;
@@ -21,27 +22,21 @@ class btCollisionShape;
 
 namespace sim {
 
-/// The shortest and longest timestep a world takes, s: below 1e-6 s Bullet's step rounds to none at all (it skips
-/// steps shorter than its epsilon) and a long run's step count overflows; above 1 s no contact or motor is resolved.
-constexpr double kMinTimestep = 1e-6, kMaxTimestep = 1.0;
-/// The most free rigid bodies a world holds: the cost of a step grows with the square of the bodies in contact
-/// (1,000 spheres at one point: seconds a step), and a step cannot be interrupted.
-constexpr int kMaxRigidBodies = 1000;
-/// The most pairs of free bodies whose bounding spheres overlap where they start (robot::boundsOverlap): the first
-/// step makes a contact manifold for each (1,000 spheres at one point: 500,000 pairs, 1.5 GB and seconds a step).
-/// 20,000 holds a packed grid of 1,000 touching boxes (about 10,500); its first step takes about 0.25 s.
-constexpr int kMaxBodyOverlaps = 20000;
+using world::kMaxBodyOverlaps;
+using world::kMaxTimestep;
+using world::kMinTimestep;
+/// The most free rigid bodies a world holds (world::kMaxBodies).
+inline constexpr int kMaxRigidBodies = world::kMaxBodies;
 
 /// Bullet's allocator while this library is linked: malloc, throwing std::bad_alloc where it returns null (Bullet's
 /// own returns null and crashes on it). A step that runs out of memory throws std::bad_alloc, the one exception of
 /// a step.
 void* allocateForBullet(std::size_t bytes);
 
-/// Settings of a world, with defaults; checked once when the world is created.
-struct WorldConfig {
-  double timestep = 1.0 / 240.0;                            ///< s, in [kMinTimestep, kMaxTimestep]
-  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  ///< m/s^2, in the world frame
-  int solver_iterations = 50;                               ///< constraint solver iterations, >= 1
+/// Settings of a world, with defaults; checked once when the world is created: the world's settings and what
+/// only the simulation needs (its joint motors, where the robot is, how meshes are read).
+struct WorldConfig : world::WorldSettings {
+  using Drive = world::Drive;
   double motor_kp = 1.0;             ///< position gain of the joint motors (Bullet's, dimensionless, (0, 1])
   double motor_kd = 1.0;             ///< velocity gain of the joint motors (dimensionless, >= 0)
   double default_effort = 1000.0;    ///< N or N m for joints whose URDF effort is 0 (unlimited)
@@ -49,27 +44,7 @@ struct WorldConfig {
   /// true: each motor asks for no more speed than its joint's URDF velocity limit, nor more than it can brake
   /// from, with half its effort, before the target (so saturated motors arrive without overshoot)
   bool motor_speed_limits = true;
-  /// true: the joints held or driven to a position also get the torques of the model's inverse dynamics at the
-  /// current state (gravity, Coriolis and centrifugal terms; robot/dynamics/dynamics.h) added every step, each within its
-  /// joint's effort, so that the motors need not work against gravity (fixed bases)
-  bool feed_forward = true;
-  /// How the joints are driven to their targets (with joint_motors on).
-  enum class Drive : unsigned char {
-    Motors,          ///< Bullet's joint motors: constraints solved with the contacts (plus feed_forward)
-    ComputedTorque,  ///< joint torques from the model's inverse dynamics on a critically damped PD law, no motor
-                     ///< constraints (fixed bases without mimic joints; no velocity mode)
-  };
-  Drive drive = Drive::Motors;
-  /// rad/s, > 0, and at most 0.5 / timestep with the computed-torque drive: the natural frequency of its PD law
-  /// (its time constant is 1 / drive_bandwidth); unused by the motors
-  double drive_bandwidth = 40.0;
   robot::Pose X_WR;                  ///< the root link in the world (for a floating base: its initial pose)
-  /// false: the root link is a free-floating rigid body (six degrees of freedom besides q, Bullet's floating
-  /// base) that also collides with the ground; true: it is welded to the world at X_WR
-  bool fixed_base = true;
-  double link_friction = 0.5;        ///< Coulomb friction of the robot's colliders, >= 0 (Bullet multiplies the
-                                     ///< two friction coefficients of a contact)
-  world::GroundDef ground;                  ///< the ground plane (none by default)
   /// Reads the vertices of collision meshes, each simulated as its convex hull (mesh/: assimp); unset: collision
   /// meshes are left out, with a warning
   MeshVertexReader mesh_vertices = &mesh::readMeshVertices;
@@ -81,14 +56,6 @@ struct WorldConfig {
   } inertial_override;
 };
 
-/// The mass properties of one body of the simulation (links welded by fixed joints), as Bullet holds them.
-struct BodyInertia {
-  int link = -1;                                  ///< the body's top link: the root or a movable joint's child
-  double mass = 0.0;                              ///< kg
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< centre of mass in the top link's frame, m
-  Eigen::Matrix3d I_com = Eigen::Matrix3d::Zero();  ///< inertia about the centre of mass, top link's axes, kg m^2
-};
-
 /// What the robot's collision geometry became in the simulation.
 struct CollisionShapes {
   int primitives = 0;   ///< boxes, spheres, cylinders and capsules
@@ -96,6 +63,11 @@ struct CollisionShapes {
   int hull_points = 0;  ///< the vertices of those hulls, all together
   int left_out = 0;     ///< shapes not simulated (each with a warning)
 };
+
+/// The solver iterations a world of `model` takes when its settings give none (0): 50 per movable joint on the
+/// longest chain from the root, 50 to 1000. With 50 in all, a 7-joint arm under gravity keeps a steady error of
+/// 1e-6 to 1e-5 (the panda 9.8e-7 m, 2.9e-6 rad at one pose).
+int defaultSolverIterations(const robot::Model& model);
 
 /// Bullet's joint speed cap for `model`, rad/s or m/s: 100 (Bullet's default), or the fastest joint's velocity
 /// limit where that is higher (so that no joint is held below its own limit).
@@ -168,8 +140,8 @@ class World {
   /// `out` is cleared first and allocates only when it grows.
   void readContacts(std::vector<ContactPoint>& out) const;
   /// Each body's mass properties as handed to Bullet (its mass and principal moments read back from the
-  /// btMultiBody, its centre-of-mass frame as placed), parents first.
-  std::vector<BodyInertia> bodyInertias() const;
+  /// btMultiBody, its centre-of-mass frame as placed), parents first: what robot::bodyInertials gives for the model.
+  std::vector<robot::BodyInertial> bodyInertials() const;
 
   /// Sets the joints to q with zero velocity, kinematically (SAPIEN's set_qpos), and points the motors at q
   /// (every motor in position mode). A floating base keeps its pose. Allocates nothing.

@@ -111,8 +111,8 @@ int reportDrive(const robot::Model& model, const scenes::SceneDef& scene, const 
     if (floating) j["target_tolerance"] = c.target_tolerance;
     j["solver_iterations"] = scene.world.solver_iterations;
     // the model's inverse dynamics added to the motors
-    j["feed_forward"] = scene.world.feed_forward && !floating && !scene.world.computed_torque;
-    j["drive"] = scene.world.computed_torque ? "computed_torque" : "motors";
+    j["feed_forward"] = scene.world.feed_forward && !floating && !(scene.world.drive == world::Drive::ComputedTorque);
+    j["drive"] = (scene.world.drive == world::Drive::ComputedTorque) ? "computed_torque" : "motors";
     j["passed"] = ok;
     j["joint_report"] = nlohmann::json::array();
     for (int qi = 0; qi < model.dof(); ++qi) {
@@ -158,7 +158,7 @@ CommandAction addSimCommand(CLI::App& app) {
     RobotSpec robot;
     std::string qpos;
     int steps = 0;  // 0: the runner's default (scenes::defaultDriveSteps; a passive case 2 s)
-    int solver_iterations = 0;  // 0: the runner's default (scenes::defaultSolverIterations)
+    int solver_iterations = 0;  // 0: the runner's default (sim::defaultSolverIterations)
     std::string base;
     bool floating = false;
     std::string drive = "motors";
@@ -235,7 +235,7 @@ CommandAction addSimCommand(CLI::App& app) {
     scene.world.fixed_base = !o->floating;
     scene.world.ground.enabled = o->floating;
     scene.world.solver_iterations = o->solver_iterations;
-    scene.world.computed_torque = o->drive == "computed_torque";
+    scene.world.drive = o->drive == "computed_torque" ? world::Drive::ComputedTorque : world::Drive::Motors;
     scene.output.joint_states = false;
     scene.output.analytic = false;
     scene.cases.push_back(c);

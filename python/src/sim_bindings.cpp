@@ -120,12 +120,13 @@ void bindSimulation(py::module_& m) {
              return w;
            }),
            py::arg("model").none(false), py::arg("timestep") = 1.0 / 240.0, py::arg("gravity") = std::vector<double>{0, 0, -9.81},
-           py::arg("fixed_base") = true, py::arg("ground") = py::none(), py::arg("solver_iterations") = 50,
+           py::arg("fixed_base") = true, py::arg("ground") = py::none(), py::arg("solver_iterations") = 0,
            py::arg("base") = py::none(), py::arg("feed_forward") = true, py::arg("drive") = "motors",
            py::arg("mesh_collisions") = true,
            "A world with `model` in it. timestep in s; gravity in m/s^2 (world frame); fixed_base False makes the "
            "root a free-floating body; ground: None or False (none), True (z = 0) or a height in m; base: the root's "
-           "Pose (a floating base's initial pose); feed_forward adds the model's gravity and Coriolis torques to the "
+           "Pose (a floating base's initial pose); solver_iterations 0 is the robot's default (50 per joint of its "
+           "longest chain, as in scenes); feed_forward adds the model's gravity and Coriolis torques to the "
            "motors; drive 'motors' or 'computed_torque'; mesh_collisions simulates collision meshes as convex hulls. "
            "Raises ValueError for a bad setting or a model the simulator cannot take.")
       .def_property_readonly("model", [](const PyWorld& w) { return w.model; },

@@ -525,26 +525,23 @@ TEST_CASE("scene loader refuses a camera larger than the renderer draws, at its 
   CHECK(loadError(head + "{width: 640.0}\n") == "scene.yaml:6:13: width: expected a whole number, got '640.0'");
 }
 
-TEST_CASE("a scene's world defaults to the simulation's own defaults", "[scenes][loader]") {
+TEST_CASE("a scene's world leaves the solver iterations to the robot, 50 per joint of its longest chain",
+          "[scenes][loader]") {
   const sim::WorldConfig from_scene = scenes::worldConfigOf(scenes::SceneDef{});
-  const sim::WorldConfig sim_default;
-  CHECK(from_scene.timestep == sim_default.timestep);
-  CHECK(from_scene.gravity == sim_default.gravity);
-  CHECK(from_scene.fixed_base == sim_default.fixed_base);
-  CHECK(from_scene.link_friction == sim_default.link_friction);
-  CHECK(from_scene.ground.enabled == sim_default.ground.enabled);
-  CHECK(from_scene.ground.height == sim_default.ground.height);
-  CHECK(from_scene.ground.friction == sim_default.ground.friction);
-  CHECK(from_scene.feed_forward == sim_default.feed_forward);
-  CHECK(from_scene.drive == sim_default.drive);
-  CHECK(from_scene.drive_bandwidth == sim_default.drive_bandwidth);
+  CHECK(from_scene.solver_iterations == 0);
+  const robot::Model toy = robot::toyArmModel();
+  CHECK(sim::World(toy, from_scene).config().solver_iterations == 150);
+  CHECK(sim::defaultSolverIterations(toy) == 150);
+  sim::WorldConfig given = from_scene;
+  given.solver_iterations = 20;
+  CHECK(sim::World(toy, given).config().solver_iterations == 20);
 }
 
 TEST_CASE("scene loader reads the drive and refuses an unknown one or a bandwidth too high for the timestep",
           "[scenes][loader]") {
   const scenes::SceneDef s = scenes::loadSceneString(
       withRobot("world:\n  drive: computed_torque\n  drive_bandwidth: 20\n") + kOneCase, "scene.yaml", ".");
-  CHECK(s.world.computed_torque);
+  CHECK(s.world.drive == world::Drive::ComputedTorque);
   CHECK(s.world.drive_bandwidth == 20.0);
   CHECK(scenes::worldConfigOf(s).drive == sim::WorldConfig::Drive::ComputedTorque);
   CHECK_THAT(loadError(withRobot("world:\n  drive: torque\n") + kOneCase),
@@ -561,8 +558,6 @@ TEST_CASE("scene loader reads the drive and refuses an unknown one or a bandwidt
 
 TEST_CASE("scene loader refuses a timestep outside the simulation's limits where the file gives it",
           "[scenes][loader]") {
-  CHECK(scenes::WorldDef::kMinTimestep == sim::kMinTimestep);
-  CHECK(scenes::WorldDef::kMaxTimestep == sim::kMaxTimestep);
   CHECK(loadError(withRobot("world:\n  timestep: 1e-16\n") + kOneCase) ==
         "scene.yaml:4:13: timestep: expected a timestep in [1e-06, 1] s, got 1e-16");
   CHECK(loadError(withRobot("world:\n  timestep: 2\n") + kOneCase) ==
@@ -570,7 +565,6 @@ TEST_CASE("scene loader refuses a timestep outside the simulation's limits where
 }
 
 TEST_CASE("scene loader refuses more free bodies than a world holds, at the bodies key", "[scenes][loader]") {
-  CHECK(scenes::WorldDef::kMaxBodies == sim::kMaxRigidBodies);
   std::string many = "bodies:\n";
   for (int i = 0; i <= sim::kMaxRigidBodies; ++i)
     many += "  - {name: b" + std::to_string(i) + ", shape: sphere, radius: 0.1, position: [0, 0, 1]}\n";
@@ -580,7 +574,6 @@ TEST_CASE("scene loader refuses more free bodies than a world holds, at the bodi
 
 TEST_CASE("scene loader refuses bodies that start in more overlapping pairs than a world takes, at the bodies key",
           "[scenes][loader]") {
-  CHECK(scenes::WorldDef::kMaxBodyOverlaps == sim::kMaxBodyOverlaps);
   std::string pile = "bodies:\n";
   for (int i = 0; i < 201; ++i)
     pile += "  - {name: b" + std::to_string(i) + ", shape: sphere, radius: 0.1, position: [0, 2, 1]}\n";

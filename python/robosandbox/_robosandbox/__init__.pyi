@@ -375,7 +375,7 @@ class World(_Pybind11Object):
         gravity: _Vector = [0.0, 0.0, -9.81],
         fixed_base: bool = True,
         ground: _Ground = None,
-        solver_iterations: int = 50,
+        solver_iterations: int = 0,
         base: Pose | None = None,
         feed_forward: bool = True,
         drive: Literal["motors", "computed_torque"] = "motors",
