@@ -23,7 +23,7 @@ long replayVideo(const ReplayJob& job) {
                               robot::formatNumber(frames) + " frames at " + std::to_string(job.fps) +
                               " fps; a replay draws at most " + std::to_string(kMaxReplayFrames));
   render::Renderer renderer(*job.model, job.bodies, options);
-  const render::CameraDef def = drawing::cameraDefOf(job.camera);
+  const render::CameraDef& def = job.camera;
   const render::Camera camera = render::Camera::create(def);
   try {
     image::VideoDef video;

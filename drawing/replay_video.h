@@ -16,7 +16,7 @@ namespace drawing {
 struct ReplayJob {
   const robot::Model* model = nullptr;
   std::string robot_folder;               ///< the URDF's folder, against which meshes resolve; "" for built-ins
-  scenes::SceneCamera camera;             ///< the camera filmed from
+  world::CameraDef camera;             ///< the camera filmed from
   std::vector<world::BodyDef> bodies;    ///< the scene's free bodies (shape and colour)
   std::optional<double> ground_height;    ///< the ground plane's z, metres; none: the renderer's default at 0
   const scenes::CaseTrack* track = nullptr;

@@ -11,25 +11,14 @@
 
 namespace drawing {
 
-render::CameraDef cameraDefOf(const scenes::SceneCamera& camera) {
-  render::CameraDef def;
-  def.position = camera.position;
-  def.look_at = camera.look_at;
-  def.up = camera.up;
-  def.fov_y_deg = camera.fov_deg;
-  def.width = camera.width;
-  def.height = camera.height;
-  return def;
-}
-
 scenes::SnapshotFn makeSnapshotWriter(const scenes::SceneDef& scene, const robot::Model& model,
                                       const std::string& folder) {
   if (!scene.output.images) return {};
-  std::vector<scenes::SceneCamera> cameras = scene.cameras;
-  if (cameras.empty()) cameras.push_back(scenes::SceneCamera{});
+  std::vector<world::CameraDef> cameras = scene.cameras;
+  if (cameras.empty()) cameras.push_back(world::CameraDef{});
   // the cameras are checked now, so that a bad one fails the scene before it runs
   auto checked = std::make_shared<std::vector<std::pair<std::string, render::Camera>>>();
-  for (const scenes::SceneCamera& c : cameras) checked->emplace_back(c.name, render::Camera::create(cameraDefOf(c)));
+  for (const world::CameraDef& c : cameras) checked->emplace_back(c.name, render::Camera::create(c));
   auto renderer = std::make_shared<std::unique_ptr<render::Renderer>>();
   const robot::Model* m = &model;
   render::RenderOptions options;

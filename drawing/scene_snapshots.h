@@ -13,9 +13,6 @@
 
 namespace drawing {
 
-/// The renderer's camera definition of a scene camera (the same position, look-at, up, field of view and size).
-render::CameraDef cameraDefOf(const scenes::SceneCamera& camera);
-
 /// Makes the snapshot handler of one scene: each snapshot renders the robot and the free bodies at their poses
 /// from every camera of the scene (or one default camera) over the scene's ground height, and writes
 /// CASE_STEP_CAMERA.png into `folder`, atomically. Returns an empty handler if the scene's output turns images

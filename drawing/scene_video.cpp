@@ -41,8 +41,8 @@ scenes::VideoFn makeVideoWriter(const scenes::SceneDef& scene, const robot::Mode
       return;
     }
     if (frame == 0) {
-      const scenes::SceneCamera camera = scenes::videoCamera(*s, c);
-      v.camera = render::Camera::create(cameraDefOf(camera));
+      const world::CameraDef camera = scenes::videoCamera(*s, c);
+      v.camera = render::Camera::create(camera);
       image::VideoDef video;
       video.width = camera.width;
       video.height = camera.height;

@@ -5,23 +5,13 @@
 #include <Eigen/Core>
 
 #include "robot/math/pose.h"
+#include "world/camera_def.h"
 
 namespace render {
 
-/// The largest image width or height accepted, pixels.
-inline constexpr int kMaxImageSide = 8192;
-
-/// A camera definition in the world frame W (metres, degrees). Validated once by Camera::create.
-struct CameraDef {
-  Eigen::Vector3d position{7.0, -6.0, 4.5};  ///< optical centre in W, metres
-  Eigen::Vector3d look_at{0.0, 0.0, 1.2};    ///< a point on the optical axis in W, metres
-  Eigen::Vector3d up{0.0, 0.0, 1.0};         ///< the world direction that appears up in the image
-  double fov_y_deg = 45.0;                   ///< vertical field of view, degrees, in (0, 180)
-  int width = 640;                           ///< image width, pixels, 1 to kMaxImageSide
-  int height = 480;                          ///< image height, pixels, 1 to kMaxImageSide
-  double near_m = 0.05;                      ///< near clipping distance along the optical axis, metres
-  double far_m = 500.0;                      ///< far clipping distance along the optical axis, metres
-};
+using world::kMaxImageSide;
+/// A camera definition in the world frame W (metres, degrees): world::CameraDef. Validated once by Camera::create.
+using world::CameraDef;
 
 /// A validated camera. Square pixels: fx = fy = (height / 2) / tan(fov_y / 2); the principal point is the
 /// image centre, cx = (width - 1) / 2, cy = (height - 1) / 2, since pixel centres sit at integer coordinates.

@@ -101,7 +101,7 @@ double estimateOutputBytes(const SceneDef& scene, std::size_t links, int dof) {
   // a pose row in poses.csv and poses.jsonl together, with the analytic pose: about 900 bytes; without, 500
   const double pose_row = scene.output.analytic ? 900.0 : 500.0, joint_row = 150.0;
   double pixels = 0;
-  for (const SceneCamera& c : scene.cameras) pixels += static_cast<double>(c.width) * c.height;
+  for (const world::CameraDef& c : scene.cameras) pixels += static_cast<double>(c.width) * c.height;
   double bytes = 0;
   for (const CaseDef& c : scene.cases) {
     const double rows = c.log_every > 0 ? static_cast<double>(c.steps) / c.log_every + 2 : 1;

@@ -130,28 +130,28 @@ void readCameras(const Mapping& top, SceneDef& scene) {
   long pixels = 0;
   for (const Field& item : items) {
     const Mapping m(item, "a camera", keys);
-    SceneCamera camera;
+    world::CameraDef camera;
     const std::size_t index = scene.cameras.size();
     camera.name = index == 0 ? "camera" : "camera" + std::to_string(index + 1);
     if (const auto f = m.get("name")) {
       camera.name = yaml_fields::readName(*f);
     }
-    for (const SceneCamera& other : scene.cameras)  // a few cameras: the quadratic search is cheap
+    for (const world::CameraDef& other : scene.cameras)  // a few cameras: the quadratic search is cheap
       if (other.name == camera.name)
         m.get("name").value_or(item).failPlain("duplicate camera name '" + camera.name + "'");
     if (const auto f = m.get("position")) camera.position = yaml_fields::readVector3(*f);
     if (const auto f = m.get("look_at")) camera.look_at = yaml_fields::readVector3(*f);
     if (const auto f = m.get("up")) camera.up = yaml_fields::readVector3(*f);
     if (const auto f = m.get("fov")) {
-      camera.fov_deg = yaml_fields::readNumber(*f);
-      if (!(camera.fov_deg > 0.0 && camera.fov_deg < 180.0))
-        f->fail("must be in (0, 180) degrees, got " + io::formatShortest(camera.fov_deg));
+      camera.fov_y_deg = yaml_fields::readNumber(*f);
+      if (!(camera.fov_y_deg > 0.0 && camera.fov_y_deg < 180.0))
+        f->fail("must be in (0, 180) degrees, got " + io::formatShortest(camera.fov_y_deg));
     }
     // the renderer's limit, so that a size it would refuse at run time is refused here, at its line and column
     if (const auto f = m.get("width"))
-      camera.width = static_cast<int>(yaml_fields::readCount(*f, 1, kMaxCameraImageSide, "pixels"));
+      camera.width = static_cast<int>(yaml_fields::readCount(*f, 1, world::kMaxImageSide, "pixels"));
     if (const auto f = m.get("height"))
-      camera.height = static_cast<int>(yaml_fields::readCount(*f, 1, kMaxCameraImageSide, "pixels"));
+      camera.height = static_cast<int>(yaml_fields::readCount(*f, 1, world::kMaxImageSide, "pixels"));
     pixels += static_cast<long>(camera.width) * camera.height;
     if (pixels > kMaxSnapshotPixels)
       m.self().failPlain("the cameras so far render " + std::to_string(pixels) + " pixels a snapshot step; at most " +

@@ -10,6 +10,7 @@
 #include "robot/model/model.h"
 #include "robot/math/pose.h"
 #include "world/body_def.h"
+#include "world/camera_def.h"
 #include "world/world_settings.h"
 
 namespace scenes {
@@ -106,26 +107,11 @@ struct CaseDef {
   std::vector<SourceMark> qvel_value_marks;   ///< where each value of `qvel` was written
 };
 
-/// The largest camera image width or height a scene may ask for, pixels. It is the renderer's limit,
-/// render::kMaxImageSide in render/camera.h, written again here because scenes/ does not depend on the
-/// renderer (a separate library, loaded at run time by tools/); a test in tests/scenes fails if the two differ.
-inline constexpr int kMaxCameraImageSide = 8192;
 /// The most cameras a scene may have: every snapshot step renders each of them.
 inline constexpr int kMaxSceneCameras = 32;
 /// The most pixels one snapshot step may render over all cameras (16.8 M, a 4096 x 4096 image), so that a step
 /// stays well under a second and a few hundred MB.
 inline constexpr long kMaxSnapshotPixels = 4096L * 4096L;
-
-/// A camera of a scene (pinhole, looking from `position` at `look_at`).
-struct SceneCamera {
-  std::string name = "camera";
-  Eigen::Vector3d position = Eigen::Vector3d(6.5, -6.5, 5.0);  ///< m, world frame
-  Eigen::Vector3d look_at = Eigen::Vector3d(0.0, 1.2, 1.0);    ///< m, world frame
-  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  double fov_deg = 45.0;  ///< vertical field of view, degrees
-  int width = 640;        ///< pixels, 1 to kMaxCameraImageSide
-  int height = 480;       ///< pixels, 1 to kMaxCameraImageSide
-};
 
 /// What a scene writes.
 struct OutputDef {
@@ -159,7 +145,7 @@ struct SceneDef {
   world::WorldSettings world;
   std::vector<world::BodyDef> bodies;      ///< free rigid bodies
   std::vector<CaseDef> cases;
-  std::vector<SceneCamera> cameras;
+  std::vector<world::CameraDef> cameras;
   OutputDef output;
   SourceMark robot_mark;
   SourceMark fixed_base_mark;       ///< where `fixed_base` was written

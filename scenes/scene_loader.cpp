@@ -279,7 +279,7 @@ SceneDef loadSceneString(const std::string& yaml, const std::string& source, con
     readOutput(top, scene);
     bool snapshots = false;
     for (const CaseDef& c : scene.cases) snapshots = snapshots || wantsSnapshots(c);
-    if (snapshots && scene.cameras.empty()) scene.cameras.push_back(SceneCamera{});
+    if (snapshots && scene.cameras.empty()) scene.cameras.push_back(world::CameraDef{});
     checkVideos(scene);
     return scene;
   } catch (const YAML::Exception& e) {

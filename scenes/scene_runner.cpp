@@ -458,9 +458,9 @@ std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, cons
   // what a replay of the logs draws besides the robot: the cameras, the free bodies and the ground
   const auto vec = [](const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); };
   Json cameras = Json::array();
-  for (const SceneCamera& c : scene.cameras)
+  for (const world::CameraDef& c : scene.cameras)
     cameras.push_back({{"name", c.name}, {"position", vec(c.position)}, {"look_at", vec(c.look_at)},
-                       {"up", vec(c.up)}, {"fov_deg", c.fov_deg}, {"width", c.width}, {"height", c.height}});
+                       {"up", vec(c.up)}, {"fov_deg", c.fov_y_deg}, {"width", c.width}, {"height", c.height}});
   j["cameras"] = std::move(cameras);
   Json bodies = Json::array();
   for (const world::BodyDef& b : scene.bodies) {

@@ -73,9 +73,9 @@ std::string sceneYaml(const SceneDef& scene) {
          "}\n";
   }
   if (!scene.cameras.empty()) s += "cameras:\n";
-  for (const SceneCamera& c : scene.cameras)
+  for (const world::CameraDef& c : scene.cameras)
     s += "  - {name: " + quoted(c.name) + ", position: " + list(c.position) + ", look_at: " + list(c.look_at) +
-         ", up: " + list(c.up) + ", fov: " + num(c.fov_deg) + ", width: " + std::to_string(c.width) +
+         ", up: " + list(c.up) + ", fov: " + num(c.fov_y_deg) + ", width: " + std::to_string(c.width) +
          ", height: " + std::to_string(c.height) + "}\n";
   s += std::string("output: {joint_states: ") + (scene.output.joint_states ? "true" : "false") +
        ", contacts: " + (scene.output.contacts ? "true" : "false") + "}\n";

@@ -30,8 +30,8 @@ std::string snapshotFileName(const CaseDef& c, long step, const std::string& cam
 
 std::vector<std::string> snapshotFileNames(const SceneDef& scene) {
   std::vector<std::string> cameras;
-  for (const SceneCamera& camera : scene.cameras) cameras.push_back(camera.name);
-  if (cameras.empty()) cameras.push_back(SceneCamera{}.name);  // the snapshot handler's default camera
+  for (const world::CameraDef& camera : scene.cameras) cameras.push_back(camera.name);
+  if (cameras.empty()) cameras.push_back(world::CameraDef{}.name);  // the snapshot handler's default camera
   std::vector<std::string> files;
   for (const CaseDef& c : scene.cases)
     for (const long step : snapshotSteps(c, scene.world.timestep))
@@ -39,9 +39,9 @@ std::vector<std::string> snapshotFileNames(const SceneDef& scene) {
   return files;
 }
 
-SceneCamera videoCamera(const SceneDef& scene, const CaseDef& c) {
-  if (!c.video || c.video->camera.empty()) return scene.cameras.empty() ? SceneCamera{} : scene.cameras.front();
-  for (const SceneCamera& camera : scene.cameras)
+world::CameraDef videoCamera(const SceneDef& scene, const CaseDef& c) {
+  if (!c.video || c.video->camera.empty()) return scene.cameras.empty() ? world::CameraDef{} : scene.cameras.front();
+  for (const world::CameraDef& camera : scene.cameras)
     if (camera.name == c.video->camera) return camera;
   throw std::out_of_range("case '" + c.name + "': no camera '" + c.video->camera + "'");
 }
@@ -70,13 +70,13 @@ void checkVideos(SceneDef& scene, bool every_case) {
     if (!c.video) continue;
     const SourceMark at = c.video->mark.line > 0 ? c.video->mark : c.mark;
     std::vector<std::string> names;
-    for (const SceneCamera& camera : scene.cameras) names.push_back(camera.name);
+    for (const world::CameraDef& camera : scene.cameras) names.push_back(camera.name);
     if (!c.video->camera.empty() && std::find(names.begin(), names.end(), c.video->camera) == names.end())
       throw SceneError(scene.source, at,
                        "case '" + c.name + "': video: no camera '" + c.video->camera + "'" +
                            (names.empty() ? std::string(" (the scene has no cameras)")
                                           : " (the cameras are " + yaml_fields::joinNames(names) + ")"));
-    const SceneCamera camera = videoCamera(scene, c);
+    const world::CameraDef camera = videoCamera(scene, c);
     if (camera.width % 2 || camera.height % 2)
       throw SceneError(scene.source, at,
                        "case '" + c.name + "': video: camera '" + camera.name + "' is " + std::to_string(camera.width) +

@@ -25,7 +25,7 @@ std::vector<std::string> snapshotFileNames(const SceneDef& scene);
 
 /// The camera a case's video is taken from: its request's camera, else the scene's first, else the default camera.
 /// @throws std::out_of_range for a request naming a camera the scene does not have (checkVideos catches those).
-SceneCamera videoCamera(const SceneDef& scene, const CaseDef& c);
+world::CameraDef videoCamera(const SceneDef& scene, const CaseDef& c);
 /// The file name of case `c`'s video from the camera `camera`: "CASE_CAMERA.mp4".
 std::string videoFileName(const CaseDef& c, const std::string& camera);
 /// Every video file the scene's cases ask for, in case order.

@@ -44,12 +44,12 @@ CommandAction addReplayCommand(CLI::App& app) {
     spec.robot = summary["robot"].get<std::string>();
     const robot::Model model = loadRobot(spec);
 
-    const std::vector<scenes::SceneCamera> cameras = summaryCameras(summary, summary_path);
-    scenes::SceneCamera camera = cameras.empty() ? scenes::SceneCamera{} : cameras.front();
+    const std::vector<world::CameraDef> cameras = summaryCameras(summary, summary_path);
+    world::CameraDef camera = cameras.empty() ? world::CameraDef{} : cameras.front();
     if (!o->camera.empty()) {
       std::string names;
       bool found = false;
-      for (const scenes::SceneCamera& c : cameras) {
+      for (const world::CameraDef& c : cameras) {
         names += (names.empty() ? "" : ", ") + c.name;
         if (c.name == o->camera) camera = c, found = true;
       }

@@ -41,17 +41,17 @@ nlohmann::json readSceneSummary(const std::string& folder) {
   return summary;
 }
 
-std::vector<scenes::SceneCamera> summaryCameras(const nlohmann::json& summary, const std::string& where) {
-  std::vector<scenes::SceneCamera> cameras;
+std::vector<world::CameraDef> summaryCameras(const nlohmann::json& summary, const std::string& where) {
+  std::vector<world::CameraDef> cameras;
   if (!summary.contains("cameras")) return cameras;  // a summary of an older run: the default camera
   for (const nlohmann::json& c : summary["cameras"]) {
-    scenes::SceneCamera camera;
+    world::CameraDef camera;
     try {
       camera.name = c.at("name").get<std::string>();
       camera.position = vector3(c.at("position"), where + ": camera position");
       camera.look_at = vector3(c.at("look_at"), where + ": camera look_at");
       camera.up = vector3(c.at("up"), where + ": camera up");
-      camera.fov_deg = c.at("fov_deg").get<double>();
+      camera.fov_y_deg = c.at("fov_deg").get<double>();
       camera.width = c.at("width").get<int>();
       camera.height = c.at("height").get<int>();
     } catch (const nlohmann::json::exception& e) {

@@ -16,7 +16,7 @@ nlohmann::json readSceneSummary(const std::string& folder);
 
 /// The cameras the summary lists (none for a summary of an older run). `where` names the file in errors.
 /// @throws UsageError for a malformed camera.
-std::vector<scenes::SceneCamera> summaryCameras(const nlohmann::json& summary, const std::string& where);
+std::vector<world::CameraDef> summaryCameras(const nlohmann::json& summary, const std::string& where);
 
 /// The free bodies the summary lists (name, shape and colour; poses are the log's `body/NAME` rows).
 /// @throws UsageError for a malformed body or an unknown shape.

@@ -169,6 +169,8 @@ PyImage renderImage(PyRenderer& r, const std::optional<render::Camera>& camera, 
 }  // namespace
 
 void bindRendering(py::module_& m) {
+  const world::CameraDef kDefaultCamera;
+  const auto listOf = [](const Eigen::Vector3d& v) { return std::vector<double>{v.x(), v.y(), v.z()}; };
   py::class_<render::Camera>(m, "Camera",
                              "A pinhole camera in the world (metres, degrees): square pixels, principal point at the "
                              "image centre; intrinsics and extrinsics in the OpenCV convention (x right, y down, z "
@@ -182,10 +184,11 @@ void bindRendering(py::module_& m) {
              d.fov_y_deg = fov, d.width = width, d.height = height, d.near_m = near, d.far_m = far;
              return render::Camera::create(d);
            }),
-           py::arg("position") = std::vector<double>{7.0, -6.0, 4.5},
-           py::arg("look_at") = std::vector<double>{0.0, 0.0, 1.2}, py::arg("fov") = 45.0, py::arg("width") = 640,
-           py::arg("height") = 480, py::arg("up") = std::vector<double>{0, 0, 1}, py::arg("near") = 0.05,
-           py::arg("far") = 500.0,
+           // the defaults are world::CameraDef's, a scene camera's
+           py::arg("position") = listOf(kDefaultCamera.position), py::arg("look_at") = listOf(kDefaultCamera.look_at),
+           py::arg("fov") = kDefaultCamera.fov_y_deg, py::arg("width") = kDefaultCamera.width,
+           py::arg("height") = kDefaultCamera.height, py::arg("up") = listOf(kDefaultCamera.up),
+           py::arg("near") = kDefaultCamera.near_m, py::arg("far") = kDefaultCamera.far_m,
            "A camera at `position` looking at `look_at` with vertical field of view `fov` degrees and an image of "
            "width x height pixels. RuntimeError naming the field for a bad value.")
       .def_static(

@@ -160,7 +160,7 @@ void bindScenes(py::module_& m) {
           "cameras",
           [](const PyScene& s) {
             std::vector<std::string> names;
-            for (const scenes::SceneCamera& c : s.scene.cameras) names.push_back(c.name);
+            for (const world::CameraDef& c : s.scene.cameras) names.push_back(c.name);
             return names;
           },
           "The cameras' names.")

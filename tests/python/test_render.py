@@ -104,7 +104,7 @@ def test_render_draws_a_model_at_q_into_an_image_of_the_size_asked_for():
 
 def test_the_camera_of_an_image_is_the_json_the_cli_writes_beside_its_images(cli, tmp_path):
     arm = rs.toy_arm()
-    cam = rs.Camera(width=96, height=64)
+    cam = rs.Camera(position=[7, -6, 4.5], look_at=[0, 0, 1.2], width=96, height=64)
     image = rs.Renderer(arm, samples=1).render(cam, q=[0, 0, 0])
     r = cli("render", "--qpos", "0,0,0", "--width", "96", "--height", "64", "--camera-position", "7,-6,4.5", "--look-at", "0,0,1.2",
             "--fov", "45", "--out", str(tmp_path / "r.png"))

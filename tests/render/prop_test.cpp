@@ -160,15 +160,7 @@ TEST_CASE("a snapshot of the playground scene shows its bodies in their colours 
   const image::DecodedPng png = image::decodePng(tools_test::readFile(last_png));
 
   // which body each pixel shows, from the same camera and poses
-  const scenes::SceneCamera& sc = scene.cameras[0];
-  render::CameraDef def;
-  def.position = sc.position;
-  def.look_at = sc.look_at;
-  def.up = sc.up;
-  def.fov_y_deg = sc.fov_deg;
-  def.width = sc.width;
-  def.height = sc.height;
-  const render::Camera camera = render::Camera::create(def);
+  const render::Camera camera = render::Camera::create(scene.cameras[0]);
   REQUIRE((png.width == camera.width() && png.height == camera.height()));
   render::RenderOptions options;
   options.ground_height = scene.world.ground.height;

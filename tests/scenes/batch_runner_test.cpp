@@ -228,7 +228,7 @@ TEST_CASE("resume runs a scene again when one of its snapshot images is missing"
                                                                   const std::vector<robot::Pose>&,
                                                                   const std::vector<robot::Pose>&) {
       steps.push_back(step);
-      for (const scenes::SceneCamera& camera : cameras) {
+      for (const world::CameraDef& camera : cameras) {
         images.push_back(folder + "/" + c.name + "_" + std::to_string(step) + "_" + camera.name + ".png");
         std::ofstream(images.back()) << "png";
       }

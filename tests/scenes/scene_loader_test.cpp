@@ -165,12 +165,12 @@ TEST_CASE("scene loader reads every key of a full scene with exact values", "[sc
   CHECK(fall.tolerance == 1e-6);
 
   REQUIRE(s.cameras.size() == 1);
-  const scenes::SceneCamera& cam = s.cameras[0];
+  const world::CameraDef& cam = s.cameras[0];
   CHECK(cam.name == "front");
   CHECK(cam.position == Eigen::Vector3d(6.5, -6.5, 5));
   CHECK(cam.look_at == Eigen::Vector3d(0, 1.2, 1));
   CHECK(cam.up == Eigen::Vector3d(0, 0, 1));
-  CHECK(cam.fov_deg == 45.0);
+  CHECK(cam.fov_y_deg == 45.0);
   CHECK(cam.width == 640);
   CHECK(cam.height == 480);
 
@@ -495,7 +495,7 @@ TEST_CASE("scene loader refuses snapshot times outside the case and adds a defau
   const scenes::SceneDef s = scenes::loadSceneString(head + "{at_end: true}}\n", "s.yaml", ".");
   REQUIRE(s.cameras.size() == 1);
   CHECK(s.cameras[0].name == "camera");
-  CHECK(s.cameras[0].position == scenes::SceneCamera{}.position);
+  CHECK(s.cameras[0].position == world::CameraDef{}.position);
   CHECK(scenes::loadSceneString(head + "{at_end: false}}\n", "s.yaml", ".").cameras.empty());
 }
 
@@ -510,8 +510,8 @@ TEST_CASE("scene loader refuses cameras that cannot see", "[scenes][loader]") {
 }
 
 TEST_CASE("scene loader refuses a camera larger than the renderer draws, at its line and column", "[scenes][loader]") {
-  // the loader's limit is the renderer's: a size the renderer would refuse only when the scene runs fails here
-  CHECK(scenes::kMaxCameraImageSide == render::kMaxImageSide);
+  // the loader's limit is the renderer's (world::kMaxImageSide): a size the renderer would refuse only when the
+  // scene runs fails here
   const std::string head = withRobot(kOneCase) + "cameras:\n  - ";
   const scenes::SceneDef s = scenes::loadSceneString(head + "{width: 8192, height: 2048}\n", "scene.yaml", ".");
   REQUIRE(s.cameras.size() == 1);

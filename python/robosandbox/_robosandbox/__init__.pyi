@@ -430,8 +430,8 @@ class World(_Pybind11Object):
 class Camera(_Pybind11Object):
     def __init__(
         self,
-        position: _Vector = [7.0, -6.0, 4.5],
-        look_at: _Vector = [0.0, 0.0, 1.2],
+        position: _Vector = [6.5, -6.5, 5.0],
+        look_at: _Vector = [0.0, 1.2, 1.0],
         fov: float = 45.0,
         width: int = 640,
         height: int = 480,
