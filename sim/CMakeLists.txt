@@ -11,6 +11,7 @@ add_library(robosandbox_sim STATIC
   dynamics_check.cpp
   contacts.cpp
   computed_torque.cpp
+  joint_drives.cpp
 )
 add_library(robosandbox::sim ALIAS robosandbox_sim)
 target_link_libraries(robosandbox_sim PUBLIC robosandbox::robot robosandbox::mesh robosandbox::world PkgConfig::BULLET)

@@ -238,6 +238,10 @@ World::World(const robot::Model& model, const WorldConfig& config)
   targets_ = Eigen::VectorXd::Zero(model_.dof());
   ref_speed_ = Eigen::VectorXd::Zero(model_.dof());
   motor_mode_.assign(model_.dof(), MotorMode::Position);
+  drives_.assign(model_.dof(), DriveProperty{});
+  pd_velocity_ = Eigen::VectorXd::Zero(model_.dof());
+  pd_applied_ = Eigen::VectorXd::Zero(model_.dof());
+  qf_ = Eigen::VectorXd::Zero(model_.dof());
   brake_accel_ = Eigen::VectorXd::Zero(model_.dof());
   planBraking(targets_);
   if ((config_.feed_forward || computed_torque_) && config_.joint_motors && config_.fixed_base && model_.dof() > 0) {
@@ -304,7 +308,7 @@ double jointSpeedCap(const robot::Model& model) {
 double World::jointEffort(int qi) const {
   checkedJoint(qi);
   btMultiBodyJointMotor* motor = bt_->motors[qi];  // getAppliedImpulse is not const in Bullet
-  const double ff = ff_ ? ff_applied_[qi] : 0.0;
+  const double ff = (ff_ ? ff_applied_[qi] : 0.0) + pd_applied_[qi] + qf_[qi];
   return (motor && config_.joint_motors && stepped_ ? motor->getAppliedImpulse(0) / config_.timestep : 0.0) + ff;
 }
 
@@ -384,6 +388,10 @@ void World::setMotorTargets(const Eigen::Ref<const Eigen::VectorXd>& q) {
 
 void World::holdPositions() {
   for (int qi = 0; qi < model_.dof(); ++qi) {
+    if (motor_mode_[qi] == MotorMode::Pd) {  // a spring-damper drive keeps its spring, aimed at the new target
+      pd_velocity_[qi] = 0.0;
+      continue;
+    }
     if (!bt_->motors[qi]) continue;
     if (motor_mode_[qi] != MotorMode::Position) {
       const robot::Joint& j = model_.joints()[model_.movableJoints()[qi]];
@@ -404,7 +412,12 @@ const robot::Joint& World::checkedJoint(int qi) const {
 
 void World::releaseMotor(int qi) {
   checkedJoint(qi);
+  if (motor_mode_[qi] == MotorMode::Pd) {
+    drives_[static_cast<std::size_t>(qi)] = DriveProperty{};
+    pd_applied_[qi] = 0.0;
+  }
   motor_mode_[qi] = MotorMode::Free;
+  any_drive_ = std::find(motor_mode_.begin(), motor_mode_.end(), MotorMode::Pd) != motor_mode_.end();
   if (bt_->motors[qi]) bt_->motors[qi]->setMaxAppliedImpulse(0.0);
 }
 
@@ -412,6 +425,10 @@ void World::setMotorVelocity(int qi, double velocity) {
   const robot::Joint& j = checkedJoint(qi);
   if (!std::isfinite(velocity))
     throw robot::ModelError("joint '" + j.name + "': the motor velocity must be a finite number");
+  if (motor_mode_[qi] == MotorMode::Pd) {  // the drive's velocity target; its spring stays
+    pd_velocity_[qi] = j.velocity > 0 ? std::clamp(velocity, -j.velocity, j.velocity) : velocity;
+    return;
+  }
   if (!bt_->motors[qi])
     throw SimError("joint '" + j.name + "': " +
                    (computed_torque_ ? "the computed-torque drive has no velocity mode" : "the world has no joint motors"));
@@ -437,6 +454,11 @@ void World::trackMotorTargets(const Eigen::Ref<const Eigen::VectorXd>& q,
   }
   for (int qi = 0; qi < model_.dof(); ++qi) {
     const robot::Joint& j = model_.joints()[model_.movableJoints()[qi]];
+    if (motor_mode_[qi] == MotorMode::Pd) {
+      targets_[qi] = j.limited() ? std::clamp(q[qi], j.lower, j.upper) : q[qi];
+      pd_velocity_[qi] = qdot[qi];
+      continue;
+    }
     if (motor_mode_[qi] != MotorMode::Position) continue;
     targets_[qi] = j.limited() ? std::clamp(q[qi], j.lower, j.upper) : q[qi];
     // the step moves a joint by its velocity target times dt: with the reference's acceleration known, aim at
@@ -532,6 +554,7 @@ StepStatus World::step() {
     }
   }
   holdMimicJoints();
+  if (any_drive_ || any_qf_) applyJointDrives();
   if (computed_torque_ && ff_)
     applyComputedTorque();
   else if (ff_)

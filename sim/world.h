@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cassert>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -79,8 +80,21 @@ class SimError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// How a joint motor is driven: to a position target (the default), at a velocity, or not at all.
-enum class MotorMode : unsigned char { Position, Velocity, Free };
+/// How a joint motor is driven: to a position target (the default), at a velocity, not at all, or by the joint's
+/// own spring-damper drive (World::setDriveProperty; Bullet's motor is then off).
+enum class MotorMode : unsigned char { Position, Velocity, Free, Pd };
+
+/// A joint's spring-damper drive, as SAPIEN's set_drive_property describes it: each step the joint gets
+/// tau = stiffness (q_target - q) + damping (v_target - v), plus its gravity torque when compensated, within
+/// +-force_limit. The spring and damper are integrated implicitly over the joint's inertia M_ii(q), so that no
+/// stiffness makes the step unstable; a single joint follows the continuous law to first order in the timestep.
+struct DriveProperty {
+  double stiffness = 0.0;  ///< N m/rad (revolute) or N/m (prismatic), >= 0
+  double damping = 0.0;    ///< N m s/rad or N s/m, >= 0
+  double force_limit = std::numeric_limits<double>::infinity();  ///< N m or N, > 0
+  /// true: the joint also gets the torque that holds its share of the robot against gravity at the current q
+  bool gravity_compensation = false;
+};
 
 /// What one step reports; the step itself never throws.
 enum class StepStatus { Ok, NonFinite };
@@ -174,6 +188,20 @@ class World {
   /// The torque or force on joint qi in the last step from its motor and its feed-forward term together (N m or
   /// N; 0 with the motors off). The motor's share is its constraint impulse over the timestep.
   double jointEffort(int qi) const;
+  /// Gives joint `qi` a spring-damper drive (SAPIEN's set_drive_property): its Bullet motor is switched off and
+  /// the joint is driven, every step, toward its position target (the current one; setMotorTargets and
+  /// setConfiguration set it) and velocity target (0; setMotorVelocity sets it). Allocates the drive's workspace
+  /// on the first call.
+  /// @throws robot::ModelError for an index outside q; SimError naming the joint for a negative or non-finite
+  /// stiffness or damping, or a force limit that is not > 0.
+  void setDriveProperty(int qi, const DriveProperty& drive);
+  /// The drive property of joint `qi` (all zero while it has none).
+  const DriveProperty& driveProperty(int qi) const { return drives_.at(static_cast<std::size_t>(qi)); }
+  /// Sets the joint torques or forces added every step until changed (SAPIEN's set_qf), N m or N, q order.
+  /// @throws robot::ModelError "expected N joint forces, got M" or for a non-finite value.
+  void setJointForces(const Eigen::Ref<const Eigen::VectorXd>& qf);
+  /// The joint torques or forces set by setJointForces (zero by default), q order.
+  const Eigen::VectorXd& jointForces() const { return qf_; }
   /// How the motor of joint `qi` is driven now.
   MotorMode motorMode(int qi) const {
     assert(qi >= 0 && qi < static_cast<int>(motor_mode_.size()));
@@ -272,6 +300,15 @@ class World {
   bool computed_torque_ = false;  // config_.drive is ComputedTorque (and the motors are on)
   Eigen::VectorXd ct_qdd_;        // the computed-torque law's joint accelerations, per step
   void applyComputedTorque();     // sim/computed_torque.cpp
+  // the spring-damper drives and the set joint forces (sim/joint_drives.cpp)
+  std::vector<DriveProperty> drives_;         // per joint
+  Eigen::VectorXd pd_velocity_;               // per joint: a drive's velocity target
+  Eigen::VectorXd pd_applied_;                // per joint: the drive's torque of the last step
+  Eigen::VectorXd qf_;                        // per joint: setJointForces
+  bool any_drive_ = false, any_qf_ = false;
+  std::unique_ptr<robot::DynamicsData> pd_;   // the drives' mass matrix and gravity torques
+  Eigen::VectorXd pd_q_, pd_qd_, pd_zero_;
+  void applyJointDrives();
   double time_ = 0.0;
   bool stepped_ = false;  // Bullet sizes a motor's applied impulses in the first step: none to read before it
 };

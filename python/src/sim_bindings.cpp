@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "python/src/bindings.h"
@@ -172,6 +173,39 @@ void bindSimulation(py::module_& m) {
           [](PyWorld& w, const py::object& joint, double v) { w.get().setMotorVelocity(qIndex(w.get().model(), joint), v); },
           py::arg("joint"), py::arg("velocity"),
           "Drives one joint (name or q index) at `velocity` (rad/s or m/s) within its effort, as a wheel motor.")
+      .def(
+          "set_drive_property",
+          [](PyWorld& w, const py::object& joint, double stiffness, double damping, double force_limit,
+             bool gravity_compensation) {
+            sim::DriveProperty d;
+            d.stiffness = stiffness, d.damping = damping, d.force_limit = force_limit;
+            d.gravity_compensation = gravity_compensation;
+            w.get().setDriveProperty(qIndex(w.get().model(), joint), d);
+          },
+          py::arg("joint"), py::arg("stiffness"), py::arg("damping"),
+          py::arg("force_limit") = std::numeric_limits<double>::infinity(), py::arg("gravity_compensation") = false,
+          "Gives one joint (name or q index) SAPIEN's spring-damper drive: each step tau = stiffness (target - q) + "
+          "damping (velocity target - qvel), plus its gravity torque when gravity_compensation, within "
+          "+-force_limit (N m/rad, N m s/rad, N m; N/m, N s/m, N for a prismatic joint), integrated implicitly. "
+          "set_drive_target and set_qpos set its target, set_drive_velocity its velocity target; release removes "
+          "it. ValueError naming the joint for a negative stiffness or damping or a force limit <= 0.")
+      .def(
+          "get_drive_property",
+          [](PyWorld& w, const py::object& joint) {
+            const sim::DriveProperty& d = w.get().driveProperty(qIndex(w.get().model(), joint));
+            py::dict out;
+            out["stiffness"] = d.stiffness, out["damping"] = d.damping, out["force_limit"] = d.force_limit;
+            out["gravity_compensation"] = d.gravity_compensation;
+            return out;
+          },
+          py::arg("joint"), "One joint's drive property as a dict (all zero while it has none).")
+      .def(
+          "set_qf", [](PyWorld& w, const Eigen::VectorXd& qf) { w.get().setJointForces(qf); }, py::arg("qf"),
+          "Sets the joint torques or forces (N m or N, q order) added every step until changed: torque control "
+          "(SAPIEN's set_qf). ValueError for a wrong size or a non-finite value.")
+      .def(
+          "get_qf", [](PyWorld& w) { return Eigen::VectorXd(w.get().jointForces()); },
+          "The joint torques or forces set by set_qf, q order.")
       .def(
           "release", [](PyWorld& w, const py::object& joint) { w.get().releaseMotor(qIndex(w.get().model(), joint)); },
           py::arg("joint"), "Releases one joint's motor: it moves freely until the next target or set_qpos.")

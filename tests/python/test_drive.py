@@ -1,0 +1,45 @@
+"""Drive properties and torque control of a World: a joint's spring-damper drive against its closed form."""
+import math
+
+import numpy as np
+import pytest
+
+import robosandbox as rs
+
+URDF = """<robot name='one'><link name='base'/>
+<link name='arm'><inertial><mass value='1'/><inertia ixx='0.1' iyy='0.1' izz='0.1' ixy='0' ixz='0' iyz='0'/></inertial></link>
+<joint name='j' type='continuous'><parent link='base'/><child link='arm'/><axis xyz='0 0 1'/>
+<limit effort='100' velocity='100'/></joint></robot>"""
+
+
+@pytest.fixture
+def one_joint(tmp_path):
+    path = tmp_path / "one.urdf"
+    path.write_text(URDF)
+    return rs.load_urdf(str(path))
+
+
+def test_a_drive_property_gives_the_closed_form_step_response(one_joint):
+    world = rs.World(one_joint, timestep=2.5e-4)
+    world.set_drive_property("j", stiffness=10.0, damping=1.0)
+    assert world.get_drive_property("j") == {"stiffness": 10.0, "damping": 1.0, "force_limit": math.inf,
+                                             "gravity_compensation": False}
+    world.set_drive_target([1.0])
+    world.step(4000)  # 1 s
+    w0, zeta = 10.0, 0.5
+    wd = w0 * math.sqrt(1 - zeta * zeta)
+    expected = 1 - math.exp(-zeta * w0) * (math.cos(wd) + zeta / math.sqrt(1 - zeta * zeta) * math.sin(wd))
+    assert world.get_qpos()[0] == pytest.approx(expected, abs=2e-3)
+
+
+def test_set_qf_is_torque_control_and_bad_drives_are_value_errors(one_joint):
+    world = rs.World(one_joint, timestep=1e-3)
+    world.release("j")
+    world.set_qf(np.array([0.3]))
+    world.step(500)
+    assert world.get_qvel()[0] == pytest.approx(1.5, rel=1e-9)
+    assert list(world.get_qf()) == [0.3]
+    with pytest.raises(ValueError, match="joint 'j': drive stiffness must be >= 0, got -1"):
+        world.set_drive_property("j", stiffness=-1.0, damping=0.0)
+    with pytest.raises(ValueError, match="expected 1 joint forces, got 2"):
+        world.set_qf([0.0, 0.0])
