@@ -34,7 +34,7 @@ namespace {
 const std::vector<std::string> kBodyKeys = {
     "name", "shape",      "size",     "radius",           "length",   "mass",        "position",
     "rpy",  "quaternion", "velocity", "angular_velocity", "friction", "restitution", "color",
-    "static"};
+    "static", "rolling_friction", "spinning_friction"};
 const std::vector<std::string> kShapes = {"box", "sphere", "cylinder", "capsule"};
 
 // the shape and its size keys; keys that belong to other shapes are refused
@@ -97,6 +97,8 @@ void readBodies(const Mapping& top, SceneDef& scene) {
     if (const auto f = m.get("velocity")) body.v_WB = yaml_fields::readVector3(*f);
     if (const auto f = m.get("angular_velocity")) body.w_WB = yaml_fields::readVector3(*f);
     if (const auto f = m.get("friction")) body.friction = yaml_fields::readNonNegative(*f);
+    if (const auto f = m.get("rolling_friction")) body.rolling_friction = yaml_fields::readNonNegative(*f);
+    if (const auto f = m.get("spinning_friction")) body.spinning_friction = yaml_fields::readNonNegative(*f);
     if (const auto f = m.get("restitution")) body.restitution = yaml_fields::readInRange(*f, 0.0, 1.0);
     if (const auto f = m.get("color")) body.rgba = readColor(*f);
     if (const auto f = m.get("static")) {

@@ -69,6 +69,8 @@ std::string sceneYaml(const SceneDef& scene) {
     } else {
       s += ", mass: " + num(b.mass) + ", velocity: " + list(b.v_WB) + ", angular_velocity: " + list(b.w_WB);
     }
+    if (b.rolling_friction > 0) s += ", rolling_friction: " + num(b.rolling_friction);
+    if (b.spinning_friction > 0) s += ", spinning_friction: " + num(b.spinning_friction);
     s += ", friction: " + num(b.friction) + ", restitution: " + num(b.restitution) + ", color: " + list(b.rgba) +
          "}\n";
   }

@@ -23,6 +23,9 @@ void checkBody(const world::BodyDef& d, const std::vector<world::BodyDef>& exist
   if (!d.X_WB.R.allFinite() || !d.X_WB.p.allFinite() || !d.v_WB.allFinite() || !d.w_WB.allFinite())
     throw SimError(where + ": pose and velocity must be finite");
   if (!(d.friction >= 0.0) || !std::isfinite(d.friction)) throw SimError(where + ": friction must be >= 0");
+  if (!(d.rolling_friction >= 0.0) || !std::isfinite(d.rolling_friction) || !(d.spinning_friction >= 0.0) ||
+      !std::isfinite(d.spinning_friction))
+    throw SimError(where + ": rolling and spinning friction must be >= 0");
   if (!(d.restitution >= 0.0 && d.restitution <= 1.0)) throw SimError(where + ": restitution must be in [0, 1]");
 }
 
@@ -68,6 +71,8 @@ int World::addRigidBody(const world::BodyDef& def) {
   info.m_startWorldTransform = toBt(def.X_WB);
   info.m_friction = def.friction;
   info.m_restitution = def.restitution;
+  info.m_rollingFriction = def.rolling_friction;
+  info.m_spinningFriction = def.spinning_friction;
   auto body = std::make_unique<btRigidBody>(info);
   body->setLinearVelocity(toBt(def.v_WB));
   body->setAngularVelocity(toBt(def.w_WB));
@@ -83,6 +88,56 @@ int World::addRigidBody(const world::BodyDef& def) {
   body_overlaps_ = overlaps;
   X_WB_.resize(body_defs_.size());
   return static_cast<int>(body_defs_.size()) - 1;
+}
+
+const world::BodyDef& World::checkedBody(int bi) const {
+  if (bi < 0 || bi >= static_cast<int>(body_defs_.size()))
+    throw SimError("body index: expected 0 to " + std::to_string(static_cast<int>(body_defs_.size()) - 1) +
+                   ", got " + std::to_string(bi));
+  return body_defs_[static_cast<std::size_t>(bi)];
+}
+
+void World::setBodyPose(int bi, const robot::Pose& X_WB) {
+  const world::BodyDef& d = checkedBody(bi);
+  if (!X_WB.R.allFinite() || !X_WB.p.allFinite()) throw SimError("body '" + d.name + "': the pose must be finite");
+  btRigidBody& b = *bt_->rigid_bodies[static_cast<std::size_t>(bi)];
+  b.setWorldTransform(toBt(X_WB));
+  b.setInterpolationWorldTransform(b.getWorldTransform());
+  if (d.is_static) bt_->world.updateSingleAabb(&b);
+}
+
+void World::setBodyVelocity(int bi, const Eigen::Vector3d& v_WB, const Eigen::Vector3d& w_WB) {
+  const world::BodyDef& d = checkedBody(bi);
+  if (d.is_static) throw SimError("body '" + d.name + "': a static body cannot move");
+  if (!v_WB.allFinite() || !w_WB.allFinite()) throw SimError("body '" + d.name + "': the velocity must be finite");
+  btRigidBody& b = *bt_->rigid_bodies[static_cast<std::size_t>(bi)];
+  b.setLinearVelocity(toBt(v_WB));
+  b.setAngularVelocity(toBt(w_WB));
+}
+
+BodyVelocity World::bodyVelocity(int bi) const {
+  checkedBody(bi);
+  const btRigidBody& b = *bt_->rigid_bodies[static_cast<std::size_t>(bi)];
+  const btVector3 &v = b.getLinearVelocity(), &w = b.getAngularVelocity();
+  return {Eigen::Vector3d(v.x(), v.y(), v.z()), Eigen::Vector3d(w.x(), w.y(), w.z())};
+}
+
+void World::applyBodyWrench(int bi, const Eigen::Vector3d& f_W, const Eigen::Vector3d& tau_W,
+                            const Eigen::Vector3d& p_W) {
+  const world::BodyDef& d = checkedBody(bi);
+  if (!f_W.allFinite() || !tau_W.allFinite() || !p_W.allFinite())
+    throw SimError("body '" + d.name + "': the force, torque and point must be finite");
+  if (d.is_static) return;  // nothing moves it
+  btRigidBody& b = *bt_->rigid_bodies[static_cast<std::size_t>(bi)];
+  const Eigen::Vector3d r = p_W - fromBt(b.getWorldTransform()).p;  // from the centre of mass
+  b.applyCentralForce(toBt(f_W));
+  b.applyTorque(toBt(Eigen::Vector3d(tau_W + r.cross(f_W))));
+}
+
+int World::bodyIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < body_defs_.size(); ++i)
+    if (body_defs_[i].name == name) return static_cast<int>(i);
+  return -1;
 }
 
 const std::vector<robot::Pose>& World::readBodyPoses() {

@@ -96,6 +96,12 @@ struct DriveProperty {
   bool gravity_compensation = false;
 };
 
+/// A free body's velocity, world frame.
+struct BodyVelocity {
+  Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();  ///< of its centre of mass, m/s
+  Eigen::Vector3d w_WB = Eigen::Vector3d::Zero();  ///< angular, rad/s
+};
+
 /// What one step reports; the step itself never throws.
 enum class StepStatus { Ok, NonFinite };
 
@@ -227,6 +233,18 @@ class World {
   /// @throws SimError naming the body for a non-positive mass or size, a mesh, a non-finite number, a
   /// duplicate name, one body more than kMaxRigidBodies, or one overlapping pair more than kMaxBodyOverlaps.
   int addRigidBody(const world::BodyDef& def);
+  /// Places free body `bi` at X_WB (its velocity kept). @throws SimError for a bad index or a non-finite pose.
+  void setBodyPose(int bi, const robot::Pose& X_WB);
+  /// Sets free body `bi`'s velocity: of its centre, m/s, and angular, rad/s, both in the world frame.
+  /// @throws SimError for a bad index, a static body or a non-finite value.
+  void setBodyVelocity(int bi, const Eigen::Vector3d& v_WB, const Eigen::Vector3d& w_WB);
+  /// Free body `bi`'s velocity now (world frame). @throws SimError for a bad index.
+  BodyVelocity bodyVelocity(int bi) const;
+  /// Applies force f_W (N) at the world point p_W (m) and torque tau_W (N m) to free body `bi` for the next step
+  /// only (world frame). A static body takes no force. @throws SimError for a bad index or a non-finite value.
+  void applyBodyWrench(int bi, const Eigen::Vector3d& f_W, const Eigen::Vector3d& tau_W, const Eigen::Vector3d& p_W);
+  /// The index of the free body named `name`, or -1.
+  int bodyIndex(const std::string& name) const;
   /// The free bodies' definitions, in the order added.
   const std::vector<world::BodyDef>& rigidBodies() const { return body_defs_; }
   /// Reads every free body's pose back, X_WB indexed like rigidBodies(). Allocates nothing.
@@ -265,6 +283,8 @@ class World {
   void placeMimicJoints();
   // the q index checked, for the motor-mode setters
   const robot::Joint& checkedJoint(int qi) const;
+  // the free body `bi`, checked (SimError for an index out of range)
+  const world::BodyDef& checkedBody(int bi) const;
   // adds the ground plane of the config, if any
   void addGround();
   // the convex hull collider of a collision mesh, or null with `why` (a warning) when it cannot be made

@@ -34,6 +34,11 @@ struct BodyDef {
   Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();  ///< initial velocity of B's origin, m/s, world frame
   Eigen::Vector3d w_WB = Eigen::Vector3d::Zero();  ///< initial angular velocity, rad/s, world frame
   double friction = 0.5;                           ///< Coulomb friction coefficient, >= 0
+  /// rolling friction coefficient, m, >= 0: the resisting torque over the normal force, against rolling
+  double rolling_friction = 0.0;
+  /// spinning (torsional) friction coefficient, m, >= 0: the resisting torque over the normal force, about
+  /// the contact normal
+  double spinning_friction = 0.0;
   double restitution = 0.0;                        ///< coefficient of restitution, [0, 1]
   Eigen::Vector4d rgba = Eigen::Vector4d(0.8, 0.8, 0.8, 1.0);  ///< colour for drawing, each in [0, 1]; alpha unused
 };

@@ -53,6 +53,23 @@ int qIndex(const robot::Model& model, const py::object& joint) {
   throw py::type_error("joint: expected a joint name (str) or q index (int)");
 }
 
+int bodyIndex(const sim::World& w, const py::object& body) {
+  if (py::isinstance<py::str>(body)) {
+    const std::string name = body.cast<std::string>();
+    const int bi = w.bodyIndex(name);
+    if (bi < 0) throw py::value_error("body '" + name + "': no free body of that name");
+    return bi;
+  }
+  if (PyIndex_Check(body.ptr())) {
+    const long bi = py::int_(body).cast<long>();
+    if (bi < 0 || bi >= static_cast<long>(w.rigidBodies().size()))
+      throw py::value_error("body index: expected 0 to " + std::to_string(w.rigidBodies().size()) + " - 1, got " +
+                            std::to_string(bi));
+    return static_cast<int>(bi);
+  }
+  throw py::type_error("body: expected a body name (str) or index (int)");
+}
+
 std::string sideName(const sim::World& w, const sim::ContactSide& s) {
   switch (s.kind) {
     case sim::ContactSide::Kind::Link: return w.model().links()[static_cast<size_t>(s.index)].name;
@@ -271,7 +288,7 @@ void bindSimulation(py::module_& m) {
           [](PyWorld& w, const std::string& name, const std::string& shape, const py::object& size, double radius,
              double length, double mass, const robot::Pose& pose, const py::object& velocity,
              const py::object& angular_velocity, double friction, double restitution, const py::object& color,
-             bool is_static) {
+             bool is_static, double rolling_friction, double spinning_friction) {
             world::BodyDef d;
             d.is_static = is_static;
             d.name = name;
@@ -282,6 +299,8 @@ void bindSimulation(py::module_& m) {
             d.w_WB = vector3(angular_velocity, "angular_velocity");
             d.friction = friction;
             d.restitution = restitution;
+            d.rolling_friction = rolling_friction;
+            d.spinning_friction = spinning_friction;
             const auto c = castArg<std::vector<double>>(color, "color", "3 or 4 numbers");
             if (c.size() != 3 && c.size() != 4) throw py::value_error("color: expected 3 or 4 values");
             d.rgba = Eigen::Vector4d(c[0], c[1], c[2], c.size() == 4 ? c[3] : 1.0);
@@ -291,11 +310,47 @@ void bindSimulation(py::module_& m) {
           py::arg("radius") = 0.1, py::arg("length") = 0.2, py::arg("mass") = 1.0, py::arg("pose") = robot::Pose{},
           py::arg("velocity") = std::vector<double>{0, 0, 0}, py::arg("angular_velocity") = std::vector<double>{0, 0, 0},
           py::arg("friction") = 0.5, py::arg("restitution") = 0.0, py::arg("color") = std::vector<double>{0.8, 0.8, 0.8},
-          py::arg("static") = false,
+          py::arg("static") = false, py::arg("rolling_friction") = 0.0, py::arg("spinning_friction") = 0.0,
           "Adds a free rigid body of uniform density: shape 'box' (full edge lengths `size`, m), 'sphere' (radius), "
           "'cylinder' or 'capsule' (radius and length along z); mass kg; pose of its centre; initial velocity "
-          "(m/s) and angular velocity (rad/s) in the world; static: it never moves and has no mass (a table), and "
-          "the robot's links collide with it. Returns its index.")
+          "(m/s) and angular velocity (rad/s) in the world; friction (Coulomb), rolling_friction and "
+          "spinning_friction (m: resisting torque over normal force); static: it never moves and has no mass (a "
+          "table), and the robot's links collide with it. Returns its index.")
+      .def(
+          "set_body_pose",
+          [](PyWorld& w, const py::object& body, const robot::Pose& pose) {
+            w.get().setBodyPose(bodyIndex(w.get(), body), pose);
+          },
+          py::arg("body"), py::arg("pose"), "Places a free body (name or index) at `pose`, keeping its velocity.")
+      .def(
+          "get_body_velocity",
+          [](PyWorld& w, const py::object& body) {
+            const sim::BodyVelocity v = w.get().bodyVelocity(bodyIndex(w.get(), body));
+            return py::make_tuple(v.v_WB, v.w_WB);
+          },
+          py::arg("body"), "A free body's (velocity of its centre m/s, angular velocity rad/s), world frame.")
+      .def(
+          "set_body_velocity",
+          [](PyWorld& w, const py::object& body, const py::object& velocity, const py::object& angular_velocity) {
+            w.get().setBodyVelocity(bodyIndex(w.get(), body), vector3(velocity, "velocity"),
+                                    vector3(angular_velocity, "angular_velocity"));
+          },
+          py::arg("body"), py::arg("velocity"), py::arg("angular_velocity") = std::vector<double>{0, 0, 0},
+          "Sets a free body's velocity (m/s) and angular velocity (rad/s), world frame.")
+      .def(
+          "apply_body_force",
+          [](PyWorld& w, const py::object& body, const py::object& force, const py::object& torque,
+             const py::object& point) {
+            sim::World& world = w.get();
+            const int bi = bodyIndex(world, body);
+            const Eigen::Vector3d p = point.is_none() ? world.readBodyPoses()[static_cast<std::size_t>(bi)].p
+                                                      : vector3(point, "point");
+            world.applyBodyWrench(bi, vector3(force, "force"), vector3(torque, "torque"), p);
+          },
+          py::arg("body"), py::arg("force"), py::arg("torque") = std::vector<double>{0, 0, 0},
+          py::arg("point") = py::none(),
+          "Applies a force (N) at a world point (m; default its centre) and a torque (N m), world frame, to a free "
+          "body for the next step only.")
       .def(
           "body_definitions",
           [](PyWorld& w) {

@@ -43,3 +43,22 @@ def test_set_qf_is_torque_control_and_bad_drives_are_value_errors(one_joint):
         world.set_drive_property("j", stiffness=-1.0, damping=0.0)
     with pytest.raises(ValueError, match="expected 1 joint forces, got 2"):
         world.set_qf([0.0, 0.0])
+
+
+def test_a_free_body_is_placed_pushed_and_read_back_in_the_world_frame():
+    world = rs.World(rs.toy_arm(), gravity=[0, 0, 0])
+    world.add_body("crate", shape="box", size=[0.1, 0.1, 0.1], mass=2.0, pose=rs.Pose([3, 0, 1]),
+                   rolling_friction=0.01, spinning_friction=0.02)
+    world.set_body_pose("crate", rs.Pose([4, 0, 1]))
+    assert np.allclose(world.get_body_poses()["crate"].p, [4, 0, 1])
+    world.set_body_velocity("crate", [1, 0, 0])
+    v, w = world.get_body_velocity(0)
+    assert list(v) == [1, 0, 0] and list(w) == [0, 0, 0]
+    world.apply_body_force("crate", [0, 2 * 240.0, 0])  # one step of 480 N on 2 kg: +1 m/s along y
+    world.step()
+    v, _ = world.get_body_velocity("crate")
+    assert v[1] == pytest.approx(1.0, rel=1e-9)
+    world.step()
+    assert world.get_body_velocity("crate")[0][1] == pytest.approx(1.0, rel=1e-9)  # the force was for one step
+    with pytest.raises(ValueError, match="body 'box': no free body of that name"):
+        world.set_body_pose("box", rs.Pose())
