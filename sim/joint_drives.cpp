@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "robot/dynamics/joint_inertia.h"
 #include "sim/world_bullet.h"
 
 namespace sim {
@@ -17,7 +18,8 @@ void World::setDriveProperty(int qi, const DriveProperty& drive) {
   if (!(drive.damping >= 0.0) || !std::isfinite(drive.damping)) refuse("damping must be >= 0", drive.damping);
   if (!(drive.force_limit > 0.0)) refuse("force limit must be > 0", drive.force_limit);
   if (!pd_) {
-    pd_ = std::make_unique<robot::DynamicsData>(model_);
+    pd_ = std::make_unique<robot::DynamicsData>(model_, false);
+    pd_inertia_ = Eigen::VectorXd::Zero(model_.dof());
     pd_->gravity_W = config_.gravity;
     pd_->X_WR = config_.X_WR;
     pd_q_ = Eigen::VectorXd::Zero(model_.dof());
@@ -27,6 +29,7 @@ void World::setDriveProperty(int qi, const DriveProperty& drive) {
   drives_[static_cast<std::size_t>(qi)] = drive;
   motor_mode_[qi] = MotorMode::Pd;
   if (bt_->motors[qi]) bt_->motors[qi]->setMaxAppliedImpulse(0.0);
+  setMimicCouplings(qi, false);
   any_drive_ = true;
 }
 
@@ -39,6 +42,24 @@ void World::setJointForces(const Eigen::Ref<const Eigen::VectorXd>& qf) {
   any_qf_ = !qf_.isZero(0.0);
 }
 
+void World::setMimicCouplings(int qi, bool on) {
+  for (std::size_t k = 0; k < plan_.mimic_bodies.size(); ++k)
+    if (model_.joints()[static_cast<std::size_t>(plan_.bodies[plan_.mimic_bodies[k]].joint)].q_index == qi)
+      bt_->couplings[k]->setMaxAppliedImpulse(on ? SIMD_INFINITY : 0.0);
+}
+
+namespace {
+
+// implicit Euler of I qdd = K (q* - q) + D (v* - v): the torque that gives the velocity at the step's end from the
+// position and velocity there, I (v' - v) / h = K (q* - q - h v') + D (v* - v'), within the force limit
+double driveTorque(const DriveProperty& d, double I, double h, double q, double v, double q_target, double v_target) {
+  double t = d.stiffness * (q_target - q - h * v) + d.damping * (v_target - v);
+  if (I > 0.0) t /= 1.0 + (d.stiffness * h * h + d.damping * h) / I;
+  return t;
+}
+
+}  // namespace
+
 void World::applyJointDrives() {
   btMultiBody& mb = *bt_->body;
   if (any_qf_)
@@ -46,25 +67,38 @@ void World::applyJointDrives() {
   if (!any_drive_) return;
   readJointState(pd_q_, pd_qd_);
   if (!config_.fixed_base) pd_->X_WR = basePose();
-  // each joint's own inertia, for the implicit step of its spring and damper
-  const Eigen::MatrixXd& M = robot::massMatrix(model_, *pd_, pd_q_);
+  // the inertia each joint moves in Bullet by itself, for the implicit step of its spring and damper: with more
+  // inertia assumed than the joint has, a stiff drive overshoots and diverges
+  robot::eachJointInertia(model_, *pd_, pd_q_, pd_inertia_);
   bool gravity = false;
   for (const DriveProperty& d : drives_) gravity = gravity || d.gravity_compensation;
-  const Eigen::VectorXd* g = gravity ? &robot::gravityTorques(model_, *pd_, pd_q_) : nullptr;
+  if (gravity) robot::gravityTorques(model_, *pd_, pd_q_);  // fills each joint's own share, tau_joint
   const double h = config_.timestep;
   for (int qi = 0; qi < model_.dof(); ++qi) {
     if (motor_mode_[qi] != MotorMode::Pd) continue;
     const DriveProperty& d = drives_[static_cast<std::size_t>(qi)];
-    // implicit Euler of I qdd = K (q* - q) + D (v* - v): the torque that gives the velocity at the step's end
-    // from the position and velocity there, I (v' - v) / h = K (q* - q - h v') + D (v* - v')
-    const double I = M(qi, qi);
-    double t = d.stiffness * (targets_[qi] - pd_q_[qi] - h * pd_qd_[qi]) + d.damping * (pd_velocity_[qi] - pd_qd_[qi]);
-    if (I > 0.0) t /= 1.0 + (d.stiffness * h * h + d.damping * h) / I;
-    if (g) t += d.gravity_compensation ? (*g)[qi] : 0.0;
+    const int ji = model_.movableJoints()[qi];
+    double t = driveTorque(d, pd_inertia_[ji], h, pd_q_[qi], pd_qd_[qi], targets_[qi], pd_velocity_[qi]);
+    // each joint's own gravity torque (g(q) adds a mimic joint's share to its leader's; it gets its own below)
+    if (gravity && d.gravity_compensation) t += pd_->tau_joint[ji];
     t = std::clamp(t, -d.force_limit, d.force_limit);
     if (!std::isfinite(t)) t = 0.0;
     mb.addJointTorque(plan_.body_of_q[qi] - 1, t);
     pd_applied_[qi] = t;
+  }
+  // a mimic joint of a driven leader has the leader's drive, aimed at multiplier x the leader's target + offset
+  // (its coupling is off: two fingers each press with the drive's force, as one gripper motor makes them)
+  for (int body : plan_.mimic_bodies) {
+    const int ji = plan_.bodies[static_cast<std::size_t>(body)].joint;
+    const robot::Joint& j = model_.joints()[static_cast<std::size_t>(ji)];
+    if (motor_mode_[j.q_index] != MotorMode::Pd) continue;
+    const DriveProperty& d = drives_[static_cast<std::size_t>(j.q_index)];
+    const double q = mb.getJointPos(body - 1), v = mb.getJointVel(body - 1);
+    double t = driveTorque(d, pd_inertia_[ji], h, q, v, j.q_scale * targets_[j.q_index] + j.q_offset,
+                           j.q_scale * pd_velocity_[j.q_index]);
+    if (gravity && d.gravity_compensation) t += pd_->tau_joint[ji];
+    t = std::clamp(t, -d.force_limit, d.force_limit);
+    mb.addJointTorque(body - 1, std::isfinite(t) ? t : 0.0);
   }
 }
 

@@ -415,6 +415,7 @@ void World::releaseMotor(int qi) {
   if (motor_mode_[qi] == MotorMode::Pd) {
     drives_[static_cast<std::size_t>(qi)] = DriveProperty{};
     pd_applied_[qi] = 0.0;
+    setMimicCouplings(qi, true);
   }
   motor_mode_[qi] = MotorMode::Free;
   any_drive_ = std::find(motor_mode_.begin(), motor_mode_.end(), MotorMode::Pd) != motor_mode_.end();

@@ -88,6 +88,8 @@ enum class MotorMode : unsigned char { Position, Velocity, Free, Pd };
 /// tau = stiffness (q_target - q) + damping (v_target - v), plus its gravity torque when compensated, within
 /// +-force_limit. The spring and damper are integrated implicitly over the joint's inertia M_ii(q), so that no
 /// stiffness makes the step unstable; a single joint follows the continuous law to first order in the timestep.
+/// The mimic joints of a driven leader get the same drive, aimed at multiplier x the leader's targets + offset,
+/// in place of their rigid coupling: the two fingers of a gripper each press with up to force_limit.
 struct DriveProperty {
   double stiffness = 0.0;  ///< N m/rad (revolute) or N/m (prismatic), >= 0
   double damping = 0.0;    ///< N m s/rad or N s/m, >= 0
@@ -327,8 +329,9 @@ class World {
   Eigen::VectorXd qf_;                        // per joint: setJointForces
   bool any_drive_ = false, any_qf_ = false;
   std::unique_ptr<robot::DynamicsData> pd_;   // the drives' mass matrix and gravity torques
-  Eigen::VectorXd pd_q_, pd_qd_, pd_zero_;
+  Eigen::VectorXd pd_q_, pd_qd_, pd_inertia_;
   void applyJointDrives();
+  void setMimicCouplings(int qi, bool on);  // the rigid couplings of joint qi's mimic joints on or off
   double time_ = 0.0;
   bool stepped_ = false;  // Bullet sizes a motor's applied impulses in the first step: none to read before it
 };

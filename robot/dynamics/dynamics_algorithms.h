@@ -116,6 +116,14 @@ struct DynamicsAccess {
         out[s.q_index] = s.dotS(d.Ic_[static_cast<std::size_t>(s.child)].apply(s.S));
   }
 
+  // the same per joint (index into Model::joints(); 0 for a fixed joint), mimic joints too, each moving its own
+  // subtree
+  static void eachJointInertia(const Model& model, DynamicsData& d, Eigen::VectorXd& out) {
+    composite(d);
+    out.setZero(static_cast<Eigen::Index>(model.joints().size()));
+    for (const Step& s : d.steps_) out[s.joint] = s.dotS(d.Ic_[static_cast<std::size_t>(s.child)].apply(s.S));
+  }
+
   // composite rigid bodies into M, the bodies already placed: the joints' block from row and column `offset`;
   // with offset 6, a floating root's block and its coupling with the joints in the first six
   static void crba(DynamicsData& d, Eigen::Ref<Eigen::MatrixXd> M, int offset = 0) {

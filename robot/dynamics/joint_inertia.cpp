@@ -15,4 +15,11 @@ Eigen::VectorXd jointInertias(const Model& model, const Eigen::VectorXd& q) {
   return out;
 }
 
+void eachJointInertia(const Model& model, DynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                      Eigen::VectorXd& out) {
+  DynamicsAccess::checkSize(model, q.size(), "joint values");
+  DynamicsAccess::placeBodies(data, q);
+  DynamicsAccess::eachJointInertia(model, data, out);
+}
+
 }  // namespace robot

@@ -154,3 +154,30 @@ TEST_CASE("a drive property that is negative, not finite or has no force is refu
   CHECK_THROWS(world.setDriveProperty(1, sim::DriveProperty{}));
   CHECK(world.motorMode(0) == sim::MotorMode::Position);  // nothing was changed
 }
+
+TEST_CASE("a stiff drive on a mimic joint's leader drives both fingers of a gripper, stable and symmetric",
+          "[sim][drive]") {
+  // two 15 g fingers on prismatic joints, the second mimicking the first along the opposite axis
+  const robot::Model model = robot::loadUrdfString(
+      "<robot name='gripper'><link name='palm'/>"
+      "<link name='left'><inertial><mass value='0.015'/><inertia ixx='1e-6' iyy='1e-6' izz='1e-6' ixy='0' ixz='0' "
+      "iyz='0'/></inertial></link>"
+      "<link name='right'><inertial><mass value='0.015'/><inertia ixx='1e-6' iyy='1e-6' izz='1e-6' ixy='0' "
+      "ixz='0' iyz='0'/></inertial></link>"
+      "<joint name='f1' type='prismatic'><parent link='palm'/><child link='left'/><axis xyz='0 1 0'/>"
+      "<limit lower='0' upper='0.04' effort='20' velocity='0.2'/></joint>"
+      "<joint name='f2' type='prismatic'><parent link='palm'/><child link='right'/><axis xyz='0 -1 0'/>"
+      "<limit lower='0' upper='0.04' effort='20' velocity='0.2'/><mimic joint='f1'/></joint></robot>");
+  sim::World world(model);  // 1/240 s
+  sim::DriveProperty drive;
+  drive.stiffness = 1e4;  // w0 = 577 rad/s on one finger: 2.4 times the step rate
+  drive.damping = 50.0;
+  drive.force_limit = 20.0;
+  world.setDriveProperty(0, drive);
+  world.setMotorTargets(Eigen::VectorXd::Constant(1, 0.03));
+  const int left = model.findLink("left"), right = model.findLink("right");
+  for (int k = 0; k < 240; ++k) REQUIRE(world.step() == sim::StepStatus::Ok);
+  const std::vector<robot::Pose>& X = world.readLinkPoses();
+  CHECK(X[left].p.y() == Approx(0.03).margin(1e-6));
+  CHECK(X[right].p.y() == Approx(-0.03).margin(1e-6));
+}
