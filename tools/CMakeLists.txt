@@ -12,6 +12,7 @@ add_executable(robosandbox
   cmd_ik.cpp
   cmd_collide.cpp
   cmd_plan.cpp
+  cmd_task.cpp
   scene_robot.cpp
   cmd_sim.cpp
   cmd_run.cpp
@@ -32,7 +33,7 @@ add_executable(robosandbox
   executable_folder.cpp
   stop_signals.cpp
 )
-target_link_libraries(robosandbox PRIVATE robosandbox::robot robosandbox::sim robosandbox::plan robosandbox::scenes
+target_link_libraries(robosandbox PRIVATE robosandbox::robot robosandbox::sim robosandbox::plan robosandbox::tasks robosandbox::scenes
   CLI11::CLI11 nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
 # the drawing module (drawing/), built with the executable and loaded from its folder
@@ -41,6 +42,8 @@ if(TARGET robosandbox_render_module_egl)
   add_dependencies(robosandbox robosandbox_render_module_egl)
 endif()
 robosandbox_warnings(robosandbox)
+# where `task` looks for example-robot-data's panda when ROBOSANDBOX_ROBOTS is not set
+target_compile_definitions(robosandbox PRIVATE ROBOSANDBOX_DEFAULT_ROBOTS="${PROJECT_SOURCE_DIR}/../shared/robots")
 
 # the viewer of `robosandbox view`, read at run time from viewer/ beside the executable: its player page and the
 # three.js modules it embeds, copied from tools/npm (tools/install_deps.sh installs the npm package three there)

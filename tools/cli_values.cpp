@@ -1,5 +1,6 @@
 #include "tools/cli_values.h"
 
+#include <cstdio>
 #include <iostream>
 
 #include "robot/kinematics/kinematic_chain.h"
@@ -135,6 +136,14 @@ robot::Model loadRobot(const RobotSpec& spec, std::vector<robot::UrdfWarning>* w
     for (const robot::UrdfWarning& w : found) std::cerr << robot::formatWarning(spec.robot, w) << "\n";
   }
   return model;
+}
+
+std::pair<int, int> parseShard(const std::string& text) {
+  int k = 0, n = 0;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &k, &n, &tail) != 2 || n < 1 || k < 1 || k > n)
+    throw UsageError("--shard: expected K/N with 1 <= K <= N, got '" + text + "'");
+  return {k, n};
 }
 
 }  // namespace tools

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -62,6 +63,9 @@ struct RobotSpec {
   std::vector<std::string> package_paths;  ///< --package-path: folders where package:// names are looked up first
   bool strict = false;                     ///< --strict: every loader warning is an error
 };
+
+/// Parses --shard's "K/N" (1 <= K <= N). @throws UsageError "--shard: expected K/N with 1 <= K <= N, got '...'".
+std::pair<int, int> parseShard(const std::string& text);
 
 /// Adds --package-path and --strict to `cmd`, filling `spec`.
 void addLoadOptions(CLI::App* cmd, RobotSpec& spec);

@@ -51,14 +51,6 @@ scenes::VideoFn lazyVideoWriter(const scenes::SceneDef& scene, const robot::Mode
   };
 }
 
-// "K/N" with 1 <= K <= N
-std::pair<int, int> parseShard(const std::string& text) {
-  int k = 0, n = 0;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%d/%d%c", &k, &n, &tail) != 2 || n < 1 || k < 1 || k > n)
-    throw UsageError("--shard: expected K/N with 1 <= K <= N, got '" + text + "'");
-  return {k, n};
-}
 
 std::string verdict(const scenes::BatchResults& r, double tolerance_override) {
   char line[320];

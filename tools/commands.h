@@ -21,6 +21,8 @@ CommandAction addIkCommand(CLI::App& app);
 CommandAction addCollideCommand(CLI::App& app);
 /// `robosandbox plan [--robot R] [--scene S.yaml] --goal-qpos Q | --goal-pose P [-o PLAN.yaml]`: motion planning.
 CommandAction addPlanCommand(CLI::App& app);
+/// robosandbox task: a manipulation task's scripted solution over many seeds, and its success report.
+CommandAction addTaskCommand(CLI::App& app);
 /// `robosandbox sim [--robot R] --qpos Q [--steps N] [--json]`: poses read back from Bullet after driving to Q.
 CommandAction addSimCommand(CLI::App& app);
 /// `robosandbox run`: the built-in default job (the homework's Fig. 2, simulated and checked).

@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
       {"fk", tools::addFkCommand(app)},     {"ik", tools::addIkCommand(app)},
       {"sim", tools::addSimCommand(app)},   {"collide", tools::addCollideCommand(app)},
       {"plan", tools::addPlanCommand(app)},
+      {"task", tools::addTaskCommand(app)},
       {"run", tools::addRunCommand(app)},
       {"render", tools::addRenderCommand(app)},
       {"so3", tools::addSo3Command(app)},

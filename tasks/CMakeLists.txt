@@ -1,0 +1,16 @@
+# tasks: manipulation tasks (seeded placement, a success condition, a scripted solution) run as episodes of the
+# simulation, and the report of a batch of seeds.
+find_package(Threads REQUIRED)
+add_library(robosandbox_tasks STATIC
+  task_params.cpp
+  pick_cube.cpp
+  task_registry.cpp
+  task_report.cpp
+  task_batch.cpp
+)
+add_library(robosandbox::tasks ALIAS robosandbox_tasks)
+target_include_directories(robosandbox_tasks PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(robosandbox_tasks PUBLIC robosandbox::io robosandbox::robot robosandbox::sim robosandbox::world
+  Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json)
+robosandbox_warnings(robosandbox_tasks)
