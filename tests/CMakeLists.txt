@@ -24,6 +24,7 @@ if(TARGET robosandbox::sim)
   robosandbox_add_test(sim_tests sim robosandbox::sim)
 endif()
 robosandbox_add_test(plan_tests plan robosandbox::plan robosandbox::scenes)
+robosandbox_add_test(tasks_tests tasks robosandbox::tasks)
 robosandbox_add_test(image_tests image robosandbox::image robosandbox::video)
 robosandbox_add_test(scenes_tests scenes robosandbox::scenes nlohmann_json::nlohmann_json)
 if(TARGET robosandbox)
@@ -73,6 +74,8 @@ robosandbox_layering("robot's analysis includes nothing of URDF, built-in robots
 robosandbox_layering("sim includes nothing from OpenGL, render, scenes or tools" sim
   "(GL/|osmesa|\"(render|image|scenes|drawing|tools|plan)/)")
 robosandbox_layering("plan includes nothing from Bullet, OpenGL, render, scenes or tools" plan
+  "(Bullet|bt[A-Z]|GL/|osmesa|\"(render|image|scenes|drawing|tools)/)")
+robosandbox_layering("tasks includes nothing from Bullet, OpenGL, render, scenes or tools" tasks
   "(Bullet|bt[A-Z]|GL/|osmesa|\"(render|image|scenes|drawing|tools)/)")
 add_test(NAME "layering: the renderer core includes nothing from Bullet, sim, scenes, tools or the figures"
   COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/render

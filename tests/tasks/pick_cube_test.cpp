@@ -1,0 +1,118 @@
+// pick_cube's episodes with the panda of ../shared/robots (where present): the scripted solution succeeds, the same
+// seed gives the same outcome bytes whatever the threads and shards, and a failed episode names why.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <unistd.h>
+
+#include "robot/urdf/urdf_loader.h"
+#include "tasks/task_batch.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kRobots = ROBOSANDBOX_SOURCE_DIR "/../shared/robots";
+const std::string kPanda = kRobots + "/example-robot-data/robots/panda_description/urdf/panda.urdf";
+
+struct Panda {
+  robot::Model model;
+  tasks::TaskRobot arm;
+};
+
+const Panda* panda() {
+  static const std::unique_ptr<Panda> p = []() -> std::unique_ptr<Panda> {
+    if (!std::ifstream(kPanda)) return nullptr;
+    robot::UrdfLoadOptions load;
+    load.packages.package_paths = {kRobots};
+    auto out = std::make_unique<Panda>(Panda{robot::loadUrdfFile(kPanda, load), {}});
+    out->arm.model = &out->model;
+    out->arm.tool_link = out->model.findLink("panda_hand_tcp");
+    out->arm.finger = out->model.dof() - 1;
+    out->arm.home = Eigen::VectorXd(out->model.dof());
+    out->arm.home << 0, 0, 0, -1.57, 0, 1.87, 0, 0.02;
+    return out;
+  }();
+  return p.get();
+}
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Folder {
+  fs::path path = fs::temp_directory_path() / ("robosandbox_tasks_" + std::to_string(::getpid()) + "_" +
+                                               std::to_string(reinterpret_cast<std::uintptr_t>(this)));
+  ~Folder() { fs::remove_all(path); }
+};
+
+}  // namespace
+
+TEST_CASE("pick_cube's scripted solution lifts the cube to its goal and logs the same bytes for the same seed",
+          "[tasks][pick_cube]") {
+  const Panda* p = panda();
+  if (!p) {
+    WARN("no panda under ../shared/robots: skipped");
+    return;
+  }
+  const tasks::TaskDef& task = *tasks::findTask("pick_cube");
+  const tasks::TaskParams params = task.defaults();
+  Folder one, split;
+  tasks::TaskBatchDef def;
+  def.seeds = {0, 4};
+  def.folder = one.path.string();
+  const std::vector<tasks::EpisodeOutcome> all = tasks::runTaskBatch(task, p->arm, params, def);
+  REQUIRE(all.size() == 4);
+  for (const tasks::EpisodeOutcome& o : all) {
+    INFO("seed " << o.seed << ": " << o.failure);
+    CHECK(o.success);
+    CHECK((o.object_end - o.goal).norm() <= params["goal_tolerance"]);
+    CHECK(o.time_to_success > 0.0);
+  }
+  // two shards on two threads each, the second resumed over the first's outcomes
+  def.folder = split.path.string();
+  def.threads = 2;
+  def.shards = 2;
+  def.shard = 1;
+  CHECK(tasks::runTaskBatch(task, p->arm, params, def).size() == 2);
+  def.shard = 2;
+  def.resume = true;
+  CHECK(tasks::runTaskBatch(task, p->arm, params, def).size() == 4);
+  for (int s = 0; s < 4; ++s) {
+    const std::string name = "/" + std::to_string(s) + "/outcome.json";
+    CHECK(read(one.path.string() + name) == read(split.path.string() + name));
+  }
+  CHECK(read(one.path.string() + "/report.json") == read(split.path.string() + "/report.json"));
+}
+
+TEST_CASE("a pick_cube episode that cannot succeed names why: out of reach, dropped or short of the goal",
+          "[tasks][pick_cube]") {
+  const Panda* p = panda();
+  if (!p) {
+    WARN("no panda under ../shared/robots: skipped");
+    return;
+  }
+  const tasks::TaskDef& task = *tasks::findTask("pick_cube");
+  tasks::TaskParams far = task.defaults();
+  far.set("spawn_x=0.8");
+  far.set("spawn_half_range=0.2");
+  CHECK(task.run(p->arm, far, 0).failure == "no_ik");  // the cube 0.97 m out: beyond the panda's reach
+  tasks::TaskParams weak = task.defaults();
+  weak.set("grip_force=1");
+  weak.set("cube_mass=1");
+  const tasks::EpisodeOutcome dropped = task.run(p->arm, weak, 0);
+  CHECK(dropped.failure == "dropped");
+  CHECK(std::isnan(dropped.time_to_success));
+  tasks::TaskParams strict = task.defaults();
+  strict.set("goal_tolerance=0.001");
+  strict.set("cube_friction=0.2");
+  CHECK(task.run(p->arm, strict, 0).failure == "missed_goal");
+}
