@@ -34,6 +34,9 @@ TaskParams pickCubeParams() {
       {"goal_tolerance", 0.025, "m", "how near the goal the cube's centre must be", 0.001, 0.2},
       {"grip_force", 20.0, "N", "each finger's force limit", 1.0, 200.0},
       {"timestep", 1.0 / 240.0, "s", "the simulation's timestep", 1e-4, 0.01},
+      // a task needs the joints within millimetres, not the 1e-9 of the robot's default (400 for the panda, 5x the
+      // cost of a step); the grasp slips 0.02 mm over 2 s with 50
+      {"solver_iterations", 50, "", "the constraint solver's iterations per step", 1, 1000},
   });
 }
 
@@ -68,6 +71,7 @@ EpisodeOutcome runPickCube(const TaskRobot& robot, const TaskParams& params, uns
 
   sim::WorldConfig config;
   config.timestep = params["timestep"];
+  config.solver_iterations = static_cast<int>(std::lround(params["solver_iterations"]));
   config.ground.enabled = true;
   sim::World world(model, config);
   world::BodyDef cube;

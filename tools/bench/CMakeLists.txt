@@ -18,13 +18,14 @@ add_executable(robosandbox_bench
   ik_bench.cpp
   collision_bench.cpp
   plan_bench.cpp
+  task_bench.cpp
   bench_robots.cpp
   dynamics_bench.cpp
   load_bench.cpp
   video_bench.cpp
   ${PROJECT_SOURCE_DIR}/drawing/replay_video.cpp
 )
-target_link_libraries(robosandbox_bench PRIVATE robosandbox::robot robosandbox::sim robosandbox::plan robosandbox::scenes benchmark::benchmark
+target_link_libraries(robosandbox_bench PRIVATE robosandbox::robot robosandbox::sim robosandbox::plan robosandbox::tasks robosandbox::scenes benchmark::benchmark
   PkgConfig::KDL)
 target_link_libraries(robosandbox_bench PRIVATE robosandbox::render robosandbox::scene_drawing robosandbox::video)
 # the load benchmark's floor: urdfdom and assimp called directly
