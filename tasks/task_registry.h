@@ -21,6 +21,11 @@ struct TaskRobot {
   Eigen::VectorXd home;                 ///< a configuration above the workspace the IK starts from (dof values)
 };
 
+/// The task robot of `model`: its tool link and finger joint by name, its home the middle of every limited
+/// joint's range (0 for the others), which for an arm like the panda is upright, above the workspace.
+/// @throws TaskError "--tool-link: ..." or "--finger-joint: ..." for a name the model does not have.
+TaskRobot gripperArm(const robot::Model& model, const std::string& tool_link, const std::string& finger_joint);
+
 /// How one episode ended.
 struct EpisodeOutcome {
   unsigned seed = 0;

@@ -96,18 +96,7 @@ CommandAction addTaskCommand(CLI::App& app) {
         spec.package_paths.push_back(robots);
       }
       const robot::Model model = loadRobot(spec);
-      tasks::TaskRobot arm;
-      arm.model = &model;
-      arm.tool_link = parseLink(model, o->tool_link, "--tool-link");
-      for (int qi = 0; qi < model.dof(); ++qi)
-        if (model.joints()[static_cast<std::size_t>(model.movableJoints()[qi])].name == o->finger_joint) arm.finger = qi;
-      if (arm.finger < 0) throw UsageError("--finger-joint: no movable joint '" + o->finger_joint + "' in q");
-      // the middle of every joint's range, the fingers open: above the workspace for an arm like the panda
-      arm.home = Eigen::VectorXd::Zero(model.dof());
-      for (int qi = 0; qi < model.dof(); ++qi) {
-        const robot::Joint& j = model.joints()[static_cast<std::size_t>(model.movableJoints()[qi])];
-        arm.home[qi] = j.limited() ? 0.5 * (j.lower + j.upper) : 0.0;
-      }
+      const tasks::TaskRobot arm = tasks::gripperArm(model, o->tool_link, o->finger_joint);
       const bool tty = isatty(STDERR_FILENO) != 0;
       const std::vector<tasks::EpisodeOutcome> all = tasks::runTaskBatch(
           *task, arm, params, def, [tty](long done, long total) {

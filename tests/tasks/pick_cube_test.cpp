@@ -31,11 +31,7 @@ const Panda* panda() {
     robot::UrdfLoadOptions load;
     load.packages.package_paths = {kRobots};
     auto out = std::make_unique<Panda>(Panda{robot::loadUrdfFile(kPanda, load), {}});
-    out->arm.model = &out->model;
-    out->arm.tool_link = out->model.findLink("panda_hand_tcp");
-    out->arm.finger = out->model.dof() - 1;
-    out->arm.home = Eigen::VectorXd(out->model.dof());
-    out->arm.home << 0, 0, 0, -1.57, 0, 1.87, 0, 0.02;
+    out->arm = tasks::gripperArm(out->model, "panda_hand_tcp", "panda_finger_joint1");
     return out;
   }();
   return p.get();

@@ -17,12 +17,7 @@ void BM_PickCubeEpisode(benchmark::State& state) {
     return;
   }
   const robot::Model& panda = loaded->model;
-  tasks::TaskRobot arm;
-  arm.model = &panda;
-  arm.tool_link = panda.findLink("panda_hand_tcp");
-  arm.finger = panda.dof() - 1;
-  arm.home = Eigen::VectorXd(panda.dof());
-  arm.home << 0, 0, 0, -1.57, 0, 1.87, 0, 0.02;
+  const tasks::TaskRobot arm = tasks::gripperArm(panda, "panda_hand_tcp", "panda_finger_joint1");
   const tasks::TaskParams params = tasks::pickCubeParams();
   constexpr int kSeeds = 30;
   std::vector<double> seconds;
