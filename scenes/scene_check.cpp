@@ -120,6 +120,13 @@ struct Checker {
 
 }  // namespace
 
+int driveIndex(const robot::Model& model, const std::string& joint) {
+  for (int qi = 0; qi < model.dof(); ++qi)
+    if (model.joints()[static_cast<std::size_t>(model.movableJoints()[static_cast<std::size_t>(qi)])].name == joint)
+      return qi;
+  return -1;
+}
+
 void checkSceneAgainstModel(const SceneDef& scene, const robot::Model& model) {
   const Checker checker{scene, model};
   try {
@@ -133,6 +140,9 @@ void checkSceneAgainstModel(const SceneDef& scene, const robot::Model& model) {
                                             "' and the links fixed to it have none");
   for (const CaseDef& c : scene.cases) checker.oneCase(c);
   checker.links();
+  for (const SceneDrive& d : scene.drives)
+    if (driveIndex(model, d.joint) < 0)
+      checker.fail(d.mark, "drives: '" + d.joint + "' is not a joint of q (" + checker.jointNames() + ")");
 }
 
 }  // namespace scenes

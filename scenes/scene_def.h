@@ -11,6 +11,7 @@
 #include "robot/math/pose.h"
 #include "world/body_def.h"
 #include "world/camera_def.h"
+#include "world/drive_property.h"
 #include "world/world_settings.h"
 
 namespace scenes {
@@ -127,6 +128,13 @@ struct OutputDef {
   std::vector<SourceMark> link_marks;  ///< where each name of `links` was written
 };
 
+/// A joint's drive property given in the scene (`robot.drives`), applied to every case's world.
+struct SceneDrive {
+  std::string joint;           ///< a joint of q
+  world::DriveProperty drive;
+  SourceMark mark;             ///< where the joint's name was written
+};
+
 /// A whole scene.
 struct SceneDef {
   std::string name;                 ///< defaults to the file's stem
@@ -144,6 +152,7 @@ struct SceneDef {
   /// scenes::prepareRun fills in the robot's default), ground plane, drive; fixed or floating base
   world::WorldSettings world;
   std::vector<world::BodyDef> bodies;      ///< free rigid bodies
+  std::vector<SceneDrive> drives;          ///< `robot.drives`: joints with a spring-damper drive
   std::vector<CaseDef> cases;
   std::vector<world::CameraDef> cameras;
   OutputDef output;

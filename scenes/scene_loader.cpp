@@ -108,7 +108,7 @@ std::string defaultName(const std::string& source) {
 
 void readRobot(const Mapping& top, const std::string& base_dir, SceneDef& scene) {
   const Mapping m(top.require("robot"), "robot",
-                  {"urdf", "base", "fixed_base", "friction", "package_path", "strict"});
+                  {"urdf", "base", "fixed_base", "friction", "package_path", "strict", "drives"});
   const Field urdf = m.require("urdf");
   const std::string spec = yaml_fields::readText(urdf);
   scene.robot_mark = urdf.mark;
@@ -166,6 +166,21 @@ void readRobot(const Mapping& top, const std::string& base_dir, SceneDef& scene)
     }
   }
   if (const auto strict = m.get("strict")) scene.strict = yaml_fields::readBool(*strict);
+  if (const auto drives = m.get("drives")) {
+    // joint name -> {stiffness, damping, force_limit, gravity_compensation}
+    for (const yaml_fields::NamedField& entry : yaml_fields::readNamedEntries(*drives)) {
+      SceneDrive d;
+      d.joint = entry.name;
+      d.mark = entry.name_mark;
+      const Mapping p(entry.value, "the drive of '" + d.joint + "'",
+                      {"stiffness", "damping", "force_limit", "gravity_compensation"});
+      if (const auto f = p.get("stiffness")) d.drive.stiffness = yaml_fields::readNonNegative(*f);
+      if (const auto f = p.get("damping")) d.drive.damping = yaml_fields::readNonNegative(*f);
+      if (const auto f = p.get("force_limit")) d.drive.force_limit = yaml_fields::readPositive(*f);
+      if (const auto f = p.get("gravity_compensation")) d.drive.gravity_compensation = yaml_fields::readBool(*f);
+      scene.drives.push_back(d);
+    }
+  }
 }
 
 void readWorld(const Mapping& top, SceneDef& scene) {

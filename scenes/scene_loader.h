@@ -48,4 +48,7 @@ SceneDef loadSceneString(const std::string& yaml, const std::string& source, con
 /// link of output.links exists. @throws SceneError at the value at fault (scene.source, its SourceMark).
 void checkSceneAgainstModel(const SceneDef& scene, const robot::Model& model);
 
+/// The q index of the movable joint named `joint` in `model`, or -1 (a drive's joint in `robot.drives`).
+int driveIndex(const robot::Model& model, const std::string& joint);
+
 }  // namespace scenes

@@ -10,6 +10,7 @@
 
 #include "robot/kinematics/kinematics.h"
 #include "robot/builtin/builtin_robots.h"
+#include "scenes/scene_loader.h"
 #include "scenes/trajectory.h"
 #include "sim/dynamics_check.h"
 #include "sim/world.h"
@@ -122,6 +123,8 @@ class CaseRun {
     out.sim_warnings = world.warnings();
     out.collision_shapes = world.collisionShapes();
     for (const world::BodyDef& b : scene_.bodies) world.addRigidBody(b);
+    if (c_.mode != CaseMode::Passive)  // checked against the model by prepareRun
+      for (const SceneDrive& d : scene_.drives) world.setDriveProperty(driveIndex(model_, d.joint), d.drive);
     state_.fk.X_WR = scene_.X_WR;
     start(world, out.target);
     out.dynamics_tolerance = c_.dynamics_tolerance;

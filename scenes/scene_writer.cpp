@@ -1,5 +1,6 @@
 #include "scenes/scene_writer.h"
 
+#include <cmath>
 #include <Eigen/Geometry>
 #include <filesystem>
 
@@ -46,6 +47,12 @@ std::string sceneYaml(const SceneDef& scene) {
   if (scene.strict) s += "  strict: true\n";
   if (!scene.world.fixed_base) s += "  fixed_base: false\n";
   s += "  friction: " + num(scene.world.link_friction) + "\n";
+  if (!scene.drives.empty()) s += "  drives:\n";
+  for (const SceneDrive& d : scene.drives) {
+    s += "    " + quoted(d.joint) + ": {stiffness: " + num(d.drive.stiffness) + ", damping: " + num(d.drive.damping);
+    if (std::isfinite(d.drive.force_limit)) s += ", force_limit: " + num(d.drive.force_limit);
+    s += std::string(", gravity_compensation: ") + (d.drive.gravity_compensation ? "true" : "false") + "}\n";
+  }
   const world::WorldSettings& w = scene.world;
   s += "world:\n  gravity: " + list(w.gravity) + "\n  timestep: " + num(w.timestep) + "\n";
   if (w.solver_iterations > 0) s += "  solver_iterations: " + std::to_string(w.solver_iterations) + "\n";

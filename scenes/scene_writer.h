@@ -8,7 +8,8 @@
 
 namespace scenes {
 
-/// The YAML text of `scene`: name, robot (a URDF path made absolute, package paths, strict, fixed_base, friction),
+/// The YAML text of `scene`: name, robot (a URDF path made absolute, package paths, strict, fixed_base, friction,
+/// drives),
 /// base (position and quaternion w, x, y, z), world (gravity, timestep, solver iterations where given, ground,
 /// feed-forward, drive, drive bandwidth), bodies (every field), cameras, output (joint states, contacts), and its
 /// trajectory cases (interpolation, waypoints,

@@ -14,6 +14,7 @@
 #include "robot/math/spatial.h"
 #include "sim/body_plan.h"
 #include "world/body_def.h"
+#include "world/drive_property.h"
 #include "world/world_settings.h"
 #include "sim/convex_hull.h"
 
@@ -84,19 +85,11 @@ class SimError : public std::runtime_error {
 /// own spring-damper drive (World::setDriveProperty; Bullet's motor is then off).
 enum class MotorMode : unsigned char { Position, Velocity, Free, Pd };
 
-/// A joint's spring-damper drive, as SAPIEN's set_drive_property describes it: each step the joint gets
-/// tau = stiffness (q_target - q) + damping (v_target - v), plus its gravity torque when compensated, within
-/// +-force_limit. The spring and damper are integrated implicitly over the joint's inertia M_ii(q), so that no
+/// A joint's spring-damper drive (world::DriveProperty): SAPIEN's set_drive_property. The spring and damper are integrated implicitly over the joint's inertia M_ii(q), so that no
 /// stiffness makes the step unstable; a single joint follows the continuous law to first order in the timestep.
 /// The mimic joints of a driven leader get the same drive, aimed at multiplier x the leader's targets + offset,
 /// in place of their rigid coupling: the two fingers of a gripper each press with up to force_limit.
-struct DriveProperty {
-  double stiffness = 0.0;  ///< N m/rad (revolute) or N/m (prismatic), >= 0
-  double damping = 0.0;    ///< N m s/rad or N s/m, >= 0
-  double force_limit = std::numeric_limits<double>::infinity();  ///< N m or N, > 0
-  /// true: the joint also gets the torque that holds its share of the robot against gravity at the current q
-  bool gravity_compensation = false;
-};
+using world::DriveProperty;
 
 /// A free body's velocity, world frame.
 struct BodyVelocity {
