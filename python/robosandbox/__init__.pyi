@@ -9,6 +9,6 @@ __all__ = [
     "ArticulationBuilder", "Camera", "CollisionChecker", "IkBatchResult", "IkResult", "Image", "JointTrack", "LinkBuilder", "LinkTrack",
     "Model", "Pose", "PoseLog",
     "Renderer", "RobotFileError", "RobotFileWarning", "Scene", "SceneError", "SimulationError", "SymbolicPose",
-    "World", "builtin", "builtin_names", "load_scene", "load_urdf", "plan", "read_pose_log", "render", "run_scenes", "so3",
-    "toy_arm",
+    "World", "builtin", "builtin_names", "load_scene", "load_urdf", "plan", "read_pose_log", "render", "run_scenes", "run_task",
+    "so3", "task_names", "task_params", "toy_arm",
 ]

@@ -101,6 +101,8 @@ void bindPlanning(py::module_& m);
 void bindSimulation(py::module_& m);
 void bindRendering(py::module_& m);
 void bindScenes(py::module_& m);
+/// task_names, task_params, run_task.
+void bindTasks(py::module_& m);
 
 /// Raises RobotFileError (a ValueError with path, line, column and element) for an error of the robot file at
 /// `path`, its place read from the error's fields.

@@ -15,4 +15,5 @@ PYBIND11_MODULE(_robosandbox, m) {
   pyrobosandbox::bindPlanning(m);
   pyrobosandbox::bindRendering(m);
   pyrobosandbox::bindScenes(m);
+  pyrobosandbox::bindTasks(m);
 }

@@ -630,6 +630,21 @@ def render(
     ground: _Ground = True,
 ) -> Image: ...
 def load_scene(path: str) -> Scene: ...
+def task_names() -> list[str]: ...
+def task_params(name: str) -> dict[str, dict[str, Any]]: ...
+def run_task(
+    name: str,
+    model: Model,
+    tool_link: str = "panda_hand_tcp",
+    finger_joint: str = "panda_finger_joint1",
+    seed_begin: int = 0,
+    seed_end: int = 100,
+    params: dict[str, float] = {},
+    out: str = "out",
+    jobs: int = 1,
+    shard: str = "1/1",
+    resume: bool = False,
+) -> dict[str, Any]: ...
 def run_scenes(
     paths: Sequence[str],
     out: str = "out",

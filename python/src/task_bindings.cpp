@@ -1,0 +1,87 @@
+// Manipulation tasks from Python: the list, a task's parameters, and a batch of seeds run as the task command
+// runs it (tasks::runTaskBatch), its report returned as a dict.
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "python/src/bindings.h"
+#include "tasks/task_batch.h"
+
+namespace pyrobosandbox {
+namespace {
+
+const tasks::TaskDef& taskArg(const std::string& name) {
+  const tasks::TaskDef* t = tasks::findTask(name);
+  if (!t) throw py::value_error("task: no task '" + name + "' (robosandbox.task_names())");
+  return *t;
+}
+
+py::object jsonToPython(const nlohmann::json& j) {
+  return py::module_::import("json").attr("loads")(j.dump());
+}
+
+}  // namespace
+
+void bindTasks(py::module_& m) {
+  m.def("task_names", [] {
+    std::vector<std::string> out;
+    for (const tasks::TaskDef& t : tasks::taskList()) out.push_back(t.name);
+    return out;
+  }, "The tasks' names, as robosandbox task --list prints them.");
+  m.def(
+      "task_params",
+      [](const std::string& name) {
+        py::dict out;
+        const tasks::TaskParams defaults = taskArg(name).defaults();  // kept alive while its entries are read
+        for (const tasks::TaskParam& p : defaults.all()) {
+          py::dict d;
+          d["value"] = p.value, d["unit"] = p.unit, d["help"] = p.help, d["min"] = p.min, d["max"] = p.max;
+          out[py::str(p.name)] = d;
+        }
+        return out;
+      },
+      py::arg("name"), "A task's parameters: name -> {value (the default), unit, help, min, max}.");
+  m.def(
+      "run_task",
+      [](const std::string& name, std::shared_ptr<PyModel> model, const std::string& tool_link,
+         const std::string& finger_joint, long seed_begin, long seed_end, const py::dict& params, const std::string& out,
+         int jobs, const std::string& shard, bool resume) {
+        const tasks::TaskDef& task = taskArg(name);
+        try {
+          tasks::TaskParams p = task.defaults();
+          for (const auto& [k, v] : params) p.set(py::str(k).cast<std::string>() + "=" + py::str(v).cast<std::string>());
+          tasks::TaskBatchDef def;
+          def.seeds = tasks::parseSeedRange(std::to_string(seed_begin) + ":" + std::to_string(seed_end));
+          int k = 0, n = 0;
+          char tail = 0;
+          if (std::sscanf(shard.c_str(), "%d/%d%c", &k, &n, &tail) != 2 || n < 1 || k < 1 || k > n)
+            throw py::value_error("shard: expected 'K/N' with 1 <= K <= N, got '" + shard + "'");
+          def.shard = k, def.shards = n;
+          if (jobs < 1) throw py::value_error("jobs: expected at least 1, got " + std::to_string(jobs));
+          def.threads = jobs;
+          def.resume = resume;
+          def.folder = out + "/" + task.name;
+          const robot::Model& robot = *modelArg(model, "run_task: model")->model;
+          const tasks::TaskRobot arm = tasks::gripperArm(robot, tool_link, finger_joint);
+          {
+            py::gil_scoped_release release;
+            tasks::runTaskBatch(task, arm, p, def);
+          }
+          std::ifstream in(def.folder + "/report.json");
+          return jsonToPython(nlohmann::json::parse(in));
+        } catch (const tasks::TaskError& e) {
+          throw py::value_error(e.what());
+        }
+      },
+      py::arg("name"), py::arg("model"), py::arg("tool_link") = "panda_hand_tcp",
+      py::arg("finger_joint") = "panda_finger_joint1", py::arg("seed_begin") = 0, py::arg("seed_end") = 100,
+      py::arg("params") = py::dict(), py::arg("out") = "out", py::arg("jobs") = 1, py::arg("shard") = "1/1",
+      py::arg("resume") = false,
+      "Runs task `name`'s scripted solution with `model` (an arm with a two-finger gripper, e.g. load_urdf of "
+      "example-robot-data's panda) over seeds [seed_begin, seed_end) on `jobs` threads (the GIL released), "
+      "writing OUT/NAME/SEED/outcome.json and OUT/NAME/report.json as `robosandbox task` does, and returns the "
+      "report as a dict (task, seeds, episodes, successes, success_rate, ci95, params, outcomes, failures). "
+      "params: {name: number}. ValueError for a bad name, seed range, parameter, shard or link.");
+}
+
+}  // namespace pyrobosandbox
