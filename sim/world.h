@@ -3,7 +3,6 @@
 #pragma once
 
 #include <cassert>
-#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -85,7 +84,8 @@ class SimError : public std::runtime_error {
 /// own spring-damper drive (World::setDriveProperty; Bullet's motor is then off).
 enum class MotorMode : unsigned char { Position, Velocity, Free, Pd };
 
-/// A joint's spring-damper drive (world::DriveProperty): SAPIEN's set_drive_property. The spring and damper are integrated implicitly over the joint's inertia M_ii(q), so that no
+/// A joint's spring-damper drive (world::DriveProperty): SAPIEN's set_drive_property. The spring and damper are
+/// integrated implicitly over the inertia the joint moves by itself (robot::eachJointInertia), so that no
 /// stiffness makes the step unstable; a single joint follows the continuous law to first order in the timestep.
 /// The mimic joints of a driven leader get the same drive, aimed at multiplier x the leader's targets + offset,
 /// in place of their rigid coupling: the two fingers of a gripper each press with up to force_limit.
@@ -159,11 +159,11 @@ class World {
   std::vector<robot::BodyInertial> bodyInertials() const;
 
   /// Sets the joints to q with zero velocity, kinematically (SAPIEN's set_qpos), and points the motors at q
-  /// (every motor in position mode). A floating base keeps its pose. Allocates nothing.
+  /// (every motor in position mode; a joint with a drive property keeps it, aimed at q). A floating base keeps its pose. Allocates nothing.
   /// @throws robot::ModelError if q has the wrong size, a non-finite value or a value outside a limit.
   void setConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q);
   /// Points the joint motors at q (the joints then move there as the world steps), every motor in position
-  /// mode. Checked like setConfiguration.
+  /// mode (a joint with a drive property keeps it, aimed at q). Checked like setConfiguration.
   /// Allocates (it sizes up the inertia each motor moves on the way to q).
   void setMotorTargets(const Eigen::Ref<const Eigen::VectorXd>& q);
   /// Points the motors at q with feed-forward joint velocity qdot (rad/s or m/s) along a trajectory, without
