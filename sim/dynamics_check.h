@@ -49,7 +49,7 @@ class DynamicsCheck {
   /// clamps the speed, which the model does not).
   const std::vector<std::string>& speedCapped() const { return capped_; }
   /// The links (with inertials) of the bodies whose mass properties in Bullet differ from those the URDF's
-  /// inertials combine to (robot::bodyInertials against World::bodyInertias), to name what a failed check found.
+  /// inertials combine to (robot::bodyInertials against World::bodyInertials), to name what a failed check found.
   std::vector<std::string> suspects(const World& world) const;
 
  private:
