@@ -7,6 +7,7 @@
 #include "robot/builtin/builtin_robots.h"
 #include "robot/urdf/urdf_loader.h"
 #include "robot/urdf/urdf_writer.h"
+#include "io/shard_spec.h"
 #include "io/value_expression.h"
 
 namespace tools {
@@ -139,11 +140,9 @@ robot::Model loadRobot(const RobotSpec& spec, std::vector<robot::UrdfWarning>* w
 }
 
 std::pair<int, int> parseShard(const std::string& text) {
-  int k = 0, n = 0;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%d/%d%c", &k, &n, &tail) != 2 || n < 1 || k < 1 || k > n)
-    throw UsageError("--shard: expected K/N with 1 <= K <= N, got '" + text + "'");
-  return {k, n};
+  const std::optional<io::ShardSpec> s = io::parseShardSpec(text);
+  if (!s) throw UsageError("--shard: expected K/N with 1 <= K <= N, got '" + text + "'");
+  return {s->k, s->n};
 }
 
 }  // namespace tools

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "io/shard_spec.h"
 #include "python/src/bindings.h"
 #include "tasks/task_batch.h"
 
@@ -52,11 +53,9 @@ void bindTasks(py::module_& m) {
           for (const auto& [k, v] : params) p.set(py::str(k).cast<std::string>() + "=" + py::str(v).cast<std::string>());
           tasks::TaskBatchDef def;
           def.seeds = tasks::parseSeedRange(std::to_string(seed_begin) + ":" + std::to_string(seed_end));
-          int k = 0, n = 0;
-          char tail = 0;
-          if (std::sscanf(shard.c_str(), "%d/%d%c", &k, &n, &tail) != 2 || n < 1 || k < 1 || k > n)
-            throw py::value_error("shard: expected 'K/N' with 1 <= K <= N, got '" + shard + "'");
-          def.shard = k, def.shards = n;
+          const std::optional<io::ShardSpec> s = io::parseShardSpec(shard);
+          if (!s) throw py::value_error("shard: expected 'K/N' with 1 <= K <= N, got '" + shard + "'");
+          def.shard = s->k, def.shards = s->n;
           if (jobs < 1) throw py::value_error("jobs: expected at least 1, got " + std::to_string(jobs));
           def.threads = jobs;
           def.resume = resume;
