@@ -3,6 +3,7 @@
 find_package(Threads REQUIRED)
 add_library(robosandbox_tasks STATIC
   task_params.cpp
+  arm_script.cpp
   pick_cube.cpp
   task_registry.cpp
   task_report.cpp

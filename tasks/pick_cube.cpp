@@ -5,23 +5,10 @@
 #include <cmath>
 #include <random>
 
-#include "robot/kinematics/inverse_kinematics.h"
-#include "sim/world.h"
+#include "tasks/arm_script.h"
 #include "tasks/task_registry.h"
 
 namespace tasks {
-namespace {
-
-constexpr double kFingerOpen = 0.04;  // m per finger: the gripper fully open
-
-// the tool pointing down, its fingers closing along the world direction at `yaw` from y, at p
-robot::Pose toolPose(const Eigen::Vector3d& p, double yaw) {
-  const Eigen::Quaterniond R = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())) *
-                               Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
-  return robot::Pose::fromQuaternion(R, p);
-}
-
-}  // namespace
 
 TaskParams pickCubeParams() {
   return TaskParams({
@@ -43,7 +30,6 @@ TaskParams pickCubeParams() {
 EpisodeOutcome runPickCube(const TaskRobot& robot, const TaskParams& params, unsigned seed) {
   EpisodeOutcome out;
   out.seed = seed;
-  const robot::Model& model = *robot.model;
   const double half = params["cube_half_size"], range = params["spawn_half_range"];
   // the placement from the seed alone: x, y, yaw of the cube, then the goal
   std::mt19937 rng(seed);
@@ -55,79 +41,42 @@ EpisodeOutcome runPickCube(const TaskRobot& robot, const TaskParams& params, uns
                                       params["goal_max_height"] * 0.5 * (1.0 + unit(rng)));
   out.object_end = out.object_start;
 
-  // the scripted solution's waypoints through the IK
-  robot::InverseKinematics ik(model, robot.tool_link);
-  Eigen::VectorXd above = robot.home, down, carry;
-  const auto reach = [&](const Eigen::Vector3d& p, Eigen::VectorXd& q) { return ik.solve(toolPose(p, yaw), q).converged; };
-  bool reached = reach(out.object_start + Eigen::Vector3d(0, 0, 0.1), above);
-  down = above;
-  reached = reached && reach(out.object_start, down);
-  carry = down;
-  reached = reached && reach(out.goal, carry);
-  if (!reached) {
+  const std::unique_ptr<sim::World> world = episodeWorld(robot, params);
+  const int body = world->addRigidBody(
+      boxBody("cube", Eigen::Vector3d::Constant(half), params["cube_mass"], params["cube_friction"],
+              robot::Pose::fromQuaternion(Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())),
+                                          out.object_start)));
+  const double tolerance = params["goal_tolerance"];
+  bool at_goal = false;
+  ArmScript arm(robot, *world, [&] {
+    out.object_end = world->readBodyPoses()[static_cast<std::size_t>(body)].p;
+    at_goal = (out.object_end - out.goal).norm() <= tolerance;
+    if (at_goal && std::isnan(out.time_to_success)) out.time_to_success = world->time();
+  });
+
+  // the scripted solution's waypoints through the IK: above the cube, at it, at the goal
+  Eigen::VectorXd above, down, carry;
+  if (!arm.reach(topDownGrasp(out.object_start + Eigen::Vector3d(0, 0, 0.1), yaw), robot.home, above) ||
+      !arm.reach(topDownGrasp(out.object_start, yaw), above, down) ||
+      !arm.reach(topDownGrasp(out.goal, yaw), down, carry)) {
     out.failure = "no_ik";
     return out;
   }
-
-  sim::WorldConfig config;
-  config.timestep = params["timestep"];
-  config.solver_iterations = static_cast<int>(std::lround(params["solver_iterations"]));
-  config.ground.enabled = true;
-  sim::World world(model, config);
-  world::BodyDef cube;
-  cube.name = "cube";
-  cube.geometry = robot::Geometry::box(Eigen::Vector3d::Constant(2.0 * half));
-  cube.mass = params["cube_mass"];
-  cube.friction = params["cube_friction"];
-  cube.X_WB = robot::Pose::fromQuaternion(Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())),
-                                          out.object_start);
-  const int body = world.addRigidBody(cube);
-  const int f = robot.finger;
-  Eigen::VectorXd start = robot.home;
-  start[f] = kFingerOpen;
-  world.setConfiguration(start);
-  sim::DriveProperty gripper;
-  gripper.stiffness = 1e4;  // N/m: closed on the cube, the drive presses with its force limit
-  gripper.damping = 50.0;
-  gripper.force_limit = params["grip_force"];
-  world.setDriveProperty(f, gripper);
-
-  const double h = config.timestep, tolerance = params["goal_tolerance"];
-  bool diverged = false;
-  const auto judge = [&] {
-    out.object_end = world.readBodyPoses()[static_cast<std::size_t>(body)].p;
-    const bool at_goal = (out.object_end - out.goal).norm() <= tolerance;
-    if (at_goal && std::isnan(out.time_to_success)) out.time_to_success = world.time();
-    return at_goal;
-  };
-  // cosine-eased joint-space moves with the fingers aimed at `width`, the success condition judged every step
-  bool at_goal = false;
-  const auto move = [&](const Eigen::VectorXd& from, Eigen::VectorXd to, double seconds, double width) {
-    const int n = std::max(1, static_cast<int>(std::lround(seconds / h)));
-    for (int k = 1; k <= n && !diverged; ++k) {
-      const double s = 0.5 - 0.5 * std::cos(M_PI * k / n);
-      Eigen::VectorXd q = from + (to - from) * s;
-      q[f] = width;
-      world.setMotorTargets(q);
-      diverged = world.step() != sim::StepStatus::Ok;
-      at_goal = judge();
-    }
-  };
-  move(start, above, 1.2, kFingerOpen);
-  move(above, down, 0.8, kFingerOpen);
-  move(down, down, 0.5, 0.0);  // close
-  const double closed = world.jointPositions()[f];
-  move(down, carry, 1.5, 0.0);
-  move(carry, carry, 0.5, 0.0);  // settle at the goal
-  out.duration = world.time();
-  if (diverged) {
-    out.failure = "the simulation diverged: " + world.divergence();
+  arm.move(above, 1.2, kFingerOpen);
+  arm.move(down, 0.8, kFingerOpen);
+  arm.hold(0.5, 0.0);  // close
+  const double closed = arm.fingerWidth();
+  arm.move(carry, 1.5, 0.0);
+  arm.hold(0.5, 0.0);  // settle at the goal
+  out.duration = world->time();
+  if (arm.diverged()) {
+    out.failure = divergedFailure(*world);
   } else if (at_goal) {
     out.success = true;
   } else if (closed < half - 0.005) {
     out.failure = "dropped";  // the fingers closed past the cube's faces: it was never held
   } else {
-    const double held = (world.readLinkPoses()[static_cast<std::size_t>(robot.tool_link)].p - out.object_end).norm();
+    const double held = (arm.toolPose().p - out.object_end).norm();
     out.failure = held > 2.0 * half ? "dropped" : "missed_goal";
   }
   return out;

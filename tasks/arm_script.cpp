@@ -1,0 +1,70 @@
+#include "tasks/arm_script.h"
+
+#include <cmath>
+
+namespace tasks {
+
+robot::Pose topDownGrasp(const Eigen::Vector3d& p_W, double yaw) {
+  const Eigen::Quaterniond R = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())) *
+                               Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  return robot::Pose::fromQuaternion(R, p_W);
+}
+
+std::unique_ptr<sim::World> episodeWorld(const TaskRobot& robot, const TaskParams& params) {
+  sim::WorldConfig config;
+  config.timestep = params["timestep"];
+  config.solver_iterations = static_cast<int>(std::lround(params["solver_iterations"]));
+  config.ground.enabled = true;
+  auto world = std::make_unique<sim::World>(*robot.model, config);
+  Eigen::VectorXd start = robot.home;
+  start[robot.finger] = kFingerOpen;
+  world->setConfiguration(start);
+  sim::DriveProperty gripper;
+  gripper.stiffness = 1e4;  // N/m: closed on an object, the drive presses with its force limit
+  gripper.damping = 50.0;   // N s/m
+  gripper.force_limit = params["grip_force"];
+  world->setDriveProperty(robot.finger, gripper);
+  return world;
+}
+
+world::BodyDef boxBody(const std::string& name, const Eigen::Vector3d& half, double mass, double friction,
+                       const robot::Pose& X_WB) {
+  world::BodyDef box;
+  box.name = name;
+  box.geometry = robot::Geometry::box(2.0 * half);
+  box.mass = mass;
+  box.friction = friction;
+  box.X_WB = X_WB;
+  return box;
+}
+
+ArmScript::ArmScript(const TaskRobot& robot, sim::World& world, std::function<void()> judge)
+    : robot_(robot), world_(world), judge_(std::move(judge)), ik_(*robot.model, robot.tool_link),
+      target_(world.jointPositions()) {}
+
+bool ArmScript::reach(const robot::Pose& X_WT, const Eigen::VectorXd& seed, Eigen::VectorXd& q) {
+  q = seed;
+  return ik_.solve(X_WT, q).converged;
+}
+
+void ArmScript::move(const Eigen::VectorXd& to, double seconds, double width) {
+  const double h = world_.config().timestep;
+  const int n = std::max(1, static_cast<int>(std::lround(seconds / h)));
+  const Eigen::VectorXd from = target_;
+  Eigen::VectorXd q(from.size());
+  for (int k = 1; k <= n && !diverged_; ++k) {
+    const double s = 0.5 - 0.5 * std::cos(M_PI * k / n);
+    q = from + (to - from) * s;
+    q[robot_.finger] = width;
+    world_.setMotorTargets(q);
+    diverged_ = world_.step() != sim::StepStatus::Ok;
+    if (!diverged_) judge_();
+  }
+  target_ = to;
+}
+
+robot::Pose ArmScript::toolPose() { return world_.readLinkPoses()[static_cast<std::size_t>(robot_.tool_link)]; }
+
+std::string divergedFailure(const sim::World& world) { return "the simulation diverged: " + world.divergence(); }
+
+}  // namespace tasks
