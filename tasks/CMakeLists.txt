@@ -5,6 +5,8 @@ add_library(robosandbox_tasks STATIC
   task_params.cpp
   arm_script.cpp
   pick_cube.cpp
+  peg_insertion.cpp
+  stack_cube.cpp
   task_registry.cpp
   task_report.cpp
   task_batch.cpp

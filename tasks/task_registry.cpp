@@ -21,6 +21,10 @@ const std::vector<TaskDef>& taskList() {
   static const std::vector<TaskDef> tasks = {
       {"pick_cube", "lift a randomly placed cube to a random goal position (ManiSkill's PickCube)", pickCubeParams,
        runPickCube},
+      {"stack_cube", "put a cube on another, released and resting (ManiSkill's StackCube)", stackCubeParams,
+       runStackCube},
+      {"peg_insertion", "insert a peg into a box's hole from the side (ManiSkill's PegInsertionSide)",
+       pegInsertionParams, runPegInsertion},
   };
   return tasks;
 }

@@ -49,7 +49,7 @@ struct TaskDef {
   std::function<EpisodeOutcome(const TaskRobot&, const TaskParams&, unsigned seed)> run;
 };
 
-/// Every task, sorted by name.
+/// Every task, easiest first: pick_cube, stack_cube, peg_insertion.
 const std::vector<TaskDef>& taskList();
 /// The task named `name`, or null.
 const TaskDef* findTask(const std::string& name);
@@ -58,5 +58,15 @@ const TaskDef* findTask(const std::string& name);
 TaskParams pickCubeParams();
 /// pick_cube: lift a randomly placed cube to a random goal position within goal_tolerance.
 EpisodeOutcome runPickCube(const TaskRobot& robot, const TaskParams& params, unsigned seed);
+
+/// stack_cube's parameters (tasks/stack_cube.cpp).
+TaskParams stackCubeParams();
+/// stack_cube: put cube A on cube B, released and resting.
+EpisodeOutcome runStackCube(const TaskRobot& robot, const TaskParams& params, unsigned seed);
+
+/// peg_insertion's parameters (tasks/peg_insertion.cpp).
+TaskParams pegInsertionParams();
+/// peg_insertion: push a peg into a box's hole from the side.
+EpisodeOutcome runPegInsertion(const TaskRobot& robot, const TaskParams& params, unsigned seed);
 
 }  // namespace tasks

@@ -11,7 +11,7 @@ PANDA = os.path.join(ROBOTS, "example-robot-data", "robots", "panda_description"
 
 
 def test_the_tasks_and_their_parameters_are_listed_with_units():
-    assert rs.task_names() == ["pick_cube"]
+    assert rs.task_names() == ["pick_cube", "stack_cube", "peg_insertion"]
     p = rs.task_params("pick_cube")
     assert p["cube_half_size"]["value"] == 0.02 and p["cube_half_size"]["unit"] == "m"
     with pytest.raises(ValueError, match="task: no task 'pick'"):

@@ -6,36 +6,18 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <sstream>
 #include <unistd.h>
 
-#include "robot/urdf/urdf_loader.h"
 #include "tasks/task_batch.h"
+#include "tests/tasks/task_panda.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kRobots = ROBOSANDBOX_SOURCE_DIR "/../shared/robots";
-const std::string kPanda = kRobots + "/example-robot-data/robots/panda_description/urdf/panda.urdf";
-
-struct Panda {
-  robot::Model model;
-  tasks::TaskRobot arm;
-};
-
-const Panda* panda() {
-  static const std::unique_ptr<Panda> p = []() -> std::unique_ptr<Panda> {
-    if (!std::ifstream(kPanda)) return nullptr;
-    robot::UrdfLoadOptions load;
-    load.packages.package_paths = {kRobots};
-    auto out = std::make_unique<Panda>(Panda{robot::loadUrdfFile(kPanda, load), {}});
-    out->arm = tasks::gripperArm(out->model, "panda_hand_tcp", "panda_finger_joint1");
-    return out;
-  }();
-  return p.get();
-}
+using task_testing::panda;
+using task_testing::Panda;
 
 std::string read(const std::string& path) {
   std::ifstream in(path);

@@ -15,7 +15,7 @@ using tools_test::TempDir;
 TEST_CASE("task --list names one task a line and NAME --help lists its parameters with units", "[tools][task]") {
   const auto list = runCli({"task", "--list"});
   CHECK(list.exit_code == 0);
-  CHECK(list.out == "pick_cube\n");
+  CHECK(list.out == "pick_cube\nstack_cube\npeg_insertion\n");
   const auto help = runCli({"task", "pick_cube", "--help"});
   CHECK(help.exit_code == 0);
   CHECK_THAT(help.out, Catch::Contains("cube_half_size = 0.02 m") && Catch::Contains("cube_mass = 0.1 kg") &&
