@@ -10,6 +10,15 @@ robot::Pose topDownGrasp(const Eigen::Vector3d& p_W, double yaw) {
   return robot::Pose::fromQuaternion(R, p_W);
 }
 
+std::vector<TaskParam> withEpisodeParams(std::vector<TaskParam> params) {
+  params.push_back({"grip_force", 20.0, "N", "each finger's force limit", 1.0, 200.0});
+  params.push_back({"timestep", 1.0 / 240.0, "s", "the simulation's timestep", 1e-4, 0.01});
+  // a task needs the joints within millimetres, not the 1e-9 of the robot's default (400 for the panda, 5x the
+  // cost of a step); a grasped cube slips 0.02 mm over 2 s with 50
+  params.push_back({"solver_iterations", 50, "", "the constraint solver's iterations per step", 1, 1000});
+  return params;
+}
+
 std::unique_ptr<sim::World> episodeWorld(const TaskRobot& robot, const TaskParams& params) {
   sim::WorldConfig config;
   config.timestep = params["timestep"];

@@ -21,6 +21,10 @@ constexpr double kFingerOpen = 0.04;
 /// direction at `yaw` (rad, about world z) from world y.
 robot::Pose topDownGrasp(const Eigen::Vector3d& p_W, double yaw);
 
+/// `params` followed by what every episode's world reads: grip_force (N per finger), timestep (s, 1/240) and
+/// solver_iterations (50).
+std::vector<TaskParam> withEpisodeParams(std::vector<TaskParam> params);
+
 /// The world of an episode: the robot at its home with the fingers open and their spring-damper drive at the
 /// task's grip_force, the ground, and the task's timestep and solver_iterations.
 std::unique_ptr<sim::World> episodeWorld(const TaskRobot& robot, const TaskParams& params);

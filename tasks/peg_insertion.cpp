@@ -20,7 +20,7 @@ robot::Pose yawed(double yaw, const Eigen::Vector3d& p) {
 }  // namespace
 
 TaskParams pegInsertionParams() {
-  return TaskParams({
+  return TaskParams(withEpisodeParams({
       {"peg_half_length", 0.1, "m", "half the peg's length (along its x)", 0.05, 0.15},
       {"peg_half_width", 0.02, "m", "half the side of the peg's square cross-section", 0.01, 0.03},
       {"peg_mass", 0.1, "kg", "the peg's mass", 0.001, 1.0},
@@ -38,10 +38,7 @@ TaskParams pegInsertionParams() {
       {"box_y", 0.25, "m", "y of that centre", -0.4, 0.4},
       {"spawn_half_range", 0.05, "m", "half the side of both squares", 0.0, 0.1},
       {"yaw_range", M_PI / 8.0, "rad", "how far the peg's and the hole's yaws are from +y", 0.0, M_PI / 4.0},
-      {"grip_force", 20.0, "N", "each finger's force limit", 1.0, 200.0},
-      {"timestep", 1.0 / 240.0, "s", "the simulation's timestep", 1e-4, 0.01},
-      {"solver_iterations", 50, "", "the constraint solver's iterations per step", 1, 1000},
-  });
+  }));
 }
 
 EpisodeOutcome runPegInsertion(const TaskRobot& robot, const TaskParams& params, unsigned seed) {

@@ -11,7 +11,7 @@
 namespace tasks {
 
 TaskParams pickCubeParams() {
-  return TaskParams({
+  return TaskParams(withEpisodeParams({
       {"cube_half_size", 0.02, "m", "half the cube's edge", 0.005, 0.035},
       {"cube_mass", 0.1, "kg", "the cube's mass", 0.001, 2.0},
       {"cube_friction", 1.0, "", "Coulomb friction of the cube (Bullet multiplies it with the fingers' 0.5)", 0.0, 10.0},
@@ -19,12 +19,7 @@ TaskParams pickCubeParams() {
       {"spawn_half_range", 0.1, "m", "half the side of that square, also of the goal's", 0.0, 0.2},
       {"goal_max_height", 0.3, "m", "the goal's highest point above the cube's resting height", 0.0, 0.4},
       {"goal_tolerance", 0.025, "m", "how near the goal the cube's centre must be", 0.001, 0.2},
-      {"grip_force", 20.0, "N", "each finger's force limit", 1.0, 200.0},
-      {"timestep", 1.0 / 240.0, "s", "the simulation's timestep", 1e-4, 0.01},
-      // a task needs the joints within millimetres, not the 1e-9 of the robot's default (400 for the panda, 5x the
-      // cost of a step); the grasp slips 0.02 mm over 2 s with 50
-      {"solver_iterations", 50, "", "the constraint solver's iterations per step", 1, 1000},
-  });
+  }));
 }
 
 EpisodeOutcome runPickCube(const TaskRobot& robot, const TaskParams& params, unsigned seed) {

@@ -18,17 +18,14 @@ double cubeYaw(double yaw) { return yaw - M_PI / 2.0 * std::round(yaw / (M_PI / 
 }  // namespace
 
 TaskParams stackCubeParams() {
-  return TaskParams({
+  return TaskParams(withEpisodeParams({
       {"cube_half_size", 0.02, "m", "half the edge of each cube", 0.01, 0.035},
       {"cube_mass", 0.1, "kg", "each cube's mass", 0.001, 2.0},
       {"cube_friction", 1.0, "", "Coulomb friction of the cubes", 0.0, 10.0},
       {"spawn_x", 0.5, "m", "x of the centre of the square the cubes are placed in", 0.2, 0.8},
       {"spawn_half_range", 0.1, "m", "half the side of that square", 0.0, 0.2},
       {"min_separation", 0.1, "m", "the least distance between the cubes' centres", 0.05, 0.3},
-      {"grip_force", 20.0, "N", "each finger's force limit", 1.0, 200.0},
-      {"timestep", 1.0 / 240.0, "s", "the simulation's timestep", 1e-4, 0.01},
-      {"solver_iterations", 50, "", "the constraint solver's iterations per step", 1, 1000},
-  });
+  }));
 }
 
 EpisodeOutcome runStackCube(const TaskRobot& robot, const TaskParams& params, unsigned seed) {
