@@ -5,6 +5,7 @@ add_library(robosandbox_sim STATIC
   body_plan.cpp
   world.cpp
   rigid_bodies.cpp
+  link_materials.cpp
   collision_checker.cpp
   convex_hull.cpp
   hull_solid.cpp

@@ -14,6 +14,7 @@
 #include "sim/body_plan.h"
 #include "world/body_def.h"
 #include "world/drive_property.h"
+#include "world/link_material.h"
 #include "world/world_settings.h"
 #include "sim/convex_hull.h"
 
@@ -203,6 +204,13 @@ class World {
   void setJointForces(const Eigen::Ref<const Eigen::VectorXd>& qf);
   /// The joint torques or forces set by setJointForces (zero by default), q order.
   const Eigen::VectorXd& jointForces() const { return qf_; }
+  /// Sets the contact material of link `li`'s collider (Model::links() index). Links welded by fixed joints share
+  /// one collider, so the material applies to all of them. Takes effect at the next step.
+  /// @throws SimError for an index out of range or a value out of its range, naming the link.
+  void setLinkMaterial(int li, const world::LinkMaterial& material);
+  /// The contact material of link `li`'s collider (WorldConfig::link_friction and zeros until set).
+  /// @throws SimError for an index out of range.
+  world::LinkMaterial linkMaterial(int li) const;
   /// How the motor of joint `qi` is driven now.
   MotorMode motorMode(int qi) const {
     assert(qi >= 0 && qi < static_cast<int>(motor_mode_.size()));

@@ -207,6 +207,31 @@ void bindSimulation(py::module_& m) {
           "set_drive_target and set_qpos set its target, set_drive_velocity its velocity target; release removes "
           "it. ValueError naming the joint for a negative stiffness or damping or a force limit <= 0.")
       .def(
+          "set_link_material",
+          [](PyWorld& w, const py::object& link, double friction, double rolling_friction, double spinning_friction,
+             double restitution) {
+            world::LinkMaterial m;
+            m.friction = friction, m.rolling_friction = rolling_friction, m.spinning_friction = spinning_friction;
+            m.restitution = restitution;
+            w.get().setLinkMaterial(linkIndex(w.get().model(), link), m);
+          },
+          py::arg("link"), py::arg("friction") = 0.5, py::arg("rolling_friction") = 0.0,
+          py::arg("spinning_friction") = 0.0, py::arg("restitution") = 0.0,
+          "Sets the contact material of one link's collider (name or index; links welded by fixed joints share "
+          "it): Coulomb friction, rolling and spinning friction (m: resisting torque over normal force) and "
+          "restitution in [0, 1]. Bullet multiplies each with the other side's. ValueError naming the link for a "
+          "value out of range.")
+      .def(
+          "get_link_material",
+          [](PyWorld& w, const py::object& link) {
+            const world::LinkMaterial m = w.get().linkMaterial(linkIndex(w.get().model(), link));
+            py::dict out;
+            out["friction"] = m.friction, out["rolling_friction"] = m.rolling_friction;
+            out["spinning_friction"] = m.spinning_friction, out["restitution"] = m.restitution;
+            return out;
+          },
+          py::arg("link"), "A link's contact material: {friction, rolling_friction, spinning_friction, restitution}.")
+      .def(
           "get_drive_property",
           [](PyWorld& w, const py::object& joint) {
             const sim::DriveProperty& d = w.get().driveProperty(qIndex(w.get().model(), joint));

@@ -62,3 +62,15 @@ def test_a_free_body_is_placed_pushed_and_read_back_in_the_world_frame():
     assert world.get_body_velocity("crate")[0][1] == pytest.approx(1.0, rel=1e-9)  # the force was for one step
     with pytest.raises(ValueError, match="body 'box': no free body of that name"):
         world.set_body_pose("box", rs.Pose())
+
+
+def test_a_link_material_is_set_read_back_and_checked(one_joint):
+    world = rs.World(one_joint)
+    assert world.get_link_material("arm") == {"friction": 0.5, "rolling_friction": 0.0, "spinning_friction": 0.0,
+                                              "restitution": 0.0}
+    world.set_link_material("arm", friction=1.2, spinning_friction=0.003, restitution=0.5)
+    m = world.get_link_material(1)
+    assert m["friction"] == pytest.approx(1.2) and m["spinning_friction"] == pytest.approx(0.003)
+    assert m["restitution"] == pytest.approx(0.5) and m["rolling_friction"] == 0.0
+    with pytest.raises(ValueError, match="link 'arm': restitution must be in"):
+        world.set_link_material("arm", restitution=1.5)
