@@ -31,6 +31,7 @@ robosandbox_warnings(robosandbox_scene_schema)
 add_library(robosandbox_scenes STATIC
   log_files.cpp
   scene_runner.cpp
+  summary_fields.cpp
   drive_expectation.cpp
   batch_plan.cpp
   batch_loading.cpp

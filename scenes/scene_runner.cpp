@@ -11,6 +11,7 @@
 #include "robot/kinematics/kinematics.h"
 #include "robot/builtin/builtin_robots.h"
 #include "scenes/scene_loader.h"
+#include "scenes/summary_fields.h"
 #include "scenes/trajectory.h"
 #include "sim/dynamics_check.h"
 #include "sim/world.h"
@@ -459,26 +460,7 @@ std::string summaryJson(const SceneDef& scene, const SceneOutcome& outcome, cons
     j["outputs"] = std::move(files);
   }
   // what a replay of the logs draws besides the robot: the cameras, the free bodies and the ground
-  const auto vec = [](const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); };
-  Json cameras = Json::array();
-  for (const world::CameraDef& c : scene.cameras)
-    cameras.push_back({{"name", c.name}, {"position", vec(c.position)}, {"look_at", vec(c.look_at)},
-                       {"up", vec(c.up)}, {"fov_deg", c.fov_y_deg}, {"width", c.width}, {"height", c.height}});
-  j["cameras"] = std::move(cameras);
-  Json bodies = Json::array();
-  for (const world::BodyDef& b : scene.bodies) {
-    static const char* const kShape[] = {"box", "cylinder", "sphere", "capsule", "mesh"};
-    Json one = {{"name", b.name}, {"shape", kShape[static_cast<int>(b.geometry.type)]}};
-    if (b.geometry.type == robot::GeometryType::Box) one["size"] = vec(b.geometry.box_size);
-    else one["radius"] = b.geometry.radius;
-    if (b.geometry.type == robot::GeometryType::Cylinder || b.geometry.type == robot::GeometryType::Capsule)
-      one["length"] = b.geometry.length;
-    one["color"] = Json::array({b.rgba[0], b.rgba[1], b.rgba[2], b.rgba[3]});
-    if (b.is_static) one["static"] = true;
-    bodies.push_back(std::move(one));
-  }
-  j["bodies"] = std::move(bodies);
-  j["ground"] = scene.world.ground.enabled ? Json(scene.world.ground.height) : Json(nullptr);
+  putDrawnWorld(j, scene.cameras, scene.bodies, scene.world.ground);
   // names and warnings come from user files: bytes that are not UTF-8 are replaced, not refused
   return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }

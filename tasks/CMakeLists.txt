@@ -4,6 +4,7 @@ find_package(Threads REQUIRED)
 add_library(robosandbox_tasks STATIC
   task_params.cpp
   arm_script.cpp
+  episode_log.cpp
   pick_cube.cpp
   peg_insertion.cpp
   stack_cube.cpp
@@ -14,6 +15,7 @@ add_library(robosandbox_tasks STATIC
 add_library(robosandbox::tasks ALIAS robosandbox_tasks)
 target_include_directories(robosandbox_tasks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(robosandbox_tasks PUBLIC robosandbox::io robosandbox::robot robosandbox::sim robosandbox::world
+  robosandbox::scenes
   Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
 robosandbox_warnings(robosandbox_tasks)

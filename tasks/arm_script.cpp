@@ -44,12 +44,19 @@ world::BodyDef boxBody(const std::string& name, const Eigen::Vector3d& half, dou
   box.mass = mass;
   box.friction = friction;
   box.X_WB = X_WB;
+  box.rgba = Eigen::Vector4d(0.85, 0.2, 0.2, 1.0);
   return box;
 }
 
-ArmScript::ArmScript(const TaskRobot& robot, sim::World& world, std::function<void()> judge)
+ArmScript::ArmScript(const TaskRobot& robot, sim::World& world, std::function<void()> judge, EpisodeLog* log)
     : robot_(robot), world_(world), judge_(std::move(judge)), ik_(*robot.model, robot.tool_link),
-      target_(world.jointPositions()) {}
+      target_(world.jointPositions()), step_target_(target_), log_(log) {
+  if (log_) log_->record(world_, 0, step_target_);
+}
+
+ArmScript::~ArmScript() {
+  if (log_) log_->end(world_, steps_, step_target_);
+}
 
 bool ArmScript::reach(const robot::Pose& X_WT, const Eigen::VectorXd& seed, Eigen::VectorXd& q) {
   q = seed;
@@ -67,7 +74,10 @@ void ArmScript::move(const Eigen::VectorXd& to, double seconds, double width) {
     q[robot_.finger] = width;
     world_.setMotorTargets(q);
     diverged_ = world_.step() != sim::StepStatus::Ok;
+    ++steps_;
+    step_target_ = q;
     if (!diverged_) judge_();
+    if (log_) log_->record(world_, steps_, step_target_);
   }
   target_ = to;
 }

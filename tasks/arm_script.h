@@ -9,6 +9,7 @@
 
 #include "robot/kinematics/inverse_kinematics.h"
 #include "sim/world.h"
+#include "tasks/episode_log.h"
 #include "tasks/task_params.h"
 #include "tasks/task_registry.h"
 
@@ -29,7 +30,7 @@ std::vector<TaskParam> withEpisodeParams(std::vector<TaskParam> params);
 /// task's grip_force, the ground, and the task's timestep and solver_iterations.
 std::unique_ptr<sim::World> episodeWorld(const TaskRobot& robot, const TaskParams& params);
 
-/// A free box of half-extents `half` (m) and `mass` (kg) at X_WB, with Coulomb friction `friction`.
+/// A free box of half-extents `half` (m) and `mass` (kg) at X_WB, with Coulomb friction `friction`, drawn red.
 world::BodyDef boxBody(const std::string& name, const Eigen::Vector3d& half, double mass, double friction,
                        const robot::Pose& X_WB);
 
@@ -37,8 +38,12 @@ world::BodyDef boxBody(const std::string& name, const Eigen::Vector3d& half, dou
 /// after every step) keeps its own state. A move after a divergence does nothing.
 class ArmScript {
  public:
-  /// `world` is an episodeWorld of `robot`; both must outlive the script.
-  ArmScript(const TaskRobot& robot, sim::World& world, std::function<void()> judge);
+  /// `world` is an episodeWorld of `robot`; both must outlive the script. With a `log`, the start and every
+  /// step are offered to it, and the script's end (its destruction) ends it.
+  ArmScript(const TaskRobot& robot, sim::World& world, std::function<void()> judge, EpisodeLog* log = nullptr);
+  ~ArmScript();
+  ArmScript(const ArmScript&) = delete;
+  ArmScript& operator=(const ArmScript&) = delete;
 
   /// Solves the IK for the tool at X_WT from `seed` (dof values); false when it does not converge.
   bool reach(const robot::Pose& X_WT, const Eigen::VectorXd& seed, Eigen::VectorXd& q);
@@ -61,8 +66,10 @@ class ArmScript {
   sim::World& world_;
   std::function<void()> judge_;
   robot::InverseKinematics ik_;
-  Eigen::VectorXd target_;
+  Eigen::VectorXd target_, step_target_;  // the last move's target; the last step's motor targets
   bool diverged_ = false;
+  EpisodeLog* log_;
+  long steps_ = 0;
 };
 
 /// The failure of an episode whose simulation diverged, naming what went non-finite.

@@ -41,7 +41,7 @@ TaskParams pegInsertionParams() {
   }));
 }
 
-EpisodeOutcome runPegInsertion(const TaskRobot& robot, const TaskParams& params, unsigned seed) {
+EpisodeOutcome runPegInsertion(const TaskRobot& robot, const TaskParams& params, unsigned seed, EpisodeLog* log) {
   EpisodeOutcome out;
   out.seed = seed;
   const double L = params["peg_half_length"], r = params["peg_half_width"], r_hole = r + params["clearance"];
@@ -65,7 +65,6 @@ EpisodeOutcome runPegInsertion(const TaskRobot& robot, const TaskParams& params,
   world::BodyDef peg_def =
       boxBody("peg", Eigen::Vector3d(L, r, r), params["peg_mass"], params["peg_friction"], yawed(yaw_peg, p_peg));
   peg_def.spinning_friction = params["peg_spinning_friction"];
-  peg_def.rgba = Eigen::Vector4d(0.85, 0.2, 0.2, 1.0);
   const int peg = world->addRigidBody(peg_def);
   // the box: four static walls around the hole, in H from the entrance (x = 0) to the back (x = depth)
   const auto addWall = [&](const std::string& name, double y0, double y1, double z0, double z1) {
@@ -90,7 +89,7 @@ EpisodeOutcome runPegInsertion(const TaskRobot& robot, const TaskParams& params,
     const Eigen::Vector3d head_H = X_WH.R.transpose() * (out.object_end - X_WH.p);
     inserted = head_H.x() >= insert && std::abs(head_H.y()) <= r_hole && std::abs(head_H.z()) <= r_hole;
     if (inserted && std::isnan(out.time_to_success)) out.time_to_success = world->time();
-  });
+  }, log);
 
   // grasped at its centre of mass, where its weight does not pivot it in the fingers; a peg too short to keep
   // the hand 6 cm clear of the box at the end of the push is grasped that much behind it

@@ -22,7 +22,7 @@ TaskParams pickCubeParams() {
   }));
 }
 
-EpisodeOutcome runPickCube(const TaskRobot& robot, const TaskParams& params, unsigned seed) {
+EpisodeOutcome runPickCube(const TaskRobot& robot, const TaskParams& params, unsigned seed, EpisodeLog* log) {
   EpisodeOutcome out;
   out.seed = seed;
   const double half = params["cube_half_size"], range = params["spawn_half_range"];
@@ -47,7 +47,7 @@ EpisodeOutcome runPickCube(const TaskRobot& robot, const TaskParams& params, uns
     out.object_end = world->readBodyPoses()[static_cast<std::size_t>(body)].p;
     at_goal = (out.object_end - out.goal).norm() <= tolerance;
     if (at_goal && std::isnan(out.time_to_success)) out.time_to_success = world->time();
-  });
+  }, log);
 
   // the scripted solution's waypoints through the IK: above the cube, at it, at the goal
   Eigen::VectorXd above, down, carry;

@@ -28,7 +28,7 @@ TaskParams stackCubeParams() {
   }));
 }
 
-EpisodeOutcome runStackCube(const TaskRobot& robot, const TaskParams& params, unsigned seed) {
+EpisodeOutcome runStackCube(const TaskRobot& robot, const TaskParams& params, unsigned seed, EpisodeLog* log) {
   EpisodeOutcome out;
   out.seed = seed;
   const double half = params["cube_half_size"], range = params["spawn_half_range"];
@@ -52,7 +52,9 @@ EpisodeOutcome runStackCube(const TaskRobot& robot, const TaskParams& params, un
   const Eigen::Vector3d half3 = Eigen::Vector3d::Constant(half);
   const double mass = params["cube_mass"], friction = params["cube_friction"];
   const int a = world->addRigidBody(boxBody("cube_a", half3, mass, friction, place(yaw_A, p_A)));
-  const int b = world->addRigidBody(boxBody("cube_b", half3, mass, friction, place(yaw_B, p_B)));
+  world::BodyDef cube_b = boxBody("cube_b", half3, mass, friction, place(yaw_B, p_B));
+  cube_b.rgba = Eigen::Vector4d(0.2, 0.7, 0.3, 1.0);  // green, as ManiSkill draws it
+  const int b = world->addRigidBody(cube_b);
   const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
   bool stacked = false;
   std::vector<sim::ContactPoint> contacts;
@@ -73,7 +75,7 @@ EpisodeOutcome runStackCube(const TaskRobot& robot, const TaskParams& params, un
           stacked = false;
     }
     if (stacked && std::isnan(out.time_to_success)) out.time_to_success = world->time();
-  });
+  }, log);
 
   const Eigen::Vector3d up(0, 0, 0.1);
   const double grasp_yaw = cubeYaw(yaw_A), place_yaw = cubeYaw(yaw_B);

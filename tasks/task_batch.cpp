@@ -4,11 +4,13 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <thread>
 
 #include "io/atomic_file.h"
+#include "tasks/episode_log.h"
 
 namespace tasks {
 namespace {
@@ -28,13 +30,21 @@ bool readOutcome(const std::string& path, EpisodeOutcome& out) {
 
 }  // namespace
 
+std::vector<unsigned long> shardSeeds(const TaskBatchDef& def) {
+  std::vector<unsigned long> seeds;
+  for (unsigned long s = def.seeds.begin; s < def.seeds.end; ++s)
+    if (static_cast<int>(s % static_cast<unsigned long>(def.shards)) == def.shard - 1) seeds.push_back(s);
+  return seeds;
+}
+
 std::vector<EpisodeOutcome> runTaskBatch(const TaskDef& task, const TaskRobot& robot, const TaskParams& params,
                                          const TaskBatchDef& def, const std::function<void(long, long)>& progress) {
   std::vector<unsigned long> todo;
-  for (unsigned long s = def.seeds.begin; s < def.seeds.end; ++s) {
-    if (static_cast<int>(s % static_cast<unsigned long>(def.shards)) != def.shard - 1) continue;
+  for (const unsigned long s : shardSeeds(def)) {
     EpisodeOutcome done;
-    if (def.resume && readOutcome(outcomePath(def.folder, s), done)) continue;
+    // resumed: an episode counts as done with its outcome, and with its logs when they are asked for
+    const bool logged = !def.log || std::filesystem::exists(def.folder + "/" + std::to_string(s) + "/summary.json");
+    if (def.resume && logged && readOutcome(outcomePath(def.folder, s), done)) continue;
     todo.push_back(s);
   }
   std::atomic<std::size_t> next{0};
@@ -44,7 +54,13 @@ std::vector<EpisodeOutcome> runTaskBatch(const TaskDef& task, const TaskRobot& r
   const auto work = [&] {
     for (std::size_t i = next++; i < todo.size(); i = next++) {
       try {
-        const EpisodeOutcome o = task.run(robot, params, static_cast<unsigned>(todo[i]));
+        const auto seed = static_cast<unsigned>(todo[i]);
+        std::unique_ptr<EpisodeLog> log;
+        if (def.log)
+          log = std::make_unique<EpisodeLog>(def.folder + "/" + std::to_string(seed), task.name, seed, def.robot,
+                                             def.log_every);
+        const EpisodeOutcome o = task.run(robot, params, seed, log.get());
+        if (log) log->finish(o);
         io::writeFileAtomically(outcomePath(def.folder, todo[i]), outcomeJson(o));
       } catch (...) {
         std::lock_guard<std::mutex> g(lock);

@@ -13,6 +13,8 @@
 
 namespace tasks {
 
+class EpisodeLog;
+
 /// The robot a task drives: an arm with a two-finger gripper.
 struct TaskRobot {
   const robot::Model* model = nullptr;  ///< fixed base at the world origin
@@ -45,8 +47,15 @@ struct TaskDef {
   std::string name;     ///< snake_case, the CLI's name
   std::string summary;  ///< one line
   std::function<TaskParams()> defaults;
-  /// Runs the episode of `seed`; never throws for a failed episode (the outcome says why).
-  std::function<EpisodeOutcome(const TaskRobot&, const TaskParams&, unsigned seed)> run;
+  /// The episode of `seed`, logged into `log` if not null.
+  std::function<EpisodeOutcome(const TaskRobot&, const TaskParams&, unsigned seed, EpisodeLog* log)> episode;
+
+  /// Runs the episode of `seed`, offering its states to `log` (ended, not finished) if not null; never throws
+  /// for a failed episode (the outcome says why). @throws io::OutputError for a log that cannot be written.
+  EpisodeOutcome run(const TaskRobot& robot, const TaskParams& params, unsigned seed,
+                     EpisodeLog* log = nullptr) const {
+    return episode(robot, params, seed, log);
+  }
 };
 
 /// Every task, easiest first: pick_cube, stack_cube, peg_insertion.
@@ -57,16 +66,16 @@ const TaskDef* findTask(const std::string& name);
 /// pick_cube's parameters (tasks/pick_cube.cpp).
 TaskParams pickCubeParams();
 /// pick_cube: lift a randomly placed cube to a random goal position within goal_tolerance.
-EpisodeOutcome runPickCube(const TaskRobot& robot, const TaskParams& params, unsigned seed);
+EpisodeOutcome runPickCube(const TaskRobot& robot, const TaskParams& params, unsigned seed, EpisodeLog* log);
 
 /// stack_cube's parameters (tasks/stack_cube.cpp).
 TaskParams stackCubeParams();
 /// stack_cube: put cube A on cube B, released and resting.
-EpisodeOutcome runStackCube(const TaskRobot& robot, const TaskParams& params, unsigned seed);
+EpisodeOutcome runStackCube(const TaskRobot& robot, const TaskParams& params, unsigned seed, EpisodeLog* log);
 
 /// peg_insertion's parameters (tasks/peg_insertion.cpp).
 TaskParams pegInsertionParams();
 /// peg_insertion: push a peg into a box's hole from the side.
-EpisodeOutcome runPegInsertion(const TaskRobot& robot, const TaskParams& params, unsigned seed);
+EpisodeOutcome runPegInsertion(const TaskRobot& robot, const TaskParams& params, unsigned seed, EpisodeLog* log);
 
 }  // namespace tasks

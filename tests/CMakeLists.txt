@@ -72,11 +72,12 @@ robosandbox_layering("robot's dynamics includes nothing of URDF, built-in robots
 robosandbox_layering("robot's analysis includes nothing of URDF, built-in robots or dynamics" robot/analysis
   "\"robot/(urdf|builtin|dynamics)/")
 robosandbox_layering("sim includes nothing from OpenGL, render, scenes or tools" sim
-  "(GL/|osmesa|\"(render|image|scenes|drawing|tools|plan)/)")
+  "(GL/|osmesa|\"(render|image|scenes|drawing|tools|plan|tasks)/)")
 robosandbox_layering("plan includes nothing from Bullet, OpenGL, render, scenes or tools" plan
   "(Bullet|bt[A-Z]|GL/|osmesa|\"(render|image|scenes|drawing|tools)/)")
-robosandbox_layering("tasks includes nothing from Bullet, OpenGL, render, scenes or tools" tasks
-  "(Bullet|bt[A-Z]|GL/|osmesa|\"(render|image|scenes|drawing|tools)/)")
+robosandbox_layering("tasks includes nothing from Bullet, OpenGL, render or tools, and of scenes only the logs" tasks
+  "(Bullet|bt[A-Z]|GL/|osmesa|\"(render|image|drawing|tools)/|\"scenes/(batch|builtin|drive|pose_log_reader|robot|scene|snapshots|trajectory|yaml))")
+robosandbox_layering("scenes include nothing from tasks" scenes "\"tasks/")
 add_test(NAME "layering: the renderer core includes nothing from Bullet, sim, scenes, tools or the figures"
   COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/render
   "-DBAD=(Bullet|btBullet|LinearMath|\"(sim|scenes|tools|render/figures)/)" "-DWHAT=the renderer core"

@@ -29,6 +29,7 @@ add_executable(robosandbox
   case_gltf.cpp
   mesh_check.cpp
   scene_summary.cpp
+  case_replay.cpp
   render_module_loader.cpp
   executable_folder.cpp
   stop_signals.cpp

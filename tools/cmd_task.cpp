@@ -1,7 +1,10 @@
 // robosandbox task --list | NAME --help | NAME --seeds A:B [--param KEY=VALUE]... [--out DIR] [-j N] [--shard K/N]
-// [--resume] [--robot URDF] [--tool-link L] [--finger-joint J]
+// [--resume] [--log] [--video] [--robot URDF] [--tool-link L] [--finger-joint J]
 // Runs a manipulation task's scripted solution over a range of seeds and writes its report (tasks/).
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -11,8 +14,11 @@
 #include "io/text_format.h"
 #include "tasks/task_batch.h"
 #include "tools/cli_checks.h"
+#include "tools/case_replay.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
+#include "tools/render_module_loader.h"
+#include "tools/stop_signals.h"
 
 namespace tools {
 namespace {
@@ -41,8 +47,8 @@ CommandAction addTaskCommand(CLI::App& app) {
     std::string name, seeds = "0:100", out = "out", shard = "1/1", tool_link = "panda_hand_tcp",
                       finger_joint = "panda_finger_joint1";
     std::vector<std::string> params;
-    int threads = 1;
-    bool resume = false, help = false;
+    int threads = 1, fps = 30;
+    bool resume = false, help = false, log = false, video = false;
     RobotSpec robot;
   };
   auto o = std::make_shared<Options>();
@@ -58,6 +64,14 @@ CommandAction addTaskCommand(CLI::App& app) {
   cmd->add_option("-j,--jobs", o->threads, "Episodes run at once")->capture_default_str()->transform(wholeNumber(1, 1024));
   cmd->add_option("--shard", o->shard, "Run only the seeds s with s % N == K - 1 (K/N)")->capture_default_str();
   cmd->add_flag("--resume", o->resume, "Read the outcomes already written instead of running their seeds again");
+  cmd->add_flag("--log", o->log,
+                "Also write each episode's logs into OUT/NAME/SEED (poses.csv, joints.csv, contacts.csv, "
+                "summary.json), which replay and view read");
+  cmd->add_flag("--video", o->video, "Also draw each episode run into OUT/NAME/SEED/episode.mp4 (implies --log)");
+  cmd->add_option("--fps", o->fps, "Frames per second of simulated time, of the logs and the videos")
+      ->capture_default_str()
+      ->transform(wholeNumber(1, 240));
+  addGlOption(cmd);
   addRobotOptions(cmd, o->robot, "the arm with a two-finger gripper (default: example-robot-data's panda)");
   cmd->add_option("--tool-link", o->tool_link, "The link between the fingertips, z along the fingers")
       ->capture_default_str();
@@ -97,6 +111,9 @@ CommandAction addTaskCommand(CLI::App& app) {
       }
       const robot::Model model = loadRobot(spec);
       const tasks::TaskRobot arm = tasks::gripperArm(model, o->tool_link, o->finger_joint);
+      def.log = o->log || o->video;
+      def.log_every = std::max(1, static_cast<int>(std::lround(1.0 / (o->fps * params["timestep"]))));
+      def.robot = std::filesystem::absolute(spec.robot).string();
       const bool tty = isatty(STDERR_FILENO) != 0;
       const std::vector<tasks::EpisodeOutcome> all = tasks::runTaskBatch(
           *task, arm, params, def, [tty](long done, long total) {
@@ -106,6 +123,19 @@ CommandAction addTaskCommand(CLI::App& app) {
       for (const tasks::EpisodeOutcome& e : all) successes += e.success ? 1 : 0;
       std::cout << task->name << ": " << successes << " of " << all.size() << " episodes succeeded; "
                 << def.folder << "/report.json\n";
+      if (o->video) {
+        // the episodes of this run's seeds, drawn from their logs
+        for (const unsigned long s : tasks::shardSeeds(def)) {
+          ReplayRequest r;
+          r.folder = def.folder + "/" + std::to_string(s);
+          r.video = r.folder + "/episode.mp4";
+          r.fps = o->fps;
+          r.robot = spec;
+          if (o->resume && std::filesystem::exists(r.video)) continue;  // drawn by the run resumed
+          if (replayCase(r).frames < 0) return StopSignals::exitCode();
+        }
+        std::cout << "videos: " << def.folder << "/SEED/episode.mp4\n";
+      }
       return 0;
     } catch (const tasks::TaskError& e) {
       throw UsageError(e.what());

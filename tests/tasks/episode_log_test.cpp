@@ -1,0 +1,108 @@
+// A task episode's logs (tasks/episode_log.h) with the panda of ../shared/robots (where present): every link and
+// body at the start, every `every` steps and at the end; the same bytes for the same seed; the outcome the same
+// with logs as without; summary.json naming what a replay needs.
+#include <catch2/catch.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <unistd.h>
+
+#include "tasks/episode_log.h"
+#include "tasks/task_report.h"
+#include "tests/tasks/task_panda.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Folder {
+  fs::path path = fs::temp_directory_path() / ("robosandbox_episode_" + std::to_string(::getpid()) + "_" +
+                                               std::to_string(reinterpret_cast<std::uintptr_t>(this)));
+  ~Folder() { fs::remove_all(path); }
+};
+
+}  // namespace
+
+TEST_CASE("a logged episode writes every link and body like a scene case, the same bytes for the same seed",
+          "[tasks][log]") {
+  const task_testing::Panda* p = task_testing::panda();
+  if (!p) {
+    WARN("no panda under ../shared/robots: skipped");
+    return;
+  }
+  const tasks::TaskDef& task = *tasks::findTask("stack_cube");
+  const tasks::TaskParams params = task.defaults();
+  Folder a, b;
+  tasks::EpisodeOutcome logged;
+  for (const Folder* f : {&a, &b}) {
+    tasks::EpisodeLog log(f->path.string(), task.name, 3, "panda.urdf", 24);
+    logged = task.run(p->arm, params, 3, &log);
+    log.finish(logged);
+  }
+  CHECK(tasks::outcomeJson(logged) == tasks::outcomeJson(task.run(p->arm, params, 3)));
+  for (const char* name : {"poses.csv", "poses.jsonl", "joints.csv", "contacts.csv", "summary.json"}) {
+    INFO(name);
+    CHECK(!read((a.path / name).string()).empty());
+    CHECK(read((a.path / name).string()) == read((b.path / name).string()));
+  }
+  // poses.csv: 13 links and 2 cubes at each logged step, steps 0, 24, 48, ... and the last
+  std::ifstream csv(a.path / "poses.csv");
+  std::string line;
+  std::getline(csv, line);
+  std::set<long> steps;
+  std::set<std::string> names, scenes, cases;
+  while (std::getline(csv, line)) {
+    std::stringstream row(line);
+    std::string scene, case_name, step, time, name;
+    std::getline(row, scene, ','), std::getline(row, case_name, ','), std::getline(row, step, ',');
+    std::getline(row, time, ','), std::getline(row, name, ',');
+    scenes.insert(scene);
+    cases.insert(case_name);
+    steps.insert(std::stol(step));
+    names.insert(name);
+  }
+  CHECK(scenes == std::set<std::string>{"stack_cube"});
+  CHECK(cases == std::set<std::string>{tasks::kEpisodeCase});
+  CHECK(names.size() == p->model.links().size() + 2);
+  CHECK(names.count("body/cube_a") == 1);
+  CHECK(names.count("panda_hand_tcp") == 1);
+  const nlohmann::json summary = nlohmann::json::parse(read((a.path / "summary.json").string()));
+  const long last = summary["steps"].get<long>();
+  CHECK(last == std::lround(logged.duration / params["timestep"]));
+  CHECK(*steps.begin() == 0);
+  CHECK(*steps.rbegin() == last);
+  CHECK(steps.count(24) == 1);
+  CHECK(steps.count(25) == 0);
+  CHECK(summary["robot"] == "panda.urdf");
+  CHECK(summary["task"] == "stack_cube");
+  CHECK(summary["seed"] == 3);
+  CHECK(summary["outcome"]["success"] == logged.success);
+  CHECK(summary["bodies"].size() == 2);
+  CHECK(summary["cameras"].size() == 1);
+  CHECK(summary["ground"] == 0.0);
+}
+
+TEST_CASE("an episode log dropped before it is finished leaves no log behind", "[tasks][log]") {
+  const task_testing::Panda* p = task_testing::panda();
+  if (!p) {
+    WARN("no panda under ../shared/robots: skipped");
+    return;
+  }
+  Folder f;
+  {
+    tasks::EpisodeLog log(f.path.string(), "pick_cube", 0, "panda.urdf", 8);
+    tasks::findTask("pick_cube")->run(p->arm, tasks::findTask("pick_cube")->defaults(), 0, &log);
+  }
+  for (const char* name : {"poses.csv", "joints.csv", "contacts.csv", "summary.json"}) CHECK(!fs::exists(f.path / name));
+}
