@@ -24,6 +24,12 @@ void World::setDriveProperty(int qi, const DriveProperty& drive) {
     pd_->X_WR = config_.X_WR;
     pd_q_ = Eigen::VectorXd::Zero(model_.dof());
     pd_qd_ = Eigen::VectorXd::Zero(model_.dof());
+    const int n = model_.dof();
+    pd_joints_.reserve(static_cast<std::size_t>(n));
+    pd_A_.resize(n, n);
+    pd_b_.resize(n);
+    pd_dv_.resize(n);
+    pd_llt_ = Eigen::LLT<Eigen::MatrixXd>(n);
   }
   if (motor_mode_[qi] != MotorMode::Pd) pd_velocity_[qi] = 0.0;
   drives_[static_cast<std::size_t>(qi)] = drive;
@@ -74,11 +80,36 @@ void World::applyJointDrives() {
   for (const DriveProperty& d : drives_) gravity = gravity || d.gravity_compensation;
   if (gravity) robot::gravityTorques(model_, *pd_, pd_q_);  // fills each joint's own share, tau_joint
   const double h = config_.timestep;
-  for (int qi = 0; qi < model_.dof(); ++qi) {
-    if (motor_mode_[qi] != MotorMode::Pd) continue;
+  pd_joints_.clear();
+  for (int qi = 0; qi < model_.dof(); ++qi)
+    if (motor_mode_[qi] == MotorMode::Pd) pd_joints_.push_back(qi);
+  const int n = static_cast<int>(pd_joints_.size());
+  // Several driven joints of a fixed base move each other: each alone, a stiff or damped joint whose motion the
+  // others take up (two parallel axes turning against each other) sees far less inertia than its own and its
+  // implicit step goes unstable. Together: (M_dd / h + h K + D) dv = b, b = K (q* - q - h v) + D (v* - v), and
+  // each joint gets b - (h K + D) dv, the torque of the velocity at the step's end. M_dd's diagonal is each
+  // joint's own inertia, as alone (a single driven joint gets exactly driveTorque).
+  const bool together = n >= 2 && config_.fixed_base;
+  if (together) {
+    const Eigen::MatrixXd& M = robot::massMatrix(model_, *pd_, pd_q_);
+    for (int a = 0; a < n; ++a) {
+      const int qa = pd_joints_[static_cast<std::size_t>(a)];
+      const DriveProperty& d = drives_[static_cast<std::size_t>(qa)];
+      pd_b_[a] = d.stiffness * (targets_[qa] - pd_q_[qa] - h * pd_qd_[qa]) + d.damping * (pd_velocity_[qa] - pd_qd_[qa]);
+      for (int c = 0; c < n; ++c) pd_A_(a, c) = M(qa, pd_joints_[static_cast<std::size_t>(c)]) / h;
+      pd_A_(a, a) = pd_inertia_[model_.movableJoints()[qa]] / h + h * d.stiffness + d.damping;
+    }
+    pd_llt_.compute(pd_A_.topLeftCorner(n, n));
+    pd_dv_.head(n) = pd_b_.head(n);
+    pd_llt_.solveInPlace(pd_dv_.head(n));
+  }
+  for (int a = 0; a < n; ++a) {
+    const int qi = pd_joints_[static_cast<std::size_t>(a)];
     const DriveProperty& d = drives_[static_cast<std::size_t>(qi)];
     const int ji = model_.movableJoints()[qi];
-    double t = driveTorque(d, pd_inertia_[ji], h, pd_q_[qi], pd_qd_[qi], targets_[qi], pd_velocity_[qi]);
+    double t = together && pd_llt_.info() == Eigen::Success
+                   ? pd_b_[a] - (h * d.stiffness + d.damping) * pd_dv_[a]
+                   : driveTorque(d, pd_inertia_[ji], h, pd_q_[qi], pd_qd_[qi], targets_[qi], pd_velocity_[qi]);
     // each joint's own gravity torque (g(q) adds a mimic joint's share to its leader's; it gets its own below)
     if (gravity && d.gravity_compensation) t += pd_->tau_joint[ji];
     t = std::clamp(t, -d.force_limit, d.force_limit);

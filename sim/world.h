@@ -331,6 +331,11 @@ class World {
   bool any_drive_ = false, any_qf_ = false;
   std::unique_ptr<robot::DynamicsData> pd_;   // the drives' mass matrix and gravity torques
   Eigen::VectorXd pd_q_, pd_qd_, pd_inertia_;
+  // two or more driven joints of a fixed base step implicitly together, over their block of the mass matrix
+  std::vector<int> pd_joints_;                // the driven joints (q indices) of this step
+  Eigen::MatrixXd pd_A_;                      // M_dd / h + h K + D over them
+  Eigen::VectorXd pd_b_, pd_dv_;              // the explicit spring-damper torques; the velocity change
+  Eigen::LLT<Eigen::MatrixXd> pd_llt_;
   void applyJointDrives();
   void setMimicCouplings(int qi, bool on);  // the rigid couplings of joint qi's mimic joints on or off
   double time_ = 0.0;

@@ -181,3 +181,29 @@ TEST_CASE("a stiff drive on a mimic joint's leader drives both fingers of a grip
   CHECK(X[left].p.y() == Approx(0.03).margin(1e-6));
   CHECK(X[right].p.y() == Approx(-0.03).margin(1e-6));
 }
+
+TEST_CASE("driven joints that move each other settle together: two coaxial joints, a light link between them",
+          "[sim][drive]") {
+  // j1 turns a light hub carrying j2 about the same axis, and j2 a heavy disc: each joint alone moves the disc
+  // (0.5 kg m^2), but turning them against each other moves only the hub (1e-4 kg m^2)
+  const robot::Model model = robot::loadUrdfString(R"(<robot name="coaxial"><link name="base"/>
+    <link name="hub"><inertial><mass value="0.1"/><inertia ixx="1e-4" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial></link>
+    <link name="disc"><inertial><mass value="5"/><inertia ixx="0.5" iyy="0.5" izz="0.5" ixy="0" ixz="0" iyz="0"/></inertial></link>
+    <joint name="j1" type="continuous"><parent link="base"/><child link="hub"/><axis xyz="0 0 1"/></joint>
+    <joint name="j2" type="continuous"><parent link="hub"/><child link="disc"/><axis xyz="0 0 1"/></joint></robot>)");
+  sim::WorldConfig c;
+  c.gravity = Eigen::Vector3d::Zero();
+  sim::World world(model, c);
+  sim::DriveProperty d;
+  d.stiffness = 1e3, d.damping = 1e2;
+  world.setDriveProperty(0, d);
+  world.setDriveProperty(1, d);
+  world.setMotorTargets(Eigen::Vector2d(0.3, -0.2));
+  double peak = 0;
+  for (int k = 0; k < 480; ++k) {  // 2 s
+    REQUIRE(world.step() == sim::StepStatus::Ok);
+    peak = std::max(peak, world.jointVelocities().cwiseAbs().maxCoeff());
+  }
+  CHECK(peak < 10.0);  // rad/s: no blow-up of the hub's mode
+  CHECK((world.jointPositions() - Eigen::Vector2d(0.3, -0.2)).cwiseAbs().maxCoeff() < 1e-6);
+}
