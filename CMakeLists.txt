@@ -59,6 +59,7 @@ add_subdirectory(mesh)
 add_subdirectory(world)
 add_subdirectory(sim)
 add_subdirectory(plan)  # motion planning on OMPL, over sim's collision checker
+add_subdirectory(control)  # arm controllers at a control rate over the joint drives
 add_subdirectory(tasks)  # manipulation tasks as seeded episodes, and their reports
 add_subdirectory(plot)  # charts (cairo): the workspace plots and the scenes' plots
 add_subdirectory(render)

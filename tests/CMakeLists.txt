@@ -24,6 +24,7 @@ if(TARGET robosandbox::sim)
   robosandbox_add_test(sim_tests sim robosandbox::sim)
 endif()
 robosandbox_add_test(plan_tests plan robosandbox::plan robosandbox::scenes)
+robosandbox_add_test(control_tests control robosandbox::control)
 robosandbox_add_test(tasks_tests tasks robosandbox::tasks)
 robosandbox_add_test(image_tests image robosandbox::image robosandbox::video)
 robosandbox_add_test(scenes_tests scenes robosandbox::scenes nlohmann_json::nlohmann_json)
@@ -78,6 +79,8 @@ robosandbox_layering("plan includes nothing from Bullet, OpenGL, render, scenes 
 robosandbox_layering("tasks includes nothing from Bullet, OpenGL, render or tools, and of scenes only the logs" tasks
   "(Bullet|bt[A-Z]|GL/|osmesa|\"(render|image|drawing|tools)/|\"scenes/(batch|builtin|drive|pose_log_reader|robot|scene|snapshots|trajectory|yaml))")
 robosandbox_layering("scenes include nothing from tasks" scenes "\"tasks/")
+robosandbox_layering("control includes nothing from Bullet, OpenGL, render, scenes, tasks or tools" control
+  "(Bullet|bt[A-Z]|GL/|osmesa|\"(render|image|drawing|scenes|tasks|tools)/)")
 add_test(NAME "layering: the renderer core includes nothing from Bullet, sim, scenes, tools or the figures"
   COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/render
   "-DBAD=(Bullet|btBullet|LinearMath|\"(sim|scenes|tools|render/figures)/)" "-DWHAT=the renderer core"
