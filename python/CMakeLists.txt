@@ -33,11 +33,12 @@ pybind11_add_module(robosandbox_python MODULE
   src/render_bindings.cpp
   src/scene_bindings.cpp
   src/task_bindings.cpp
+  src/control_bindings.cpp
 )
 set_target_properties(robosandbox_python PROPERTIES OUTPUT_NAME _robosandbox
   LIBRARY_OUTPUT_DIRECTORY ${ROBOSANDBOX_PYTHON_DIR})
 target_include_directories(robosandbox_python PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(robosandbox_python PRIVATE robosandbox::robot robosandbox::sim robosandbox::plan robosandbox::tasks robosandbox::scenes
+target_link_libraries(robosandbox_python PRIVATE robosandbox::robot robosandbox::sim robosandbox::plan robosandbox::control robosandbox::tasks robosandbox::scenes
   robosandbox::scene_drawing robosandbox::render robosandbox::image)
 target_link_options(robosandbox_python PRIVATE -Wl,--exclude-libs,ALL)
 robosandbox_warnings(robosandbox_python)

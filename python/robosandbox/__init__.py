@@ -29,6 +29,7 @@ from ._robosandbox import (  # noqa: F401
     ArticulationBuilder,
     Camera,
     CollisionChecker,
+    Controller,
     IkBatchResult,
     IkResult,
     Image,
@@ -45,6 +46,7 @@ from ._robosandbox import (  # noqa: F401
     World,
     builtin,
     builtin_names,
+    control_modes,
     load_scene,
     load_urdf,
     plan,
@@ -61,9 +63,9 @@ from .poselog import JointTrack, LinkTrack, PoseLog, read_pose_log  # noqa: F401
 __version__ = "0.1.0"
 
 __all__ = [
-    "ArticulationBuilder", "Camera", "CollisionChecker", "IkBatchResult", "IkResult", "Image", "JointTrack", "LinkBuilder", "LinkTrack",
+    "ArticulationBuilder", "Camera", "CollisionChecker", "Controller", "IkBatchResult", "IkResult", "Image", "JointTrack", "LinkBuilder", "LinkTrack",
     "Model", "Pose", "PoseLog",
     "Renderer", "RobotFileError", "RobotFileWarning", "Scene", "SceneError", "SimulationError", "SymbolicPose",
-    "World", "builtin", "builtin_names", "load_scene", "load_urdf", "plan", "read_pose_log", "render", "run_scenes", "run_task",
+    "World", "builtin", "builtin_names", "control_modes", "load_scene", "load_urdf", "plan", "read_pose_log", "render", "run_scenes", "run_task",
     "so3", "task_names", "task_params", "toy_arm",
 ]

@@ -103,6 +103,8 @@ void bindRendering(py::module_& m);
 void bindScenes(py::module_& m);
 /// task_names, task_params, run_task.
 void bindTasks(py::module_& m);
+/// Controller and control_modes (python/src/control_bindings.cpp).
+void bindControl(py::module_& m);
 
 /// Raises RobotFileError (a ValueError with path, line, column and element) for an error of the robot file at
 /// `path`, its place read from the error's fields.

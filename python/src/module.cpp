@@ -16,4 +16,5 @@ PYBIND11_MODULE(_robosandbox, m) {
   pyrobosandbox::bindRendering(m);
   pyrobosandbox::bindScenes(m);
   pyrobosandbox::bindTasks(m);
+  pyrobosandbox::bindControl(m);
 }

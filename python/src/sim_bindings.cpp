@@ -7,34 +7,13 @@
 #include <memory>
 
 #include "python/src/bindings.h"
+#include "python/src/py_world.h"
 #include "robot/model/assumed_inertials.h"
 #include "mesh/mesh_file.h"
 #include "sim/hull_solid.h"
 #include "sim/world.h"
 
 namespace pyrobosandbox {
-namespace {
-
-struct PyWorld {
-  std::shared_ptr<PyModel> model;  // the world keeps its model alive
-  // the model with inertials assumed for its kinematics-only links (sim::withSimulatedInertials), if it has any
-  std::unique_ptr<robot::Model> simulated;
-  std::vector<std::string> assumed;  // a warning per such link
-  std::unique_ptr<sim::World> world;
-  std::atomic<bool> stepping{false};
-
-  // marks the world as being stepped while it lives (the GIL is released meanwhile)
-  struct Stepping {
-    std::atomic<bool>& flag;
-    explicit Stepping(std::atomic<bool>& f) : flag(f) { flag.store(true); }
-    ~Stepping() { flag.store(false); }
-  };
-  // the world, unless another thread is stepping it
-  sim::World& get() {
-    if (stepping.load()) throw std::runtime_error("World: it is being stepped in another thread");
-    return *world;
-  }
-};
 
 int qIndex(const robot::Model& model, const py::object& joint) {
   if (py::isinstance<py::str>(joint)) {
@@ -52,6 +31,10 @@ int qIndex(const robot::Model& model, const py::object& joint) {
   }
   throw py::type_error("joint: expected a joint name (str) or q index (int)");
 }
+
+namespace {
+
+
 
 int bodyIndex(const sim::World& w, const py::object& body) {
   if (py::isinstance<py::str>(body)) {
