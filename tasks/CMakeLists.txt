@@ -14,7 +14,7 @@ add_library(robosandbox_tasks STATIC
 )
 add_library(robosandbox::tasks ALIAS robosandbox_tasks)
 target_include_directories(robosandbox_tasks PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(robosandbox_tasks PUBLIC robosandbox::io robosandbox::robot robosandbox::sim robosandbox::world
+target_link_libraries(robosandbox_tasks PUBLIC robosandbox::io robosandbox::robot robosandbox::sim robosandbox::plan robosandbox::world
   robosandbox::scenes
   Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)

@@ -48,6 +48,13 @@ world::BodyDef boxBody(const std::string& name, const Eigen::Vector3d& half, dou
   return box;
 }
 
+world::BodyDef groundSlab() {
+  world::BodyDef slab = boxBody("ground", Eigen::Vector3d(2.0, 2.0, 0.01), 1.0, 0.5,
+                                robot::Pose::fromQuaternion(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, -0.02)));
+  slab.is_static = true;
+  return slab;
+}
+
 ArmScript::ArmScript(const TaskRobot& robot, sim::World& world, std::function<void()> judge, EpisodeLog* log)
     : robot_(robot), world_(world), judge_(std::move(judge)), ik_(*robot.model, robot.tool_link),
       target_(world.jointPositions()), step_target_(target_), log_(log) {
@@ -63,6 +70,15 @@ bool ArmScript::reach(const robot::Pose& X_WT, const Eigen::VectorXd& seed, Eige
   return ik_.solve(X_WT, q).converged;
 }
 
+void ArmScript::stepTo(const Eigen::VectorXd& q) {
+  world_.setMotorTargets(q);
+  diverged_ = world_.step() != sim::StepStatus::Ok;
+  ++steps_;
+  step_target_ = q;
+  if (!diverged_) judge_();
+  if (log_) log_->record(world_, steps_, step_target_);
+}
+
 void ArmScript::move(const Eigen::VectorXd& to, double seconds, double width) {
   const double h = world_.config().timestep;
   const int n = std::max(1, static_cast<int>(std::lround(seconds / h)));
@@ -72,14 +88,30 @@ void ArmScript::move(const Eigen::VectorXd& to, double seconds, double width) {
     const double s = 0.5 - 0.5 * std::cos(M_PI * k / n);
     q = from + (to - from) * s;
     q[robot_.finger] = width;
-    world_.setMotorTargets(q);
-    diverged_ = world_.step() != sim::StepStatus::Ok;
-    ++steps_;
-    step_target_ = q;
-    if (!diverged_) judge_();
-    if (log_) log_->record(world_, steps_, step_target_);
+    stepTo(q);
   }
   target_ = to;
+}
+
+void ArmScript::follow(const plan::TimedPath& path, double width) {
+  if (path.q.empty()) return;
+  const double h = world_.config().timestep;
+  const int n = std::max(1, static_cast<int>(std::ceil(path.duration / h - 1e-9)));
+  Eigen::VectorXd q(target_.size());
+  std::size_t i = 0;  // the sample at or before the step's time
+  for (int k = 1; k <= n && !diverged_; ++k) {
+    const double t = std::min(k * h, path.duration);
+    while (i + 1 < path.times.size() && path.times[i + 1] <= t) ++i;
+    if (i + 1 < path.times.size()) {
+      const double s = (t - path.times[i]) / (path.times[i + 1] - path.times[i]);
+      q = path.q[i] + (path.q[i + 1] - path.q[i]) * s;
+    } else {
+      q = path.q.back();
+    }
+    q[robot_.finger] = width;
+    stepTo(q);
+  }
+  target_ = path.q.back();
 }
 
 robot::Pose ArmScript::toolPose() { return world_.readLinkPoses()[static_cast<std::size_t>(robot_.tool_link)]; }

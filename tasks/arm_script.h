@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 
+#include "plan/time_parameterization.h"
 #include "robot/kinematics/inverse_kinematics.h"
 #include "sim/world.h"
 #include "tasks/episode_log.h"
@@ -34,6 +35,10 @@ std::unique_ptr<sim::World> episodeWorld(const TaskRobot& robot, const TaskParam
 world::BodyDef boxBody(const std::string& name, const Eigen::Vector3d& half, double mass, double friction,
                        const robot::Pose& X_WB);
 
+/// The ground as an obstacle for planning: a static slab 4 m square whose top face is 1 cm below z = 0, so that
+/// the robot's base, standing on the ground, does not collide with it.
+world::BodyDef groundSlab();
+
 /// Drives the arm of an episode's world. Moves start from the last target; the success condition `judge` (called
 /// after every step) keeps its own state. A move after a divergence does nothing.
 class ArmScript {
@@ -49,6 +54,9 @@ class ArmScript {
   bool reach(const robot::Pose& X_WT, const Eigen::VectorXd& seed, Eigen::VectorXd& q);
   /// Moves the arm to `to` over `seconds` (cosine-eased in joint space), the fingers aimed at `width` (m each).
   void move(const Eigen::VectorXd& to, double seconds, double width);
+  /// Follows `path` (a planned path in time, from the last target), its samples joined by straight lines, the
+  /// fingers aimed at `width`; the last sample becomes the target.
+  void follow(const plan::TimedPath& path, double width);
   /// Holds the last target for `seconds`, the fingers aimed at `width`.
   void hold(double seconds, double width) { move(target_, seconds, width); }
 
@@ -62,6 +70,7 @@ class ArmScript {
   robot::Pose toolPose();
 
  private:
+  void stepTo(const Eigen::VectorXd& q);  // one step aimed at q (dof values), judged and offered to the log
   const TaskRobot& robot_;
   sim::World& world_;
   std::function<void()> judge_;

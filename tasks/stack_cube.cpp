@@ -2,10 +2,11 @@
 // robot; success when cube A rests on cube B (centred within the half-diagonal of a face plus 5 mm, one edge above
 // it within 5 mm), still (under 1 cm/s and 0.5 rad/s) and released (no robot link touching it). The scripted
 // solution grasps A from above through the IK, lifts it, measures where it sits in the hand, carries it above B,
-// lowers it onto B, opens the gripper and withdraws.
+// lowers it onto B, opens the gripper and withdraws. The carry is planned (plan::planMotion) around B.
 #include <cmath>
 #include <random>
 
+#include "plan/motion_planner.h"
 #include "tasks/arm_script.h"
 #include "tasks/task_registry.h"
 
@@ -111,7 +112,26 @@ EpisodeOutcome runStackCube(const TaskRobot& robot, const TaskParams& params, un
     out.duration = world->time();
     return out;
   }
-  arm.move(over, 1.2, 0.0);
+  // the carry over B planned around B and the ground (the held cube is left out: it hangs below the fingers,
+  // which the path keeps clear of B)
+  const int f = robot.finger;
+  Eigen::VectorXd from = arm.target();
+  from[f] = over[f] = closed;
+  sim::CollisionCheckDef obstacles;
+  obstacles.bodies.push_back(world->rigidBodies()[ib]);
+  obstacles.bodies.back().X_WB = world->readBodyPoses()[ib];
+  obstacles.bodies.push_back(groundSlab());
+  sim::CollisionChecker checker(*robot.model, obstacles);
+  plan::PlanDef how;
+  how.seed = seed;
+  how.velocity_scale = 0.5;  // a held cube is not swung at the arm's full speed
+  const plan::PlanResult carry = plan::planMotion(*robot.model, checker, from, over, how);
+  if (!carry.solved) {
+    out.failure = "no_plan";
+    out.duration = world->time();
+    return out;
+  }
+  arm.follow(carry.timed, 0.0);
   arm.move(onto, 0.6, 0.0);
   arm.hold(0.2, 0.0);
   arm.hold(0.4, kFingerOpen);  // release
