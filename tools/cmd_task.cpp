@@ -113,7 +113,7 @@ CommandAction addTaskCommand(CLI::App& app) {
       const tasks::TaskRobot arm = tasks::gripperArm(model, o->tool_link, o->finger_joint);
       def.log = o->log || o->video;
       def.log_every = std::max(1, static_cast<int>(std::lround(1.0 / (o->fps * params["timestep"]))));
-      def.robot = std::filesystem::absolute(spec.robot).string();
+      def.robot = std::filesystem::absolute(spec.robot).lexically_normal().string();
       const bool tty = isatty(STDERR_FILENO) != 0;
       const std::vector<tasks::EpisodeOutcome> all = tasks::runTaskBatch(
           *task, arm, params, def, [tty](long done, long total) {

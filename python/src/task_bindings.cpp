@@ -1,6 +1,9 @@
 // Manipulation tasks from Python: the list, a task's parameters, and a batch of seeds run as the task command
 // runs it (tasks::runTaskBatch), its report returned as a dict.
 #include <cstdio>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -46,7 +49,7 @@ void bindTasks(py::module_& m) {
       "run_task",
       [](const std::string& name, std::shared_ptr<PyModel> model, const std::string& tool_link,
          const std::string& finger_joint, long seed_begin, long seed_end, const py::dict& params, const std::string& out,
-         int jobs, const std::string& shard, bool resume) {
+         int jobs, const std::string& shard, bool resume, bool log, int fps) {
         const tasks::TaskDef& task = taskArg(name);
         try {
           tasks::TaskParams p = task.defaults();
@@ -60,7 +63,17 @@ void bindTasks(py::module_& m) {
           def.threads = jobs;
           def.resume = resume;
           def.folder = out + "/" + task.name;
-          const robot::Model& robot = *modelArg(model, "run_task: model")->model;
+          const PyModel& py_model = *modelArg(model, "run_task: model");
+          if (log) {
+            if (py_model.source.empty() || py_model.folder.empty())
+              throw py::value_error("log: the episodes' summaries name the robot's URDF file, and this model was "
+                                    "not loaded from one");
+            if (fps < 1 || fps > 240) throw py::value_error("fps: expected 1 to 240, got " + std::to_string(fps));
+            def.log = true;
+            def.log_every = std::max(1, static_cast<int>(std::lround(1.0 / (fps * p["timestep"]))));
+            def.robot = std::filesystem::absolute(py_model.source).lexically_normal().string();
+          }
+          const robot::Model& robot = *py_model.model;
           const tasks::TaskRobot arm = tasks::gripperArm(robot, tool_link, finger_joint);
           {
             py::gil_scoped_release release;
@@ -75,12 +88,14 @@ void bindTasks(py::module_& m) {
       py::arg("name"), py::arg("model"), py::arg("tool_link") = "panda_hand_tcp",
       py::arg("finger_joint") = "panda_finger_joint1", py::arg("seed_begin") = 0, py::arg("seed_end") = 100,
       py::arg("params") = py::dict(), py::arg("out") = "out", py::arg("jobs") = 1, py::arg("shard") = "1/1",
-      py::arg("resume") = false,
+      py::arg("resume") = false, py::arg("log") = false, py::arg("fps") = 30,
       "Runs task `name`'s scripted solution with `model` (an arm with a two-finger gripper, e.g. load_urdf of "
       "example-robot-data's panda) over seeds [seed_begin, seed_end) on `jobs` threads (the GIL released), "
       "writing OUT/NAME/SEED/outcome.json and OUT/NAME/report.json as `robosandbox task` does, and returns the "
       "report as a dict (task, seeds, episodes, successes, success_rate, ci95, params, outcomes, failures). "
-      "params: {name: number}. ValueError for a bad name, seed range, parameter, shard or link.");
+      "params: {name: number}. log: also each episode's logs and summary.json in OUT/NAME/SEED, fps states a "
+      "second, which `robosandbox replay` and `view` read. ValueError for a bad name, seed range, parameter, shard "
+      "or link.");
 }
 
 }  // namespace pyrobosandbox

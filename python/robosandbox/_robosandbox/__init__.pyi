@@ -676,6 +676,8 @@ def run_task(
     jobs: int = 1,
     shard: str = "1/1",
     resume: bool = False,
+    log: bool = False,
+    fps: int = 30,
 ) -> dict[str, Any]: ...
 def run_scenes(
     paths: Sequence[str],
