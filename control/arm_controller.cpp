@@ -38,13 +38,15 @@ ArmController::ArmController(sim::World& world, const ControllerDef& def) : worl
   require(def.mode != ControlMode::PdEeDeltaPose ||
               (def.tool_link >= 0 && def.tool_link < static_cast<int>(model.links().size())),
           "tool_link: pd_ee_delta_pose needs the end effector's link index");
-  for (double v : {def.joint_delta, def.position_delta, def.rotation_delta})
-    require(v > 0 && std::isfinite(v), "joint_delta, position_delta and rotation_delta: must be > 0");
+  require(def.joint_delta > 0 && std::isfinite(def.joint_delta), "joint_delta: must be > 0 rad or m");
+  require(def.position_delta > 0 && std::isfinite(def.position_delta), "position_delta: must be > 0 m");
+  require(def.rotation_delta > 0 && std::isfinite(def.rotation_delta), "rotation_delta: must be > 0 rad");
   require(def.gripper_low < def.gripper_high, "gripper_low: must be below gripper_high");
 
   q_low_.resize(n), q_high_.resize(n);
   for (int qi = 0; qi < n; ++qi) {
-    const robot::Joint& j = model.joints()[static_cast<std::size_t>(model.movableJoints()[static_cast<std::size_t>(qi)])];
+    const auto ji = static_cast<std::size_t>(model.movableJoints()[static_cast<std::size_t>(qi)]);
+    const robot::Joint& j = model.joints()[ji];
     q_low_[qi] = j.limited() ? j.lower : -INFINITY;
     q_high_[qi] = j.limited() ? j.upper : INFINITY;
     if (qi != def.finger) arm_.push_back(qi);

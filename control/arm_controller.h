@@ -16,7 +16,8 @@ namespace control {
 /// How an action is read.
 enum class ControlMode {
   PdJointPos,       ///< arm joint targets (rad or m, within the limits), then the gripper's width (m)
-  PdJointDeltaPos,  ///< arm joint steps in [-1, 1] x joint_delta from the joints' positions, then the gripper in [-1, 1]
+  /// arm joint steps in [-1, 1] x joint_delta from the joints' positions, then the gripper in [-1, 1]
+  PdJointDeltaPos,
   PdEeDeltaPose,    ///< end-effector translation and rotation vector in [-1, 1] x position_delta and
                     ///< x rotation_delta (root frame axes, about the end effector's origin), then the gripper
 };
@@ -30,7 +31,7 @@ const std::string& controlModeName(ControlMode mode);
 
 /// An arm's controller: plain data with ManiSkill's panda defaults, checked once by ArmController.
 struct ControllerDef {
-  ControlMode mode = ControlMode::PdJointDeltaPos;
+  ControlMode mode = ControlMode::PdJointDeltaPos;  ///< how actions are read
   double control_rate = 20.0;  ///< Hz: actions a second; the world's timestep times it must divide 1 evenly
   int tool_link = -1;          ///< the end effector (Model::links() index), for pd_ee_delta_pose
   int finger = -1;             ///< the q index of the gripper's finger joint (its mimic joints follow); -1: none
@@ -40,7 +41,9 @@ struct ControllerDef {
   double joint_delta = 0.1;     ///< rad or m: pd_joint_delta_pos's largest step per action
   double position_delta = 0.1;  ///< m: pd_ee_delta_pose's largest translation per action
   double rotation_delta = 0.1;  ///< rad: pd_ee_delta_pose's largest rotation per action
-  double gripper_low = -0.01;   ///< m per finger: the width of gripper action -1 (closed past an object's faces)
+  /// m per finger: the width of gripper action -1; a target past the finger's limit is clamped to it (the
+  /// panda's 0), where the drive presses the fingers onto what they hold with up to its force limit
+  double gripper_low = -0.01;
   double gripper_high = 0.04;   ///< m per finger: of action +1 (open)
 };
 
@@ -67,7 +70,8 @@ class ArmController {
   const Eigen::VectorXd& targets() const { return target_; }
 
   /// Sets the targets of `action` (clipped into [low, high]) and steps the world stepsPerAction() times, stopping
-  /// at a step that is not Ok. pd_ee_delta_pose keeps the arm's targets where the IK does not converge.
+  /// at a step that is not Ok. pd_ee_delta_pose aims the arm at the IK's answer from the joints' positions:
+  /// converged, or the nearest its descent came.
   /// @throws std::invalid_argument "action: expected N values, got M" or for a value that is not finite.
   sim::StepStatus step(const Eigen::Ref<const Eigen::VectorXd>& action);
 

@@ -46,6 +46,7 @@ class ArmScript {
   /// `world` is an episodeWorld of `robot`; both must outlive the script. With a `log`, the start and every
   /// step are offered to it, and the script's end (its destruction) ends it.
   ArmScript(const TaskRobot& robot, sim::World& world, std::function<void()> judge, EpisodeLog* log = nullptr);
+  /// Ends the log (if any) with the world's last state.
   ~ArmScript();
   ArmScript(const ArmScript&) = delete;
   ArmScript& operator=(const ArmScript&) = delete;

@@ -35,6 +35,7 @@ class EpisodeLog {
   /// (>= 1). @throws io::OutputError naming a file that cannot be opened.
   EpisodeLog(const std::string& folder, const std::string& task, unsigned seed, const std::string& robot,
              int every);
+  /// Drops the files of a log not finished.
   ~EpisodeLog();
   EpisodeLog(const EpisodeLog&) = delete;
   EpisodeLog& operator=(const EpisodeLog&) = delete;

@@ -72,7 +72,8 @@ EpisodeOutcome runStackCube(const TaskRobot& robot, const TaskParams& params, un
     if (stacked) {  // released: no link touches A
       world->readContacts(contacts);
       for (const sim::ContactPoint& c : contacts)
-        if (c.a.kind == sim::ContactSide::Kind::Link && c.b.kind == sim::ContactSide::Kind::Body && c.b.index == a)
+        if (c.a.kind == sim::ContactSide::Kind::Link && c.b.kind == sim::ContactSide::Kind::Body && c.b.index == a &&
+            (c.distance <= 0.0 || c.normal_force > 0.0))  // touching, not only near
           stacked = false;
     }
     if (stacked && std::isnan(out.time_to_success)) out.time_to_success = world->time();

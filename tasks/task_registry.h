@@ -51,7 +51,7 @@ struct TaskDef {
   std::function<EpisodeOutcome(const TaskRobot&, const TaskParams&, unsigned seed, EpisodeLog* log)> episode;
 
   /// Runs the episode of `seed`, offering its states to `log` (ended, not finished) if not null; never throws
-  /// for a failed episode (the outcome says why). @throws io::OutputError for a log that cannot be written.
+  /// for a failed episode (the outcome says why); a log's write errors surface in EpisodeLog::finish.
   EpisodeOutcome run(const TaskRobot& robot, const TaskParams& params, unsigned seed,
                      EpisodeLog* log = nullptr) const {
     return episode(robot, params, seed, log);

@@ -16,15 +16,15 @@ struct ReplayRequest {
   std::string camera;     ///< a camera the summary lists; empty: its first (or the default camera)
   std::string video;      ///< the MP4 file to write
   int fps = 30;           ///< frames per second of simulated time
-  bool shadows = true;
+  bool shadows = true;    ///< draw the shadow map
   RobotSpec robot;        ///< load options; the robot itself is the summary's
 };
 
 /// What a replay wrote.
 struct ReplayResult {
   long frames = -1;  ///< -1: stopped by SIGINT or SIGTERM, nothing left of the video
-  std::string case_name;
-  std::string camera;
+  std::string case_name;  ///< the case drawn
+  std::string camera;     ///< the camera drawn from
 };
 
 /// Draws `request`'s case into its video through the drawing module.

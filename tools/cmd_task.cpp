@@ -114,6 +114,7 @@ CommandAction addTaskCommand(CLI::App& app) {
       def.log = o->log || o->video;
       def.log_every = std::max(1, static_cast<int>(std::lround(1.0 / (o->fps * params["timestep"]))));
       def.robot = std::filesystem::absolute(spec.robot).lexically_normal().string();
+      if (o->video) renderModule();  // a machine that cannot draw is told so before the episodes run
       const bool tty = isatty(STDERR_FILENO) != 0;
       const std::vector<tasks::EpisodeOutcome> all = tasks::runTaskBatch(
           *task, arm, params, def, [tty](long done, long total) {
@@ -131,7 +132,12 @@ CommandAction addTaskCommand(CLI::App& app) {
           r.video = r.folder + "/episode.mp4";
           r.fps = o->fps;
           r.robot = spec;
-          if (o->resume && std::filesystem::exists(r.video)) continue;  // drawn by the run resumed
+          // drawn by the run resumed, from the logs there now (a seed run again has newer logs)
+          namespace fs = std::filesystem;
+          std::error_code ec;
+          if (o->resume && fs::exists(r.video) &&
+              fs::last_write_time(r.video, ec) >= fs::last_write_time(r.folder + "/summary.json", ec))
+            continue;
           if (replayCase(r).frames < 0) return StopSignals::exitCode();
         }
         std::cout << "videos: " << def.folder << "/SEED/episode.mp4\n";

@@ -4,8 +4,9 @@
 
 namespace world {
 
-/// How a robot link's collider touches other things. Bullet combines a contact's two coefficients by product
-/// (friction, rolling, spinning) and its restitutions by product too.
+/// How a robot link's collider touches other things. Bullet combines a contact's two sides' friction and
+/// restitution by product, and its rolling and spinning friction as s_a mu_b + mu_a s_b (each side's rolling or
+/// spinning coefficient times the other's Coulomb friction).
 struct LinkMaterial {
   double friction = 0.5;           ///< Coulomb friction coefficient, >= 0
   double rolling_friction = 0.0;   ///< m, >= 0: the resisting torque over the normal force, against rolling

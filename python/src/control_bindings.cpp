@@ -53,15 +53,30 @@ void bindControl(py::module_& m) {
            "joints follow; None: no gripper); control_rate in Hz, dividing the World's rate into whole steps. "
            "The arm joints (all but the finger) get stiffness 1e3, damping 1e2, force limit 100 with gravity "
            "compensated; the finger 1e3, 1e2, 100. ValueError naming what is wrong.")
-      .def_property_readonly("action_size", [](const PyController& c) { return c.controller->actionSize(); },
+      .def_property_readonly("action_size", [](PyController& c) {
+                               c.world->get();  // not while another thread steps it
+                               return c.controller->actionSize();
+                             },
                              "Values an action has: the arm joints (or 6 for pd_ee_delta_pose), plus 1 with a gripper.")
-      .def_property_readonly("action_low", [](const PyController& c) { return c.controller->actionLow(); },
+      .def_property_readonly("action_low", [](PyController& c) {
+                               c.world->get();  // not while another thread steps it
+                               return c.controller->actionLow();
+                             },
                              "The smallest value of each action entry (float64).")
-      .def_property_readonly("action_high", [](const PyController& c) { return c.controller->actionHigh(); },
+      .def_property_readonly("action_high", [](PyController& c) {
+                               c.world->get();  // not while another thread steps it
+                               return c.controller->actionHigh();
+                             },
                              "The largest value of each action entry (float64).")
-      .def_property_readonly("steps_per_action", [](const PyController& c) { return c.controller->stepsPerAction(); },
+      .def_property_readonly("steps_per_action", [](PyController& c) {
+                               c.world->get();  // not while another thread steps it
+                               return c.controller->stepsPerAction();
+                             },
                              "World steps an action lasts.")
-      .def_property_readonly("targets", [](const PyController& c) { return c.controller->targets(); },
+      .def_property_readonly("targets", [](PyController& c) {
+                               c.world->get();  // not while another thread steps it
+                               return c.controller->targets();
+                             },
                              "The drive targets the last action set (the World's q order).")
       .def(
           "step",

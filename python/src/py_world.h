@@ -23,8 +23,10 @@ struct PyWorld {
 
   /// Marks the world as being stepped while it lives (the GIL is released meanwhile).
   struct Stepping {
-    std::atomic<bool>& flag;
+    std::atomic<bool>& flag;  ///< the world's `stepping`
+    /// Sets the flag.
     explicit Stepping(std::atomic<bool>& f) : flag(f) { flag.store(true); }
+    /// Clears it.
     ~Stepping() { flag.store(false); }
   };
   /// The world. @throws std::runtime_error while another thread is stepping it.

@@ -202,8 +202,9 @@ void bindSimulation(py::module_& m) {
           py::arg("spinning_friction") = 0.0, py::arg("restitution") = 0.0,
           "Sets the contact material of one link's collider (name or index; links welded by fixed joints share "
           "it): Coulomb friction, rolling and spinning friction (m: resisting torque over normal force) and "
-          "restitution in [0, 1]. Bullet multiplies each with the other side's. ValueError naming the link for a "
-          "value out of range.")
+          "restitution in [0, 1]. Bullet multiplies friction and restitution with the other side's, and adds rolling "
+          "and spinning friction times the other side's friction. ValueError naming the link for a value out of "
+          "range.")
       .def(
           "get_link_material",
           [](PyWorld& w, const py::object& link) {

@@ -73,6 +73,18 @@ TEST_CASE("pd_joint_pos drives the arm to the joint targets and the gripper to t
   CHECK(q[7] == Approx(0.02).margin(1e-3));
 }
 
+TEST_CASE("pd_joint_pos holds the panda where it stands within 1e-5 rad, its seven drives stepped together",
+          "[control]") {
+  if (!panda()) {
+    WARN("no panda under ../shared/robots: skipped");
+    return;
+  }
+  PandaWorld p(*panda());
+  control::ArmController c(*p.world, p.def(control::ControlMode::PdJointPos));
+  for (int k = 0; k < 20; ++k) REQUIRE(c.step(p.home) == sim::StepStatus::Ok);  // 1 s
+  CHECK((p.world->jointPositions().head<7>() - p.home.head<7>()).cwiseAbs().maxCoeff() < 1e-5);
+}
+
 TEST_CASE("pd_joint_delta_pos steps the joints from where they are, at most joint_delta an action", "[control]") {
   if (!panda()) {
     WARN("no panda under ../shared/robots: skipped");

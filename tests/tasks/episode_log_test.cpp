@@ -104,5 +104,5 @@ TEST_CASE("an episode log dropped before it is finished leaves no log behind", "
     tasks::EpisodeLog log(f.path.string(), "pick_cube", 0, "panda.urdf", 8);
     tasks::findTask("pick_cube")->run(p->arm, tasks::findTask("pick_cube")->defaults(), 0, &log);
   }
-  for (const char* name : {"poses.csv", "joints.csv", "contacts.csv", "summary.json"}) CHECK(!fs::exists(f.path / name));
+  CHECK((!fs::exists(f.path) || fs::is_empty(f.path)));  // not a log, not a temporary file
 }

@@ -46,6 +46,6 @@ TEST_CASE("a peg_insertion episode that cannot succeed names why: dropped or sho
   const tasks::EpisodeOutcome tight = task.run(p->arm, paramsOf(task, {"clearance=0.0005"}), 1);
   CHECK(tight.failure == "missed_goal");
   CHECK(std::isnan(tight.time_to_success));
-  CHECK(task.run(p->arm, paramsOf(task, {"box_x=0.7", "box_y=0.4", "peg_y=0.4", "peg_x=0.7"}), 0).failure ==
-        "no_ik");
+  // the peg 0.81 m out to the side, clear of the box: beyond the hand's reach on the ground
+  CHECK(task.run(p->arm, paramsOf(task, {"peg_x=0.7", "peg_y=-0.4", "spawn_half_range=0"}), 0).failure == "no_ik");
 }
