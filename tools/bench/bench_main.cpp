@@ -170,6 +170,14 @@ int main(int argc, char** argv) {
     if (has(ct) && has(motors))
       all &= target((std::string("computed-torque step / motor step with feed-forward, ") + what).c_str(),
                     m.at(ct) / m.at(motors), 0.6, "x");
+  // the drives a 7-DoF arm can hold a target with, against MuJoCo's held step of the same URDF
+  for (auto [ours, what] : {std::pair{"BM_SevenDofMotorStep", "Bullet's motors with feed-forward"},
+                            std::pair{"BM_SevenDofComputedTorqueStep", "the computed-torque drive"},
+                            std::pair{"BM_SevenDofPdDriveStep", "spring-damper drives, gravity compensated"}})
+    if (has(ours) && has("BM_MujocoSevenDofHeldStep"))
+      std::printf("  %-64s %8.3fx (target <= 3x for the default drive)\n",
+                  (std::string("7-DoF held step, ") + what + " / MuJoCo").c_str(),
+                  m.at(ours) / m.at("BM_MujocoSevenDofHeldStep"));
   // what Bullet's own step costs without motors: the least a computed-torque step can cost
   if (has("BM_WorldPassiveStep") && has("BM_WorldMotorStepAndRead"))
     std::printf("  %-64s %8.3fx (the floor of the line above)\n", "toy arm: Bullet step without motors / motor step",

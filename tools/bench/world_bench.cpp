@@ -1,5 +1,6 @@
 // The simulation: a kinematic set with readback, and one motor-driven step with readback, each against the
 // bare Bullet calls it is built on, on the same multibody.
+#include <limits>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 
@@ -147,6 +148,25 @@ void BM_SevenDofComputedTorqueStep(benchmark::State& state) {
   heldStep(state, sevenDofArm(), sevenDofHold(), sim::WorldConfig::Drive::ComputedTorque);
 }
 BENCHMARK(BM_SevenDofComputedTorqueStep);
+// the 7-DoF arm held by SAPIEN-style spring-damper drives on every joint (stiffness 1e4, damping 1e2, gravity
+// compensated; stepped together over the mass matrix, sim/joint_drives.cpp) instead of Bullet's motors
+void BM_SevenDofPdDriveStep(benchmark::State& state) {
+  sim::WorldConfig config;
+  sim::World world(sevenDofArm(), config);
+  world::DriveProperty d{1e4, 1e2, std::numeric_limits<double>::infinity(), true};
+  for (int qi = 0; qi < sevenDofArm().dof(); ++qi) world.setDriveProperty(qi, d);
+  world.setConfiguration(sevenDofHold());
+  const auto before = bench::allocationCount();
+  for (auto _ : state) {
+    world.step();
+    const std::vector<robot::Pose>& X_WL = world.readLinkPoses();
+    benchmark::DoNotOptimize(X_WL.data());
+    benchmark::ClobberMemory();
+  }
+  bench::reportAllocations(state, before);
+  state.counters["hold_error"] = (world.jointPositions() - sevenDofHold()).cwiseAbs().maxCoeff();
+}
+BENCHMARK(BM_SevenDofPdDriveStep);
 
 void BM_BulletBareStep(benchmark::State& state) {
   sim::World world(bench::toyArm());
