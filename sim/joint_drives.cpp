@@ -73,23 +73,25 @@ void World::applyJointDrives() {
   if (!any_drive_) return;
   readJointState(pd_q_, pd_qd_);
   if (!config_.fixed_base) pd_->X_WR = basePose();
-  // the inertia each joint moves in Bullet by itself, for the implicit step of its spring and damper: with more
-  // inertia assumed than the joint has, a stiff drive overshoots and diverges
-  robot::eachJointInertia(model_, *pd_, pd_q_, pd_inertia_);
-  bool gravity = false;
-  for (const DriveProperty& d : drives_) gravity = gravity || d.gravity_compensation;
-  if (gravity) robot::gravityTorques(model_, *pd_, pd_q_);  // fills each joint's own share, tau_joint
   const double h = config_.timestep;
   pd_joints_.clear();
   for (int qi = 0; qi < model_.dof(); ++qi)
     if (motor_mode_[qi] == MotorMode::Pd) pd_joints_.push_back(qi);
   const int n = static_cast<int>(pd_joints_.size());
+  const bool together = n >= 2 && config_.fixed_base;
+  // the inertia each joint moves in Bullet by itself, for the implicit step of its spring and damper: with more
+  // inertia assumed than the joint has, a stiff drive overshoots and diverges. Without mimic joints it is the
+  // mass matrix's diagonal, which a step of the joints together has already.
+  const bool mimics = !plan_.mimic_bodies.empty();
+  if (!together || mimics) robot::eachJointInertia(model_, *pd_, pd_q_, pd_inertia_);
+  bool gravity = false;
+  for (const DriveProperty& d : drives_) gravity = gravity || d.gravity_compensation;
+  if (gravity) robot::gravityTorques(model_, *pd_, pd_q_);  // fills each joint's own share, tau_joint
   // Several driven joints of a fixed base move each other: each alone, a stiff or damped joint whose motion the
   // others take up (two parallel axes turning against each other) sees far less inertia than its own and its
   // implicit step goes unstable. Together: (M_dd / h + h K + D) dv = b, b = K (q* - q - h v) + D (v* - v), and
   // each joint gets b - (h K + D) dv, the torque of the velocity at the step's end. M_dd's diagonal is each
   // joint's own inertia, as alone (a single driven joint gets exactly driveTorque).
-  const bool together = n >= 2 && config_.fixed_base;
   if (together) {
     const Eigen::MatrixXd& M = robot::massMatrix(model_, *pd_, pd_q_);
     for (int a = 0; a < n; ++a) {
@@ -97,7 +99,8 @@ void World::applyJointDrives() {
       const DriveProperty& d = drives_[static_cast<std::size_t>(qa)];
       pd_b_[a] = d.stiffness * (targets_[qa] - pd_q_[qa] - h * pd_qd_[qa]) + d.damping * (pd_velocity_[qa] - pd_qd_[qa]);
       for (int c = 0; c < n; ++c) pd_A_(a, c) = M(qa, pd_joints_[static_cast<std::size_t>(c)]) / h;
-      pd_A_(a, a) = pd_inertia_[model_.movableJoints()[qa]] / h + h * d.stiffness + d.damping;
+      const double I = mimics ? pd_inertia_[model_.movableJoints()[qa]] : M(qa, qa);
+      pd_A_(a, a) = I / h + h * d.stiffness + d.damping;
     }
     pd_llt_.compute(pd_A_.topLeftCorner(n, n));
     pd_dv_.head(n) = pd_b_.head(n);
