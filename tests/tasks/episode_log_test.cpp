@@ -1,6 +1,6 @@
 // A task episode's logs (tasks/episode_log.h) with the panda of ../shared/robots (where present): every link and
 // body at the start, every `every` steps and at the end; the same bytes for the same seed; the outcome the same
-// with logs as without; summary.json naming what a replay needs.
+// with logs as without; summary.json naming what a replay needs; a planned path followed step by step.
 #include <catch2/catch.hpp>
 
 #include <cstdint>
@@ -11,6 +11,8 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "plan/motion_planner.h"
+#include "tasks/arm_script.h"
 #include "tasks/episode_log.h"
 #include "tasks/task_report.h"
 #include "tests/tasks/task_panda.h"
@@ -105,4 +107,40 @@ TEST_CASE("an episode log dropped before it is finished leaves no log behind", "
     tasks::findTask("pick_cube")->run(p->arm, tasks::findTask("pick_cube")->defaults(), 0, &log);
   }
   CHECK((!fs::exists(f.path) || fs::is_empty(f.path)));  // not a log, not a temporary file
+}
+
+TEST_CASE("the arm script follows a planned path to its end and offers every step to the log", "[tasks][plan]") {
+  const task_testing::Panda* p = task_testing::panda();
+  if (!p) {
+    WARN("no panda under ../shared/robots: skipped");
+    return;
+  }
+  const tasks::TaskParams params = tasks::findTask("pick_cube")->defaults();
+  const std::unique_ptr<sim::World> world = tasks::episodeWorld(p->arm, params);
+  Folder f;
+  tasks::EpisodeLog log(f.path.string(), "pick_cube", 0, "panda.urdf", 1);
+  long judged = 0;
+  double duration = 0;
+  {
+    tasks::ArmScript arm(p->arm, *world, [&] { ++judged; }, &log);
+    Eigen::VectorXd goal = arm.target();
+    goal[0] += 0.5;
+    goal[1] += 0.3;
+    sim::CollisionCheckDef none;
+    sim::CollisionChecker checker(*p->arm.model, none);
+    const plan::PlanResult path = plan::planMotion(*p->arm.model, checker, arm.target(), goal);
+    REQUIRE(path.solved);
+    duration = path.timed.duration;
+    arm.follow(path.timed, tasks::kFingerOpen);
+    arm.hold(0.5, tasks::kFingerOpen);
+    CHECK((world->jointPositions().head<7>() - goal.head<7>()).cwiseAbs().maxCoeff() < 1e-3);
+    CHECK((arm.target() - goal).norm() == 0.0);
+  }
+  log.finish(tasks::EpisodeOutcome{});
+  const double h = params["timestep"];
+  const long steps = std::lround(world->time() / h);
+  CHECK(judged == steps);
+  CHECK(steps == static_cast<long>(std::ceil(duration / h - 1e-9)) + 120);  // the path's steps, then 0.5 s held
+  const nlohmann::json summary = nlohmann::json::parse(read((f.path / "summary.json").string()));
+  CHECK(summary["steps"] == steps);
 }
