@@ -49,8 +49,9 @@ world::BodyDef boxBody(const std::string& name, const Eigen::Vector3d& half, dou
 }
 
 world::BodyDef groundSlab() {
-  world::BodyDef slab = boxBody("ground", Eigen::Vector3d(2.0, 2.0, 0.01), 1.0, 0.5,
-                                robot::Pose::fromQuaternion(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, -0.02)));
+  robot::Pose X_WS;
+  X_WS.p = Eigen::Vector3d(0, 0, -0.02);
+  world::BodyDef slab = boxBody("ground", Eigen::Vector3d(2.0, 2.0, 0.01), 1.0, 0.5, X_WS);
   slab.is_static = true;
   return slab;
 }
@@ -112,6 +113,13 @@ void ArmScript::follow(const plan::TimedPath& path, double width) {
     stepTo(q);
   }
   target_ = path.q.back();
+}
+
+double ArmScript::grasp(const Eigen::VectorXd& above, const Eigen::VectorXd& down) {
+  move(above, 1.2, kFingerOpen);
+  move(down, 0.8, kFingerOpen);
+  hold(0.5, 0.0);  // close
+  return fingerWidth();
 }
 
 robot::Pose ArmScript::toolPose() { return world_.readLinkPoses()[static_cast<std::size_t>(robot_.tool_link)]; }

@@ -58,6 +58,10 @@ class ArmScript {
   /// Follows `path` (a planned path in time, from the last target), its samples joined by straight lines, the
   /// fingers aimed at `width`; the last sample becomes the target.
   void follow(const plan::TimedPath& path, double width);
+  /// The approach every scripted grasp makes: to `above` in 1.2 s and down to `down` in 0.8 s with the fingers
+  /// open, then 0.5 s closing them. Returns the finger width closed, m (under the object's half-width less a few
+  /// mm: nothing between the fingers).
+  double grasp(const Eigen::VectorXd& above, const Eigen::VectorXd& down);
   /// Holds the last target for `seconds`, the fingers aimed at `width`.
   void hold(double seconds, double width) { move(target_, seconds, width); }
 

@@ -104,10 +104,7 @@ EpisodeOutcome runPegInsertion(const TaskRobot& robot, const TaskParams& params,
     out.failure = "no_ik";
     return out;
   }
-  arm.move(above, 1.2, kFingerOpen);
-  arm.move(down, 0.8, kFingerOpen);
-  arm.hold(0.5, 0.0);  // close
-  const double closed = arm.fingerWidth();
+  const double closed = arm.grasp(above, down);
   arm.move(lifted, 0.8, 0.0);
   arm.hold(0.2, 0.0);
   // where the peg sits in the hand (tool frame T), so that the peg, not the tool, is aligned with the hole

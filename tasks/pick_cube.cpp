@@ -57,10 +57,7 @@ EpisodeOutcome runPickCube(const TaskRobot& robot, const TaskParams& params, uns
     out.failure = "no_ik";
     return out;
   }
-  arm.move(above, 1.2, kFingerOpen);
-  arm.move(down, 0.8, kFingerOpen);
-  arm.hold(0.5, 0.0);  // close
-  const double closed = arm.fingerWidth();
+  const double closed = arm.grasp(above, down);
   arm.move(carry, 1.5, 0.0);
   arm.hold(0.5, 0.0);  // settle at the goal
   out.duration = world->time();

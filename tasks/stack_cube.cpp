@@ -87,10 +87,7 @@ EpisodeOutcome runStackCube(const TaskRobot& robot, const TaskParams& params, un
     out.failure = "no_ik";
     return out;
   }
-  arm.move(above, 1.2, kFingerOpen);
-  arm.move(down, 0.8, kFingerOpen);
-  arm.hold(0.5, 0.0);  // close
-  const double closed = arm.fingerWidth();
+  const double closed = arm.grasp(above, down);
   arm.move(above, 0.6, 0.0);
   arm.hold(0.2, 0.0);
   // where A sits in the hand (tool frame T), so that A, not the tool, is put above B

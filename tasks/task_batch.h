@@ -1,6 +1,6 @@
 // A batch of one task's episodes over a range of seeds: the seeds of a shard, run on threads, each episode's
-// outcome written to SEED/outcome.json under the task's folder as it ends (with its logs, if asked), and report.json over every outcome
-// the folder holds for the range (so the last shard to finish reports them all).
+// outcome written to SEED/outcome.json under the task's folder as it ends (with its logs, if asked), and
+// report.json over every outcome the folder holds for the range (so the last shard to finish reports them all).
 #pragma once
 
 #include <functional>

@@ -21,18 +21,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Folder {
-  fs::path path = fs::temp_directory_path() / ("robosandbox_episode_" + std::to_string(::getpid()) + "_" +
-                                               std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-  ~Folder() { fs::remove_all(path); }
-};
+using Folder = task_testing::TempFolder;
+using task_testing::readFile;
 
 }  // namespace
 
@@ -55,8 +45,8 @@ TEST_CASE("a logged episode writes every link and body like a scene case, the sa
   CHECK(tasks::outcomeJson(logged) == tasks::outcomeJson(task.run(p->arm, params, 3)));
   for (const char* name : {"poses.csv", "poses.jsonl", "joints.csv", "contacts.csv", "summary.json"}) {
     INFO(name);
-    CHECK(!read((a.path / name).string()).empty());
-    CHECK(read((a.path / name).string()) == read((b.path / name).string()));
+    CHECK(!readFile((a.path / name).string()).empty());
+    CHECK(readFile((a.path / name).string()) == readFile((b.path / name).string()));
   }
   // poses.csv: 13 links and 2 cubes at each logged step, steps 0, 24, 48, ... and the last
   std::ifstream csv(a.path / "poses.csv");
@@ -79,7 +69,7 @@ TEST_CASE("a logged episode writes every link and body like a scene case, the sa
   CHECK(names.size() == p->model.links().size() + 2);
   CHECK(names.count("body/cube_a") == 1);
   CHECK(names.count("panda_hand_tcp") == 1);
-  const nlohmann::json summary = nlohmann::json::parse(read((a.path / "summary.json").string()));
+  const nlohmann::json summary = nlohmann::json::parse(readFile((a.path / "summary.json").string()));
   const long last = summary["steps"].get<long>();
   CHECK(last == std::lround(logged.duration / params["timestep"]));
   CHECK(*steps.begin() == 0);
@@ -141,6 +131,6 @@ TEST_CASE("the arm script follows a planned path to its end and offers every ste
   const long steps = std::lround(world->time() / h);
   CHECK(judged == steps);
   CHECK(steps == static_cast<long>(std::ceil(duration / h - 1e-9)) + 120);  // the path's steps, then 0.5 s held
-  const nlohmann::json summary = nlohmann::json::parse(read((f.path / "summary.json").string()));
+  const nlohmann::json summary = nlohmann::json::parse(readFile((f.path / "summary.json").string()));
   CHECK(summary["steps"] == steps);
 }

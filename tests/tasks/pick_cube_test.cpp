@@ -19,18 +19,8 @@ namespace {
 using task_testing::panda;
 using task_testing::Panda;
 
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Folder {
-  fs::path path = fs::temp_directory_path() / ("robosandbox_tasks_" + std::to_string(::getpid()) + "_" +
-                                               std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-  ~Folder() { fs::remove_all(path); }
-};
+using Folder = task_testing::TempFolder;
+using task_testing::readFile;
 
 }  // namespace
 
@@ -66,9 +56,9 @@ TEST_CASE("pick_cube's scripted solution lifts the cube to its goal and logs the
   CHECK(tasks::runTaskBatch(task, p->arm, params, def).size() == 4);
   for (int s = 0; s < 4; ++s) {
     const std::string name = "/" + std::to_string(s) + "/outcome.json";
-    CHECK(read(one.path.string() + name) == read(split.path.string() + name));
+    CHECK(readFile(one.path.string() + name) == readFile(split.path.string() + name));
   }
-  CHECK(read(one.path.string() + "/report.json") == read(split.path.string() + "/report.json"));
+  CHECK(readFile(one.path.string() + "/report.json") == readFile(split.path.string() + "/report.json"));
 }
 
 TEST_CASE("a pick_cube episode that cannot succeed names why: out of reach, dropped or short of the goal",

@@ -1,9 +1,14 @@
-// The panda of ../shared/robots for the task tests (null where the folder is absent: those tests are skipped).
+// What the task tests share: the panda of ../shared/robots (null where the folder is absent: those tests are
+// skipped), parameters set from text, a file's text and a temporary folder.
 #pragma once
 
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
+#include <unistd.h>
 
 #include "robot/urdf/urdf_loader.h"
 #include "tasks/task_registry.h"
@@ -37,5 +42,21 @@ inline tasks::TaskParams paramsOf(const tasks::TaskDef& task, std::initializer_l
   for (const char* s : settings) p.set(s);
   return p;
 }
+
+/// The whole text of the file at `path` ("" if it cannot be read).
+inline std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// A folder name of its own under the system's temporary folder, removed with all it holds at the end.
+struct TempFolder {
+  std::filesystem::path path = std::filesystem::temp_directory_path() /
+                               ("robosandbox_tasks_" + std::to_string(::getpid()) + "_" +
+                                std::to_string(reinterpret_cast<std::uintptr_t>(this)));
+  ~TempFolder() { std::filesystem::remove_all(path); }
+};
 
 }  // namespace task_testing

@@ -1,5 +1,6 @@
 // The simulation: a kinematic set with readback, and one motor-driven step with readback, each against the
 // bare Bullet calls it is built on, on the same multibody.
+#include <functional>
 #include <limits>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
@@ -96,8 +97,9 @@ BENCHMARK(BM_WorldMotorStepNoFeedForward);
 // torques (no motor constraints); "hold_error" is the largest |q - target| at the end, rad or m
 // steps a world of `model` set to q and reads its links back, as the held steps below do
 void stepAndRead(benchmark::State& state, const robot::Model& model, const Eigen::VectorXd& q,
-                 const sim::WorldConfig& config) {
+                 const sim::WorldConfig& config, const std::function<void(sim::World&)>& setup = {}) {
   sim::World world(model, config);
+  if (setup) setup(world);
   world.setConfiguration(q);
   const auto before = bench::allocationCount();
   for (auto _ : state) {
@@ -151,20 +153,10 @@ BENCHMARK(BM_SevenDofComputedTorqueStep);
 // the 7-DoF arm held by SAPIEN-style spring-damper drives on every joint (stiffness 1e4, damping 1e2, gravity
 // compensated; stepped together over the mass matrix, sim/joint_drives.cpp) instead of Bullet's motors
 void BM_SevenDofPdDriveStep(benchmark::State& state) {
-  sim::WorldConfig config;
-  sim::World world(sevenDofArm(), config);
-  world::DriveProperty d{1e4, 1e2, std::numeric_limits<double>::infinity(), true};
-  for (int qi = 0; qi < sevenDofArm().dof(); ++qi) world.setDriveProperty(qi, d);
-  world.setConfiguration(sevenDofHold());
-  const auto before = bench::allocationCount();
-  for (auto _ : state) {
-    world.step();
-    const std::vector<robot::Pose>& X_WL = world.readLinkPoses();
-    benchmark::DoNotOptimize(X_WL.data());
-    benchmark::ClobberMemory();
-  }
-  bench::reportAllocations(state, before);
-  state.counters["hold_error"] = (world.jointPositions() - sevenDofHold()).cwiseAbs().maxCoeff();
+  stepAndRead(state, sevenDofArm(), sevenDofHold(), sim::WorldConfig{}, [](sim::World& world) {
+    const world::DriveProperty d{1e4, 1e2, std::numeric_limits<double>::infinity(), true};
+    for (int qi = 0; qi < world.model().dof(); ++qi) world.setDriveProperty(qi, d);
+  });
 }
 BENCHMARK(BM_SevenDofPdDriveStep);
 
