@@ -513,14 +513,19 @@ const char* sceneStatusName(SceneStatus status) {
   return "?";
 }
 
-int BatchReport::exitCode() const {
+int batchExitCode(bool interrupted, long errors, long failures) {
   if (interrupted) return 130;
-  int code = 0;
+  if (errors > 0) return 2;
+  return failures > 0 ? 1 : 0;
+}
+
+int BatchReport::exitCode() const {
+  long errors = 0, failures = 0;
   for (const SceneReport& s : scenes) {
-    if (s.status == SceneStatus::Error) return 2;
-    if (s.status == SceneStatus::Failed || s.status == SceneStatus::Interrupted) code = 1;
+    errors += s.status == SceneStatus::Error ? 1 : 0;
+    failures += s.status == SceneStatus::Failed || s.status == SceneStatus::Interrupted ? 1 : 0;
   }
-  return code;
+  return batchExitCode(interrupted, errors, failures);
 }
 
 namespace {
@@ -669,9 +674,7 @@ void BatchResults::forEach(const std::function<void(const SceneReport&)>& f) con
 }
 
 int BatchResults::exitCode() const {
-  if (interrupted) return 130;
-  if (store_->errors.load() > 0) return 2;
-  return store_->failures.load() > 0 ? 1 : 0;
+  return batchExitCode(interrupted, store_->errors.load(), store_->failures.load());
 }
 
 BatchResults runBatch(const SceneList& scenes, const BatchOptions& options) { return Batch(scenes, options).run(); }

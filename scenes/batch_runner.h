@@ -71,13 +71,15 @@ struct SceneReport {
   std::vector<std::string> warnings;    ///< the robot loader's warnings, "FILE:LINE: warning: ..."
 };
 
+/// A batch's exit code: 130 if it was stopped, else 2 if a scene could not be run, 1 if one failed, 0 otherwise.
+int batchExitCode(bool interrupted, long errors, long failures);
+
 /// A whole batch's report, scenes in the order given.
 struct BatchReport {
   std::vector<SceneReport> scenes;
   bool interrupted = false;
   double wall_time = 0;  ///< s
-  /// 0 if every scene passed (or was skipped, having passed before), 2 if a scene could not be run, 1 if one failed,
-  /// 130 if the batch was stopped.
+  /// batchExitCode of its scenes: an interrupted scene counts as failed, a skipped one (passed before) as passed.
   int exitCode() const;
 };
 
